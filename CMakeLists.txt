@@ -1,0 +1,38 @@
+# Top-level build of tltl: the tltlc compiler, the runtime library and their tests.
+cmake_minimum_required(VERSION 3.25)
+project(tltl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TLTL_BUILD_TESTS "Build the tests" ON)
+option(TLTL_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
+option(TLTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TLTL_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
+
+# Warnings for all project code.
+add_library(tltl_warnings INTERFACE)
+target_compile_options(tltl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                               -Wnon-virtual-dtor -Wconversion-null)
+
+if(TLTL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(compiler)
+add_subdirectory(runtime)
+
+if(TLTL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# The tltlc compiler: a library with the front end (tltl_frontend) and the command line.
+add_library(tltl_frontend STATIC
+  ast.cc
+  diagnostics.cc
+  frontend.cc
+  interpreter.cc
+  interval.cc
+  lexer.cc
+  model.cc
+  normalize.cc
+  parser.cc
+  sema.cc
+  summary.cc
+  trajectory_csv.cc
+)
+target_include_directories(tltl_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tltl_frontend PUBLIC fmt::fmt PRIVATE tltl_warnings)
+
+add_executable(tltlc main.cc)
+target_link_libraries(tltlc PRIVATE tltl_frontend CLI11::CLI11 tltl_warnings)

@@ -1,0 +1,134 @@
+// Renders diagnostics in the chibicc/clang shape: location, message, source line, caret.
+#include "diagnostics.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+SourceFile::SourceFile(std::string name, std::string text)
+    : name_(std::move(name)), text_(std::move(text)) {
+  line_starts_.push_back(0);
+  for (std::size_t i = 0; i < text_.size(); ++i) {
+    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+}
+
+std::pair<int, int> SourceFile::LineColumn(std::size_t offset) const {
+  offset = std::min(offset, text_.size());
+  auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+  std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());  // 1-based
+  std::size_t column = offset - line_starts_[line - 1] + 1;
+  return {static_cast<int>(line), static_cast<int>(column)};
+}
+
+std::string_view SourceFile::Line(int line) const {
+  if (line < 1 || static_cast<std::size_t>(line) > line_starts_.size()) return {};
+  std::size_t begin = line_starts_[static_cast<std::size_t>(line) - 1];
+  std::size_t end = text_.find('\n', begin);
+  if (end == std::string::npos) end = text_.size();
+  std::string_view view(text_);
+  view = view.substr(begin, end - begin);
+  if (!view.empty() && view.back() == '\r') view.remove_suffix(1);
+  return view;
+}
+
+void Diagnostics::Error(SourceRange range, std::string message) {
+  if (error_count_ >= kMaxErrors) {
+    dropped_last_ = true;
+    if (!reported_limit_) {
+      reported_limit_ = true;
+      diags_.push_back(
+          {Severity::kError, range, fmt::format("too many errors ({}); stopping", kMaxErrors)});
+    }
+    return;
+  }
+  ++error_count_;
+  dropped_last_ = false;
+  diags_.push_back({Severity::kError, range, std::move(message)});
+}
+
+void Diagnostics::Warning(SourceRange range, std::string message) {
+  if (reported_limit_) {
+    dropped_last_ = true;
+    return;
+  }
+  dropped_last_ = false;
+  diags_.push_back({Severity::kWarning, range, std::move(message)});
+}
+
+void Diagnostics::Note(SourceRange range, std::string message) {
+  if (dropped_last_) return;
+  diags_.push_back({Severity::kNote, range, std::move(message)});
+}
+
+namespace {
+
+const char* SeverityName(Severity severity) {
+  switch (severity) {
+    case Severity::kError:
+      return "error";
+    case Severity::kWarning:
+      return "warning";
+    case Severity::kNote:
+      return "note";
+  }
+  return "error";
+}
+
+// The source line with tabs kept, and a caret line that underlines [begin, end) on it.
+std::string RenderSnippet(const SourceFile& file, SourceRange range) {
+  auto [line, column] = file.LineColumn(range.begin);
+  std::string_view text = file.Line(line);
+  std::string caret;
+  std::size_t start = static_cast<std::size_t>(column - 1);
+  for (std::size_t i = 0; i < start && i < text.size(); ++i) {
+    caret += text[i] == '\t' ? '\t' : ' ';
+  }
+  caret += '^';
+  std::size_t length = range.end > range.begin ? range.end - range.begin : 1;
+  for (std::size_t i = 1; i < length && start + i < text.size(); ++i) caret += '~';
+  return fmt::format("    {}\n    {}\n", text, caret);
+}
+
+}  // namespace
+
+std::string Diagnostics::Render() const {
+  // Each error or warning with the notes that follow it, in source order; the "too many
+  // errors" message, if any, stays last.
+  struct Group {
+    std::size_t first, count;
+    std::uint32_t begin;
+    bool limit;
+  };
+  std::vector<Group> groups;
+  for (std::size_t i = 0; i < diags_.size(); ++i) {
+    if (diags_[i].severity == Severity::kNote && !groups.empty()) {
+      ++groups.back().count;
+      continue;
+    }
+    bool limit = reported_limit_ && diags_[i].message.rfind("too many errors", 0) == 0;
+    groups.push_back({i, 1, diags_[i].range.begin, limit});
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+    if (a.limit != b.limit) return b.limit;
+    return a.begin < b.begin;
+  });
+  std::string out;
+  for (const Group& g : groups) {
+    for (std::size_t i = g.first; i < g.first + g.count; ++i) {
+      const Diagnostic& d = diags_[i];
+      auto [line, column] = file_.LineColumn(d.range.begin);
+      out += fmt::format("{}:{}:{}: {}: {}\n", file_.name(), line, column, SeverityName(d.severity),
+                         d.message);
+      out += RenderSnippet(file_, d.range);
+    }
+  }
+  if (error_count_ > 0) {
+    out += fmt::format("{} error{} generated.\n", error_count_, error_count_ == 1 ? "" : "s");
+  }
+  return out;
+}
+
+}  // namespace tltl

@@ -1,0 +1,58 @@
+// The front end driver.
+#include "frontend.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "lexer.h"
+#include "normalize.h"
+#include "parser.h"
+#include "sema.h"
+
+namespace tltl {
+
+bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model) {
+  std::vector<Token> tokens = Tokenize(file, diags);
+  SpecAst ast = Parse(tokens, diags);
+  if (diags.at_limit()) return false;
+  bool ok = Analyze(file, ast, DefaultSpecName(file.name()), diags, model);
+  if (!ok) return false;
+  return Normalize(model, diags);
+}
+
+std::string DefaultSpecName(std::string_view path) {
+  std::size_t slash = path.find_last_of("/\\");
+  std::string_view base = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  std::size_t dot = base.find('.');
+  if (dot != std::string_view::npos && dot > 0) base = base.substr(0, dot);
+  std::string name;
+  for (char c : base) {
+    name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name = "spec_" + name;
+  while (name.find("__") != std::string::npos) name.replace(name.find("__"), 2, "_");
+  if (name.back() == '_') name += "spec";
+  if (IsCppKeyword(name) || name == "std") name += "_spec";
+  return name;
+}
+
+bool ReadFile(const std::string& path, std::string& text, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = std::string("cannot open file: ") + std::strerror(errno);
+    return false;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) {
+    error = "cannot read file";
+    return false;
+  }
+  text = buffer.str();
+  return true;
+}
+
+}  // namespace tltl

@@ -1,0 +1,125 @@
+// The reference interpreter. Each case below is one line of the semantics; min and max
+// propagate NaN so that a NaN state can never produce a finite robustness.
+#include "interpreter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tltl {
+
+namespace {
+
+double Min(double a, double b) { return ApplyOp(ScalarOp::kMin, a, b); }
+double Max(double a, double b) { return ApplyOp(ScalarOp::kMax, a, b); }
+
+}  // namespace
+
+std::vector<double> EvalScalars(const Model& model, const double* row) {
+  const auto& nodes = model.arith.nodes();
+  std::vector<double> v(nodes.size());
+  for (std::size_t id = 0; id < nodes.size(); ++id) {
+    const ScalarNode& n = nodes[id];
+    switch (n.op) {
+      case ScalarOp::kConst:
+        v[id] = n.value;
+        break;
+      case ScalarOp::kState:
+        v[id] = row[n.index];
+        break;
+      default:
+        v[id] = ApplyOp(n.op, v[n.a], Arity(n.op) > 1 ? v[n.b] : 0);
+        break;
+    }
+  }
+  return v;
+}
+
+Interpreter::Interpreter(const Model& model, const double* states, std::size_t n)
+    : model_(model), n_(n), rho_max_(model.rho_max), memo_(model.formulas.nodes().size()) {
+  atoms_.resize(model.atoms.size() * n);
+  for (std::size_t t = 0; t < n; ++t) {
+    std::vector<double> v = EvalScalars(model, states + t * model.state_dim);
+    for (std::size_t i = 0; i < model.atoms.size(); ++i) {
+      atoms_[i * n + t] = v[model.atoms[i].margin] / model.atoms[i].scale;
+    }
+  }
+}
+
+double Interpreter::Robustness(NodeId formula) {
+  if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  return Rho(formula, 0, static_cast<std::int64_t>(n_) - 1);
+}
+
+double Interpreter::Robustness(NodeId formula, std::size_t a, std::size_t e) {
+  return Rho(formula, static_cast<std::int64_t>(a), static_cast<std::int64_t>(e));
+}
+
+double Interpreter::Rho(NodeId id, std::int64_t a, std::int64_t e) {
+  std::uint64_t key = static_cast<std::uint64_t>(a) * (n_ + 1) + static_cast<std::uint64_t>(e);
+  auto& memo = memo_[id];
+  auto it = memo.find(key);
+  if (it != memo.end()) return it->second;
+  double value = Compute(id, a, e);
+  memo.emplace(key, value);
+  return value;
+}
+
+double Interpreter::Compute(NodeId id, std::int64_t a, std::int64_t e) {
+  const FormulaNode& n = model_.formulas.node(id);
+  // The time range of F, G and U: [a, e], or [a + lo, min(a + hi, e)] when bounded.
+  std::int64_t from = n.bounded ? a + n.lo : a;
+  std::int64_t to = n.bounded ? std::min(a + n.hi, e) : e;
+  switch (n.op) {
+    case FormulaOp::kTrue:
+      return rho_max_;
+    case FormulaOp::kFalse:
+      return -rho_max_;
+    case FormulaOp::kAtom:
+      return atoms_[n.a * n_ + static_cast<std::size_t>(a)];
+    case FormulaOp::kNot:
+      return -Rho(n.a, a, e);
+    case FormulaOp::kAnd:
+      return Min(Rho(n.a, a, e), Rho(n.b, a, e));
+    case FormulaOp::kOr:
+      return Max(Rho(n.a, a, e), Rho(n.b, a, e));
+    case FormulaOp::kImplies:
+      return Max(-Rho(n.a, a, e), Rho(n.b, a, e));
+    case FormulaOp::kNext:
+      // Strong next: false on the last step of the window.
+      return a < e ? Rho(n.a, a + 1, e) : -rho_max_;
+    case FormulaOp::kEventually: {
+      double r = -rho_max_;  // empty max
+      for (std::int64_t t = from; t <= to; ++t) r = Max(r, Rho(n.a, t, e));
+      return r;
+    }
+    case FormulaOp::kAlways: {
+      double r = rho_max_;  // empty min
+      for (std::int64_t t = from; t <= to; ++t) r = Min(r, Rho(n.a, t, e));
+      return r;
+    }
+    case FormulaOp::kUntil: {
+      // max over t' of min(rho(q, t', e), min over t'' in [a, t') of rho(p, t'', t')).
+      double r = -rho_max_;
+      for (std::int64_t t1 = from; t1 <= to; ++t1) {
+        double before = rho_max_;
+        for (std::int64_t t2 = a; t2 < t1; ++t2) before = Min(before, Rho(n.a, t2, t1));
+        r = Max(r, Min(Rho(n.b, t1, e), before));
+      }
+      return r;
+    }
+    case FormulaOp::kThen: {
+      // max over t' of min(rho(q, t', e), max over t'' in [a, t') of rho(p, t'', t')).
+      double r = -rho_max_;
+      for (std::int64_t t1 = a; t1 <= e; ++t1) {
+        double before = -rho_max_;
+        for (std::int64_t t2 = a; t2 < t1; ++t2) before = Max(before, Rho(n.a, t2, t1));
+        r = Max(r, Min(Rho(n.b, t1, e), before));
+      }
+      return r;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace tltl

@@ -1,0 +1,40 @@
+// The reference interpreter: a direct, memoized transcription of the TLTL robustness
+// semantics (docs/language.md). Clarity over speed: it is the oracle the generated kernels
+// are tested against.
+#pragma once
+
+#include <cstddef>
+#include <unordered_map>
+#include <vector>
+
+#include "model.h"
+
+namespace tltl {
+
+class Interpreter {
+ public:
+  /// `states` holds `n` rows of `model.state_dim` values, row-major; it must outlive this.
+  Interpreter(const Model& model, const double* states, std::size_t n);
+
+  /// rho(formula, 0, n-1); NaN when n == 0.
+  double Robustness(NodeId formula);
+  /// rho(formula, a, e) for 0 <= a <= e < n: the window s_a .. s_e, both ends included.
+  double Robustness(NodeId formula, std::size_t a, std::size_t e);
+  /// The value of atom `atom` (margin / scale) at step t.
+  double AtomValue(NodeId atom, std::size_t t) const { return atoms_[atom * n_ + t]; }
+
+ private:
+  double Rho(NodeId id, std::int64_t a, std::int64_t e);
+  double Compute(NodeId id, std::int64_t a, std::int64_t e);
+
+  const Model& model_;
+  std::size_t n_;
+  double rho_max_;
+  std::vector<double> atoms_;                                    // atoms_[atom * n + t]
+  std::vector<std::unordered_map<std::uint64_t, double>> memo_;  // per formula node
+};
+
+/// Evaluates every scalar node of `model.arith` on one state row.
+std::vector<double> EvalScalars(const Model& model, const double* row);
+
+}  // namespace tltl

@@ -1,0 +1,216 @@
+// The scalar and formula DAGs: interning, constant folding, and the operations' definitions.
+#include "model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+int Arity(ScalarOp op) {
+  switch (op) {
+    case ScalarOp::kConst:
+    case ScalarOp::kState:
+      return 0;
+    case ScalarOp::kAdd:
+    case ScalarOp::kSub:
+    case ScalarOp::kMul:
+    case ScalarOp::kDiv:
+    case ScalarOp::kAtan2:
+    case ScalarOp::kMin:
+    case ScalarOp::kMax:
+    case ScalarOp::kPow:
+      return 2;
+    default:
+      return 1;
+  }
+}
+
+const char* OpName(ScalarOp op) {
+  switch (op) {
+    case ScalarOp::kConst:
+      return "const";
+    case ScalarOp::kState:
+      return "state";
+    case ScalarOp::kNeg:
+      return "neg";
+    case ScalarOp::kAdd:
+      return "+";
+    case ScalarOp::kSub:
+      return "-";
+    case ScalarOp::kMul:
+      return "*";
+    case ScalarOp::kDiv:
+      return "/";
+    case ScalarOp::kSquare:
+      return "square";
+    case ScalarOp::kAbs:
+      return "abs";
+    case ScalarOp::kSqrt:
+      return "sqrt";
+    case ScalarOp::kExp:
+      return "exp";
+    case ScalarOp::kLog:
+      return "log";
+    case ScalarOp::kSin:
+      return "sin";
+    case ScalarOp::kCos:
+      return "cos";
+    case ScalarOp::kTan:
+      return "tan";
+    case ScalarOp::kAtan2:
+      return "atan2";
+    case ScalarOp::kMin:
+      return "min";
+    case ScalarOp::kMax:
+      return "max";
+    case ScalarOp::kPow:
+      return "pow";
+  }
+  return "?";
+}
+
+double ApplyOp(ScalarOp op, double a, double b) {
+  switch (op) {
+    case ScalarOp::kConst:
+    case ScalarOp::kState:
+      return a;
+    case ScalarOp::kNeg:
+      return -a;
+    case ScalarOp::kAdd:
+      return a + b;
+    case ScalarOp::kSub:
+      return a - b;
+    case ScalarOp::kMul:
+      return a * b;
+    case ScalarOp::kDiv:
+      return a / b;
+    case ScalarOp::kSquare:
+      return a * a;
+    case ScalarOp::kAbs:
+      return std::fabs(a);
+    case ScalarOp::kSqrt:
+      return std::sqrt(a);
+    case ScalarOp::kExp:
+      return std::exp(a);
+    case ScalarOp::kLog:
+      return std::log(a);
+    case ScalarOp::kSin:
+      return std::sin(a);
+    case ScalarOp::kCos:
+      return std::cos(a);
+    case ScalarOp::kTan:
+      return std::tan(a);
+    case ScalarOp::kAtan2:
+      return std::atan2(a, b);
+    // NaN-propagating, unlike std::fmin: a NaN state must never turn into a finite value.
+    case ScalarOp::kMin:
+      return (a != a || b != b) ? a + b : (b < a ? b : a);
+    case ScalarOp::kMax:
+      return (a != a || b != b) ? a + b : (b > a ? b : a);
+    case ScalarOp::kPow:
+      return std::pow(a, b);
+  }
+  return a;
+}
+
+namespace {
+
+std::string Key(const ScalarNode& n) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &n.value, sizeof bits);
+  return fmt::format("{}:{}:{}:{}:{}", static_cast<int>(n.op), bits, n.index, n.a, n.b);
+}
+
+}  // namespace
+
+NodeId ScalarGraph::Intern(const ScalarNode& node) {
+  auto [it, inserted] = index_.try_emplace(Key(node), static_cast<NodeId>(nodes_.size()));
+  if (inserted) nodes_.push_back(node);
+  return it->second;
+}
+
+NodeId ScalarGraph::Const(double value) {
+  ScalarNode n;
+  n.op = ScalarOp::kConst;
+  n.value = value;
+  return Intern(n);
+}
+
+NodeId ScalarGraph::State(std::uint32_t index) {
+  ScalarNode n;
+  n.op = ScalarOp::kState;
+  n.index = index;
+  return Intern(n);
+}
+
+NodeId ScalarGraph::Apply(ScalarOp op, NodeId a, NodeId b) {
+  int arity = Arity(op);
+  if (arity == 1) b = 0;
+  bool constant = IsConst(a) && (arity == 1 || IsConst(b));
+  if (constant) return Const(ApplyOp(op, ConstValue(a), arity == 2 ? ConstValue(b) : 0));
+  ScalarNode n;
+  n.op = op;
+  n.a = a;
+  n.b = b;
+  return Intern(n);
+}
+
+bool IsTemporal(FormulaOp op) {
+  switch (op) {
+    case FormulaOp::kNext:
+    case FormulaOp::kEventually:
+    case FormulaOp::kAlways:
+    case FormulaOp::kUntil:
+    case FormulaOp::kThen:
+      return true;
+    default:
+      return false;
+  }
+}
+
+NodeId FormulaGraph::Add(FormulaNode node) {
+  bool binary = node.op == FormulaOp::kAnd || node.op == FormulaOp::kOr ||
+                node.op == FormulaOp::kImplies || node.op == FormulaOp::kUntil ||
+                node.op == FormulaOp::kThen;
+  bool unary = node.op == FormulaOp::kNot || node.op == FormulaOp::kNext ||
+               node.op == FormulaOp::kEventually || node.op == FormulaOp::kAlways;
+  if (!binary) node.b = 0;
+  if (!binary && !unary && node.op != FormulaOp::kAtom) node.a = 0;
+  if (!node.bounded) node.lo = node.hi = 0;
+  node.depth = 1;
+  node.temporal = IsTemporal(node.op);
+  if (binary || unary) {
+    node.depth = 1 + nodes_[node.a].depth;
+    node.temporal = node.temporal || nodes_[node.a].temporal;
+  }
+  if (binary) {
+    node.depth = std::max(node.depth, 1 + nodes_[node.b].depth);
+    node.temporal = node.temporal || nodes_[node.b].temporal;
+  }
+  std::string key = fmt::format("{}:{}:{}:{}:{}:{}", static_cast<int>(node.op), node.a, node.b,
+                                node.bounded, node.lo, node.hi);
+  auto [it, inserted] = index_.try_emplace(key, static_cast<NodeId>(nodes_.size()));
+  if (inserted) nodes_.push_back(node);
+  return it->second;
+}
+
+std::string Model::ComponentName(std::uint32_t i) const {
+  for (const Field& f : fields) {
+    if (i >= f.offset && i < f.offset + f.size) {
+      return f.is_vector ? fmt::format("{}[{}]", f.name, i - f.offset) : f.name;
+    }
+  }
+  return fmt::format("s[{}]", i);
+}
+
+const FormulaDef* Model::FindFormula(std::string_view formula_name) const {
+  for (const FormulaDef& f : outputs) {
+    if (f.name == formula_name) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace tltl

@@ -1,0 +1,521 @@
+// The recursive-descent parser. Every loop consumes a token before it goes round again, and
+// nesting is bounded by kMaxExprDepth, so no input makes it hang or overflow the stack.
+#include "parser.h"
+
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+namespace {
+
+bool IsDeclKeyword(Tok kind) {
+  switch (kind) {
+    case Tok::kSpec:
+    case Tok::kState:
+    case Tok::kConst:
+    case Tok::kLet:
+    case Tok::kPred:
+    case Tok::kFormula:
+    case Tok::kOption:
+      return true;
+    default:
+      return false;
+  }
+}
+
+SourceRange Span(SourceRange a, SourceRange b) { return {a.begin, b.end > a.end ? b.end : a.end}; }
+
+class Parser {
+ public:
+  Parser(const std::vector<Token>& tokens, Diagnostics& diags) : toks_(tokens), diags_(diags) {}
+
+  // spec = { decl [ ";" ] } EOF
+  SpecAst ParseSpec() {
+    SpecAst spec;
+    while (Peek().kind != Tok::kEof && !diags_.at_limit()) {
+      panic_ = false;
+      if (!IsDeclKeyword(Peek().kind)) {
+        Report(Peek().range, fmt::format("expected a declaration (`spec`, `state`, `const`, "
+                                         "`let`, `pred`, `formula` or `option`), found {}",
+                                         Describe(Peek())));
+        SkipToDecl();
+        continue;
+      }
+      spec.decls.push_back(ParseDecl());
+      if (panic_) {
+        SkipToDecl();
+        continue;
+      }
+      Accept(Tok::kSemicolon);
+      if (!IsDeclKeyword(Peek().kind) && Peek().kind != Tok::kEof) {
+        Report(Peek().range, fmt::format("unexpected {} after the declaration", Describe(Peek())));
+        SkipToDecl();
+      }
+    }
+    return spec;
+  }
+
+ private:
+  // ---- token helpers -------------------------------------------------------------------
+  const Token& Peek(std::size_t ahead = 0) const {
+    std::size_t i = pos_ + ahead;
+    return i < toks_.size() ? toks_[i] : toks_.back();
+  }
+  const Token& Next() {
+    const Token& t = Peek();
+    if (pos_ + 1 < toks_.size()) ++pos_;
+    return t;
+  }
+  bool Accept(Tok kind) {
+    if (Peek().kind != kind) return false;
+    Next();
+    return true;
+  }
+  SourceRange PrevRange() const { return pos_ > 0 ? toks_[pos_ - 1].range : toks_[0].range; }
+
+  std::string Describe(const Token& t) const {
+    if (t.kind == Tok::kEof) return "end of file";
+    if (t.kind == Tok::kIdent) return fmt::format("name `{}`", t.text);
+    if (t.kind == Tok::kNumber) return fmt::format("number `{}`", t.text);
+    return fmt::format("`{}`", t.text);
+  }
+
+  // Reports a syntax error unless one was already reported for this declaration.
+  void Report(SourceRange range, std::string message) {
+    if (panic_) return;
+    panic_ = true;
+    diags_.Error(range, std::move(message));
+  }
+
+  bool Expect(Tok kind, std::string_view what) {
+    if (Accept(kind)) return true;
+    Report(Peek().range,
+           fmt::format("expected {}{}, found {}", TokName(kind), what, Describe(Peek())));
+    return false;
+  }
+
+  void SkipToDecl() {
+    while (Peek().kind != Tok::kEof && !IsDeclKeyword(Peek().kind)) Next();
+  }
+
+  ExprPtr Make(ExprKind kind, SourceRange range) {
+    auto e = std::make_unique<Expr>();
+    e->kind = kind;
+    e->range = range;
+    return e;
+  }
+
+  ExprPtr ErrorExpr() { return Make(ExprKind::kError, Peek().range); }
+
+  // Bounds the recursion depth; `ok()` is false once the limit is passed.
+  class DepthGuard {
+   public:
+    explicit DepthGuard(Parser& p) : p_(p) { ++p_.depth_; }
+    ~DepthGuard() { --p_.depth_; }
+    bool ok() {
+      if (p_.depth_ <= kMaxExprDepth) return true;
+      p_.Report(
+          p_.Peek().range,
+          fmt::format("expression is nested too deeply (more than {} levels)", kMaxExprDepth));
+      return false;
+    }
+
+   private:
+    Parser& p_;
+  };
+
+  // ---- declarations ----------------------------------------------------------------------
+
+  // decl = "spec" NAME
+  //      | "state" field { "," field }
+  //      | ("const" | "let" | "pred" | "formula" | "option") NAME "=" expr
+  Decl ParseDecl() {
+    Decl decl;
+    const Token& keyword = Next();
+    decl.range = keyword.range;
+    switch (keyword.kind) {
+      case Tok::kSpec:
+        decl.kind = DeclKind::kSpec;
+        break;
+      case Tok::kState:
+        decl.kind = DeclKind::kState;
+        break;
+      case Tok::kConst:
+        decl.kind = DeclKind::kConst;
+        break;
+      case Tok::kLet:
+        decl.kind = DeclKind::kLet;
+        break;
+      case Tok::kPred:
+        decl.kind = DeclKind::kPred;
+        break;
+      case Tok::kFormula:
+        decl.kind = DeclKind::kFormula;
+        break;
+      default:
+        decl.kind = DeclKind::kOption;
+        break;
+    }
+    if (decl.kind == DeclKind::kState) {
+      do {
+        decl.fields.push_back(ParseField());
+      } while (!panic_ && Accept(Tok::kComma));
+      decl.range = Span(decl.range, PrevRange());
+      return decl;
+    }
+    if (!ExpectName(decl.name, decl.name_range, keyword.text)) return decl;
+    if (decl.kind == DeclKind::kSpec) {
+      decl.range = Span(decl.range, PrevRange());
+      return decl;
+    }
+    if (!Expect(Tok::kAssign, fmt::format(" after `{} {}`", keyword.text, decl.name))) {
+      return decl;
+    }
+    decl.value = ParseExpr();
+    decl.range = Span(decl.range, PrevRange());
+    return decl;
+  }
+
+  bool ExpectName(std::string& name, SourceRange& range, std::string_view after) {
+    const Token& t = Peek();
+    if (t.kind == Tok::kIdent) {
+      name = std::string(t.text);
+      range = t.range;
+      Next();
+      return true;
+    }
+    if (t.kind != Tok::kEof && t.kind != Tok::kNumber && !t.text.empty() && IsKeyword(t.text)) {
+      Report(t.range, fmt::format("`{}` is a keyword and cannot be used as a name", t.text));
+    } else {
+      Report(t.range, fmt::format("expected a name after `{}`, found {}", after, Describe(t)));
+    }
+    return false;
+  }
+
+  // field = NAME [ "[" INTEGER "]" ] [ "in" "[" expr "," expr "]" ]
+  FieldDecl ParseField() {
+    FieldDecl field;
+    if (!ExpectName(field.name, field.name_range, "state")) return field;
+    if (Accept(Tok::kLBracket)) {
+      const Token& size = Peek();
+      if (size.kind != Tok::kNumber || !size.is_integer) {
+        Report(size.range,
+               fmt::format("expected the field's size (a whole number), found {}", Describe(size)));
+        return field;
+      }
+      Next();
+      field.size_range = size.range;
+      field.size =
+          size.number > 1e9 ? std::int64_t{1000000000} : static_cast<std::int64_t>(size.number);
+      if (!Expect(Tok::kRBracket, " after the field's size")) return field;
+    }
+    if (Accept(Tok::kIn)) {
+      SourceRange begin = Peek().range;
+      if (!Expect(Tok::kLBracket, " to open the bounds `[lo, hi]`")) return field;
+      field.lo = ParseExpr();
+      if (!Expect(Tok::kComma, " between the bounds")) return field;
+      field.hi = ParseExpr();
+      if (!Expect(Tok::kRBracket, " to close the bounds")) return field;
+      field.bounds_range = Span(begin, PrevRange());
+    }
+    return field;
+  }
+
+  // ---- formulas ----------------------------------------------------------------------------
+
+  // expr = implies
+  // implies = or [ ("->" | "implies") implies ]
+  ExprPtr ParseExpr() {
+    DepthGuard guard(*this);
+    if (!guard.ok()) return ErrorExpr();
+    ExprPtr lhs = ParseOr();
+    if (Peek().kind != Tok::kImplies) return lhs;
+    Next();
+    ExprPtr rhs = ParseExpr();
+    return Binary(ExprKind::kImplies, std::move(lhs), std::move(rhs));
+  }
+
+  ExprPtr Binary(ExprKind kind, ExprPtr lhs, ExprPtr rhs) {
+    ExprPtr e = Make(kind, Span(lhs->range, rhs->range));
+    e->args.push_back(std::move(lhs));
+    e->args.push_back(std::move(rhs));
+    return e;
+  }
+
+  // or = and { ("||" | "or") and }
+  ExprPtr ParseOr() {
+    ExprPtr lhs = ParseAnd();
+    while (Accept(Tok::kOr)) lhs = Binary(ExprKind::kOr, std::move(lhs), ParseAnd());
+    return lhs;
+  }
+
+  // and = until { ("&&" | "and") until }
+  ExprPtr ParseAnd() {
+    ExprPtr lhs = ParseUntil();
+    while (Accept(Tok::kAnd)) lhs = Binary(ExprKind::kAnd, std::move(lhs), ParseUntil());
+    return lhs;
+  }
+
+  // until = prefix [ ("U" | "until") [ bounds ] until | ("T" | "then") until ]
+  ExprPtr ParseUntil() {
+    DepthGuard guard(*this);
+    if (!guard.ok()) return ErrorExpr();
+    ExprPtr lhs = ParsePrefix();
+    Tok kind = Peek().kind;
+    if (kind != Tok::kUntil && kind != Tok::kThen) return lhs;
+    const Token& op = Next();
+    std::optional<TimeBounds> bounds;
+    if (Peek().kind == Tok::kLBracket) {
+      bounds = ParseBounds(op);
+      if (kind == Tok::kThen && bounds) {
+        diags_.Error(bounds->range, "`T` (then) takes no time bounds");
+        bounds.reset();
+      }
+    }
+    ExprPtr rhs = ParseUntil();
+    ExprPtr e = Binary(kind == Tok::kUntil ? ExprKind::kUntil : ExprKind::kThen, std::move(lhs),
+                       std::move(rhs));
+    e->bounds = bounds;
+    return e;
+  }
+
+  // bounds = "[" INTEGER "," INTEGER "]"
+  std::optional<TimeBounds> ParseBounds(const Token& op) {
+    TimeBounds b;
+    SourceRange begin = Next().range;  // "["
+    std::int64_t values[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+      const Token& t = Peek();
+      bool negative = t.kind == Tok::kMinus;
+      if (negative || t.kind != Tok::kNumber || !t.is_integer) {
+        Report(t.range, fmt::format("time bounds of `{}` are whole numbers of steps >= 0, "
+                                    "found {}",
+                                    op.text, Describe(t)));
+        return std::nullopt;
+      }
+      Next();
+      if (t.number > 1e9) {
+        diags_.Error(t.range, "time bound is too large (at most 1000000000 steps)");
+        values[i] = 1000000000;
+      } else {
+        values[i] = static_cast<std::int64_t>(t.number);
+      }
+      if (i == 0 && !Expect(Tok::kComma, " between the time bounds")) return std::nullopt;
+    }
+    if (!Expect(Tok::kRBracket, " to close the time bounds")) return std::nullopt;
+    b.lo = values[0];
+    b.hi = values[1];
+    b.range = Span(begin, PrevRange());
+    if (b.lo > b.hi) {
+      diags_.Error(b.range, fmt::format("bad time bounds: the lower bound {} is greater than "
+                                        "the upper bound {}",
+                                        b.lo, b.hi));
+    }
+    return b;
+  }
+
+  // prefix = ("!" | "not" | "X" | "next") prefix
+  //        | ("F" | "eventually" | "G" | "always") [ bounds ] prefix
+  //        | comparison
+  ExprPtr ParsePrefix() {
+    DepthGuard guard(*this);
+    if (!guard.ok()) return ErrorExpr();
+    Tok kind = Peek().kind;
+    ExprKind ek;
+    switch (kind) {
+      case Tok::kNot:
+        ek = ExprKind::kNot;
+        break;
+      case Tok::kNext:
+        ek = ExprKind::kNext;
+        break;
+      case Tok::kEventually:
+        ek = ExprKind::kEventually;
+        break;
+      case Tok::kAlways:
+        ek = ExprKind::kAlways;
+        break;
+      default:
+        return ParseComparison();
+    }
+    const Token& op = Next();
+    std::optional<TimeBounds> bounds;
+    if ((ek == ExprKind::kEventually || ek == ExprKind::kAlways) && Peek().kind == Tok::kLBracket) {
+      bounds = ParseBounds(op);
+    } else if (ek == ExprKind::kNext && Peek().kind == Tok::kLBracket &&
+               Peek(1).kind == Tok::kNumber && Peek(2).kind == Tok::kComma) {
+      ParseBounds(op);
+      diags_.Error(PrevRange(), "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`");
+    }
+    ExprPtr operand = ParsePrefix();
+    ExprPtr e = Make(ek, Span(op.range, operand->range));
+    e->bounds = bounds;
+    e->args.push_back(std::move(operand));
+    return e;
+  }
+
+  static bool IsCompareOp(Tok kind) {
+    return kind == Tok::kLess || kind == Tok::kLessEq || kind == Tok::kGreater ||
+           kind == Tok::kGreaterEq;
+  }
+
+  // comparison = additive { ("<" | "<=" | ">" | ">=") additive } [ "scale" NUMBER ]
+  ExprPtr ParseComparison() {
+    ExprPtr first = ParseAdditive();
+    if (!IsCompareOp(Peek().kind)) {
+      if (Peek().kind == Tok::kScale) {
+        Report(Peek().range, "`scale` must follow a comparison such as `x < 1`");
+      }
+      return first;
+    }
+    ExprPtr e = Make(ExprKind::kCompare, first->range);
+    e->args.push_back(std::move(first));
+    while (IsCompareOp(Peek().kind)) {
+      e->compare_ops.push_back(Next().kind);
+      e->args.push_back(ParseAdditive());
+    }
+    e->range = Span(e->range, e->args.back()->range);
+    if (Accept(Tok::kScale)) {
+      const Token& t = Peek();
+      if (t.kind != Tok::kNumber) {
+        Report(t.range, fmt::format("expected a number after `scale`, found {}", Describe(t)));
+        return e;
+      }
+      Next();
+      e->scale = t.number;
+      e->scale_range = t.range;
+      if (!(t.number > 0)) diags_.Error(t.range, "scale must be greater than zero");
+      e->range = Span(e->range, t.range);
+    }
+    return e;
+  }
+
+  // additive = term { ("+" | "-") term }
+  ExprPtr ParseAdditive() {
+    ExprPtr lhs = ParseTerm();
+    while (Peek().kind == Tok::kPlus || Peek().kind == Tok::kMinus) {
+      ExprKind kind = Next().kind == Tok::kPlus ? ExprKind::kAdd : ExprKind::kSub;
+      lhs = Binary(kind, std::move(lhs), ParseTerm());
+    }
+    return lhs;
+  }
+
+  // term = unary { ("*" | "/") unary }
+  ExprPtr ParseTerm() {
+    ExprPtr lhs = ParseUnary();
+    while (Peek().kind == Tok::kStar || Peek().kind == Tok::kSlash) {
+      ExprKind kind = Next().kind == Tok::kStar ? ExprKind::kMul : ExprKind::kDiv;
+      lhs = Binary(kind, std::move(lhs), ParseUnary());
+    }
+    return lhs;
+  }
+
+  // unary = "-" unary | postfix
+  ExprPtr ParseUnary() {
+    DepthGuard guard(*this);
+    if (!guard.ok()) return ErrorExpr();
+    if (Peek().kind != Tok::kMinus) return ParsePostfix();
+    SourceRange op = Next().range;
+    ExprPtr operand = ParseUnary();
+    ExprPtr e = Make(ExprKind::kNeg, Span(op, operand->range));
+    e->args.push_back(std::move(operand));
+    return e;
+  }
+
+  // postfix = primary { "[" expr "]" }
+  ExprPtr ParsePostfix() {
+    ExprPtr e = ParsePrimary();
+    while (!panic_ && Peek().kind == Tok::kLBracket) {
+      Next();
+      ExprPtr index = ParseExpr();
+      Expect(Tok::kRBracket, " to close the index");
+      ExprPtr ie = Make(ExprKind::kIndex, Span(e->range, PrevRange()));
+      ie->args.push_back(std::move(e));
+      ie->args.push_back(std::move(index));
+      e = std::move(ie);
+    }
+    return e;
+  }
+
+  // primary = NUMBER | "true" | "false" | NAME [ "(" [ expr { "," expr } ] ")" ]
+  //         | "(" expr ")" | "[" expr { "," expr } "]"
+  ExprPtr ParsePrimary() {
+    const Token& t = Peek();
+    switch (t.kind) {
+      case Tok::kNumber: {
+        Next();
+        ExprPtr e = Make(ExprKind::kNumber, t.range);
+        e->number = t.number;
+        return e;
+      }
+      case Tok::kTrue:
+        Next();
+        return Make(ExprKind::kTrue, t.range);
+      case Tok::kFalse:
+        Next();
+        return Make(ExprKind::kFalse, t.range);
+      case Tok::kIdent: {
+        Next();
+        if (Peek().kind != Tok::kLParen) {
+          ExprPtr e = Make(ExprKind::kName, t.range);
+          e->name = std::string(t.text);
+          return e;
+        }
+        Next();
+        ExprPtr e = Make(ExprKind::kCall, t.range);
+        e->name = std::string(t.text);
+        e->name_range = t.range;
+        if (Peek().kind != Tok::kRParen) {
+          do {
+            e->args.push_back(ParseExpr());
+          } while (!panic_ && Accept(Tok::kComma));
+        }
+        Expect(Tok::kRParen, fmt::format(" to close the call of `{}`", t.text));
+        e->range = Span(t.range, PrevRange());
+        return e;
+      }
+      case Tok::kLParen: {
+        Next();
+        ExprPtr inner = ParseExpr();
+        Expect(Tok::kRParen, " to match `(`");
+        inner->range = Span(t.range, PrevRange());
+        return inner;
+      }
+      case Tok::kLBracket: {
+        Next();
+        ExprPtr e = Make(ExprKind::kVector, t.range);
+        do {
+          e->args.push_back(ParseExpr());
+        } while (!panic_ && Accept(Tok::kComma));
+        Expect(Tok::kRBracket, " to close the vector");
+        e->range = Span(t.range, PrevRange());
+        return e;
+      }
+      default:
+        break;
+    }
+    if (t.kind == Tok::kScale || t.kind == Tok::kIn || IsDeclKeyword(t.kind)) {
+      Report(t.range, fmt::format("expected an expression, found keyword `{}`", t.text));
+    } else {
+      Report(t.range, fmt::format("expected an expression, found {}", Describe(t)));
+    }
+    return ErrorExpr();
+  }
+
+  const std::vector<Token>& toks_;
+  Diagnostics& diags_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;
+  bool panic_ = false;
+};
+
+}  // namespace
+
+SpecAst Parse(const std::vector<Token>& tokens, Diagnostics& diags) {
+  return Parser(tokens, diags).ParseSpec();
+}
+
+}  // namespace tltl

@@ -1,0 +1,84 @@
+// Formatting of the `tltlc check` summary.
+#include "summary.h"
+
+#include <set>
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+std::string FormatNumber(double v) { return fmt::format("{}", v); }
+
+namespace {
+
+void AtomsOf(const Model& model, NodeId root, std::set<NodeId>& out) {
+  std::vector<NodeId> stack = {root};
+  std::set<NodeId> seen;
+  while (!stack.empty()) {
+    NodeId id = stack.back();
+    stack.pop_back();
+    if (!seen.insert(id).second) continue;
+    const FormulaNode& n = model.formulas.node(id);
+    if (n.op == FormulaOp::kAtom) {
+      out.insert(n.a);
+    } else if (n.op != FormulaOp::kTrue && n.op != FormulaOp::kFalse) {
+      stack.push_back(n.a);
+      if (n.op == FormulaOp::kAnd || n.op == FormulaOp::kOr || n.op == FormulaOp::kImplies ||
+          n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen) {
+        stack.push_back(n.b);
+      }
+    }
+  }
+}
+
+const char* ScaleKindName(ScaleKind kind) {
+  switch (kind) {
+    case ScaleKind::kExplicit:
+      return "explicit";
+    case ScaleKind::kNormalized:
+      return "normalized";
+    case ScaleKind::kUnit:
+      return "unit";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string Summarize(const Model& model) {
+  std::string out = fmt::format("spec {}: {} state component{}, {} formula{}, {} atom{}\n",
+                                model.name, model.state_dim, model.state_dim == 1 ? "" : "s",
+                                model.outputs.size(), model.outputs.size() == 1 ? "" : "s",
+                                model.atoms.size(), model.atoms.size() == 1 ? "" : "s");
+  out += fmt::format("options: rho_max = {}, normalize = {}\n", FormatNumber(model.rho_max),
+                     model.normalize ? "on" : "off");
+  out += "\nformulas:\n";
+  for (const FormulaDef& f : model.outputs) {
+    std::set<NodeId> atoms;
+    AtomsOf(model, f.root, atoms);
+    std::string list;
+    for (NodeId a : atoms) list += fmt::format(" a{}", a);
+    out += fmt::format("  {} = {}\n    atoms:{}\n", f.name, f.text, list.empty() ? " none" : list);
+  }
+  out += "\natoms (robustness = margin / scale):\n";
+  for (std::size_t i = 0; i < model.atoms.size(); ++i) {
+    const Atom& a = model.atoms[i];
+    std::string how = ScaleKindName(a.scale_kind);
+    if (a.scale_kind == ScaleKind::kUnit) how += ": " + a.unit_reason;
+    out += fmt::format("  a{}  {}\n      margin in [{}, {}], scale {} ({})\n", i, a.text,
+                       FormatNumber(a.margin_range.lo), FormatNumber(a.margin_range.hi),
+                       FormatNumber(a.scale), how);
+  }
+  out += "\nstate layout:\n";
+  for (const Field& f : model.fields) {
+    std::string shape = f.is_vector ? fmt::format("{}[{}]", f.name, f.size) : f.name;
+    std::string bounds = f.has_bounds
+                             ? fmt::format("in [{}, {}]", FormatNumber(f.lo), FormatNumber(f.hi))
+                             : "unbounded";
+    out += fmt::format("  {:<6} {:<16} {}\n", fmt::format("{}", f.offset), shape, bounds);
+  }
+  out += fmt::format("  state_dim = {}\n", model.state_dim);
+  return out;
+}
+
+}  // namespace tltl

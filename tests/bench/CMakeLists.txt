@@ -1,0 +1,5 @@
+# Google Benchmark programs. Each area has its own folder.
+find_package(benchmark REQUIRED)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
+  add_subdirectory(runtime)
+endif()
