@@ -11,6 +11,7 @@ option(TLTL_BUILD_TESTS "Build the tests" ON)
 option(TLTL_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
 option(TLTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TLTL_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
+option(TLTL_BUILD_RUNTIME "Build the learning runtime (needs Eigen)" ON)
 
 # Warnings for all project code.
 add_library(tltl_warnings INTERFACE)
@@ -29,7 +30,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_subdirectory(compiler)
-add_subdirectory(runtime)
+if(TLTL_BUILD_RUNTIME)
+  add_subdirectory(runtime)
+endif()
 
 if(TLTL_BUILD_TESTS)
   enable_testing()

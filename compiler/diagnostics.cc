@@ -37,11 +37,6 @@ std::string_view SourceFile::Line(int line) const {
 void Diagnostics::Error(SourceRange range, std::string message) {
   if (error_count_ >= kMaxErrors) {
     dropped_last_ = true;
-    if (!reported_limit_) {
-      reported_limit_ = true;
-      diags_.push_back(
-          {Severity::kError, range, fmt::format("too many errors ({}); stopping", kMaxErrors)});
-    }
     return;
   }
   ++error_count_;
@@ -50,7 +45,7 @@ void Diagnostics::Error(SourceRange range, std::string message) {
 }
 
 void Diagnostics::Warning(SourceRange range, std::string message) {
-  if (reported_limit_) {
+  if (at_limit()) {
     dropped_last_ = true;
     return;
   }
@@ -95,12 +90,10 @@ std::string RenderSnippet(const SourceFile& file, SourceRange range) {
 }  // namespace
 
 std::string Diagnostics::Render() const {
-  // Each error or warning with the notes that follow it, in source order; the "too many
-  // errors" message, if any, stays last.
+  // Each error or warning with the notes that follow it, in source order.
   struct Group {
     std::size_t first, count;
     std::uint32_t begin;
-    bool limit;
   };
   std::vector<Group> groups;
   for (std::size_t i = 0; i < diags_.size(); ++i) {
@@ -108,13 +101,10 @@ std::string Diagnostics::Render() const {
       ++groups.back().count;
       continue;
     }
-    bool limit = reported_limit_ && diags_[i].message.rfind("too many errors", 0) == 0;
-    groups.push_back({i, 1, diags_[i].range.begin, limit});
+    groups.push_back({i, 1, diags_[i].range.begin});
   }
-  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
-    if (a.limit != b.limit) return b.limit;
-    return a.begin < b.begin;
-  });
+  std::stable_sort(groups.begin(), groups.end(),
+                   [](const Group& a, const Group& b) { return a.begin < b.begin; });
   std::string out;
   for (const Group& g : groups) {
     for (std::size_t i = g.first; i < g.first + g.count; ++i) {
@@ -125,7 +115,9 @@ std::string Diagnostics::Render() const {
       out += RenderSnippet(file_, d.range);
     }
   }
-  if (error_count_ > 0) {
+  if (at_limit()) {
+    out += fmt::format("{}: error: too many errors ({}), stopping now\n", file_.name(), kMaxErrors);
+  } else if (error_count_ > 0) {
     out += fmt::format("{} error{} generated.\n", error_count_, error_count_ == 1 ? "" : "s");
   }
   return out;

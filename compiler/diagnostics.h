@@ -43,8 +43,8 @@ struct Diagnostic {
   std::string message;
 };
 
-/// Collects diagnostics for one source file. After `kMaxErrors` errors further errors are
-/// dropped and one "too many errors" message is recorded.
+/// Collects diagnostics for one source file. After `kMaxErrors` errors further errors and
+/// warnings are dropped, and Render ends with "too many errors" instead of a count.
 class Diagnostics {
  public:
   static constexpr int kMaxErrors = 20;
@@ -56,6 +56,7 @@ class Diagnostics {
   /// A note attached to the previous error or warning (dropped if that one was dropped).
   void Note(SourceRange range, std::string message);
 
+  const SourceFile& file() const { return file_; }
   int error_count() const { return error_count_; }
   bool has_errors() const { return error_count_ > 0; }
   /// True once the error limit is reached; callers may stop early.
@@ -71,7 +72,6 @@ class Diagnostics {
   std::vector<Diagnostic> diags_;
   int error_count_ = 0;
   bool dropped_last_ = false;
-  bool reported_limit_ = false;
 };
 
 }  // namespace tltl

@@ -159,14 +159,16 @@ class Lexer {
         length = two('=') ? 2 : 1;
         break;
       case '&':
-        if (!two('&')) return Bad(begin, "expected `&&`; a single `&` is not an operator");
         kind = Tok::kAnd;
-        length = 2;
+        length = two('&') ? 2 : 1;
+        if (length == 1)
+          diags_.Error(Range(begin, begin + 1), "`&` is not an operator; write `&&`");
         break;
       case '|':
-        if (!two('|')) return Bad(begin, "expected `||`; a single `|` is not an operator");
         kind = Tok::kOr;
-        length = 2;
+        length = two('|') ? 2 : 1;
+        if (length == 1)
+          diags_.Error(Range(begin, begin + 1), "`|` is not an operator; write `||`");
         break;
       default: {
         unsigned char byte = static_cast<unsigned char>(c);
@@ -214,7 +216,12 @@ class Lexer {
       while (pos_ < text_.size() && IsIdentChar(text_[pos_])) ++pos_;
       diags_.Error(Range(begin, pos_),
                    fmt::format("malformed number `{}`", text_.substr(begin, pos_ - begin)));
-      return false;
+      // Go on with a number token so that the parser reports nothing more.
+      tok.kind = Tok::kNumber;
+      tok.text = text_.substr(begin, pos_ - begin);
+      tok.range = Range(begin, pos_);
+      tok.number = 0;
+      return true;
     }
     tok.kind = Tok::kNumber;
     tok.text = text_.substr(begin, pos_ - begin);
@@ -225,7 +232,7 @@ class Lexer {
     auto result = std::from_chars(copy.data(), copy.data() + copy.size(), value);
     if (result.ec != std::errc() || !std::isfinite(value)) {
       diags_.Error(tok.range, fmt::format("number `{}` is out of range", tok.text));
-      return false;
+      value = 0;
     }
     tok.number = value;
     return true;

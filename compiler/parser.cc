@@ -46,6 +46,9 @@ class Parser {
       }
       spec.decls.push_back(ParseDecl());
       if (panic_) {
+        // Keep the name (so uses of it are not reported again) but not the broken value.
+        Decl& broken = spec.decls.back();
+        if (broken.kind != DeclKind::kState) broken.value = Make(ExprKind::kError, broken.range);
         SkipToDecl();
         continue;
       }
@@ -90,11 +93,30 @@ class Parser {
     diags_.Error(range, std::move(message));
   }
 
+  // Where to report a missing token: at the token found, or just after the previous token
+  // when the one found is on a later line (the usual place of the mistake).
+  SourceRange MissingAt() const {
+    if (pos_ == 0) return Peek().range;
+    SourceRange prev = toks_[pos_ - 1].range;
+    std::string_view between(diags_.file().text());
+    between = between.substr(prev.end, Peek().range.begin - prev.end);
+    if (between.find('\n') == std::string_view::npos) return Peek().range;
+    return {prev.end, prev.end};
+  }
+
   bool Expect(Tok kind, std::string_view what) {
     if (Accept(kind)) return true;
-    Report(Peek().range,
+    Report(MissingAt(),
            fmt::format("expected {}{}, found {}", TokName(kind), what, Describe(Peek())));
     return false;
+  }
+
+  // Expects the token that closes `open` (a parenthesis or bracket), with a note at `open`.
+  void ExpectClosing(Tok kind, std::string_view what, SourceRange open, std::string_view text) {
+    if (Accept(kind)) return;
+    bool was_panic = panic_;
+    Expect(kind, what);
+    if (!was_panic) diags_.Note(open, fmt::format("to match this `{}`", text));
   }
 
   void SkipToDecl() {
@@ -379,15 +401,20 @@ class Parser {
     }
     e->range = Span(e->range, e->args.back()->range);
     if (Accept(Tok::kScale)) {
+      SourceRange begin = Peek().range;
+      bool negative = Accept(Tok::kMinus);
       const Token& t = Peek();
       if (t.kind != Tok::kNumber) {
-        Report(t.range, fmt::format("expected a number after `scale`, found {}", Describe(t)));
+        Report(MissingAt(), fmt::format("expected a number after `scale`, found {}", Describe(t)));
         return e;
       }
       Next();
-      e->scale = t.number;
-      e->scale_range = t.range;
-      if (!(t.number > 0)) diags_.Error(t.range, "scale must be greater than zero");
+      e->scale = negative ? -t.number : t.number;
+      e->scale_range = Span(begin, t.range);
+      if (!(*e->scale > 0)) {
+        diags_.Error(e->scale_range,
+                     fmt::format("scale must be greater than zero, not {}", *e->scale));
+      }
       e->range = Span(e->range, t.range);
     }
     return e;
@@ -429,9 +456,9 @@ class Parser {
   ExprPtr ParsePostfix() {
     ExprPtr e = ParsePrimary();
     while (!panic_ && Peek().kind == Tok::kLBracket) {
-      Next();
+      SourceRange open = Next().range;
       ExprPtr index = ParseExpr();
-      Expect(Tok::kRBracket, " to close the index");
+      ExpectClosing(Tok::kRBracket, " to close the index", open, "[");
       ExprPtr ie = Make(ExprKind::kIndex, Span(e->range, PrevRange()));
       ie->args.push_back(std::move(e));
       ie->args.push_back(std::move(index));
@@ -464,7 +491,7 @@ class Parser {
           e->name = std::string(t.text);
           return e;
         }
-        Next();
+        SourceRange open = Next().range;
         ExprPtr e = Make(ExprKind::kCall, t.range);
         e->name = std::string(t.text);
         e->name_range = t.range;
@@ -473,14 +500,14 @@ class Parser {
             e->args.push_back(ParseExpr());
           } while (!panic_ && Accept(Tok::kComma));
         }
-        Expect(Tok::kRParen, fmt::format(" to close the call of `{}`", t.text));
+        ExpectClosing(Tok::kRParen, fmt::format(" to close the call of `{}`", t.text), open, "(");
         e->range = Span(t.range, PrevRange());
         return e;
       }
       case Tok::kLParen: {
         Next();
         ExprPtr inner = ParseExpr();
-        Expect(Tok::kRParen, " to match `(`");
+        ExpectClosing(Tok::kRParen, "", t.range, "(");
         inner->range = Span(t.range, PrevRange());
         return inner;
       }
@@ -490,7 +517,7 @@ class Parser {
         do {
           e->args.push_back(ParseExpr());
         } while (!panic_ && Accept(Tok::kComma));
-        Expect(Tok::kRBracket, " to close the vector");
+        ExpectClosing(Tok::kRBracket, " to close the vector", t.range, "[");
         e->range = Span(t.range, PrevRange());
         return e;
       }
@@ -498,9 +525,9 @@ class Parser {
         break;
     }
     if (t.kind == Tok::kScale || t.kind == Tok::kIn || IsDeclKeyword(t.kind)) {
-      Report(t.range, fmt::format("expected an expression, found keyword `{}`", t.text));
+      Report(MissingAt(), fmt::format("expected an expression, found keyword `{}`", t.text));
     } else {
-      Report(t.range, fmt::format("expected an expression, found {}", Describe(t)));
+      Report(MissingAt(), fmt::format("expected an expression, found {}", Describe(t)));
     }
     return ErrorExpr();
   }

@@ -123,20 +123,22 @@ std::string CollapseSpace(std::string_view text) {
   return out;
 }
 
-// Levenshtein distance, for "did you mean" hints.
+// Edit distance with adjacent transpositions (optimal string alignment), for "did you
+// mean" hints: `gaol` is one edit from `goal`.
 std::size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
+      std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 // A typed result of evaluating an expression.
@@ -584,8 +586,11 @@ class Analyzer {
     if (v.kind != Value::Kind::kNumber) return v;
     for (NodeId c : v.comps) {
       if (model_.arith.IsConst(c) && !std::isfinite(model_.arith.ConstValue(c))) {
-        diags_.Error(e.range, fmt::format("this constant expression evaluates to {}",
-                                          model_.arith.ConstValue(c)));
+        double value = model_.arith.ConstValue(c);
+        diags_.Error(e.range, std::isnan(value)
+                                  ? std::string("this constant expression is not a number (NaN)")
+                                  : fmt::format("this constant expression is infinite ({})",
+                                                value > 0 ? "inf" : "-inf"));
         return Value::Error();
       }
     }
@@ -695,8 +700,9 @@ class Analyzer {
       std::string hint;
       std::size_t best = 3;
       for (const Symbol& s : symbols_) {
+        if (e.name.size() > 64 || s.name.size() > 64) continue;
         std::size_t d = EditDistance(e.name, s.name);
-        if (d < best && d * 3 <= std::max(e.name.size(), s.name.size())) {
+        if (d < best && d * 4 <= std::max(e.name.size(), s.name.size())) {
           best = d;
           hint = fmt::format("; did you mean `{}`?", s.name);
         }

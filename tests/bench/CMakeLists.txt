@@ -1,5 +1,5 @@
 # Google Benchmark programs. Each area has its own folder.
 find_package(benchmark REQUIRED)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
+if(TLTL_BUILD_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
   add_subdirectory(runtime)
 endif()

@@ -1,0 +1,30 @@
+# End-to-end tests of the tltlc command line: exit status, stdout and stderr are goldens in
+# tests/cli (see tests/compiler/CMakeLists.txt for tltl_golden_test and how to re-bless).
+set(cli ${TLTL_TESTS_DIR}/cli)
+set(d tests/cli)
+
+tltl_golden_test(cli.check_task1 RC 0 STDOUT ${cli}/check_task1.stdout
+                 ARGS check examples/arm2d/task1.tltl)
+tltl_golden_test(cli.check_task2 RC 0 STDOUT ${cli}/check_task2.stdout
+                 ARGS check examples/arm2d/task2.tltl)
+tltl_golden_test(cli.eval_paper_example RC 0 STDOUT ${cli}/eval_paper_example.stdout
+                 ARGS eval ${d}/paper_example.tltl ${d}/paper_example.csv)
+tltl_golden_test(cli.eval_one_formula RC 0 STDOUT ${cli}/eval_one_formula.stdout
+                 ARGS eval ${d}/paper_example.tltl ${d}/with_header.csv --formula phi)
+tltl_golden_test(cli.eval_vector_layout RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/vector_ok.csv)
+tltl_golden_test(cli.eval_unknown_formula RC 1 STDERR ${cli}/eval_unknown_formula.stderr
+                 ARGS eval ${d}/paper_example.tltl ${d}/paper_example.csv --formula nope)
+foreach(bad bad_columns bad_number bad_nan bad_inf empty header_only bad_header empty_cell)
+  tltl_golden_test(cli.csv_${bad} RC 1 STDERR ${cli}/csv_${bad}.stderr
+                   ARGS eval ${d}/vector_spec.tltl ${d}/${bad}.csv)
+endforeach()
+tltl_golden_test(cli.missing_spec RC 1 STDERR ${cli}/missing_spec.stderr
+                 ARGS check ${d}/does_not_exist.tltl)
+tltl_golden_test(cli.missing_csv RC 1 STDERR ${cli}/missing_csv.stderr
+                 ARGS eval ${d}/paper_example.tltl ${d}/does_not_exist.csv)
+tltl_golden_test(cli.no_subcommand RC 2 STDOUT IGNORE STDERR IGNORE ARGS)
+tltl_golden_test(cli.eval_missing_argument RC 2 STDOUT IGNORE STDERR IGNORE
+                 ARGS eval ${d}/paper_example.tltl)
+tltl_golden_test(cli.eval_spec_with_errors RC 1 STDERR ${cli}/eval_spec_with_errors.stderr
+                 ARGS eval tests/diagnostics/sema_unknown_name.tltl ${d}/paper_example.csv)
