@@ -1,10 +1,12 @@
 # The tltlc compiler: a library with the front end (tltl_frontend) and the command line.
 add_library(tltl_frontend STATIC
   ast.cc
+  codegen.cc
   diagnostics.cc
   frontend.cc
   interpreter.cc
   interval.cc
+  kernel_plan.cc
   lexer.cc
   model.cc
   normalize.cc

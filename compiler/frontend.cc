@@ -26,7 +26,7 @@ bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model) {
 std::string DefaultSpecName(std::string_view path) {
   std::size_t slash = path.find_last_of("/\\");
   std::string_view base = slash == std::string_view::npos ? path : path.substr(slash + 1);
-  std::size_t dot = base.find('.');
+  std::size_t dot = base.rfind('.');
   if (dot != std::string_view::npos && dot > 0) base = base.substr(0, dot);
   std::string name;
   for (char c : base) {

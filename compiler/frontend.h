@@ -13,8 +13,9 @@ namespace tltl {
 /// from the file name (see DefaultSpecName). Returns false when there were errors.
 bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model);
 
-/// The file's stem as a C++ identifier: `tests/task-1.tltl` gives `task_1`; a stem that does
-/// not start with a letter gets the prefix `spec_`.
+/// The file's stem (the name without its last extension) as a C++ identifier:
+/// `tests/task-1.tltl` gives `task_1`, `my.spec.tltl` gives `my_spec`; a stem that does not
+/// start with a letter gets the prefix `spec_`.
 std::string DefaultSpecName(std::string_view path);
 
 /// Reads a whole file; false (with `error` set) when it cannot be read.

@@ -36,7 +36,15 @@ std::vector<double> EvalScalars(const Model& model, const double* row) {
 }
 
 Interpreter::Interpreter(const Model& model, const double* states, std::size_t n)
-    : model_(model), n_(n), rho_max_(model.rho_max), memo_(model.formulas.nodes().size()) {
+    : model_(model), n_(n), rho_max_(model.rho_max) {
+  const std::size_t nodes = model.formulas.nodes().size();
+  dense_ = (n + 1) * (n + 1) <= (1u << 16);
+  if (dense_) {
+    dense_values_.resize(nodes);
+    dense_known_.resize(nodes);
+  } else {
+    memo_.resize(nodes);
+  }
   atoms_.resize(model.atoms.size() * n);
   for (std::size_t t = 0; t < n; ++t) {
     std::vector<double> v = EvalScalars(model, states + t * model.state_dim);
@@ -57,6 +65,18 @@ double Interpreter::Robustness(NodeId formula, std::size_t a, std::size_t e) {
 
 double Interpreter::Rho(NodeId id, std::int64_t a, std::int64_t e) {
   std::uint64_t key = static_cast<std::uint64_t>(a) * (n_ + 1) + static_cast<std::uint64_t>(e);
+  if (dense_) {
+    std::vector<char>& known = dense_known_[id];
+    if (known.empty()) {
+      known.assign((n_ + 1) * (n_ + 1), 0);
+      dense_values_[id].assign((n_ + 1) * (n_ + 1), 0.0);
+    }
+    if (known[key]) return dense_values_[id][key];
+    double value = Compute(id, a, e);
+    known[key] = 1;
+    dense_values_[id][key] = value;
+    return value;
+  }
   auto& memo = memo_[id];
   auto it = memo.find(key);
   if (it != memo.end()) return it->second;
@@ -89,32 +109,33 @@ double Interpreter::Compute(NodeId id, std::int64_t a, std::int64_t e) {
       // Strong next: false on the last step of the window.
       return a < e ? Rho(n.a, a + 1, e) : -rho_max_;
     case FormulaOp::kEventually: {
-      double r = -rho_max_;  // empty max
-      for (std::int64_t t = from; t <= to; ++t) r = Max(r, Rho(n.a, t, e));
+      if (from > to) return -rho_max_;  // empty max
+      double r = Rho(n.a, from, e);
+      for (std::int64_t t = from + 1; t <= to; ++t) r = Max(r, Rho(n.a, t, e));
       return r;
     }
     case FormulaOp::kAlways: {
-      double r = rho_max_;  // empty min
-      for (std::int64_t t = from; t <= to; ++t) r = Min(r, Rho(n.a, t, e));
+      if (from > to) return rho_max_;  // empty min
+      double r = Rho(n.a, from, e);
+      for (std::int64_t t = from + 1; t <= to; ++t) r = Min(r, Rho(n.a, t, e));
       return r;
     }
-    case FormulaOp::kUntil: {
-      // max over t' of min(rho(q, t', e), min over t'' in [a, t') of rho(p, t'', t')).
-      double r = -rho_max_;
-      for (std::int64_t t1 = from; t1 <= to; ++t1) {
-        double before = rho_max_;
-        for (std::int64_t t2 = a; t2 < t1; ++t2) before = Min(before, Rho(n.a, t2, t1));
-        r = Max(r, Min(Rho(n.b, t1, e), before));
-      }
-      return r;
-    }
+    case FormulaOp::kUntil:
     case FormulaOp::kThen: {
-      // max over t' of min(rho(q, t', e), max over t'' in [a, t') of rho(p, t'', t')).
-      double r = -rho_max_;
-      for (std::int64_t t1 = a; t1 <= e; ++t1) {
-        double before = -rho_max_;
-        for (std::int64_t t2 = a; t2 < t1; ++t2) before = Max(before, Rho(n.a, t2, t1));
-        r = Max(r, Min(Rho(n.b, t1, e), before));
+      // U: max over t' of min(rho(q, t', e), min over t'' in [a, t') of rho(p, t'', t')).
+      // T: the same with max over t'' (an empty min is +rho_max, an empty max -rho_max).
+      bool until = n.op == FormulaOp::kUntil;
+      if (!until) from = a, to = e;  // T has no bounds
+      if (from > to) return -rho_max_;
+      double r = 0;
+      for (std::int64_t t1 = from; t1 <= to; ++t1) {
+        double before = until ? rho_max_ : -rho_max_;  // the empty case, t' = a
+        for (std::int64_t t2 = a; t2 < t1; ++t2) {
+          double p = Rho(n.a, t2, t1);
+          before = t2 == a ? p : until ? Min(before, p) : Max(before, p);
+        }
+        double term = Min(Rho(n.b, t1, e), before);
+        r = t1 == from ? term : Max(r, term);
       }
       return r;
     }

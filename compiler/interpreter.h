@@ -30,8 +30,13 @@ class Interpreter {
   const Model& model_;
   std::size_t n_;
   double rho_max_;
-  std::vector<double> atoms_;                                    // atoms_[atom * n + t]
-  std::vector<std::unordered_map<std::uint64_t, double>> memo_;  // per formula node
+  std::vector<double> atoms_;  // atoms_[atom * n + t]
+  // Memo of rho(node, a, e): dense tables (with a "known" flag) for short trajectories,
+  // hash maps per node for long ones.
+  bool dense_ = false;
+  std::vector<std::vector<double>> dense_values_;
+  std::vector<std::vector<char>> dense_known_;
+  std::vector<std::unordered_map<std::uint64_t, double>> memo_;
 };
 
 /// Evaluates every scalar node of `model.arith` on one state row.

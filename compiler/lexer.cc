@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include <fmt/format.h>
@@ -230,7 +231,11 @@ class Lexer {
     std::string copy(tok.text);
     double value = 0;
     auto result = std::from_chars(copy.data(), copy.data() + copy.size(), value);
-    if (result.ec != std::errc() || !std::isfinite(value)) {
+    if (result.ec == std::errc::result_out_of_range) {
+      value = std::strtod(copy.c_str(), nullptr);  // underflow gives 0 or a subnormal
+    }
+    if ((result.ec != std::errc() && result.ec != std::errc::result_out_of_range) ||
+        !std::isfinite(value)) {
       diags_.Error(tok.range, fmt::format("number `{}` is out of range", tok.text));
       value = 0;
     }

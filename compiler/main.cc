@@ -1,15 +1,24 @@
 // tltlc: the command line. `check` reports diagnostics and a summary; `eval` runs the
-// reference interpreter on a trajectory CSV. Exit status: 0 ok, 1 bad input, 2 bad usage.
+// reference interpreter on a trajectory CSV; `emit` writes the C++ header of a spec
+// (`tltlc SPEC -o OUT` is short for `tltlc emit SPEC -o OUT`). Exit status: 0 ok, 1 bad
+// input, 2 bad usage.
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "codegen.h"
 #include "diagnostics.h"
 #include "frontend.h"
 #include "interpreter.h"
 #include "model.h"
+#include "sema.h"
 #include "summary.h"
 #include "trajectory_csv.h"
 
@@ -89,6 +98,54 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   return 0;
 }
 
+// True when `ns` is `a` or `a::b::c` with every part a valid, non-keyword identifier.
+bool ValidNamespace(const std::string& ns) {
+  std::size_t start = 0;
+  while (true) {
+    std::size_t end = ns.find("::", start);
+    std::string part = ns.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (part.empty() || tltl::IsCppKeyword(part)) return false;
+    if (!std::isalpha(static_cast<unsigned char>(part[0])) && part[0] != '_') return false;
+    for (char c : part) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    }
+    if (end == std::string::npos) return true;
+    start = end + 2;
+  }
+}
+
+int Emit(const std::string& spec_path, const std::string& out_path, const std::string& ns) {
+  if (!ns.empty() && !ValidNamespace(ns)) {
+    fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name\n", ns);
+    return 2;
+  }
+  Model model;
+  bool ok;
+  auto file = LoadSpec(spec_path, model, ok);
+  if (!ok) return 1;
+  tltl::EmitOptions options;
+  options.ns = ns;
+  std::size_t slash = spec_path.find_last_of("/\\");
+  options.source_name = slash == std::string::npos ? spec_path : spec_path.substr(slash + 1);
+  options.source_text = file->text();
+  std::string header = tltl::EmitHeader(model, options);
+  if (out_path.empty() || out_path == "-") {
+    std::fputs(header.c_str(), stdout);
+    return 0;
+  }
+  // Leave an up-to-date header untouched, so that builds depending on it do not rerun.
+  std::string existing, error;
+  if (tltl::ReadFile(out_path, existing, error) && existing == header) return 0;
+  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
+  out << header;
+  out.close();
+  if (!out) {
+    fmt::print(stderr, "{}: error: cannot write the header: {}\n", out_path, std::strerror(errno));
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,13 +162,27 @@ int main(int argc, char** argv) {
   eval->add_option("TRAJ", csv, "the trajectory: CSV, one row per step")->required();
   eval->add_option("--formula", formula, "print only this formula's value");
 
+  std::string out, ns;
+  CLI::App* emit = app.add_subcommand("emit", "write the C++ header with the spec's kernels");
+  emit->add_option("SPEC", spec, "the .tltl file")->required();
+  emit->add_option("-o,--output", out, "the header to write (default: standard output)");
+  emit->add_option("--namespace", ns, "the C++ namespace (default: the spec's name)");
+
+  // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`.
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0] != "check" && args[0] != "eval" && args[0] != "emit" &&
+      args[0].rfind("-", 0) != 0) {
+    args.insert(args.begin(), "emit");
+  }
+  std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
   try {
-    app.parse(argc, argv);
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
   if (check->parsed()) return Check(spec);
   if (eval->parsed()) return Eval(spec, csv, formula);
+  if (emit->parsed()) return Emit(spec, out, ns);
   return 2;
 }

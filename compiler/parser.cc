@@ -283,8 +283,6 @@ class Parser {
 
   // until = prefix [ ("U" | "until") [ bounds ] until | ("T" | "then") until ]
   ExprPtr ParseUntil() {
-    DepthGuard guard(*this);
-    if (!guard.ok()) return ErrorExpr();
     ExprPtr lhs = ParsePrefix();
     Tok kind = Peek().kind;
     if (kind != Tok::kUntil && kind != Tok::kThen) return lhs;
@@ -297,6 +295,8 @@ class Parser {
         bounds.reset();
       }
     }
+    DepthGuard guard(*this);  // the right operand nests one level deeper
+    if (!guard.ok()) return ErrorExpr();
     ExprPtr rhs = ParseUntil();
     ExprPtr e = Binary(kind == Tok::kUntil ? ExprKind::kUntil : ExprKind::kThen, std::move(lhs),
                        std::move(rhs));
@@ -343,8 +343,6 @@ class Parser {
   //        | ("F" | "eventually" | "G" | "always") [ bounds ] prefix
   //        | comparison
   ExprPtr ParsePrefix() {
-    DepthGuard guard(*this);
-    if (!guard.ok()) return ErrorExpr();
     Tok kind = Peek().kind;
     ExprKind ek;
     switch (kind) {
@@ -363,12 +361,17 @@ class Parser {
       default:
         return ParseComparison();
     }
+    DepthGuard guard(*this);  // each prefix operator is one level of nesting
+    if (!guard.ok()) return ErrorExpr();
     const Token& op = Next();
     std::optional<TimeBounds> bounds;
     if ((ek == ExprKind::kEventually || ek == ExprKind::kAlways) && Peek().kind == Tok::kLBracket) {
       bounds = ParseBounds(op);
     } else if (ek == ExprKind::kNext && Peek().kind == Tok::kLBracket &&
-               Peek(1).kind == Tok::kNumber && Peek(2).kind == Tok::kComma) {
+               Peek(1).kind == Tok::kNumber && Peek(2).kind == Tok::kComma &&
+               Peek(3).kind == Tok::kNumber && Peek(4).kind == Tok::kRBracket &&
+               Peek(5).kind != Tok::kLBracket) {
+      // `X[1,2] p` looks like time bounds (a vector literal would be indexed: `X [1,2][0]`).
       ParseBounds(op);
       diags_.Error(PrevRange(), "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`");
     }
@@ -442,9 +445,9 @@ class Parser {
 
   // unary = "-" unary | postfix
   ExprPtr ParseUnary() {
-    DepthGuard guard(*this);
-    if (!guard.ok()) return ErrorExpr();
     if (Peek().kind != Tok::kMinus) return ParsePostfix();
+    DepthGuard guard(*this);  // each unary minus is one level of nesting
+    if (!guard.ok()) return ErrorExpr();
     SourceRange op = Next().range;
     ExprPtr operand = ParseUnary();
     ExprPtr e = Make(ExprKind::kNeg, Span(op, operand->range));

@@ -51,7 +51,8 @@ constexpr std::string_view kCppKeywords[] = {
 };
 
 // Names the generated code uses inside a spec's namespace.
-constexpr std::array<std::string_view, 2> kReservedNames = {"std", "state_dim"};
+constexpr std::array<std::string_view, 7> kReservedNames = {
+    "std", "state_dim", "detail", "fields", "atoms", "Field", "Atom"};
 
 enum class Builtin {
   kNone,
@@ -234,6 +235,7 @@ class Analyzer {
       AnalyzeSymbol(symbols_[s]);
     }
     for (const Decl* option : options_) AnalyzeOption(*option);
+    CheckGeneratedNames();
     for (const Symbol& s : symbols_) {
       if (s.kind != SymbolKind::kFormula || s.value.kind != Value::Kind::kFormula) continue;
       FormulaDef def;
@@ -250,6 +252,22 @@ class Analyzer {
   std::string Text(SourceRange r) const { return file_.text().substr(r.begin, r.end - r.begin); }
 
   // ---- names -----------------------------------------------------------------------------
+
+  // A formula `f` generates `f_batch`, `f_spec` and `f_work_size`: no name may be one of those.
+  void CheckGeneratedNames() {
+    for (const Symbol& s : symbols_) {
+      if (s.kind != SymbolKind::kFormula) continue;
+      for (const char* suffix : {"_batch", "_spec", "_work_size"}) {
+        auto it = by_name_.find(s.name + suffix);
+        if (it == by_name_.end()) continue;
+        const Symbol& clash = symbols_[it->second];
+        diags_.Error(
+            clash.name_range,
+            fmt::format("`{}` clashes with a name generated for formula `{}`", clash.name, s.name));
+        diags_.Note(s.name_range, fmt::format("formula `{}` is defined here", s.name));
+      }
+    }
+  }
 
   bool CheckName(std::string_view name, SourceRange range) {
     if (IsCppKeyword(name)) {
@@ -269,6 +287,10 @@ class Analyzer {
                                       name));
       return false;
     }
+    if (name.rfind("TLTL_", 0) == 0) {
+      diags_.Error(range, fmt::format("`{}` is reserved: names must not start with `TLTL_`", name));
+      return false;
+    }
     for (std::string_view r : kReservedNames) {
       if (name == r) {
         diags_.Error(range, fmt::format("`{}` is reserved for the generated code", name));
@@ -279,7 +301,7 @@ class Analyzer {
   }
 
   void AddSymbol(Symbol symbol) {
-    if (!CheckName(symbol.name, symbol.name_range)) return;
+    bool valid = CheckName(symbol.name, symbol.name_range);
     auto it = by_name_.find(symbol.name);
     if (it != by_name_.end()) {
       const Symbol& prev = symbols_[it->second];
@@ -288,6 +310,8 @@ class Analyzer {
                                                SymbolKindName(prev.kind)));
       return;
     }
+    // A rejected name stays defined (with no value), so its uses are not reported again.
+    if (!valid) cyclic_.insert(symbols_.size());
     by_name_[symbol.name] = symbols_.size();
     symbols_.push_back(std::move(symbol));
   }

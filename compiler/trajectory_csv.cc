@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -37,9 +38,19 @@ bool ParseNumber(std::string_view cell, double& value) {
   if (cell.empty()) return false;
   const char* begin = cell.data();
   const char* end = begin + cell.size();
-  if (*begin == '+') ++begin;  // from_chars rejects a leading '+'
+  if (*begin == '+') {  // from_chars rejects a leading '+'; "+-1" is not a number
+    ++begin;
+    if (begin == end || *begin == '-' || *begin == '+') return false;
+  }
   auto result = std::from_chars(begin, end, value);
-  return result.ec == std::errc() && result.ptr == end;
+  if (result.ptr != end) return false;
+  if (result.ec == std::errc::result_out_of_range) {
+    // Underflow reads as 0 (or a subnormal); overflow is an error.
+    std::string copy(begin, end);
+    value = std::strtod(copy.c_str(), nullptr);
+    return !std::isinf(value);
+  }
+  return result.ec == std::errc();
 }
 
 bool LooksNumeric(std::string_view cell) {
@@ -83,7 +94,16 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
     ++line_no;
     if (Trim(line).empty()) continue;
     std::vector<std::string_view> cells = SplitCells(line);
-    bool header = first_row && !cells.empty() && !LooksNumeric(cells[0]);
+    // The first row is a header when it names the components exactly, or when its first cell
+    // is not a number (then its names are checked below and must match).
+    bool header = false;
+    if (first_row && !cells.empty()) {
+      bool names = cells.size() == dim;
+      for (std::size_t c = 0; names && c < dim; ++c) {
+        names = cells[c] == model.ComponentName(static_cast<std::uint32_t>(c));
+      }
+      header = names || !LooksNumeric(cells[0]);
+    }
     first_row = false;
     if (cells.size() != dim) {
       return fail(fmt::format("{} has {} column{}, but the state has {} component{} ({} .. {})",

@@ -1,7 +1,10 @@
 # All tests: compiler unit tests, diagnostics and CLI goldens, fuzz replay, runtime tests.
 include(GoogleTest)
 add_subdirectory(compiler)
-add_subdirectory(fuzz)
+add_subdirectory(codegen)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
 if(TLTL_BUILD_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
   add_subdirectory(runtime)
 endif()

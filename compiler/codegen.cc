@@ -1,0 +1,993 @@
+// The code generator. A linear formula becomes one backward sweep over time: per step the
+// atoms are evaluated, then every formula node is updated children-first by a min/max
+// recurrence (docs/codegen.md derives them from the semantics). Other formulas are evaluated
+// column by column (one window end at a time) in caller work memory. All code is
+// straight-line apart from loops whose trip counts depend only on n and the time index.
+#include "codegen.h"
+
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "kernel_plan.h"
+#include "summary.h"
+
+namespace tltl {
+
+std::string CppDouble(double v) {
+  if (std::isinf(v)) return v > 0 ? "detail::inf" : "(-detail::inf)";
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  if (s[0] == '-') s = "(" + s + ")";
+  return s;
+}
+
+std::string CppStringBody(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    unsigned char b = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (b < 0x20 || b >= 0x7f) {
+      out += fmt::format("\\{:03o}", b);
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+constexpr int kLanes = 8;
+
+bool IsBinary(FormulaOp op) {
+  return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
+         op == FormulaOp::kUntil || op == FormulaOp::kThen;
+}
+
+// Lines of C++ with indentation.
+class Code {
+ public:
+  void Line(std::string_view text) {
+    if (text.empty()) {
+      out_ += '\n';
+      return;
+    }
+    out_.append(static_cast<std::size_t>(indent_) * 2, ' ');
+    out_ += text;
+    out_ += '\n';
+  }
+  template <typename... Args>
+  void Linef(fmt::format_string<Args...> format, Args&&... args) {
+    Line(fmt::format(format, std::forward<Args>(args)...));
+  }
+  void Open(std::string_view text) {
+    Line(text);
+    ++indent_;
+  }
+  void Close(std::string_view text = "}") {
+    --indent_;
+    Line(text);
+  }
+  // A line between two blocks, such as `} else {`.
+  void Middle(std::string_view text) {
+    --indent_;
+    Line(text);
+    ++indent_;
+  }
+  const std::string& str() const { return out_; }
+
+ private:
+  std::string out_;
+  int indent_ = 0;
+};
+
+// Emits the kernels of one formula.
+class KernelEmitter {
+ public:
+  KernelEmitter(const Model& model, const FormulaDef& def, Code& code)
+      : model_(model), def_(def), plan_(PlanKernel(model, def.root)), code_(code) {
+    rho_inf_ = std::isinf(model.rho_max);
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      if (!n.bounded) continue;
+      std::int64_t size = n.hi + 1;
+      buffer_doubles_ += n.op == FormulaOp::kUntil ? 2 * size : size;
+    }
+    linear_ = plan_.kind == KernelClass::kLinear;
+    stack_buffers_ = linear_ && buffer_doubles_ <= kMaxStackBuffer;
+  }
+
+  const KernelPlan& plan() const { return plan_; }
+  bool needs_work() const { return !stack_buffers_; }
+
+  void Emit() {
+    const std::string& name = def_.name;
+    code_.Linef("// {} = {}", name, def_.text);
+    code_.Linef("// Kernel class: {}.", DescribeClass(plan_.kind));
+    if (linear_ && stack_buffers_) {
+      EmitLinearSingle(/*with_work=*/false);
+      code_.Line("");
+      code_.Linef("/// Work memory (in doubles) `{}(states, n, work)` needs: none.", name);
+      code_.Linef("inline constexpr std::size_t {}_work_size(std::size_t) noexcept {{ return 0; }}",
+                  name);
+      code_.Line("");
+      code_.Linef("/// The same as `{}(states, n)`; `work` is not used.", name);
+      code_.Linef("inline double {}(const double* states, std::size_t n, double*) noexcept {{",
+                  name);
+      code_.Linef("  return {}(states, n);", Q(name));
+      code_.Line("}");
+      code_.Line("");
+      EmitLinearBatch();
+    } else {
+      EmitWorkSize();
+      code_.Line("");
+      if (linear_) {
+        EmitLinearSingle(/*with_work=*/true);
+      } else {
+        EmitQuadratic();
+      }
+      code_.Line("");
+      EmitAllocatingWrappers();
+    }
+    code_.Line("");
+    EmitSpecType();
+  }
+
+ private:
+  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+
+  std::string Rho() const { return "detail::rho_max"; }
+
+  // ---- scalar code (shared by both kernel shapes) ---------------------------------------
+
+  std::string Operand(NodeId id) const {
+    const ScalarNode& n = model_.arith.node(id);
+    if (n.op == ScalarOp::kConst) return CppDouble(n.value);
+    if (n.op == ScalarOp::kState) return fmt::format("s[{}]", n.index);
+    return fmt::format("a{}", id);
+  }
+
+  std::string ScalarExpr(NodeId id) const {
+    const ScalarNode& n = model_.arith.node(id);
+    std::string x = Arity(n.op) > 0 ? Operand(n.a) : "";
+    std::string y = Arity(n.op) > 1 ? Operand(n.b) : "";
+    switch (n.op) {
+      case ScalarOp::kConst:
+      case ScalarOp::kState:
+        return Operand(id);
+      case ScalarOp::kNeg:
+        return "-" + x;
+      case ScalarOp::kAdd:
+        return x + " + " + y;
+      case ScalarOp::kSub:
+        return x + " - " + y;
+      case ScalarOp::kMul:
+        return x + " * " + y;
+      case ScalarOp::kDiv:
+        return x + " / " + y;
+      case ScalarOp::kSquare:
+        return x + " * " + x;
+      case ScalarOp::kAbs:
+        return "std::fabs(" + x + ")";
+      case ScalarOp::kSqrt:
+        return "std::sqrt(" + x + ")";
+      case ScalarOp::kExp:
+        return "std::exp(" + x + ")";
+      case ScalarOp::kLog:
+        return "std::log(" + x + ")";
+      case ScalarOp::kSin:
+        return "std::sin(" + x + ")";
+      case ScalarOp::kCos:
+        return "std::cos(" + x + ")";
+      case ScalarOp::kTan:
+        return "std::tan(" + x + ")";
+      case ScalarOp::kAtan2:
+        return "std::atan2(" + x + ", " + y + ")";
+      case ScalarOp::kMin:
+        return "detail::min(" + x + ", " + y + ")";
+      case ScalarOp::kMax:
+        return "detail::max(" + x + ", " + y + ")";
+      case ScalarOp::kPow:
+        return "std::pow(" + x + ", " + y + ")";
+    }
+    return x;
+  }
+
+  // The atoms at the state row `s`: `const double pK = margin / scale;`.
+  void EmitAtoms() {
+    for (NodeId id : plan_.scalars) {
+      if (model_.arith.node(id).op == ScalarOp::kState) continue;
+      code_.Linef("const double a{} = {};", id, ScalarExpr(id));
+    }
+    for (NodeId j : plan_.atoms) {
+      const Atom& atom = model_.atoms[j];
+      std::string margin = Operand(atom.margin);
+      if (atom.scale == 1) {
+        code_.Linef("const double p{} = {};", j, margin);
+      } else {
+        code_.Linef("const double p{} = {} * {};  // {} / {}", j, margin, CppDouble(1 / atom.scale),
+                    margin, CppDouble(atom.scale));
+      }
+    }
+  }
+
+  // ---- the linear sweep ------------------------------------------------------------------
+
+  // The value of node `id` at the current step; `lane` indexes persistent state in batches.
+  std::string Val(NodeId id, const std::string& lane) const {
+    const FormulaNode& n = Node(id);
+    switch (n.op) {
+      case FormulaOp::kTrue:
+        return Rho();
+      case FormulaOp::kFalse:
+        return "(-" + Rho() + ")";
+      case FormulaOp::kAtom:
+        return fmt::format("p{}", n.a);
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways:
+        if (!n.bounded) return fmt::format("g{}{}", id, lane);
+        return fmt::format("f{}", id);
+      default:
+        return fmt::format("f{}", id);
+    }
+  }
+
+  bool NeedsLast() const {
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      if ((n.op == FormulaOp::kUntil && !n.bounded) || n.op == FormulaOp::kThen) return true;
+    }
+    return false;
+  }
+
+  bool NeedsRem() const {
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      if (!n.bounded) continue;
+      if (n.op == FormulaOp::kUntil) return true;
+      if (!rho_inf_ && n.lo > 0) return true;
+    }
+    return false;
+  }
+
+  // Declarations and initial values of the sweep's persistent state.
+  void EmitSweepState(bool batch, bool with_work) {
+    std::string dim = batch ? fmt::format("[{}]", kLanes) : "";
+    std::int64_t offset = 0;
+    auto array = [&](const std::string& var, std::int64_t size, const std::string& init) {
+      std::int64_t total = batch ? size * kLanes : size;
+      if (with_work) {
+        code_.Linef("double* const {} = work + {};", var, offset);
+        offset += total;
+      } else {
+        code_.Linef("double {}[{}];", var, total);
+      }
+      code_.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", total, var, init);
+    };
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      switch (n.op) {
+        case FormulaOp::kNext:
+          Scalar(batch, fmt::format("x{}", id), "(-" + Rho() + ")");
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways: {
+          std::string identity = n.op == FormulaOp::kEventually ? "(-detail::inf)" : "detail::inf";
+          if (!n.bounded) {
+            Scalar(batch, fmt::format("g{}", id), identity);
+          } else {
+            array(fmt::format("b{}", id), n.hi + 1, identity);
+          }
+          break;
+        }
+        case FormulaOp::kUntil:
+          if (!n.bounded) {
+            Scalar(batch, fmt::format("u{}", id), "(-detail::inf)");
+          } else {
+            array(fmt::format("b{}", id), n.hi + 1, "detail::inf");
+            array(fmt::format("c{}", id), n.hi + 1, "(-detail::inf)");
+          }
+          break;
+        case FormulaOp::kThen:
+          Scalar(batch, fmt::format("m{}", id), "(-detail::inf)");
+          Scalar(batch, fmt::format("v{}", id), "(-detail::inf)");
+          break;
+        default:
+          break;
+      }
+    }
+    (void)dim;
+    code_.Linef("double result{} = {};", batch ? fmt::format("[{}]", kLanes) : "",
+                batch ? "{}" : "0");
+  }
+
+  void Scalar(bool batch, const std::string& var, const std::string& init) {
+    if (batch) {
+      code_.Linef("double {}[{}];", var, kLanes);
+      code_.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", kLanes, var, init);
+    } else {
+      code_.Linef("double {} = {};", var, init);
+    }
+  }
+
+  // One step of the sweep at row `s` (the time index is `i`).
+  void EmitStep(bool batch) {
+    std::string lane = batch ? "[l]" : "";
+    auto idx = [&](const std::string& k) {
+      return batch ? fmt::format("({}) * {} + l", k, kLanes) : k;
+    };
+    if (NeedsLast()) code_.Line("const bool last = i + 1 == n;");
+    if (NeedsRem()) code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+    EmitAtoms();
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      std::string a =
+          (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse || n.op == FormulaOp::kAtom)
+              ? ""
+              : Val(n.a, lane);
+      std::string b = IsBinary(n.op) ? Val(n.b, lane) : "";
+      switch (n.op) {
+        case FormulaOp::kTrue:
+        case FormulaOp::kFalse:
+        case FormulaOp::kAtom:
+          break;
+        case FormulaOp::kNot:
+          code_.Linef("const double f{} = -{};", id, a);
+          break;
+        case FormulaOp::kAnd:
+          code_.Linef("const double f{} = detail::min({}, {});", id, a, b);
+          break;
+        case FormulaOp::kOr:
+          code_.Linef("const double f{} = detail::max({}, {});", id, a, b);
+          break;
+        case FormulaOp::kImplies:
+          code_.Linef("const double f{} = detail::max(-{}, {});", id, a, b);
+          break;
+        case FormulaOp::kNext:
+          code_.Linef("const double f{} = x{}{};  // the operand one step later", id, id, lane);
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways: {
+          const char* op = n.op == FormulaOp::kEventually ? "max" : "min";
+          if (!n.bounded) {
+            code_.Linef("g{0}{1} = detail::{2}({3}, g{0}{1});", id, lane, op, a);
+            break;
+          }
+          EmitShift(fmt::format("b{}", id), n.hi, a, idx);
+          code_.Linef("double r{} = b{}[{}];", id, id, idx(std::to_string(n.lo)));
+          if (n.hi > n.lo) {
+            code_.Linef("for (std::size_t k = {}; k <= {}; ++k) r{} = detail::{}(r{}, b{}[{}]);",
+                        n.lo + 1, n.hi, id, op, id, id, idx("k"));
+          }
+          if (!rho_inf_ && n.lo > 0) {
+            code_.Linef("const double f{0} = rem < {1} ? {2}{3} : r{0};  // empty window", id, n.lo,
+                        n.op == FormulaOp::kEventually ? "-" : "", Rho());
+          } else {
+            code_.Linef("const double f{0} = r{0};", id);
+          }
+          break;
+        }
+        case FormulaOp::kUntil:
+          if (!n.bounded) {
+            // v = max over t' > i of min(q_t', p_i .. p_{t'-1});  u = max(q_i, v).
+            code_.Linef("const double v{0} = last ? -detail::inf : detail::min({1}, u{0}{2});", id,
+                        a, lane);
+            code_.Linef("u{0}{1} = detail::max({2}, v{0});", id, lane, b);
+            if (rho_inf_) {
+              code_.Linef("const double f{0} = u{0}{1};", id, lane);
+            } else {
+              code_.Linef("const double f{0} = detail::max(detail::min({1}, {2}), v{0});", id, b,
+                          Rho());
+            }
+          } else {
+            EmitShift(fmt::format("b{}", id), n.hi, a, idx);
+            EmitShift(fmt::format("c{}", id), n.hi, b, idx);
+            // run: min of p over [i, i + k), +rho_max while empty.
+            code_.Linef("double run{} = {};", id, Rho());
+            if (n.lo > 0) {
+              code_.Linef(
+                  "for (std::size_t k = 0; k < {0}; ++k) run{1} = k == 0 ? b{1}[{2}] : "
+                  "detail::min(run{1}, b{1}[{2}]);",
+                  n.lo, id, idx("k"));
+            }
+            code_.Linef("double r{} = -detail::inf;", id);
+            code_.Open(fmt::format("for (std::size_t k = {}; k <= {}; ++k) {{", n.lo, n.hi));
+            code_.Linef("const double term = detail::min(c{}[{}], run{});", id, idx("k"), id);
+            code_.Linef("r{0} = detail::max(r{0}, k <= rem ? term : -detail::inf);", id);
+            code_.Linef("run{0} = k == 0 ? b{0}[{1}] : detail::min(run{0}, b{0}[{1}]);", id,
+                        idx("k"));
+            code_.Close();
+            if (!rho_inf_ && n.lo > 0) {
+              code_.Linef("const double f{0} = rem < {1} ? -{2} : r{0};  // empty window", id, n.lo,
+                          Rho());
+            } else {
+              code_.Linef("const double f{0} = r{0};", id);
+            }
+          }
+          break;
+        case FormulaOp::kThen:
+          // v = max over t' > i of min(q_t', max of p over [i, t'));  m = max of q over [i, n).
+          code_.Linef(
+              "v{0}{1} = last ? -detail::inf : detail::max(detail::min({2}, m{0}{1}), v{0}{1});",
+              id, lane, a);
+          code_.Linef("m{0}{1} = detail::max({2}, m{0}{1});", id, lane, b);
+          // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN.
+          code_.Linef("const double f{0} = detail::max(detail::min({1}, -{2}), v{0}{3});", id, b,
+                      Rho(), lane);
+          break;
+      }
+    }
+    // X nodes remember their operand for the step before.
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      if (n.op == FormulaOp::kNext) code_.Linef("x{}{} = {};", id, lane, Val(n.a, lane));
+    }
+    code_.Linef("result{} = {};", lane, Val(plan_.root, lane));
+  }
+
+  // Shifts a window buffer one step (position k holds time i + k) and stores `value` at 0.
+  template <typename Idx>
+  void EmitShift(const std::string& buf, std::int64_t hi, const std::string& value, Idx idx) {
+    if (hi > 0) {
+      code_.Linef("for (std::size_t k = {}; k > 0; --k) {}[{}] = {}[{}];", hi, buf, idx("k"), buf,
+                  idx("k - 1"));
+    }
+    code_.Linef("{}[{}] = {};", buf, idx("0"), value);
+  }
+
+  void EmitRowPointer() {
+    if (plan_.reads_state) code_.Line("const double* const s = row;");
+  }
+
+  void EmitLinearSingle(bool with_work) {
+    const std::string& name = def_.name;
+    code_.Linef("/// rho({}, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);",
+                name);
+    code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
+    if (with_work) {
+      code_.Linef(
+          "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n, "
+          "double* work) noexcept {{",
+          name);
+    } else {
+      code_.Linef(
+          "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n) "
+          "noexcept {{",
+          name);
+    }
+    code_.Open("  if (n == 0) return std::numeric_limits<double>::quiet_NaN();");
+    EmitSweepState(false, with_work);
+    code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    if (plan_.reads_state) {
+      code_.Line("const double* const s = states + i * state_dim;");
+    }
+    EmitStep(false);
+    code_.Close();
+    if (!plan_.reads_state) code_.Line("static_cast<void>(states);");
+    code_.Line("return result;");
+    code_.Close();
+  }
+
+  void EmitLinearBatch() {
+    const std::string& name = def_.name;
+    code_.Linef("/// `count` trajectories of n rows each, back to back: out[j] = {}(trajectory j).",
+                name);
+    code_.Linef("/// Runs {} trajectories per sweep, one per lane, so the compiler can vectorize.",
+                kLanes);
+    code_.Linef(
+        "TLTL_KERNEL_ATTR inline void {}_batch(const double* states, std::size_t n, "
+        "std::size_t count, double* out) noexcept {{",
+        name);
+    code_.Open("  const std::size_t stride = n * state_dim;");
+    code_.Line("std::size_t j = 0;");
+    code_.Open(fmt::format("for (; n > 0 && j + {0} <= count; j += {0}) {{", kLanes));
+    EmitSweepState(true, false);
+    code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    if (plan_.reads_state) {
+      code_.Line("const double* const s = states + (j + l) * stride + i * state_dim;");
+    }
+    EmitStep(true);
+    code_.Close();
+    code_.Close();
+    code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[j + l] = result[l];", kLanes);
+    code_.Close();
+    code_.Linef("for (; j < count; ++j) out[j] = {}(states + j * stride, n);", Q(name));
+    if (!plan_.reads_state) code_.Line("static_cast<void>(stride);");
+    code_.Close();
+  }
+
+  // ---- work memory and the column evaluation ----------------------------------------------
+
+  // The work layout: named arrays of n doubles and matrices of n(n+1)/2 doubles.
+  struct WorkLayout {
+    std::vector<std::string> arrays;    // n doubles each
+    std::vector<std::string> matrices;  // n (n + 1) / 2 doubles each
+    std::int64_t fixed = 0;             // linear kernels: buffer doubles
+  };
+
+  WorkLayout Layout() const {
+    WorkLayout w;
+    if (linear_) {
+      w.fixed = buffer_doubles_;
+      return w;
+    }
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
+      w.arrays.push_back(plan_.window_independent[id] ? fmt::format("t{}", id)
+                                                      : fmt::format("c{}", id));
+      if (NeedsMatrix(id)) w.matrices.push_back(fmt::format("m{}", id));
+    }
+    return w;
+  }
+
+  bool NeedsMatrix(NodeId id) const {
+    const FormulaNode& n = Node(id);
+    if (n.op != FormulaOp::kUntil && n.op != FormulaOp::kThen) return false;
+    if (plan_.left_safe[n.a]) return false;
+    return n.bounded || !plan_.window_independent[n.b];
+  }
+
+  void EmitWorkSize() {
+    WorkLayout w = Layout();
+    const std::string& name = def_.name;
+    code_.Linef("/// Work memory (in doubles) that `{}(states, n, work)` needs for n steps.", name);
+    if (linear_) {
+      code_.Linef(
+          "inline constexpr std::size_t {}_work_size(std::size_t) noexcept {{ return {}; }}", name,
+          w.fixed);
+      return;
+    }
+    code_.Linef("inline constexpr std::size_t {}_work_size(std::size_t n) noexcept {{", name);
+    code_.Linef("  return {} * n + {} * (n * (n + 1) / 2);", w.arrays.size(), w.matrices.size());
+    code_.Line("}");
+  }
+
+  // The value of node `id` at window [a, e] in the column evaluation.
+  std::string CVal(NodeId id, const std::string& a) const {
+    const FormulaNode& n = Node(id);
+    if (n.op == FormulaOp::kTrue) return Rho();
+    if (n.op == FormulaOp::kFalse) return "(-" + Rho() + ")";
+    if (plan_.window_independent[id]) return fmt::format("t{}[{}]", id, a);
+    return fmt::format("c{}[{}]", id, a);
+  }
+
+  void EmitQuadratic() {
+    const std::string& name = def_.name;
+    WorkLayout w = Layout();
+    code_.Linef("/// rho({}, 0, n-1) with caller work memory of {}_work_size(n) doubles.", name,
+                name);
+    code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
+    code_.Linef(
+        "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n, "
+        "double* work) noexcept {{",
+        name);
+    code_.Open("  if (n == 0) return std::numeric_limits<double>::quiet_NaN();");
+    for (std::size_t k = 0; k < w.arrays.size(); ++k) {
+      code_.Linef("double* const {} = work + {} * n;", w.arrays[k], k);
+    }
+    for (std::size_t k = 0; k < w.matrices.size(); ++k) {
+      code_.Linef("double* const {} = work + {} * n + {} * (n * (n + 1) / 2);", w.matrices[k],
+                  w.arrays.size(), k);
+    }
+    // Window-independent nodes: one value per time step.
+    code_.Open("for (std::size_t i = 0; i < n; ++i) {");
+    if (plan_.reads_state) code_.Line("const double* const s = states + i * state_dim;");
+    EmitAtoms();
+    for (NodeId id : plan_.nodes) {
+      if (!plan_.window_independent[id]) continue;
+      const FormulaNode& n = Node(id);
+      std::string a = n.op == FormulaOp::kAtom ? "" : CVal(n.a, "i");
+      std::string b = IsBinary(n.op) ? CVal(n.b, "i") : "";
+      switch (n.op) {
+        case FormulaOp::kAtom:
+          code_.Linef("t{}[i] = p{};", id, n.a);
+          break;
+        case FormulaOp::kNot:
+          code_.Linef("t{}[i] = -{};", id, a);
+          break;
+        case FormulaOp::kAnd:
+          code_.Linef("t{}[i] = detail::min({}, {});", id, a, b);
+          break;
+        case FormulaOp::kOr:
+          code_.Linef("t{}[i] = detail::max({}, {});", id, a, b);
+          break;
+        case FormulaOp::kImplies:
+          code_.Linef("t{}[i] = detail::max(-{}, {});", id, a, b);
+          break;
+        default:
+          break;
+      }
+    }
+    code_.Close();
+    if (!plan_.reads_state) code_.Line("static_cast<void>(states);");
+    // Every other node, one window end e at a time: column c[a] = rho(node, a, e), a <= e.
+    code_.Open("for (std::size_t e = 0; e < n; ++e) {");
+    for (NodeId id : plan_.nodes) {
+      if (plan_.window_independent[id]) continue;
+      EmitColumn(id);
+    }
+    code_.Close();
+    code_.Linef("return {};", CVal(plan_.root, "0"));
+    code_.Close();
+  }
+
+  void EmitColumn(NodeId id) {
+    const FormulaNode& n = Node(id);
+    auto va = [&](const std::string& a) { return CVal(n.a, a); };
+    auto vb = [&](const std::string& a) { return CVal(n.b, a); };
+    std::string c = fmt::format("c{}", id);
+    code_.Linef("// node {}: {}", id, Describe(n));
+    switch (n.op) {
+      case FormulaOp::kNot:
+        code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}[a] = -{};", c, va("a"));
+        break;
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+        code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}[a] = detail::{}({}, {});", c,
+                    n.op == FormulaOp::kAnd ? "min" : "max", va("a"), vb("a"));
+        break;
+      case FormulaOp::kImplies:
+        code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}[a] = detail::max(-{}, {});", c,
+                    va("a"), vb("a"));
+        break;
+      case FormulaOp::kNext:
+        code_.Linef("for (std::size_t a = 0; a < e; ++a) {}[a] = {};", c, va("a + 1"));
+        code_.Linef("{}[e] = -{};", c, Rho());
+        break;
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways: {
+        bool ev = n.op == FormulaOp::kEventually;
+        const char* op = ev ? "max" : "min";
+        if (!n.bounded) {
+          code_.Linef("{}[e] = {};", c, va("e"));
+          code_.Linef("for (std::size_t a = e; a-- > 0;) {0}[a] = detail::{1}({2}, {0}[a + 1]);", c,
+                      op, va("a"));
+          break;
+        }
+        code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+        code_.Linef("const std::size_t lo = a + {};", n.lo);
+        code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+        code_.Linef("double r = {}{};", ev ? "-" : "", Rho());
+        code_.Open("if (lo <= hi) {");
+        code_.Linef("r = {};", va("lo"));
+        code_.Linef("for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::{}(r, {});", op,
+                    va("t"));
+        code_.Close();
+        code_.Linef("{}[a] = r;", c);
+        code_.Close();
+        break;
+      }
+      case FormulaOp::kUntil:
+      case FormulaOp::kThen:
+        EmitUntilColumn(id);
+        break;
+      default:
+        break;
+    }
+  }
+
+  std::string Describe(const FormulaNode& n) const {
+    std::string bounds = n.bounded ? fmt::format("[{},{}]", n.lo, n.hi) : "";
+    switch (n.op) {
+      case FormulaOp::kNot:
+        return fmt::format("!n{}", n.a);
+      case FormulaOp::kAnd:
+        return fmt::format("n{} && n{}", n.a, n.b);
+      case FormulaOp::kOr:
+        return fmt::format("n{} || n{}", n.a, n.b);
+      case FormulaOp::kImplies:
+        return fmt::format("n{} -> n{}", n.a, n.b);
+      case FormulaOp::kNext:
+        return fmt::format("X n{}", n.a);
+      case FormulaOp::kEventually:
+        return fmt::format("F{} n{}", bounds, n.a);
+      case FormulaOp::kAlways:
+        return fmt::format("G{} n{}", bounds, n.a);
+      case FormulaOp::kUntil:
+        return fmt::format("n{} U{} n{}", n.a, bounds, n.b);
+      case FormulaOp::kThen:
+        return fmt::format("n{} T n{}", n.a, n.b);
+      default:
+        return "";
+    }
+  }
+
+  void EmitUntilColumn(NodeId id) {
+    const FormulaNode& n = Node(id);
+    bool until = n.op == FormulaOp::kUntil;
+    const char* inner = until ? "min" : "max";  // how the left operand is combined
+    std::string empty_inner = until ? Rho() : "(-" + Rho() + ")";
+    std::string c = fmt::format("c{}", id);
+    auto va = [&](const std::string& a) { return CVal(n.a, a); };
+    auto vb = [&](const std::string& a) { return CVal(n.b, a); };
+    if (NeedsMatrix(id)) {
+      // Row e of the matrix: P(a, e) = min (U) / max (T) of rho(p, t'', e) over t'' in [a, e).
+      std::string m = fmt::format("m{}", id);
+      code_.Linef("double* const row{} = {} + e * (e + 1) / 2;", id, m);
+      code_.Linef("row{}[e] = {};", id, empty_inner);
+      code_.Linef(
+          "for (std::size_t a = e; a-- > 0;) row{0}[a] = a + 1 == e ? {1} : detail::{2}({1}, "
+          "row{0}[a + 1]);",
+          id, va("a"), inner);
+      code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+      if (n.bounded) {
+        code_.Linef("const std::size_t lo = a + {};", n.lo);
+        code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+      } else {
+        code_.Line("const std::size_t lo = a;");
+        code_.Line("const std::size_t hi = e;");
+      }
+      code_.Linef("double r = -{};", Rho());
+      code_.Open("if (lo <= hi) {");
+      code_.Linef("r = detail::min({}, {}[lo * (lo + 1) / 2 + a]);", vb("lo"), m);
+      code_.Linef(
+          "for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min({}, "
+          "{}[t * (t + 1) / 2 + a]));",
+          vb("t"), m);
+      code_.Close();
+      code_.Linef("{}[a] = r;", c);
+      code_.Close();
+      return;
+    }
+    if (plan_.left_safe[n.a] && !n.bounded) {
+      // The left operand reads nothing past t''+1, so the sweep's recurrence holds per column.
+      code_.Open("{");
+      if (until) {
+        code_.Line("double w = -detail::inf;");
+        code_.Open("for (std::size_t a = e + 1; a-- > 0;) {");
+        code_.Linef("const double v = a == e ? -detail::inf : detail::min({}, w);", va("a"));
+        code_.Linef("w = detail::max({}, v);", vb("a"));
+        if (rho_inf_) {
+          code_.Linef("{}[a] = w;", c);
+        } else {
+          code_.Linef("{}[a] = detail::max(detail::min({}, {}), v);", c, vb("a"), Rho());
+        }
+      } else {
+        code_.Line("double m = -detail::inf, v = -detail::inf;");
+        code_.Open("for (std::size_t a = e + 1; a-- > 0;) {");
+        code_.Linef("v = a == e ? -detail::inf : detail::max(detail::min({}, m), v);", va("a"));
+        code_.Linef("m = detail::max({}, m);", vb("a"));
+        code_.Linef("{}[a] = detail::max(detail::min({}, -{}), v);", c, vb("a"), Rho());
+      }
+      code_.Close();
+      code_.Close();
+      return;
+    }
+    if (plan_.left_safe[n.a]) {
+      // Bounded U with a left operand read at single steps: a running min per start a.
+      code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+      code_.Linef("const std::size_t lo = a + {};", n.lo);
+      code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+      code_.Linef("double r = -{};", Rho());
+      code_.Open("if (lo <= hi) {");
+      code_.Linef("double run = {};", Rho());
+      code_.Linef(
+          "for (std::size_t t = a; t < lo; ++t) run = t == a ? {0} : detail::min(run, {0});",
+          va("t"));
+      code_.Line("r = -detail::inf;");
+      code_.Open("for (std::size_t t = lo; t <= hi; ++t) {");
+      code_.Linef("r = detail::max(r, detail::min({}, run));", vb("t"));
+      code_.Linef("run = t == a ? {0} : detail::min(run, {0});", va("t"));
+      code_.Close();
+      code_.Close();
+      code_.Linef("{}[a] = r;", c);
+      code_.Close();
+      return;
+    }
+    // A temporal left operand with a window-independent right operand: the value for window
+    // end e extends the one for e - 1 by the term t' = e (c keeps it between columns).
+    code_.Open("{");
+    code_.Linef("const double qe = {};", vb("e"));
+    code_.Linef("{}[e] = detail::min(qe, {});", c, until ? Rho() : "-" + Rho());
+    code_.Line("double run = 0;");
+    code_.Open("for (std::size_t a = e; a-- > 0;) {");
+    code_.Linef("run = a + 1 == e ? {0} : detail::{1}({0}, run);", va("a"), inner);
+    code_.Linef("{0}[a] = detail::max({0}[a], detail::min(qe, run));", c);
+    code_.Close();
+    code_.Close();
+  }
+
+  void EmitAllocatingWrappers() {
+    const std::string& name = def_.name;
+    code_.Linef("/// rho({}, 0, n-1), allocating the work memory (NaN if that fails).", name);
+    code_.Open(
+        fmt::format("inline double {}(const double* states, std::size_t n) noexcept {{", name));
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}_work_size(n) + 1);", Q(name));
+    code_.Linef("return {}(states, n, work.data());", Q(name));
+    code_.Middle("} catch (...) {");
+    code_.Line("return std::numeric_limits<double>::quiet_NaN();");
+    code_.Close();
+    code_.Close();
+    code_.Line("");
+    code_.Linef("/// `count` trajectories of n rows each, back to back: out[j] = {}(trajectory j).",
+                name);
+    code_.Open(
+        fmt::format("inline void {}_batch(const double* states, std::size_t n, "
+                    "std::size_t count, double* out) noexcept {{",
+                    name));
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}_work_size(n) + 1);", Q(name));
+    code_.Open("for (std::size_t j = 0; j < count; ++j) {");
+    code_.Linef("out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()");
+    code_.Linef("             : {}(states + j * n * state_dim, n, work.data());", Q(name));
+    code_.Close();
+    code_.Middle("} catch (...) {");
+    code_.Line(
+        "for (std::size_t j = 0; j < count; ++j) out[j] = "
+        "std::numeric_limits<double>::quiet_NaN();");
+    code_.Close();
+    code_.Close();
+  }
+
+  std::string Q(const std::string& name) const { return "::" + ns_ + "::" + name; }
+
+  void EmitSpecType() {
+    std::string q = Q(def_.name);
+    code_.Linef("/// `{}` as a type, for templates that take a spec as a parameter.", def_.name);
+    code_.Open(fmt::format("struct {}_spec {{", def_.name));
+    code_.Linef("static constexpr std::size_t state_dim = ::{}::state_dim;", ns_);
+    code_.Linef("static constexpr const char* name = \"{}\";", def_.name);
+    code_.Linef("static constexpr const char* source = \"{}\";", CppStringBody(def_.text));
+    code_.Linef("static constexpr bool linear_time = {};", linear_ ? "true" : "false");
+    code_.Line("static double robustness(const double* states, std::size_t n) noexcept {");
+    code_.Linef("  return {}(states, n);", q);
+    code_.Line("}");
+    code_.Line("static void batch(const double* states, std::size_t n, std::size_t count,");
+    code_.Line("                  double* out) noexcept {");
+    code_.Linef("  {}_batch(states, n, count, out);", q);
+    code_.Line("}");
+    code_.Linef(
+        "static std::size_t work_size(std::size_t n) noexcept {{ return {}_work_size(n); }}", q);
+    code_.Line(
+        "static double robustness(const double* states, std::size_t n, double* work) noexcept {");
+    code_.Linef("  return {}(states, n, work);", q);
+    code_.Line("}");
+    code_.Close("};");
+  }
+
+ public:
+  std::string ns_;
+
+ private:
+  const Model& model_;
+  const FormulaDef& def_;
+  KernelPlan plan_;
+  Code& code_;
+  bool rho_inf_ = true;
+  bool linear_ = true;
+  bool stack_buffers_ = true;
+  std::int64_t buffer_doubles_ = 0;
+};
+
+std::string CostLine(const KernelPlan& plan) {
+  const StepCost& c = plan.cost;
+  return fmt::format(
+      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math; {} doubles of state", c.sqrt,
+      c.minmax, c.addsub, c.muldiv, c.transcendental, c.state_doubles);
+}
+
+std::string Guard(const std::string& ns) {
+  std::string g = "TLTL_GENERATED_";
+  for (char ch : ns) g += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return g + "_HPP_";
+}
+
+}  // namespace
+
+std::string EmitHeader(const Model& model, const EmitOptions& options) {
+  std::string ns = options.ns.empty() ? model.name : options.ns;
+  Code code;
+  code.Linef("// Generated by tltlc from {}. Do not edit: change the spec and regenerate.",
+             options.source_name);
+  code.Line("//");
+  code.Line("// Spec source:");
+  std::string_view text = options.source_text;
+  while (!text.empty()) {
+    std::size_t nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
+    std::string copy(line);
+    while (!copy.empty() && (copy.back() == '\r' || copy.back() == ' ' || copy.back() == '\t')) {
+      copy.pop_back();
+    }
+    // A trailing backslash would continue the comment onto the next line.
+    if (!copy.empty() && copy.back() == '\\') copy += " (backslash)";
+    code.Line(copy.empty() ? "//" : "//   " + copy);
+  }
+  code.Line("//");
+  code.Line("// Kernels: for each formula, per time step of the linear sweep:");
+  for (const FormulaDef& def : model.outputs) {
+    KernelPlan plan = PlanKernel(model, def.root);
+    code.Linef("//   {}: {}", def.name, DescribeClass(plan.kind));
+    code.Linef("//     {}", CostLine(plan));
+  }
+  std::string guard = Guard(ns);
+  code.Linef("#ifndef {}", guard);
+  code.Linef("#define {}", guard);
+  code.Line("");
+  code.Line("#include <cmath>");
+  code.Line("#include <cstddef>");
+  code.Line("#include <limits>");
+  code.Line("#include <vector>");
+  code.Line("");
+  code.Line("// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize");
+  code.Line("// std::sqrt while math errno is on, so kernels turn it off for themselves.");
+  code.Line("#ifndef TLTL_KERNEL_ATTR");
+  code.Line("#if defined(__GNUC__) && !defined(__clang__)");
+  code.Line("#define TLTL_KERNEL_ATTR __attribute__((optimize(\"no-math-errno\")))");
+  code.Line("#else");
+  code.Line("#define TLTL_KERNEL_ATTR");
+  code.Line("#endif");
+  code.Line("#endif");
+  code.Line("");
+  code.Linef("namespace {} {{", ns);
+  code.Line("");
+  code.Linef("/// Doubles per state row: the fields below, in order.");
+  code.Linef("inline constexpr std::size_t state_dim = {};", model.state_dim);
+  code.Line("");
+  code.Line("namespace detail {");
+  code.Line("inline constexpr double inf = std::numeric_limits<double>::infinity();");
+  code.Linef("inline constexpr double rho_max = {};  // robustness of `true`",
+             CppDouble(model.rho_max));
+  code.Line("// min and max that propagate NaN (std::fmin and std::fmax drop it).");
+  code.Line(
+      "TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != "
+      "b) ? b : a; }");
+  code.Line(
+      "TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != "
+      "b) ? b : a; }");
+  code.Line("}  // namespace detail");
+  code.Line("");
+  code.Line("/// A state field: its components are [offset, offset + size) of a row.");
+  code.Line("struct Field {");
+  code.Line("  const char* name;");
+  code.Line("  std::size_t offset;");
+  code.Line("  std::size_t size;");
+  code.Line("  bool bounded;  // declared with `in [lo, hi]`");
+  code.Line("  double lo;");
+  code.Line("  double hi;");
+  code.Line("};");
+  code.Linef("inline constexpr Field fields[{}] = {{",
+             std::max<std::size_t>(model.fields.size(), 1));
+  for (const Field& f : model.fields) {
+    code.Linef("    {{\"{}\", {}, {}, {}, {}, {}}},", f.name, f.offset, f.size,
+               f.has_bounds ? "true" : "false", CppDouble(f.has_bounds ? f.lo : 0),
+               CppDouble(f.has_bounds ? f.hi : 0));
+  }
+  if (model.fields.empty()) code.Line("    {\"\", 0, 0, false, 0.0, 0.0},  // no fields");
+  code.Line("};");
+  code.Line("");
+  code.Line("/// A comparison: robustness = margin / scale at one time step.");
+  code.Line("struct Atom {");
+  code.Line("  const char* text;");
+  code.Line("  double scale;");
+  code.Line("};");
+  code.Linef("inline constexpr Atom atoms[{}] = {{", std::max<std::size_t>(model.atoms.size(), 1));
+  for (const Atom& a : model.atoms) {
+    code.Linef("    {{\"{}\", {}}},", CppStringBody(a.text), CppDouble(a.scale));
+  }
+  if (model.atoms.empty()) code.Line("    {\"\", 1.0},  // no atoms");
+  code.Line("};");
+  for (const FormulaDef& def : model.outputs) {
+    code.Line("");
+    KernelEmitter emitter(model, def, code);
+    emitter.ns_ = ns;
+    emitter.Emit();
+  }
+  code.Line("");
+  code.Linef("}}  // namespace {}", ns);
+  code.Line("");
+  code.Linef("#endif  // {}", guard);
+  return code.str();
+}
+
+}  // namespace tltl

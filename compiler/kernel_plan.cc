@@ -1,0 +1,174 @@
+// Kernel planning: reachability, window independence, the kernel class and step costs.
+#include "kernel_plan.h"
+
+#include <algorithm>
+#include <set>
+
+namespace tltl {
+
+namespace {
+
+bool IsBinary(FormulaOp op) {
+  return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
+         op == FormulaOp::kUntil || op == FormulaOp::kThen;
+}
+
+bool IsLeaf(FormulaOp op) {
+  return op == FormulaOp::kTrue || op == FormulaOp::kFalse || op == FormulaOp::kAtom;
+}
+
+bool IsBoolean(FormulaOp op) {
+  return op == FormulaOp::kNot || op == FormulaOp::kAnd || op == FormulaOp::kOr ||
+         op == FormulaOp::kImplies;
+}
+
+}  // namespace
+
+std::string DescribeClass(KernelClass kind) {
+  switch (kind) {
+    case KernelClass::kLinear:
+      return "linear: one backward sweep, O(N) time, constant state, no work memory";
+    case KernelClass::kQuadratic:
+      return "quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, "
+             "O(N) work memory";
+    case KernelClass::kCubic:
+      return "cubic: a U/T has temporal operands on both sides (or bounds and a temporal left "
+             "operand); O(N^3) time, O(N^2) work memory";
+  }
+  return "";
+}
+
+KernelPlan PlanKernel(const Model& model, NodeId root) {
+  KernelPlan plan;
+  plan.root = root;
+  const auto& fnodes = model.formulas.nodes();
+  std::vector<bool> reach(fnodes.size(), false);
+  reach[root] = true;
+  // Children have smaller ids than their parents, so one descending pass marks reachability.
+  for (std::size_t id = fnodes.size(); id-- > 0;) {
+    if (!reach[id]) continue;
+    const FormulaNode& n = fnodes[id];
+    if (IsLeaf(n.op)) continue;
+    reach[n.a] = true;
+    if (IsBinary(n.op)) reach[n.b] = true;
+  }
+  plan.window_independent.assign(fnodes.size(), false);
+  plan.left_safe.assign(fnodes.size(), false);
+  std::set<NodeId> atoms;
+  for (NodeId id = 0; id < fnodes.size(); ++id) {
+    const FormulaNode& n = fnodes[id];
+    bool wi = IsLeaf(n.op) || (IsBoolean(n.op) && plan.window_independent[n.a] &&
+                               (!IsBinary(n.op) || plan.window_independent[n.b]));
+    plan.window_independent[id] = wi;
+    // A left operand read on windows [t'', t'] with t'' < t': X p and F/G[l,h] p with h <= 1
+    // read nothing past t''+1 <= t', so they behave like state predicates there.
+    bool shifted = (n.op == FormulaOp::kNext ||
+                    ((n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) && n.bounded &&
+                     n.hi <= 1)) &&
+                   plan.window_independent[n.a];
+    plan.left_safe[id] =
+        wi || shifted ||
+        (IsBoolean(n.op) && plan.left_safe[n.a] && (!IsBinary(n.op) || plan.left_safe[n.b]));
+    if (!reach[id]) continue;
+    plan.nodes.push_back(id);
+    if (n.op == FormulaOp::kAtom) atoms.insert(n.a);
+  }
+  plan.atoms.assign(atoms.begin(), atoms.end());
+
+  // Kernel class.
+  bool quadratic = false, cubic = false;
+  for (NodeId id : plan.nodes) {
+    const FormulaNode& n = fnodes[id];
+    if (n.op != FormulaOp::kUntil && n.op != FormulaOp::kThen) continue;
+    if (plan.left_safe[n.a]) continue;
+    quadratic = true;
+    if (!plan.window_independent[n.b] || n.bounded) cubic = true;
+  }
+  plan.kind = cubic       ? KernelClass::kCubic
+              : quadratic ? KernelClass::kQuadratic
+                          : KernelClass::kLinear;
+
+  // Scalar nodes the atoms need.
+  const auto& snodes = model.arith.nodes();
+  std::vector<bool> need(snodes.size(), false);
+  for (NodeId a : plan.atoms) need[model.atoms[a].margin] = true;
+  for (std::size_t id = snodes.size(); id-- > 0;) {
+    if (!need[id]) continue;
+    int arity = Arity(snodes[id].op);
+    if (arity > 0) need[snodes[id].a] = true;
+    if (arity > 1) need[snodes[id].b] = true;
+  }
+  for (NodeId id = 0; id < snodes.size(); ++id) {
+    if (!need[id] || snodes[id].op == ScalarOp::kConst) continue;
+    plan.scalars.push_back(id);
+    if (snodes[id].op == ScalarOp::kState) plan.reads_state = true;
+  }
+
+  // Step costs of the linear sweep.
+  StepCost& c = plan.cost;
+  for (NodeId id : plan.scalars) {
+    switch (snodes[id].op) {
+      case ScalarOp::kSqrt:
+        ++c.sqrt;
+        break;
+      case ScalarOp::kMin:
+      case ScalarOp::kMax:
+        ++c.minmax;
+        break;
+      case ScalarOp::kAdd:
+      case ScalarOp::kSub:
+      case ScalarOp::kNeg:
+        ++c.addsub;
+        break;
+      case ScalarOp::kMul:
+      case ScalarOp::kDiv:
+      case ScalarOp::kSquare:
+        ++c.muldiv;
+        break;
+      case ScalarOp::kConst:
+      case ScalarOp::kState:
+        break;
+      default:
+        ++c.transcendental;
+        break;
+    }
+  }
+  for (NodeId a : plan.atoms) c.muldiv += model.atoms[a].scale != 1;
+  for (NodeId id : plan.nodes) {
+    const FormulaNode& n = fnodes[id];
+    std::int64_t width = n.bounded ? n.hi - n.lo + 1 : 1;
+    switch (n.op) {
+      case FormulaOp::kNot:
+        ++c.addsub;
+        break;
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+        ++c.minmax;
+        break;
+      case FormulaOp::kImplies:
+        ++c.addsub, ++c.minmax;
+        break;
+      case FormulaOp::kNext:
+        ++c.state_doubles;
+        break;
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways:
+        c.minmax += static_cast<int>(width);
+        c.state_doubles += static_cast<int>(n.bounded ? n.hi + 1 : 1);
+        break;
+      case FormulaOp::kUntil:
+        c.minmax += n.bounded ? static_cast<int>(3 * (n.hi + 1)) : 3;
+        c.state_doubles += static_cast<int>(n.bounded ? 2 * (n.hi + 1) : 2);
+        break;
+      case FormulaOp::kThen:
+        c.minmax += 4;
+        c.state_doubles += 2;
+        break;
+      default:
+        break;
+    }
+  }
+  return plan;
+}
+
+}  // namespace tltl

@@ -1,0 +1,15 @@
+# Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
+# arithmetic, the reference interpreter (against an independent brute-force oracle) and the
+# trajectory CSV reader.
+add_executable(tltl_frontend_tests
+  interpreter_test.cc
+  interval_test.cc
+  lexer_test.cc
+  normalize_test.cc
+  parser_test.cc
+  sema_test.cc
+  test_util.h
+  trajectory_csv_test.cc
+)
+target_link_libraries(tltl_frontend_tests PRIVATE tltl_frontend GTest::gtest_main tltl_warnings)
+gtest_discover_tests(tltl_frontend_tests DISCOVERY_TIMEOUT 60)

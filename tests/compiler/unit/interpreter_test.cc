@@ -1,0 +1,799 @@
+// Unit tests of the reference interpreter (interpreter.h): hand-computed robustness values for
+// every operator, bound and window rule of the semantics, and a second oracle: random formulas
+// are printed as spec text, compiled with CompileSpec, and the interpreter is compared on every
+// window of random trajectories against an independent, deliberately naive evaluator that works
+// on its own formula tree (plus a Boolean evaluator that the sign of the robustness must agree
+// with).
+#include "interpreter.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "frontend.h"
+#include "test_util.h"
+
+namespace tltl {
+namespace {
+
+using ::tltl::testing::Compile;
+using ::tltl::testing::Compiled;
+using ::tltl::testing::Rho;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Two unbounded state fields, so every atom has scale 1 and its value is its margin.
+std::string XY(const std::string& formula, const std::string& extra = "") {
+  return "state x, y\nformula f = " + formula + "\n" + extra;
+}
+
+// ---- hand-computed values -----------------------------------------------------------------
+
+TEST(InterpreterTest, AtomIsReadAtTheStartOfTheWindow) {
+  Compiled c = Compile(XY("x > 1"));
+  ASSERT_TRUE(c.ok) << c.Render();
+  std::vector<double> s = {3, 0, -4, 0, 8, 0};
+  Interpreter interp(c.model, s.data(), 3);
+  NodeId f = c.model.outputs[0].root;
+  EXPECT_EQ(interp.Robustness(f), 2);
+  EXPECT_EQ(interp.Robustness(f, 0, 2), 2);
+  EXPECT_EQ(interp.Robustness(f, 1, 2), -5);
+  EXPECT_EQ(interp.Robustness(f, 2, 2), 7);
+  EXPECT_EQ(interp.AtomValue(0, 0), 2);
+  EXPECT_EQ(interp.AtomValue(0, 1), -5);
+  EXPECT_EQ(interp.AtomValue(0, 2), 7);
+}
+
+TEST(InterpreterTest, EmptyTrajectoryIsNaN) {
+  Compiled c = Compile(XY("x > 1"));
+  ASSERT_TRUE(c.ok) << c.Render();
+  Interpreter interp(c.model, nullptr, 0);
+  EXPECT_TRUE(std::isnan(interp.Robustness(c.model.outputs[0].root)));
+}
+
+TEST(InterpreterTest, TrueAndFalseAreRhoMax) {
+  EXPECT_EQ(Rho(XY("true"), {{0, 0}}), kInf);
+  EXPECT_EQ(Rho(XY("false"), {{0, 0}}), -kInf);
+  EXPECT_EQ(Rho(XY("true", "option rho_max = 7"), {{0, 0}}), 7);
+  EXPECT_EQ(Rho(XY("false", "option rho_max = 7"), {{0, 0}}), -7);
+  EXPECT_EQ(Rho(XY("!true", "option rho_max = 7"), {{0, 0}}), -7);
+}
+
+TEST(InterpreterTest, RhoMaxDoesNotClipOtherValues) {
+  // rho_max is the value of `true` and of empty windows only; a max or min over values beyond
+  // it is still the true max or min.
+  const char* opt = "option rho_max = 1";
+  std::vector<std::vector<double>> s = {{-5, 6}, {-7, 9}};
+  EXPECT_EQ(Rho(XY("F x > 0", opt), s), -5);
+  EXPECT_EQ(Rho(XY("G y > 0", opt), s), 6);
+  EXPECT_EQ(Rho(XY("F[0,1] x > 0", opt), s), -5);
+  EXPECT_EQ(Rho(XY("G[1,1] y > 0", opt), s), 9);
+  EXPECT_EQ(Rho(XY("x > 0 && y > 0", opt), s), -5);
+  EXPECT_EQ(Rho(XY("x > 0 || x > 1", opt), s), -5);
+  // t' = 0: min(6, +1) = 1; t' = 1: min(9, rho(y > 0 at 0) = 6) = 6. The max is 6.
+  EXPECT_EQ(Rho(XY("y > 0 U y > 0", opt), s), 6);
+  // q = x > 0 is -5, -7: t' = 0 gives min(-5, +1) = -5, t' = 1 gives min(-7, 6) = -7.
+  EXPECT_EQ(Rho(XY("y > 0 U x > 0", opt), s), -5);
+  // t' = 0: min(6, -1) = -1; t' = 1: min(9, max(6)) = 6.
+  EXPECT_EQ(Rho(XY("y > 0 T y > 0", opt), s), 6);
+  EXPECT_EQ(Rho(XY("X x > 0", opt), s), -7);
+}
+
+TEST(InterpreterTest, NaNStatesPropagate) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(Rho(XY("x > 0"), {{nan, 0}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("x > 0 || true"), {{nan, 0}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("y > 0 && x > 0"), {{nan, -1}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("G x > 0"), {{1, 0}, {nan, 0}, {2, 0}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("F x > 0"), {{1, 0}, {nan, 0}, {2, 0}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("x > 0 U y > 0"), {{nan, -1}, {1, 5}})));
+  EXPECT_TRUE(std::isnan(Rho(XY("x > 0 T y > 0"), {{nan, -1}, {1, 5}})));
+}
+
+TEST(InterpreterTest, BooleanConnectives) {
+  std::vector<std::vector<double>> s = {{1, -3}};
+  EXPECT_EQ(Rho(XY("!(x > 0)"), s), -1);
+  EXPECT_EQ(Rho(XY("not x > 0"), s), -1);
+  EXPECT_EQ(Rho(XY("x > 0 && y > 0"), s), -3);
+  EXPECT_EQ(Rho(XY("x > 0 and y > 0"), s), -3);
+  EXPECT_EQ(Rho(XY("x > 0 || y > 0"), s), 1);
+  EXPECT_EQ(Rho(XY("x > 0 or y > 0"), s), 1);
+  // p -> q is max(-p, q).
+  EXPECT_EQ(Rho(XY("x > 0 -> y > 0"), s), -1);
+  EXPECT_EQ(Rho(XY("y > 0 -> x > 0"), s), 3);
+  EXPECT_EQ(Rho(XY("y > 0 implies y > -5"), s), 3);
+  EXPECT_EQ(Rho(XY("false -> y > 0"), s), kInf);
+}
+
+TEST(InterpreterTest, StrongNext) {
+  std::vector<std::vector<double>> s = {{1, 0}, {4, 0}, {9, 0}};
+  EXPECT_EQ(Rho(XY("X x > 0"), s), 4);
+  EXPECT_EQ(Rho(XY("next next x > 0"), s), 9);
+  EXPECT_EQ(Rho(XY("X X X x > 0"), s), -kInf);  // past the end of the window
+  EXPECT_EQ(Rho(XY("X X X x > 0", "option rho_max = 5"), s), -5);
+  EXPECT_EQ(Rho(XY("X true"), {{0, 0}}), -kInf);  // N = 1
+  EXPECT_EQ(Rho(XY("!X true", "option rho_max = 2"), {{0, 0}}), 2);
+
+  Compiled c = Compile(XY("X x > 0"));
+  ASSERT_TRUE(c.ok) << c.Render();
+  std::vector<double> flat = {1, 0, 4, 0, 9, 0};
+  Interpreter interp(c.model, flat.data(), 3);
+  NodeId f = c.model.outputs[0].root;
+  EXPECT_EQ(interp.Robustness(f, 0, 1), 4);
+  EXPECT_EQ(interp.Robustness(f, 1, 2), 9);
+  EXPECT_EQ(interp.Robustness(f, 1, 1), -kInf);  // the window ends at its start
+}
+
+TEST(InterpreterTest, PaperExample) {
+  // F (s < 10) over [11, 5] is max(10 - 11, 10 - 5) = 5; G is the min, -1.
+  EXPECT_EQ(Rho("state s\nformula f = F (s < 10)", {{11}, {5}}), 5);
+  EXPECT_EQ(Rho("state s\nformula f = eventually s < 10", {{11}, {5}}), 5);
+  EXPECT_EQ(Rho("state s\nformula f = G (s < 10)", {{11}, {5}}), -1);
+  EXPECT_EQ(Rho("state s\nformula f = always s < 10", {{11}, {5}}), -1);
+}
+
+TEST(InterpreterTest, BoundedEventuallyAndAlways) {
+  // p = x > 0 has the values 0, 1, 2, 3, 4 at t = 0..4.
+  std::vector<std::vector<double>> s = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  EXPECT_EQ(Rho(XY("F[1,2] x > 0"), s), 2);
+  EXPECT_EQ(Rho(XY("G[1,2] x > 0"), s), 1);
+  EXPECT_EQ(Rho(XY("F[0,0] x > 0"), s), 0);
+  EXPECT_EQ(Rho(XY("G[2,2] x > 0"), s), 2);
+  EXPECT_EQ(Rho(XY("F[3,10] x > 0"), s), 4);  // [3, min(10, 4)]
+  EXPECT_EQ(Rho(XY("G[3,10] x > 0"), s), 3);
+  EXPECT_EQ(Rho(XY("F[5,7] x > 0"), s), -kInf);  // empty: -rho_max
+  EXPECT_EQ(Rho(XY("G[5,7] x > 0"), s), kInf);   // empty: +rho_max
+  EXPECT_EQ(Rho(XY("F[5,7] x > 0", "option rho_max = 10"), s), -10);
+  EXPECT_EQ(Rho(XY("G[5,7] x > 0", "option rho_max = 10"), s), 10);
+  EXPECT_EQ(Rho(XY("F[0,4] x > 0"), s), Rho(XY("F x > 0"), s));
+
+  Compiled c = Compile(XY("F[1,2] x > 0") + "formula g = G[1,2] x > 0\n");
+  ASSERT_TRUE(c.ok) << c.Render();
+  std::vector<double> flat = {0, 0, 1, 0, 2, 0, 3, 0, 4, 0};
+  Interpreter interp(c.model, flat.data(), 5);
+  NodeId f = c.model.FindFormula("f")->root, g = c.model.FindFormula("g")->root;
+  EXPECT_EQ(interp.Robustness(f, 2, 3), 3);      // t in [3, min(4, 3)]
+  EXPECT_EQ(interp.Robustness(f, 2, 4), 4);      // t in [3, 4]
+  EXPECT_EQ(interp.Robustness(f, 3, 3), -kInf);  // t in [4, 3]: empty
+  EXPECT_EQ(interp.Robustness(g, 3, 3), kInf);
+  EXPECT_EQ(interp.Robustness(g, 1, 4), 2);  // t in [2, 3]
+}
+
+TEST(InterpreterTest, Until) {
+  // p = x > 0: 1, 2, -1, 3; q = y > 0: -1, -2, 5, 7.
+  std::vector<std::vector<double>> s = {{1, -1}, {2, -2}, {-1, 5}, {3, 7}};
+  // t' = 0: min(-1, +inf) = -1; t' = 1: min(-2, 1) = -2; t' = 2: min(5, min(1, 2)) = 1;
+  // t' = 3: min(7, min(1, 2, -1)) = -1. The max is 1.
+  EXPECT_EQ(Rho(XY("x > 0 U y > 0"), s), 1);
+  EXPECT_EQ(Rho(XY("x > 0 until y > 0"), s), 1);
+  EXPECT_EQ(Rho(XY("x > 0 U[1,2] y > 0"), s), 1);      // max(-2, 1)
+  EXPECT_EQ(Rho(XY("x > 0 U[0,1] y > 0"), s), -1);     // max(-1, -2)
+  EXPECT_EQ(Rho(XY("x > 0 U[3,5] y > 0"), s), -1);     // t' = 3 only
+  EXPECT_EQ(Rho(XY("x > 0 U[0,0] y > 0"), s), -1);     // q at 0
+  EXPECT_EQ(Rho(XY("x > 0 U[4,6] y > 0"), s), -kInf);  // empty
+  EXPECT_EQ(Rho(XY("x > 0 U[4,6] y > 0", "option rho_max = 3"), s), -3);
+  // q holding at once makes p irrelevant: true U q = F q.
+  EXPECT_EQ(Rho(XY("true U y > 0"), s), 7);
+  EXPECT_EQ(Rho(XY("false U y > 0"), s), -1);  // only t' = 0 avoids the empty min
+
+  Compiled c = Compile(XY("x > 0 U y > 0"));
+  ASSERT_TRUE(c.ok) << c.Render();
+  std::vector<double> flat = {1, -1, 2, -2, -1, 5, 3, 7};
+  Interpreter interp(c.model, flat.data(), 4);
+  NodeId f = c.model.outputs[0].root;
+  // From a = 2: t' = 2: min(5, +inf) = 5; t' = 3: min(7, -1) = -1.
+  EXPECT_EQ(interp.Robustness(f, 2, 3), 5);
+  // Window [0, 1]: max(-1, min(-2, 1)) = -1.
+  EXPECT_EQ(interp.Robustness(f, 0, 1), -1);
+}
+
+TEST(InterpreterTest, Then) {
+  // p T q: q at t' after p held at some t'' < t' (strictly before).
+  // p = 1, -1, -1; q = -1, -1, 3: t' = 2 gives min(3, max(1, -1)) = 1.
+  EXPECT_EQ(Rho(XY("x > 0 T y > 0"), {{1, -1}, {-1, -1}, {-1, 3}}), 1);
+  EXPECT_EQ(Rho(XY("x > 0 then y > 0"), {{1, -1}, {-1, -1}, {-1, 3}}), 1);
+  // p only at the same step as q does not count: t' = 2 gives min(3, max(-1, -1)) = -1,
+  // t' = 1 gives min(-1, -1), t' = 0 gives min(-1, -inf).
+  EXPECT_EQ(Rho(XY("x > 0 T y > 0"), {{-1, -1}, {-1, -1}, {1, 3}}), -1);
+  // N = 1: the max over t'' < t' = 0 is empty.
+  EXPECT_EQ(Rho(XY("x > 0 T y > 0"), {{5, 5}}), -kInf);
+  EXPECT_EQ(Rho(XY("x > 0 T y > 0", "option rho_max = 4"), {{5, 5}}), -4);
+  EXPECT_EQ(Rho(XY("true T true", "option rho_max = 4"), {{5, 5}, {5, 5}}), 4);
+}
+
+TEST(InterpreterTest, LeftOperandOfUntilReadsTruncatedWindows) {
+  // (F p) U q with p = x > 0: -1, -1, 5 and q = y > 0: -3, 2, -3.
+  // t' = 1: min(q = 2, rho(F p, 0, 1) = max(-1, -1) = -1) = -1; t' = 0: -3; t' = 2: -3.
+  // Reading F p on the suffix s_0..s_2 instead would give min(2, 5) = 2 at t' = 1.
+  std::vector<std::vector<double>> s = {{-1, -3}, {-1, 2}, {5, -3}};
+  EXPECT_EQ(Rho(XY("(F x > 0) U y > 0"), s), -1);
+  EXPECT_EQ(Rho(XY("F x > 0 U y > 0"), s), -1);  // the same by precedence
+  EXPECT_EQ(Rho(XY("F x > 0"), s), 5);           // on the whole trajectory
+
+  // (G p) U q with p: 1, 2, -4 and q: -5, 3, -5: t' = 1 gives min(3, min(1, 2)) = 1;
+  // on suffixes G p from 0 would be -4.
+  EXPECT_EQ(Rho(XY("(G x > 0) U y > 0"), {{1, -5}, {2, 3}, {-4, -5}}), 1);
+
+  // (X X p) U q with p: 0, 0, 7 and q: -1, 4, -1: at t' = 1 the left operand is read on the
+  // window [0, 1], where X X p runs past the end: -inf. So the result is max(-1, -inf, -1).
+  // On suffixes it would be min(4, 7) = 4.
+  EXPECT_EQ(Rho(XY("(X X x > 0) U y > 0"), {{0, -1}, {0, 4}, {7, -1}}), -1);
+}
+
+TEST(InterpreterTest, LeftOperandOfThenReadsTruncatedWindows) {
+  // (F p) T q with p: -2, -2, 6 and q: -1, -1, 3. At t' = 2 the left operand is read on the
+  // windows [0, 2] and [1, 2], where F p = 6: min(3, 6) = 3.
+  EXPECT_EQ(Rho(XY("(F x > 0) T y > 0"), {{-2, -1}, {-2, -1}, {6, 3}}), 3);
+  // With q at t' = 1 only: the left operand on [0, 1] is max(-2, -2) = -2, so the result is
+  // max(min(-1, -inf), min(4, -2), min(-5, 6)) = -2; on suffixes it would be min(4, 6) = 4.
+  EXPECT_EQ(Rho(XY("(F x > 0) T y > 0"), {{-2, -1}, {-2, 4}, {6, -5}}), -2);
+}
+
+TEST(InterpreterTest, NestedTemporalOperators) {
+  // x: 3, -1, 2, 5. G F (x > 0): F on suffixes is 5, 5, 5, 5, so 5.
+  std::vector<std::vector<double>> s = {{3, 0}, {-1, 0}, {2, 0}, {5, 0}};
+  EXPECT_EQ(Rho(XY("G F x > 0"), s), 5);
+  // F G (x > 0): G on suffixes is -1, -1, 2, 5, so 5.
+  EXPECT_EQ(Rho(XY("F G x > 0"), s), 5);
+  // G[0,1] F[1,1] (x > 0) = min over t = 0, 1 of x_{t+1} = min(-1, 2) = -1.
+  EXPECT_EQ(Rho(XY("G[0,1] F[1,1] x > 0"), s), -1);
+  // G X (x > 0): X at the last step is -inf.
+  EXPECT_EQ(Rho(XY("G X x > 0"), s), -kInf);
+  EXPECT_EQ(Rho(XY("F X x > 0"), s), 5);
+}
+
+TEST(InterpreterTest, EvalScalars) {
+  Compiled c = Compile("state x, y\nformula f = x * y + 1 > 0");
+  ASSERT_TRUE(c.ok) << c.Render();
+  double row[] = {3, -2};
+  std::vector<double> v = EvalScalars(c.model, row);
+  ASSERT_EQ(v.size(), c.model.arith.nodes().size());
+  // The atom's margin node holds (x * y + 1) - 0 = -5.
+  EXPECT_EQ(v[c.model.atoms[0].margin], -5);
+}
+
+// ---- second oracle --------------------------------------------------------------------------
+
+// One side of a comparison: a state variable (0 = x, 1 = y) or a constant.
+struct Side {
+  int var = -1;
+  double value = 0;
+};
+
+enum class Op { kTrue, kFalse, kAtom, kNot, kAnd, kOr, kImplies, kNext, kF, kG, kU, kT };
+
+// The oracle's own formula tree. An atom is a chain `s[0] c[0] s[1] ... c[k-1] s[k]`, k = 1
+// or 2, each comparison one of "<", "<=", ">", ">=", with an optional explicit scale.
+struct Node {
+  Op op = Op::kTrue;
+  std::vector<Side> sides;
+  std::vector<std::string> cmps;
+  double scale = 0;  // explicit scale, 0 for none
+  bool bounded = false;
+  int lo = 0, hi = 0;
+  std::unique_ptr<Node> a, b;
+  std::string alias;  // non-empty: printed as this name, defined by a `pred` or `formula`
+};
+
+// How atoms are scaled in one case.
+enum class Mode { kUnbounded, kNormalized, kNormalizeOff };
+
+// The naive evaluator: the semantics written out once more, on the tree above.
+class Oracle {
+ public:
+  Oracle(const std::vector<std::vector<double>>& rows, double rho_max, Mode mode)
+      : rows_(rows), rho_max_(rho_max), mode_(mode) {}
+
+  double Margin(const Node& n, std::size_t i, int t) const {
+    auto value = [&](const Side& s) {
+      return s.var < 0 ? s.value
+                       : rows_[static_cast<std::size_t>(t)][static_cast<std::size_t>(s.var)];
+    };
+    const Side& l = n.sides[i];
+    const Side& r = n.sides[i + 1];
+    bool less = n.cmps[i][0] == '<';
+    double margin = less ? value(r) - value(l) : value(l) - value(r);
+    double w = 1;
+    if (n.scale > 0) {
+      w = n.scale;
+    } else if (mode_ == Mode::kNormalized) {
+      // Both fields are in [-2, 2]: c - x ranges over an interval of width 4, y - x over 8.
+      w = (l.var >= 0 && r.var >= 0) ? 8 : 4;
+    }
+    return margin / w;
+  }
+
+  double Rho(const Node& n, int a, int e) {
+    auto key = std::make_tuple(&n, a, e);
+    auto it = rho_memo_.find(key);
+    if (it != rho_memo_.end()) return it->second;
+    double v = ComputeRho(n, a, e);
+    rho_memo_[key] = v;
+    return v;
+  }
+
+  bool Sat(const Node& n, int a, int e) {
+    auto key = std::make_tuple(&n, a, e);
+    auto it = sat_memo_.find(key);
+    if (it != sat_memo_.end()) return it->second;
+    bool v = ComputeSat(n, a, e);
+    sat_memo_[key] = v;
+    return v;
+  }
+
+ private:
+  // The times t' an operator ranges over in the window [a, e].
+  std::vector<int> Times(const Node& n, int a, int e) const {
+    std::vector<int> times;
+    int from = n.bounded ? a + n.lo : a;
+    int to = n.bounded ? std::min(a + n.hi, e) : e;
+    for (int t = from; t <= to; ++t) times.push_back(t);
+    return times;
+  }
+
+  // The min and max of a set of values; only the empty set gives +rho_max and -rho_max.
+  double MinOf(const std::vector<double>& v) const {
+    return v.empty() ? rho_max_ : *std::min_element(v.begin(), v.end());
+  }
+  double MaxOf(const std::vector<double>& v) const {
+    return v.empty() ? -rho_max_ : *std::max_element(v.begin(), v.end());
+  }
+
+  double ComputeRho(const Node& n, int a, int e) {
+    std::vector<double> vals;
+    switch (n.op) {
+      case Op::kTrue:
+        return rho_max_;
+      case Op::kFalse:
+        return -rho_max_;
+      case Op::kAtom:
+        for (std::size_t i = 0; i + 1 < n.sides.size(); ++i) vals.push_back(Margin(n, i, a));
+        return MinOf(vals);
+      case Op::kNot:
+        return -Rho(*n.a, a, e);
+      case Op::kAnd:
+        return MinOf({Rho(*n.a, a, e), Rho(*n.b, a, e)});
+      case Op::kOr:
+        return MaxOf({Rho(*n.a, a, e), Rho(*n.b, a, e)});
+      case Op::kImplies:
+        return MaxOf({-Rho(*n.a, a, e), Rho(*n.b, a, e)});
+      case Op::kNext:
+        return a < e ? Rho(*n.a, a + 1, e) : -rho_max_;
+      case Op::kF:
+        for (int t : Times(n, a, e)) vals.push_back(Rho(*n.a, t, e));
+        return MaxOf(vals);
+      case Op::kG:
+        for (int t : Times(n, a, e)) vals.push_back(Rho(*n.a, t, e));
+        return MinOf(vals);
+      case Op::kU:
+      case Op::kT: {
+        std::vector<int> times = n.op == Op::kU ? Times(n, a, e) : Times(Node{}, a, e);
+        for (int t1 : times) {
+          std::vector<double> before;
+          for (int t2 = a; t2 < t1; ++t2) before.push_back(Rho(*n.a, t2, t1));
+          double left = n.op == Op::kU ? MinOf(before) : MaxOf(before);
+          vals.push_back(MinOf({Rho(*n.b, t1, e), left}));
+        }
+        return MaxOf(vals);
+      }
+    }
+    return std::nan("");
+  }
+
+  bool ComputeSat(const Node& n, int a, int e) {
+    switch (n.op) {
+      case Op::kTrue:
+        return true;
+      case Op::kFalse:
+        return false;
+      case Op::kAtom:
+        for (std::size_t i = 0; i + 1 < n.sides.size(); ++i) {
+          if (!(Margin(n, i, a) > 0)) return false;
+        }
+        return true;
+      case Op::kNot:
+        return !Sat(*n.a, a, e);
+      case Op::kAnd:
+        return Sat(*n.a, a, e) && Sat(*n.b, a, e);
+      case Op::kOr:
+        return Sat(*n.a, a, e) || Sat(*n.b, a, e);
+      case Op::kImplies:
+        return !Sat(*n.a, a, e) || Sat(*n.b, a, e);
+      case Op::kNext:
+        return a < e && Sat(*n.a, a + 1, e);
+      case Op::kF:
+        for (int t : Times(n, a, e)) {
+          if (Sat(*n.a, t, e)) return true;
+        }
+        return false;
+      case Op::kG:
+        for (int t : Times(n, a, e)) {
+          if (!Sat(*n.a, t, e)) return false;
+        }
+        return true;
+      case Op::kU:
+      case Op::kT: {
+        std::vector<int> times = n.op == Op::kU ? Times(n, a, e) : Times(Node{}, a, e);
+        for (int t1 : times) {
+          if (!Sat(*n.b, t1, e)) continue;
+          bool all = true, any = false;
+          for (int t2 = a; t2 < t1; ++t2) {
+            bool s = Sat(*n.a, t2, t1);
+            all = all && s;
+            any = any || s;
+          }
+          if (n.op == Op::kU ? all : any) return true;
+        }
+        return false;
+      }
+    }
+    return false;
+  }
+
+  const std::vector<std::vector<double>>& rows_;
+  double rho_max_;
+  Mode mode_;
+  std::map<std::tuple<const Node*, int, int>, double> rho_memo_;
+  std::map<std::tuple<const Node*, int, int>, bool> sat_memo_;
+};
+
+// Random formulas and their spec text. Every construct generated is counted in `coverage`.
+class Generator {
+ public:
+  Generator(std::uint32_t seed, std::map<std::string, int>& coverage)
+      : rng_(seed), coverage_(coverage) {}
+
+  bool Coin(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+  int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+
+  double GridValue() { return 0.5 * Int(-2, 2); }  // -1, -0.5, 0, 0.5, 1: many ties
+
+  Side RandomSide(bool var) {
+    Side s;
+    if (var) {
+      s.var = Int(0, 1);
+    } else {
+      s.value = GridValue();
+    }
+    return s;
+  }
+
+  std::unique_ptr<Node> Atom() {
+    auto n = std::make_unique<Node>();
+    n->op = Op::kAtom;
+    static const char* kCmps[] = {"<", "<=", ">", ">="};
+    if (Coin(0.2)) {
+      // A chain `c < v < c` or `c < x < y`.
+      n->sides = {RandomSide(false), RandomSide(true), RandomSide(Coin(0.3))};
+      if (n->sides[2].var >= 0) n->sides[2].var = 1 - n->sides[1].var;
+      n->cmps = {kCmps[Int(0, 3)], kCmps[Int(0, 3)]};
+      coverage_["chain"]++;
+    } else {
+      int shape = Int(0, 2);  // var-const, const-var, var-var (two different fields)
+      n->sides = {RandomSide(shape != 1), RandomSide(shape != 0)};
+      if (shape == 2) n->sides[1].var = 1 - n->sides[0].var;
+      n->cmps = {kCmps[Int(0, 3)]};
+    }
+    for (const std::string& c : n->cmps) coverage_["atom " + c]++;
+    if (Coin(0.15)) {
+      n->scale = 2;
+      coverage_["scale"]++;
+    }
+    if (Coin(0.2)) {
+      n->alias = "p" + std::to_string(names_++);
+      coverage_["pred"]++;
+    }
+    return n;
+  }
+
+  std::unique_ptr<Node> Leaf() {
+    int k = Int(0, 9);
+    if (k == 0) {
+      auto n = std::make_unique<Node>();
+      n->op = Op::kTrue;
+      coverage_["true"]++;
+      return n;
+    }
+    if (k == 1) {
+      auto n = std::make_unique<Node>();
+      n->op = Op::kFalse;
+      coverage_["false"]++;
+      return n;
+    }
+    return Atom();
+  }
+
+  void MaybeBound(Node& n) {
+    if (!Coin(0.5)) return;
+    n.bounded = true;
+    n.lo = Int(0, 3);
+    n.hi = n.lo + Int(0, 3);
+  }
+
+  // A formula of depth at most `depth`; `temporal` forces a temporal operator at the top.
+  std::unique_ptr<Node> Formula(int depth, bool temporal = false) {
+    if (depth <= 0 && !temporal) return Leaf();
+    if (!temporal && Coin(0.15)) return Leaf();
+    static const Op kAll[] = {Op::kNot, Op::kAnd, Op::kOr, Op::kImplies, Op::kNext,
+                              Op::kF,   Op::kG,   Op::kU,  Op::kT};
+    static const Op kTemporal[] = {Op::kNext, Op::kF, Op::kG, Op::kU, Op::kT};
+    auto n = std::make_unique<Node>();
+    n->op = temporal ? kTemporal[Int(0, 4)] : kAll[Int(0, 8)];
+    int sub = std::max(depth - 1, 0);
+    switch (n->op) {
+      case Op::kNot:
+      case Op::kNext:
+        n->a = Formula(sub);
+        break;
+      case Op::kF:
+      case Op::kG:
+        MaybeBound(*n);
+        n->a = Formula(sub);
+        break;
+      case Op::kAnd:
+      case Op::kOr:
+      case Op::kImplies:
+        n->a = Formula(sub);
+        n->b = Formula(sub);
+        break;
+      case Op::kU:
+      case Op::kT: {
+        if (n->op == Op::kU) MaybeBound(*n);
+        // Often a temporal operator in the left operand, which reads truncated windows.
+        bool temporal_left = Coin(0.5);
+        n->a = Formula(sub, temporal_left);
+        n->b = Formula(sub);
+        if (temporal_left)
+          coverage_[n->op == Op::kU ? "U with temporal left" : "T with temporal left"]++;
+        break;
+      }
+      default:
+        break;
+    }
+    coverage_[OpName(*n)]++;
+    if (Coin(0.08)) {
+      n->alias = "g" + std::to_string(names_++);
+      coverage_["named formula"]++;
+    }
+    return n;
+  }
+
+  static std::string OpName(const Node& n) {
+    switch (n.op) {
+      case Op::kNot:
+        return "!";
+      case Op::kAnd:
+        return "&&";
+      case Op::kOr:
+        return "||";
+      case Op::kImplies:
+        return "->";
+      case Op::kNext:
+        return "X";
+      case Op::kF:
+        return n.bounded ? "F[]" : "F";
+      case Op::kG:
+        return n.bounded ? "G[]" : "G";
+      case Op::kU:
+        return n.bounded ? "U[]" : "U";
+      case Op::kT:
+        return "T";
+      default:
+        return "leaf";
+    }
+  }
+
+  // Binding strength per the language definition: 1 `->`, 2 `||`, 3 `&&`, 4 `U` `T`,
+  // 5 prefix operators, 6 comparisons and primaries.
+  static int Prec(const Node& n) {
+    if (!n.alias.empty()) return 6;
+    switch (n.op) {
+      case Op::kImplies:
+        return 1;
+      case Op::kOr:
+        return 2;
+      case Op::kAnd:
+        return 3;
+      case Op::kU:
+      case Op::kT:
+        return 4;
+      case Op::kNot:
+      case Op::kNext:
+      case Op::kF:
+      case Op::kG:
+        return 5;
+      default:
+        return 6;
+    }
+  }
+
+  static std::string Number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+
+  std::string SideText(const Side& s) {
+    return s.var >= 0 ? (s.var == 0 ? "x" : "y") : Number(s.value);
+  }
+
+  std::string Bounds(const Node& n) {
+    return n.bounded ? "[" + std::to_string(n.lo) + "," + std::to_string(n.hi) + "]" : "";
+  }
+
+  // Prints `n` with the fewest parentheses the precedence rules allow (plus a few redundant
+  // ones), so that the parser's precedence is exercised too.
+  std::string Print(const Node& n, int min_prec) {
+    std::string text;
+    if (!n.alias.empty()) {
+      definitions_ += (n.op == Op::kAtom ? "pred " : "formula ") + n.alias + " = " + Body(n) + "\n";
+      text = n.alias;
+    } else {
+      text = Body(n);
+    }
+    if (Prec(n) < min_prec || Coin(0.05)) return "(" + text + ")";
+    return text;
+  }
+
+  std::string Body(const Node& n) {
+    bool words = Coin(0.3);
+    if (words) coverage_["word form"]++;
+    switch (n.op) {
+      case Op::kTrue:
+        return "true";
+      case Op::kFalse:
+        return "false";
+      case Op::kAtom: {
+        std::string text = SideText(n.sides[0]);
+        for (std::size_t i = 0; i < n.cmps.size(); ++i) {
+          text += " " + n.cmps[i] + " " + SideText(n.sides[i + 1]);
+        }
+        if (n.scale > 0) text += " scale " + Number(n.scale);
+        return text;
+      }
+      case Op::kNot:
+        return (words ? "not " : "!") + Print(*n.a, 5);
+      case Op::kNext:
+        return (words ? "next " : "X ") + Print(*n.a, 5);
+      case Op::kF:
+        return (words ? "eventually" : "F") + Bounds(n) + " " + Print(*n.a, 5);
+      case Op::kG:
+        return (words ? "always" : "G") + Bounds(n) + " " + Print(*n.a, 5);
+      case Op::kAnd:
+        return Print(*n.a, 3) + (words ? " and " : " && ") + Print(*n.b, 4);
+      case Op::kOr:
+        return Print(*n.a, 2) + (words ? " or " : " || ") + Print(*n.b, 3);
+      case Op::kImplies:
+        return Print(*n.a, 2) + (words ? " implies " : " -> ") + Print(*n.b, 1);
+      case Op::kU:
+        return Print(*n.a, 5) + (words ? " until" : " U") + Bounds(n) + " " + Print(*n.b, 4);
+      case Op::kT:
+        return Print(*n.a, 5) + (words ? " then " : " T ") + Print(*n.b, 4);
+    }
+    return "";
+  }
+
+  // The whole spec for formula `root`, named `phi`.
+  std::string Spec(const Node& root, Mode mode, double rho_max) {
+    definitions_.clear();
+    std::string phi = Print(root, 0);
+    std::string spec =
+        mode == Mode::kUnbounded ? "state x, y\n" : "state x in [-2, 2], y in [-2, 2]\n";
+    spec += definitions_;
+    spec += "formula phi = " + phi + "\n";
+    if (mode == Mode::kNormalizeOff) spec += "option normalize = off\n";
+    if (!std::isinf(rho_max)) spec += "option rho_max = " + Number(rho_max) + "\n";
+    return spec;
+  }
+
+ private:
+  std::mt19937 rng_;
+  std::map<std::string, int>& coverage_;
+  int names_ = 0;
+  std::string definitions_;
+};
+
+std::string TrajectoryText(const std::vector<std::vector<double>>& rows) {
+  std::string out;
+  for (const auto& r : rows)
+    out += "(" + Generator::Number(r[0]) + ", " + Generator::Number(r[1]) + ") ";
+  return out;
+}
+
+TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
+  std::map<std::string, int> coverage;
+  int failures = 0;
+  constexpr int kCases = 600;
+  for (int seed = 0; seed < kCases && failures < 5; ++seed) {
+    Generator gen(static_cast<std::uint32_t>(seed) * 7919u + 1u, coverage);
+    Mode mode = static_cast<Mode>(seed % 3);
+    // Finite values of rho_max below some atoms' values check that it only stands for
+    // `true` and empty windows and does not clip anything.
+    double rho_max = std::array<double, 3>{kInf, 3, 0.25}[static_cast<std::size_t>(seed / 3 % 3)];
+    std::unique_ptr<Node> root = gen.Formula(gen.Int(1, 4));
+    std::string spec = gen.Spec(*root, mode, rho_max);
+
+    int n = 1 + seed % 8;
+    coverage["N=" + std::to_string(n)]++;
+    std::vector<std::vector<double>> rows(static_cast<std::size_t>(n));
+    for (auto& r : rows) r = {gen.GridValue(), gen.GridValue()};
+
+    Compiled c = Compile(spec);
+    if (!c.ok || c.model.FindFormula("phi") == nullptr) {
+      ADD_FAILURE() << "spec does not compile:\n" << spec << c.Render();
+      ++failures;
+      continue;
+    }
+    std::vector<double> flat;
+    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    Interpreter interp(c.model, flat.data(), rows.size());
+    NodeId phi = c.model.FindFormula("phi")->root;
+    Oracle oracle(rows, rho_max, mode);
+
+    bool ok = true;
+    for (int a = 0; a < n && ok; ++a) {
+      for (int e = a; e < n && ok; ++e) {
+        double got =
+            interp.Robustness(phi, static_cast<std::size_t>(a), static_cast<std::size_t>(e));
+        double want = oracle.Rho(*root, a, e);
+        bool sat = oracle.Sat(*root, a, e);
+        if (got != want || (got > 0 && !sat) || (got < 0 && sat)) {
+          ADD_FAILURE() << "seed " << seed << ", window [" << a << ", " << e << "]: interpreter "
+                        << got << ", oracle " << want << ", Boolean " << sat << "\nspec:\n"
+                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
+          ok = false;
+          ++failures;
+        }
+      }
+    }
+  }
+  // The generator reached every construct (a check of the test itself).
+  for (const char* what : {"true",
+                           "false",
+                           "atom <",
+                           "atom <=",
+                           "atom >",
+                           "atom >=",
+                           "chain",
+                           "scale",
+                           "pred",
+                           "!",
+                           "&&",
+                           "||",
+                           "->",
+                           "X",
+                           "F",
+                           "F[]",
+                           "G",
+                           "G[]",
+                           "U",
+                           "U[]",
+                           "T",
+                           "U with temporal left",
+                           "T with temporal left",
+                           "named formula",
+                           "word form",
+                           "N=1",
+                           "N=2",
+                           "N=3",
+                           "N=4",
+                           "N=5",
+                           "N=6",
+                           "N=7",
+                           "N=8"}) {
+    EXPECT_GT(coverage[what], 0) << what;
+  }
+}
+
+}  // namespace
+}  // namespace tltl

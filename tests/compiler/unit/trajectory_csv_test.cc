@@ -1,0 +1,165 @@
+// Unit tests of the trajectory CSV reader (trajectory_csv.h): rows and the optional header in
+// declaration order, tolerated padding and blank lines, and errors that name the file, the
+// line and the column (wrong column count, bad header, non-numeric, NaN or infinite, empty).
+#include "trajectory_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "test_util.h"
+
+namespace tltl {
+namespace {
+
+using ::tltl::testing::Compile;
+using ::tltl::testing::Compiled;
+
+// A model with the layout q[0], q[1], grip.
+const Model& Layout() {
+  static const Compiled c = Compile("state q[2], grip\nformula f = grip > 0");
+  EXPECT_TRUE(c.ok) << c.Render();
+  return c.model;
+}
+
+struct Result {
+  bool ok;
+  Trajectory trajectory;
+  std::string error;
+};
+
+Result Parse(const std::string& text, const Model& model = Layout()) {
+  Result r;
+  r.ok = ParseTrajectoryCsv("data.csv", text, model, r.trajectory, r.error);
+  return r;
+}
+
+// Success when parsing `text` fails with an error that starts with `prefix` (the location)
+// and contains `phrase`.
+::testing::AssertionResult FailsWith(const std::string& text, const std::string& prefix,
+                                     const std::string& phrase) {
+  Result r = Parse(text);
+  if (r.ok) return ::testing::AssertionFailure() << "parsed " << r.trajectory.rows << " rows";
+  if (r.error.rfind(prefix, 0) != 0 || r.error.find(phrase) == std::string::npos) {
+    return ::testing::AssertionFailure()
+           << "error `" << r.error << "` lacks `" << prefix << "` ... `" << phrase << "`";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(TrajectoryCsvTest, RowsWithoutHeader) {
+  Result r = Parse("1,2,3\n4,5,6\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.rows, 2u);
+  EXPECT_EQ(r.trajectory.states, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+}
+
+TEST(TrajectoryCsvTest, HeaderNamesTheComponents) {
+  Result r = Parse("q[0],q[1],grip\n1,2,3\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.rows, 1u);
+  EXPECT_EQ(r.trajectory.states, (std::vector<double>{1, 2, 3}));
+  Result padded = Parse(" q[0] , q[1],\tgrip \n1,2,3");
+  EXPECT_TRUE(padded.ok) << padded.error;
+}
+
+TEST(TrajectoryCsvTest, PaddingBlankLinesAndNumberForms) {
+  Result r = Parse("\n 1 ,\t2.5e1 , -3\r\n\r\n  \n+4,.5,-0\n1E-3,0,7.");
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.trajectory.rows, 3u);
+  EXPECT_EQ(r.trajectory.states, (std::vector<double>{1, 25, -3, 4, 0.5, 0, 0.001, 0, 7}));
+}
+
+TEST(TrajectoryCsvTest, OutputIsReset) {
+  Trajectory t;
+  t.rows = 5;
+  t.states = {9, 9, 9};
+  std::string error;
+  ASSERT_TRUE(ParseTrajectoryCsv("data.csv", "1,2,3\n", Layout(), t, error)) << error;
+  EXPECT_EQ(t.rows, 1u);
+  EXPECT_EQ(t.states, (std::vector<double>{1, 2, 3}));
+}
+
+TEST(TrajectoryCsvTest, DrivesTheInterpreter) {
+  Result r = Parse("q[0],q[1],grip\n0,0,-1\n0,0,4\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  const Model& m = Layout();
+  Interpreter interp(m, r.trajectory.states.data(), r.trajectory.rows);
+  EXPECT_EQ(interp.Robustness(m.outputs[0].root), -1);  // grip > 0 at s_0
+}
+
+TEST(TrajectoryCsvTest, WrongColumnCount) {
+  EXPECT_TRUE(FailsWith("1,2,3\n4,5\n", "data.csv:2: error: ", "the row has 2 columns"));
+  EXPECT_TRUE(FailsWith("1,2,3,4\n", "data.csv:1: error: ", "4 columns"));
+  EXPECT_TRUE(FailsWith("1,2,3\n1,2,3,\n", "data.csv:2: error: ", "4 columns"));
+  EXPECT_TRUE(FailsWith("1\n", "data.csv:1: error: ", "1 column, but the state has 3"));
+  EXPECT_TRUE(FailsWith("q[0],q[1]\n1,2\n", "data.csv:1: error: ", "the header has 2 columns"));
+}
+
+TEST(TrajectoryCsvTest, LineNumbersCountBlankLines) {
+  EXPECT_TRUE(FailsWith("\n\n1,2,3\n\n1,x,3\n", "data.csv:5: error: ", "column 2 (q[1])"));
+}
+
+TEST(TrajectoryCsvTest, BadHeader) {
+  EXPECT_TRUE(FailsWith("q[0],q1,grip\n1,2,3\n", "data.csv:1: error: ",
+                        "header column 2 (q[1]) is \"q1\", expected \"q[1]\""));
+  EXPECT_TRUE(FailsWith("grip,q[0],q[1]\n1,2,3\n",
+                        "data.csv:1: error: ", "header column 1 (q[0]) is \"grip\""));
+}
+
+TEST(TrajectoryCsvTest, NonNumericCells) {
+  EXPECT_TRUE(FailsWith("1,2,3\n4,abc,6\n",
+                        "data.csv:2: error: ", "column 2 (q[1]) is not a number: \"abc\""));
+  EXPECT_TRUE(FailsWith("1,2,3x\n", "data.csv:1: error: ", "column 3 (grip) is not a number"));
+  EXPECT_TRUE(FailsWith("1,0x10,3\n", "data.csv:1: error: ", "column 2 (q[1]) is not a number"));
+  EXPECT_TRUE(FailsWith("1,2 3,3\n", "data.csv:1: error: ", "column 2 (q[1]) is not a number"));
+  EXPECT_TRUE(FailsWith("1,1e999,3\n", "data.csv:1: error: ", "column 2 (q[1])"));
+  // Only the first row may be a header; a later one is a row with a bad first cell.
+  EXPECT_TRUE(FailsWith("1,2,3\nq[0],q[1],grip\n",
+                        "data.csv:2: error: ", "column 1 (q[0]) is not a number"));
+  EXPECT_TRUE(FailsWith("q[0],q[1],grip\nq[0],q[1],grip\n",
+                        "data.csv:2: error: ", "column 1 (q[0]) is not a number"));
+}
+
+TEST(TrajectoryCsvTest, EmptyCell) {
+  EXPECT_TRUE(FailsWith("1,,3\n", "data.csv:1: error: ", "column 2 (q[1]) is empty"));
+  EXPECT_TRUE(FailsWith("1,2, \n", "data.csv:1: error: ", "column 3 (grip) is empty"));
+}
+
+TEST(TrajectoryCsvTest, NaNAndInfinityAreRejected) {
+  for (const char* cell : {"nan", "NaN", "inf", "-inf", "Infinity", "+inf"}) {
+    std::string text = std::string("1,") + cell + ",3\n";
+    EXPECT_TRUE(FailsWith(text, "data.csv:1: error: ", "column 2 (q[1])")) << cell;
+    EXPECT_TRUE(FailsWith(text, "data.csv:1: error: ", "finite")) << cell;
+  }
+  // Also in the first column of the first row, where a header could be.
+  EXPECT_TRUE(FailsWith("nan,2,3\n", "data.csv:1: error: ", "column 1 (q[0])"));
+  EXPECT_TRUE(FailsWith("0,0,0\n1,2,-inf\n", "data.csv:2: error: ", "column 3 (grip)"));
+}
+
+TEST(TrajectoryCsvTest, EmptyFile) {
+  EXPECT_TRUE(FailsWith("", "data.csv: error: ", "empty"));
+  EXPECT_TRUE(FailsWith("\n \n\t\r\n", "data.csv: error: ", "empty"));
+  EXPECT_TRUE(FailsWith("q[0],q[1],grip\n", "data.csv: error: ", "no data rows"));
+}
+
+// Regression (fixed): a cell "+-1" is accepted as -1. ParseNumber strips a leading '+' and hands the rest to
+// std::from_chars, which accepts a leading '-', so "+-1" (not a number) parses.
+TEST(TrajectoryCsvTest, PlusMinusIsNotANumber) {
+  EXPECT_TRUE(FailsWith("1,+-1,3\n", "data.csv:1: error: ", "column 2 (q[1]) is not a number"));
+}
+
+// Regression (fixed): a header is recognized only when its first cell does not parse as a number, and "inf"
+// and "nan" do. With a scalar first field named `inf` (or `nan`, `infinity`, any case), the
+// correct header `inf,y` is read as a data row and rejected as non-finite.
+TEST(TrajectoryCsvTest, HeaderOfAFieldNamedInf) {
+  Compiled c = Compile("state inf, y\nformula f = inf > y");
+  ASSERT_TRUE(c.ok) << c.Render();
+  Result r = Parse("inf,y\n1,2\n", c.model);
+  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.rows, 1u);
+}
+
+}  // namespace
+}  // namespace tltl
