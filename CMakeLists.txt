@@ -34,6 +34,9 @@ if(TLTL_BUILD_RUNTIME)
   add_subdirectory(runtime)
 endif()
 
+include(cmake/TltlSpecs.cmake)
+include(cmake/Install.cmake)
+
 if(TLTL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

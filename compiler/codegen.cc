@@ -877,7 +877,10 @@ std::string CostLine(const KernelPlan& plan) {
 
 std::string Guard(const std::string& ns) {
   std::string g = "TLTL_GENERATED_";
-  for (char ch : ns) g += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  for (char ch : ns) {
+    unsigned char u = static_cast<unsigned char>(ch);
+    g += std::isalnum(u) ? static_cast<char>(std::toupper(u)) : '_';
+  }
   return g + "_HPP_";
 }
 

@@ -1,5 +1,27 @@
 # All tests: compiler unit tests, diagnostics and CLI goldens, fuzz replay, runtime tests.
 include(GoogleTest)
+
+# Golden tests compare a command's output byte for byte with files in the source tree.
+# Re-bless with `TLTL_BLESS=1 ctest --preset default -L golden` and review `git diff`.
+set(TLTL_GOLDEN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
+set(TLTL_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests)
+
+# tltl_golden_test(NAME RC <n|nonzero> [STDOUT <file>] [STDERR <file>] ARGS <args...>)
+# Runs `tltlc ARGS` from the source root (so paths in messages are relative).
+function(tltl_golden_test name)
+  cmake_parse_arguments(G "" "RC;STDOUT;STDERR" "ARGS" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCOMMAND=$<TARGET_FILE:tltlc>;${G_ARGS}"
+                   -DWORKDIR=${PROJECT_SOURCE_DIR}
+                   -DEXPECT_RC=${G_RC}
+                   -DSTDOUT_FILE=${G_STDOUT}
+                   -DSTDERR_FILE=${G_STDERR}
+                   -DACTUAL_DIR=${CMAKE_CURRENT_BINARY_DIR}/actual
+                   -P ${TLTL_GOLDEN_RUNNER})
+  set_tests_properties(${name} PROPERTIES LABELS golden)
+endfunction()
+
 add_subdirectory(compiler)
 add_subdirectory(codegen)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

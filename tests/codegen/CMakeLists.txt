@@ -47,3 +47,28 @@ if(TLTL_SANITIZE)
 endif()
 target_link_libraries(tltl_differential_tests PRIVATE tltl_frontend GTest::gtest_main)
 gtest_discover_tests(tltl_differential_tests DISCOVERY_TIMEOUT 60)
+
+# Golden headers: generated/<path>.hpp is what `tltlc emit <path>.tltl` prints for every spec
+# in examples/ and tests/golden/. Re-bless with TLTL_BLESS=1 ctest --preset default -L golden.
+file(GLOB_RECURSE golden_specs CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/examples/*.tltl ${PROJECT_SOURCE_DIR}/tests/golden/*.tltl)
+find_program(TLTL_GXX NAMES g++ g++-12)
+find_program(TLTL_CLANGXX NAMES clang++ clang++-14)
+foreach(spec IN LISTS golden_specs)
+  string(REGEX REPLACE "\\.tltl$" ".hpp" rel_header ${spec})
+  string(REGEX REPLACE "[/.]" "_" test_name ${spec})
+  set(golden ${PROJECT_SOURCE_DIR}/generated/${rel_header})
+  tltl_golden_test(codegen.golden.${test_name} RC 0 STDOUT ${golden} ARGS emit ${spec})
+  # Every golden header compiles cleanly under strict warnings with both compilers; GCC is
+  # made to emit every inline function so that warnings of the optimizer show up too.
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/strict/${test_name}.cc)
+  file(WRITE ${tu} "#include \"${golden}\"\nint main() { return 0; }\n")
+  set(strict -std=c++17 -Wall -Wextra -Werror -pedantic -Wshadow -O2 -c ${tu} -o /dev/null)
+  if(TLTL_GXX)
+    add_test(NAME codegen.strict_gcc.${test_name}
+             COMMAND ${TLTL_GXX} ${strict} -fkeep-inline-functions)
+  endif()
+  if(TLTL_CLANGXX)
+    add_test(NAME codegen.strict_clang.${test_name} COMMAND ${TLTL_CLANGXX} ${strict})
+  endif()
+endforeach()
