@@ -27,7 +27,7 @@ bool IsBoolean(FormulaOp op) {
 std::string DescribeClass(KernelClass kind) {
   switch (kind) {
     case KernelClass::kLinear:
-      return "linear: one backward sweep, O(N) time, constant state, no work memory";
+      return "linear: one backward sweep, O(N) time, state independent of N";
     case KernelClass::kQuadratic:
       return "quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, "
              "O(N) work memory";

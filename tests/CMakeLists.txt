@@ -24,6 +24,12 @@ endfunction()
 
 add_subdirectory(compiler)
 add_subdirectory(codegen)
+
+# The installed package works for a downstream project (find_package + tltl_add_specs).
+add_test(NAME downstream.install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/downstream -DCXX=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()

@@ -72,3 +72,11 @@ foreach(spec IN LISTS golden_specs)
     add_test(NAME codegen.strict_clang.${test_name} COMMAND ${TLTL_CLANGXX} ${strict})
   endif()
 endforeach()
+
+# The generated API through tltl_add_specs, as a user builds it.
+tltl_add_specs(tltl_test_specs
+  SPECS ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl
+        ${PROJECT_SOURCE_DIR}/tests/golden/truncated.tltl ${PROJECT_SOURCE_DIR}/tests/golden/long_window.tltl)
+add_executable(tltl_kernel_api_tests kernel_api_test.cc kernel_api_other.cc)
+target_link_libraries(tltl_kernel_api_tests PRIVATE tltl_test_specs GTest::gtest_main)
+gtest_discover_tests(tltl_kernel_api_tests DISCOVERY_TIMEOUT 60)

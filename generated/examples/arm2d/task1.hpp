@@ -22,7 +22,7 @@
 //   formula phi1 = F G at_goal && G clear
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   phi1: linear: one backward sweep, O(N) time, constant state, no work memory
+//   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math; 3 doubles of state
 #ifndef TLTL_GENERATED_TASK1_HPP_
 #define TLTL_GENERATED_TASK1_HPP_
@@ -82,7 +82,7 @@ inline constexpr Atom atoms[3] = {
 };
 
 // phi1 = F G at_goal && G clear
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(phi1, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double phi1(const double* states, std::size_t n) noexcept {

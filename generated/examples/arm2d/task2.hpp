@@ -29,7 +29,7 @@
 //                  && G clear
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   phi2: linear: one backward sweep, O(N) time, constant state, no work memory
+//   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 33 min/max, 30 add/sub, 17 mul/div, 0 other math; 18 doubles of state
 #ifndef TLTL_GENERATED_TASK2_HPP_
 #define TLTL_GENERATED_TASK2_HPP_
@@ -92,7 +92,7 @@ inline constexpr Atom atoms[6] = {
 };
 
 // phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double phi2(const double* states, std::size_t n) noexcept {

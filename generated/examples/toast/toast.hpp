@@ -32,7 +32,7 @@
 //   formula phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   phi: linear: one backward sweep, O(N) time, constant state, no work memory
+//   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 18 add/sub, 16 mul/div, 1 other math; 7 doubles of state
 #ifndef TLTL_GENERATED_TOAST_HPP_
 #define TLTL_GENERATED_TOAST_HPP_
@@ -107,7 +107,7 @@ inline constexpr Atom atoms[16] = {
 };
 
 // phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(phi, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double phi(const double* states, std::size_t n) noexcept {

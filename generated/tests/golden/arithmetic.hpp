@@ -19,9 +19,9 @@
 //   formula gentle = G (near -> slow) && F moving
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   task: linear: one backward sweep, O(N) time, constant state, no work memory
+//   task: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math; 2 doubles of state
-//   gentle: linear: one backward sweep, O(N) time, constant state, no work memory
+//   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math; 2 doubles of state
 #ifndef TLTL_GENERATED_ARITHMETIC_HPP_
 #define TLTL_GENERATED_ARITHMETIC_HPP_
@@ -86,7 +86,7 @@ inline constexpr Atom atoms[8] = {
 };
 
 // task = F (near && aligned) && G (inside && smooth)
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(task, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double task(const double* states, std::size_t n) noexcept {
@@ -223,7 +223,7 @@ struct task_spec {
 };
 
 // gentle = G (near -> slow) && F moving
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(gentle, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double gentle(const double* states, std::size_t n) noexcept {

@@ -13,15 +13,15 @@
 //   formula chain = X X X low
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   soon: linear: one backward sweep, O(N) time, constant state, no work memory
+//   soon: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 4 min/max, 1 add/sub, 1 mul/div, 0 other math; 6 doubles of state
-//   hold: linear: one backward sweep, O(N) time, constant state, no work memory
+//   hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 4 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
-//   until_bounded: linear: one backward sweep, O(N) time, constant state, no work memory
+//   until_bounded: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 15 min/max, 2 add/sub, 2 mul/div, 0 other math; 10 doubles of state
-//   nested: linear: one backward sweep, O(N) time, constant state, no work memory
+//   nested: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 7 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
-//   chain: linear: one backward sweep, O(N) time, constant state, no work memory
+//   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 #ifndef TLTL_GENERATED_BOUNDED_HPP_
 #define TLTL_GENERATED_BOUNDED_HPP_
@@ -79,7 +79,7 @@ inline constexpr Atom atoms[2] = {
 };
 
 // soon = F[2, 5] low
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(soon, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double soon(const double* states, std::size_t n) noexcept {
@@ -158,7 +158,7 @@ struct soon_spec {
 };
 
 // hold = G[0, 3] high
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double hold(const double* states, std::size_t n) noexcept {
@@ -235,7 +235,7 @@ struct hold_spec {
 };
 
 // until_bounded = low U[1, 4] high
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(until_bounded, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double until_bounded(const double* states, std::size_t n) noexcept {
@@ -338,7 +338,7 @@ struct until_bounded_spec {
 };
 
 // nested = G[1, 2] F[0, 3] (low || high)
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(nested, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double nested(const double* states, std::size_t n) noexcept {
@@ -437,7 +437,7 @@ struct nested_spec {
 };
 
 // chain = X X X low
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(chain, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double chain(const double* states, std::size_t n) noexcept {

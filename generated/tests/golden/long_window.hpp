@@ -8,9 +8,9 @@
 //   formula short_hold = G[0, 9] (x < 1)
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   long_hold: linear: one backward sweep, O(N) time, constant state, no work memory
+//   long_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 1000 min/max, 1 add/sub, 0 mul/div, 0 other math; 1000 doubles of state
-//   short_hold: linear: one backward sweep, O(N) time, constant state, no work memory
+//   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 10 min/max, 1 add/sub, 0 mul/div, 0 other math; 10 doubles of state
 #ifndef TLTL_GENERATED_LONG_WINDOW_HPP_
 #define TLTL_GENERATED_LONG_WINDOW_HPP_
@@ -66,7 +66,7 @@ inline constexpr Atom atoms[1] = {
 };
 
 // long_hold = G[0, 999] (x < 1)
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// Work memory (in doubles) that `long_hold(states, n, work)` needs for n steps.
 inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 1000; }
 
@@ -134,7 +134,7 @@ struct long_hold_spec {
 };
 
 // short_hold = G[0, 9] (x < 1)
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(short_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double short_hold(const double* states, std::size_t n) noexcept {

@@ -23,9 +23,9 @@
 //     0 sqrt, 13 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
 //   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory
 //     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
-//   shifted_left: linear: one backward sweep, O(N) time, constant state, no work memory
+//   shifted_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
-//   short_window_left: linear: one backward sweep, O(N) time, constant state, no work memory
+//   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
 #ifndef TLTL_GENERATED_TRUNCATED_HPP_
 #define TLTL_GENERATED_TRUNCATED_HPP_
@@ -437,7 +437,7 @@ struct then_temporal_spec {
 };
 
 // shifted_left = (X a) U b
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(shifted_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double shifted_left(const double* states, std::size_t n) noexcept {
@@ -522,7 +522,7 @@ struct shifted_left_spec {
 };
 
 // short_window_left = (F[0, 1] a) T b
-// Kernel class: linear: one backward sweep, O(N) time, constant state, no work memory.
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(short_window_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 TLTL_KERNEL_ATTR inline double short_window_left(const double* states, std::size_t n) noexcept {
