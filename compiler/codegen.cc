@@ -879,7 +879,8 @@ std::string Guard(const std::string& ns) {
   std::string g = "TLTL_GENERATED_";
   for (char ch : ns) {
     unsigned char u = static_cast<unsigned char>(ch);
-    g += std::isalnum(u) ? static_cast<char>(std::toupper(u)) : '_';
+    char c = std::isalnum(u) ? static_cast<char>(std::toupper(u)) : '_';
+    if (c != '_' || g.back() != '_') g += c;  // no `__`: such names are reserved
   }
   return g + "_HPP_";
 }

@@ -28,3 +28,13 @@ tltl_golden_test(cli.eval_missing_argument RC 2 STDOUT IGNORE STDERR IGNORE
                  ARGS eval ${d}/paper_example.tltl)
 tltl_golden_test(cli.eval_spec_with_errors RC 1 STDERR ${cli}/eval_spec_with_errors.stderr
                  ARGS eval tests/diagnostics/sema_unknown_name.tltl ${d}/paper_example.csv)
+
+# emit: the shorthand `tltlc SPEC` prints the same header as `tltlc emit SPEC`.
+tltl_golden_test(cli.emit_shorthand RC 0 STDOUT ${PROJECT_SOURCE_DIR}/generated/examples/arm2d/task1.hpp
+                 ARGS examples/arm2d/task1.tltl)
+tltl_golden_test(cli.emit_bad_namespace RC 2 STDERR ${cli}/emit_bad_namespace.stderr
+                 ARGS emit examples/arm2d/task1.tltl --namespace 1bad)
+tltl_golden_test(cli.emit_spec_with_errors RC 1 STDERR ${cli}/emit_spec_with_errors.stderr
+                 ARGS emit tests/diagnostics/sema_recursive.tltl)
+tltl_golden_test(cli.emit_namespace RC 0 STDOUT ${cli}/emit_namespace.stdout
+                 ARGS emit ${d}/paper_example.tltl --namespace robot::tasks)
