@@ -57,6 +57,7 @@ struct Expr {
   std::optional<double> scale;   // kCompare: explicit `scale`
   SourceRange scale_range;
   std::optional<TimeBounds> bounds;  // kEventually, kAlways, kUntil
+  int depth = 1;                     // height of this subtree (bounded by the parser)
 };
 
 using ExprPtr = std::unique_ptr<Expr>;

@@ -72,19 +72,31 @@ const char* SeverityName(Severity severity) {
   return "error";
 }
 
-// The source line with tabs kept, and a caret line that underlines [begin, end) on it.
+// The source line with tabs kept, and a caret line that underlines [begin, end) on it. A
+// line longer than kMaxShown is cut to a window around the caret, marked with "...".
+constexpr std::size_t kMaxShown = 120;
+
 std::string RenderSnippet(const SourceFile& file, SourceRange range) {
   auto [line, column] = file.LineColumn(range.begin);
   std::string_view text = file.Line(line);
-  std::string caret;
   std::size_t start = static_cast<std::size_t>(column - 1);
+  std::size_t length = range.end > range.begin ? range.end - range.begin : 1;
+  std::string prefix, suffix;
+  if (text.size() > kMaxShown) {
+    std::size_t from = start > kMaxShown / 2 ? start - kMaxShown / 2 : 0;
+    std::size_t to = std::min(text.size(), from + kMaxShown);
+    if (from > 0) prefix = "...";
+    if (to < text.size()) suffix = "...";
+    text = text.substr(from, to - from);
+    start -= from;
+  }
+  std::string caret(prefix.size(), ' ');
   for (std::size_t i = 0; i < start && i < text.size(); ++i) {
     caret += text[i] == '\t' ? '\t' : ' ';
   }
   caret += '^';
-  std::size_t length = range.end > range.begin ? range.end - range.begin : 1;
   for (std::size_t i = 1; i < length && start + i < text.size(); ++i) caret += '~';
-  return fmt::format("    {}\n    {}\n", text, caret);
+  return fmt::format("    {}{}{}\n    {}\n", prefix, text, suffix, caret);
 }
 
 }  // namespace

@@ -118,16 +118,34 @@ double ApplyOp(ScalarOp op, double a, double b) {
 
 namespace {
 
-std::string Key(const ScalarNode& n) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &n.value, sizeof bits);
-  return fmt::format("{}:{}:{}:{}:{}", static_cast<int>(n.op), bits, n.index, n.a, n.b);
+std::size_t Mix(std::size_t h, std::uint64_t v) {
+  // splitmix64-style mixing of one more word into the hash.
+  v += 0x9e3779b97f4a7c15ull + h;
+  v = (v ^ (v >> 30)) * 0xbf58476d1ce4e5b9ull;
+  v = (v ^ (v >> 27)) * 0x94d049bb133111ebull;
+  return static_cast<std::size_t>(v ^ (v >> 31));
 }
 
 }  // namespace
 
+std::size_t ScalarGraph::KeyHash::operator()(const Key& k) const noexcept {
+  std::size_t h = Mix(static_cast<std::size_t>(k.op), k.value_bits);
+  h = Mix(h, k.index);
+  return Mix(h, (static_cast<std::uint64_t>(k.a) << 32) | k.b);
+}
+
+std::size_t FormulaGraph::KeyHash::operator()(const Key& k) const noexcept {
+  std::size_t h = Mix(static_cast<std::size_t>(k.op) * 2 + k.bounded,
+                      (static_cast<std::uint64_t>(k.a) << 32) | k.b);
+  h = Mix(h, static_cast<std::uint64_t>(k.lo));
+  return Mix(h, static_cast<std::uint64_t>(k.hi));
+}
+
 NodeId ScalarGraph::Intern(const ScalarNode& node) {
-  auto [it, inserted] = index_.try_emplace(Key(node), static_cast<NodeId>(nodes_.size()));
+  std::uint64_t bits;
+  std::memcpy(&bits, &node.value, sizeof bits);
+  Key key{bits, node.index, node.a, node.b, node.op};
+  auto [it, inserted] = index_.try_emplace(key, static_cast<NodeId>(nodes_.size()));
   if (inserted) nodes_.push_back(node);
   return it->second;
 }
@@ -190,8 +208,7 @@ NodeId FormulaGraph::Add(FormulaNode node) {
     node.depth = std::max(node.depth, 1 + nodes_[node.b].depth);
     node.temporal = node.temporal || nodes_[node.b].temporal;
   }
-  std::string key = fmt::format("{}:{}:{}:{}:{}:{}", static_cast<int>(node.op), node.a, node.b,
-                                node.bounded, node.lo, node.hi);
+  Key key{node.lo, node.hi, node.a, node.b, node.op, node.bounded};
   auto [it, inserted] = index_.try_emplace(key, static_cast<NodeId>(nodes_.size()));
   if (inserted) nodes_.push_back(node);
   return it->second;

@@ -67,9 +67,18 @@ class ScalarGraph {
   const std::vector<ScalarNode>& nodes() const { return nodes_; }
 
  private:
+  struct Key {
+    std::uint64_t value_bits;
+    std::uint32_t index, a, b;
+    ScalarOp op;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept;
+  };
   NodeId Intern(const ScalarNode& node);
   std::vector<ScalarNode> nodes_;
-  std::unordered_map<std::string, NodeId> index_;
+  std::unordered_map<Key, NodeId, KeyHash> index_;
 };
 
 enum class FormulaOp : std::uint8_t {
@@ -110,8 +119,18 @@ class FormulaGraph {
   const std::vector<FormulaNode>& nodes() const { return nodes_; }
 
  private:
+  struct Key {
+    std::int64_t lo, hi;
+    NodeId a, b;
+    FormulaOp op;
+    bool bounded;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept;
+  };
   std::vector<FormulaNode> nodes_;
-  std::unordered_map<std::string, NodeId> index_;
+  std::unordered_map<Key, NodeId, KeyHash> index_;
 };
 
 /// How an atom's scale was chosen.

@@ -2,6 +2,7 @@
 // nesting is bounded by kMaxExprDepth, so no input makes it hang or overflow the stack.
 #include "parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -262,9 +263,25 @@ class Parser {
 
   ExprPtr Binary(ExprKind kind, ExprPtr lhs, ExprPtr rhs) {
     ExprPtr e = Make(kind, Span(lhs->range, rhs->range));
+    e->depth = 1 + std::max(lhs->depth, rhs->depth);
     e->args.push_back(std::move(lhs));
     e->args.push_back(std::move(rhs));
-    return e;
+    return CheckHeight(std::move(e));
+  }
+
+  // Sets the height of a node from its operands.
+  static void SetDepth(Expr& e) {
+    e.depth = 1;
+    for (const ExprPtr& a : e.args) e.depth = std::max(e.depth, 1 + a->depth);
+  }
+
+  // Replaces a tree taller than kMaxTreeDepth by an error node (reported once).
+  ExprPtr CheckHeight(ExprPtr e) {
+    if (e->depth <= kMaxTreeDepth) return e;
+    Report(e->range, fmt::format("expression is too long: its syntax tree is more than {} levels "
+                                 "deep; split it with `let` or `pred`",
+                                 kMaxTreeDepth));
+    return Make(ExprKind::kError, e->range);
   }
 
   // or = and { ("||" | "or") and }
@@ -378,6 +395,7 @@ class Parser {
     ExprPtr operand = ParsePrefix();
     ExprPtr e = Make(ek, Span(op.range, operand->range));
     e->bounds = bounds;
+    e->depth = 1 + operand->depth;
     e->args.push_back(std::move(operand));
     return e;
   }
@@ -403,6 +421,7 @@ class Parser {
       e->args.push_back(ParseAdditive());
     }
     e->range = Span(e->range, e->args.back()->range);
+    SetDepth(*e);
     if (Accept(Tok::kScale)) {
       SourceRange begin = Peek().range;
       bool negative = Accept(Tok::kMinus);
@@ -451,6 +470,7 @@ class Parser {
     SourceRange op = Next().range;
     ExprPtr operand = ParseUnary();
     ExprPtr e = Make(ExprKind::kNeg, Span(op, operand->range));
+    e->depth = 1 + operand->depth;
     e->args.push_back(std::move(operand));
     return e;
   }
@@ -463,9 +483,10 @@ class Parser {
       ExprPtr index = ParseExpr();
       ExpectClosing(Tok::kRBracket, " to close the index", open, "[");
       ExprPtr ie = Make(ExprKind::kIndex, Span(e->range, PrevRange()));
+      ie->depth = 1 + std::max(e->depth, index->depth);
       ie->args.push_back(std::move(e));
       ie->args.push_back(std::move(index));
-      e = std::move(ie);
+      e = CheckHeight(std::move(ie));
     }
     return e;
   }
@@ -505,6 +526,7 @@ class Parser {
         }
         ExpectClosing(Tok::kRParen, fmt::format(" to close the call of `{}`", t.text), open, "(");
         e->range = Span(t.range, PrevRange());
+        SetDepth(*e);
         return e;
       }
       case Tok::kLParen: {
@@ -522,6 +544,7 @@ class Parser {
         } while (!panic_ && Accept(Tok::kComma));
         ExpectClosing(Tok::kRBracket, " to close the vector", t.range, "[");
         e->range = Span(t.range, PrevRange());
+        SetDepth(*e);
         return e;
       }
       default:

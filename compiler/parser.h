@@ -12,6 +12,9 @@ namespace tltl {
 
 /// Deepest expression nesting the parser accepts; deeper input gets an error, not a crash.
 inline constexpr int kMaxExprDepth = 128;
+/// Tallest syntax tree the parser builds: long left-associative chains (`x + x + ...`) are
+/// cut here, so later passes can recurse on the tree without overflowing the stack.
+inline constexpr int kMaxTreeDepth = 2000;
 
 /// Parses `tokens` (from Tokenize). Syntax errors go to `diags`; the parser resynchronizes at
 /// the next declaration keyword and goes on, so several errors can be reported.

@@ -14,7 +14,7 @@ namespace tltl {
 inline constexpr std::int64_t kMaxFieldSize = 65536;
 inline constexpr std::int64_t kMaxStateDim = 65536;
 /// Largest number of scalar operations a spec may expand to.
-inline constexpr std::size_t kMaxScalarNodes = 1 << 20;
+inline constexpr std::size_t kMaxScalarNodes = 1 << 18;
 
 /// Checks `ast` and fills `model` (everything but the atoms' scales, see Normalize).
 /// `default_name` names the spec when it has no `spec` declaration. Returns false on errors.
