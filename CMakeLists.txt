@@ -36,6 +36,9 @@ endif()
 
 include(cmake/TltlSpecs.cmake)
 include(cmake/Install.cmake)
+if(TLTL_BUILD_RUNTIME)
+  add_subdirectory(examples)
+endif()
 
 if(TLTL_BUILD_TESTS)
   enable_testing()
