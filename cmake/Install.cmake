@@ -13,10 +13,7 @@ install(TARGETS ${tltl_install_targets} EXPORT tltlTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-if(TLTL_BUILD_RUNTIME AND TARGET tltl_runtime)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tltl
-          FILES_MATCHING PATTERN "*.h" PATTERN "examples" EXCLUDE)
-endif()
+# The runtime installs its headers itself (runtime/CMakeLists.txt).
 install(EXPORT tltlTargets NAMESPACE tltl:: DESTINATION ${TLTL_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tltlConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/tltlConfig.cmake

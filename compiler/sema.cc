@@ -595,8 +595,8 @@ class Analyzer {
   }
 
   // Fails (returning an error Value) once the spec expands to too many scalar operations.
-  bool TooLarge(const Expr& e) {
-    if (model_.arith.nodes().size() <= kMaxScalarNodes) return false;
+  bool TooLarge(const Expr& e, std::size_t more = 0) {
+    if (!reported_size_ && model_.arith.nodes().size() + more <= kMaxScalarNodes) return false;
     if (!reported_size_) {
       reported_size_ = true;
       diags_.Error(e.range, fmt::format("the spec expands to more than {} scalar operations",
@@ -631,6 +631,7 @@ class Analyzer {
                    fmt::format("size mismatch in {}: {} and {}", what, Describe(a), Describe(b)));
       return Value::Error();
     }
+    if (TooLarge(e, n)) return Value::Error();  // check before expanding, not after
     std::vector<NodeId> out;
     out.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -643,6 +644,7 @@ class Analyzer {
   }
 
   Value Map(ScalarOp op, const Value& a, const Expr& e) {
+    if (TooLarge(e, a.comps.size())) return Value::Error();
     std::vector<NodeId> out;
     out.reserve(a.comps.size());
     for (NodeId x : a.comps) out.push_back(model_.arith.Apply(op, x));

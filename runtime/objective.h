@@ -1,0 +1,40 @@
+// Objective: what the trainer maximises (a reward on finished trajectories, step rewards)
+// and the optional TLTL robustness it logs; plus the adapter for generated kernels.
+#ifndef TLTL_RUNTIME_OBJECTIVE_H_
+#define TLTL_RUNTIME_OBJECTIVE_H_
+
+#include <cstddef>
+#include <functional>
+
+#include "runtime/trajectory.h"
+
+namespace tltl::rt {
+
+/// A reward on a finished trajectory, e.g. a compiled TLTL robustness. When rollouts run on
+/// several threads it is called concurrently for different trajectories, so it must be
+/// thread-safe (a generated kernel is: it is a pure function).
+using RewardFn = std::function<double(const Trajectory&)>;
+
+/// The signature of a kernel emitted by the compiler: `states` is row-major, n_rows rows of
+/// state_dim doubles.
+using KernelFn = double (*)(const double* states, std::size_t n_rows);
+
+/// Returns a RewardFn that evaluates `kernel` on all states of the trajectory, s_0 .. s_N.
+RewardFn KernelReward(KernelFn kernel);
+
+/// The return of sample i is R_i = (use_step_rewards ? sum_t r_{i,t} : 0) + reward(tau_i).
+struct Objective {
+  /// The reward of a finished trajectory (the paper's terminal TLTL reward). May be empty
+  /// when use_step_rewards is set.
+  RewardFn reward;
+  /// Whether the environment's per-step rewards count towards the return (and give the
+  /// returns-to-go of step-based REPS).
+  bool use_step_rewards = false;
+  /// Optional: the TLTL robustness rho(tau) of a trajectory; only logged (its mean over the
+  /// samples and the fraction with rho > 0), never optimised.
+  RewardFn robustness;
+};
+
+}  // namespace tltl::rt
+
+#endif  // TLTL_RUNTIME_OBJECTIVE_H_

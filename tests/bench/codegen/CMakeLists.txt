@@ -1,0 +1,41 @@
+# Code generator benchmarks (Google Benchmark): the generated kernels of the paper's arm tasks,
+# single and batch, against the reference interpreter and hand-fused loops. Not a test (ctest
+# does not run it). Build and run, from the build directory:
+#   cmake --build . --target run_tltl_codegen_bench
+# or run tests/bench/codegen/tltl_codegen_bench directly (see docs/benchmarks.md).
+set(arm2d ${PROJECT_SOURCE_DIR}/examples/arm2d)
+tltl_add_specs(tltl_codegen_bench_specs SPECS ${arm2d}/task1.tltl ${arm2d}/task2.tltl)
+# The same kernels in namespace no_errno::<spec>, for the -fno-math-errno variant.
+tltl_add_specs(tltl_codegen_bench_specs_no_errno
+               SPECS ${arm2d}/task1.tltl ${arm2d}/task2.tltl
+               NAMESPACE no_errno)
+
+# The goals are stated for plain -O3 -march=native (no -ffast-math), whatever the build type.
+set(bench_flags -O3 -march=native)
+
+# The generated kernels compiled with -fno-math-errno (its own library, so that it sees only
+# the no_errno headers).
+add_library(tltl_codegen_bench_no_errno STATIC kernels_no_errno.cc)
+target_link_libraries(tltl_codegen_bench_no_errno PRIVATE tltl_codegen_bench_specs_no_errno
+                                                          tltl_warnings)
+target_compile_options(tltl_codegen_bench_no_errno PRIVATE ${bench_flags} -fno-math-errno)
+
+add_executable(tltl_codegen_bench codegen_bench.cc hand_fused.cc)
+target_link_libraries(tltl_codegen_bench PRIVATE tltl_codegen_bench_specs
+                                                 tltl_codegen_bench_no_errno tltl_frontend
+                                                 benchmark::benchmark tltl_warnings)
+target_compile_definitions(tltl_codegen_bench PRIVATE TLTL_BENCH_SPEC_DIR="${arm2d}")
+target_compile_options(tltl_codegen_bench PRIVATE ${bench_flags})
+# The hand-written baseline turns math errno off for its file, which is what the generated
+# kernels ask for with TLTL_KERNEL_ATTR, so that sqrt is one instruction (and can vectorize).
+set_source_files_properties(hand_fused.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+# Builds the benchmark and runs it with the settings of docs/benchmarks.md: 5 short
+# repetitions, randomly interleaved (robust medians on a shared machine), about 2 minutes.
+add_custom_target(run_tltl_codegen_bench
+                  COMMAND tltl_codegen_bench --benchmark_repetitions=5 --benchmark_min_time=0.1
+                          --benchmark_enable_random_interleaving=true
+                          --benchmark_report_aggregates_only=true
+                  DEPENDS tltl_codegen_bench
+                  USES_TERMINAL
+                  COMMENT "Running the code generator benchmarks")
