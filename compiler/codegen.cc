@@ -452,12 +452,12 @@ class KernelEmitter {
     code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
     if (with_work) {
       code_.Linef(
-          "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n, "
+          "inline double {}(const double* states, std::size_t n, "
           "double* work) noexcept {{",
           name);
     } else {
       code_.Linef(
-          "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n) "
+          "inline double {}(const double* states, std::size_t n) "
           "noexcept {{",
           name);
     }
@@ -481,7 +481,7 @@ class KernelEmitter {
     code_.Linef("/// Runs {} trajectories per sweep, one per lane, so the compiler can vectorize.",
                 kLanes);
     code_.Linef(
-        "TLTL_KERNEL_ATTR inline void {}_batch(const double* states, std::size_t n, "
+        "inline void {}_batch(const double* states, std::size_t n, "
         "std::size_t count, double* out) noexcept {{",
         name);
     code_.Open("  const std::size_t stride = n * state_dim;");
@@ -566,7 +566,7 @@ class KernelEmitter {
                 name);
     code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
     code_.Linef(
-        "TLTL_KERNEL_ATTR inline double {}(const double* states, std::size_t n, "
+        "inline double {}(const double* states, std::size_t n, "
         "double* work) noexcept {{",
         name);
     code_.Open("  if (n == 0) return std::numeric_limits<double>::quiet_NaN();");
@@ -923,15 +923,8 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("#include <limits>");
   code.Line("#include <vector>");
   code.Line("");
-  code.Line("// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize");
-  code.Line("// std::sqrt while math errno is on, so kernels turn it off for themselves.");
-  code.Line("#ifndef TLTL_KERNEL_ATTR");
-  code.Line("#if defined(__GNUC__) && !defined(__clang__)");
-  code.Line("#define TLTL_KERNEL_ATTR __attribute__((optimize(\"no-math-errno\")))");
-  code.Line("#else");
-  code.Line("#define TLTL_KERNEL_ATTR");
-  code.Line("#endif");
-  code.Line("#endif");
+  code.Line("// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:");
+  code.Line("// compile with -fno-math-errno (GCC and clang keep math errno on by default).");
   code.Line("");
   code.Linef("namespace {} {{", ns);
   code.Line("");
@@ -944,10 +937,10 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
              CppDouble(model.rho_max));
   code.Line("// min and max that propagate NaN (std::fmin and std::fmax drop it).");
   code.Line(
-      "TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != "
+      "inline double min(double a, double b) noexcept { return (b < a || b != "
       "b) ? b : a; }");
   code.Line(
-      "TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != "
+      "inline double max(double a, double b) noexcept { return (b > a || b != "
       "b) ? b : a; }");
   code.Line("}  // namespace detail");
   code.Line("");

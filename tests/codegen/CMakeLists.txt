@@ -45,6 +45,9 @@ target_compile_definitions(tltl_differential_tests PRIVATE
 if(TLTL_SANITIZE)
   target_compile_definitions(tltl_differential_tests PRIVATE TLTL_DIFFERENTIAL_TRIALS=3)
 endif()
+# The generated sources are large and straight-line: no debug info, light optimization, so
+# that the test builds in reasonable time (it checks values, not speed).
+set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;-O1")
 target_link_libraries(tltl_differential_tests PRIVATE tltl_frontend GTest::gtest_main)
 gtest_discover_tests(tltl_differential_tests DISCOVERY_TIMEOUT 60)
 

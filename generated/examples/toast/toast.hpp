@@ -42,15 +42,8 @@
 #include <limits>
 #include <vector>
 
-// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize
-// std::sqrt while math errno is on, so kernels turn it off for themselves.
-#ifndef TLTL_KERNEL_ATTR
-#if defined(__GNUC__) && !defined(__clang__)
-#define TLTL_KERNEL_ATTR __attribute__((optimize("no-math-errno")))
-#else
-#define TLTL_KERNEL_ATTR
-#endif
-#endif
+// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
+// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace toast {
 
@@ -61,8 +54,8 @@ namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
-TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -110,7 +103,7 @@ inline constexpr Atom atoms[16] = {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(phi, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double phi(const double* states, std::size_t n) noexcept {
+inline double phi(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double g29 = detail::inf;
   double g30 = (-detail::inf);
@@ -196,7 +189,7 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
 
 /// `count` trajectories of n rows each, back to back: out[j] = phi(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void phi_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void phi_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {

@@ -31,15 +31,8 @@
 #include <limits>
 #include <vector>
 
-// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize
-// std::sqrt while math errno is on, so kernels turn it off for themselves.
-#ifndef TLTL_KERNEL_ATTR
-#if defined(__GNUC__) && !defined(__clang__)
-#define TLTL_KERNEL_ATTR __attribute__((optimize("no-math-errno")))
-#else
-#define TLTL_KERNEL_ATTR
-#endif
-#endif
+// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
+// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace bounded {
 
@@ -50,8 +43,8 @@ namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = 1.0;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
-TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -82,7 +75,7 @@ inline constexpr Atom atoms[2] = {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(soon, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double soon(const double* states, std::size_t n) noexcept {
+inline double soon(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b2[6];
   for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
@@ -112,7 +105,7 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
 
 /// `count` trajectories of n rows each, back to back: out[j] = soon(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void soon_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void soon_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {
@@ -161,7 +154,7 @@ struct soon_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double hold(const double* states, std::size_t n) noexcept {
+inline double hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b3[4];
   for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
@@ -190,7 +183,7 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
 
 /// `count` trajectories of n rows each, back to back: out[j] = hold(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {
@@ -238,7 +231,7 @@ struct hold_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(until_bounded, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double until_bounded(const double* states, std::size_t n) noexcept {
+inline double until_bounded(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b4[5];
   for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
@@ -280,7 +273,7 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
 
 /// `count` trajectories of n rows each, back to back: out[j] = until_bounded(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {
@@ -341,7 +334,7 @@ struct until_bounded_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(nested, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double nested(const double* states, std::size_t n) noexcept {
+inline double nested(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b6[4];
   for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
@@ -381,7 +374,7 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
 
 /// `count` trajectories of n rows each, back to back: out[j] = nested(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void nested_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void nested_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {
@@ -440,7 +433,7 @@ struct nested_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(chain, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double chain(const double* states, std::size_t n) noexcept {
+inline double chain(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double x8 = (-detail::rho_max);
   double x9 = (-detail::rho_max);
@@ -471,7 +464,7 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
 
 /// `count` trajectories of n rows each, back to back: out[j] = chain(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void chain_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void chain_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {

@@ -20,15 +20,8 @@
 #include <limits>
 #include <vector>
 
-// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize
-// std::sqrt while math errno is on, so kernels turn it off for themselves.
-#ifndef TLTL_KERNEL_ATTR
-#if defined(__GNUC__) && !defined(__clang__)
-#define TLTL_KERNEL_ATTR __attribute__((optimize("no-math-errno")))
-#else
-#define TLTL_KERNEL_ATTR
-#endif
-#endif
+// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
+// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace long_window {
 
@@ -39,8 +32,8 @@ namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
-TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -72,7 +65,7 @@ inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 
 
 /// rho(long_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
+inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const b1 = work + 0;
   for (std::size_t k = 0; k < 1000; ++k) b1[k] = detail::inf;
@@ -137,7 +130,7 @@ struct long_hold_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(short_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double short_hold(const double* states, std::size_t n) noexcept {
+inline double short_hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b2[10];
   for (std::size_t k = 0; k < 10; ++k) b2[k] = detail::inf;
@@ -166,7 +159,7 @@ inline double short_hold(const double* states, std::size_t n, double*) noexcept 
 
 /// `count` trajectories of n rows each, back to back: out[j] = short_hold(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void short_hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void short_hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {

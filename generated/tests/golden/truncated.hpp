@@ -35,15 +35,8 @@
 #include <limits>
 #include <vector>
 
-// Kernels must vectorize whatever the includer's math flags: GCC does not vectorize
-// std::sqrt while math errno is on, so kernels turn it off for themselves.
-#ifndef TLTL_KERNEL_ATTR
-#if defined(__GNUC__) && !defined(__clang__)
-#define TLTL_KERNEL_ATTR __attribute__((optimize("no-math-errno")))
-#else
-#define TLTL_KERNEL_ATTR
-#endif
-#endif
+// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
+// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace truncated {
 
@@ -54,8 +47,8 @@ namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
-TLTL_KERNEL_ATTR inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-TLTL_KERNEL_ATTR inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -91,7 +84,7 @@ inline constexpr std::size_t eventually_until_work_size(std::size_t n) noexcept 
 
 /// rho(eventually_until, 0, n-1) with caller work memory of eventually_until_work_size(n) doubles.
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double eventually_until(const double* states, std::size_t n, double* work) noexcept {
+inline double eventually_until(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const t0 = work + 0 * n;
   double* const t1 = work + 1 * n;
@@ -175,7 +168,7 @@ inline constexpr std::size_t both_temporal_work_size(std::size_t n) noexcept {
 
 /// rho(both_temporal, 0, n-1) with caller work memory of both_temporal_work_size(n) doubles.
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double both_temporal(const double* states, std::size_t n, double* work) noexcept {
+inline double both_temporal(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const t0 = work + 0 * n;
   double* const t1 = work + 1 * n;
@@ -268,7 +261,7 @@ inline constexpr std::size_t bounded_left_work_size(std::size_t n) noexcept {
 
 /// rho(bounded_left, 0, n-1) with caller work memory of bounded_left_work_size(n) doubles.
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double bounded_left(const double* states, std::size_t n, double* work) noexcept {
+inline double bounded_left(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const t0 = work + 0 * n;
   double* const t1 = work + 1 * n;
@@ -357,7 +350,7 @@ inline constexpr std::size_t then_temporal_work_size(std::size_t n) noexcept {
 
 /// rho(then_temporal, 0, n-1) with caller work memory of then_temporal_work_size(n) doubles.
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double then_temporal(const double* states, std::size_t n, double* work) noexcept {
+inline double then_temporal(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const t0 = work + 0 * n;
   double* const t1 = work + 1 * n;
@@ -440,7 +433,7 @@ struct then_temporal_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(shifted_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double shifted_left(const double* states, std::size_t n) noexcept {
+inline double shifted_left(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double x8 = (-detail::rho_max);
   double u11 = (-detail::inf);
@@ -472,7 +465,7 @@ inline double shifted_left(const double* states, std::size_t n, double*) noexcep
 
 /// `count` trajectories of n rows each, back to back: out[j] = shifted_left(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {
@@ -525,7 +518,7 @@ struct shifted_left_spec {
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// rho(short_window_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
-TLTL_KERNEL_ATTR inline double short_window_left(const double* states, std::size_t n) noexcept {
+inline double short_window_left(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b12[2];
   for (std::size_t k = 0; k < 2; ++k) b12[k] = (-detail::inf);
@@ -562,7 +555,7 @@ inline double short_window_left(const double* states, std::size_t n, double*) no
 
 /// `count` trajectories of n rows each, back to back: out[j] = short_window_left(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-TLTL_KERNEL_ATTR inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   std::size_t j = 0;
   for (; n > 0 && j + 8 <= count; j += 8) {

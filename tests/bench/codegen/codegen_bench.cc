@@ -13,9 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -49,8 +47,9 @@ using BatchFn = void (*)(const double*, std::size_t, std::size_t, double*);
 // stays in the disc of radius 1.5 inside [-1.5, 1.5]^2) whose joint velocities follow a
 // damped random walk (Ornstein-Uhlenbeck, clamped to the declared [-2, 2] rad/s); q is
 // integrated and wrapped to [-pi, pi], ee is the forward kinematics. The end effector thus
-// makes smooth random walks over the workspace, through goals and obstacles. Each trajectory
-// has its own seed; `count` trajectories of n rows are stored back to back.
+// makes smooth random walks over the workspace, through goals and obstacles (about 2% of the
+// steps are inside each goal's disc). Each trajectory has its own seed; `count` trajectories
+// of n rows are stored back to back.
 std::vector<double> ArmTrajectories(std::size_t n, std::size_t count, std::uint64_t seed) {
   constexpr double kLinks[3] = {0.6, 0.5, 0.4};
   constexpr double kDt = 0.02;      // s per step
@@ -104,7 +103,7 @@ struct Task {
   int atoms = 0;      // distinct atom nodes under the root
   int nodes() const { return operators + atoms; }
   std::vector<Impl> impls;         // impls[0] is the generated single kernel, the reference
-  const double* generated_scales;  // task1::atoms[k].scale, in order
+  const double* generated_scales;  // the header's atoms[k].scale, in order
   const double* hand_scales;
   std::size_t scale_count;
 };
