@@ -485,8 +485,10 @@ class KernelEmitter {
         "std::size_t count, double* out) noexcept {{",
         name);
     code_.Open("  const std::size_t stride = n * state_dim;");
-    code_.Line("std::size_t j = 0;");
-    code_.Open(fmt::format("for (; n > 0 && j + {0} <= count; j += {0}) {{", kLanes));
+    // (A remainder loop that starts where the full groups end keeps GCC's
+    // -Waggressive-loop-optimizations quiet when n and count are constants.)
+    code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
+    code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
     EmitSweepState(true, false);
     code_.Open("for (std::size_t i = n; i-- > 0;) {");
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
@@ -498,7 +500,8 @@ class KernelEmitter {
     code_.Close();
     code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[j + l] = result[l];", kLanes);
     code_.Close();
-    code_.Linef("for (; j < count; ++j) out[j] = {}(states + j * stride, n);", Q(name));
+    code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
+                Q(name));
     if (!plan_.reads_state) code_.Line("static_cast<void>(stride);");
     code_.Close();
   }

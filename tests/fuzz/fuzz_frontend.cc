@@ -25,10 +25,10 @@ namespace {
 
 // Limits on what the interpreter is run on, so that one input stays cheap: the trajectory
 // has state_dim columns and the interpreter's cost grows with both graphs.
-constexpr std::uint32_t kMaxStateDim = 256;
-constexpr std::size_t kMaxScalarNodes = 1 << 16;
-constexpr std::size_t kMaxFormulaNodes = 1 << 14;
-constexpr std::size_t kMaxRows = 6;
+constexpr std::uint32_t kInterpMaxStateDim = 256;
+constexpr std::size_t kInterpMaxScalarNodes = 1 << 16;
+constexpr std::size_t kInterpMaxFormulaNodes = 1 << 14;
+constexpr std::size_t kInterpMaxRows = 6;
 
 // Finite values a state component may take besides the ones scaled into its bounds.
 constexpr double kInteresting[] = {0.0,   -0.0, 1.0,   -1.0,   0.5, 2.0,    -3.5,   1e-3,
@@ -185,16 +185,16 @@ Outcome RunFrontendInput(const std::uint8_t* data, std::size_t size, std::size_t
     Fail("the CSV reader returned a ragged trajectory");
   }
 
-  if (model.state_dim == 0 || model.state_dim > kMaxStateDim ||
-      model.arith.nodes().size() > kMaxScalarNodes ||
-      model.formulas.nodes().size() > kMaxFormulaNodes) {
+  if (model.state_dim == 0 || model.state_dim > kInterpMaxStateDim ||
+      model.arith.nodes().size() > kInterpMaxScalarNodes ||
+      model.formulas.nodes().size() > kInterpMaxFormulaNodes) {
     return Outcome::kCompiled;
   }
   std::uint64_t hash = Fnv1a(data, size);
-  std::size_t rows = 1 + static_cast<std::size_t>(hash % kMaxRows);
+  std::size_t rows = 1 + static_cast<std::size_t>(hash % kInterpMaxRows);
   std::vector<double> states = MakeStates(model, data, size, hash, rows);
   CheckCsvRoundTrip(model, states, rows);
-  if (!traj.states.empty() && traj.rows <= kMaxRows) {
+  if (!traj.states.empty() && traj.rows <= kInterpMaxRows) {
     RunInterpreter(model, traj.states, traj.rows);
   }
   if (model.outputs.empty()) return Outcome::kCompiled;

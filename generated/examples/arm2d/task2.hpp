@@ -214,8 +214,8 @@ inline double phi2(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void phi2_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double m8[8];
     for (std::size_t k = 0; k < 8; ++k) m8[k] = (-detail::inf);
     double v8[8];
@@ -345,7 +345,7 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count, d
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
 }
 
 /// `phi2` as a type, for templates that take a spec as a parameter.

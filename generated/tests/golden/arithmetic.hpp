@@ -142,8 +142,8 @@ inline double task(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void task_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double g11[8];
     for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
     double g13[8];
@@ -193,7 +193,7 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count, d
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
 }
 
 /// `task` as a type, for templates that take a spec as a parameter.
@@ -267,8 +267,8 @@ inline double gentle(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void gentle_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double g16[8];
     for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
     double g17[8];
@@ -306,7 +306,7 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
 }
 
 /// `gentle` as a type, for templates that take a spec as a parameter.

@@ -107,8 +107,8 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void soon_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double b2[48];
     for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
     double result[8] = {};
@@ -128,7 +128,7 @@ inline void soon_batch(const double* states, std::size_t n, std::size_t count, d
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
 }
 
 /// `soon` as a type, for templates that take a spec as a parameter.
@@ -185,8 +185,8 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double b3[32];
     for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
     double result[8] = {};
@@ -205,7 +205,7 @@ inline void hold_batch(const double* states, std::size_t n, std::size_t count, d
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
 }
 
 /// `hold` as a type, for templates that take a spec as a parameter.
@@ -275,8 +275,8 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double b4[40];
     for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
     double c4[40];
@@ -308,7 +308,7 @@ inline void until_bounded_batch(const double* states, std::size_t n, std::size_t
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride, n);
 }
 
 /// `until_bounded` as a type, for templates that take a spec as a parameter.
@@ -376,8 +376,8 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void nested_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double b6[32];
     for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
     double b7[24];
@@ -407,7 +407,7 @@ inline void nested_batch(const double* states, std::size_t n, std::size_t count,
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
 }
 
 /// `nested` as a type, for templates that take a spec as a parameter.
@@ -466,8 +466,8 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void chain_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double x8[8];
     for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
     double x9[8];
@@ -491,7 +491,7 @@ inline void chain_batch(const double* states, std::size_t n, std::size_t count, 
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
 }
 
 /// `chain` as a type, for templates that take a spec as a parameter.

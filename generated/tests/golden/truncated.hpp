@@ -467,8 +467,8 @@ inline double shifted_left(const double* states, std::size_t n, double*) noexcep
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double x8[8];
     for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
     double u11[8];
@@ -492,7 +492,7 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::truncated::shifted_left(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::shifted_left(states + j * stride, n);
 }
 
 /// `shifted_left` as a type, for templates that take a spec as a parameter.
@@ -557,8 +557,8 @@ inline double short_window_left(const double* states, std::size_t n, double*) no
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  std::size_t j = 0;
-  for (; n > 0 && j + 8 <= count; j += 8) {
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
     double b12[16];
     for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
     double m13[8];
@@ -587,7 +587,7 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
-  for (; j < count; ++j) out[j] = ::truncated::short_window_left(states + j * stride, n);
+  for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::short_window_left(states + j * stride, n);
 }
 
 /// `short_window_left` as a type, for templates that take a spec as a parameter.
