@@ -10,8 +10,6 @@ namespace tltl {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // NaN-free product for interval corners: 0 * inf counts as 0.
 double Mul0(double a, double b) {
   if (a == 0 || b == 0) return 0;

@@ -1,6 +1,7 @@
 # Runs the libFuzzer front-end target for a bounded number of runs (the ctest
-# fuzz_frontend_libfuzzer): copies the seed corpus to a fresh work dir in the build tree, so
-# the source tree is never written, and fails when libFuzzer finds a crash, a leak or a hang.
+# fuzz_frontend_libfuzzer): copies the seed corpus (without the reproducers) to a fresh work
+# dir in the build tree, so the source tree is never written, and fails when libFuzzer finds
+# a crash, a leak or a hang.
 #   cmake -DFUZZER=... -DCORPUS=... -DWORK_DIR=... -DDICT=... -DRUNS=... -P run_libfuzzer.cmake
 foreach(var FUZZER CORPUS WORK_DIR DICT RUNS)
   if(NOT DEFINED ${var})
@@ -11,6 +12,9 @@ endforeach()
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/corpus ${WORK_DIR}/artifacts)
 file(GLOB seeds LIST_DIRECTORIES false ${CORPUS}/*)
+# The reproducers (crash-*, hang-*) are fuzz_replay's job; as seeds they are slow by design
+# and their mutants would use up the run.
+list(FILTER seeds EXCLUDE REGEX "/(crash|hang)-[^/]*$")
 file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus)
 
 execute_process(
