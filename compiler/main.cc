@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -53,7 +54,39 @@ int Check(const std::string& spec_path) {
   return 0;
 }
 
-int Eval(const std::string& spec_path, const std::string& csv_path, const std::string& formula) {
+// The interpreter's work on n steps, roughly: n^2 per temporal node and n^3 per U or T
+// (their left operands are read on every window [t'', t']).
+constexpr double kMaxInterpreterWork = 2.5e10;  // about half a minute
+
+double InterpreterWork(const Model& model, tltl::NodeId root, std::size_t n) {
+  std::vector<bool> reach(model.formulas.nodes().size(), false);
+  reach[root] = true;
+  double work = static_cast<double>(n);
+  const double nn = static_cast<double>(n);
+  for (std::size_t id = reach.size(); id-- > 0;) {
+    if (!reach[id]) continue;
+    const tltl::FormulaNode& node = model.formulas.node(static_cast<tltl::NodeId>(id));
+    using tltl::FormulaOp;
+    if (node.op == FormulaOp::kTrue || node.op == FormulaOp::kFalse ||
+        node.op == FormulaOp::kAtom) {
+      continue;
+    }
+    reach[node.a] = true;
+    bool binary = node.op == FormulaOp::kAnd || node.op == FormulaOp::kOr ||
+                  node.op == FormulaOp::kImplies || node.op == FormulaOp::kUntil ||
+                  node.op == FormulaOp::kThen;
+    if (binary) reach[node.b] = true;
+    if (node.op == FormulaOp::kUntil || node.op == FormulaOp::kThen) {
+      work += nn * nn * nn;
+    } else if (tltl::IsTemporal(node.op)) {
+      work += nn * nn;
+    }
+  }
+  return work;
+}
+
+int Eval(const std::string& spec_path, const std::string& csv_path, const std::string& formula,
+         bool no_limit) {
   Model model;
   bool ok;
   auto file = LoadSpec(spec_path, model, ok);
@@ -86,6 +119,21 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   if (!tltl::ParseTrajectoryCsv(csv_path, text, model, traj, error)) {
     fmt::print(stderr, "{}\n", error);
     return 1;
+  }
+  if (!no_limit) {
+    for (const auto& f : model.outputs) {
+      if (only && &f != only) continue;
+      double estimate = InterpreterWork(model, f.root, traj.rows);
+      if (estimate > kMaxInterpreterWork) {
+        fmt::print(stderr,
+                   "{}: error: the reference interpreter would take too long on this trajectory "
+                   "({} steps): formula `{}` costs about {:.1e} operations (the limit is {:.1e}); "
+                   "the interpreter is meant for checking short trajectories, use the generated "
+                   "kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
+                   csv_path, traj.rows, f.name, estimate, kMaxInterpreterWork);
+        return 1;
+      }
+    }
   }
   tltl::Interpreter interp(model, traj.states.data(), traj.rows);
   if (only) {
@@ -161,6 +209,9 @@ int main(int argc, char** argv) {
   eval->add_option("SPEC", spec, "the .tltl file")->required();
   eval->add_option("TRAJ", csv, "the trajectory: CSV, one row per step")->required();
   eval->add_option("--formula", formula, "print only this formula's value");
+  bool no_limit = false;
+  eval->add_flag("--no-limit", no_limit,
+                 "evaluate even when the trajectory is too long for the interpreter to be quick");
 
   std::string out, ns;
   CLI::App* emit = app.add_subcommand("emit", "write the C++ header with the spec's kernels");
@@ -182,7 +233,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (check->parsed()) return Check(spec);
-  if (eval->parsed()) return Eval(spec, csv, formula);
+  if (eval->parsed()) return Eval(spec, csv, formula, no_limit);
   if (emit->parsed()) return Emit(spec, out, ns);
   return 2;
 }

@@ -38,3 +38,7 @@ tltl_golden_test(cli.emit_spec_with_errors RC 1 STDERR ${cli}/emit_spec_with_err
                  ARGS emit tests/diagnostics/sema_recursive.tltl)
 tltl_golden_test(cli.emit_namespace RC 0 STDOUT ${cli}/emit_namespace.stdout
                  ARGS emit ${d}/paper_example.tltl --namespace robot::tasks)
+
+# The interpreter refuses trajectories it would take minutes on (instead of hanging).
+tltl_golden_test(cli.eval_too_long RC 1 STDERR ${cli}/eval_too_long.stderr
+                 ARGS eval ${d}/nested_until.tltl ${d}/long.csv)
