@@ -45,11 +45,6 @@ namespace {
 
 constexpr int kLanes = 8;
 
-bool IsBinary(FormulaOp op) {
-  return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
-         op == FormulaOp::kUntil || op == FormulaOp::kThen;
-}
-
 // Lines of C++ with indentation.
 class Code {
  public:

@@ -2,20 +2,10 @@
 #include "kernel_plan.h"
 
 #include <algorithm>
-#include <set>
 
 namespace tltl {
 
 namespace {
-
-bool IsBinary(FormulaOp op) {
-  return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
-         op == FormulaOp::kUntil || op == FormulaOp::kThen;
-}
-
-bool IsLeaf(FormulaOp op) {
-  return op == FormulaOp::kTrue || op == FormulaOp::kFalse || op == FormulaOp::kAtom;
-}
 
 bool IsBoolean(FormulaOp op) {
   return op == FormulaOp::kNot || op == FormulaOp::kAnd || op == FormulaOp::kOr ||
@@ -42,19 +32,9 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
   KernelPlan plan;
   plan.root = root;
   const auto& fnodes = model.formulas.nodes();
-  std::vector<bool> reach(fnodes.size(), false);
-  reach[root] = true;
-  // Children have smaller ids than their parents, so one descending pass marks reachability.
-  for (std::size_t id = fnodes.size(); id-- > 0;) {
-    if (!reach[id]) continue;
-    const FormulaNode& n = fnodes[id];
-    if (IsLeaf(n.op)) continue;
-    reach[n.a] = true;
-    if (IsBinary(n.op)) reach[n.b] = true;
-  }
+  std::vector<bool> reach = model.Reachable(root);
   plan.window_independent.assign(fnodes.size(), false);
   plan.left_safe.assign(fnodes.size(), false);
-  std::set<NodeId> atoms;
   for (NodeId id = 0; id < fnodes.size(); ++id) {
     const FormulaNode& n = fnodes[id];
     bool wi = IsLeaf(n.op) || (IsBoolean(n.op) && plan.window_independent[n.a] &&
@@ -71,9 +51,8 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
         (IsBoolean(n.op) && plan.left_safe[n.a] && (!IsBinary(n.op) || plan.left_safe[n.b]));
     if (!reach[id]) continue;
     plan.nodes.push_back(id);
-    if (n.op == FormulaOp::kAtom) atoms.insert(n.a);
   }
-  plan.atoms.assign(atoms.begin(), atoms.end());
+  plan.atoms = model.AtomsOf(root);
 
   // Kernel class.
   bool quadratic = false, cubic = false;

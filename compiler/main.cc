@@ -59,26 +59,15 @@ int Check(const std::string& spec_path) {
 constexpr double kMaxInterpreterWork = 2.5e10;  // about half a minute
 
 double InterpreterWork(const Model& model, tltl::NodeId root, std::size_t n) {
-  std::vector<bool> reach(model.formulas.nodes().size(), false);
-  reach[root] = true;
-  double work = static_cast<double>(n);
+  std::vector<bool> reach = model.Reachable(root);
   const double nn = static_cast<double>(n);
-  for (std::size_t id = reach.size(); id-- > 0;) {
+  double work = nn;
+  for (std::size_t id = 0; id < reach.size(); ++id) {
     if (!reach[id]) continue;
-    const tltl::FormulaNode& node = model.formulas.node(static_cast<tltl::NodeId>(id));
-    using tltl::FormulaOp;
-    if (node.op == FormulaOp::kTrue || node.op == FormulaOp::kFalse ||
-        node.op == FormulaOp::kAtom) {
-      continue;
-    }
-    reach[node.a] = true;
-    bool binary = node.op == FormulaOp::kAnd || node.op == FormulaOp::kOr ||
-                  node.op == FormulaOp::kImplies || node.op == FormulaOp::kUntil ||
-                  node.op == FormulaOp::kThen;
-    if (binary) reach[node.b] = true;
-    if (node.op == FormulaOp::kUntil || node.op == FormulaOp::kThen) {
+    tltl::FormulaOp op = model.formulas.node(static_cast<tltl::NodeId>(id)).op;
+    if (op == tltl::FormulaOp::kUntil || op == tltl::FormulaOp::kThen) {
       work += nn * nn * nn;
-    } else if (tltl::IsTemporal(node.op)) {
+    } else if (tltl::IsTemporal(op)) {
       work += nn * nn;
     }
   }

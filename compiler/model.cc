@@ -189,14 +189,20 @@ bool IsTemporal(FormulaOp op) {
   }
 }
 
+bool IsBinary(FormulaOp op) {
+  return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
+         op == FormulaOp::kUntil || op == FormulaOp::kThen;
+}
+
+bool IsLeaf(FormulaOp op) {
+  return op == FormulaOp::kTrue || op == FormulaOp::kFalse || op == FormulaOp::kAtom;
+}
+
 NodeId FormulaGraph::Add(FormulaNode node) {
-  bool binary = node.op == FormulaOp::kAnd || node.op == FormulaOp::kOr ||
-                node.op == FormulaOp::kImplies || node.op == FormulaOp::kUntil ||
-                node.op == FormulaOp::kThen;
-  bool unary = node.op == FormulaOp::kNot || node.op == FormulaOp::kNext ||
-               node.op == FormulaOp::kEventually || node.op == FormulaOp::kAlways;
+  bool binary = IsBinary(node.op);
+  bool unary = !binary && !IsLeaf(node.op);
   if (!binary) node.b = 0;
-  if (!binary && !unary && node.op != FormulaOp::kAtom) node.a = 0;
+  if (node.op == FormulaOp::kTrue || node.op == FormulaOp::kFalse) node.a = 0;
   if (!node.bounded) node.lo = node.hi = 0;
   node.depth = 1;
   node.temporal = IsTemporal(node.op);
@@ -221,6 +227,32 @@ std::string Model::ComponentName(std::uint32_t i) const {
     }
   }
   return fmt::format("s[{}]", i);
+}
+
+std::vector<bool> Model::Reachable(NodeId root) const {
+  const auto& nodes = formulas.nodes();
+  std::vector<bool> reach(nodes.size(), false);
+  reach[root] = true;
+  for (std::size_t id = nodes.size(); id-- > 0;) {
+    if (!reach[id] || IsLeaf(nodes[id].op)) continue;
+    reach[nodes[id].a] = true;
+    if (IsBinary(nodes[id].op)) reach[nodes[id].b] = true;
+  }
+  return reach;
+}
+
+std::vector<NodeId> Model::AtomsOf(NodeId root) const {
+  std::vector<bool> reach = Reachable(root);
+  std::vector<bool> used(atoms.size(), false);
+  for (std::size_t id = 0; id < reach.size(); ++id) {
+    const FormulaNode& n = formulas.node(static_cast<NodeId>(id));
+    if (reach[id] && n.op == FormulaOp::kAtom) used[n.a] = true;
+  }
+  std::vector<NodeId> out;
+  for (NodeId a = 0; a < used.size(); ++a) {
+    if (used[a]) out.push_back(a);
+  }
+  return out;
 }
 
 const FormulaDef* Model::FindFormula(std::string_view formula_name) const {

@@ -98,6 +98,10 @@ enum class FormulaOp : std::uint8_t {
 
 /// True for X, F, G, U and T.
 bool IsTemporal(FormulaOp op);
+/// True for the operators with two operands: &&, ||, ->, U and T.
+bool IsBinary(FormulaOp op);
+/// True for true, false and atoms (no operands).
+bool IsLeaf(FormulaOp op);
 
 struct FormulaNode {
   FormulaOp op = FormulaOp::kTrue;
@@ -184,6 +188,10 @@ struct Model {
 
   /// The name of state component i as a CSV header uses it: `q[0]`, or `grip`.
   std::string ComponentName(std::uint32_t i) const;
+  /// By formula node id: whether `root` reaches the node (one pass, children have smaller ids).
+  std::vector<bool> Reachable(NodeId root) const;
+  /// The atoms `root` uses, ascending.
+  std::vector<NodeId> AtomsOf(NodeId root) const;
   /// The formula named `name`, or nullptr.
   const FormulaDef* FindFormula(std::string_view formula_name) const;
 };

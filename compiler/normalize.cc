@@ -2,7 +2,6 @@
 #include "normalize.h"
 
 #include <cmath>
-#include <set>
 
 #include <fmt/format.h>
 
@@ -122,35 +121,6 @@ std::vector<Reads> ScalarReads(const Model& model) {
   return reads;
 }
 
-void CollectAtoms(const Model& model, NodeId root, std::set<NodeId>& atoms) {
-  std::vector<NodeId> stack = {root};
-  std::set<NodeId> seen;
-  while (!stack.empty()) {
-    NodeId id = stack.back();
-    stack.pop_back();
-    if (!seen.insert(id).second) continue;
-    const FormulaNode& n = model.formulas.node(id);
-    switch (n.op) {
-      case FormulaOp::kAtom:
-        atoms.insert(n.a);
-        break;
-      case FormulaOp::kTrue:
-      case FormulaOp::kFalse:
-        break;
-      case FormulaOp::kNot:
-      case FormulaOp::kNext:
-      case FormulaOp::kEventually:
-      case FormulaOp::kAlways:
-        stack.push_back(n.a);
-        break;
-      default:
-        stack.push_back(n.a);
-        stack.push_back(n.b);
-        break;
-    }
-  }
-}
-
 }  // namespace
 
 bool Normalize(Model& model, Diagnostics& diags) {
@@ -194,11 +164,9 @@ bool Normalize(Model& model, Diagnostics& diags) {
   }
   if (!ok || !model.normalize) return ok;
   for (const FormulaDef& def : model.outputs) {
-    std::set<NodeId> atoms;
-    CollectAtoms(model, def.root, atoms);
     const Atom* unnormalized = nullptr;
     bool scaled = false;
-    for (NodeId a : atoms) {
+    for (NodeId a : model.AtomsOf(def.root)) {
       const Atom& atom = model.atoms[a];
       if (!atom.reads_state) continue;
       if (atom.scale_kind == ScaleKind::kUnit) {

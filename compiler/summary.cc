@@ -1,8 +1,6 @@
 // Formatting of the `tltlc check` summary.
 #include "summary.h"
 
-#include <set>
-
 #include <fmt/format.h>
 
 namespace tltl {
@@ -10,26 +8,6 @@ namespace tltl {
 std::string FormatNumber(double v) { return fmt::format("{}", v); }
 
 namespace {
-
-void AtomsOf(const Model& model, NodeId root, std::set<NodeId>& out) {
-  std::vector<NodeId> stack = {root};
-  std::set<NodeId> seen;
-  while (!stack.empty()) {
-    NodeId id = stack.back();
-    stack.pop_back();
-    if (!seen.insert(id).second) continue;
-    const FormulaNode& n = model.formulas.node(id);
-    if (n.op == FormulaOp::kAtom) {
-      out.insert(n.a);
-    } else if (n.op != FormulaOp::kTrue && n.op != FormulaOp::kFalse) {
-      stack.push_back(n.a);
-      if (n.op == FormulaOp::kAnd || n.op == FormulaOp::kOr || n.op == FormulaOp::kImplies ||
-          n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen) {
-        stack.push_back(n.b);
-      }
-    }
-  }
-}
 
 const char* ScaleKindName(ScaleKind kind) {
   switch (kind) {
@@ -54,10 +32,8 @@ std::string Summarize(const Model& model) {
                      model.normalize ? "on" : "off");
   out += "\nformulas:\n";
   for (const FormulaDef& f : model.outputs) {
-    std::set<NodeId> atoms;
-    AtomsOf(model, f.root, atoms);
     std::string list;
-    for (NodeId a : atoms) list += fmt::format(" a{}", a);
+    for (NodeId a : model.AtomsOf(f.root)) list += fmt::format(" a{}", a);
     out += fmt::format("  {} = {}\n    atoms:{}\n", f.name, f.text, list.empty() ? " none" : list);
   }
   out += "\natoms (robustness = margin / scale):\n";
