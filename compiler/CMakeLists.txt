@@ -2,6 +2,8 @@
 add_library(tltl_frontend STATIC
   ast.cc
   codegen.cc
+  codegen_grad.cc
+  derivative.cc
   diagnostics.cc
   frontend.cc
   interpreter.cc

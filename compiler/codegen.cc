@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "code_writer.h"
+#include "codegen_grad.h"  // gradient kernels (issue 6)
 #include "kernel_plan.h"
 #include "summary.h"
 
@@ -45,42 +47,7 @@ namespace {
 
 constexpr int kLanes = 8;
 
-// Lines of C++ with indentation.
-class Code {
- public:
-  void Line(std::string_view text) {
-    if (text.empty()) {
-      out_ += '\n';
-      return;
-    }
-    out_.append(static_cast<std::size_t>(indent_) * 2, ' ');
-    out_ += text;
-    out_ += '\n';
-  }
-  template <typename... Args>
-  void Linef(fmt::format_string<Args...> format, Args&&... args) {
-    Line(fmt::format(format, std::forward<Args>(args)...));
-  }
-  void Open(std::string_view text) {
-    Line(text);
-    ++indent_;
-  }
-  void Close(std::string_view text = "}") {
-    --indent_;
-    Line(text);
-  }
-  // A line between two blocks, such as `} else {`.
-  void Middle(std::string_view text) {
-    --indent_;
-    Line(text);
-    ++indent_;
-  }
-  const std::string& str() const { return out_; }
-
- private:
-  std::string out_;
-  int indent_ = 0;
-};
+using Code = CodeWriter;
 
 // Emits the kernels of one formula.
 class KernelEmitter {
@@ -92,10 +59,16 @@ class KernelEmitter {
       const FormulaNode& n = Node(id);
       if (!n.bounded) continue;
       std::int64_t size = n.hi + 1;
+      if (UsesVanHerk(n)) {
+        const std::int64_t width = n.hi - n.lo + 1;
+        buffer_doubles_ += width + 1 + (n.lo > 0 ? n.lo + 1 : 0);
+        continue;
+      }
       buffer_doubles_ += n.op == FormulaOp::kUntil ? 2 * size : size;
     }
     linear_ = plan_.kind == KernelClass::kLinear;
     stack_buffers_ = linear_ && buffer_doubles_ <= kMaxStackBuffer;
+    if (linear_) PlanNanFlag();
   }
 
   const KernelPlan& plan() const { return plan_; }
@@ -131,6 +104,9 @@ class KernelEmitter {
       EmitAllocatingWrappers();
     }
     code_.Line("");
+    // Gradient and smooth kernels (codegen_grad.cc, issue 6).
+    for (const std::string& line : GradKernelLines(model_, def_, ns_)) code_.Line(line);
+    code_.Line("");
     EmitSpecType();
   }
 
@@ -138,6 +114,84 @@ class KernelEmitter {
   const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
 
   std::string Rho() const { return "detail::rho_max"; }
+
+  // Bounded F and G windows wider than this use van Herk/Gil-Werman instead of a scan: the
+  // window benchmark (docs/window-benchmark.md) measured the scan best for 2 values, a tie at
+  // 4 and van Herk 3.4x faster at 8 (its cost per step does not grow with the width).
+  static constexpr std::int64_t kVanHerkMinWidth = 5;
+  static bool UsesVanHerk(const FormulaNode& n) {
+    return n.bounded && (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) &&
+           n.hi - n.lo + 1 >= kVanHerkMinWidth;
+  }
+
+  // The sweep's NaN flag. The semantics' min and max propagate NaN, so rho(phi, 0, n-1) is NaN
+  // exactly when some value it consumes is NaN. An atom that is consumed at every time step
+  // (e.g. under an unbounded F or G of the root) can be checked once per step into a flag
+  // instead, and every node built only from such atoms ("NaN-covered") can then use the plain
+  // one-instruction min/max: while the flag is clear its values are never NaN, and when it is
+  // set the result is NaN anyway. Uncovered nodes keep the propagating min/max.
+  void PlanNanFlag() {
+    const std::size_t size = model_.formulas.nodes().size();
+    std::vector<bool> at_zero(size, false);  // consumed at step 0 of the window [0, n-1]
+    std::vector<bool> always(size, false);   // consumed at every step 0 .. n-1
+    at_zero[plan_.root] = true;
+    for (auto it = plan_.nodes.rbegin(); it != plan_.nodes.rend(); ++it) {  // parents first
+      const NodeId id = *it;
+      const FormulaNode& n = Node(id);
+      auto pass = [&](NodeId child, bool zero, bool all) {
+        if (zero) at_zero[child] = true;
+        if (all) always[child] = true;
+      };
+      const bool zero = at_zero[id];
+      const bool all = always[id];
+      switch (n.op) {
+        case FormulaOp::kNot:
+        case FormulaOp::kAnd:
+        case FormulaOp::kOr:
+        case FormulaOp::kImplies:
+          pass(n.a, zero, all);
+          if (IsBinary(n.op)) pass(n.b, zero, all);
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways:
+          // Unbounded at step t: the operand at t .. n-1. Bounded [l, h]: at t+l .. t+h.
+          if (!n.bounded) {
+            pass(n.a, zero || all, zero || all);
+          } else if (n.lo == 0) {
+            pass(n.a, zero, all);
+          }
+          break;
+        case FormulaOp::kUntil:
+        case FormulaOp::kThen:
+          // The right operand at t' in the window; the left one never at the last step.
+          if (!n.bounded) {
+            pass(n.b, zero || all, zero || all);
+          } else if (n.lo == 0) {
+            pass(n.b, zero, all);
+          }
+          break;
+        default:  // X: the operand one step later, never at step 0
+          break;
+      }
+    }
+    covered_.assign(size, false);
+    for (NodeId id : plan_.nodes) {  // children first
+      const FormulaNode& n = Node(id);
+      switch (n.op) {
+        case FormulaOp::kTrue:
+        case FormulaOp::kFalse:
+          covered_[id] = true;
+          break;
+        case FormulaOp::kAtom:
+          covered_[id] = always[id];
+          if (always[id]) flagged_atoms_.push_back(n.a);
+          break;
+        default:
+          covered_[id] = covered_[n.a] && (!IsBinary(n.op) || covered_[n.b]);
+          break;
+      }
+    }
+  }
 
   // ---- scalar code (shared by both kernel shapes) ---------------------------------------
 
@@ -171,7 +225,7 @@ class KernelEmitter {
       case ScalarOp::kAbs:
         return "std::fabs(" + x + ")";
       case ScalarOp::kSqrt:
-        return "std::sqrt(" + x + ")";
+        return (lane_sqrt_ ? "detail::lane_sqrt(" : "std::sqrt(") + x + ")";
       case ScalarOp::kExp:
         return "std::exp(" + x + ")";
       case ScalarOp::kLog:
@@ -200,6 +254,10 @@ class KernelEmitter {
       if (model_.arith.node(id).op == ScalarOp::kState) continue;
       code_.Linef("const double a{} = {};", id, ScalarExpr(id));
     }
+    EmitAtomScaling();
+  }
+
+  void EmitAtomScaling() {
     for (NodeId j : plan_.atoms) {
       const Atom& atom = model_.atoms[j];
       std::string margin = Operand(atom.margin);
@@ -210,6 +268,104 @@ class KernelEmitter {
                     margin, CppDouble(atom.scale));
       }
     }
+  }
+
+  // ---- the batch kernel's square roots --------------------------------------------------
+
+  // The batch step in three parts, so that its square roots run on whole vectors of lanes
+  // (detail::sqrt_lanes) even where std::sqrt does not vectorize: a lane loop with the
+  // arithmetic before any square root, which leaves each root's argument (and every value
+  // needed later) in an array of lanes; the roots, in place; a lane loop with the rest.
+  // Possible when no square root depends on another one.
+  struct SqrtSplit {
+    std::vector<NodeId> roots;        // sqrt nodes, children first
+    std::vector<bool> after;          // by scalar id: depends on a root (the second loop)
+    std::vector<NodeId> carried;      // computed before the roots, used after them
+    bool reads_state_before = false;  // the first loop reads the state row
+    bool reads_state_after = false;   // the second loop does
+  };
+
+  bool PlanSqrtSplit(SqrtSplit* split) const {
+    const auto& snodes = model_.arith.nodes();
+    split->after.assign(snodes.size(), false);
+    std::vector<bool> used_after(snodes.size(), false);
+    auto child_ids = [&](NodeId id) {
+      std::vector<NodeId> c;
+      const int arity = Arity(snodes[id].op);
+      if (arity > 0) c.push_back(snodes[id].a);
+      if (arity > 1) c.push_back(snodes[id].b);
+      return c;
+    };
+    for (NodeId id : plan_.scalars) {  // children first
+      const ScalarNode& n = snodes[id];
+      bool depends = false;
+      for (NodeId c : child_ids(id)) depends = depends || split->after[c];
+      if (n.op == ScalarOp::kSqrt) {
+        if (depends) return false;  // a root of a root: no split
+        split->roots.push_back(id);
+        split->after[id] = true;
+        if (snodes[n.a].op == ScalarOp::kState) split->reads_state_before = true;
+        continue;
+      }
+      split->after[id] = depends;
+      for (NodeId c : child_ids(id)) {
+        const bool state = snodes[c].op == ScalarOp::kState;
+        if (depends) {
+          if (state) split->reads_state_after = true;
+          used_after[c] = true;
+        } else if (state) {
+          split->reads_state_before = true;
+        }
+      }
+    }
+    if (split->roots.empty()) return false;
+    for (NodeId j : plan_.atoms) {
+      const NodeId m = model_.atoms[j].margin;
+      used_after[m] = true;
+      if (snodes[m].op == ScalarOp::kState) split->reads_state_after = true;
+    }
+    for (NodeId id : plan_.scalars) {
+      if (used_after[id] && !split->after[id] && snodes[id].op != ScalarOp::kState) {
+        split->carried.push_back(id);
+      }
+    }
+    return true;
+  }
+
+  // The first lane loop and the roots (inside the time loop of the batch kernel).
+  void EmitBeforeRoots(const SqrtSplit& split) {
+    for (NodeId id : split.carried) code_.Linef("double w{}[{}];", id, kLanes);
+    for (NodeId id : split.roots) code_.Linef("double w{}[{}];", id, kLanes);
+    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    if (split.reads_state_before) {
+      code_.Line("const double* const s = states + (j + l) * stride + i * state_dim;");
+    }
+    for (NodeId id : plan_.scalars) {
+      const ScalarOp op = model_.arith.node(id).op;
+      if (split.after[id] || op == ScalarOp::kState) continue;
+      code_.Linef("const double a{} = {};", id, ScalarExpr(id));
+    }
+    for (NodeId id : split.carried) code_.Linef("w{0}[l] = a{0};", id);
+    for (NodeId id : split.roots) {
+      code_.Linef("w{}[l] = {};  // the argument", id, Operand(model_.arith.node(id).a));
+    }
+    code_.Close();
+    for (NodeId id : split.roots) code_.Linef("detail::sqrt_lanes(w{});", id);
+  }
+
+  // The start of the second lane loop: the carried values and roots, the rest of the
+  // arithmetic, the atoms.
+  void EmitAfterRoots(const SqrtSplit& split) {
+    for (NodeId id : split.carried) code_.Linef("const double a{0} = w{0}[l];", id);
+    for (NodeId id : plan_.scalars) {
+      if (!split.after[id]) continue;
+      if (model_.arith.node(id).op == ScalarOp::kSqrt) {
+        code_.Linef("const double a{0} = w{0}[l];", id);
+      } else {
+        code_.Linef("const double a{} = {};", id, ScalarExpr(id));
+      }
+    }
+    EmitAtomScaling();
   }
 
   // ---- the linear sweep ------------------------------------------------------------------
@@ -236,7 +392,8 @@ class KernelEmitter {
   bool NeedsLast() const {
     for (NodeId id : plan_.nodes) {
       const FormulaNode& n = Node(id);
-      if ((n.op == FormulaOp::kUntil && !n.bounded) || n.op == FormulaOp::kThen) return true;
+      const bool select = (n.op == FormulaOp::kUntil && !n.bounded) || n.op == FormulaOp::kThen;
+      if (select && !covered_[id]) return true;  // covered ones need no `last ? ... :`
     }
     return false;
   }
@@ -276,6 +433,13 @@ class KernelEmitter {
           std::string identity = n.op == FormulaOp::kEventually ? "(-detail::inf)" : "detail::inf";
           if (!n.bounded) {
             Scalar(batch, fmt::format("g{}", id), identity);
+          } else if (UsesVanHerk(n)) {
+            // The current block's values and the previous block's suffix reductions (see
+            // EmitStep), the block's running reduction, and for l > 0 a ring of the last l + 1
+            // window values.
+            array(fmt::format("b{}", id), n.hi - n.lo + 2, identity);
+            Scalar(batch, fmt::format("run{}", id), identity);
+            if (n.lo > 0) array(fmt::format("d{}", id), n.lo + 1, identity);
           } else {
             array(fmt::format("b{}", id), n.hi + 1, identity);
           }
@@ -300,6 +464,11 @@ class KernelEmitter {
     (void)dim;
     code_.Linef("double result{} = {};", batch ? fmt::format("[{}]", kLanes) : "",
                 batch ? "{}" : "0");
+    if (!flagged_atoms_.empty()) {
+      // A double, not a bool: lanes of one width are what lets the batch loop vectorize.
+      code_.Linef("double nan_seen{} = {};  // 1 after a NaN in an atom consumed at every step",
+                  batch ? fmt::format("[{}]", kLanes) : "", batch ? "{}" : "0");
+    }
   }
 
   void Scalar(bool batch, const std::string& var, const std::string& init) {
@@ -312,16 +481,30 @@ class KernelEmitter {
   }
 
   // One step of the sweep at row `s` (the time index is `i`).
-  void EmitStep(bool batch) {
+  void EmitStep(bool batch, const SqrtSplit* split = nullptr) {
     std::string lane = batch ? "[l]" : "";
     auto idx = [&](const std::string& k) {
       return batch ? fmt::format("({}) * {} + l", k, kLanes) : k;
     };
     if (NeedsLast()) code_.Line("const bool last = i + 1 == n;");
     if (NeedsRem()) code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
-    EmitAtoms();
+    if (split != nullptr) {
+      EmitAfterRoots(*split);
+    } else {
+      lane_sqrt_ = batch;
+      EmitAtoms();
+      lane_sqrt_ = false;
+    }
+    if (!flagged_atoms_.empty()) {
+      std::string any;  // `|` of bools, not `||`: no branches
+      for (NodeId j : flagged_atoms_) {
+        any += fmt::format("{}(p{} != p{})", any.empty() ? "" : " | ", j, j);
+      }
+      code_.Linef("nan_seen{0} = ({1}) ? 1.0 : nan_seen{0};", lane, any);
+    }
     for (NodeId id : plan_.nodes) {
       const FormulaNode& n = Node(id);
+      const std::size_t node_start = code_.size();
       std::string a =
           (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse || n.op == FormulaOp::kAtom)
               ? ""
@@ -354,6 +537,10 @@ class KernelEmitter {
             code_.Linef("g{0}{1} = detail::{2}({3}, g{0}{1});", id, lane, op, a);
             break;
           }
+          if (UsesVanHerk(n)) {
+            EmitVanHerkStep(id, n, a, lane, idx);
+            break;
+          }
           EmitShift(fmt::format("b{}", id), n.hi, a, idx);
           code_.Linef("double r{} = b{}[{}];", id, id, idx(std::to_string(n.lo)));
           if (n.hi > n.lo) {
@@ -371,8 +558,14 @@ class KernelEmitter {
         case FormulaOp::kUntil:
           if (!n.bounded) {
             // v = max over t' > i of min(q_t', p_i .. p_{t'-1});  u = max(q_i, v).
-            code_.Linef("const double v{0} = last ? -detail::inf : detail::min({1}, u{0}{2});", id,
-                        a, lane);
+            // At the last step u is still its initial -inf, so min(p, u) is -inf already
+            // unless p is NaN, which only matters when p is not NaN-covered.
+            if (covered_[id]) {
+              code_.Linef("const double v{0} = detail::min({1}, u{0}{2});", id, a, lane);
+            } else {
+              code_.Linef("const double v{0} = last ? -detail::inf : detail::min({1}, u{0}{2});",
+                          id, a, lane);
+            }
             code_.Linef("u{0}{1} = detail::max({2}, v{0});", id, lane, b);
             if (rho_inf_) {
               code_.Linef("const double f{0} = u{0}{1};", id, lane);
@@ -408,14 +601,22 @@ class KernelEmitter {
           break;
         case FormulaOp::kThen:
           // v = max over t' > i of min(q_t', max of p over [i, t'));  m = max of q over [i, n).
-          code_.Linef(
-              "v{0}{1} = last ? -detail::inf : detail::max(detail::min({2}, m{0}{1}), v{0}{1});",
-              id, lane, a);
+          if (covered_[id]) {  // m and v are still -inf at the last step (see U)
+            code_.Linef("v{0}{1} = detail::max(detail::min({2}, m{0}{1}), v{0}{1});", id, lane, a);
+          } else {
+            code_.Linef(
+                "v{0}{1} = last ? -detail::inf : detail::max(detail::min({2}, m{0}{1}), v{0}{1});",
+                id, lane, a);
+          }
           code_.Linef("m{0}{1} = detail::max({2}, m{0}{1});", id, lane, b);
           // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN.
           code_.Linef("const double f{0} = detail::max(detail::min({1}, -{2}), v{0}{3});", id, b,
                       Rho(), lane);
           break;
+      }
+      if (covered_[id]) {  // see PlanNanFlag
+        code_.ReplaceSince(node_start, "detail::min(", "detail::min_fast(");
+        code_.ReplaceSince(node_start, "detail::max(", "detail::max_fast(");
       }
     }
     // X nodes remember their operand for the step before.
@@ -424,6 +625,64 @@ class KernelEmitter {
       if (n.op == FormulaOp::kNext) code_.Linef("x{}{} = {};", id, lane, Val(n.a, lane));
     }
     code_.Linef("result{} = {};", lane, Val(plan_.root, lane));
+    if (!batch) EmitVanHerkBlockEnds(false);  // the batch kernel does it after its lane loop
+  }
+
+  // One step of a van Herk/Gil-Werman window reduction of F[l,h] / G[l,h] (width W = h-l+1).
+  // Steps are cut into blocks of W in sweep order; pos is the step's position in its block.
+  // b[0..pos] holds the block's values so far (run is their reduction) and b[pos+1..W-1] the
+  // previous block's suffix reductions, i.e. exactly its times still in the window; b[W] is
+  // the identity. So the reduction over [i, i+W-1] (truncated at n-1) is op(run, b[pos+1]),
+  // and F[l,h] at step i is that value at step i + l, which a ring of l + 1 values delays.
+  template <typename Idx>
+  void EmitVanHerkStep(NodeId id, const FormulaNode& n, const std::string& a,
+                       const std::string& lane, Idx idx) {
+    const char* op = n.op == FormulaOp::kEventually ? "max" : "min";
+    const std::int64_t width = n.hi - n.lo + 1;
+    code_.Linef("const std::size_t pos{} = (n - 1 - i) % {};  // position in the block", id, width);
+    code_.Linef("b{}[{}] = {};", id, idx(fmt::format("pos{}", id)), a);
+    code_.Linef("run{0}{1} = pos{0} == 0 ? {2} : detail::{3}({2}, run{0}{1});", id, lane, a, op);
+    code_.Linef("const double w{0} = detail::{1}(run{0}{2}, b{0}[{3}]);", id, op, lane,
+                idx(fmt::format("pos{} + 1", id)));
+    std::string value = fmt::format("w{}", id);
+    if (n.lo > 0) {
+      const std::int64_t ring = n.lo + 1;
+      code_.Linef("d{}[{}] = w{};", id, idx(fmt::format("(n - 1 - i) % {}", ring)), id);
+      value = fmt::format("d{}[{}]", id, idx(fmt::format("(n - i) % {}", ring)));  // l steps ago
+    }
+    if (!rho_inf_ && n.lo > 0) {
+      code_.Linef("const double f{0} = rem < {1} ? {2}{3} : {4};  // empty window", id, n.lo,
+                  n.op == FormulaOp::kEventually ? "-" : "", Rho(), value);
+    } else {
+      code_.Linef("const double f{} = {};", id, value);
+    }
+    van_herk_.push_back(id);
+  }
+
+  // At the end of a block the values become suffix reductions, for the next block.
+  void EmitVanHerkBlockEnds(bool batch) {
+    for (NodeId id : van_herk_) {
+      const FormulaNode& n = Node(id);
+      const std::int64_t width = n.hi - n.lo + 1;
+      const char* op = n.op == FormulaOp::kEventually ? "max" : "min";
+      const char* form = covered_[id] ? "_fast" : "";
+      code_.Open(fmt::format("if ((n - 1 - i) % {} == {}) {{  // the block is complete", width,
+                             width - 1));
+      if (batch) {
+        code_.Open(fmt::format("for (std::size_t k = {}; k-- > 0;) {{", width - 1));
+        code_.Linef(
+            "for (std::size_t l = 0; l < {0}; ++l) b{1}[k * {0} + l] = detail::{2}{3}(b{1}[(k + 1) "
+            "* {0} + l], b{1}[k * {0} + l]);",
+            kLanes, id, op, form);
+        code_.Close();
+      } else {
+        code_.Linef(
+            "for (std::size_t k = {0}; k-- > 0;) b{1}[k] = detail::{2}{3}(b{1}[k + 1], b{1}[k]);",
+            width - 1, id, op, form);
+      }
+      code_.Close();
+    }
+    van_herk_.clear();
   }
 
   // Shifts a window buffer one step (position k holds time i + k) and stores `value` at 0.
@@ -465,7 +724,11 @@ class KernelEmitter {
     EmitStep(false);
     code_.Close();
     if (!plan_.reads_state) code_.Line("static_cast<void>(states);");
-    code_.Line("return result;");
+    if (flagged_atoms_.empty()) {
+      code_.Line("return result;");
+    } else {
+      code_.Line("return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;");
+    }
     code_.Close();
   }
 
@@ -486,14 +749,25 @@ class KernelEmitter {
     code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
     EmitSweepState(true, false);
     code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    SqrtSplit split;
+    const bool split_roots = PlanSqrtSplit(&split);
+    if (split_roots) EmitBeforeRoots(split);
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
-    if (plan_.reads_state) {
+    if (split_roots ? split.reads_state_after : plan_.reads_state) {
       code_.Line("const double* const s = states + (j + l) * stride + i * state_dim;");
     }
-    EmitStep(true);
+    EmitStep(true, split_roots ? &split : nullptr);
     code_.Close();
+    EmitVanHerkBlockEnds(true);
     code_.Close();
-    code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[j + l] = result[l];", kLanes);
+    if (flagged_atoms_.empty()) {
+      code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[j + l] = result[l];", kLanes);
+    } else {
+      code_.Linef(
+          "for (std::size_t l = 0; l < {}; ++l) "
+          "out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];",
+          kLanes);
+    }
     code_.Close();
     code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
                 Q(name));
@@ -849,6 +1123,8 @@ class KernelEmitter {
         "static double robustness(const double* states, std::size_t n, double* work) noexcept {");
     code_.Linef("  return {}(states, n, work);", q);
     code_.Line("}");
+    // Gradient and smooth kernels (codegen_grad.cc, issue 6).
+    for (const std::string& line : GradSpecLines(def_, ns_)) code_.Line(line);
     code_.Close("};");
   }
 
@@ -864,6 +1140,10 @@ class KernelEmitter {
   bool linear_ = true;
   bool stack_buffers_ = true;
   std::int64_t buffer_doubles_ = 0;
+  bool lane_sqrt_ = false;             // sqrt as detail::lane_sqrt (the batch kernels)
+  std::vector<NodeId> van_herk_;       // van Herk windows of the step being emitted
+  std::vector<bool> covered_;          // by formula node id: NaN-covered (PlanNanFlag)
+  std::vector<NodeId> flagged_atoms_;  // atom indices checked into the NaN flag
 };
 
 std::string CostLine(const KernelPlan& plan) {
@@ -881,6 +1161,99 @@ std::string Guard(const std::string& ns) {
     if (c != '_' || g.back() != '_') g += c;  // no `__`: such names are reserved
   }
   return g + "_HPP_";
+}
+
+// detail::lane_sqrt, the square root of the batch kernels. std::sqrt may set errno, and then
+// neither GCC nor clang vectorizes it unless the includer passes -fno-math-errno. With FMA
+// hardware (whatever -fno-math-errno says, so that every translation unit of a program sees
+// the same definition) the header therefore computes the correctly rounded square root (the
+// same bits as std::sqrt, see docs/codegen.md) from operations that always vectorize: an initial
+// reciprocal square root from the exponent bits, three Newton steps, one FMA-based
+// correction, and Tuckerman's rounding test, which picks among y - ulp, y and y + ulp.
+void EmitLaneSqrt(Code& code) {
+  static constexpr std::string_view kLines[] = {
+      "// The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable",
+      "// whatever the math flags (std::sqrt may set errno, which stops vectorization). Without",
+      "// FMA hardware it is std::sqrt.",
+      "#if !(defined(__FMA__) || defined(__FP_FAST_FMA))",
+      "inline double lane_sqrt(double x) noexcept { return std::sqrt(x); }",
+      "#else",
+      "inline double bits_to_double(std::uint64_t b) noexcept {",
+      "  double d;",
+      "  std::memcpy(&d, &b, sizeof d);",
+      "  return d;",
+      "}",
+      "inline std::uint64_t double_to_bits(double d) noexcept {",
+      "  std::uint64_t b;",
+      "  std::memcpy(&b, &d, sizeof b);",
+      "  return b;",
+      "}",
+      "inline double lane_sqrt(double x) noexcept {",
+      "  const bool tiny = x < 0x1p-900;  // scaled by 2^600 so no step underflows",
+      "  const double xs = tiny ? x * 0x1p600 : x;",
+      "  double r = bits_to_double(0x5FE6EB50C7B537A9u - (double_to_bits(xs) >> 1));",
+      "  const double h = 0.5 * xs;",
+      "  r = r * (1.5 - h * r * r);  // 1/sqrt(xs) to about 2e-3, 5e-6, 4e-11 relative",
+      "  r = r * (1.5 - h * r * r);",
+      "  r = r * (1.5 - h * r * r);",
+      "  double y = xs * r;",
+      "  y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)",
+      "  const double e = std::fma(-y, y, xs);          // xs - y*y, exact",
+      "  const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);",
+      "  const double up = binade * 0x1p-52;                 // the spacing above y",
+      "  const double down = y == binade ? 0.5 * up : up;    // and below it",
+      "  y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest",
+      "  y = tiny ? y * 0x1p-300 : y;",
+      "  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf",
+      "  return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN",
+      "}",
+      "#endif",
+      "// The square roots of 8 lanes, in place: the vector sqrt instruction where the",
+      "// compiler has it as a builtin (the same correctly rounded result), else lane_sqrt.",
+      "inline void sqrt_lanes_portable(double* v) noexcept {",
+      "  for (std::size_t k = 0; k < 8; ++k) v[k] = lane_sqrt(v[k]);",
+      "}",
+      "#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))",
+      "#if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)",
+      "inline void sqrt_lanes(double* v) noexcept {",
+      "  typedef double v8 __attribute__((vector_size(64)));",
+      "  v8 x;",
+      "  std::memcpy(&x, v, sizeof x);",
+      "#if defined(__clang__)",
+      "  x = __builtin_ia32_sqrtpd512(x, 4);  // 4: in the current rounding mode",
+      "#else",
+      "  x = __builtin_ia32_sqrtpd512(x);",
+      "#endif",
+      "  std::memcpy(v, &x, sizeof x);",
+      "}",
+      "#elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)",
+      "inline void sqrt_lanes(double* v) noexcept {",
+      "  typedef double v4 __attribute__((vector_size(32)));",
+      "  for (std::size_t k = 0; k < 8; k += 4) {",
+      "    v4 x;",
+      "    std::memcpy(&x, v + k, sizeof x);",
+      "    x = __builtin_ia32_sqrtpd256(x);",
+      "    std::memcpy(v + k, &x, sizeof x);",
+      "  }",
+      "}",
+      "#elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)",
+      "inline void sqrt_lanes(double* v) noexcept {",
+      "  typedef double v2 __attribute__((vector_size(16)));",
+      "  for (std::size_t k = 0; k < 8; k += 2) {",
+      "    v2 x;",
+      "    std::memcpy(&x, v + k, sizeof x);",
+      "    x = __builtin_ia32_sqrtpd(x);",
+      "    std::memcpy(v + k, &x, sizeof x);",
+      "  }",
+      "}",
+      "#else",
+      "inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }",
+      "#endif",
+      "#else",
+      "inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }",
+      "#endif",
+  };
+  for (std::string_view line : kLines) code.Line(line);
 }
 
 }  // namespace
@@ -916,13 +1289,16 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Linef("#ifndef {}", guard);
   code.Linef("#define {}", guard);
   code.Line("");
+  bool uses_sqrt = false;
+  for (const ScalarNode& n : model.arith.nodes()) uses_sqrt = uses_sqrt || n.op == ScalarOp::kSqrt;
   code.Line("#include <cmath>");
   code.Line("#include <cstddef>");
+  if (uses_sqrt) {
+    code.Line("#include <cstdint>");
+    code.Line("#include <cstring>");
+  }
   code.Line("#include <limits>");
   code.Line("#include <vector>");
-  code.Line("");
-  code.Line("// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:");
-  code.Line("// compile with -fno-math-errno (GCC and clang keep math errno on by default).");
   code.Line("");
   code.Linef("namespace {} {{", ns);
   code.Line("");
@@ -940,6 +1316,15 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line(
       "inline double max(double a, double b) noexcept { return (b > a || b != "
       "b) ? b : a; }");
+  code.Line("// Plain min and max (one instruction each), for operands that cannot be NaN unless");
+  code.Line("// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.");
+  code.Line("inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }");
+  code.Line("inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }");
+  if (uses_sqrt) EmitLaneSqrt(code);
+  // Helpers of the gradient and smooth kernels (codegen_grad.cc, issue 6).
+  if (!model.outputs.empty()) {
+    for (const std::string& line : GradHelperLines()) code.Line(line);
+  }
   code.Line("}  // namespace detail");
   code.Line("");
   code.Line("/// A state field: its components are [offset, offset + size) of a row.");

@@ -1,6 +1,8 @@
 # Code generator tests: the differential test (generated kernels against the reference
-# interpreter, on >= 1000 random formulas and an exhaustive set), the golden headers under
-# generated/ (byte for byte, and compiled with strict warnings by g++ and clang++).
+# interpreter, on >= 1000 random formulas and an exhaustive set), the gradient test (gradient
+# kernels against finite differences, smooth kernels against the exact ones and their bound),
+# the golden headers under generated/ (byte for byte, and compiled with strict warnings by g++
+# and clang++).
 set(TLTL_DIFF_FILES 10)
 set(TLTL_DIFF_PER_FILE 100)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -8,7 +10,7 @@ set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_executable(tltl_random_specs random_specs.cc)
 target_link_libraries(tltl_random_specs PRIVATE tltl_warnings)
 
-set(stems exhaustive)
+set(stems exhaustive functions)
 math(EXPR last "${TLTL_DIFF_FILES} - 1")
 foreach(k RANGE ${last})
   list(APPEND stems random_${k})
@@ -37,19 +39,48 @@ foreach(stem ${stems})
   list(APPEND headers ${gen_dir}/${stem}.hpp)
 endforeach()
 
-add_executable(tltl_differential_tests differential_test.cc ${registry_sources} ${headers})
-target_include_directories(tltl_differential_tests PRIVATE ${gen_dir}
-                                                           ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(tltl_differential_tests PRIVATE
-                           TLTL_GENERATED_SPEC_DIR="${gen_dir}")
-if(TLTL_SANITIZE)
-  target_compile_definitions(tltl_differential_tests PRIVATE TLTL_DIFFERENTIAL_TRIALS=3)
-endif()
+# The registries (and so the generated kernels) are compiled once, into an object library
+# that both the differential test and the gradient test link.
+add_library(tltl_differential_kernels OBJECT ${registry_sources} ${headers})
+target_include_directories(tltl_differential_kernels PRIVATE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 # The generated sources are large and straight-line: no debug info, light optimization, so
 # that the test builds in reasonable time (it checks values, not speed).
 set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;-O1")
-target_link_libraries(tltl_differential_tests PRIVATE tltl_frontend GTest::gtest_main)
-gtest_discover_tests(tltl_differential_tests DISCOVERY_TIMEOUT 60)
+
+foreach(test differential gradient)
+  add_executable(tltl_${test}_tests ${test}_test.cc $<TARGET_OBJECTS:tltl_differential_kernels>)
+  target_include_directories(tltl_${test}_tests PRIVATE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_GENERATED_SPEC_DIR="${gen_dir}")
+  if(TLTL_SANITIZE)
+    target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_DIFFERENTIAL_TRIALS=3)
+  endif()
+  target_link_libraries(tltl_${test}_tests PRIVATE tltl_frontend GTest::gtest_main)
+  gtest_discover_tests(tltl_${test}_tests DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The differential test once more with FMA enabled, where the batch kernels take their
+# vectorizable detail::lane_sqrt instead of std::sqrt (docs/codegen.md), and lane_sqrt itself
+# bit for bit against std::sqrt; only where the host can run FMA code (the differential part
+# not under the sanitizers, where it would double the longest build of the suite).
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -mfma)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                      TLTL_HOST_RUNS_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+if(TLTL_HOST_RUNS_FMA AND NOT TLTL_SANITIZE)
+  add_library(tltl_differential_fma_kernels OBJECT ${registry_sources} ${headers})
+  target_include_directories(tltl_differential_fma_kernels PRIVATE ${gen_dir}
+                                                                   ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(tltl_differential_fma_kernels PRIVATE -mfma)
+  add_executable(tltl_differential_fma_tests differential_test.cc
+                                             $<TARGET_OBJECTS:tltl_differential_fma_kernels>)
+  target_include_directories(tltl_differential_fma_tests PRIVATE ${gen_dir}
+                                                                 ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tltl_differential_fma_tests PRIVATE
+                             TLTL_GENERATED_SPEC_DIR="${gen_dir}")
+  target_link_libraries(tltl_differential_fma_tests PRIVATE tltl_frontend GTest::gtest_main)
+  gtest_discover_tests(tltl_differential_fma_tests TEST_PREFIX fma. DISCOVERY_TIMEOUT 60)
+endif()
 
 # Golden headers: generated/<path>.hpp is what `tltlc emit <path>.tltl` prints for every spec
 # in examples/ and tests/golden/. Re-bless with TLTL_BLESS=1 ctest --preset default -L golden.
@@ -74,6 +105,16 @@ foreach(spec IN LISTS golden_specs)
   if(TLTL_CLANGXX)
     add_test(NAME codegen.strict_clang.${test_name} COMMAND ${TLTL_CLANGXX} ${strict})
   endif()
+  # With FMA the batch kernels use the other detail::lane_sqrt (compile only).
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    if(TLTL_GXX)
+      add_test(NAME codegen.strict_gcc_fma.${test_name}
+               COMMAND ${TLTL_GXX} ${strict} -mfma -fkeep-inline-functions)
+    endif()
+    if(TLTL_CLANGXX)
+      add_test(NAME codegen.strict_clang_fma.${test_name} COMMAND ${TLTL_CLANGXX} ${strict} -mfma)
+    endif()
+  endif()
 endforeach()
 
 # The generated API through tltl_add_specs, as a user builds it.
@@ -83,3 +124,9 @@ tltl_add_specs(tltl_test_specs
 add_executable(tltl_kernel_api_tests kernel_api_test.cc kernel_api_other.cc)
 target_link_libraries(tltl_kernel_api_tests PRIVATE tltl_test_specs GTest::gtest_main)
 gtest_discover_tests(tltl_kernel_api_tests DISCOVERY_TIMEOUT 60)
+if(TLTL_HOST_RUNS_FMA)
+  add_executable(tltl_lane_sqrt_tests lane_sqrt_test.cc)
+  target_compile_options(tltl_lane_sqrt_tests PRIVATE -mfma)
+  target_link_libraries(tltl_lane_sqrt_tests PRIVATE tltl_test_specs GTest::gtest_main)
+  gtest_discover_tests(tltl_lane_sqrt_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -12,6 +12,12 @@ struct KernelEntry {
   const char* formula;  // the formula's name
   double (*single)(const double* states, std::size_t n);
   void (*batch)(const double* states, std::size_t n, std::size_t count, double* out);
+  // The gradient and smooth kernels (docs/gradients.md).
+  double (*grad)(const double* states, std::size_t n, double* grad, double* work);
+  double (*smooth)(const double* states, std::size_t n, double beta);
+  double (*smooth_grad)(const double* states, std::size_t n, double beta, double* grad,
+                        double* work);
+  std::size_t (*grad_work_size)(std::size_t n);
 };
 
 /// Every registered kernel.

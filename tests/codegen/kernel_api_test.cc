@@ -3,14 +3,16 @@
 // generated headers linked into one program (kernel_api_other.cc includes them too).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
+#include "long_window.hpp"
 #include "task1.hpp"
 #include "task2.hpp"
 #include "truncated.hpp"
-#include "long_window.hpp"
 
 double OtherTranslationUnitTask1(const double* states, std::size_t n);
 
@@ -97,6 +99,82 @@ TEST(KernelApi, TwoTranslationUnitsLinkTheSameHeaders) {
   const std::size_t n = 20;
   std::vector<double> s = SmoothTrajectory(n, task1::state_dim, 3);
   EXPECT_EQ(OtherTranslationUnitTask1(s.data(), n), task1::phi1(s.data(), n));
+}
+
+// The gradient API (docs/gradients.md) through the spec type: central differences of
+// Spec::smooth against Spec::smooth_grad, and of the exact kernel against Spec::grad.
+template <typename Spec>
+void CheckGradients(const std::vector<double>& base, std::size_t n, double beta) {
+  std::vector<double> s = base, grad(n * Spec::state_dim), sgrad(n * Spec::state_dim);
+  std::vector<double> work(Spec::grad_work_size(n));
+  const double value = Spec::grad(s.data(), n, grad.data(), work.data());
+  EXPECT_EQ(value, Spec::robustness(s.data(), n)) << Spec::name;
+  const double smooth = Spec::smooth_grad(s.data(), n, beta, sgrad.data(), work.data());
+  EXPECT_DOUBLE_EQ(smooth, Spec::smooth(s.data(), n, beta)) << Spec::name;
+  const double h = 1e-6;
+  for (std::size_t c = 0; c < n * Spec::state_dim; ++c) {
+    const double x = s[c];
+    s[c] = x + h;
+    const double up = Spec::robustness(s.data(), n), sup = Spec::smooth(s.data(), n, beta);
+    s[c] = x - h;
+    const double down = Spec::robustness(s.data(), n), sdown = Spec::smooth(s.data(), n, beta);
+    s[c] = x;
+    EXPECT_NEAR(sgrad[c], (sup - sdown) / (2 * h), 1e-5 * std::max(1.0, std::fabs(sgrad[c])))
+        << Spec::name << " component " << c;
+    if (std::fabs((up - value) - (value - down)) < 1e-3 * h) {  // away from ties
+      EXPECT_NEAR(grad[c], (up - down) / (2 * h), 1e-5 * std::max(1.0, std::fabs(grad[c])))
+          << Spec::name << " component " << c;
+    }
+  }
+}
+
+TEST(KernelApi, GradientsThroughTheSpecType) {
+  const std::size_t n = 60;
+  std::vector<double> arm = SmoothTrajectory(n, task1::state_dim, 11);
+  for (std::size_t i = 0; i < n; ++i) {  // pass near the goals
+    arm[i * 8 + 6] += 0.6 * std::cos(0.1 * static_cast<double>(i));
+    arm[i * 8 + 7] += 0.6 * std::sin(0.1 * static_cast<double>(i));
+  }
+  CheckGradients<task1::phi1_spec>(arm, n, 20.0);
+  CheckGradients<task2::phi2_spec>(arm, n, 20.0);
+  std::vector<double> xy = SmoothTrajectory(25, truncated::state_dim, 12);
+  for (double& v : xy) v += 0.3;
+  CheckGradients<truncated::eventually_until_spec>(xy, 25, 5.0);
+  CheckGradients<truncated::both_temporal_spec>(xy, 25, 5.0);
+  CheckGradients<truncated::bounded_left_spec>(xy, 25, 5.0);
+  CheckGradients<truncated::then_temporal_spec>(xy, 25, 5.0);
+  std::vector<double> x = SmoothTrajectory(40, long_window::state_dim, 13);
+  for (double& v : x) v += 0.9;
+  CheckGradients<long_window::long_hold_spec>(x, 40, 5.0);
+  // Work sizes: task 1's tape is linear in n.
+  EXPECT_EQ(task1::phi1_grad_work_size(2000) - task1::phi1_grad_work_size(1000),
+            task1::phi1_grad_work_size(1000) - task1::phi1_grad_work_size(0));
+}
+
+TEST(KernelApi, GradientsOfNaNAreNaN) {
+  const std::size_t n = 30;
+  std::vector<double> s = SmoothTrajectory(n, task1::state_dim, 14);
+  s[17 * 8 + 6] = std::nan("");
+  std::vector<double> grad(n * 8), work(task1::phi1_grad_work_size(n));
+  EXPECT_TRUE(std::isnan(task1::phi1_grad(s.data(), n, grad.data(), work.data())));
+  for (double g : grad) EXPECT_TRUE(std::isnan(g));
+  EXPECT_TRUE(std::isnan(task1::phi1_smooth(s.data(), n, 10.0)));
+  EXPECT_TRUE(std::isnan(task1::phi1_smooth_grad(s.data(), n, 10.0, grad.data(), work.data())));
+  for (double g : grad) EXPECT_TRUE(std::isnan(g));
+  EXPECT_TRUE(std::isnan(task1::phi1_grad(nullptr, 0, nullptr, work.data())));
+  EXPECT_TRUE(std::isnan(task1::phi1_smooth(nullptr, 0, 10.0)));
+}
+
+TEST(KernelApi, SmoothConvergesToExact) {
+  const std::size_t n = 80;
+  std::vector<double> s = SmoothTrajectory(n, task2::state_dim, 15);
+  const double exact = task2::phi2(s.data(), n);
+  // The bound the header states: B(phi2, N) = (8 + 4N) ln 2 + 2 ln N (docs/gradients.md),
+  // about 236 at N = 80.
+  for (double beta : {1.0, 10.0, 100.0, 1e3, 1e4, 1e5}) {
+    const double error = std::fabs(task2::phi2_smooth(s.data(), n, beta) - exact);
+    EXPECT_LE(error, 236.0 / beta) << "beta " << beta;
+  }
 }
 
 }  // namespace

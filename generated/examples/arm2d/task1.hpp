@@ -29,11 +29,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
-
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace task1 {
 
@@ -46,6 +45,178 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
+// whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
+// FMA hardware it is std::sqrt.
+#if !(defined(__FMA__) || defined(__FP_FAST_FMA))
+inline double lane_sqrt(double x) noexcept { return std::sqrt(x); }
+#else
+inline double bits_to_double(std::uint64_t b) noexcept {
+  double d;
+  std::memcpy(&d, &b, sizeof d);
+  return d;
+}
+inline std::uint64_t double_to_bits(double d) noexcept {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
+inline double lane_sqrt(double x) noexcept {
+  const bool tiny = x < 0x1p-900;  // scaled by 2^600 so no step underflows
+  const double xs = tiny ? x * 0x1p600 : x;
+  double r = bits_to_double(0x5FE6EB50C7B537A9u - (double_to_bits(xs) >> 1));
+  const double h = 0.5 * xs;
+  r = r * (1.5 - h * r * r);  // 1/sqrt(xs) to about 2e-3, 5e-6, 4e-11 relative
+  r = r * (1.5 - h * r * r);
+  r = r * (1.5 - h * r * r);
+  double y = xs * r;
+  y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
+  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
+  const double up = binade * 0x1p-52;                 // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;    // and below it
+  y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
+  y = tiny ? y * 0x1p-300 : y;
+  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
+}
+#endif
+// The square roots of 8 lanes, in place: the vector sqrt instruction where the
+// compiler has it as a builtin (the same correctly rounded result), else lane_sqrt.
+inline void sqrt_lanes_portable(double* v) noexcept {
+  for (std::size_t k = 0; k < 8; ++k) v[k] = lane_sqrt(v[k]);
+}
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
+#if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v8 __attribute__((vector_size(64)));
+  v8 x;
+  std::memcpy(&x, v, sizeof x);
+#if defined(__clang__)
+  x = __builtin_ia32_sqrtpd512(x, 4);  // 4: in the current rounding mode
+#else
+  x = __builtin_ia32_sqrtpd512(x);
+#endif
+  std::memcpy(v, &x, sizeof x);
+}
+#elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v4 __attribute__((vector_size(32)));
+  for (std::size_t k = 0; k < 8; k += 4) {
+    v4 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd256(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  for (std::size_t k = 0; k < 8; k += 2) {
+    v2 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -84,6 +255,7 @@ inline double phi1(const double* states, std::size_t n) noexcept {
   double g5 = (-detail::inf);
   double g6 = detail::inf;
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a18 = s[6] - 0.6;
@@ -110,14 +282,15 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
     const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
     const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-    const double f3 = detail::min(p1, p2);
-    g4 = detail::min(p0, g4);
-    g5 = detail::max(g4, g5);
-    g6 = detail::min(f3, g6);
-    const double f7 = detail::min(g5, g6);
+    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    g4 = detail::min_fast(p0, g4);
+    g5 = detail::max_fast(g4, g5);
+    g6 = detail::min_fast(f3, g6);
+    const double f7 = detail::min_fast(g5, g6);
     result = f7;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `phi1(states, n, work)` needs: none.
@@ -141,7 +314,11 @@ inline void phi1_batch(const double* states, std::size_t n, std::size_t count, d
     double g6[8];
     for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
+      double w23[8];
+      double w30[8];
+      double w37[8];
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
         const double a18 = s[6] - 0.6;
@@ -149,36 +326,236 @@ inline void phi1_batch(const double* states, std::size_t n, std::size_t count, d
         const double a20 = a18 * a18;
         const double a21 = a19 * a19;
         const double a22 = a20 + a21;
-        const double a23 = std::sqrt(a22);
-        const double a24 = 0.2 - a23;
         const double a25 = s[6] - 0.3;
         const double a26 = s[7] - 0.95;
         const double a27 = a25 * a25;
         const double a28 = a26 * a26;
         const double a29 = a27 + a28;
-        const double a30 = std::sqrt(a29);
-        const double a31 = a30 - 0.2;
         const double a32 = s[6] - 0.95;
         const double a33 = s[7] - 0.2;
         const double a34 = a32 * a32;
         const double a35 = a33 * a33;
         const double a36 = a34 + a35;
-        const double a37 = std::sqrt(a36);
+        w23[l] = a22;  // the argument
+        w30[l] = a29;  // the argument
+        w37[l] = a36;  // the argument
+      }
+      detail::sqrt_lanes(w23);
+      detail::sqrt_lanes(w30);
+      detail::sqrt_lanes(w37);
+      for (std::size_t l = 0; l < 8; ++l) {
+        const double a23 = w23[l];
+        const double a24 = 0.2 - a23;
+        const double a30 = w30[l];
+        const double a31 = a30 - 0.2;
+        const double a37 = w37[l];
         const double a38 = a37 - 0.2;
         const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
         const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
         const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-        const double f3 = detail::min(p1, p2);
-        g4[l] = detail::min(p0, g4[l]);
-        g5[l] = detail::max(g4[l], g5[l]);
-        g6[l] = detail::min(f3, g6[l]);
-        const double f7 = detail::min(g5[l], g6[l]);
+        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2)) ? 1.0 : nan_seen[l];
+        const double f3 = detail::min_fast(p1, p2);
+        g4[l] = detail::min_fast(p0, g4[l]);
+        g5[l] = detail::max_fast(g4[l], g5[l]);
+        g6[l] = detail::min_fast(f3, g6[l]);
+        const double f7 = detail::min_fast(g5[l], g6[l]);
         result[l] = f7;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
+}
+
+// phi1: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `phi1_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t phi1_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
+/// Doubles of work memory `phi1_eval` needs for n steps.
+inline constexpr std::size_t phi1_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `phi1` on values with the min/max of context C.
+template <class C>
+inline gv phi1_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv g4 = cx.cst(detail::inf);
+  gv g5 = cx.cst(-detail::inf);
+  gv g6 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a18 = s[6] - 0.6;
+    const double a19 = s[7] - 0.6;
+    const double a20 = a18 * a18;
+    const double a21 = a19 * a19;
+    const double a22 = a20 + a21;
+    const double a23 = std::sqrt(a22);
+    const double a24 = 0.2 - a23;
+    const double a25 = s[6] - 0.3;
+    const double a26 = s[7] - 0.95;
+    const double a27 = a25 * a25;
+    const double a28 = a26 * a26;
+    const double a29 = a27 + a28;
+    const double a30 = std::sqrt(a29);
+    const double a31 = a30 - 0.2;
+    const double a32 = s[6] - 0.95;
+    const double a33 = s[7] - 0.2;
+    const double a34 = a32 * a32;
+    const double a35 = a33 * a33;
+    const double a36 = a34 + a35;
+    const double a37 = std::sqrt(a36);
+    const double a38 = a37 - 0.2;
+    const double p0 = a24 * 0.3367175148507369;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 3 + 1));
+    const double p1 = a31 * 0.3289313522003843;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 3 + 2));
+    const double p2 = a38 * 0.335342087180173;
+    const gv l2 = cx.leaf(p2, static_cast<double>(i * 3 + 3));
+    const gv f3 = cx.min(l1, l2);
+    g4 = cx.min(l0, g4);
+    g5 = cx.max(g4, g5);
+    g6 = cx.min(f3, g6);
+    const gv f7 = cx.min(g5, g6);
+    result = f7;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of phi1) / d(state row s) to g.
+inline void phi1_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  const double a18 = s[6] - 0.6;
+  const double a19 = s[7] - 0.6;
+  const double a20 = a18 * a18;
+  const double a21 = a19 * a19;
+  const double a22 = a20 + a21;
+  const double a23 = std::sqrt(a22);
+  const double a25 = s[6] - 0.3;
+  const double a26 = s[7] - 0.95;
+  const double a27 = a25 * a25;
+  const double a28 = a26 * a26;
+  const double a29 = a27 + a28;
+  const double a30 = std::sqrt(a29);
+  const double a32 = s[6] - 0.95;
+  const double a33 = s[7] - 0.2;
+  const double a34 = a32 * a32;
+  const double a35 = a33 * a33;
+  const double a36 = a34 + a35;
+  const double a37 = std::sqrt(a36);
+  double d18 = 0.0;
+  double d19 = 0.0;
+  double d20 = 0.0;
+  double d21 = 0.0;
+  double d22 = 0.0;
+  double d23 = 0.0;
+  double d24 = 0.0;
+  double d25 = 0.0;
+  double d26 = 0.0;
+  double d27 = 0.0;
+  double d28 = 0.0;
+  double d29 = 0.0;
+  double d30 = 0.0;
+  double d31 = 0.0;
+  double d32 = 0.0;
+  double d33 = 0.0;
+  double d34 = 0.0;
+  double d35 = 0.0;
+  double d36 = 0.0;
+  double d37 = 0.0;
+  double d38 = 0.0;
+  d24 += w[0] * 0.3367175148507369;
+  d31 += w[1] * 0.3289313522003843;
+  d38 += w[2] * 0.335342087180173;
+  d37 += d38;
+  d36 += (a37 > 0.0 ? 0.5 * d37 / a37 : 0.0);
+  d34 += d36;
+  d35 += d36;
+  d33 += 2.0 * a33 * d35;
+  d32 += 2.0 * a32 * d34;
+  g[7] += d33;
+  g[6] += d32;
+  d30 += d31;
+  d29 += (a30 > 0.0 ? 0.5 * d30 / a30 : 0.0);
+  d27 += d29;
+  d28 += d29;
+  d26 += 2.0 * a26 * d28;
+  d25 += 2.0 * a25 * d27;
+  g[7] += d26;
+  g[6] += d25;
+  d23 -= d24;
+  d22 += (a23 > 0.0 ? 0.5 * d23 / a23 : 0.0);
+  d20 += d22;
+  d21 += d22;
+  d19 += 2.0 * a19 * d21;
+  d18 += 2.0 * a18 * d20;
+  g[7] += d19;
+  g[6] += d18;
+}
+}  // namespace detail
+
+/// Doubles of work memory `phi1_grad(states, n, grad, work)` and
+/// `phi1_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t phi1_grad_work_size(std::size_t n) noexcept {
+  return detail::phi1_eval_size(n) + 5 * detail::phi1_ops(n) + 1 + n * 3;
+}
+
+/// rho(phi1, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: phi1_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double phi1_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi1_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 3, j = code % 3;
+    double* const w = work + detail::phi1_eval_size(n);
+    for (std::size_t k = 0; k < 3; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::phi1_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `phi1` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |phi1_smooth - phi1| <= (2 ln 2 + 2 ln N) / beta.
+inline double phi1_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::phi1_eval(states, n, cx, nullptr).v;
+}
+
+/// phi1_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: phi1_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi1_smooth.
+inline double phi1_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::phi1_eval_size(n);
+  double* const adj = tape + 4 * detail::phi1_ops(n);
+  const std::size_t base = 1 + n * 3;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::phi1_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::phi1_vjp(states + i * state_dim, adj + 1 + i * 3, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `phi1` as a type, for templates that take a spec as a parameter.
@@ -197,6 +574,17 @@ struct phi1_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::task1::phi1_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task1::phi1(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::task1::phi1_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::task1::phi1_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::task1::phi1_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::task1::phi1_smooth_grad(states, n, beta, g, work);
   }
 };
 

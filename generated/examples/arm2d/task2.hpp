@@ -36,11 +36,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
-
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace task2 {
 
@@ -53,6 +52,178 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
+// whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
+// FMA hardware it is std::sqrt.
+#if !(defined(__FMA__) || defined(__FP_FAST_FMA))
+inline double lane_sqrt(double x) noexcept { return std::sqrt(x); }
+#else
+inline double bits_to_double(std::uint64_t b) noexcept {
+  double d;
+  std::memcpy(&d, &b, sizeof d);
+  return d;
+}
+inline std::uint64_t double_to_bits(double d) noexcept {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
+inline double lane_sqrt(double x) noexcept {
+  const bool tiny = x < 0x1p-900;  // scaled by 2^600 so no step underflows
+  const double xs = tiny ? x * 0x1p600 : x;
+  double r = bits_to_double(0x5FE6EB50C7B537A9u - (double_to_bits(xs) >> 1));
+  const double h = 0.5 * xs;
+  r = r * (1.5 - h * r * r);  // 1/sqrt(xs) to about 2e-3, 5e-6, 4e-11 relative
+  r = r * (1.5 - h * r * r);
+  r = r * (1.5 - h * r * r);
+  double y = xs * r;
+  y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
+  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
+  const double up = binade * 0x1p-52;                 // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;    // and below it
+  y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
+  y = tiny ? y * 0x1p-300 : y;
+  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
+}
+#endif
+// The square roots of 8 lanes, in place: the vector sqrt instruction where the
+// compiler has it as a builtin (the same correctly rounded result), else lane_sqrt.
+inline void sqrt_lanes_portable(double* v) noexcept {
+  for (std::size_t k = 0; k < 8; ++k) v[k] = lane_sqrt(v[k]);
+}
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
+#if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v8 __attribute__((vector_size(64)));
+  v8 x;
+  std::memcpy(&x, v, sizeof x);
+#if defined(__clang__)
+  x = __builtin_ia32_sqrtpd512(x, 4);  // 4: in the current rounding mode
+#else
+  x = __builtin_ia32_sqrtpd512(x);
+#endif
+  std::memcpy(v, &x, sizeof x);
+}
+#elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v4 __attribute__((vector_size(32)));
+  for (std::size_t k = 0; k < 8; k += 4) {
+    v4 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd256(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  for (std::size_t k = 0; k < 8; k += 2) {
+    v2 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -107,9 +278,9 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double g32 = detail::inf;
   double g34 = detail::inf;
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
@@ -156,50 +327,51 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
     const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
     const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-    const double f5 = detail::min(p3, p4);
-    const double f7 = detail::min(f5, p5);
-    v8 = last ? -detail::inf : detail::max(detail::min(p1, m8), v8);
-    m8 = detail::max(p2, m8);
-    const double f8 = detail::max(detail::min(p2, -detail::rho_max), v8);
-    v9 = last ? -detail::inf : detail::max(detail::min(p0, m9), v9);
-    m9 = detail::max(f8, m9);
-    const double f9 = detail::max(detail::min(f8, -detail::rho_max), v9);
-    const double f10 = detail::max(p1, p2);
+    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5)) ? 1.0 : nan_seen;
+    const double f5 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f5, p5);
+    v8 = detail::max_fast(detail::min_fast(p1, m8), v8);
+    m8 = detail::max_fast(p2, m8);
+    const double f8 = detail::max_fast(detail::min_fast(p2, -detail::rho_max), v8);
+    v9 = detail::max_fast(detail::min_fast(p0, m9), v9);
+    m9 = detail::max_fast(f8, m9);
+    const double f9 = detail::max_fast(detail::min_fast(f8, -detail::rho_max), v9);
+    const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
-    const double v12 = last ? -detail::inf : detail::min(f11, u12);
-    u12 = detail::max(p0, v12);
+    const double v12 = detail::min_fast(f11, u12);
+    u12 = detail::max_fast(p0, v12);
     const double f12 = u12;
-    const double f13 = detail::min(f9, f12);
+    const double f13 = detail::min_fast(f9, f12);
     const double f14 = -p2;
-    const double v15 = last ? -detail::inf : detail::min(f14, u15);
-    u15 = detail::max(p1, v15);
+    const double v15 = detail::min_fast(f14, u15);
+    u15 = detail::max_fast(p1, v15);
     const double f15 = u15;
-    const double f16 = detail::min(f13, f15);
+    const double f16 = detail::min_fast(f13, f15);
     const double f17 = -p0;
-    g18 = detail::min(f17, g18);
+    g18 = detail::min_fast(f17, g18);
     const double f19 = x19;  // the operand one step later
-    const double f20 = detail::max(-p0, f19);
-    g21 = detail::min(f20, g21);
-    const double f22 = detail::min(f16, g21);
+    const double f20 = detail::max_fast(-p0, f19);
+    g21 = detail::min_fast(f20, g21);
+    const double f22 = detail::min_fast(f16, g21);
     const double f23 = -p1;
-    g24 = detail::min(f23, g24);
+    g24 = detail::min_fast(f23, g24);
     const double f25 = x25;  // the operand one step later
-    const double f26 = detail::max(-p1, f25);
-    g27 = detail::min(f26, g27);
-    const double f28 = detail::min(f22, g27);
-    g29 = detail::min(f14, g29);
+    const double f26 = detail::max_fast(-p1, f25);
+    g27 = detail::min_fast(f26, g27);
+    const double f28 = detail::min_fast(f22, g27);
+    g29 = detail::min_fast(f14, g29);
     const double f30 = x30;  // the operand one step later
-    const double f31 = detail::max(-p2, f30);
-    g32 = detail::min(f31, g32);
-    const double f33 = detail::min(f28, g32);
-    g34 = detail::min(f7, g34);
-    const double f35 = detail::min(f33, g34);
+    const double f31 = detail::max_fast(-p2, f30);
+    g32 = detail::min_fast(f31, g32);
+    const double f33 = detail::min_fast(f28, g32);
+    g34 = detail::min_fast(f7, g34);
+    const double f35 = detail::min_fast(f33, g34);
     x19 = g18;
     x25 = g24;
     x30 = g29;
     result = f35;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `phi2(states, n, work)` needs: none.
@@ -249,49 +421,69 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count, d
     double g34[8];
     for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
+      double w32[8];
+      double w39[8];
+      double w46[8];
+      double w53[8];
+      double w60[8];
+      double w65[8];
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
-        const bool last = i + 1 == n;
         const double a27 = s[6] - 0.9;
         const double a28 = s[7] - 0.3;
         const double a29 = a27 * a27;
         const double a30 = a28 * a28;
         const double a31 = a29 + a30;
-        const double a32 = std::sqrt(a31);
-        const double a33 = 0.2 - a32;
         const double a34 = s[6] - 0.3;
         const double a35 = s[7] - 0.9;
         const double a36 = a34 * a34;
         const double a37 = a35 * a35;
         const double a38 = a36 + a37;
-        const double a39 = std::sqrt(a38);
-        const double a40 = 0.2 - a39;
         const double a41 = s[6] - (-0.5);
         const double a42 = s[7] - 0.7;
         const double a43 = a41 * a41;
         const double a44 = a42 * a42;
         const double a45 = a43 + a44;
-        const double a46 = std::sqrt(a45);
-        const double a47 = 0.2 - a46;
         const double a48 = s[6] - 0.75;
         const double a49 = s[7] - 0.75;
         const double a50 = a48 * a48;
         const double a51 = a49 * a49;
         const double a52 = a50 + a51;
-        const double a53 = std::sqrt(a52);
-        const double a54 = a53 - 0.15;
         const double a55 = s[6] - (-0.1);
         const double a56 = s[7] - 1.05;
         const double a57 = a55 * a55;
         const double a58 = a56 * a56;
         const double a59 = a57 + a58;
-        const double a60 = std::sqrt(a59);
-        const double a61 = a60 - 0.15;
         const double a62 = s[7] - (-0.35);
         const double a63 = a62 * a62;
         const double a64 = a29 + a63;
-        const double a65 = std::sqrt(a64);
+        w32[l] = a31;  // the argument
+        w39[l] = a38;  // the argument
+        w46[l] = a45;  // the argument
+        w53[l] = a52;  // the argument
+        w60[l] = a59;  // the argument
+        w65[l] = a64;  // the argument
+      }
+      detail::sqrt_lanes(w32);
+      detail::sqrt_lanes(w39);
+      detail::sqrt_lanes(w46);
+      detail::sqrt_lanes(w53);
+      detail::sqrt_lanes(w60);
+      detail::sqrt_lanes(w65);
+      for (std::size_t l = 0; l < 8; ++l) {
+        const double a32 = w32[l];
+        const double a33 = 0.2 - a32;
+        const double a39 = w39[l];
+        const double a40 = 0.2 - a39;
+        const double a46 = w46[l];
+        const double a47 = 0.2 - a46;
+        const double a53 = w53[l];
+        const double a54 = a53 - 0.15;
+        const double a60 = w60[l];
+        const double a61 = a60 - 0.15;
+        const double a65 = w65[l];
         const double a66 = a65 - 0.15;
         const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
         const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0
@@ -299,53 +491,380 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count, d
         const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
         const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
         const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-        const double f5 = detail::min(p3, p4);
-        const double f7 = detail::min(f5, p5);
-        v8[l] = last ? -detail::inf : detail::max(detail::min(p1, m8[l]), v8[l]);
-        m8[l] = detail::max(p2, m8[l]);
-        const double f8 = detail::max(detail::min(p2, -detail::rho_max), v8[l]);
-        v9[l] = last ? -detail::inf : detail::max(detail::min(p0, m9[l]), v9[l]);
-        m9[l] = detail::max(f8, m9[l]);
-        const double f9 = detail::max(detail::min(f8, -detail::rho_max), v9[l]);
-        const double f10 = detail::max(p1, p2);
+        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5)) ? 1.0 : nan_seen[l];
+        const double f5 = detail::min_fast(p3, p4);
+        const double f7 = detail::min_fast(f5, p5);
+        v8[l] = detail::max_fast(detail::min_fast(p1, m8[l]), v8[l]);
+        m8[l] = detail::max_fast(p2, m8[l]);
+        const double f8 = detail::max_fast(detail::min_fast(p2, -detail::rho_max), v8[l]);
+        v9[l] = detail::max_fast(detail::min_fast(p0, m9[l]), v9[l]);
+        m9[l] = detail::max_fast(f8, m9[l]);
+        const double f9 = detail::max_fast(detail::min_fast(f8, -detail::rho_max), v9[l]);
+        const double f10 = detail::max_fast(p1, p2);
         const double f11 = -f10;
-        const double v12 = last ? -detail::inf : detail::min(f11, u12[l]);
-        u12[l] = detail::max(p0, v12);
+        const double v12 = detail::min_fast(f11, u12[l]);
+        u12[l] = detail::max_fast(p0, v12);
         const double f12 = u12[l];
-        const double f13 = detail::min(f9, f12);
+        const double f13 = detail::min_fast(f9, f12);
         const double f14 = -p2;
-        const double v15 = last ? -detail::inf : detail::min(f14, u15[l]);
-        u15[l] = detail::max(p1, v15);
+        const double v15 = detail::min_fast(f14, u15[l]);
+        u15[l] = detail::max_fast(p1, v15);
         const double f15 = u15[l];
-        const double f16 = detail::min(f13, f15);
+        const double f16 = detail::min_fast(f13, f15);
         const double f17 = -p0;
-        g18[l] = detail::min(f17, g18[l]);
+        g18[l] = detail::min_fast(f17, g18[l]);
         const double f19 = x19[l];  // the operand one step later
-        const double f20 = detail::max(-p0, f19);
-        g21[l] = detail::min(f20, g21[l]);
-        const double f22 = detail::min(f16, g21[l]);
+        const double f20 = detail::max_fast(-p0, f19);
+        g21[l] = detail::min_fast(f20, g21[l]);
+        const double f22 = detail::min_fast(f16, g21[l]);
         const double f23 = -p1;
-        g24[l] = detail::min(f23, g24[l]);
+        g24[l] = detail::min_fast(f23, g24[l]);
         const double f25 = x25[l];  // the operand one step later
-        const double f26 = detail::max(-p1, f25);
-        g27[l] = detail::min(f26, g27[l]);
-        const double f28 = detail::min(f22, g27[l]);
-        g29[l] = detail::min(f14, g29[l]);
+        const double f26 = detail::max_fast(-p1, f25);
+        g27[l] = detail::min_fast(f26, g27[l]);
+        const double f28 = detail::min_fast(f22, g27[l]);
+        g29[l] = detail::min_fast(f14, g29[l]);
         const double f30 = x30[l];  // the operand one step later
-        const double f31 = detail::max(-p2, f30);
-        g32[l] = detail::min(f31, g32[l]);
-        const double f33 = detail::min(f28, g32[l]);
-        g34[l] = detail::min(f7, g34[l]);
-        const double f35 = detail::min(f33, g34[l]);
+        const double f31 = detail::max_fast(-p2, f30);
+        g32[l] = detail::min_fast(f31, g32[l]);
+        const double f33 = detail::min_fast(f28, g32[l]);
+        g34[l] = detail::min_fast(f7, g34[l]);
+        const double f35 = detail::min_fast(f33, g34[l]);
         x19[l] = g18[l];
         x25[l] = g24[l];
         x30[l] = g29[l];
         result[l] = f35;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
+}
+
+// phi2: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `phi2_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t phi2_ops(std::size_t n) noexcept { return 0 * n + 33 * n; }
+/// Doubles of work memory `phi2_eval` needs for n steps.
+inline constexpr std::size_t phi2_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `phi2` on values with the min/max of context C.
+template <class C>
+inline gv phi2_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv m8 = cx.cst(-detail::inf);
+  gv v8 = cx.cst(-detail::inf);
+  gv m9 = cx.cst(-detail::inf);
+  gv v9 = cx.cst(-detail::inf);
+  gv u12 = cx.cst(-detail::inf);
+  gv u15 = cx.cst(-detail::inf);
+  gv g18 = cx.cst(detail::inf);
+  gv x19 = cx.cst(-detail::rho_max);
+  gv g21 = cx.cst(detail::inf);
+  gv g24 = cx.cst(detail::inf);
+  gv x25 = cx.cst(-detail::rho_max);
+  gv g27 = cx.cst(detail::inf);
+  gv g29 = cx.cst(detail::inf);
+  gv x30 = cx.cst(-detail::rho_max);
+  gv g32 = cx.cst(detail::inf);
+  gv g34 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const bool last = i + 1 == n;
+    const double a27 = s[6] - 0.9;
+    const double a28 = s[7] - 0.3;
+    const double a29 = a27 * a27;
+    const double a30 = a28 * a28;
+    const double a31 = a29 + a30;
+    const double a32 = std::sqrt(a31);
+    const double a33 = 0.2 - a32;
+    const double a34 = s[6] - 0.3;
+    const double a35 = s[7] - 0.9;
+    const double a36 = a34 * a34;
+    const double a37 = a35 * a35;
+    const double a38 = a36 + a37;
+    const double a39 = std::sqrt(a38);
+    const double a40 = 0.2 - a39;
+    const double a41 = s[6] - (-0.5);
+    const double a42 = s[7] - 0.7;
+    const double a43 = a41 * a41;
+    const double a44 = a42 * a42;
+    const double a45 = a43 + a44;
+    const double a46 = std::sqrt(a45);
+    const double a47 = 0.2 - a46;
+    const double a48 = s[6] - 0.75;
+    const double a49 = s[7] - 0.75;
+    const double a50 = a48 * a48;
+    const double a51 = a49 * a49;
+    const double a52 = a50 + a51;
+    const double a53 = std::sqrt(a52);
+    const double a54 = a53 - 0.15;
+    const double a55 = s[6] - (-0.1);
+    const double a56 = s[7] - 1.05;
+    const double a57 = a55 * a55;
+    const double a58 = a56 * a56;
+    const double a59 = a57 + a58;
+    const double a60 = std::sqrt(a59);
+    const double a61 = a60 - 0.15;
+    const double a62 = s[7] - (-0.35);
+    const double a63 = a62 * a62;
+    const double a64 = a29 + a63;
+    const double a65 = std::sqrt(a64);
+    const double a66 = a65 - 0.15;
+    const double p0 = a33 * 0.3333333333333333;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 6 + 1));
+    const double p1 = a40 * 0.3333333333333333;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 6 + 2));
+    const double p2 = a47 * 0.3363363969981562;
+    const gv l2 = cx.leaf(p2, static_cast<double>(i * 6 + 3));
+    const double p3 = a54 * 0.31426968052735443;
+    const gv l3 = cx.leaf(p3, static_cast<double>(i * 6 + 4));
+    const double p4 = a61 * 0.3321819194149599;
+    const gv l4 = cx.leaf(p4, static_cast<double>(i * 6 + 5));
+    const double p5 = a66 * 0.33000424883205576;
+    const gv l5 = cx.leaf(p5, static_cast<double>(i * 6 + 6));
+    const gv f5 = cx.min(l3, l4);
+    const gv f7 = cx.min(f5, l5);
+    v8 = last ? cx.cst(-detail::inf) : cx.max(cx.min(l1, m8), v8);
+    m8 = cx.max(l2, m8);
+    const gv f8 = cx.max(cx.min(l2, cx.cst(-detail::rho_max)), v8);
+    v9 = last ? cx.cst(-detail::inf) : cx.max(cx.min(l0, m9), v9);
+    m9 = cx.max(f8, m9);
+    const gv f9 = cx.max(cx.min(f8, cx.cst(-detail::rho_max)), v9);
+    const gv f10 = cx.max(l1, l2);
+    const gv f11 = cx.neg(f10);
+    const gv v12 = last ? cx.cst(-detail::inf) : cx.min(f11, u12);
+    u12 = cx.max(l0, v12);
+    const gv f12 = u12;
+    const gv f13 = cx.min(f9, f12);
+    const gv f14 = cx.neg(l2);
+    const gv v15 = last ? cx.cst(-detail::inf) : cx.min(f14, u15);
+    u15 = cx.max(l1, v15);
+    const gv f15 = u15;
+    const gv f16 = cx.min(f13, f15);
+    const gv f17 = cx.neg(l0);
+    g18 = cx.min(f17, g18);
+    const gv f19 = x19;
+    const gv f20 = cx.max(cx.neg(l0), f19);
+    g21 = cx.min(f20, g21);
+    const gv f22 = cx.min(f16, g21);
+    const gv f23 = cx.neg(l1);
+    g24 = cx.min(f23, g24);
+    const gv f25 = x25;
+    const gv f26 = cx.max(cx.neg(l1), f25);
+    g27 = cx.min(f26, g27);
+    const gv f28 = cx.min(f22, g27);
+    g29 = cx.min(f14, g29);
+    const gv f30 = x30;
+    const gv f31 = cx.max(cx.neg(l2), f30);
+    g32 = cx.min(f31, g32);
+    const gv f33 = cx.min(f28, g32);
+    g34 = cx.min(f7, g34);
+    const gv f35 = cx.min(f33, g34);
+    x19 = g18;
+    x25 = g24;
+    x30 = g29;
+    result = f35;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of phi2) / d(state row s) to g.
+inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  const double a27 = s[6] - 0.9;
+  const double a28 = s[7] - 0.3;
+  const double a29 = a27 * a27;
+  const double a30 = a28 * a28;
+  const double a31 = a29 + a30;
+  const double a32 = std::sqrt(a31);
+  const double a34 = s[6] - 0.3;
+  const double a35 = s[7] - 0.9;
+  const double a36 = a34 * a34;
+  const double a37 = a35 * a35;
+  const double a38 = a36 + a37;
+  const double a39 = std::sqrt(a38);
+  const double a41 = s[6] - (-0.5);
+  const double a42 = s[7] - 0.7;
+  const double a43 = a41 * a41;
+  const double a44 = a42 * a42;
+  const double a45 = a43 + a44;
+  const double a46 = std::sqrt(a45);
+  const double a48 = s[6] - 0.75;
+  const double a49 = s[7] - 0.75;
+  const double a50 = a48 * a48;
+  const double a51 = a49 * a49;
+  const double a52 = a50 + a51;
+  const double a53 = std::sqrt(a52);
+  const double a55 = s[6] - (-0.1);
+  const double a56 = s[7] - 1.05;
+  const double a57 = a55 * a55;
+  const double a58 = a56 * a56;
+  const double a59 = a57 + a58;
+  const double a60 = std::sqrt(a59);
+  const double a62 = s[7] - (-0.35);
+  const double a63 = a62 * a62;
+  const double a64 = a29 + a63;
+  const double a65 = std::sqrt(a64);
+  double d27 = 0.0;
+  double d28 = 0.0;
+  double d29 = 0.0;
+  double d30 = 0.0;
+  double d31 = 0.0;
+  double d32 = 0.0;
+  double d33 = 0.0;
+  double d34 = 0.0;
+  double d35 = 0.0;
+  double d36 = 0.0;
+  double d37 = 0.0;
+  double d38 = 0.0;
+  double d39 = 0.0;
+  double d40 = 0.0;
+  double d41 = 0.0;
+  double d42 = 0.0;
+  double d43 = 0.0;
+  double d44 = 0.0;
+  double d45 = 0.0;
+  double d46 = 0.0;
+  double d47 = 0.0;
+  double d48 = 0.0;
+  double d49 = 0.0;
+  double d50 = 0.0;
+  double d51 = 0.0;
+  double d52 = 0.0;
+  double d53 = 0.0;
+  double d54 = 0.0;
+  double d55 = 0.0;
+  double d56 = 0.0;
+  double d57 = 0.0;
+  double d58 = 0.0;
+  double d59 = 0.0;
+  double d60 = 0.0;
+  double d61 = 0.0;
+  double d62 = 0.0;
+  double d63 = 0.0;
+  double d64 = 0.0;
+  double d65 = 0.0;
+  double d66 = 0.0;
+  d33 += w[0] * 0.3333333333333333;
+  d40 += w[1] * 0.3333333333333333;
+  d47 += w[2] * 0.3363363969981562;
+  d54 += w[3] * 0.31426968052735443;
+  d61 += w[4] * 0.3321819194149599;
+  d66 += w[5] * 0.33000424883205576;
+  d65 += d66;
+  d64 += (a65 > 0.0 ? 0.5 * d65 / a65 : 0.0);
+  d29 += d64;
+  d63 += d64;
+  d62 += 2.0 * a62 * d63;
+  g[7] += d62;
+  d60 += d61;
+  d59 += (a60 > 0.0 ? 0.5 * d60 / a60 : 0.0);
+  d57 += d59;
+  d58 += d59;
+  d56 += 2.0 * a56 * d58;
+  d55 += 2.0 * a55 * d57;
+  g[7] += d56;
+  g[6] += d55;
+  d53 += d54;
+  d52 += (a53 > 0.0 ? 0.5 * d53 / a53 : 0.0);
+  d50 += d52;
+  d51 += d52;
+  d49 += 2.0 * a49 * d51;
+  d48 += 2.0 * a48 * d50;
+  g[7] += d49;
+  g[6] += d48;
+  d46 -= d47;
+  d45 += (a46 > 0.0 ? 0.5 * d46 / a46 : 0.0);
+  d43 += d45;
+  d44 += d45;
+  d42 += 2.0 * a42 * d44;
+  d41 += 2.0 * a41 * d43;
+  g[7] += d42;
+  g[6] += d41;
+  d39 -= d40;
+  d38 += (a39 > 0.0 ? 0.5 * d39 / a39 : 0.0);
+  d36 += d38;
+  d37 += d38;
+  d35 += 2.0 * a35 * d37;
+  d34 += 2.0 * a34 * d36;
+  g[7] += d35;
+  g[6] += d34;
+  d32 -= d33;
+  d31 += (a32 > 0.0 ? 0.5 * d32 / a32 : 0.0);
+  d29 += d31;
+  d30 += d31;
+  d28 += 2.0 * a28 * d30;
+  d27 += 2.0 * a27 * d29;
+  g[7] += d28;
+  g[6] += d27;
+}
+}  // namespace detail
+
+/// Doubles of work memory `phi2_grad(states, n, grad, work)` and
+/// `phi2_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t phi2_grad_work_size(std::size_t n) noexcept {
+  return detail::phi2_eval_size(n) + 5 * detail::phi2_ops(n) + 1 + n * 6;
+}
+
+/// rho(phi2, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double phi2_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi2_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 6, j = code % 6;
+    double* const w = work + detail::phi2_eval_size(n);
+    for (std::size_t k = 0; k < 6; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::phi2_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `phi2` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |phi2_smooth - phi2| <= (8 ln 2 + 2 ln N + 4 N ln 2) / beta.
+inline double phi2_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::phi2_eval(states, n, cx, nullptr).v;
+}
+
+/// phi2_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi2_smooth.
+inline double phi2_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::phi2_eval_size(n);
+  double* const adj = tape + 4 * detail::phi2_ops(n);
+  const std::size_t base = 1 + n * 6;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::phi2_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::phi2_vjp(states + i * state_dim, adj + 1 + i * 6, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `phi2` as a type, for templates that take a spec as a parameter.
@@ -364,6 +883,17 @@ struct phi2_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::task2::phi2_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task2::phi2(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::task2::phi2_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::task2::phi2_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::task2::phi2_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::task2::phi2_smooth_grad(states, n, beta, g, work);
   }
 };
 

@@ -3,37 +3,42 @@
 // Spec source:
 //   # The paper's toast-placing task (Baxter arm, in simulation): carry the toast to the slot above
 //   # the toaster with the gripper closed, open it there and keep it open, and never touch the
-//   # table or the toaster. Regions are boxes; lengths in metres, angles in radians.
+//   # table or the toaster. Regions are boxes in the arm's base frame (z up); lengths in metres,
+//   # angles in radians. examples/toast/toast.h holds the same numbers (ToastScene).
 //   spec toast
 //
 //   state q[7] in [-3.06, 3.06]        # joint angles (the widest Baxter joint range)
-//   state dq[7] in [-2, 2]             # joint velocities
-//   state ee[3] in [-1.5, 1.5]         # end-effector position
-//   state rpy[3] in [-3.1416, 3.1416]  # end-effector roll, pitch, yaw
+//   state dq[7] in [-4, 4]             # joint velocities (Baxter's wrist speed limit)
+//   state ee[3] in [-1.5, 1.5]         # end-effector position (the arm reaches 1.4 m)
+//   state rpy[3] in [-3.1416, 3.1416]  # end-effector roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll))
 //   state grip in [0, 100]             # gripper opening: 0 closed .. 100 open
 //
-//   # The table top is the box z < 0 under the workspace; the toaster a box on it.
-//   const table_top = -0.05
-//   const toaster_lo = [0.55, -0.15, -0.05]
-//   const toaster_hi = [0.75, 0.15, 0.15]
-//   # The slot: a thin box just above the toaster's opening, entered with the toast upright.
-//   const slot_lo = [0.62, -0.08, 0.18]
-//   const slot_hi = [0.68, 0.08, 0.26]
-//   const upright = 0.3                # |pitch| below this
+//   # The table: everything below its top. The toaster: a box standing on it.
+//   const table_top = -0.35
+//   const toaster_lo = [0.58, -0.12, -0.35]
+//   const toaster_hi = [0.78, 0.12, -0.13]
+//   # The slot: a box just above the toaster's opening, entered with the gripper pointing straight
+//   # down (roll within `tilt` of +-pi, pitch within `tilt` of 0), so that the toast hangs upright.
+//   const slot_lo = [0.64, -0.06, -0.12]
+//   const slot_hi = [0.72, 0.06, -0.06]
+//   const tilt = 0.3
 //
 //   pred table = ee[2] < table_top
 //   pred toaster = toaster_lo[0] < ee[0] < toaster_hi[0] && toaster_lo[1] < ee[1] < toaster_hi[1]
 //                  && toaster_lo[2] < ee[2] < toaster_hi[2]
 //   pred slot = slot_lo[0] < ee[0] < slot_hi[0] && slot_lo[1] < ee[1] < slot_hi[1]
-//               && slot_lo[2] < ee[2] < slot_hi[2] && abs(rpy[1]) < upright
-//   pred closed = grip < 10
-//   pred open = grip > 60
+//               && slot_lo[2] < ee[2] < slot_hi[2]
+//               && abs(rpy[0]) > 3.1416 - tilt && abs(rpy[1]) < tilt
+//   # The toast is held while the opening is below 30 and released above 50 (the gripper moves
+//   # 40 units per step, so it crosses from one to the other in one step).
+//   pred closed = grip < 30
+//   pred open = grip > 50
 //
 //   formula phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 23 min/max, 18 add/sub, 16 mul/div, 1 other math; 7 doubles of state
+//     0 sqrt, 24 min/max, 19 add/sub, 17 mul/div, 2 other math; 7 doubles of state
 #ifndef TLTL_GENERATED_TOAST_HPP_
 #define TLTL_GENERATED_TOAST_HPP_
 
@@ -41,9 +46,6 @@
 #include <cstddef>
 #include <limits>
 #include <vector>
-
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace toast {
 
@@ -56,6 +58,98 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -69,7 +163,7 @@ struct Field {
 };
 inline constexpr Field fields[5] = {
     {"q", 0, 7, true, (-3.06), 3.06},
-    {"dq", 7, 7, true, (-2.0), 2.0},
+    {"dq", 7, 7, true, (-4.0), 4.0},
     {"ee", 14, 3, true, (-1.5), 1.5},
     {"rpy", 17, 3, true, (-3.1416), 3.1416},
     {"grip", 20, 1, true, 0.0, 100.0},
@@ -80,7 +174,7 @@ struct Atom {
   const char* text;
   double scale;
 };
-inline constexpr Atom atoms[16] = {
+inline constexpr Atom atoms[17] = {
     {"ee[2] < table_top", 3.0},
     {"toaster_lo[0] < ee[0]", 3.0},
     {"ee[0] < toaster_hi[0]", 3.0},
@@ -94,9 +188,10 @@ inline constexpr Atom atoms[16] = {
     {"ee[1] < slot_hi[1]", 3.0},
     {"slot_lo[2] < ee[2]", 3.0},
     {"ee[2] < slot_hi[2]", 3.0},
-    {"abs(rpy[1]) < upright", 3.1416},
-    {"grip < 10", 100.0},
-    {"grip > 60", 100.0},
+    {"abs(rpy[0]) > 3.1416 - tilt", 3.1416},
+    {"abs(rpy[1]) < tilt", 3.1416},
+    {"grip < 30", 100.0},
+    {"grip > 50", 100.0},
 };
 
 // phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
@@ -105,78 +200,84 @@ inline constexpr Atom atoms[16] = {
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double phi(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g29 = detail::inf;
-  double g30 = (-detail::inf);
-  double u32 = (-detail::inf);
-  double g34 = detail::inf;
-  double x35 = (-detail::rho_max);
-  double g37 = detail::inf;
+  double g31 = detail::inf;
+  double g32 = (-detail::inf);
+  double u34 = (-detail::inf);
+  double g36 = detail::inf;
+  double x37 = (-detail::rho_max);
+  double g39 = detail::inf;
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const bool last = i + 1 == n;
-    const double a44 = (-0.05) - s[16];
-    const double a45 = s[14] - 0.55;
-    const double a46 = 0.75 - s[14];
-    const double a48 = s[15] - (-0.15);
-    const double a49 = 0.15 - s[15];
-    const double a50 = s[16] - (-0.05);
-    const double a51 = 0.15 - s[16];
-    const double a52 = s[14] - 0.62;
-    const double a53 = 0.68 - s[14];
-    const double a54 = s[15] - (-0.08);
-    const double a55 = 0.08 - s[15];
-    const double a56 = s[16] - 0.18;
-    const double a57 = 0.26 - s[16];
-    const double a58 = std::fabs(s[18]);
-    const double a59 = 0.3 - a58;
-    const double a61 = 10.0 - s[20];
-    const double a63 = s[20] - 60.0;
-    const double p0 = a44 * 0.3333333333333333;  // a44 / 3.0
-    const double p1 = a45 * 0.3333333333333333;  // a45 / 3.0
-    const double p2 = a46 * 0.3333333333333333;  // a46 / 3.0
-    const double p3 = a48 * 0.3333333333333333;  // a48 / 3.0
-    const double p4 = a49 * 0.3333333333333333;  // a49 / 3.0
-    const double p5 = a50 * 0.3333333333333333;  // a50 / 3.0
-    const double p6 = a51 * 0.3333333333333333;  // a51 / 3.0
-    const double p7 = a52 * 0.3333333333333333;  // a52 / 3.0
-    const double p8 = a53 * 0.3333333333333333;  // a53 / 3.0
-    const double p9 = a54 * 0.3333333333333333;  // a54 / 3.0
-    const double p10 = a55 * 0.3333333333333333;  // a55 / 3.0
-    const double p11 = a56 * 0.3333333333333333;  // a56 / 3.0
-    const double p12 = a57 * 0.3333333333333333;  // a57 / 3.0
-    const double p13 = a59 * 0.31830914183855363;  // a59 / 3.1416
-    const double p14 = a61 * 0.01;  // a61 / 100.0
-    const double p15 = a63 * 0.01;  // a63 / 100.0
-    const double f3 = detail::min(p1, p2);
-    const double f6 = detail::min(p3, p4);
-    const double f7 = detail::min(f3, f6);
-    const double f10 = detail::min(p5, p6);
-    const double f11 = detail::min(f7, f10);
-    const double f14 = detail::min(p7, p8);
-    const double f17 = detail::min(p9, p10);
-    const double f18 = detail::min(f14, f17);
-    const double f21 = detail::min(p11, p12);
-    const double f22 = detail::min(f18, f21);
-    const double f24 = detail::min(f22, p13);
-    const double f27 = detail::max(p0, f11);
-    const double f28 = -f27;
-    g29 = detail::min(f28, g29);
-    g30 = detail::max(f24, g30);
-    const double f31 = detail::min(g29, g30);
-    const double v32 = last ? -detail::inf : detail::min(p14, u32);
-    u32 = detail::max(f24, v32);
-    const double f32 = u32;
-    const double f33 = detail::min(f31, f32);
-    g34 = detail::min(p15, g34);
-    const double f35 = x35;  // the operand one step later
-    const double f36 = detail::max(-f24, f35);
-    g37 = detail::min(f36, g37);
-    const double f38 = detail::min(f33, g37);
-    x35 = g34;
-    result = f38;
+    const double a45 = (-0.35) - s[16];
+    const double a46 = s[14] - 0.58;
+    const double a47 = 0.78 - s[14];
+    const double a49 = s[15] - (-0.12);
+    const double a50 = 0.12 - s[15];
+    const double a51 = s[16] - (-0.35);
+    const double a52 = (-0.13) - s[16];
+    const double a53 = s[14] - 0.64;
+    const double a54 = 0.72 - s[14];
+    const double a55 = s[15] - (-0.06);
+    const double a56 = 0.06 - s[15];
+    const double a57 = s[16] - (-0.12);
+    const double a58 = (-0.06) - s[16];
+    const double a59 = std::fabs(s[17]);
+    const double a61 = a59 - 2.8416;
+    const double a62 = std::fabs(s[18]);
+    const double a63 = 0.3 - a62;
+    const double a65 = 30.0 - s[20];
+    const double a67 = s[20] - 50.0;
+    const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
+    const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
+    const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
+    const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
+    const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
+    const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
+    const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
+    const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
+    const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
+    const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
+    const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
+    const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
+    const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
+    const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
+    const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
+    const double p15 = a65 * 0.01;  // a65 / 100.0
+    const double p16 = a67 * 0.01;  // a67 / 100.0
+    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5) | (p6 != p6) | (p7 != p7) | (p8 != p8) | (p9 != p9) | (p10 != p10) | (p11 != p11) | (p12 != p12) | (p13 != p13) | (p14 != p14)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    const double f6 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f3, f6);
+    const double f10 = detail::min_fast(p5, p6);
+    const double f11 = detail::min_fast(f7, f10);
+    const double f14 = detail::min_fast(p7, p8);
+    const double f17 = detail::min_fast(p9, p10);
+    const double f18 = detail::min_fast(f14, f17);
+    const double f21 = detail::min_fast(p11, p12);
+    const double f22 = detail::min_fast(f18, f21);
+    const double f24 = detail::min_fast(f22, p13);
+    const double f26 = detail::min_fast(f24, p14);
+    const double f29 = detail::max_fast(p0, f11);
+    const double f30 = -f29;
+    g31 = detail::min_fast(f30, g31);
+    g32 = detail::max_fast(f26, g32);
+    const double f33 = detail::min_fast(g31, g32);
+    const double v34 = last ? -detail::inf : detail::min(p15, u34);
+    u34 = detail::max(f26, v34);
+    const double f34 = u34;
+    const double f35 = detail::min(f33, f34);
+    g36 = detail::min(p16, g36);
+    const double f37 = x37;  // the operand one step later
+    const double f38 = detail::max(-f26, f37);
+    g39 = detail::min(f38, g39);
+    const double f40 = detail::min(f35, g39);
+    x37 = g36;
+    result = f40;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `phi(states, n, work)` needs: none.
@@ -193,88 +294,326 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count, do
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    double g29[8];
-    for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
-    double g30[8];
-    for (std::size_t k = 0; k < 8; ++k) g30[k] = (-detail::inf);
-    double u32[8];
-    for (std::size_t k = 0; k < 8; ++k) u32[k] = (-detail::inf);
-    double g34[8];
-    for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
-    double x35[8];
-    for (std::size_t k = 0; k < 8; ++k) x35[k] = (-detail::rho_max);
-    double g37[8];
-    for (std::size_t k = 0; k < 8; ++k) g37[k] = detail::inf;
+    double g31[8];
+    for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
+    double g32[8];
+    for (std::size_t k = 0; k < 8; ++k) g32[k] = (-detail::inf);
+    double u34[8];
+    for (std::size_t k = 0; k < 8; ++k) u34[k] = (-detail::inf);
+    double g36[8];
+    for (std::size_t k = 0; k < 8; ++k) g36[k] = detail::inf;
+    double x37[8];
+    for (std::size_t k = 0; k < 8; ++k) x37[k] = (-detail::rho_max);
+    double g39[8];
+    for (std::size_t k = 0; k < 8; ++k) g39[k] = detail::inf;
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
         const bool last = i + 1 == n;
-        const double a44 = (-0.05) - s[16];
-        const double a45 = s[14] - 0.55;
-        const double a46 = 0.75 - s[14];
-        const double a48 = s[15] - (-0.15);
-        const double a49 = 0.15 - s[15];
-        const double a50 = s[16] - (-0.05);
-        const double a51 = 0.15 - s[16];
-        const double a52 = s[14] - 0.62;
-        const double a53 = 0.68 - s[14];
-        const double a54 = s[15] - (-0.08);
-        const double a55 = 0.08 - s[15];
-        const double a56 = s[16] - 0.18;
-        const double a57 = 0.26 - s[16];
-        const double a58 = std::fabs(s[18]);
-        const double a59 = 0.3 - a58;
-        const double a61 = 10.0 - s[20];
-        const double a63 = s[20] - 60.0;
-        const double p0 = a44 * 0.3333333333333333;  // a44 / 3.0
-        const double p1 = a45 * 0.3333333333333333;  // a45 / 3.0
-        const double p2 = a46 * 0.3333333333333333;  // a46 / 3.0
-        const double p3 = a48 * 0.3333333333333333;  // a48 / 3.0
-        const double p4 = a49 * 0.3333333333333333;  // a49 / 3.0
-        const double p5 = a50 * 0.3333333333333333;  // a50 / 3.0
-        const double p6 = a51 * 0.3333333333333333;  // a51 / 3.0
-        const double p7 = a52 * 0.3333333333333333;  // a52 / 3.0
-        const double p8 = a53 * 0.3333333333333333;  // a53 / 3.0
-        const double p9 = a54 * 0.3333333333333333;  // a54 / 3.0
-        const double p10 = a55 * 0.3333333333333333;  // a55 / 3.0
-        const double p11 = a56 * 0.3333333333333333;  // a56 / 3.0
-        const double p12 = a57 * 0.3333333333333333;  // a57 / 3.0
-        const double p13 = a59 * 0.31830914183855363;  // a59 / 3.1416
-        const double p14 = a61 * 0.01;  // a61 / 100.0
-        const double p15 = a63 * 0.01;  // a63 / 100.0
-        const double f3 = detail::min(p1, p2);
-        const double f6 = detail::min(p3, p4);
-        const double f7 = detail::min(f3, f6);
-        const double f10 = detail::min(p5, p6);
-        const double f11 = detail::min(f7, f10);
-        const double f14 = detail::min(p7, p8);
-        const double f17 = detail::min(p9, p10);
-        const double f18 = detail::min(f14, f17);
-        const double f21 = detail::min(p11, p12);
-        const double f22 = detail::min(f18, f21);
-        const double f24 = detail::min(f22, p13);
-        const double f27 = detail::max(p0, f11);
-        const double f28 = -f27;
-        g29[l] = detail::min(f28, g29[l]);
-        g30[l] = detail::max(f24, g30[l]);
-        const double f31 = detail::min(g29[l], g30[l]);
-        const double v32 = last ? -detail::inf : detail::min(p14, u32[l]);
-        u32[l] = detail::max(f24, v32);
-        const double f32 = u32[l];
-        const double f33 = detail::min(f31, f32);
-        g34[l] = detail::min(p15, g34[l]);
-        const double f35 = x35[l];  // the operand one step later
-        const double f36 = detail::max(-f24, f35);
-        g37[l] = detail::min(f36, g37[l]);
-        const double f38 = detail::min(f33, g37[l]);
-        x35[l] = g34[l];
-        result[l] = f38;
+        const double a45 = (-0.35) - s[16];
+        const double a46 = s[14] - 0.58;
+        const double a47 = 0.78 - s[14];
+        const double a49 = s[15] - (-0.12);
+        const double a50 = 0.12 - s[15];
+        const double a51 = s[16] - (-0.35);
+        const double a52 = (-0.13) - s[16];
+        const double a53 = s[14] - 0.64;
+        const double a54 = 0.72 - s[14];
+        const double a55 = s[15] - (-0.06);
+        const double a56 = 0.06 - s[15];
+        const double a57 = s[16] - (-0.12);
+        const double a58 = (-0.06) - s[16];
+        const double a59 = std::fabs(s[17]);
+        const double a61 = a59 - 2.8416;
+        const double a62 = std::fabs(s[18]);
+        const double a63 = 0.3 - a62;
+        const double a65 = 30.0 - s[20];
+        const double a67 = s[20] - 50.0;
+        const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
+        const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
+        const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
+        const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
+        const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
+        const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
+        const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
+        const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
+        const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
+        const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
+        const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
+        const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
+        const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
+        const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
+        const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
+        const double p15 = a65 * 0.01;  // a65 / 100.0
+        const double p16 = a67 * 0.01;  // a67 / 100.0
+        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5) | (p6 != p6) | (p7 != p7) | (p8 != p8) | (p9 != p9) | (p10 != p10) | (p11 != p11) | (p12 != p12) | (p13 != p13) | (p14 != p14)) ? 1.0 : nan_seen[l];
+        const double f3 = detail::min_fast(p1, p2);
+        const double f6 = detail::min_fast(p3, p4);
+        const double f7 = detail::min_fast(f3, f6);
+        const double f10 = detail::min_fast(p5, p6);
+        const double f11 = detail::min_fast(f7, f10);
+        const double f14 = detail::min_fast(p7, p8);
+        const double f17 = detail::min_fast(p9, p10);
+        const double f18 = detail::min_fast(f14, f17);
+        const double f21 = detail::min_fast(p11, p12);
+        const double f22 = detail::min_fast(f18, f21);
+        const double f24 = detail::min_fast(f22, p13);
+        const double f26 = detail::min_fast(f24, p14);
+        const double f29 = detail::max_fast(p0, f11);
+        const double f30 = -f29;
+        g31[l] = detail::min_fast(f30, g31[l]);
+        g32[l] = detail::max_fast(f26, g32[l]);
+        const double f33 = detail::min_fast(g31[l], g32[l]);
+        const double v34 = last ? -detail::inf : detail::min(p15, u34[l]);
+        u34[l] = detail::max(f26, v34);
+        const double f34 = u34[l];
+        const double f35 = detail::min(f33, f34);
+        g36[l] = detail::min(p16, g36[l]);
+        const double f37 = x37[l];  // the operand one step later
+        const double f38 = detail::max(-f26, f37);
+        g39[l] = detail::min(f38, g39[l]);
+        const double f40 = detail::min(f35, g39[l]);
+        x37[l] = g36[l];
+        result[l] = f40;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
+}
+
+// phi: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `phi_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t phi_ops(std::size_t n) noexcept { return 0 * n + 23 * n; }
+/// Doubles of work memory `phi_eval` needs for n steps.
+inline constexpr std::size_t phi_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `phi` on values with the min/max of context C.
+template <class C>
+inline gv phi_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv g31 = cx.cst(detail::inf);
+  gv g32 = cx.cst(-detail::inf);
+  gv u34 = cx.cst(-detail::inf);
+  gv g36 = cx.cst(detail::inf);
+  gv x37 = cx.cst(-detail::rho_max);
+  gv g39 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const bool last = i + 1 == n;
+    const double a45 = (-0.35) - s[16];
+    const double a46 = s[14] - 0.58;
+    const double a47 = 0.78 - s[14];
+    const double a49 = s[15] - (-0.12);
+    const double a50 = 0.12 - s[15];
+    const double a51 = s[16] - (-0.35);
+    const double a52 = (-0.13) - s[16];
+    const double a53 = s[14] - 0.64;
+    const double a54 = 0.72 - s[14];
+    const double a55 = s[15] - (-0.06);
+    const double a56 = 0.06 - s[15];
+    const double a57 = s[16] - (-0.12);
+    const double a58 = (-0.06) - s[16];
+    const double a59 = std::fabs(s[17]);
+    const double a61 = a59 - 2.8416;
+    const double a62 = std::fabs(s[18]);
+    const double a63 = 0.3 - a62;
+    const double a65 = 30.0 - s[20];
+    const double a67 = s[20] - 50.0;
+    const double p0 = a45 * 0.3333333333333333;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 17 + 1));
+    const double p1 = a46 * 0.3333333333333333;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 17 + 2));
+    const double p2 = a47 * 0.3333333333333333;
+    const gv l2 = cx.leaf(p2, static_cast<double>(i * 17 + 3));
+    const double p3 = a49 * 0.3333333333333333;
+    const gv l3 = cx.leaf(p3, static_cast<double>(i * 17 + 4));
+    const double p4 = a50 * 0.3333333333333333;
+    const gv l4 = cx.leaf(p4, static_cast<double>(i * 17 + 5));
+    const double p5 = a51 * 0.3333333333333333;
+    const gv l5 = cx.leaf(p5, static_cast<double>(i * 17 + 6));
+    const double p6 = a52 * 0.3333333333333333;
+    const gv l6 = cx.leaf(p6, static_cast<double>(i * 17 + 7));
+    const double p7 = a53 * 0.3333333333333333;
+    const gv l7 = cx.leaf(p7, static_cast<double>(i * 17 + 8));
+    const double p8 = a54 * 0.3333333333333333;
+    const gv l8 = cx.leaf(p8, static_cast<double>(i * 17 + 9));
+    const double p9 = a55 * 0.3333333333333333;
+    const gv l9 = cx.leaf(p9, static_cast<double>(i * 17 + 10));
+    const double p10 = a56 * 0.3333333333333333;
+    const gv l10 = cx.leaf(p10, static_cast<double>(i * 17 + 11));
+    const double p11 = a57 * 0.3333333333333333;
+    const gv l11 = cx.leaf(p11, static_cast<double>(i * 17 + 12));
+    const double p12 = a58 * 0.3333333333333333;
+    const gv l12 = cx.leaf(p12, static_cast<double>(i * 17 + 13));
+    const double p13 = a61 * 0.31830914183855363;
+    const gv l13 = cx.leaf(p13, static_cast<double>(i * 17 + 14));
+    const double p14 = a63 * 0.31830914183855363;
+    const gv l14 = cx.leaf(p14, static_cast<double>(i * 17 + 15));
+    const double p15 = a65 * 0.01;
+    const gv l15 = cx.leaf(p15, static_cast<double>(i * 17 + 16));
+    const double p16 = a67 * 0.01;
+    const gv l16 = cx.leaf(p16, static_cast<double>(i * 17 + 17));
+    const gv f3 = cx.min(l1, l2);
+    const gv f6 = cx.min(l3, l4);
+    const gv f7 = cx.min(f3, f6);
+    const gv f10 = cx.min(l5, l6);
+    const gv f11 = cx.min(f7, f10);
+    const gv f14 = cx.min(l7, l8);
+    const gv f17 = cx.min(l9, l10);
+    const gv f18 = cx.min(f14, f17);
+    const gv f21 = cx.min(l11, l12);
+    const gv f22 = cx.min(f18, f21);
+    const gv f24 = cx.min(f22, l13);
+    const gv f26 = cx.min(f24, l14);
+    const gv f29 = cx.max(l0, f11);
+    const gv f30 = cx.neg(f29);
+    g31 = cx.min(f30, g31);
+    g32 = cx.max(f26, g32);
+    const gv f33 = cx.min(g31, g32);
+    const gv v34 = last ? cx.cst(-detail::inf) : cx.min(l15, u34);
+    u34 = cx.max(f26, v34);
+    const gv f34 = u34;
+    const gv f35 = cx.min(f33, f34);
+    g36 = cx.min(l16, g36);
+    const gv f37 = x37;
+    const gv f38 = cx.max(cx.neg(f26), f37);
+    g39 = cx.min(f38, g39);
+    const gv f40 = cx.min(f35, g39);
+    x37 = g36;
+    result = f40;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of phi) / d(state row s) to g.
+inline void phi_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d45 = 0.0;
+  double d46 = 0.0;
+  double d47 = 0.0;
+  double d49 = 0.0;
+  double d50 = 0.0;
+  double d51 = 0.0;
+  double d52 = 0.0;
+  double d53 = 0.0;
+  double d54 = 0.0;
+  double d55 = 0.0;
+  double d56 = 0.0;
+  double d57 = 0.0;
+  double d58 = 0.0;
+  double d59 = 0.0;
+  double d61 = 0.0;
+  double d62 = 0.0;
+  double d63 = 0.0;
+  double d65 = 0.0;
+  double d67 = 0.0;
+  d45 += w[0] * 0.3333333333333333;
+  d46 += w[1] * 0.3333333333333333;
+  d47 += w[2] * 0.3333333333333333;
+  d49 += w[3] * 0.3333333333333333;
+  d50 += w[4] * 0.3333333333333333;
+  d51 += w[5] * 0.3333333333333333;
+  d52 += w[6] * 0.3333333333333333;
+  d53 += w[7] * 0.3333333333333333;
+  d54 += w[8] * 0.3333333333333333;
+  d55 += w[9] * 0.3333333333333333;
+  d56 += w[10] * 0.3333333333333333;
+  d57 += w[11] * 0.3333333333333333;
+  d58 += w[12] * 0.3333333333333333;
+  d61 += w[13] * 0.31830914183855363;
+  d63 += w[14] * 0.31830914183855363;
+  d65 += w[15] * 0.01;
+  d67 += w[16] * 0.01;
+  g[20] += d67;
+  g[20] -= d65;
+  d62 -= d63;
+  g[18] += (s[18] > 0.0 ? d62 : s[18] < 0.0 ? -d62 : 0.0);
+  d59 += d61;
+  g[17] += (s[17] > 0.0 ? d59 : s[17] < 0.0 ? -d59 : 0.0);
+  g[16] -= d58;
+  g[16] += d57;
+  g[15] -= d56;
+  g[15] += d55;
+  g[14] -= d54;
+  g[14] += d53;
+  g[16] -= d52;
+  g[16] += d51;
+  g[15] -= d50;
+  g[15] += d49;
+  g[14] -= d47;
+  g[14] += d46;
+  g[16] -= d45;
+}
+}  // namespace detail
+
+/// Doubles of work memory `phi_grad(states, n, grad, work)` and
+/// `phi_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t phi_grad_work_size(std::size_t n) noexcept {
+  return detail::phi_eval_size(n) + 5 * detail::phi_ops(n) + 1 + n * 17;
+}
+
+/// rho(phi, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: phi_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double phi_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 17, j = code % 17;
+    double* const w = work + detail::phi_eval_size(n);
+    for (std::size_t k = 0; k < 17; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::phi_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `phi` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |phi_smooth - phi| <= (8 ln 2 + 2 ln N + 2 N ln 2) / beta.
+inline double phi_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::phi_eval(states, n, cx, nullptr).v;
+}
+
+/// phi_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: phi_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi_smooth.
+inline double phi_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::phi_eval_size(n);
+  double* const adj = tape + 4 * detail::phi_ops(n);
+  const std::size_t base = 1 + n * 17;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::phi_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::phi_vjp(states + i * state_dim, adj + 1 + i * 17, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `phi` as a type, for templates that take a spec as a parameter.
@@ -293,6 +632,17 @@ struct phi_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::toast::phi_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::toast::phi(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::toast::phi_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::toast::phi_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::toast::phi_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::toast::phi_smooth_grad(states, n, beta, g, work);
   }
 };
 

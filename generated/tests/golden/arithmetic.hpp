@@ -28,11 +28,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
-
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
 
 namespace arithmetic {
 
@@ -45,6 +44,178 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
+// whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
+// FMA hardware it is std::sqrt.
+#if !(defined(__FMA__) || defined(__FP_FAST_FMA))
+inline double lane_sqrt(double x) noexcept { return std::sqrt(x); }
+#else
+inline double bits_to_double(std::uint64_t b) noexcept {
+  double d;
+  std::memcpy(&d, &b, sizeof d);
+  return d;
+}
+inline std::uint64_t double_to_bits(double d) noexcept {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
+inline double lane_sqrt(double x) noexcept {
+  const bool tiny = x < 0x1p-900;  // scaled by 2^600 so no step underflows
+  const double xs = tiny ? x * 0x1p600 : x;
+  double r = bits_to_double(0x5FE6EB50C7B537A9u - (double_to_bits(xs) >> 1));
+  const double h = 0.5 * xs;
+  r = r * (1.5 - h * r * r);  // 1/sqrt(xs) to about 2e-3, 5e-6, 4e-11 relative
+  r = r * (1.5 - h * r * r);
+  r = r * (1.5 - h * r * r);
+  double y = xs * r;
+  y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
+  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
+  const double up = binade * 0x1p-52;                 // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;    // and below it
+  y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
+  y = tiny ? y * 0x1p-300 : y;
+  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
+}
+#endif
+// The square roots of 8 lanes, in place: the vector sqrt instruction where the
+// compiler has it as a builtin (the same correctly rounded result), else lane_sqrt.
+inline void sqrt_lanes_portable(double* v) noexcept {
+  for (std::size_t k = 0; k < 8; ++k) v[k] = lane_sqrt(v[k]);
+}
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
+#if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v8 __attribute__((vector_size(64)));
+  v8 x;
+  std::memcpy(&x, v, sizeof x);
+#if defined(__clang__)
+  x = __builtin_ia32_sqrtpd512(x, 4);  // 4: in the current rounding mode
+#else
+  x = __builtin_ia32_sqrtpd512(x);
+#endif
+  std::memcpy(v, &x, sizeof x);
+}
+#elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v4 __attribute__((vector_size(32)));
+  for (std::size_t k = 0; k < 8; k += 4) {
+    v4 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd256(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
+inline void sqrt_lanes(double* v) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  for (std::size_t k = 0; k < 8; k += 2) {
+    v2 x;
+    std::memcpy(&x, v + k, sizeof x);
+    x = __builtin_ia32_sqrtpd(x);
+    std::memcpy(v + k, &x, sizeof x);
+  }
+}
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+#else
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+#endif
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -87,6 +258,7 @@ inline double task(const double* states, std::size_t n) noexcept {
   double g11 = (-detail::inf);
   double g13 = detail::inf;
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a12 = s[0] - 1.0;
@@ -119,15 +291,16 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double p2 = a29 * 0.5;  // a29 / 2.0
     const double p3 = a34 * 0.1;  // a34 / 10.0
     const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-    const double f4 = detail::min(p2, p3);
-    const double f10 = detail::min(p0, p1);
-    g11 = detail::max(f10, g11);
-    const double f12 = detail::min(f4, p4);
-    g13 = detail::min(f12, g13);
-    const double f14 = detail::min(g11, g13);
+    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4)) ? 1.0 : nan_seen;
+    const double f4 = detail::min_fast(p2, p3);
+    const double f10 = detail::min_fast(p0, p1);
+    g11 = detail::max_fast(f10, g11);
+    const double f12 = detail::min_fast(f4, p4);
+    g13 = detail::min_fast(f12, g13);
+    const double f14 = detail::min_fast(g11, g13);
     result = f14;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `task(states, n, work)` needs: none.
@@ -149,7 +322,13 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count, d
     double g13[8];
     for (std::size_t k = 0; k < 8; ++k) g13[k] = detail::inf;
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
+      double w24[8];
+      double w29[8];
+      double w34[8];
+      double w40[8];
+      double w17[8];
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
         const double a12 = s[0] - 1.0;
@@ -157,8 +336,6 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count, d
         const double a14 = a12 * a12;
         const double a15 = a13 * a13;
         const double a16 = a14 + a15;
-        const double a17 = std::sqrt(a16);
-        const double a19 = 0.3 - a17;
         const double a20 = std::atan2(a13, a12);
         const double a21 = a20 - s[2];
         const double a22 = std::fabs(a21);
@@ -177,23 +354,248 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count, d
         const double a38 = a36 * a37;
         const double a39 = a35 + a38;
         const double a40 = 2.0 - a39;
+        w24[l] = a24;
+        w29[l] = a29;
+        w34[l] = a34;
+        w40[l] = a40;
+        w17[l] = a16;  // the argument
+      }
+      detail::sqrt_lanes(w17);
+      for (std::size_t l = 0; l < 8; ++l) {
+        const double a24 = w24[l];
+        const double a29 = w29[l];
+        const double a34 = w34[l];
+        const double a40 = w40[l];
+        const double a17 = w17[l];
+        const double a19 = 0.3 - a17;
         const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
         const double p1 = a24 * 0.1591547570053685;  // a24 / 6.2831926535897935
         const double p2 = a29 * 0.5;  // a29 / 2.0
         const double p3 = a34 * 0.1;  // a34 / 10.0
         const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-        const double f4 = detail::min(p2, p3);
-        const double f10 = detail::min(p0, p1);
-        g11[l] = detail::max(f10, g11[l]);
-        const double f12 = detail::min(f4, p4);
-        g13[l] = detail::min(f12, g13[l]);
-        const double f14 = detail::min(g11[l], g13[l]);
+        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4)) ? 1.0 : nan_seen[l];
+        const double f4 = detail::min_fast(p2, p3);
+        const double f10 = detail::min_fast(p0, p1);
+        g11[l] = detail::max_fast(f10, g11[l]);
+        const double f12 = detail::min_fast(f4, p4);
+        g13[l] = detail::min_fast(f12, g13[l]);
+        const double f14 = detail::min_fast(g11[l], g13[l]);
         result[l] = f14;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
+}
+
+// task: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `task_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t task_ops(std::size_t n) noexcept { return 0 * n + 6 * n; }
+/// Doubles of work memory `task_eval` needs for n steps.
+inline constexpr std::size_t task_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `task` on values with the min/max of context C.
+template <class C>
+inline gv task_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv g11 = cx.cst(-detail::inf);
+  gv g13 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = std::sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a20 = std::atan2(a13, a12);
+    const double a21 = a20 - s[2];
+    const double a22 = std::fabs(a21);
+    const double a24 = 0.2 - a22;
+    const double a25 = std::fabs(s[0]);
+    const double a26 = std::fabs(s[1]);
+    const double a27 = detail::max(a25, a26);
+    const double a29 = 1.5 - a27;
+    const double a30 = 0.5 * s[0];
+    const double a31 = 2.0 * s[1];
+    const double a32 = a30 + a31;
+    const double a34 = a32 - (-1.0);
+    const double a35 = std::pow(s[0], 2.0);
+    const double a36 = std::sin(s[2]);
+    const double a37 = std::cos(s[2]);
+    const double a38 = a36 * a37;
+    const double a39 = a35 + a38;
+    const double a40 = 2.0 - a39;
+    const double p0 = a19 * 0.25607375986579195;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 5 + 1));
+    const double p1 = a24 * 0.1591547570053685;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 5 + 2));
+    const double p2 = a29 * 0.5;
+    const gv l2 = cx.leaf(p2, static_cast<double>(i * 5 + 3));
+    const double p3 = a34 * 0.1;
+    const gv l3 = cx.leaf(p3, static_cast<double>(i * 5 + 4));
+    const double p4 = a40 * 0.16666666666666666;
+    const gv l4 = cx.leaf(p4, static_cast<double>(i * 5 + 5));
+    const gv f4 = cx.min(l2, l3);
+    const gv f10 = cx.min(l0, l1);
+    g11 = cx.max(f10, g11);
+    const gv f12 = cx.min(f4, l4);
+    g13 = cx.min(f12, g13);
+    const gv f14 = cx.min(g11, g13);
+    result = f14;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of task) / d(state row s) to g.
+inline void task_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  const double a12 = s[0] - 1.0;
+  const double a13 = s[1] - 0.5;
+  const double a14 = a12 * a12;
+  const double a15 = a13 * a13;
+  const double a16 = a14 + a15;
+  const double a17 = std::sqrt(a16);
+  const double a20 = std::atan2(a13, a12);
+  const double a21 = a20 - s[2];
+  const double a25 = std::fabs(s[0]);
+  const double a26 = std::fabs(s[1]);
+  const double a36 = std::sin(s[2]);
+  const double a37 = std::cos(s[2]);
+  double d12 = 0.0;
+  double d13 = 0.0;
+  double d14 = 0.0;
+  double d15 = 0.0;
+  double d16 = 0.0;
+  double d17 = 0.0;
+  double d19 = 0.0;
+  double d20 = 0.0;
+  double d21 = 0.0;
+  double d22 = 0.0;
+  double d24 = 0.0;
+  double d25 = 0.0;
+  double d26 = 0.0;
+  double d27 = 0.0;
+  double d29 = 0.0;
+  double d30 = 0.0;
+  double d31 = 0.0;
+  double d32 = 0.0;
+  double d34 = 0.0;
+  double d35 = 0.0;
+  double d36 = 0.0;
+  double d37 = 0.0;
+  double d38 = 0.0;
+  double d39 = 0.0;
+  double d40 = 0.0;
+  d19 += w[0] * 0.25607375986579195;
+  d24 += w[1] * 0.1591547570053685;
+  d29 += w[2] * 0.5;
+  d34 += w[3] * 0.1;
+  d40 += w[4] * 0.16666666666666666;
+  d39 -= d40;
+  d35 += d39;
+  d38 += d39;
+  d36 += d38 * a37;
+  d37 += d38 * a36;
+  g[2] -= d37 * std::sin(s[2]);
+  g[2] += d36 * std::cos(s[2]);
+  const double q35 = 2.0 * std::pow(s[0], 2.0 - 1.0);
+  g[0] += (std::isfinite(q35) ? d35 * q35 : 0.0);
+  d32 += d34;
+  d30 += d32;
+  d31 += d32;
+  g[1] += d31 * 2.0;
+  g[0] += d30 * 0.5;
+  d27 -= d29;
+  const bool t27 = a26 > a25;
+  d25 += (t27 ? 0.0 : d27);
+  d26 += (t27 ? d27 : 0.0);
+  g[1] += (s[1] > 0.0 ? d26 : s[1] < 0.0 ? -d26 : 0.0);
+  g[0] += (s[0] > 0.0 ? d25 : s[0] < 0.0 ? -d25 : 0.0);
+  d22 -= d24;
+  d21 += (a21 > 0.0 ? d22 : a21 < 0.0 ? -d22 : 0.0);
+  d20 += d21;
+  g[2] -= d21;
+  const double r20 = a13 * a13 + a12 * a12;
+  d13 += (r20 > 0.0 ? d20 * a12 / r20 : 0.0);
+  d12 -= (r20 > 0.0 ? d20 * a13 / r20 : 0.0);
+  d17 -= d19;
+  d16 += (a17 > 0.0 ? 0.5 * d17 / a17 : 0.0);
+  d14 += d16;
+  d15 += d16;
+  d13 += 2.0 * a13 * d15;
+  d12 += 2.0 * a12 * d14;
+  g[1] += d13;
+  g[0] += d12;
+}
+}  // namespace detail
+
+/// Doubles of work memory `task_grad(states, n, grad, work)` and
+/// `task_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t task_grad_work_size(std::size_t n) noexcept {
+  return detail::task_eval_size(n) + 5 * detail::task_ops(n) + 1 + n * 5;
+}
+
+/// rho(task, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: task_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double task_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::task_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 5, j = code % 5;
+    double* const w = work + detail::task_eval_size(n);
+    for (std::size_t k = 0; k < 5; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::task_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `task` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |task_smooth - task| <= (3 ln 2 + ln N) / beta.
+inline double task_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::task_eval(states, n, cx, nullptr).v;
+}
+
+/// task_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: task_grad_work_size(n) doubles. NaN (and a NaN gradient) as task_smooth.
+inline double task_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::task_eval_size(n);
+  double* const adj = tape + 4 * detail::task_ops(n);
+  const std::size_t base = 1 + n * 5;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::task_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::task_vjp(states + i * state_dim, adj + 1 + i * 5, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `task` as a type, for templates that take a spec as a parameter.
@@ -213,6 +615,17 @@ struct task_spec {
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::task(states, n, work);
   }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::arithmetic::task_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::arithmetic::task_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::arithmetic::task_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::arithmetic::task_smooth_grad(states, n, beta, g, work);
+  }
 };
 
 // gentle = G (near -> slow) && F moving
@@ -224,6 +637,7 @@ inline double gentle(const double* states, std::size_t n) noexcept {
   double g16 = detail::inf;
   double g17 = (-detail::inf);
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a12 = s[0] - 1.0;
@@ -245,14 +659,15 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double p5 = a41 * 0.5;  // a41 / 2.0
     const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
     const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-    const double f9 = detail::min(p6, p7);
-    const double f15 = detail::max(-p0, p5);
-    g16 = detail::min(f15, g16);
-    g17 = detail::max(f9, g17);
-    const double f18 = detail::min(g16, g17);
+    nan_seen = ((p0 != p0) | (p5 != p5) | (p6 != p6) | (p7 != p7)) ? 1.0 : nan_seen;
+    const double f9 = detail::min_fast(p6, p7);
+    const double f15 = detail::max_fast(-p0, p5);
+    g16 = detail::min_fast(f15, g16);
+    g17 = detail::max_fast(f9, g17);
+    const double f18 = detail::min_fast(g16, g17);
     result = f18;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `gentle(states, n, work)` needs: none.
@@ -274,7 +689,12 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
     double g17[8];
     for (std::size_t k = 0; k < 8; ++k) g17[k] = (-detail::inf);
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
+      double w41[8];
+      double w45[8];
+      double w50[8];
+      double w17[8];
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
         const double a12 = s[0] - 1.0;
@@ -282,8 +702,6 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
         const double a14 = a12 * a12;
         const double a15 = a13 * a13;
         const double a16 = a14 + a15;
-        const double a17 = std::sqrt(a16);
-        const double a19 = 0.3 - a17;
         const double a41 = 0.5 - s[3];
         const double a42 = -s[3];
         const double a43 = std::exp(a42);
@@ -292,21 +710,200 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
         const double a47 = 1.0 + a46;
         const double a48 = std::log(a47);
         const double a50 = a48 - 0.01;
+        w41[l] = a41;
+        w45[l] = a45;
+        w50[l] = a50;
+        w17[l] = a16;  // the argument
+      }
+      detail::sqrt_lanes(w17);
+      for (std::size_t l = 0; l < 8; ++l) {
+        const double a41 = w41[l];
+        const double a45 = w45[l];
+        const double a50 = w50[l];
+        const double a17 = w17[l];
+        const double a19 = 0.3 - a17;
         const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
         const double p5 = a41 * 0.5;  // a41 / 2.0
         const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
         const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-        const double f9 = detail::min(p6, p7);
-        const double f15 = detail::max(-p0, p5);
-        g16[l] = detail::min(f15, g16[l]);
-        g17[l] = detail::max(f9, g17[l]);
-        const double f18 = detail::min(g16[l], g17[l]);
+        nan_seen[l] = ((p0 != p0) | (p5 != p5) | (p6 != p6) | (p7 != p7)) ? 1.0 : nan_seen[l];
+        const double f9 = detail::min_fast(p6, p7);
+        const double f15 = detail::max_fast(-p0, p5);
+        g16[l] = detail::min_fast(f15, g16[l]);
+        g17[l] = detail::max_fast(f9, g17[l]);
+        const double f18 = detail::min_fast(g16[l], g17[l]);
         result[l] = f18;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
+}
+
+// gentle: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `gentle_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t gentle_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
+/// Doubles of work memory `gentle_eval` needs for n steps.
+inline constexpr std::size_t gentle_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `gentle` on values with the min/max of context C.
+template <class C>
+inline gv gentle_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv g16 = cx.cst(detail::inf);
+  gv g17 = cx.cst(-detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = std::sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a41 = 0.5 - s[3];
+    const double a42 = -s[3];
+    const double a43 = std::exp(a42);
+    const double a45 = 0.9 - a43;
+    const double a46 = s[3] * s[3];
+    const double a47 = 1.0 + a46;
+    const double a48 = std::log(a47);
+    const double a50 = a48 - 0.01;
+    const double p0 = a19 * 0.25607375986579195;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 4 + 1));
+    const double p5 = a41 * 0.5;
+    const gv l5 = cx.leaf(p5, static_cast<double>(i * 4 + 2));
+    const double p6 = a45 * 1.052395696491256;
+    const gv l6 = cx.leaf(p6, static_cast<double>(i * 4 + 3));
+    const double p7 = a50 * 0.43429448190325176;
+    const gv l7 = cx.leaf(p7, static_cast<double>(i * 4 + 4));
+    const gv f9 = cx.min(l6, l7);
+    const gv f15 = cx.max(cx.neg(l0), l5);
+    g16 = cx.min(f15, g16);
+    g17 = cx.max(f9, g17);
+    const gv f18 = cx.min(g16, g17);
+    result = f18;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of gentle) / d(state row s) to g.
+inline void gentle_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  const double a12 = s[0] - 1.0;
+  const double a13 = s[1] - 0.5;
+  const double a14 = a12 * a12;
+  const double a15 = a13 * a13;
+  const double a16 = a14 + a15;
+  const double a17 = std::sqrt(a16);
+  const double a42 = -s[3];
+  const double a43 = std::exp(a42);
+  const double a46 = s[3] * s[3];
+  const double a47 = 1.0 + a46;
+  double d12 = 0.0;
+  double d13 = 0.0;
+  double d14 = 0.0;
+  double d15 = 0.0;
+  double d16 = 0.0;
+  double d17 = 0.0;
+  double d19 = 0.0;
+  double d41 = 0.0;
+  double d42 = 0.0;
+  double d43 = 0.0;
+  double d45 = 0.0;
+  double d46 = 0.0;
+  double d47 = 0.0;
+  double d48 = 0.0;
+  double d50 = 0.0;
+  d19 += w[0] * 0.25607375986579195;
+  d41 += w[1] * 0.5;
+  d45 += w[2] * 1.052395696491256;
+  d50 += w[3] * 0.43429448190325176;
+  d48 += d50;
+  d47 += (a47 > 0.0 ? d48 / a47 : 0.0);
+  d46 += d47;
+  g[3] += d46 * s[3];
+  g[3] += d46 * s[3];
+  d43 -= d45;
+  d42 += d43 * a43;
+  g[3] -= d42;
+  g[3] -= d41;
+  d17 -= d19;
+  d16 += (a17 > 0.0 ? 0.5 * d17 / a17 : 0.0);
+  d14 += d16;
+  d15 += d16;
+  d13 += 2.0 * a13 * d15;
+  d12 += 2.0 * a12 * d14;
+  g[1] += d13;
+  g[0] += d12;
+}
+}  // namespace detail
+
+/// Doubles of work memory `gentle_grad(states, n, grad, work)` and
+/// `gentle_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t gentle_grad_work_size(std::size_t n) noexcept {
+  return detail::gentle_eval_size(n) + 5 * detail::gentle_ops(n) + 1 + n * 4;
+}
+
+/// rho(gentle, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: gentle_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double gentle_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::gentle_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 4, j = code % 4;
+    double* const w = work + detail::gentle_eval_size(n);
+    for (std::size_t k = 0; k < 4; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::gentle_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `gentle` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |gentle_smooth - gentle| <= (2 ln 2 + ln N) / beta.
+inline double gentle_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::gentle_eval(states, n, cx, nullptr).v;
+}
+
+/// gentle_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: gentle_grad_work_size(n) doubles. NaN (and a NaN gradient) as gentle_smooth.
+inline double gentle_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::gentle_eval_size(n);
+  double* const adj = tape + 4 * detail::gentle_ops(n);
+  const std::size_t base = 1 + n * 4;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::gentle_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::gentle_vjp(states + i * state_dim, adj + 1 + i * 4, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `gentle` as a type, for templates that take a spec as a parameter.
@@ -325,6 +922,17 @@ struct gentle_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::arithmetic::gentle_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::gentle(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::arithmetic::gentle_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::arithmetic::gentle_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::arithmetic::gentle_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::arithmetic::gentle_smooth_grad(states, n, beta, g, work);
   }
 };
 

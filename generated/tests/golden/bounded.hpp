@@ -31,9 +31,6 @@
 #include <limits>
 #include <vector>
 
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
-
 namespace bounded {
 
 /// Doubles per state row: the fields below, in order.
@@ -45,6 +42,98 @@ inline constexpr double rho_max = 1.0;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -131,6 +220,111 @@ inline void soon_batch(const double* states, std::size_t n, std::size_t count, d
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
 }
 
+// soon: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `soon_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t soon_ops(std::size_t n) noexcept { return 0 * n + 3 * n; }
+/// Doubles of work memory `soon_eval` needs for n steps.
+inline constexpr std::size_t soon_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `soon` on values with the min/max of context C.
+template <class C>
+inline gv soon_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b2_[12];
+  const gbuf b2{b2_, b2_ + 6};
+  for (std::size_t k = 0; k < 6; ++k) b2.set(k, cx.cst(-detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
+    for (std::size_t k = 5; k > 0; --k) b2.set(k, b2.get(k - 1));
+    b2.set(0, l0);
+    gv r2 = b2.get(2);
+    for (std::size_t k = 3; k <= 5; ++k) r2 = cx.max(r2, b2.get(k));
+    const gv f2 = rem < 2 ? cx.cst(-detail::rho_max) : r2;  // empty window
+    result = f2;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of soon) / d(state row s) to g.
+inline void soon_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d5 = 0.0;
+  d5 += w[0] * 0.5;
+  g[0] -= d5;
+}
+}  // namespace detail
+
+/// Doubles of work memory `soon_grad(states, n, grad, work)` and
+/// `soon_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t soon_grad_work_size(std::size_t n) noexcept {
+  return detail::soon_eval_size(n) + 5 * detail::soon_ops(n) + 1 + n * 1;
+}
+
+/// rho(soon, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: soon_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double soon_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::soon_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 1, j = code % 1;
+    double* const w = work + detail::soon_eval_size(n);
+    for (std::size_t k = 0; k < 1; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::soon_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `soon` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |soon_smooth - soon| <= (1.38629) / beta.
+inline double soon_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::soon_eval(states, n, cx, nullptr).v;
+}
+
+/// soon_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: soon_grad_work_size(n) doubles. NaN (and a NaN gradient) as soon_smooth.
+inline double soon_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::soon_eval_size(n);
+  double* const adj = tape + 4 * detail::soon_ops(n);
+  const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::soon_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::soon_vjp(states + i * state_dim, adj + 1 + i * 1, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `soon` as a type, for templates that take a spec as a parameter.
 struct soon_spec {
   static constexpr std::size_t state_dim = ::bounded::state_dim;
@@ -147,6 +341,17 @@ struct soon_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::soon_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::soon(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::soon_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::bounded::soon_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::bounded::soon_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::bounded::soon_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -208,6 +413,110 @@ inline void hold_batch(const double* states, std::size_t n, std::size_t count, d
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
 }
 
+// hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `hold_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t hold_ops(std::size_t n) noexcept { return 0 * n + 3 * n; }
+/// Doubles of work memory `hold_eval` needs for n steps.
+inline constexpr std::size_t hold_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `hold` on values with the min/max of context C.
+template <class C>
+inline gv hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b3_[8];
+  const gbuf b3{b3_, b3_ + 4};
+  for (std::size_t k = 0; k < 4; ++k) b3.set(k, cx.cst(detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a7 = s[1] - 0.5;
+    const double p1 = a7 * 0.5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 1 + 1));
+    for (std::size_t k = 3; k > 0; --k) b3.set(k, b3.get(k - 1));
+    b3.set(0, l1);
+    gv r3 = b3.get(0);
+    for (std::size_t k = 1; k <= 3; ++k) r3 = cx.min(r3, b3.get(k));
+    const gv f3 = r3;
+    result = f3;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of hold) / d(state row s) to g.
+inline void hold_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d7 = 0.0;
+  d7 += w[0] * 0.5;
+  g[1] += d7;
+}
+}  // namespace detail
+
+/// Doubles of work memory `hold_grad(states, n, grad, work)` and
+/// `hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t hold_grad_work_size(std::size_t n) noexcept {
+  return detail::hold_eval_size(n) + 5 * detail::hold_ops(n) + 1 + n * 1;
+}
+
+/// rho(hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 1, j = code % 1;
+    double* const w = work + detail::hold_eval_size(n);
+    for (std::size_t k = 0; k < 1; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::hold_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `hold` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |hold_smooth - hold| <= (1.38629) / beta.
+inline double hold_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::hold_eval(states, n, cx, nullptr).v;
+}
+
+/// hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as hold_smooth.
+inline double hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::hold_eval_size(n);
+  double* const adj = tape + 4 * detail::hold_ops(n);
+  const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::hold_vjp(states + i * state_dim, adj + 1 + i * 1, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `hold` as a type, for templates that take a spec as a parameter.
 struct hold_spec {
   static constexpr std::size_t state_dim = ::bounded::state_dim;
@@ -224,6 +533,17 @@ struct hold_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::hold(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::hold_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::bounded::hold_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::bounded::hold_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::bounded::hold_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -311,6 +631,128 @@ inline void until_bounded_batch(const double* states, std::size_t n, std::size_t
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride, n);
 }
 
+// until_bounded: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `until_bounded_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t until_bounded_ops(std::size_t n) noexcept { return 0 * n + 13 * n; }
+/// Doubles of work memory `until_bounded_eval` needs for n steps.
+inline constexpr std::size_t until_bounded_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `until_bounded` on values with the min/max of context C.
+template <class C>
+inline gv until_bounded_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b4_[10];
+  const gbuf b4{b4_, b4_ + 5};
+  for (std::size_t k = 0; k < 5; ++k) b4.set(k, cx.cst(detail::inf));
+  double q4_[10];
+  const gbuf q4{q4_, q4_ + 5};
+  for (std::size_t k = 0; k < 5; ++k) q4.set(k, cx.cst(-detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a7 * 0.5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    for (std::size_t k = 4; k > 0; --k) b4.set(k, b4.get(k - 1));
+    b4.set(0, l0);
+    for (std::size_t k = 4; k > 0; --k) q4.set(k, q4.get(k - 1));
+    q4.set(0, l1);
+    gv run4 = cx.cst(detail::rho_max);
+    for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4.get(k) : cx.min(run4, b4.get(k));
+    gv r4 = cx.cst(-detail::inf);
+    for (std::size_t k = 1; k <= 4; ++k) {
+      const gv term = cx.min(q4.get(k), run4);
+      r4 = cx.max(r4, k <= rem ? term : cx.cst(-detail::inf));
+      run4 = k == 0 ? b4.get(k) : cx.min(run4, b4.get(k));
+    }
+    const gv f4 = rem < 1 ? cx.cst(-detail::rho_max) : r4;  // empty window
+    result = f4;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of until_bounded) / d(state row s) to g.
+inline void until_bounded_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d5 = 0.0;
+  double d7 = 0.0;
+  d5 += w[0] * 0.5;
+  d7 += w[1] * 0.5;
+  g[1] += d7;
+  g[0] -= d5;
+}
+}  // namespace detail
+
+/// Doubles of work memory `until_bounded_grad(states, n, grad, work)` and
+/// `until_bounded_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t until_bounded_grad_work_size(std::size_t n) noexcept {
+  return detail::until_bounded_eval_size(n) + 5 * detail::until_bounded_ops(n) + 1 + n * 2;
+}
+
+/// rho(until_bounded, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double until_bounded_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::until_bounded_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::until_bounded_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `until_bounded` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |until_bounded_smooth - until_bounded| <= (ln 2 + 2 N ln 2) / beta.
+inline double until_bounded_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::until_bounded_eval(states, n, cx, nullptr).v;
+}
+
+/// until_bounded_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) as until_bounded_smooth.
+inline double until_bounded_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::until_bounded_eval_size(n);
+  double* const adj = tape + 4 * detail::until_bounded_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::until_bounded_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `until_bounded` as a type, for templates that take a spec as a parameter.
 struct until_bounded_spec {
   static constexpr std::size_t state_dim = ::bounded::state_dim;
@@ -327,6 +769,17 @@ struct until_bounded_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::until_bounded_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::until_bounded(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::until_bounded_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::bounded::until_bounded_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::bounded::until_bounded_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::bounded::until_bounded_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -410,6 +863,126 @@ inline void nested_batch(const double* states, std::size_t n, std::size_t count,
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
 }
 
+// nested: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `nested_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t nested_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
+/// Doubles of work memory `nested_eval` needs for n steps.
+inline constexpr std::size_t nested_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `nested` on values with the min/max of context C.
+template <class C>
+inline gv nested_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b6_[8];
+  const gbuf b6{b6_, b6_ + 4};
+  for (std::size_t k = 0; k < 4; ++k) b6.set(k, cx.cst(-detail::inf));
+  double b7_[6];
+  const gbuf b7{b7_, b7_ + 3};
+  for (std::size_t k = 0; k < 3; ++k) b7.set(k, cx.cst(detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a7 * 0.5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    const gv f5 = cx.max(l0, l1);
+    for (std::size_t k = 3; k > 0; --k) b6.set(k, b6.get(k - 1));
+    b6.set(0, f5);
+    gv r6 = b6.get(0);
+    for (std::size_t k = 1; k <= 3; ++k) r6 = cx.max(r6, b6.get(k));
+    const gv f6 = r6;
+    for (std::size_t k = 2; k > 0; --k) b7.set(k, b7.get(k - 1));
+    b7.set(0, f6);
+    gv r7 = b7.get(1);
+    for (std::size_t k = 2; k <= 2; ++k) r7 = cx.min(r7, b7.get(k));
+    const gv f7 = rem < 1 ? cx.cst(detail::rho_max) : r7;  // empty window
+    result = f7;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of nested) / d(state row s) to g.
+inline void nested_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d5 = 0.0;
+  double d7 = 0.0;
+  d5 += w[0] * 0.5;
+  d7 += w[1] * 0.5;
+  g[1] += d7;
+  g[0] -= d5;
+}
+}  // namespace detail
+
+/// Doubles of work memory `nested_grad(states, n, grad, work)` and
+/// `nested_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t nested_grad_work_size(std::size_t n) noexcept {
+  return detail::nested_eval_size(n) + 5 * detail::nested_ops(n) + 1 + n * 2;
+}
+
+/// rho(nested, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: nested_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double nested_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::nested_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::nested_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::nested_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `nested` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |nested_smooth - nested| <= (ln 2 + 2.07944) / beta.
+inline double nested_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::nested_eval(states, n, cx, nullptr).v;
+}
+
+/// nested_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: nested_grad_work_size(n) doubles. NaN (and a NaN gradient) as nested_smooth.
+inline double nested_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::nested_eval_size(n);
+  double* const adj = tape + 4 * detail::nested_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::nested_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::nested_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `nested` as a type, for templates that take a spec as a parameter.
 struct nested_spec {
   static constexpr std::size_t state_dim = ::bounded::state_dim;
@@ -426,6 +999,17 @@ struct nested_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::nested_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::nested(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::nested_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::bounded::nested_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::bounded::nested_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::bounded::nested_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -494,6 +1078,111 @@ inline void chain_batch(const double* states, std::size_t n, std::size_t count, 
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
 }
 
+// chain: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `chain_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t chain_ops(std::size_t n) noexcept { return 0 * n; }
+/// Doubles of work memory `chain_eval` needs for n steps.
+inline constexpr std::size_t chain_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `chain` on values with the min/max of context C.
+template <class C>
+inline gv chain_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv x8 = cx.cst(-detail::rho_max);
+  gv x9 = cx.cst(-detail::rho_max);
+  gv x10 = cx.cst(-detail::rho_max);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
+    const gv f8 = x8;
+    const gv f9 = x9;
+    const gv f10 = x10;
+    x8 = l0;
+    x9 = f8;
+    x10 = f9;
+    result = f10;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of chain) / d(state row s) to g.
+inline void chain_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d5 = 0.0;
+  d5 += w[0] * 0.5;
+  g[0] -= d5;
+}
+}  // namespace detail
+
+/// Doubles of work memory `chain_grad(states, n, grad, work)` and
+/// `chain_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t chain_grad_work_size(std::size_t n) noexcept {
+  return detail::chain_eval_size(n) + 5 * detail::chain_ops(n) + 1 + n * 1;
+}
+
+/// rho(chain, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: chain_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double chain_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::chain_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 1, j = code % 1;
+    double* const w = work + detail::chain_eval_size(n);
+    for (std::size_t k = 0; k < 1; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::chain_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `chain` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |chain_smooth - chain| <= (0) / beta.
+inline double chain_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::chain_eval(states, n, cx, nullptr).v;
+}
+
+/// chain_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: chain_grad_work_size(n) doubles. NaN (and a NaN gradient) as chain_smooth.
+inline double chain_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::chain_eval_size(n);
+  double* const adj = tape + 4 * detail::chain_ops(n);
+  const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::chain_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::chain_vjp(states + i * state_dim, adj + 1 + i * 1, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `chain` as a type, for templates that take a spec as a parameter.
 struct chain_spec {
   static constexpr std::size_t state_dim = ::bounded::state_dim;
@@ -510,6 +1199,17 @@ struct chain_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::chain_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::chain(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::chain_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::bounded::chain_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::bounded::chain_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::bounded::chain_smooth_grad(states, n, beta, g, work);
   }
 };
 

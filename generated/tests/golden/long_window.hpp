@@ -20,9 +20,6 @@
 #include <limits>
 #include <vector>
 
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
-
 namespace long_window {
 
 /// Doubles per state row: the fields below, in order.
@@ -34,6 +31,98 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -61,25 +150,29 @@ inline constexpr Atom atoms[1] = {
 // long_hold = G[0, 999] (x < 1)
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 /// Work memory (in doubles) that `long_hold(states, n, work)` needs for n steps.
-inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 1000; }
+inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 1001; }
 
 /// rho(long_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double* const b1 = work + 0;
-  for (std::size_t k = 0; k < 1000; ++k) b1[k] = detail::inf;
+  for (std::size_t k = 0; k < 1001; ++k) b1[k] = detail::inf;
+  double run1 = detail::inf;
   double result = 0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    for (std::size_t k = 999; k > 0; --k) b1[k] = b1[k - 1];
-    b1[0] = p0;
-    double r1 = b1[0];
-    for (std::size_t k = 1; k <= 999; ++k) r1 = detail::min(r1, b1[k]);
-    const double f1 = r1;
+    const std::size_t pos1 = (n - 1 - i) % 1000;  // position in the block
+    b1[pos1] = p0;
+    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    const double f1 = w1;
     result = f1;
+    if ((n - 1 - i) % 1000 == 999) {  // the block is complete
+      for (std::size_t k = 999; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    }
   }
   return result;
 }
@@ -107,6 +200,113 @@ inline void long_hold_batch(const double* states, std::size_t n, std::size_t cou
   }
 }
 
+// long_hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `long_hold_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t long_hold_ops(std::size_t n) noexcept { return 0 * n + 999 * n; }
+/// Doubles of work memory `long_hold_eval` needs for n steps.
+inline constexpr std::size_t long_hold_eval_size(std::size_t n) noexcept { return 0 * n + 2000; }
+
+/// The backward sweep of `long_hold` on values with the min/max of context C.
+template <class C>
+inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  const gbuf b1{work + 0, work + 1000};
+  for (std::size_t k = 0; k < 1000; ++k) b1.set(k, cx.cst(detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
+    for (std::size_t k = 999; k > 0; --k) b1.set(k, b1.get(k - 1));
+    b1.set(0, l0);
+    gv r1 = b1.get(0);
+    for (std::size_t k = 1; k <= 999; ++k) r1 = cx.min(r1, b1.get(k));
+    const gv f1 = r1;
+    result = f1;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of long_hold) / d(state row s) to g.
+inline void long_hold_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d2 = 0.0;
+  d2 += w[0];
+  g[0] -= d2;
+}
+}  // namespace detail
+
+/// Doubles of work memory `long_hold_grad(states, n, grad, work)` and
+/// `long_hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t long_hold_grad_work_size(std::size_t n) noexcept {
+  return detail::long_hold_eval_size(n) + 5 * detail::long_hold_ops(n) + 1 + n * 1;
+}
+
+/// rho(long_hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: long_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double long_hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::long_hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 1, j = code % 1;
+    double* const w = work + detail::long_hold_eval_size(n);
+    for (std::size_t k = 0; k < 1; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::long_hold_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `long_hold` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |long_hold_smooth - long_hold| <= (6.90776) / beta.
+inline double long_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  try {
+    std::vector<double> work(detail::long_hold_eval_size(n) + 1);
+    return detail::long_hold_eval(states, n, cx, work.data()).v;
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// long_hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: long_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as long_hold_smooth.
+inline double long_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::long_hold_eval_size(n);
+  double* const adj = tape + 4 * detail::long_hold_ops(n);
+  const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::long_hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::long_hold_vjp(states + i * state_dim, adj + 1 + i * 1, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `long_hold` as a type, for templates that take a spec as a parameter.
 struct long_hold_spec {
   static constexpr std::size_t state_dim = ::long_window::state_dim;
@@ -124,6 +324,17 @@ struct long_hold_spec {
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::long_hold(states, n, work);
   }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::long_window::long_hold_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::long_window::long_hold_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::long_window::long_hold_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::long_window::long_hold_smooth_grad(states, n, beta, g, work);
+  }
 };
 
 // short_hold = G[0, 9] (x < 1)
@@ -132,19 +343,23 @@ struct long_hold_spec {
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double short_hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b2[10];
-  for (std::size_t k = 0; k < 10; ++k) b2[k] = detail::inf;
+  double b2[11];
+  for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
+  double run2 = detail::inf;
   double result = 0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    for (std::size_t k = 9; k > 0; --k) b2[k] = b2[k - 1];
-    b2[0] = p0;
-    double r2 = b2[0];
-    for (std::size_t k = 1; k <= 9; ++k) r2 = detail::min(r2, b2[k]);
-    const double f2 = r2;
+    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+    b2[pos2] = p0;
+    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
+    const double w2 = detail::min(run2, b2[pos2 + 1]);
+    const double f2 = w2;
     result = f2;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+    }
   }
   return result;
 }
@@ -163,25 +378,136 @@ inline void short_hold_batch(const double* states, std::size_t n, std::size_t co
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    double b2[80];
-    for (std::size_t k = 0; k < 80; ++k) b2[k] = detail::inf;
+    double b2[88];
+    for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
+    double run2[8];
+    for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
     double result[8] = {};
     for (std::size_t i = n; i-- > 0;) {
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
         const double a2 = 1.0 - s[0];
         const double p0 = a2;
-        for (std::size_t k = 9; k > 0; --k) b2[(k) * 8 + l] = b2[(k - 1) * 8 + l];
-        b2[(0) * 8 + l] = p0;
-        double r2 = b2[(0) * 8 + l];
-        for (std::size_t k = 1; k <= 9; ++k) r2 = detail::min(r2, b2[(k) * 8 + l]);
-        const double f2 = r2;
+        const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+        b2[(pos2) * 8 + l] = p0;
+        run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
+        const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
+        const double f2 = w2;
         result[l] = f2;
+      }
+      if ((n - 1 - i) % 10 == 9) {  // the block is complete
+        for (std::size_t k = 9; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l], b2[k * 8 + l]);
+        }
       }
     }
     for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::long_window::short_hold(states + j * stride, n);
+}
+
+// short_hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `short_hold_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t short_hold_ops(std::size_t n) noexcept { return 0 * n + 9 * n; }
+/// Doubles of work memory `short_hold_eval` needs for n steps.
+inline constexpr std::size_t short_hold_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `short_hold` on values with the min/max of context C.
+template <class C>
+inline gv short_hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b2_[20];
+  const gbuf b2{b2_, b2_ + 10};
+  for (std::size_t k = 0; k < 10; ++k) b2.set(k, cx.cst(detail::inf));
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
+    for (std::size_t k = 9; k > 0; --k) b2.set(k, b2.get(k - 1));
+    b2.set(0, l0);
+    gv r2 = b2.get(0);
+    for (std::size_t k = 1; k <= 9; ++k) r2 = cx.min(r2, b2.get(k));
+    const gv f2 = r2;
+    result = f2;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of short_hold) / d(state row s) to g.
+inline void short_hold_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d2 = 0.0;
+  d2 += w[0];
+  g[0] -= d2;
+}
+}  // namespace detail
+
+/// Doubles of work memory `short_hold_grad(states, n, grad, work)` and
+/// `short_hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t short_hold_grad_work_size(std::size_t n) noexcept {
+  return detail::short_hold_eval_size(n) + 5 * detail::short_hold_ops(n) + 1 + n * 1;
+}
+
+/// rho(short_hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: short_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double short_hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::short_hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 1, j = code % 1;
+    double* const w = work + detail::short_hold_eval_size(n);
+    for (std::size_t k = 0; k < 1; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::short_hold_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `short_hold` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |short_hold_smooth - short_hold| <= (2.30259) / beta.
+inline double short_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::short_hold_eval(states, n, cx, nullptr).v;
+}
+
+/// short_hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: short_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as short_hold_smooth.
+inline double short_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::short_hold_eval_size(n);
+  double* const adj = tape + 4 * detail::short_hold_ops(n);
+  const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::short_hold_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::short_hold_vjp(states + i * state_dim, adj + 1 + i * 1, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `short_hold` as a type, for templates that take a spec as a parameter.
@@ -200,6 +526,17 @@ struct short_hold_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::long_window::short_hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::short_hold(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::long_window::short_hold_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::long_window::short_hold_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::long_window::short_hold_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::long_window::short_hold_smooth_grad(states, n, beta, g, work);
   }
 };
 

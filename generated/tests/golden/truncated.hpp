@@ -35,9 +35,6 @@
 #include <limits>
 #include <vector>
 
-// The batch kernels vectorize across trajectories when std::sqrt cannot set errno:
-// compile with -fno-math-errno (GCC and clang keep math errno on by default).
-
 namespace truncated {
 
 /// Doubles per state row: the fields below, in order.
@@ -49,6 +46,98 @@ inline constexpr double rho_max = detail::inf;  // robustness of `true`
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// ---- gradient and smooth kernels (docs/gradients.md) ----
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;        // code of the first operation
+  std::size_t next;   // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+};
 }  // namespace detail
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -140,6 +229,129 @@ inline void eventually_until_batch(const double* states, std::size_t n, std::siz
   }
 }
 
+// eventually_until: gradient and smooth kernels (docs/gradients.md). O(N^2) time and work memory (the tape holds every column's operations).
+namespace detail {
+/// Formula operations `eventually_until_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t eventually_until_ops(std::size_t n) noexcept { return 0 * n + 1 * n + 4 * n * n; }
+/// Doubles of work memory `eventually_until_eval` needs for n steps.
+inline constexpr std::size_t eventually_until_eval_size(std::size_t n) noexcept { return 2 * 4 * n + 2 * 0 * (n * (n + 1) / 2); }
+
+/// The column evaluation of `eventually_until` on values with the min/max of context C.
+template <class C>
+inline gv eventually_until_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t1{work + 2 * n, work + 3 * n};
+  const gbuf c2{work + 4 * n, work + 5 * n};
+  const gbuf c3{work + 6 * n, work + 7 * n};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    t0.set(i, l0);
+    t1.set(i, l1);
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2.set(e, t0.get(e));
+    for (std::size_t a = e; a-- > 0;) c2.set(a, cx.max(t0.get(a), c2.get(a + 1)));
+    {
+      const gv qe = t1.get(e);
+      c3.set(e, cx.min(qe, cx.cst(detail::rho_max)));
+      gv run = cx.cst(0.0);
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c2.get(a) : cx.min(c2.get(a), run);
+        c3.set(a, cx.max(c3.get(a), cx.min(qe, run)));
+      }
+    }
+  }
+  return c3.get(0);
+}
+
+/// Adds sum over j of w[j] * d(atom j of eventually_until) / d(state row s) to g.
+inline void eventually_until_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `eventually_until_grad(states, n, grad, work)` and
+/// `eventually_until_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t eventually_until_grad_work_size(std::size_t n) noexcept {
+  return detail::eventually_until_eval_size(n) + 5 * detail::eventually_until_ops(n) + 1 + n * 2;
+}
+
+/// rho(eventually_until, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double eventually_until_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::eventually_until_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::eventually_until_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::eventually_until_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `eventually_until` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |eventually_until_smooth - eventually_until| <= (ln 2 + ln N + 2 N ln 2) / beta.
+inline double eventually_until_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  try {
+    std::vector<double> work(detail::eventually_until_eval_size(n) + 1);
+    return detail::eventually_until_eval(states, n, cx, work.data()).v;
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// eventually_until_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) as eventually_until_smooth.
+inline double eventually_until_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::eventually_until_eval_size(n);
+  double* const adj = tape + 4 * detail::eventually_until_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::eventually_until_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::eventually_until_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `eventually_until` as a type, for templates that take a spec as a parameter.
 struct eventually_until_spec {
   static constexpr std::size_t state_dim = ::truncated::state_dim;
@@ -156,6 +368,17 @@ struct eventually_until_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::truncated::eventually_until_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::eventually_until(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::eventually_until_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::eventually_until_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::eventually_until_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::eventually_until_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -233,6 +456,138 @@ inline void both_temporal_batch(const double* states, std::size_t n, std::size_t
   }
 }
 
+// both_temporal: gradient and smooth kernels (docs/gradients.md). O(N^3) time and work memory (the tape holds every operation).
+namespace detail {
+/// Formula operations `both_temporal_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t both_temporal_ops(std::size_t n) noexcept { return 0 * n + 4 * n * n + 2 * n * n * n; }
+/// Doubles of work memory `both_temporal_eval` needs for n steps.
+inline constexpr std::size_t both_temporal_eval_size(std::size_t n) noexcept { return 2 * 5 * n + 2 * 1 * (n * (n + 1) / 2); }
+
+/// The column evaluation of `both_temporal` on values with the min/max of context C.
+template <class C>
+inline gv both_temporal_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  const std::size_t tri = n * (n + 1) / 2;
+  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t1{work + 2 * n, work + 3 * n};
+  const gbuf c2{work + 4 * n, work + 5 * n};
+  const gbuf c4{work + 6 * n, work + 7 * n};
+  const gbuf c5{work + 8 * n, work + 9 * n};
+  const gbuf m5{work + 10 * n + 0 * tri, work + 10 * n + 1 * tri};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    t0.set(i, l0);
+    t1.set(i, l1);
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2.set(e, t0.get(e));
+    for (std::size_t a = e; a-- > 0;) c2.set(a, cx.max(t0.get(a), c2.get(a + 1)));
+    c4.set(e, t1.get(e));
+    for (std::size_t a = e; a-- > 0;) c4.set(a, cx.min(t1.get(a), c4.get(a + 1)));
+    const gbuf row5{m5.v + e * (e + 1) / 2, m5.c + e * (e + 1) / 2};
+    row5.set(e, cx.cst(detail::rho_max));
+    for (std::size_t a = e; a-- > 0;) row5.set(a, a + 1 == e ? c2.get(a) : cx.min(c2.get(a), row5.get(a + 1)));
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a;
+      const std::size_t hi = e;
+      gv r = cx.cst(-detail::rho_max);
+      if (lo <= hi) {
+        r = cx.min(c4.get(lo), m5.get(lo * (lo + 1) / 2 + a));
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(c4.get(t), m5.get(t * (t + 1) / 2 + a)));
+      }
+      c5.set(a, r);
+    }
+  }
+  return c5.get(0);
+}
+
+/// Adds sum over j of w[j] * d(atom j of both_temporal) / d(state row s) to g.
+inline void both_temporal_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `both_temporal_grad(states, n, grad, work)` and
+/// `both_temporal_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t both_temporal_grad_work_size(std::size_t n) noexcept {
+  return detail::both_temporal_eval_size(n) + 5 * detail::both_temporal_ops(n) + 1 + n * 2;
+}
+
+/// rho(both_temporal, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double both_temporal_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::both_temporal_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::both_temporal_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::both_temporal_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `both_temporal` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |both_temporal_smooth - both_temporal| <= (ln 2 + ln N + 2 N ln 2) / beta.
+inline double both_temporal_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  try {
+    std::vector<double> work(detail::both_temporal_eval_size(n) + 1);
+    return detail::both_temporal_eval(states, n, cx, work.data()).v;
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// both_temporal_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as both_temporal_smooth.
+inline double both_temporal_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::both_temporal_eval_size(n);
+  double* const adj = tape + 4 * detail::both_temporal_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::both_temporal_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::both_temporal_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `both_temporal` as a type, for templates that take a spec as a parameter.
 struct both_temporal_spec {
   static constexpr std::size_t state_dim = ::truncated::state_dim;
@@ -249,6 +604,17 @@ struct both_temporal_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::truncated::both_temporal_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::both_temporal(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::both_temporal_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::both_temporal_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::both_temporal_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::both_temporal_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -322,6 +688,135 @@ inline void bounded_left_batch(const double* states, std::size_t n, std::size_t 
   }
 }
 
+// bounded_left: gradient and smooth kernels (docs/gradients.md). O(N^3) time and work memory (the tape holds every operation).
+namespace detail {
+/// Formula operations `bounded_left_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t bounded_left_ops(std::size_t n) noexcept { return 0 * n + 3 * n * n + 2 * n * n * n; }
+/// Doubles of work memory `bounded_left_eval` needs for n steps.
+inline constexpr std::size_t bounded_left_eval_size(std::size_t n) noexcept { return 2 * 4 * n + 2 * 1 * (n * (n + 1) / 2); }
+
+/// The column evaluation of `bounded_left` on values with the min/max of context C.
+template <class C>
+inline gv bounded_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  const std::size_t tri = n * (n + 1) / 2;
+  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t1{work + 2 * n, work + 3 * n};
+  const gbuf c6{work + 4 * n, work + 5 * n};
+  const gbuf c7{work + 6 * n, work + 7 * n};
+  const gbuf m7{work + 8 * n + 0 * tri, work + 8 * n + 1 * tri};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    t0.set(i, l0);
+    t1.set(i, l1);
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c6.set(e, t0.get(e));
+    for (std::size_t a = e; a-- > 0;) c6.set(a, cx.min(t0.get(a), c6.get(a + 1)));
+    const gbuf row7{m7.v + e * (e + 1) / 2, m7.c + e * (e + 1) / 2};
+    row7.set(e, cx.cst(detail::rho_max));
+    for (std::size_t a = e; a-- > 0;) row7.set(a, a + 1 == e ? c6.get(a) : cx.min(c6.get(a), row7.get(a + 1)));
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a + 0;
+      const std::size_t hi = a + 3 < e ? a + 3 : e;
+      gv r = cx.cst(-detail::rho_max);
+      if (lo <= hi) {
+        r = cx.min(t1.get(lo), m7.get(lo * (lo + 1) / 2 + a));
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(t1.get(t), m7.get(t * (t + 1) / 2 + a)));
+      }
+      c7.set(a, r);
+    }
+  }
+  return c7.get(0);
+}
+
+/// Adds sum over j of w[j] * d(atom j of bounded_left) / d(state row s) to g.
+inline void bounded_left_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `bounded_left_grad(states, n, grad, work)` and
+/// `bounded_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t bounded_left_grad_work_size(std::size_t n) noexcept {
+  return detail::bounded_left_eval_size(n) + 5 * detail::bounded_left_ops(n) + 1 + n * 2;
+}
+
+/// rho(bounded_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: bounded_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double bounded_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::bounded_left_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::bounded_left_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `bounded_left` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |bounded_left_smooth - bounded_left| <= (ln 2 + ln N + 2 N ln 2) / beta.
+inline double bounded_left_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  try {
+    std::vector<double> work(detail::bounded_left_eval_size(n) + 1);
+    return detail::bounded_left_eval(states, n, cx, work.data()).v;
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// bounded_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: bounded_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as bounded_left_smooth.
+inline double bounded_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::bounded_left_eval_size(n);
+  double* const adj = tape + 4 * detail::bounded_left_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::bounded_left_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `bounded_left` as a type, for templates that take a spec as a parameter.
 struct bounded_left_spec {
   static constexpr std::size_t state_dim = ::truncated::state_dim;
@@ -338,6 +833,17 @@ struct bounded_left_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::truncated::bounded_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::bounded_left(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::bounded_left_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::bounded_left_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::bounded_left_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::bounded_left_smooth_grad(states, n, beta, g, work);
   }
 };
 
@@ -410,6 +916,132 @@ inline void then_temporal_batch(const double* states, std::size_t n, std::size_t
   }
 }
 
+// then_temporal: gradient and smooth kernels (docs/gradients.md). O(N^2) time and work memory (the tape holds every column's operations).
+namespace detail {
+/// Formula operations `then_temporal_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t then_temporal_ops(std::size_t n) noexcept { return 0 * n + 1 * n + 3 * n * n; }
+/// Doubles of work memory `then_temporal_eval` needs for n steps.
+inline constexpr std::size_t then_temporal_eval_size(std::size_t n) noexcept { return 2 * 5 * n + 2 * 0 * (n * (n + 1) / 2); }
+
+/// The column evaluation of `then_temporal` on values with the min/max of context C.
+template <class C>
+inline gv then_temporal_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t1{work + 2 * n, work + 3 * n};
+  const gbuf c8{work + 4 * n, work + 5 * n};
+  const gbuf c9{work + 6 * n, work + 7 * n};
+  const gbuf c10{work + 8 * n, work + 9 * n};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    t0.set(i, l0);
+    t1.set(i, l1);
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::size_t a = 0; a < e; ++a) c8.set(a, t0.get(a + 1));
+    c8.set(e, cx.cst(-detail::rho_max));
+    for (std::size_t a = 0; a < e; ++a) c9.set(a, c8.get(a + 1));
+    c9.set(e, cx.cst(-detail::rho_max));
+    {
+      const gv qe = t1.get(e);
+      c10.set(e, cx.min(qe, cx.cst(-detail::rho_max)));
+      gv run = cx.cst(0.0);
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c9.get(a) : cx.max(c9.get(a), run);
+        c10.set(a, cx.max(c10.get(a), cx.min(qe, run)));
+      }
+    }
+  }
+  return c10.get(0);
+}
+
+/// Adds sum over j of w[j] * d(atom j of then_temporal) / d(state row s) to g.
+inline void then_temporal_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `then_temporal_grad(states, n, grad, work)` and
+/// `then_temporal_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t then_temporal_grad_work_size(std::size_t n) noexcept {
+  return detail::then_temporal_eval_size(n) + 5 * detail::then_temporal_ops(n) + 1 + n * 2;
+}
+
+/// rho(then_temporal, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double then_temporal_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::then_temporal_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::then_temporal_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::then_temporal_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `then_temporal` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |then_temporal_smooth - then_temporal| <= (ln 2 + 2 N ln 2) / beta.
+inline double then_temporal_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  try {
+    std::vector<double> work(detail::then_temporal_eval_size(n) + 1);
+    return detail::then_temporal_eval(states, n, cx, work.data()).v;
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// then_temporal_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as then_temporal_smooth.
+inline double then_temporal_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::then_temporal_eval_size(n);
+  double* const adj = tape + 4 * detail::then_temporal_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::then_temporal_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::then_temporal_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
+}
+
 /// `then_temporal` as a type, for templates that take a spec as a parameter.
 struct then_temporal_spec {
   static constexpr std::size_t state_dim = ::truncated::state_dim;
@@ -427,6 +1059,17 @@ struct then_temporal_spec {
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::then_temporal(states, n, work);
   }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::then_temporal_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::then_temporal_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::then_temporal_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::then_temporal_smooth_grad(states, n, beta, g, work);
+  }
 };
 
 // shifted_left = (X a) U b
@@ -438,6 +1081,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
   double x8 = (-detail::rho_max);
   double u11 = (-detail::inf);
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const bool last = i + 1 == n;
@@ -445,6 +1089,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     const double f8 = x8;  // the operand one step later
     const double v11 = last ? -detail::inf : detail::min(f8, u11);
     u11 = detail::max(p1, v11);
@@ -452,7 +1097,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
     x8 = p0;
     result = f11;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `shifted_left(states, n, work)` needs: none.
@@ -474,6 +1119,7 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
     double u11[8];
     for (std::size_t k = 0; k < 8; ++k) u11[k] = (-detail::inf);
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
@@ -482,6 +1128,7 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
         const double a5 = 0.5 - s[1];
         const double p0 = a3;
         const double p1 = a5;
+        nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
         const double f8 = x8[l];  // the operand one step later
         const double v11 = last ? -detail::inf : detail::min(f8, u11[l]);
         u11[l] = detail::max(p1, v11);
@@ -490,9 +1137,119 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
         result[l] = f11;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::shifted_left(states + j * stride, n);
+}
+
+// shifted_left: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `shifted_left_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t shifted_left_ops(std::size_t n) noexcept { return 0 * n + 2 * n; }
+/// Doubles of work memory `shifted_left_eval` needs for n steps.
+inline constexpr std::size_t shifted_left_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `shifted_left` on values with the min/max of context C.
+template <class C>
+inline gv shifted_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  gv x8 = cx.cst(-detail::rho_max);
+  gv u11 = cx.cst(-detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const bool last = i + 1 == n;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    const gv f8 = x8;
+    const gv v11 = last ? cx.cst(-detail::inf) : cx.min(f8, u11);
+    u11 = cx.max(l1, v11);
+    const gv f11 = u11;
+    x8 = l0;
+    result = f11;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of shifted_left) / d(state row s) to g.
+inline void shifted_left_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `shifted_left_grad(states, n, grad, work)` and
+/// `shifted_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t shifted_left_grad_work_size(std::size_t n) noexcept {
+  return detail::shifted_left_eval_size(n) + 5 * detail::shifted_left_ops(n) + 1 + n * 2;
+}
+
+/// rho(shifted_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: shifted_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double shifted_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::shifted_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::shifted_left_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::shifted_left_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `shifted_left` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |shifted_left_smooth - shifted_left| <= (ln 2 + 2 N ln 2) / beta.
+inline double shifted_left_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::shifted_left_eval(states, n, cx, nullptr).v;
+}
+
+/// shifted_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: shifted_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as shifted_left_smooth.
+inline double shifted_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::shifted_left_eval_size(n);
+  double* const adj = tape + 4 * detail::shifted_left_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::shifted_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::shifted_left_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `shifted_left` as a type, for templates that take a spec as a parameter.
@@ -512,6 +1269,17 @@ struct shifted_left_spec {
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::shifted_left(states, n, work);
   }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::shifted_left_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::shifted_left_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::shifted_left_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::shifted_left_smooth_grad(states, n, beta, g, work);
+  }
 };
 
 // short_window_left = (F[0, 1] a) T b
@@ -525,6 +1293,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
   double m13 = (-detail::inf);
   double v13 = (-detail::inf);
   double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const bool last = i + 1 == n;
@@ -532,6 +1301,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
     b12[0] = p0;
     double r12 = b12[0];
@@ -542,7 +1312,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
     const double f13 = detail::max(detail::min(p1, -detail::rho_max), v13);
     result = f13;
   }
-  return result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
 
 /// Work memory (in doubles) `short_window_left(states, n, work)` needs: none.
@@ -566,6 +1336,7 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
     double v13[8];
     for (std::size_t k = 0; k < 8; ++k) v13[k] = (-detail::inf);
     double result[8] = {};
+    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
     for (std::size_t i = n; i-- > 0;) {
       for (std::size_t l = 0; l < 8; ++l) {
         const double* const s = states + (j + l) * stride + i * state_dim;
@@ -574,6 +1345,7 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
         const double a5 = 0.5 - s[1];
         const double p0 = a3;
         const double p1 = a5;
+        nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
         for (std::size_t k = 1; k > 0; --k) b12[(k) * 8 + l] = b12[(k - 1) * 8 + l];
         b12[(0) * 8 + l] = p0;
         double r12 = b12[(0) * 8 + l];
@@ -585,9 +1357,125 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
         result[l] = f13;
       }
     }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
+    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::short_window_left(states + j * stride, n);
+}
+
+// short_window_left: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+namespace detail {
+/// Formula operations `short_window_left_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t short_window_left_ops(std::size_t n) noexcept { return 0 * n + 6 * n; }
+/// Doubles of work memory `short_window_left_eval` needs for n steps.
+inline constexpr std::size_t short_window_left_eval_size(std::size_t n) noexcept { return 0 * n; }
+
+/// The backward sweep of `short_window_left` on values with the min/max of context C.
+template <class C>
+inline gv short_window_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
+  static_cast<void>(cx);
+  static_cast<void>(work);
+  double b12_[4];
+  const gbuf b12{b12_, b12_ + 2};
+  for (std::size_t k = 0; k < 2; ++k) b12.set(k, cx.cst(-detail::inf));
+  gv m13 = cx.cst(-detail::inf);
+  gv v13 = cx.cst(-detail::inf);
+  gv result = cx.cst(0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const bool last = i + 1 == n;
+    const double a3 = s[0] - 0.0;
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
+    const double p1 = a5;
+    const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    for (std::size_t k = 1; k > 0; --k) b12.set(k, b12.get(k - 1));
+    b12.set(0, l0);
+    gv r12 = b12.get(0);
+    for (std::size_t k = 1; k <= 1; ++k) r12 = cx.max(r12, b12.get(k));
+    const gv f12 = r12;
+    v13 = last ? cx.cst(-detail::inf) : cx.max(cx.min(f12, m13), v13);
+    m13 = cx.max(l1, m13);
+    const gv f13 = cx.max(cx.min(l1, cx.cst(-detail::rho_max)), v13);
+    result = f13;
+  }
+  return result;
+}
+
+/// Adds sum over j of w[j] * d(atom j of short_window_left) / d(state row s) to g.
+inline void short_window_left_vjp(const double* s, const double* w, double* g) noexcept {
+  static_cast<void>(s);
+  static_cast<void>(w);
+  static_cast<void>(g);
+  double d3 = 0.0;
+  double d5 = 0.0;
+  d3 += w[0];
+  d5 += w[1];
+  g[1] -= d5;
+  g[0] += d3;
+}
+}  // namespace detail
+
+/// Doubles of work memory `short_window_left_grad(states, n, grad, work)` and
+/// `short_window_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+inline constexpr std::size_t short_window_left_grad_work_size(std::size_t n) noexcept {
+  return detail::short_window_left_eval_size(n) + 5 * detail::short_window_left_ops(n) + 1 + n * 2;
+}
+
+/// rho(short_window_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
+/// gradient of the atom value the min/max recurrences select (ties: the first operand).
+/// `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
+/// is NaN; NaN when n == 0.
+inline double short_window_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::hard_ctx cx;
+  const detail::gv r = detail::short_window_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.c != 0.0 && r.v == r.v) {
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    const std::size_t t = code / 2, j = code % 2;
+    double* const w = work + detail::short_window_left_eval_size(n);
+    for (std::size_t k = 0; k < 2; ++k) w[k] = 0.0;
+    w[j] = r.c < 0.0 ? -1.0 : 1.0;
+    detail::short_window_left_vjp(states + t * state_dim, w, grad + t * state_dim);
+  }
+  return r.v;
+}
+
+/// The smooth robustness: the recurrences of `short_window_left` with every min/max replaced by
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
+/// is NaN. |short_window_left_smooth - short_window_left| <= (ln 2 + 2 N ln 2 + 0.693147) / beta.
+inline double short_window_left_smooth(const double* states, std::size_t n, double beta) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  detail::soft_ctx cx{beta};
+  return detail::short_window_left_eval(states, n, cx, nullptr).v;
+}
+
+/// short_window_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
+/// `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as short_window_left_smooth.
+inline double short_window_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double* const tape = work + detail::short_window_left_eval_size(n);
+  double* const adj = tape + 4 * detail::short_window_left_ops(n);
+  const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
+  detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
+  const detail::gv r = detail::short_window_left_eval(states, n, cx, work);
+  const double fill = r.v != r.v ? r.v : 0.0;
+  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  if (r.v != r.v) return r.v;
+  for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
+  adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
+  for (std::size_t k = cx.next; k-- > 0;) {
+    const double* const e = tape + 4 * k;
+    const double a = adj[base + k];
+    adj[static_cast<std::size_t>(e[0])] += e[1] * a;
+    adj[static_cast<std::size_t>(e[2])] += e[3] * a;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::short_window_left_vjp(states + i * state_dim, adj + 1 + i * 2, grad + i * state_dim);
+  }
+  return r.v;
 }
 
 /// `short_window_left` as a type, for templates that take a spec as a parameter.
@@ -606,6 +1494,17 @@ struct short_window_left_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::truncated::short_window_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::short_window_left(states, n, work);
+  }
+  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::short_window_left_grad_work_size(n); }
+  static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
+    return ::truncated::short_window_left_grad(states, n, g, work);
+  }
+  static double smooth(const double* states, std::size_t n, double beta) noexcept {
+    return ::truncated::short_window_left_smooth(states, n, beta);
+  }
+  static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
+                            double* work) noexcept {
+    return ::truncated::short_window_left_smooth_grad(states, n, beta, g, work);
   }
 };
 

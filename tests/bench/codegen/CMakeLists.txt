@@ -26,8 +26,9 @@ target_link_libraries(tltl_codegen_bench PRIVATE tltl_codegen_bench_specs
                                                  benchmark::benchmark tltl_warnings)
 target_compile_definitions(tltl_codegen_bench PRIVATE TLTL_BENCH_SPEC_DIR="${arm2d}")
 target_compile_options(tltl_codegen_bench PRIVATE ${bench_flags})
-# The hand-written baseline turns math errno off for its file, which is what the generated
-# kernels ask for with TLTL_KERNEL_ATTR, so that sqrt is one instruction (and can vectorize).
+# The hand-written baseline turns math errno off for its file, as an expert tuning one loop
+# would, so that its sqrt is one instruction (and vectorizes). The generated kernels get no
+# such flag: their batch kernels vectorize through detail::lane_sqrt instead.
 set_source_files_properties(hand_fused.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Builds the benchmark and runs it with the settings of docs/benchmarks.md: 5 short
@@ -39,3 +40,10 @@ add_custom_target(run_tltl_codegen_bench
                   DEPENDS tltl_codegen_bench
                   USES_TERMINAL
                   COMMENT "Running the code generator benchmarks")
+
+# The gradient and smooth kernels against the value kernel (issue 6, docs/gradients.md):
+#   build/bench/tests/bench/codegen/tltl_grad_bench --benchmark_repetitions=5
+add_executable(tltl_grad_bench grad_bench.cc)
+target_link_libraries(tltl_grad_bench PRIVATE tltl_codegen_bench_specs benchmark::benchmark
+                                              tltl_warnings)
+target_compile_options(tltl_grad_bench PRIVATE ${bench_flags})

@@ -14,8 +14,8 @@
 // tracked by a per-lane flag instead: both formulas read ee at every step (G clear), so the
 // robustness is NaN exactly when some ee component is NaN. The batch versions run 8
 // trajectories per sweep, one per lane, like the generated `_batch` kernels, on the same
-// memory layout. This file is compiled with -fno-math-errno (see CMakeLists.txt), which is
-// what the generated kernels get from their TLTL_KERNEL_ATTR.
+// memory layout. This file is compiled with -fno-math-errno (see CMakeLists.txt), as an
+// expert would tune one loop; the generated kernels are benchmarked with plain flags.
 #include "hand_fused.h"
 
 #include <cmath>

@@ -64,7 +64,7 @@ struct Generated<1023> : windows::g1023_spec {};
 
 // (a) Plain scan, as generated: shift an (H+1)-buffer by one, reduce all of it. O(H) per step.
 template <std::size_t H, bool kStore>
-TLTL_KERNEL_ATTR double Scan(const double* x, std::size_t n, double* out) noexcept {
+double Scan(const double* x, std::size_t n, double* out) noexcept {
   if (n == 0) return kNaN;
   double b[H + 1];
   for (std::size_t k = 0; k <= H; ++k) b[k] = kInf;  // beyond the end: the window is truncated
@@ -87,7 +87,7 @@ TLTL_KERNEL_ATTR double Scan(const double* x, std::size_t n, double* out) noexce
 // index as in the deque. GCC 12 keeps the 8 chains scalar (it does not vectorize them), so
 // explicit SIMD would be faster still; this is a portable tuned scan, not the limit.
 template <std::size_t H, bool kStore>
-TLTL_KERNEL_ATTR double ScanTuned(const double* x, std::size_t n, double* out) noexcept {
+double ScanTuned(const double* x, std::size_t n, double* out) noexcept {
   if (n == 0) return kNaN;
   constexpr std::size_t kW = H + 1;
   constexpr std::size_t kLanes = 8;
@@ -129,7 +129,7 @@ TLTL_KERNEL_ATTR double ScanTuned(const double* x, std::size_t n, double* out) n
 // while a NaN is in the window the result is NaN, and once it leaves, every entry it shielded has
 // too.
 template <std::size_t H, bool kStore>
-TLTL_KERNEL_ATTR double Deque(const double* x, std::size_t n, double* out) noexcept {
+double Deque(const double* x, std::size_t n, double* out) noexcept {
   if (n == 0) return kNaN;
   constexpr std::size_t kCap = std::bit_ceil(H + 1);
   constexpr std::size_t kMask = kCap - 1;
@@ -164,7 +164,7 @@ TLTL_KERNEL_ATTR double Deque(const double* x, std::size_t n, double* out) noexc
 // (vminsd, no branch; they ignore NaN) and a NaN is tracked apart by its index, as in the deque;
 // with the kernels' branching min it measured up to 3x slower, and data-dependent.
 template <std::size_t H, bool kStore>
-TLTL_KERNEL_ATTR double VanHerk(const double* x, std::size_t n, double* out) noexcept {
+double VanHerk(const double* x, std::size_t n, double* out) noexcept {
   if (n == 0) return kNaN;
   constexpr std::size_t kW = H + 1;
   double buf[kW + 1];

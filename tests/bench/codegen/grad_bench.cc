@@ -1,0 +1,175 @@
+// Benchmarks of the gradient and smooth kernels (issue 6, docs/gradients.md) of the paper's arm
+// tasks at N = 500: the exact kernel NAME, the exact gradient NAME_grad, the smooth value
+// NAME_smooth and the smooth gradient NAME_smooth_grad (beta = 10), on 64 seeded arm-like
+// trajectories; then a summary of the ratios (goal: a gradient under 4x its value kernel).
+// Build with the bench preset and run build/bench/tests/bench/codegen/tltl_grad_bench.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "task1.hpp"
+#include "task2.hpp"
+
+namespace {
+
+constexpr std::size_t kDim = 8;  // q[3], dq[3], ee[2]
+constexpr std::size_t kTrajectories = 64;
+constexpr std::size_t kN = 500;
+constexpr double kBeta = 10;
+
+// A planar three-link arm whose joint velocities follow a clamped damped random walk (as in
+// codegen_bench.cc); ee is the forward kinematics.
+std::vector<double> ArmTrajectories(std::size_t n, std::size_t count) {
+  constexpr double kLinks[3] = {0.6, 0.5, 0.4};
+  constexpr double kDt = 0.02, kPi = std::numbers::pi;
+  std::vector<double> out(n * count * kDim);
+  for (std::size_t j = 0; j < count; ++j) {
+    std::mt19937_64 rng(1000003 * n + j);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    double q[3], dq[3] = {0, 0, 0};
+    for (double& v : q) v = angle(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      double* const s = out.data() + (j * n + i) * kDim;
+      double phase = 0, x = 0, y = 0;
+      for (int k = 0; k < 3; ++k) {
+        phase += q[k];
+        x += kLinks[k] * std::cos(phase);
+        y += kLinks[k] * std::sin(phase);
+        s[k] = q[k];
+        s[3 + k] = dq[k];
+      }
+      s[6] = x;
+      s[7] = y;
+      for (int k = 0; k < 3; ++k) {
+        dq[k] += -0.5 * dq[k] * kDt + 1.5 * std::sqrt(kDt) * noise(rng);
+        dq[k] = std::clamp(dq[k], -2.0, 2.0);
+        q[k] = std::remainder(q[k] + dq[k] * kDt, 2 * kPi);
+      }
+    }
+  }
+  return out;
+}
+
+const std::vector<double>& States() {
+  static const std::vector<double> states = ArmTrajectories(kN, kTrajectories);
+  return states;
+}
+
+template <typename Spec>
+void Value(benchmark::State& state) {
+  const auto& s = States();
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kTrajectories; ++j) {
+      double r = Spec::robustness(s.data() + j * kN * kDim, kN);
+      benchmark::DoNotOptimize(r);
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kTrajectories, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+template <typename Spec>
+void Grad(benchmark::State& state) {
+  const auto& s = States();
+  std::vector<double> work(Spec::grad_work_size(kN)), grad(kN * kDim);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kTrajectories; ++j) {
+      double r = Spec::grad(s.data() + j * kN * kDim, kN, grad.data(), work.data());
+      benchmark::DoNotOptimize(r);
+      benchmark::DoNotOptimize(grad.data());
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kTrajectories, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+template <typename Spec>
+void Smooth(benchmark::State& state) {
+  const auto& s = States();
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kTrajectories; ++j) {
+      double r = Spec::smooth(s.data() + j * kN * kDim, kN, kBeta);
+      benchmark::DoNotOptimize(r);
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kTrajectories, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+template <typename Spec>
+void SmoothGrad(benchmark::State& state) {
+  const auto& s = States();
+  std::vector<double> work(Spec::grad_work_size(kN)), grad(kN * kDim);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kTrajectories; ++j) {
+      double r = Spec::smooth_grad(s.data() + j * kN * kDim, kN, kBeta, grad.data(), work.data());
+      benchmark::DoNotOptimize(r);
+      benchmark::DoNotOptimize(grad.data());
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kTrajectories, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Collects the per-trajectory times (medians when repeated) and prints the ratios at the end.
+class Summary : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Aggregate && !median) continue;
+      const std::string name = run.run_name.function_name;
+      if (!median && medians_.count(name)) continue;
+      if (median) medians_[name] = true;
+      ns_[name] = 1e9 * run.counters.at("per_traj_ns").value;
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf(
+        "\n| task | value | grad | grad/value | smooth | smooth/value | smooth_grad | "
+        "smooth_grad/smooth | smooth_grad/value |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for (const char* task : {"task1", "task2"}) {
+      const std::string t = task;
+      const double v = ns_[t + "/value/500"], g = ns_[t + "/grad/500"];
+      const double sm = ns_[t + "/smooth/500"], sg = ns_[t + "/smooth_grad/500"];
+      std::printf(
+          "| %s N=500 | %.0f ns | %.0f ns | %.2fx | %.0f ns | %.2fx | %.0f ns | %.2fx | %.2fx |\n",
+          task, v, g, g / v, sm, sm / v, sg, sg / sm, sg / v);
+    }
+  }
+
+ private:
+  std::map<std::string, double> ns_;
+  std::map<std::string, bool> medians_;
+};
+
+}  // namespace
+
+BENCHMARK(Value<task1::phi1_spec>)->Name("task1/value/500");
+BENCHMARK(Grad<task1::phi1_spec>)->Name("task1/grad/500");
+BENCHMARK(Smooth<task1::phi1_spec>)->Name("task1/smooth/500");
+BENCHMARK(SmoothGrad<task1::phi1_spec>)->Name("task1/smooth_grad/500");
+BENCHMARK(Value<task2::phi2_spec>)->Name("task2/value/500");
+BENCHMARK(Grad<task2::phi2_spec>)->Name("task2/grad/500");
+BENCHMARK(Smooth<task2::phi2_spec>)->Name("task2/smooth/500");
+BENCHMARK(SmoothGrad<task2::phi2_spec>)->Name("task2/smooth_grad/500");
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  Summary summary;
+  benchmark::RunSpecifiedBenchmarks(&summary);
+  benchmark::Shutdown();
+  return 0;
+}
