@@ -2,6 +2,7 @@
 # deterministic parallel rollouts and the trainer (docs/runtime.md). Headers are included
 # as "runtime/<name>.h", so the include root is the repository root.
 add_library(tltl_runtime STATIC
+  adam.cc
   gaussian_update.cc
   objective.cc
   parallel_for.cc

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "examples/arm2d/arm2d.h"
+#include "examples/parse_number.h"
 #include "runtime/trainer.h"
 #include "task1.hpp"
 #include "task2.hpp"
@@ -35,11 +36,7 @@ struct Args {
   std::string paths;
 };
 
-template <class T>
-bool ParseNumber(std::string_view text, T* out) {
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return error == std::errc() && end == text.data() + text.size();
-}
+using tltl::examples::ParseNumber;
 
 bool ParseArgs(int argc, char** argv, Args* args) {
   bool csv_given = false;
