@@ -3,6 +3,14 @@ add_executable(tltl_examples_tests arm2d_test.cc)
 target_link_libraries(tltl_examples_tests PRIVATE tltl_arm2d tltl_arm2d_specs GTest::gtest_main)
 gtest_discover_tests(tltl_examples_tests DISCOVERY_TIMEOUT 60)
 
+# The compiled arm specs against the reference interpreter on recorded rollouts.
+add_executable(tltl_arm2d_interpreter_tests arm2d_interpreter_test.cc)
+target_link_libraries(tltl_arm2d_interpreter_tests PRIVATE tltl_arm2d tltl_arm2d_specs
+                                                           tltl_frontend GTest::gtest_main)
+target_compile_definitions(tltl_arm2d_interpreter_tests PRIVATE
+                           TLTL_ARM2D_DIR="${PROJECT_SOURCE_DIR}/examples/arm2d")
+gtest_discover_tests(tltl_arm2d_interpreter_tests DISCOVERY_TIMEOUT 60)
+
 # The comparison rewards of the 2-D arm study on constructed trajectories.
 add_executable(tltl_rewards_tests rewards_test.cc)
 target_link_libraries(tltl_rewards_tests PRIVATE tltl_arm2d_rewards tltl_arm2d_specs tltl_warnings
