@@ -5,6 +5,12 @@
 # and clang++).
 set(TLTL_DIFF_FILES 10)
 set(TLTL_DIFF_PER_FILE 100)
+if(TLTL_SANITIZE)
+  # Under the sanitizers (memory errors, not coverage) 300 random formulas and the exhaustive
+  # set; the default build checks all 1000.
+  set(TLTL_DIFF_FILES 3)
+endif()
+math(EXPR TLTL_DIFF_MIN_KERNELS "${TLTL_DIFF_FILES} * ${TLTL_DIFF_PER_FILE}")
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(tltl_random_specs random_specs.cc)
@@ -50,7 +56,8 @@ set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;
 foreach(test differential gradient)
   add_executable(tltl_${test}_tests ${test}_test.cc $<TARGET_OBJECTS:tltl_differential_kernels>)
   target_include_directories(tltl_${test}_tests PRIVATE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_GENERATED_SPEC_DIR="${gen_dir}")
+  target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_GENERATED_SPEC_DIR="${gen_dir}"
+                                                       TLTL_DIFF_MIN_KERNELS=${TLTL_DIFF_MIN_KERNELS})
   if(TLTL_SANITIZE)
     target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_DIFFERENTIAL_TRIALS=3)
   endif()
@@ -58,28 +65,17 @@ foreach(test differential gradient)
   gtest_discover_tests(tltl_${test}_tests DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# The differential test once more with FMA enabled, where the batch kernels take their
-# vectorizable detail::lane_sqrt instead of std::sqrt (docs/codegen.md), and lane_sqrt itself
-# bit for bit against std::sqrt; only where the host can run FMA code (the differential part
-# not under the sanitizers, where it would double the longest build of the suite).
+# Where the host runs FMA code, the kernels are built with it: then the batch kernels take the
+# vector square root of detail::sqrt_lanes (AVX) and detail::lane_sqrt is the FMA-only version
+# (docs/codegen.md); under the sanitizers they stay baseline x86-64 (SSE2 square roots, and
+# lane_sqrt = std::sqrt), so both builds of CI run a different branch of the header.
 include(CheckCXXSourceRuns)
 set(CMAKE_REQUIRED_FLAGS -mfma)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
                       TLTL_HOST_RUNS_FMA)
 unset(CMAKE_REQUIRED_FLAGS)
 if(TLTL_HOST_RUNS_FMA AND NOT TLTL_SANITIZE)
-  add_library(tltl_differential_fma_kernels OBJECT ${registry_sources} ${headers})
-  target_include_directories(tltl_differential_fma_kernels PRIVATE ${gen_dir}
-                                                                   ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(tltl_differential_fma_kernels PRIVATE -mfma)
-  add_executable(tltl_differential_fma_tests differential_test.cc
-                                             $<TARGET_OBJECTS:tltl_differential_fma_kernels>)
-  target_include_directories(tltl_differential_fma_tests PRIVATE ${gen_dir}
-                                                                 ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(tltl_differential_fma_tests PRIVATE
-                             TLTL_GENERATED_SPEC_DIR="${gen_dir}")
-  target_link_libraries(tltl_differential_fma_tests PRIVATE tltl_frontend GTest::gtest_main)
-  gtest_discover_tests(tltl_differential_fma_tests TEST_PREFIX fma. DISCOVERY_TIMEOUT 60)
+  target_compile_options(tltl_differential_kernels PRIVATE -mfma)
 endif()
 
 # Golden headers: generated/<path>.hpp is what `tltlc emit <path>.tltl` prints for every spec
@@ -109,7 +105,7 @@ foreach(spec IN LISTS golden_specs)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     if(TLTL_GXX)
       add_test(NAME codegen.strict_gcc_fma.${test_name}
-               COMMAND ${TLTL_GXX} ${strict} -mfma -fkeep-inline-functions)
+               COMMAND ${TLTL_GXX} ${strict} -mfma -mavx512f -fkeep-inline-functions)
     endif()
     if(TLTL_CLANGXX)
       add_test(NAME codegen.strict_clang_fma.${test_name} COMMAND ${TLTL_CLANGXX} ${strict} -mfma)
@@ -125,8 +121,9 @@ add_executable(tltl_kernel_api_tests kernel_api_test.cc kernel_api_other.cc)
 target_link_libraries(tltl_kernel_api_tests PRIVATE tltl_test_specs GTest::gtest_main)
 gtest_discover_tests(tltl_kernel_api_tests DISCOVERY_TIMEOUT 60)
 if(TLTL_HOST_RUNS_FMA)
+  # Built for this host (AVX-512 where it has it), so the batch kernels' widest branch runs.
   add_executable(tltl_lane_sqrt_tests lane_sqrt_test.cc)
-  target_compile_options(tltl_lane_sqrt_tests PRIVATE -mfma)
+  target_compile_options(tltl_lane_sqrt_tests PRIVATE -march=native -mfma)
   target_link_libraries(tltl_lane_sqrt_tests PRIVATE tltl_test_specs GTest::gtest_main)
   gtest_discover_tests(tltl_lane_sqrt_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -75,7 +75,7 @@ constexpr int kTrials = 6;
 
 TEST(Differential, KernelsAgreeWithTheInterpreter) {
   const auto& entries = test::Registry();
-  ASSERT_GE(entries.size(), 1000u);
+  ASSERT_GE(entries.size(), static_cast<std::size_t>(TLTL_DIFF_MIN_KERNELS));
   std::mt19937_64 rng(20261213);
   std::size_t checked = 0, failures = 0;
   for (const test::KernelEntry& k : entries) {
@@ -112,7 +112,7 @@ TEST(Differential, KernelsAgreeWithTheInterpreter) {
     }
   }
   EXPECT_EQ(failures, 0u);
-  EXPECT_GE(checked, 1000u * kTrials * 11);
+  EXPECT_GE(checked, static_cast<std::size_t>(TLTL_DIFF_MIN_KERNELS) * kTrials * 11);
 }
 
 TEST(Differential, EmptyTrajectoryIsNaN) {

@@ -107,7 +107,7 @@ std::size_t TrialLength(std::mt19937_64& rng, int trial) {
 
 TEST(Gradient, ExactGradientMatchesFiniteDifferencesAwayFromTies) {
   const auto& entries = test::Registry();
-  ASSERT_GE(entries.size(), 1000u);
+  ASSERT_GE(entries.size(), static_cast<std::size_t>(TLTL_DIFF_MIN_KERNELS));
   std::mt19937_64 rng(6);
   std::size_t compared = 0, kinks = 0, failures = 0;
   for (const test::KernelEntry& k : entries) {
