@@ -95,8 +95,12 @@ std::vector<double> Grid(std::mt19937_64& rng, std::size_t size) {
 
 #ifdef TLTL_DIFFERENTIAL_TRIALS
 constexpr int kTrials = 1;
+// How much each test must have checked, so that it cannot pass by checking nothing (the
+// sanitizer build has one trial on 300 random formulas, the default build 3 on 1000).
+constexpr std::size_t kMinCompared = 500, kMinChecked = 2000, kMinNaN = 200;
 #else
 constexpr int kTrials = 3;
+constexpr std::size_t kMinCompared = 10000, kMinChecked = 10000, kMinNaN = 500;
 #endif
 constexpr double kStep = 1e-6;
 constexpr double kRelTol = 1e-5;
@@ -157,7 +161,7 @@ TEST(Gradient, ExactGradientMatchesFiniteDifferencesAwayFromTies) {
   }
   std::printf("exact gradients: %zu components compared, %zu skipped at kinks\n", compared, kinks);
   EXPECT_EQ(failures, 0u);
-  EXPECT_GT(compared, 10000u);
+  EXPECT_GT(compared, kMinCompared);
   EXPECT_LT(kinks * 100, compared) << "too many kinks: " << kinks;  // ties are rare
 }
 
@@ -208,7 +212,7 @@ TEST(Gradient, SmoothGradientMatchesFiniteDifferences) {
   }
   std::printf("smooth gradients: %zu components compared\n", compared);
   EXPECT_EQ(failures, 0u);
-  EXPECT_GT(compared, 10000u);
+  EXPECT_GT(compared, kMinCompared);
 }
 
 TEST(Gradient, SmoothValueIsWithinTheBoundAndConverges) {
@@ -246,7 +250,7 @@ TEST(Gradient, SmoothValueIsWithinTheBoundAndConverges) {
   }
   std::printf("smooth values: %zu checked against the bound\n", checked);
   EXPECT_EQ(failures, 0u);
-  EXPECT_GT(checked, 10000u);
+  EXPECT_GT(checked, kMinChecked);
 }
 
 TEST(Gradient, NaNStatesGiveNaN) {
@@ -274,7 +278,7 @@ TEST(Gradient, NaNStatesGiveNaN) {
     EXPECT_TRUE(std::isnan(k.smooth_grad(nullptr, 0, 1.0, nullptr, work.data())));
   }
   std::printf("NaN: %zu kernels with a NaN value checked\n", nan_cases);
-  EXPECT_GT(nan_cases, 500u);
+  EXPECT_GT(nan_cases, kMinNaN);
 }
 
 }  // namespace
