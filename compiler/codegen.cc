@@ -11,7 +11,8 @@
 #include <fmt/format.h>
 
 #include "code_writer.h"
-#include "codegen_grad.h"  // gradient kernels (issue 6)
+#include "codegen_grad.h"
+#include "derivative.h"  // gradient kernels (issue 6)
 #include "kernel_plan.h"
 #include "summary.h"
 
@@ -195,57 +196,14 @@ class KernelEmitter {
 
   // ---- scalar code (shared by both kernel shapes) ---------------------------------------
 
-  std::string Operand(NodeId id) const {
-    const ScalarNode& n = model_.arith.node(id);
-    if (n.op == ScalarOp::kConst) return CppDouble(n.value);
-    if (n.op == ScalarOp::kState) return fmt::format("s[{}]", n.index);
-    return fmt::format("a{}", id);
-  }
+  std::string Operand(NodeId id) const { return ScalarOperandCpp(model_.arith, id); }
 
+  // The expression of scalar node `id` (derivative.h spells them for both emitters); the
+  // batch kernels take their square roots from detail::lane_sqrt.
   std::string ScalarExpr(NodeId id) const {
     const ScalarNode& n = model_.arith.node(id);
-    std::string x = Arity(n.op) > 0 ? Operand(n.a) : "";
-    std::string y = Arity(n.op) > 1 ? Operand(n.b) : "";
-    switch (n.op) {
-      case ScalarOp::kConst:
-      case ScalarOp::kState:
-        return Operand(id);
-      case ScalarOp::kNeg:
-        return "-" + x;
-      case ScalarOp::kAdd:
-        return x + " + " + y;
-      case ScalarOp::kSub:
-        return x + " - " + y;
-      case ScalarOp::kMul:
-        return x + " * " + y;
-      case ScalarOp::kDiv:
-        return x + " / " + y;
-      case ScalarOp::kSquare:
-        return x + " * " + x;
-      case ScalarOp::kAbs:
-        return "std::fabs(" + x + ")";
-      case ScalarOp::kSqrt:
-        return (lane_sqrt_ ? "detail::lane_sqrt(" : "std::sqrt(") + x + ")";
-      case ScalarOp::kExp:
-        return "std::exp(" + x + ")";
-      case ScalarOp::kLog:
-        return "std::log(" + x + ")";
-      case ScalarOp::kSin:
-        return "std::sin(" + x + ")";
-      case ScalarOp::kCos:
-        return "std::cos(" + x + ")";
-      case ScalarOp::kTan:
-        return "std::tan(" + x + ")";
-      case ScalarOp::kAtan2:
-        return "std::atan2(" + x + ", " + y + ")";
-      case ScalarOp::kMin:
-        return "detail::min(" + x + ", " + y + ")";
-      case ScalarOp::kMax:
-        return "detail::max(" + x + ", " + y + ")";
-      case ScalarOp::kPow:
-        return "std::pow(" + x + ", " + y + ")";
-    }
-    return x;
+    if (lane_sqrt_ && n.op == ScalarOp::kSqrt) return "detail::lane_sqrt(" + Operand(n.a) + ")";
+    return ScalarExprCpp(model_.arith, id);
   }
 
   // The atoms at the state row `s`: `const double pK = margin / scale;`.
