@@ -20,30 +20,14 @@
 #include "diagnostics.h"
 #include "differential_registry.h"
 #include "frontend.h"
+#include "generated_spec.h"
 #include "model.h"
 
 namespace tltl {
 namespace {
 
-struct LoadedSpec {
-  std::unique_ptr<SourceFile> file;
-  Model model;
-};
-
-const LoadedSpec& Load(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<LoadedSpec>> cache;
-  auto& slot = cache[name];
-  if (!slot) {
-    slot = std::make_unique<LoadedSpec>();
-    std::string text, error;
-    std::string path = std::string(TLTL_GENERATED_SPEC_DIR) + "/" + name;
-    if (!ReadFile(path, text, error)) ADD_FAILURE() << path << ": " << error;
-    slot->file = std::make_unique<SourceFile>(name, text);
-    Diagnostics diags(*slot->file);
-    if (!CompileSpec(*slot->file, diags, slot->model)) ADD_FAILURE() << diags.Render();
-  }
-  return *slot;
-}
+using test::Load;
+using test::LoadedSpec;
 
 bool Same(double a, double b, double rel = 1e-12) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
