@@ -296,7 +296,7 @@ class KernelEmitter {
     for (NodeId id : split.roots) code_.Linef("double w{}[{}];", id, kLanes);
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
     if (split.reads_state_before) {
-      code_.Line("const double* const s = states + (j + l) * stride + i * state_dim;");
+      code_.Line("const double* const s = states + l * stride + i * state_dim;");
     }
     for (NodeId id : plan_.scalars) {
       const ScalarOp op = model_.arith.node(id).op;
@@ -454,9 +454,20 @@ class KernelEmitter {
       lane_sqrt_ = false;
     }
     if (!flagged_atoms_.empty()) {
-      std::string any;  // `|` of bools, not `||`: no branches
-      for (NodeId j : flagged_atoms_) {
-        any += fmt::format("{}(p{} != p{})", any.empty() ? "" : " | ", j, j);
+      // `|`, not `||`: no branches. std::isunordered tests two values with one compare
+      // instruction (vcmpunordpd), where `p != p` needs one per value. The first term is an
+      // int so that clang's -Wbitwise-instead-of-logical does not object to bool | bool.
+      std::string any;
+      for (std::size_t k = 0; k < flagged_atoms_.size(); k += 2) {
+        if (!any.empty()) any += " | ";
+        const NodeId p = flagged_atoms_[k];
+        if (k + 1 < flagged_atoms_.size()) {
+          const std::string pair =
+              fmt::format("std::isunordered(p{}, p{})", p, flagged_atoms_[k + 1]);
+          any += k == 0 ? "static_cast<int>(" + pair + ")" : pair;
+        } else {
+          any += fmt::format("(p{} != p{})", p, p);
+        }
       }
       code_.Linef("nan_seen{0} = ({1}) ? 1.0 : nan_seen{0};", lane, any);
     }
@@ -567,9 +578,14 @@ class KernelEmitter {
                 id, lane, a);
           }
           code_.Linef("m{0}{1} = detail::max({2}, m{0}{1});", id, lane, b);
-          // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN.
-          code_.Linef("const double f{0} = detail::max(detail::min({1}, -{2}), v{0}{3});", id, b,
-                      Rho(), lane);
+          // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN. With
+          // rho_max infinite and q_i's NaN in the flag, it never changes the max.
+          if (covered_[id] && rho_inf_) {
+            code_.Linef("const double f{0} = v{0}{1};", id, lane);
+          } else {
+            code_.Linef("const double f{0} = detail::max(detail::min({1}, -{2}), v{0}{3});", id, b,
+                        Rho(), lane);
+          }
           break;
       }
       if (covered_[id]) {  // see PlanNanFlag
@@ -692,6 +708,8 @@ class KernelEmitter {
 
   void EmitLinearBatch() {
     const std::string& name = def_.name;
+    EmitLanes();
+    code_.Line("");
     code_.Linef("/// `count` trajectories of n rows each, back to back: out[j] = {}(trajectory j).",
                 name);
     code_.Linef("/// Runs {} trajectories per sweep, one per lane, so the compiler can vectorize.",
@@ -704,7 +722,35 @@ class KernelEmitter {
     // (A remainder loop that starts where the full groups end keeps GCC's
     // -Waggressive-loop-optimizations quiet when n and count are constants.)
     code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
-    code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
+    code_.Linef(
+        "for (std::size_t j = 0; j < full; j += {}) detail::{}_lanes(states + j * stride, n, "
+        "stride, out + j);",
+        kLanes, name);
+    code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
+                Q(name));
+    code_.Close();
+  }
+
+  // detail::NAME_lanes: one sweep of the batch kernel over kLanes trajectories. It is kept
+  // out of line: inlined into its caller (or cloned for a constant n), GCC 12 also stores
+  // every lane array to the stack at every step (dead stores it does not remove), which makes
+  // the loop 1.1 to 3.7x slower depending on where the stack lies (docs/codegen.md, "The
+  // batch kernel"). `noipa` stops both the inlining and the cloning.
+  void EmitLanes() {
+    const std::string& name = def_.name;
+    code_.Line("namespace detail {");
+    code_.Linef(
+        "/// One sweep of `{}_batch`: {} trajectories `stride` doubles apart, one per lane.", name,
+        kLanes);
+    code_.Line("#if defined(__clang__)");
+    code_.Line("__attribute__((noinline))");
+    code_.Line("#elif defined(__GNUC__)");
+    code_.Line("__attribute__((noipa))");
+    code_.Line("#endif");
+    code_.Open(
+        fmt::format("inline void {}_lanes(const double* states, std::size_t n, std::size_t stride, "
+                    "double* out) noexcept {{",
+                    name));
     EmitSweepState(true, false);
     code_.Open("for (std::size_t i = n; i-- > 0;) {");
     SqrtSplit split;
@@ -712,25 +758,23 @@ class KernelEmitter {
     if (split_roots) EmitBeforeRoots(split);
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
     if (split_roots ? split.reads_state_after : plan_.reads_state) {
-      code_.Line("const double* const s = states + (j + l) * stride + i * state_dim;");
+      code_.Line("const double* const s = states + l * stride + i * state_dim;");
     }
     EmitStep(true, split_roots ? &split : nullptr);
     code_.Close();
     EmitVanHerkBlockEnds(true);
     code_.Close();
     if (flagged_atoms_.empty()) {
-      code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[j + l] = result[l];", kLanes);
+      code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[l] = result[l];", kLanes);
     } else {
       code_.Linef(
           "for (std::size_t l = 0; l < {}; ++l) "
-          "out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];",
+          "out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];",
           kLanes);
     }
-    code_.Close();
-    code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
-                Q(name));
     if (!plan_.reads_state) code_.Line("static_cast<void>(stride);");
     code_.Close();
+    code_.Line("}  // namespace detail");
   }
 
   // ---- work memory and the column evaluation ----------------------------------------------

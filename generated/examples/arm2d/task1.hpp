@@ -282,7 +282,7 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
     const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
     const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f3 = detail::min_fast(p1, p2);
     g4 = detail::min_fast(p0, g4);
     g5 = detail::max_fast(g4, g5);
@@ -301,69 +301,79 @@ inline double phi1(const double* states, std::size_t n, double*) noexcept {
   return ::task1::phi1(states, n);
 }
 
+namespace detail {
+/// One sweep of `phi1_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double g4[8];
+  for (std::size_t k = 0; k < 8; ++k) g4[k] = detail::inf;
+  double g5[8];
+  for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
+  double g6[8];
+  for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double w23[8];
+    double w30[8];
+    double w37[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a18 = s[6] - 0.6;
+      const double a19 = s[7] - 0.6;
+      const double a20 = a18 * a18;
+      const double a21 = a19 * a19;
+      const double a22 = a20 + a21;
+      const double a25 = s[6] - 0.3;
+      const double a26 = s[7] - 0.95;
+      const double a27 = a25 * a25;
+      const double a28 = a26 * a26;
+      const double a29 = a27 + a28;
+      const double a32 = s[6] - 0.95;
+      const double a33 = s[7] - 0.2;
+      const double a34 = a32 * a32;
+      const double a35 = a33 * a33;
+      const double a36 = a34 + a35;
+      w23[l] = a22;  // the argument
+      w30[l] = a29;  // the argument
+      w37[l] = a36;  // the argument
+    }
+    detail::sqrt_lanes(w23);
+    detail::sqrt_lanes(w30);
+    detail::sqrt_lanes(w37);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a23 = w23[l];
+      const double a24 = 0.2 - a23;
+      const double a30 = w30[l];
+      const double a31 = a30 - 0.2;
+      const double a37 = w37[l];
+      const double a38 = a37 - 0.2;
+      const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
+      const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
+      const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen[l];
+      const double f3 = detail::min_fast(p1, p2);
+      g4[l] = detail::min_fast(p0, g4[l]);
+      g5[l] = detail::max_fast(g4[l], g5[l]);
+      g6[l] = detail::min_fast(f3, g6[l]);
+      const double f7 = detail::min_fast(g5[l], g6[l]);
+      result[l] = f7;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = phi1(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void phi1_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double g4[8];
-    for (std::size_t k = 0; k < 8; ++k) g4[k] = detail::inf;
-    double g5[8];
-    for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
-    double g6[8];
-    for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      double w23[8];
-      double w30[8];
-      double w37[8];
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a18 = s[6] - 0.6;
-        const double a19 = s[7] - 0.6;
-        const double a20 = a18 * a18;
-        const double a21 = a19 * a19;
-        const double a22 = a20 + a21;
-        const double a25 = s[6] - 0.3;
-        const double a26 = s[7] - 0.95;
-        const double a27 = a25 * a25;
-        const double a28 = a26 * a26;
-        const double a29 = a27 + a28;
-        const double a32 = s[6] - 0.95;
-        const double a33 = s[7] - 0.2;
-        const double a34 = a32 * a32;
-        const double a35 = a33 * a33;
-        const double a36 = a34 + a35;
-        w23[l] = a22;  // the argument
-        w30[l] = a29;  // the argument
-        w37[l] = a36;  // the argument
-      }
-      detail::sqrt_lanes(w23);
-      detail::sqrt_lanes(w30);
-      detail::sqrt_lanes(w37);
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double a23 = w23[l];
-        const double a24 = 0.2 - a23;
-        const double a30 = w30[l];
-        const double a31 = a30 - 0.2;
-        const double a37 = w37[l];
-        const double a38 = a37 - 0.2;
-        const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
-        const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
-        const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2)) ? 1.0 : nan_seen[l];
-        const double f3 = detail::min_fast(p1, p2);
-        g4[l] = detail::min_fast(p0, g4[l]);
-        g5[l] = detail::max_fast(g4[l], g5[l]);
-        g6[l] = detail::min_fast(f3, g6[l]);
-        const double f7 = detail::min_fast(g5[l], g6[l]);
-        result[l] = f7;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::phi1_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
 }
 

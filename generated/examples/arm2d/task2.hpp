@@ -327,15 +327,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
     const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
     const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5)) ? 1.0 : nan_seen;
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
     const double f5 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f5, p5);
     v8 = detail::max_fast(detail::min_fast(p1, m8), v8);
     m8 = detail::max_fast(p2, m8);
-    const double f8 = detail::max_fast(detail::min_fast(p2, -detail::rho_max), v8);
+    const double f8 = v8;
     v9 = detail::max_fast(detail::min_fast(p0, m9), v9);
     m9 = detail::max_fast(f8, m9);
-    const double f9 = detail::max_fast(detail::min_fast(f8, -detail::rho_max), v9);
+    const double f9 = v9;
     const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
     const double v12 = detail::min_fast(f11, u12);
@@ -382,162 +382,172 @@ inline double phi2(const double* states, std::size_t n, double*) noexcept {
   return ::task2::phi2(states, n);
 }
 
+namespace detail {
+/// One sweep of `phi2_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double m8[8];
+  for (std::size_t k = 0; k < 8; ++k) m8[k] = (-detail::inf);
+  double v8[8];
+  for (std::size_t k = 0; k < 8; ++k) v8[k] = (-detail::inf);
+  double m9[8];
+  for (std::size_t k = 0; k < 8; ++k) m9[k] = (-detail::inf);
+  double v9[8];
+  for (std::size_t k = 0; k < 8; ++k) v9[k] = (-detail::inf);
+  double u12[8];
+  for (std::size_t k = 0; k < 8; ++k) u12[k] = (-detail::inf);
+  double u15[8];
+  for (std::size_t k = 0; k < 8; ++k) u15[k] = (-detail::inf);
+  double g18[8];
+  for (std::size_t k = 0; k < 8; ++k) g18[k] = detail::inf;
+  double x19[8];
+  for (std::size_t k = 0; k < 8; ++k) x19[k] = (-detail::rho_max);
+  double g21[8];
+  for (std::size_t k = 0; k < 8; ++k) g21[k] = detail::inf;
+  double g24[8];
+  for (std::size_t k = 0; k < 8; ++k) g24[k] = detail::inf;
+  double x25[8];
+  for (std::size_t k = 0; k < 8; ++k) x25[k] = (-detail::rho_max);
+  double g27[8];
+  for (std::size_t k = 0; k < 8; ++k) g27[k] = detail::inf;
+  double g29[8];
+  for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
+  double x30[8];
+  for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
+  double g32[8];
+  for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
+  double g34[8];
+  for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double w32[8];
+    double w39[8];
+    double w46[8];
+    double w53[8];
+    double w60[8];
+    double w65[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a27 = s[6] - 0.9;
+      const double a28 = s[7] - 0.3;
+      const double a29 = a27 * a27;
+      const double a30 = a28 * a28;
+      const double a31 = a29 + a30;
+      const double a34 = s[6] - 0.3;
+      const double a35 = s[7] - 0.9;
+      const double a36 = a34 * a34;
+      const double a37 = a35 * a35;
+      const double a38 = a36 + a37;
+      const double a41 = s[6] - (-0.5);
+      const double a42 = s[7] - 0.7;
+      const double a43 = a41 * a41;
+      const double a44 = a42 * a42;
+      const double a45 = a43 + a44;
+      const double a48 = s[6] - 0.75;
+      const double a49 = s[7] - 0.75;
+      const double a50 = a48 * a48;
+      const double a51 = a49 * a49;
+      const double a52 = a50 + a51;
+      const double a55 = s[6] - (-0.1);
+      const double a56 = s[7] - 1.05;
+      const double a57 = a55 * a55;
+      const double a58 = a56 * a56;
+      const double a59 = a57 + a58;
+      const double a62 = s[7] - (-0.35);
+      const double a63 = a62 * a62;
+      const double a64 = a29 + a63;
+      w32[l] = a31;  // the argument
+      w39[l] = a38;  // the argument
+      w46[l] = a45;  // the argument
+      w53[l] = a52;  // the argument
+      w60[l] = a59;  // the argument
+      w65[l] = a64;  // the argument
+    }
+    detail::sqrt_lanes(w32);
+    detail::sqrt_lanes(w39);
+    detail::sqrt_lanes(w46);
+    detail::sqrt_lanes(w53);
+    detail::sqrt_lanes(w60);
+    detail::sqrt_lanes(w65);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a32 = w32[l];
+      const double a33 = 0.2 - a32;
+      const double a39 = w39[l];
+      const double a40 = 0.2 - a39;
+      const double a46 = w46[l];
+      const double a47 = 0.2 - a46;
+      const double a53 = w53[l];
+      const double a54 = a53 - 0.15;
+      const double a60 = w60[l];
+      const double a61 = a60 - 0.15;
+      const double a65 = w65[l];
+      const double a66 = a65 - 0.15;
+      const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
+      const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0
+      const double p2 = a47 * 0.3363363969981562;  // a47 / 2.973213749463701
+      const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
+      const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
+      const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
+      const double f5 = detail::min_fast(p3, p4);
+      const double f7 = detail::min_fast(f5, p5);
+      v8[l] = detail::max_fast(detail::min_fast(p1, m8[l]), v8[l]);
+      m8[l] = detail::max_fast(p2, m8[l]);
+      const double f8 = v8[l];
+      v9[l] = detail::max_fast(detail::min_fast(p0, m9[l]), v9[l]);
+      m9[l] = detail::max_fast(f8, m9[l]);
+      const double f9 = v9[l];
+      const double f10 = detail::max_fast(p1, p2);
+      const double f11 = -f10;
+      const double v12 = detail::min_fast(f11, u12[l]);
+      u12[l] = detail::max_fast(p0, v12);
+      const double f12 = u12[l];
+      const double f13 = detail::min_fast(f9, f12);
+      const double f14 = -p2;
+      const double v15 = detail::min_fast(f14, u15[l]);
+      u15[l] = detail::max_fast(p1, v15);
+      const double f15 = u15[l];
+      const double f16 = detail::min_fast(f13, f15);
+      const double f17 = -p0;
+      g18[l] = detail::min_fast(f17, g18[l]);
+      const double f19 = x19[l];  // the operand one step later
+      const double f20 = detail::max_fast(-p0, f19);
+      g21[l] = detail::min_fast(f20, g21[l]);
+      const double f22 = detail::min_fast(f16, g21[l]);
+      const double f23 = -p1;
+      g24[l] = detail::min_fast(f23, g24[l]);
+      const double f25 = x25[l];  // the operand one step later
+      const double f26 = detail::max_fast(-p1, f25);
+      g27[l] = detail::min_fast(f26, g27[l]);
+      const double f28 = detail::min_fast(f22, g27[l]);
+      g29[l] = detail::min_fast(f14, g29[l]);
+      const double f30 = x30[l];  // the operand one step later
+      const double f31 = detail::max_fast(-p2, f30);
+      g32[l] = detail::min_fast(f31, g32[l]);
+      const double f33 = detail::min_fast(f28, g32[l]);
+      g34[l] = detail::min_fast(f7, g34[l]);
+      const double f35 = detail::min_fast(f33, g34[l]);
+      x19[l] = g18[l];
+      x25[l] = g24[l];
+      x30[l] = g29[l];
+      result[l] = f35;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = phi2(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void phi2_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double m8[8];
-    for (std::size_t k = 0; k < 8; ++k) m8[k] = (-detail::inf);
-    double v8[8];
-    for (std::size_t k = 0; k < 8; ++k) v8[k] = (-detail::inf);
-    double m9[8];
-    for (std::size_t k = 0; k < 8; ++k) m9[k] = (-detail::inf);
-    double v9[8];
-    for (std::size_t k = 0; k < 8; ++k) v9[k] = (-detail::inf);
-    double u12[8];
-    for (std::size_t k = 0; k < 8; ++k) u12[k] = (-detail::inf);
-    double u15[8];
-    for (std::size_t k = 0; k < 8; ++k) u15[k] = (-detail::inf);
-    double g18[8];
-    for (std::size_t k = 0; k < 8; ++k) g18[k] = detail::inf;
-    double x19[8];
-    for (std::size_t k = 0; k < 8; ++k) x19[k] = (-detail::rho_max);
-    double g21[8];
-    for (std::size_t k = 0; k < 8; ++k) g21[k] = detail::inf;
-    double g24[8];
-    for (std::size_t k = 0; k < 8; ++k) g24[k] = detail::inf;
-    double x25[8];
-    for (std::size_t k = 0; k < 8; ++k) x25[k] = (-detail::rho_max);
-    double g27[8];
-    for (std::size_t k = 0; k < 8; ++k) g27[k] = detail::inf;
-    double g29[8];
-    for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
-    double x30[8];
-    for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
-    double g32[8];
-    for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
-    double g34[8];
-    for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      double w32[8];
-      double w39[8];
-      double w46[8];
-      double w53[8];
-      double w60[8];
-      double w65[8];
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a27 = s[6] - 0.9;
-        const double a28 = s[7] - 0.3;
-        const double a29 = a27 * a27;
-        const double a30 = a28 * a28;
-        const double a31 = a29 + a30;
-        const double a34 = s[6] - 0.3;
-        const double a35 = s[7] - 0.9;
-        const double a36 = a34 * a34;
-        const double a37 = a35 * a35;
-        const double a38 = a36 + a37;
-        const double a41 = s[6] - (-0.5);
-        const double a42 = s[7] - 0.7;
-        const double a43 = a41 * a41;
-        const double a44 = a42 * a42;
-        const double a45 = a43 + a44;
-        const double a48 = s[6] - 0.75;
-        const double a49 = s[7] - 0.75;
-        const double a50 = a48 * a48;
-        const double a51 = a49 * a49;
-        const double a52 = a50 + a51;
-        const double a55 = s[6] - (-0.1);
-        const double a56 = s[7] - 1.05;
-        const double a57 = a55 * a55;
-        const double a58 = a56 * a56;
-        const double a59 = a57 + a58;
-        const double a62 = s[7] - (-0.35);
-        const double a63 = a62 * a62;
-        const double a64 = a29 + a63;
-        w32[l] = a31;  // the argument
-        w39[l] = a38;  // the argument
-        w46[l] = a45;  // the argument
-        w53[l] = a52;  // the argument
-        w60[l] = a59;  // the argument
-        w65[l] = a64;  // the argument
-      }
-      detail::sqrt_lanes(w32);
-      detail::sqrt_lanes(w39);
-      detail::sqrt_lanes(w46);
-      detail::sqrt_lanes(w53);
-      detail::sqrt_lanes(w60);
-      detail::sqrt_lanes(w65);
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double a32 = w32[l];
-        const double a33 = 0.2 - a32;
-        const double a39 = w39[l];
-        const double a40 = 0.2 - a39;
-        const double a46 = w46[l];
-        const double a47 = 0.2 - a46;
-        const double a53 = w53[l];
-        const double a54 = a53 - 0.15;
-        const double a60 = w60[l];
-        const double a61 = a60 - 0.15;
-        const double a65 = w65[l];
-        const double a66 = a65 - 0.15;
-        const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
-        const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0
-        const double p2 = a47 * 0.3363363969981562;  // a47 / 2.973213749463701
-        const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
-        const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
-        const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5)) ? 1.0 : nan_seen[l];
-        const double f5 = detail::min_fast(p3, p4);
-        const double f7 = detail::min_fast(f5, p5);
-        v8[l] = detail::max_fast(detail::min_fast(p1, m8[l]), v8[l]);
-        m8[l] = detail::max_fast(p2, m8[l]);
-        const double f8 = detail::max_fast(detail::min_fast(p2, -detail::rho_max), v8[l]);
-        v9[l] = detail::max_fast(detail::min_fast(p0, m9[l]), v9[l]);
-        m9[l] = detail::max_fast(f8, m9[l]);
-        const double f9 = detail::max_fast(detail::min_fast(f8, -detail::rho_max), v9[l]);
-        const double f10 = detail::max_fast(p1, p2);
-        const double f11 = -f10;
-        const double v12 = detail::min_fast(f11, u12[l]);
-        u12[l] = detail::max_fast(p0, v12);
-        const double f12 = u12[l];
-        const double f13 = detail::min_fast(f9, f12);
-        const double f14 = -p2;
-        const double v15 = detail::min_fast(f14, u15[l]);
-        u15[l] = detail::max_fast(p1, v15);
-        const double f15 = u15[l];
-        const double f16 = detail::min_fast(f13, f15);
-        const double f17 = -p0;
-        g18[l] = detail::min_fast(f17, g18[l]);
-        const double f19 = x19[l];  // the operand one step later
-        const double f20 = detail::max_fast(-p0, f19);
-        g21[l] = detail::min_fast(f20, g21[l]);
-        const double f22 = detail::min_fast(f16, g21[l]);
-        const double f23 = -p1;
-        g24[l] = detail::min_fast(f23, g24[l]);
-        const double f25 = x25[l];  // the operand one step later
-        const double f26 = detail::max_fast(-p1, f25);
-        g27[l] = detail::min_fast(f26, g27[l]);
-        const double f28 = detail::min_fast(f22, g27[l]);
-        g29[l] = detail::min_fast(f14, g29[l]);
-        const double f30 = x30[l];  // the operand one step later
-        const double f31 = detail::max_fast(-p2, f30);
-        g32[l] = detail::min_fast(f31, g32[l]);
-        const double f33 = detail::min_fast(f28, g32[l]);
-        g34[l] = detail::min_fast(f7, g34[l]);
-        const double f35 = detail::min_fast(f33, g34[l]);
-        x19[l] = g18[l];
-        x25[l] = g24[l];
-        x30[l] = g29[l];
-        result[l] = f35;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::phi2_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
 }
 

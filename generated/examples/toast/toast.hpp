@@ -247,7 +247,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
     const double p15 = a65 * 0.01;  // a65 / 100.0
     const double p16 = a67 * 0.01;  // a67 / 100.0
-    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5) | (p6 != p6) | (p7 != p7) | (p8 != p8) | (p9 != p9) | (p10 != p10) | (p11 != p11) | (p12 != p12) | (p13 != p13) | (p14 != p14)) ? 1.0 : nan_seen;
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
     const double f3 = detail::min_fast(p1, p2);
     const double f6 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f3, f6);
@@ -288,99 +288,109 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
   return ::toast::phi(states, n);
 }
 
+namespace detail {
+/// One sweep of `phi_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void phi_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double g31[8];
+  for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
+  double g32[8];
+  for (std::size_t k = 0; k < 8; ++k) g32[k] = (-detail::inf);
+  double u34[8];
+  for (std::size_t k = 0; k < 8; ++k) u34[k] = (-detail::inf);
+  double g36[8];
+  for (std::size_t k = 0; k < 8; ++k) g36[k] = detail::inf;
+  double x37[8];
+  for (std::size_t k = 0; k < 8; ++k) x37[k] = (-detail::rho_max);
+  double g39[8];
+  for (std::size_t k = 0; k < 8; ++k) g39[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const bool last = i + 1 == n;
+      const double a45 = (-0.35) - s[16];
+      const double a46 = s[14] - 0.58;
+      const double a47 = 0.78 - s[14];
+      const double a49 = s[15] - (-0.12);
+      const double a50 = 0.12 - s[15];
+      const double a51 = s[16] - (-0.35);
+      const double a52 = (-0.13) - s[16];
+      const double a53 = s[14] - 0.64;
+      const double a54 = 0.72 - s[14];
+      const double a55 = s[15] - (-0.06);
+      const double a56 = 0.06 - s[15];
+      const double a57 = s[16] - (-0.12);
+      const double a58 = (-0.06) - s[16];
+      const double a59 = std::fabs(s[17]);
+      const double a61 = a59 - 2.8416;
+      const double a62 = std::fabs(s[18]);
+      const double a63 = 0.3 - a62;
+      const double a65 = 30.0 - s[20];
+      const double a67 = s[20] - 50.0;
+      const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
+      const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
+      const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
+      const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
+      const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
+      const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
+      const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
+      const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
+      const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
+      const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
+      const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
+      const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
+      const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
+      const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
+      const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
+      const double p15 = a65 * 0.01;  // a65 / 100.0
+      const double p16 = a67 * 0.01;  // a67 / 100.0
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen[l];
+      const double f3 = detail::min_fast(p1, p2);
+      const double f6 = detail::min_fast(p3, p4);
+      const double f7 = detail::min_fast(f3, f6);
+      const double f10 = detail::min_fast(p5, p6);
+      const double f11 = detail::min_fast(f7, f10);
+      const double f14 = detail::min_fast(p7, p8);
+      const double f17 = detail::min_fast(p9, p10);
+      const double f18 = detail::min_fast(f14, f17);
+      const double f21 = detail::min_fast(p11, p12);
+      const double f22 = detail::min_fast(f18, f21);
+      const double f24 = detail::min_fast(f22, p13);
+      const double f26 = detail::min_fast(f24, p14);
+      const double f29 = detail::max_fast(p0, f11);
+      const double f30 = -f29;
+      g31[l] = detail::min_fast(f30, g31[l]);
+      g32[l] = detail::max_fast(f26, g32[l]);
+      const double f33 = detail::min_fast(g31[l], g32[l]);
+      const double v34 = last ? -detail::inf : detail::min(p15, u34[l]);
+      u34[l] = detail::max(f26, v34);
+      const double f34 = u34[l];
+      const double f35 = detail::min(f33, f34);
+      g36[l] = detail::min(p16, g36[l]);
+      const double f37 = x37[l];  // the operand one step later
+      const double f38 = detail::max(-f26, f37);
+      g39[l] = detail::min(f38, g39[l]);
+      const double f40 = detail::min(f35, g39[l]);
+      x37[l] = g36[l];
+      result[l] = f40;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = phi(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void phi_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double g31[8];
-    for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
-    double g32[8];
-    for (std::size_t k = 0; k < 8; ++k) g32[k] = (-detail::inf);
-    double u34[8];
-    for (std::size_t k = 0; k < 8; ++k) u34[k] = (-detail::inf);
-    double g36[8];
-    for (std::size_t k = 0; k < 8; ++k) g36[k] = detail::inf;
-    double x37[8];
-    for (std::size_t k = 0; k < 8; ++k) x37[k] = (-detail::rho_max);
-    double g39[8];
-    for (std::size_t k = 0; k < 8; ++k) g39[k] = detail::inf;
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const bool last = i + 1 == n;
-        const double a45 = (-0.35) - s[16];
-        const double a46 = s[14] - 0.58;
-        const double a47 = 0.78 - s[14];
-        const double a49 = s[15] - (-0.12);
-        const double a50 = 0.12 - s[15];
-        const double a51 = s[16] - (-0.35);
-        const double a52 = (-0.13) - s[16];
-        const double a53 = s[14] - 0.64;
-        const double a54 = 0.72 - s[14];
-        const double a55 = s[15] - (-0.06);
-        const double a56 = 0.06 - s[15];
-        const double a57 = s[16] - (-0.12);
-        const double a58 = (-0.06) - s[16];
-        const double a59 = std::fabs(s[17]);
-        const double a61 = a59 - 2.8416;
-        const double a62 = std::fabs(s[18]);
-        const double a63 = 0.3 - a62;
-        const double a65 = 30.0 - s[20];
-        const double a67 = s[20] - 50.0;
-        const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
-        const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
-        const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
-        const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
-        const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
-        const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
-        const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
-        const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
-        const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
-        const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
-        const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
-        const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
-        const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
-        const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
-        const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
-        const double p15 = a65 * 0.01;  // a65 / 100.0
-        const double p16 = a67 * 0.01;  // a67 / 100.0
-        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4) | (p5 != p5) | (p6 != p6) | (p7 != p7) | (p8 != p8) | (p9 != p9) | (p10 != p10) | (p11 != p11) | (p12 != p12) | (p13 != p13) | (p14 != p14)) ? 1.0 : nan_seen[l];
-        const double f3 = detail::min_fast(p1, p2);
-        const double f6 = detail::min_fast(p3, p4);
-        const double f7 = detail::min_fast(f3, f6);
-        const double f10 = detail::min_fast(p5, p6);
-        const double f11 = detail::min_fast(f7, f10);
-        const double f14 = detail::min_fast(p7, p8);
-        const double f17 = detail::min_fast(p9, p10);
-        const double f18 = detail::min_fast(f14, f17);
-        const double f21 = detail::min_fast(p11, p12);
-        const double f22 = detail::min_fast(f18, f21);
-        const double f24 = detail::min_fast(f22, p13);
-        const double f26 = detail::min_fast(f24, p14);
-        const double f29 = detail::max_fast(p0, f11);
-        const double f30 = -f29;
-        g31[l] = detail::min_fast(f30, g31[l]);
-        g32[l] = detail::max_fast(f26, g32[l]);
-        const double f33 = detail::min_fast(g31[l], g32[l]);
-        const double v34 = last ? -detail::inf : detail::min(p15, u34[l]);
-        u34[l] = detail::max(f26, v34);
-        const double f34 = u34[l];
-        const double f35 = detail::min(f33, f34);
-        g36[l] = detail::min(p16, g36[l]);
-        const double f37 = x37[l];  // the operand one step later
-        const double f38 = detail::max(-f26, f37);
-        g39[l] = detail::min(f38, g39[l]);
-        const double f40 = detail::min(f35, g39[l]);
-        x37[l] = g36[l];
-        result[l] = f40;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::phi_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
 }
 

@@ -291,7 +291,7 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double p2 = a29 * 0.5;  // a29 / 2.0
     const double p3 = a34 * 0.1;  // a34 / 10.0
     const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-    nan_seen = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4)) ? 1.0 : nan_seen;
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4)) ? 1.0 : nan_seen;
     const double f4 = detail::min_fast(p2, p3);
     const double f10 = detail::min_fast(p0, p1);
     g11 = detail::max_fast(f10, g11);
@@ -311,80 +311,90 @@ inline double task(const double* states, std::size_t n, double*) noexcept {
   return ::arithmetic::task(states, n);
 }
 
+namespace detail {
+/// One sweep of `task_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void task_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double g11[8];
+  for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
+  double g13[8];
+  for (std::size_t k = 0; k < 8; ++k) g13[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double w24[8];
+    double w29[8];
+    double w34[8];
+    double w40[8];
+    double w17[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a15 = a13 * a13;
+      const double a16 = a14 + a15;
+      const double a20 = std::atan2(a13, a12);
+      const double a21 = a20 - s[2];
+      const double a22 = std::fabs(a21);
+      const double a24 = 0.2 - a22;
+      const double a25 = std::fabs(s[0]);
+      const double a26 = std::fabs(s[1]);
+      const double a27 = detail::max(a25, a26);
+      const double a29 = 1.5 - a27;
+      const double a30 = 0.5 * s[0];
+      const double a31 = 2.0 * s[1];
+      const double a32 = a30 + a31;
+      const double a34 = a32 - (-1.0);
+      const double a35 = std::pow(s[0], 2.0);
+      const double a36 = std::sin(s[2]);
+      const double a37 = std::cos(s[2]);
+      const double a38 = a36 * a37;
+      const double a39 = a35 + a38;
+      const double a40 = 2.0 - a39;
+      w24[l] = a24;
+      w29[l] = a29;
+      w34[l] = a34;
+      w40[l] = a40;
+      w17[l] = a16;  // the argument
+    }
+    detail::sqrt_lanes(w17);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a24 = w24[l];
+      const double a29 = w29[l];
+      const double a34 = w34[l];
+      const double a40 = w40[l];
+      const double a17 = w17[l];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
+      const double p1 = a24 * 0.1591547570053685;  // a24 / 6.2831926535897935
+      const double p2 = a29 * 0.5;  // a29 / 2.0
+      const double p3 = a34 * 0.1;  // a34 / 10.0
+      const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4)) ? 1.0 : nan_seen[l];
+      const double f4 = detail::min_fast(p2, p3);
+      const double f10 = detail::min_fast(p0, p1);
+      g11[l] = detail::max_fast(f10, g11[l]);
+      const double f12 = detail::min_fast(f4, p4);
+      g13[l] = detail::min_fast(f12, g13[l]);
+      const double f14 = detail::min_fast(g11[l], g13[l]);
+      result[l] = f14;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = task(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void task_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double g11[8];
-    for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
-    double g13[8];
-    for (std::size_t k = 0; k < 8; ++k) g13[k] = detail::inf;
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      double w24[8];
-      double w29[8];
-      double w34[8];
-      double w40[8];
-      double w17[8];
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a15 = a13 * a13;
-        const double a16 = a14 + a15;
-        const double a20 = std::atan2(a13, a12);
-        const double a21 = a20 - s[2];
-        const double a22 = std::fabs(a21);
-        const double a24 = 0.2 - a22;
-        const double a25 = std::fabs(s[0]);
-        const double a26 = std::fabs(s[1]);
-        const double a27 = detail::max(a25, a26);
-        const double a29 = 1.5 - a27;
-        const double a30 = 0.5 * s[0];
-        const double a31 = 2.0 * s[1];
-        const double a32 = a30 + a31;
-        const double a34 = a32 - (-1.0);
-        const double a35 = std::pow(s[0], 2.0);
-        const double a36 = std::sin(s[2]);
-        const double a37 = std::cos(s[2]);
-        const double a38 = a36 * a37;
-        const double a39 = a35 + a38;
-        const double a40 = 2.0 - a39;
-        w24[l] = a24;
-        w29[l] = a29;
-        w34[l] = a34;
-        w40[l] = a40;
-        w17[l] = a16;  // the argument
-      }
-      detail::sqrt_lanes(w17);
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double a24 = w24[l];
-        const double a29 = w29[l];
-        const double a34 = w34[l];
-        const double a40 = w40[l];
-        const double a17 = w17[l];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-        const double p1 = a24 * 0.1591547570053685;  // a24 / 6.2831926535897935
-        const double p2 = a29 * 0.5;  // a29 / 2.0
-        const double p3 = a34 * 0.1;  // a34 / 10.0
-        const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-        nan_seen[l] = ((p0 != p0) | (p1 != p1) | (p2 != p2) | (p3 != p3) | (p4 != p4)) ? 1.0 : nan_seen[l];
-        const double f4 = detail::min_fast(p2, p3);
-        const double f10 = detail::min_fast(p0, p1);
-        g11[l] = detail::max_fast(f10, g11[l]);
-        const double f12 = detail::min_fast(f4, p4);
-        g13[l] = detail::min_fast(f12, g13[l]);
-        const double f14 = detail::min_fast(g11[l], g13[l]);
-        result[l] = f14;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::task_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
 }
 
@@ -659,7 +669,7 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double p5 = a41 * 0.5;  // a41 / 2.0
     const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
     const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-    nan_seen = ((p0 != p0) | (p5 != p5) | (p6 != p6) | (p7 != p7)) ? 1.0 : nan_seen;
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0 : nan_seen;
     const double f9 = detail::min_fast(p6, p7);
     const double f15 = detail::max_fast(-p0, p5);
     g16 = detail::min_fast(f15, g16);
@@ -678,65 +688,75 @@ inline double gentle(const double* states, std::size_t n, double*) noexcept {
   return ::arithmetic::gentle(states, n);
 }
 
+namespace detail {
+/// One sweep of `gentle_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double g16[8];
+  for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
+  double g17[8];
+  for (std::size_t k = 0; k < 8; ++k) g17[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double w41[8];
+    double w45[8];
+    double w50[8];
+    double w17[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a15 = a13 * a13;
+      const double a16 = a14 + a15;
+      const double a41 = 0.5 - s[3];
+      const double a42 = -s[3];
+      const double a43 = std::exp(a42);
+      const double a45 = 0.9 - a43;
+      const double a46 = s[3] * s[3];
+      const double a47 = 1.0 + a46;
+      const double a48 = std::log(a47);
+      const double a50 = a48 - 0.01;
+      w41[l] = a41;
+      w45[l] = a45;
+      w50[l] = a50;
+      w17[l] = a16;  // the argument
+    }
+    detail::sqrt_lanes(w17);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a41 = w41[l];
+      const double a45 = w45[l];
+      const double a50 = w50[l];
+      const double a17 = w17[l];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
+      const double p5 = a41 * 0.5;  // a41 / 2.0
+      const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
+      const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0 : nan_seen[l];
+      const double f9 = detail::min_fast(p6, p7);
+      const double f15 = detail::max_fast(-p0, p5);
+      g16[l] = detail::min_fast(f15, g16[l]);
+      g17[l] = detail::max_fast(f9, g17[l]);
+      const double f18 = detail::min_fast(g16[l], g17[l]);
+      result[l] = f18;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = gentle(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void gentle_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double g16[8];
-    for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
-    double g17[8];
-    for (std::size_t k = 0; k < 8; ++k) g17[k] = (-detail::inf);
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      double w41[8];
-      double w45[8];
-      double w50[8];
-      double w17[8];
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a15 = a13 * a13;
-        const double a16 = a14 + a15;
-        const double a41 = 0.5 - s[3];
-        const double a42 = -s[3];
-        const double a43 = std::exp(a42);
-        const double a45 = 0.9 - a43;
-        const double a46 = s[3] * s[3];
-        const double a47 = 1.0 + a46;
-        const double a48 = std::log(a47);
-        const double a50 = a48 - 0.01;
-        w41[l] = a41;
-        w45[l] = a45;
-        w50[l] = a50;
-        w17[l] = a16;  // the argument
-      }
-      detail::sqrt_lanes(w17);
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double a41 = w41[l];
-        const double a45 = w45[l];
-        const double a50 = w50[l];
-        const double a17 = w17[l];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-        const double p5 = a41 * 0.5;  // a41 / 2.0
-        const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
-        const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-        nan_seen[l] = ((p0 != p0) | (p5 != p5) | (p6 != p6) | (p7 != p7)) ? 1.0 : nan_seen[l];
-        const double f9 = detail::min_fast(p6, p7);
-        const double f15 = detail::max_fast(-p0, p5);
-        g16[l] = detail::min_fast(f15, g16[l]);
-        g17[l] = detail::max_fast(f9, g17[l]);
-        const double f18 = detail::min_fast(g16[l], g17[l]);
-        result[l] = f18;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::gentle_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
 }
 

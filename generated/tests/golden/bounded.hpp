@@ -192,31 +192,41 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
   return ::bounded::soon(states, n);
 }
 
+namespace detail {
+/// One sweep of `soon_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void soon_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b2[48];
+  for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const std::size_t rem = n - 1 - i;  // steps after this one
+      const double a5 = 0.0 - s[0];
+      const double p0 = a5 * 0.5;  // a5 / 2.0
+      for (std::size_t k = 5; k > 0; --k) b2[(k) * 8 + l] = b2[(k - 1) * 8 + l];
+      b2[(0) * 8 + l] = p0;
+      double r2 = b2[(2) * 8 + l];
+      for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[(k) * 8 + l]);
+      const double f2 = rem < 2 ? -detail::rho_max : r2;  // empty window
+      result[l] = f2;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = soon(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void soon_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b2[48];
-    for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const std::size_t rem = n - 1 - i;  // steps after this one
-        const double a5 = 0.0 - s[0];
-        const double p0 = a5 * 0.5;  // a5 / 2.0
-        for (std::size_t k = 5; k > 0; --k) b2[(k) * 8 + l] = b2[(k - 1) * 8 + l];
-        b2[(0) * 8 + l] = p0;
-        double r2 = b2[(2) * 8 + l];
-        for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[(k) * 8 + l]);
-        const double f2 = rem < 2 ? -detail::rho_max : r2;  // empty window
-        result[l] = f2;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::soon_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
 }
 
@@ -386,30 +396,40 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
   return ::bounded::hold(states, n);
 }
 
+namespace detail {
+/// One sweep of `hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void hold_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b3[32];
+  for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a7 = s[1] - 0.5;
+      const double p1 = a7 * 0.5;  // a7 / 2.0
+      for (std::size_t k = 3; k > 0; --k) b3[(k) * 8 + l] = b3[(k - 1) * 8 + l];
+      b3[(0) * 8 + l] = p1;
+      double r3 = b3[(0) * 8 + l];
+      for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[(k) * 8 + l]);
+      const double f3 = r3;
+      result[l] = f3;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = hold(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b3[32];
-    for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a7 = s[1] - 0.5;
-        const double p1 = a7 * 0.5;  // a7 / 2.0
-        for (std::size_t k = 3; k > 0; --k) b3[(k) * 8 + l] = b3[(k - 1) * 8 + l];
-        b3[(0) * 8 + l] = p1;
-        double r3 = b3[(0) * 8 + l];
-        for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[(k) * 8 + l]);
-        const double f3 = r3;
-        result[l] = f3;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::hold_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
 }
 
@@ -591,43 +611,53 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
   return ::bounded::until_bounded(states, n);
 }
 
+namespace detail {
+/// One sweep of `until_bounded_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b4[40];
+  for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
+  double c4[40];
+  for (std::size_t k = 0; k < 40; ++k) c4[k] = (-detail::inf);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const std::size_t rem = n - 1 - i;  // steps after this one
+      const double a5 = 0.0 - s[0];
+      const double a7 = s[1] - 0.5;
+      const double p0 = a5 * 0.5;  // a5 / 2.0
+      const double p1 = a7 * 0.5;  // a7 / 2.0
+      for (std::size_t k = 4; k > 0; --k) b4[(k) * 8 + l] = b4[(k - 1) * 8 + l];
+      b4[(0) * 8 + l] = p0;
+      for (std::size_t k = 4; k > 0; --k) c4[(k) * 8 + l] = c4[(k - 1) * 8 + l];
+      c4[(0) * 8 + l] = p1;
+      double run4 = detail::rho_max;
+      for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
+      double r4 = -detail::inf;
+      for (std::size_t k = 1; k <= 4; ++k) {
+        const double term = detail::min(c4[(k) * 8 + l], run4);
+        r4 = detail::max(r4, k <= rem ? term : -detail::inf);
+        run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
+      }
+      const double f4 = rem < 1 ? -detail::rho_max : r4;  // empty window
+      result[l] = f4;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = until_bounded(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b4[40];
-    for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
-    double c4[40];
-    for (std::size_t k = 0; k < 40; ++k) c4[k] = (-detail::inf);
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const std::size_t rem = n - 1 - i;  // steps after this one
-        const double a5 = 0.0 - s[0];
-        const double a7 = s[1] - 0.5;
-        const double p0 = a5 * 0.5;  // a5 / 2.0
-        const double p1 = a7 * 0.5;  // a7 / 2.0
-        for (std::size_t k = 4; k > 0; --k) b4[(k) * 8 + l] = b4[(k - 1) * 8 + l];
-        b4[(0) * 8 + l] = p0;
-        for (std::size_t k = 4; k > 0; --k) c4[(k) * 8 + l] = c4[(k - 1) * 8 + l];
-        c4[(0) * 8 + l] = p1;
-        double run4 = detail::rho_max;
-        for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
-        double r4 = -detail::inf;
-        for (std::size_t k = 1; k <= 4; ++k) {
-          const double term = detail::min(c4[(k) * 8 + l], run4);
-          r4 = detail::max(r4, k <= rem ? term : -detail::inf);
-          run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
-        }
-        const double f4 = rem < 1 ? -detail::rho_max : r4;  // empty window
-        result[l] = f4;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride, n);
 }
 
@@ -825,41 +855,51 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
   return ::bounded::nested(states, n);
 }
 
+namespace detail {
+/// One sweep of `nested_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void nested_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b6[32];
+  for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
+  double b7[24];
+  for (std::size_t k = 0; k < 24; ++k) b7[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const std::size_t rem = n - 1 - i;  // steps after this one
+      const double a5 = 0.0 - s[0];
+      const double a7 = s[1] - 0.5;
+      const double p0 = a5 * 0.5;  // a5 / 2.0
+      const double p1 = a7 * 0.5;  // a7 / 2.0
+      const double f5 = detail::max(p0, p1);
+      for (std::size_t k = 3; k > 0; --k) b6[(k) * 8 + l] = b6[(k - 1) * 8 + l];
+      b6[(0) * 8 + l] = f5;
+      double r6 = b6[(0) * 8 + l];
+      for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[(k) * 8 + l]);
+      const double f6 = r6;
+      for (std::size_t k = 2; k > 0; --k) b7[(k) * 8 + l] = b7[(k - 1) * 8 + l];
+      b7[(0) * 8 + l] = f6;
+      double r7 = b7[(1) * 8 + l];
+      for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[(k) * 8 + l]);
+      const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
+      result[l] = f7;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = nested(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void nested_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b6[32];
-    for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
-    double b7[24];
-    for (std::size_t k = 0; k < 24; ++k) b7[k] = detail::inf;
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const std::size_t rem = n - 1 - i;  // steps after this one
-        const double a5 = 0.0 - s[0];
-        const double a7 = s[1] - 0.5;
-        const double p0 = a5 * 0.5;  // a5 / 2.0
-        const double p1 = a7 * 0.5;  // a7 / 2.0
-        const double f5 = detail::max(p0, p1);
-        for (std::size_t k = 3; k > 0; --k) b6[(k) * 8 + l] = b6[(k - 1) * 8 + l];
-        b6[(0) * 8 + l] = f5;
-        double r6 = b6[(0) * 8 + l];
-        for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[(k) * 8 + l]);
-        const double f6 = r6;
-        for (std::size_t k = 2; k > 0; --k) b7[(k) * 8 + l] = b7[(k - 1) * 8 + l];
-        b7[(0) * 8 + l] = f6;
-        double r7 = b7[(1) * 8 + l];
-        for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[(k) * 8 + l]);
-        const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
-        result[l] = f7;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::nested_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
 }
 
@@ -1046,35 +1086,45 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
   return ::bounded::chain(states, n);
 }
 
+namespace detail {
+/// One sweep of `chain_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void chain_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double x8[8];
+  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
+  double x9[8];
+  for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
+  double x10[8];
+  for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a5 = 0.0 - s[0];
+      const double p0 = a5 * 0.5;  // a5 / 2.0
+      const double f8 = x8[l];  // the operand one step later
+      const double f9 = x9[l];  // the operand one step later
+      const double f10 = x10[l];  // the operand one step later
+      x8[l] = p0;
+      x9[l] = f8;
+      x10[l] = f9;
+      result[l] = f10;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = chain(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void chain_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double x8[8];
-    for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
-    double x9[8];
-    for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
-    double x10[8];
-    for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a5 = 0.0 - s[0];
-        const double p0 = a5 * 0.5;  // a5 / 2.0
-        const double f8 = x8[l];  // the operand one step later
-        const double f9 = x9[l];  // the operand one step later
-        const double f10 = x10[l];  // the operand one step later
-        x8[l] = p0;
-        x9[l] = f8;
-        x10[l] = f9;
-        result[l] = f10;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::chain_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
 }
 

@@ -372,37 +372,47 @@ inline double short_hold(const double* states, std::size_t n, double*) noexcept 
   return ::long_window::short_hold(states, n);
 }
 
+namespace detail {
+/// One sweep of `short_hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void short_hold_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b2[88];
+  for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
+  double run2[8];
+  for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a2 = 1.0 - s[0];
+      const double p0 = a2;
+      const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+      b2[(pos2) * 8 + l] = p0;
+      run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
+      const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
+      const double f2 = w2;
+      result[l] = f2;
+    }
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) {
+        for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l], b2[k * 8 + l]);
+      }
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = short_hold(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void short_hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b2[88];
-    for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
-    double run2[8];
-    for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
-    double result[8] = {};
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const double a2 = 1.0 - s[0];
-        const double p0 = a2;
-        const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
-        b2[(pos2) * 8 + l] = p0;
-        run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
-        const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
-        const double f2 = w2;
-        result[l] = f2;
-      }
-      if ((n - 1 - i) % 10 == 9) {  // the block is complete
-        for (std::size_t k = 9; k-- > 0;) {
-          for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l], b2[k * 8 + l]);
-        }
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::short_hold_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::long_window::short_hold(states + j * stride, n);
 }
 

@@ -1108,37 +1108,47 @@ inline double shifted_left(const double* states, std::size_t n, double*) noexcep
   return ::truncated::shifted_left(states, n);
 }
 
+namespace detail {
+/// One sweep of `shifted_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double x8[8];
+  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
+  double u11[8];
+  for (std::size_t k = 0; k < 8; ++k) u11[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const bool last = i + 1 == n;
+      const double a3 = s[0] - 0.0;
+      const double a5 = 0.5 - s[1];
+      const double p0 = a3;
+      const double p1 = a5;
+      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      const double f8 = x8[l];  // the operand one step later
+      const double v11 = last ? -detail::inf : detail::min(f8, u11[l]);
+      u11[l] = detail::max(p1, v11);
+      const double f11 = u11[l];
+      x8[l] = p0;
+      result[l] = f11;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = shifted_left(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double x8[8];
-    for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
-    double u11[8];
-    for (std::size_t k = 0; k < 8; ++k) u11[k] = (-detail::inf);
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const bool last = i + 1 == n;
-        const double a3 = s[0] - 0.0;
-        const double a5 = 0.5 - s[1];
-        const double p0 = a3;
-        const double p1 = a5;
-        nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
-        const double f8 = x8[l];  // the operand one step later
-        const double v11 = last ? -detail::inf : detail::min(f8, u11[l]);
-        u11[l] = detail::max(p1, v11);
-        const double f11 = u11[l];
-        x8[l] = p0;
-        result[l] = f11;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::shifted_left_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::shifted_left(states + j * stride, n);
 }
 
@@ -1323,42 +1333,52 @@ inline double short_window_left(const double* states, std::size_t n, double*) no
   return ::truncated::short_window_left(states, n);
 }
 
+namespace detail {
+/// One sweep of `short_window_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noipa))
+#endif
+inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+  double b12[16];
+  for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
+  double m13[8];
+  for (std::size_t k = 0; k < 8; ++k) m13[k] = (-detail::inf);
+  double v13[8];
+  for (std::size_t k = 0; k < 8; ++k) v13[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const bool last = i + 1 == n;
+      const double a3 = s[0] - 0.0;
+      const double a5 = 0.5 - s[1];
+      const double p0 = a3;
+      const double p1 = a5;
+      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      for (std::size_t k = 1; k > 0; --k) b12[(k) * 8 + l] = b12[(k - 1) * 8 + l];
+      b12[(0) * 8 + l] = p0;
+      double r12 = b12[(0) * 8 + l];
+      for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[(k) * 8 + l]);
+      const double f12 = r12;
+      v13[l] = last ? -detail::inf : detail::max(detail::min(f12, m13[l]), v13[l]);
+      m13[l] = detail::max(p1, m13[l]);
+      const double f13 = detail::max(detail::min(p1, -detail::rho_max), v13[l]);
+      result[l] = f13;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
 /// `count` trajectories of n rows each, back to back: out[j] = short_window_left(trajectory j).
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) {
-    double b12[16];
-    for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
-    double m13[8];
-    for (std::size_t k = 0; k < 8; ++k) m13[k] = (-detail::inf);
-    double v13[8];
-    for (std::size_t k = 0; k < 8; ++k) v13[k] = (-detail::inf);
-    double result[8] = {};
-    double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-    for (std::size_t i = n; i-- > 0;) {
-      for (std::size_t l = 0; l < 8; ++l) {
-        const double* const s = states + (j + l) * stride + i * state_dim;
-        const bool last = i + 1 == n;
-        const double a3 = s[0] - 0.0;
-        const double a5 = 0.5 - s[1];
-        const double p0 = a3;
-        const double p1 = a5;
-        nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
-        for (std::size_t k = 1; k > 0; --k) b12[(k) * 8 + l] = b12[(k - 1) * 8 + l];
-        b12[(0) * 8 + l] = p0;
-        double r12 = b12[(0) * 8 + l];
-        for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[(k) * 8 + l]);
-        const double f12 = r12;
-        v13[l] = last ? -detail::inf : detail::max(detail::min(f12, m13[l]), v13[l]);
-        m13[l] = detail::max(p1, m13[l]);
-        const double f13 = detail::max(detail::min(p1, -detail::rho_max), v13[l]);
-        result[l] = f13;
-      }
-    }
-    for (std::size_t l = 0; l < 8; ++l) out[j + l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-  }
+  for (std::size_t j = 0; j < full; j += 8) detail::short_window_left_lanes(states + j * stride, n, stride, out + j);
   for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::short_window_left(states + j * stride, n);
 }
 
