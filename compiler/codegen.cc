@@ -198,11 +198,15 @@ class KernelEmitter {
 
   std::string Operand(NodeId id) const { return ScalarOperandCpp(model_.arith, id); }
 
-  // The expression of scalar node `id` (derivative.h spells them for both emitters); the
-  // batch kernels take their square roots from detail::lane_sqrt.
+  // The expression of scalar node `id` (derivative.h spells them for both emitters). Square
+  // roots come from detail::lane_sqrt in the batch kernels and detail::scalar_sqrt elsewhere
+  // (both the same bits as std::sqrt; clang's single kernels were up to 1.9x slower with
+  // std::sqrt's errno branch, docs/benchmarks.md).
   std::string ScalarExpr(NodeId id) const {
     const ScalarNode& n = model_.arith.node(id);
-    if (lane_sqrt_ && n.op == ScalarOp::kSqrt) return "detail::lane_sqrt(" + Operand(n.a) + ")";
+    if (n.op == ScalarOp::kSqrt) {
+      return fmt::format("detail::{}({})", lane_sqrt_ ? "lane_sqrt" : "scalar_sqrt", Operand(n.a));
+    }
     return ScalarExprCpp(model_.arith, id);
   }
 
@@ -1253,6 +1257,23 @@ void EmitLaneSqrt(Code& code) {
       "#endif",
       "#else",
       "inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }",
+      "#endif",
+      "// The square root of the single kernels: the scalar sqrt instruction through the",
+      "// compiler's builtin where it has one (the same correctly rounded result as std::sqrt,",
+      "// without std::sqrt's errno branch), else std::sqrt.",
+      "#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__)) && "
+      "defined(__SSE2__)",
+      "#if __has_builtin(__builtin_ia32_sqrtsd)",
+      "inline double scalar_sqrt(double x) noexcept {",
+      "  typedef double v2 __attribute__((vector_size(16)));",
+      "  const v2 v = {x, 0.0};",
+      "  return __builtin_ia32_sqrtsd(v)[0];",
+      "}",
+      "#else",
+      "inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }",
+      "#endif",
+      "#else",
+      "inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }",
       "#endif",
   };
   for (std::string_view line : kLines) code.Line(line);

@@ -1,7 +1,9 @@
-// detail::lane_sqrt, the vectorizable square root of the batch kernels (built with -mfma, so
-// the header takes its software branch): bit for bit equal to std::sqrt on special values,
-// random bit patterns of every binade, exact squares, their neighbours and the doubles next
-// to rounding midpoints; and the batch kernels that use it equal the single ones bit for bit.
+// The square roots of the generated kernels, which must give the same bits as std::sqrt:
+// detail::lane_sqrt, the vectorizable one of the batch kernels (built with -mfma, so the header
+// takes its software branch), and detail::scalar_sqrt, the single kernels' (the sqrtsd
+// builtin). Checked on special values, random bit patterns of every binade, exact squares,
+// their neighbours and the doubles next to rounding midpoints; and the batch kernels that use
+// lane_sqrt equal the single ones bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,25 +34,29 @@ double FromBits(std::uint64_t b) {
   return d;
 }
 
-// Counts the inputs where lane_sqrt differs from std::sqrt (any NaN equals any NaN), and
-// reports the first few.
+// Counts the inputs where lane_sqrt or scalar_sqrt differs from std::sqrt (any NaN equals
+// any NaN), and reports the first few.
 class Checker {
  public:
   void Check(double x) {
     ++checked_;
     const double want = std::sqrt(x);
-    const double got = task2::detail::lane_sqrt(x);
-    if (std::isnan(want) && std::isnan(got)) return;
-    if (Bits(want) == Bits(got)) return;
-    if (++mismatches_ <= 5) {
-      ADD_FAILURE() << std::hexfloat << "sqrt(" << x << "): std::sqrt " << want << ", lane_sqrt "
-                    << got;
-    }
+    Compare(x, want, task2::detail::lane_sqrt(x), "lane_sqrt");
+    Compare(x, want, task2::detail::scalar_sqrt(x), "scalar_sqrt");
   }
   long checked() const { return checked_; }
   long mismatches() const { return mismatches_; }
 
  private:
+  void Compare(double x, double want, double got, const char* name) {
+    if (std::isnan(want) && std::isnan(got)) return;
+    if (Bits(want) == Bits(got)) return;
+    if (++mismatches_ <= 5) {
+      ADD_FAILURE() << std::hexfloat << "sqrt(" << x << "): std::sqrt " << want << ", " << name
+                    << " " << got;
+    }
+  }
+
   long checked_ = 0;
   long mismatches_ = 0;
 };
@@ -86,6 +92,8 @@ TEST(LaneSqrt, SpecialValues) {
   // The sign of zero is kept, and negative inputs give NaN.
   EXPECT_TRUE(std::signbit(task2::detail::lane_sqrt(-0.0)));
   EXPECT_TRUE(std::isnan(task2::detail::lane_sqrt(-1e-300)));
+  EXPECT_TRUE(std::signbit(task2::detail::scalar_sqrt(-0.0)));
+  EXPECT_TRUE(std::isnan(task2::detail::scalar_sqrt(-1e-300)));
 }
 
 TEST(LaneSqrt, RandomBitPatternsOfEveryBinade) {

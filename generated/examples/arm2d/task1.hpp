@@ -129,6 +129,22 @@ inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #else
 inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// The square root of the single kernels: the scalar sqrt instruction through the
+// compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
+// without std::sqrt's errno branch), else std::sqrt.
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#if __has_builtin(__builtin_ia32_sqrtsd)
+inline double scalar_sqrt(double x) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  const v2 v = {x, 0.0};
+  return __builtin_ia32_sqrtsd(v)[0];
+}
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
 // ---- gradient and smooth kernels (docs/gradients.md) ----
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -263,21 +279,21 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double a20 = a18 * a18;
     const double a21 = a19 * a19;
     const double a22 = a20 + a21;
-    const double a23 = std::sqrt(a22);
+    const double a23 = detail::scalar_sqrt(a22);
     const double a24 = 0.2 - a23;
     const double a25 = s[6] - 0.3;
     const double a26 = s[7] - 0.95;
     const double a27 = a25 * a25;
     const double a28 = a26 * a26;
     const double a29 = a27 + a28;
-    const double a30 = std::sqrt(a29);
+    const double a30 = detail::scalar_sqrt(a29);
     const double a31 = a30 - 0.2;
     const double a32 = s[6] - 0.95;
     const double a33 = s[7] - 0.2;
     const double a34 = a32 * a32;
     const double a35 = a33 * a33;
     const double a36 = a34 + a35;
-    const double a37 = std::sqrt(a36);
+    const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
     const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
     const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525

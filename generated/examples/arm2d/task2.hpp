@@ -136,6 +136,22 @@ inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #else
 inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// The square root of the single kernels: the scalar sqrt instruction through the
+// compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
+// without std::sqrt's errno branch), else std::sqrt.
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#if __has_builtin(__builtin_ia32_sqrtsd)
+inline double scalar_sqrt(double x) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  const v2 v = {x, 0.0};
+  return __builtin_ia32_sqrtsd(v)[0];
+}
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
 // ---- gradient and smooth kernels (docs/gradients.md) ----
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -286,40 +302,40 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double a29 = a27 * a27;
     const double a30 = a28 * a28;
     const double a31 = a29 + a30;
-    const double a32 = std::sqrt(a31);
+    const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
     const double a37 = a35 * a35;
     const double a38 = a36 + a37;
-    const double a39 = std::sqrt(a38);
+    const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
     const double a44 = a42 * a42;
     const double a45 = a43 + a44;
-    const double a46 = std::sqrt(a45);
+    const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.75;
     const double a49 = s[7] - 0.75;
     const double a50 = a48 * a48;
     const double a51 = a49 * a49;
     const double a52 = a50 + a51;
-    const double a53 = std::sqrt(a52);
+    const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 1.05;
     const double a57 = a55 * a55;
     const double a58 = a56 * a56;
     const double a59 = a57 + a58;
-    const double a60 = std::sqrt(a59);
+    const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
     const double a63 = a62 * a62;
     const double a64 = a29 + a63;
-    const double a65 = std::sqrt(a64);
+    const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
     const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0

@@ -128,6 +128,22 @@ inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #else
 inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// The square root of the single kernels: the scalar sqrt instruction through the
+// compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
+// without std::sqrt's errno branch), else std::sqrt.
+#if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#if __has_builtin(__builtin_ia32_sqrtsd)
+inline double scalar_sqrt(double x) noexcept {
+  typedef double v2 __attribute__((vector_size(16)));
+  const v2 v = {x, 0.0};
+  return __builtin_ia32_sqrtsd(v)[0];
+}
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
+#else
+inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
+#endif
 // ---- gradient and smooth kernels (docs/gradients.md) ----
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -266,7 +282,7 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double a14 = a12 * a12;
     const double a15 = a13 * a13;
     const double a16 = a14 + a15;
-    const double a17 = std::sqrt(a16);
+    const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
     const double a21 = a20 - s[2];
@@ -655,7 +671,7 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double a14 = a12 * a12;
     const double a15 = a13 * a13;
     const double a16 = a14 + a15;
-    const double a17 = std::sqrt(a16);
+    const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
