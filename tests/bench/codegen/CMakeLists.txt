@@ -20,7 +20,7 @@ target_link_libraries(tltl_codegen_bench_no_errno PRIVATE tltl_codegen_bench_spe
                                                           tltl_warnings)
 target_compile_options(tltl_codegen_bench_no_errno PRIVATE ${bench_flags} -fno-math-errno)
 
-add_executable(tltl_codegen_bench codegen_bench.cc hand_fused.cc)
+add_executable(tltl_codegen_bench codegen_bench.cc hand_fused.cc read_floor.cc)
 target_link_libraries(tltl_codegen_bench PRIVATE tltl_codegen_bench_specs
                                                  tltl_codegen_bench_no_errno tltl_frontend
                                                  benchmark::benchmark tltl_warnings)

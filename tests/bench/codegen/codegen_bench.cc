@@ -28,6 +28,7 @@
 #include "interpreter.h"
 #include "kernels_no_errno.h"
 #include "model.h"
+#include "read_floor.h"
 #include "task1.hpp"
 #include "task2.hpp"
 
@@ -369,6 +370,20 @@ void RegisterAll() {
       }
     }
   }
+  // The read floor: the batch sweep's reads of the same 64 trajectories and nothing else.
+  for (std::size_t n : kLengths) {
+    benchmark::RegisterBenchmark(BenchName("rows", "read_floor", n).c_str(),
+                                 [n](benchmark::State& state) {
+                                   const auto& states = Trajectories(n);
+                                   std::vector<double> out(kTrajectories);
+                                   for (auto _ : state) {
+                                     ReadFloorBatch(states.data(), n, kTrajectories, out.data());
+                                     benchmark::DoNotOptimize(out.data());
+                                     benchmark::ClobberMemory();
+                                   }
+                                   SetCounters(state, kTrajectories, n, 1);
+                                 });
+  }
 }
 
 // Forwards everything to the default display reporter and, at the end, prints the figures
@@ -428,6 +443,18 @@ class SummaryReporter : public benchmark::BenchmarkReporter {
                   Cell(kbe.traj_ns, "%.0f"), Cell(Ratio(ke.traj_ns, kbe.traj_ns), "%.2f"),
                   Cell(Ratio(k.traj_ns, kbe.traj_ns), "%.2f")});
     });
+    out << "\nThe batch kernels against the read floor (ns per trajectory; the floor only "
+           "reads the rows, in the batch sweep's order; kernel / floor bounds what batching "
+           "can buy):\n\n"
+           "| N | read floor | task | kernel_batch | kernel_batch / floor | kernel / floor |\n"
+           "|---:|---:|---|---:|---:|---:|\n";
+    ForEach([&](const Task& task, std::size_t n) {
+      const Figures floor = GetName(BenchName("rows", "read_floor", n)), k = Get(task, "kernel", n),
+                    kb = Get(task, "kernel_batch", n);
+      out << Row({std::to_string(n), Cell(floor.traj_ns, "%.0f"), task.name,
+                  Cell(kb.traj_ns, "%.0f"), Cell(Ratio(kb.traj_ns, floor.traj_ns), "%.2f"),
+                  Cell(Ratio(k.traj_ns, floor.traj_ns), "%.2f")});
+    });
     out << "\nnodes (distinct nodes of the formula DAG under the root):";
     for (const Task& task : Tasks()) {
       out << " " << task.name << " " << task.nodes() << " = " << task.operators << " operators + "
@@ -450,7 +477,10 @@ class SummaryReporter : public benchmark::BenchmarkReporter {
     }
   }
   Figures Get(const Task& task, const char* impl, std::size_t n) const {
-    auto it = figures_.find(BenchName(task.name, impl, n));
+    return GetName(BenchName(task.name, impl, n));
+  }
+  Figures GetName(const std::string& name) const {
+    auto it = figures_.find(name);
     return it == figures_.end() ? Figures{} : it->second;
   }
   static double Ratio(double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; }
