@@ -739,17 +739,17 @@ class KernelEmitter {
   // out of line: inlined into its caller (or cloned for a constant n), GCC 12 also stores
   // every lane array to the stack at every step (dead stores it does not remove), which makes
   // the loop 1.1 to 3.7x slower depending on where the stack lies (docs/codegen.md, "The
-  // batch kernel"). `noipa` stops both the inlining and the cloning.
+  // batch kernel"). `noipa` (GCC 8 and later) stops both the inlining and the cloning.
   void EmitLanes() {
     const std::string& name = def_.name;
     code_.Line("namespace detail {");
     code_.Linef(
         "/// One sweep of `{}_batch`: {} trajectories `stride` doubles apart, one per lane.", name,
         kLanes);
-    code_.Line("#if defined(__clang__)");
-    code_.Line("__attribute__((noinline))");
-    code_.Line("#elif defined(__GNUC__)");
+    code_.Line("#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8");
     code_.Line("__attribute__((noipa))");
+    code_.Line("#elif defined(__GNUC__)");
+    code_.Line("__attribute__((noinline))");
     code_.Line("#endif");
     code_.Open(
         fmt::format("inline void {}_lanes(const double* states, std::size_t n, std::size_t stride, "

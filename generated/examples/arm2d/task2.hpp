@@ -400,10 +400,10 @@ inline double phi2(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `phi2_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double m8[8];

@@ -329,10 +329,10 @@ inline double task(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `task_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void task_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double g11[8];
@@ -706,10 +706,10 @@ inline double gentle(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `gentle_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double g16[8];

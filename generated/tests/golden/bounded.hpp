@@ -194,10 +194,10 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `soon_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void soon_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double b2[48];
@@ -398,10 +398,10 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void hold_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double b3[32];
@@ -613,10 +613,10 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
 
 namespace detail {
 /// One sweep of `until_bounded_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double b4[40];
@@ -857,10 +857,10 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `nested_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void nested_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double b6[32];
@@ -1088,10 +1088,10 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
 
 namespace detail {
 /// One sweep of `chain_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void chain_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double x8[8];

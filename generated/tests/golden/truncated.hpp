@@ -1110,10 +1110,10 @@ inline double shifted_left(const double* states, std::size_t n, double*) noexcep
 
 namespace detail {
 /// One sweep of `shifted_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double x8[8];
@@ -1335,10 +1335,10 @@ inline double short_window_left(const double* states, std::size_t n, double*) no
 
 namespace detail {
 /// One sweep of `short_window_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__clang__)
-__attribute__((noinline))
-#elif defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
 #endif
 inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
   double b12[16];

@@ -319,6 +319,20 @@ void SetCounters(benchmark::State& state, std::size_t trajectories, std::size_t 
   state.counters["per_step_node"] = Counter(steps * nodes, flags);
 }
 
+// A benchmark of `fn` on the 64 trajectories of length n in one batch call.
+void RegisterBatch(const std::string& name, BatchFn fn, std::size_t n, int nodes) {
+  benchmark::RegisterBenchmark(name.c_str(), [fn, n, nodes](benchmark::State& state) {
+    const auto& states = Trajectories(n);
+    std::vector<double> out(kTrajectories);
+    for (auto _ : state) {
+      fn(states.data(), n, kTrajectories, out.data());
+      benchmark::DoNotOptimize(out.data());
+      benchmark::ClobberMemory();
+    }
+    SetCounters(state, kTrajectories, n, nodes);
+  });
+}
+
 void RegisterAll() {
   for (const Task& task : Tasks()) {
     for (std::size_t n : kLengths) {
@@ -338,18 +352,7 @@ void RegisterAll() {
                                          SetCounters(state, kTrajectories, n, task.nodes());
                                        });
         } else {
-          // The 64 trajectories in one batch call.
-          benchmark::RegisterBenchmark(name.c_str(),
-                                       [&task, n, fn = impl.batch](benchmark::State& state) {
-                                         const auto& states = Trajectories(n);
-                                         std::vector<double> out(kTrajectories);
-                                         for (auto _ : state) {
-                                           fn(states.data(), n, kTrajectories, out.data());
-                                           benchmark::DoNotOptimize(out.data());
-                                           benchmark::ClobberMemory();
-                                         }
-                                         SetCounters(state, kTrajectories, n, task.nodes());
-                                       });
+          RegisterBatch(name, impl.batch, n, task.nodes());
         }
       }
       if (n <= kInterpreterMaxN) {
@@ -372,17 +375,7 @@ void RegisterAll() {
   }
   // The read floor: the batch sweep's reads of the same 64 trajectories and nothing else.
   for (std::size_t n : kLengths) {
-    benchmark::RegisterBenchmark(BenchName("rows", "read_floor", n).c_str(),
-                                 [n](benchmark::State& state) {
-                                   const auto& states = Trajectories(n);
-                                   std::vector<double> out(kTrajectories);
-                                   for (auto _ : state) {
-                                     ReadFloorBatch(states.data(), n, kTrajectories, out.data());
-                                     benchmark::DoNotOptimize(out.data());
-                                     benchmark::ClobberMemory();
-                                   }
-                                   SetCounters(state, kTrajectories, n, 1);
-                                 });
+    RegisterBatch(BenchName("rows", "read_floor", n), &ReadFloorBatch, n, 1);
   }
 }
 
