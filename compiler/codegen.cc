@@ -73,6 +73,79 @@ class KernelEmitter {
   }
 
   const KernelPlan& plan() const { return plan_; }
+
+  /// What one step of the linear sweep costs as emitted: the atoms' arithmetic (from the
+  /// plan) plus each node's recurrence, with the NaN flag's simplifications. A van Herk
+  /// window's run and block end (each done in W - 1 of W steps) count 1 each.
+  StepCost SweepCost() const {
+    StepCost c = plan_.cost;
+    for (NodeId id : plan_.nodes) {
+      const FormulaNode& n = Node(id);
+      const int lo = static_cast<int>(n.lo);
+      const int hi = static_cast<int>(n.hi);
+      const int width = hi - lo + 1;
+      switch (n.op) {
+        case FormulaOp::kNot:
+          ++c.addsub;
+          break;
+        case FormulaOp::kAnd:
+        case FormulaOp::kOr:
+          ++c.minmax;
+          break;
+        case FormulaOp::kImplies:
+          ++c.addsub, ++c.minmax;
+          break;
+        case FormulaOp::kNext:
+          ++c.state_doubles;
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways:
+          if (!n.bounded) {
+            ++c.minmax, ++c.state_doubles;
+          } else if (UsesVanHerk(n)) {
+            c.minmax += 3;
+            c.state_doubles += width + 2 + (lo > 0 ? lo + 1 : 0);
+          } else {
+            c.minmax += hi - lo;
+            c.state_doubles += hi + 1;
+          }
+          break;
+        case FormulaOp::kUntil:
+          if (!n.bounded) {
+            c.minmax += rho_inf_ ? 2 : 4;
+            ++c.state_doubles;
+          } else {
+            c.minmax += 3 * width + lo - 1;
+            c.state_doubles += 2 * (hi + 1);
+          }
+          break;
+        case FormulaOp::kThen:
+          c.minmax += IsCovered(id) && rho_inf_ ? 3 : 5;
+          c.state_doubles += 2;
+          break;
+        default:
+          break;
+      }
+    }
+    if (!flagged_atoms_.empty()) ++c.state_doubles;  // nan_seen
+    return c;
+  }
+
+  // covered_ is planned for linear kernels only.
+  bool IsCovered(NodeId id) const { return id < covered_.size() && covered_[id]; }
+
+  /// The banner's cost line of this formula.
+  std::string CostLine() const {
+    const StepCost c = SweepCost();
+    std::string nan_checks;
+    if (!flagged_atoms_.empty()) {
+      nan_checks = fmt::format(", {} NaN check{}", (flagged_atoms_.size() + 1) / 2,
+                               flagged_atoms_.size() > 2 ? "s" : "");
+    }
+    return fmt::format(
+        "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state", c.sqrt,
+        c.minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles);
+  }
   bool needs_work() const { return !stack_buffers_; }
 
   void Emit() {
@@ -1152,13 +1225,6 @@ class KernelEmitter {
   std::vector<NodeId> flagged_atoms_;  // atom indices checked into the NaN flag
 };
 
-std::string CostLine(const KernelPlan& plan) {
-  const StepCost& c = plan.cost;
-  return fmt::format(
-      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math; {} doubles of state", c.sqrt,
-      c.minmax, c.addsub, c.muldiv, c.transcendental, c.state_doubles);
-}
-
 std::string Guard(const std::string& ns) {
   std::string g = "TLTL_GENERATED_";
   for (char ch : ns) {
@@ -1304,9 +1370,9 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("//");
   code.Line("// Kernels: for each formula, per time step of the linear sweep:");
   for (const FormulaDef& def : model.outputs) {
-    KernelPlan plan = PlanKernel(model, def.root);
-    code.Linef("//   {}: {}", def.name, DescribeClass(plan.kind));
-    code.Linef("//     {}", CostLine(plan));
+    const KernelEmitter emitter(model, def, code);  // writes nothing until Emit()
+    code.Linef("//   {}: {}", def.name, DescribeClass(emitter.plan().kind));
+    code.Linef("//     {}", emitter.CostLine());
   }
   std::string guard = Guard(ns);
   code.Linef("#ifndef {}", guard);

@@ -83,7 +83,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     if (snodes[id].op == ScalarOp::kState) plan.reads_state = true;
   }
 
-  // Step costs of the linear sweep.
+  // Step costs of the atoms' arithmetic (the emitter adds its formula recurrences).
   StepCost& c = plan.cost;
   for (NodeId id : plan.scalars) {
     switch (snodes[id].op) {
@@ -113,40 +113,6 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     }
   }
   for (NodeId a : plan.atoms) c.muldiv += model.atoms[a].scale != 1;
-  for (NodeId id : plan.nodes) {
-    const FormulaNode& n = fnodes[id];
-    std::int64_t width = n.bounded ? n.hi - n.lo + 1 : 1;
-    switch (n.op) {
-      case FormulaOp::kNot:
-        ++c.addsub;
-        break;
-      case FormulaOp::kAnd:
-      case FormulaOp::kOr:
-        ++c.minmax;
-        break;
-      case FormulaOp::kImplies:
-        ++c.addsub, ++c.minmax;
-        break;
-      case FormulaOp::kNext:
-        ++c.state_doubles;
-        break;
-      case FormulaOp::kEventually:
-      case FormulaOp::kAlways:
-        c.minmax += static_cast<int>(width);
-        c.state_doubles += static_cast<int>(n.bounded ? n.hi + 1 : 1);
-        break;
-      case FormulaOp::kUntil:
-        c.minmax += n.bounded ? static_cast<int>(3 * (n.hi + 1)) : 3;
-        c.state_doubles += static_cast<int>(n.bounded ? 2 * (n.hi + 1) : 2);
-        break;
-      case FormulaOp::kThen:
-        c.minmax += 4;
-        c.state_doubles += 2;
-        break;
-      default:
-        break;
-    }
-  }
   return plan;
 }
 

@@ -19,7 +19,8 @@ enum class KernelClass {
                // with a temporal left operand): O(N^3) time, O(N^2) work memory
 };
 
-/// Operation counts of one time step of the linear sweep (per trajectory).
+/// Operation counts of one time step of the linear sweep (per trajectory). PlanKernel fills in
+/// the atoms' arithmetic; the code generator adds the formula recurrences it emits.
 struct StepCost {
   int sqrt = 0;
   int minmax = 0;          // min and max, in arithmetic and in the formula recurrences

@@ -23,7 +23,7 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
-//     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math; 3 doubles of state
+//     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 #ifndef TLTL_GENERATED_TASK1_HPP_
 #define TLTL_GENERATED_TASK1_HPP_
 

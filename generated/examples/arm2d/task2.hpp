@@ -30,7 +30,7 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
-//     6 sqrt, 33 min/max, 30 add/sub, 17 mul/div, 0 other math; 18 doubles of state
+//     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 #ifndef TLTL_GENERATED_TASK2_HPP_
 #define TLTL_GENERATED_TASK2_HPP_
 

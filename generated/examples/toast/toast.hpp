@@ -38,7 +38,7 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 24 min/max, 19 add/sub, 17 mul/div, 2 other math; 7 doubles of state
+//     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 #ifndef TLTL_GENERATED_TOAST_HPP_
 #define TLTL_GENERATED_TOAST_HPP_
 

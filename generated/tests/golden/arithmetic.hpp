@@ -20,9 +20,9 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   task: linear: one backward sweep, O(N) time, state independent of N
-//     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math; 2 doubles of state
+//     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
-//     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math; 2 doubles of state
+//     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 #ifndef TLTL_GENERATED_ARITHMETIC_HPP_
 #define TLTL_GENERATED_ARITHMETIC_HPP_
 

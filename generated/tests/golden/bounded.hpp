@@ -14,13 +14,13 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   soon: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 4 min/max, 1 add/sub, 1 mul/div, 0 other math; 6 doubles of state
+//     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 6 doubles of state
 //   hold: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 4 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
+//     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
 //   until_bounded: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 15 min/max, 2 add/sub, 2 mul/div, 0 other math; 10 doubles of state
+//     0 sqrt, 12 min/max, 2 add/sub, 2 mul/div, 0 other math; 10 doubles of state
 //   nested: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 7 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
+//     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 #ifndef TLTL_GENERATED_BOUNDED_HPP_

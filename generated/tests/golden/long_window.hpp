@@ -9,9 +9,9 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   long_hold: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 1000 min/max, 1 add/sub, 0 mul/div, 0 other math; 1000 doubles of state
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 10 min/max, 1 add/sub, 0 mul/div, 0 other math; 10 doubles of state
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 #ifndef TLTL_GENERATED_LONG_WINDOW_HPP_
 #define TLTL_GENERATED_LONG_WINDOW_HPP_
 

@@ -16,17 +16,17 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   eventually_until: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory
-//     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
+//     0 sqrt, 3 min/max, 2 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //   both_temporal: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory
-//     0 sqrt, 5 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
+//     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
 //   bounded_left: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory
-//     0 sqrt, 13 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
+//     0 sqrt, 12 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
 //   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory
-//     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
+//     0 sqrt, 5 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
 //   shifted_left: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 3 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
+//     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
+//     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
 #ifndef TLTL_GENERATED_TRUNCATED_HPP_
 #define TLTL_GENERATED_TRUNCATED_HPP_
 

@@ -1,7 +1,8 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
-# arithmetic, the reference interpreter (against an independent brute-force oracle) and the
-# trajectory CSV reader.
+# arithmetic, the reference interpreter (against an independent brute-force oracle), the
+# trajectory CSV reader and the generated header's per-step cost line.
 add_executable(tltl_frontend_tests
+  cost_line_test.cc
   interpreter_test.cc
   interval_test.cc
   lexer_test.cc
