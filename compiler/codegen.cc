@@ -277,9 +277,7 @@ class KernelEmitter {
   // std::sqrt's errno branch, docs/benchmarks.md).
   std::string ScalarExpr(NodeId id) const {
     const ScalarNode& n = model_.arith.node(id);
-    if (n.op == ScalarOp::kSqrt) {
-      return fmt::format("detail::{}({})", lane_sqrt_ ? "lane_sqrt" : "scalar_sqrt", Operand(n.a));
-    }
+    if (lane_sqrt_ && n.op == ScalarOp::kSqrt) return "detail::lane_sqrt(" + Operand(n.a) + ")";
     return ScalarExprCpp(model_.arith, id);
   }
 

@@ -44,8 +44,8 @@ std::string ScalarExprCpp(const ScalarGraph& graph, NodeId id) {
       return x + " * " + x;
     case ScalarOp::kAbs:
       return "std::fabs(" + x + ")";
-    case ScalarOp::kSqrt:
-      return "std::sqrt(" + x + ")";
+    case ScalarOp::kSqrt:  // std::sqrt's bits without its errno check (codegen.cc)
+      return "detail::scalar_sqrt(" + x + ")";
     case ScalarOp::kExp:
       return "std::exp(" + x + ")";
     case ScalarOp::kLog:

@@ -16,7 +16,8 @@ namespace tltl {
 /// i, `aID` for any other node (the name of its value in generated code).
 std::string ScalarOperandCpp(const ScalarGraph& graph, NodeId id);
 
-/// The C++ expression that computes node `id` from its operands (as the exact kernels do).
+/// The C++ expression that computes node `id` from its operands (as the exact kernels do;
+/// square roots as the header's `detail::scalar_sqrt`).
 std::string ScalarExprCpp(const ScalarGraph& graph, NodeId id);
 
 /// A seed of the reverse sweep: node `node` receives the adjoint `expr` (a C++ expression).

@@ -436,7 +436,7 @@ inline gv task_eval(const double* states, std::size_t n, C& cx, double* work) no
     const double a14 = a12 * a12;
     const double a15 = a13 * a13;
     const double a16 = a14 + a15;
-    const double a17 = std::sqrt(a16);
+    const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
     const double a21 = a20 - s[2];
@@ -487,7 +487,7 @@ inline void task_vjp(const double* s, const double* w, double* g) noexcept {
   const double a14 = a12 * a12;
   const double a15 = a13 * a13;
   const double a16 = a14 + a15;
-  const double a17 = std::sqrt(a16);
+  const double a17 = detail::scalar_sqrt(a16);
   const double a20 = std::atan2(a13, a12);
   const double a21 = a20 - s[2];
   const double a25 = std::fabs(s[0]);
@@ -798,7 +798,7 @@ inline gv gentle_eval(const double* states, std::size_t n, C& cx, double* work) 
     const double a14 = a12 * a12;
     const double a15 = a13 * a13;
     const double a16 = a14 + a15;
-    const double a17 = std::sqrt(a16);
+    const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
@@ -836,7 +836,7 @@ inline void gentle_vjp(const double* s, const double* w, double* g) noexcept {
   const double a14 = a12 * a12;
   const double a15 = a13 * a13;
   const double a16 = a14 + a15;
-  const double a17 = std::sqrt(a16);
+  const double a17 = detail::scalar_sqrt(a16);
   const double a42 = -s[3];
   const double a43 = std::exp(a42);
   const double a46 = s[3] * s[3];
