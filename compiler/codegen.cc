@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -1233,14 +1234,16 @@ std::string Guard(const std::string& ns) {
   return g + "_HPP_";
 }
 
-// detail::lane_sqrt, the square root of the batch kernels. std::sqrt may set errno, and then
+// The header's square roots: detail::scalar_sqrt for the single kernels (the sqrtsd builtin,
+// without std::sqrt's errno check) and detail::lane_sqrt / sqrt_lanes for the batch kernels.
+// detail::lane_sqrt, the square root of the batch kernels: std::sqrt may set errno, and then
 // neither GCC nor clang vectorizes it unless the includer passes -fno-math-errno. With FMA
 // hardware (whatever -fno-math-errno says, so that every translation unit of a program sees
 // the same definition) the header therefore computes the correctly rounded square root (the
 // same bits as std::sqrt, see docs/codegen.md) from operations that always vectorize: an initial
 // reciprocal square root from the exponent bits, three Newton steps, one FMA-based
 // correction, and Tuckerman's rounding test, which picks among y - ulp, y and y + ulp.
-void EmitLaneSqrt(Code& code) {
+void EmitSqrtHelpers(Code& code) {
   static constexpr std::string_view kLines[] = {
       "// The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable",
       "// whatever the math flags (std::sqrt may set errno, which stops vectorization). Without",
@@ -1367,8 +1370,13 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   }
   code.Line("//");
   code.Line("// Kernels: for each formula, per time step of the linear sweep:");
+  // One planned emitter per formula, for the banner now and the kernels below (an emitter
+  // writes nothing until Emit()).
+  std::vector<KernelEmitter> emitters;
+  emitters.reserve(model.outputs.size());
   for (const FormulaDef& def : model.outputs) {
-    const KernelEmitter emitter(model, def, code);  // writes nothing until Emit()
+    KernelEmitter& emitter = emitters.emplace_back(model, def, code);
+    emitter.ns_ = ns;
     code.Linef("//   {}: {}", def.name, DescribeClass(emitter.plan().kind));
     code.Linef("//     {}", emitter.CostLine());
   }
@@ -1407,7 +1415,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.");
   code.Line("inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }");
   code.Line("inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }");
-  if (uses_sqrt) EmitLaneSqrt(code);
+  if (uses_sqrt) EmitSqrtHelpers(code);
   // Helpers of the gradient and smooth kernels (codegen_grad.cc, issue 6).
   if (!model.outputs.empty()) {
     for (const std::string& line : GradHelperLines()) code.Line(line);
@@ -1444,10 +1452,8 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   }
   if (model.atoms.empty()) code.Line("    {\"\", 1.0},  // no atoms");
   code.Line("};");
-  for (const FormulaDef& def : model.outputs) {
+  for (KernelEmitter& emitter : emitters) {
     code.Line("");
-    KernelEmitter emitter(model, def, code);
-    emitter.ns_ = ns;
     emitter.Emit();
   }
   code.Line("");
