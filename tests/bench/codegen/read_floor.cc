@@ -7,10 +7,10 @@ namespace tltl::bench {
 namespace {
 
 constexpr std::size_t kDim = 8;  // q[3], dq[3], ee[2]
-constexpr std::size_t kLanes = 8;
 
-// Out of line, like the generated detail::NAME_lanes, so that the lane arrays stay in
-// registers.
+// kLanes trajectories `stride` doubles apart. Out of line, like the generated
+// detail::NAME_lanes, so that the lane arrays stay in registers.
+template <std::size_t kLanes>
 __attribute__((noinline)) void Lanes(const double* states, std::size_t n, std::size_t stride,
                                      double* out) {
   double best[kLanes];
@@ -30,15 +30,8 @@ __attribute__((noinline)) void Lanes(const double* states, std::size_t n, std::s
 void ReadFloorBatch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * kDim;
   std::size_t j = 0;
-  for (; n > 0 && j + kLanes <= count; j += kLanes) Lanes(states + j * stride, n, stride, out + j);
-  for (; j < count; ++j) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = n; i-- > 0;) {
-      const double v = states[j * stride + i * kDim + 6] + states[j * stride + i * kDim + 7];
-      best = v > best ? v : best;
-    }
-    out[j] = best;
-  }
+  for (; n > 0 && j + 8 <= count; j += 8) Lanes<8>(states + j * stride, n, stride, out + j);
+  for (; j < count; ++j) Lanes<1>(states + j * stride, n, 0, out + j);
 }
 
 }  // namespace tltl::bench
