@@ -6,12 +6,14 @@
 //   min/max pass the adjoint to the operand whose value they took (the first one on a tie).
 #include "derivative.h"
 
+#include <cmath>
 #include <map>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "codegen.h"
+#include "names.h"
 
 namespace tltl {
 
@@ -19,13 +21,23 @@ std::string ScalarOperandCpp(const ScalarGraph& graph, NodeId id) {
   const ScalarNode& n = graph.node(id);
   if (n.op == ScalarOp::kConst) return CppDouble(n.value);
   if (n.op == ScalarOp::kState) return fmt::format("s[{}]", n.index);
-  return fmt::format("a{}", id);
+  return LocalName(Role::kArith, id);
 }
 
 std::string ScalarExprCpp(const ScalarGraph& graph, NodeId id) {
   const ScalarNode& n = graph.node(id);
   std::string x = Arity(n.op) > 0 ? ScalarOperandCpp(graph, n.a) : "";
   std::string y = Arity(n.op) > 1 ? ScalarOperandCpp(graph, n.b) : "";
+  // x - 0.0, x + (-0.0), x * 1.0 and x / 1.0 are x, bit for bit (for -0.0 and NaN too).
+  auto is = [&](NodeId operand, double v) {
+    return graph.IsConst(operand) && graph.ConstValue(operand) == v &&
+           std::signbit(graph.ConstValue(operand)) == std::signbit(v);
+  };
+  if (Arity(n.op) == 2 &&
+      ((n.op == ScalarOp::kSub && is(n.b, 0.0)) || (n.op == ScalarOp::kAdd && is(n.b, -0.0)) ||
+       ((n.op == ScalarOp::kMul || n.op == ScalarOp::kDiv) && is(n.b, 1.0)))) {
+    return x;
+  }
   switch (n.op) {
     case ScalarOp::kConst:
     case ScalarOp::kState:

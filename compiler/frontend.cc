@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cpp_identifiers.h"
 #include "lexer.h"
 #include "normalize.h"
 #include "parser.h"

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "codegen.h"
+#include "cpp_identifiers.h"
 #include "diagnostics.h"
 #include "frontend.h"
 #include "interpreter.h"
@@ -29,8 +31,11 @@ using tltl::Diagnostics;
 using tltl::Model;
 using tltl::SourceFile;
 
-// Loads and compiles a spec, printing diagnostics to stderr. Null on failure.
-std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool& ok) {
+// Loads and compiles a spec, printing diagnostics to stderr. With `backend`, the back end's
+// checks run too (the names table's, for the namespace `ns`; empty: the spec's name). Null on
+// failure.
+std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool& ok,
+                                     bool backend = false, const std::string& ns = "") {
   std::string text, error;
   if (!tltl::ReadFile(path, text, error)) {
     fmt::print(stderr, "{}: error: {}\n", path, error);
@@ -40,6 +45,11 @@ std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool
   auto file = std::make_unique<SourceFile>(path, std::move(text));
   Diagnostics diags(*file);
   ok = tltl::CompileSpec(*file, diags, model);
+  if (ok && backend) {
+    tltl::EmitOptions options;
+    options.ns = ns;
+    ok = tltl::CheckEmittable(model, options, diags);
+  }
   std::string rendered = diags.Render();
   std::fputs(rendered.c_str(), stderr);
   return file;
@@ -48,7 +58,7 @@ std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool
 int Check(const std::string& spec_path) {
   Model model;
   bool ok;
-  auto file = LoadSpec(spec_path, model, ok);
+  auto file = LoadSpec(spec_path, model, ok, /*backend=*/true);
   if (!ok) return 1;
   std::fputs(tltl::Summarize(model).c_str(), stdout);
   return 0;
@@ -151,17 +161,19 @@ bool ValidNamespace(const std::string& ns) {
   }
 }
 
-int Emit(const std::string& spec_path, const std::string& out_path, const std::string& ns) {
+int Emit(const std::string& spec_path, const std::string& out_path, const std::string& ns,
+         tltl::KernelSet kernels) {
   if (!ns.empty() && !ValidNamespace(ns)) {
     fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name\n", ns);
     return 2;
   }
   Model model;
   bool ok;
-  auto file = LoadSpec(spec_path, model, ok);
+  auto file = LoadSpec(spec_path, model, ok, /*backend=*/true, ns);
   if (!ok) return 1;
   tltl::EmitOptions options;
   options.ns = ns;
+  options.kernels = kernels;
   std::size_t slash = spec_path.find_last_of("/\\");
   options.source_name = slash == std::string::npos ? spec_path : spec_path.substr(slash + 1);
   options.source_text = file->text();
@@ -207,6 +219,14 @@ int main(int argc, char** argv) {
   emit->add_option("SPEC", spec, "the .tltl file")->required();
   emit->add_option("-o,--output", out, "the header to write (default: standard output)");
   emit->add_option("--namespace", ns, "the C++ namespace (default: the spec's name)");
+  tltl::KernelSet kernels = tltl::KernelSet::kAll;
+  const std::map<std::string, tltl::KernelSet> kernel_sets = {{"all", tltl::KernelSet::kAll},
+                                                              {"exact", tltl::KernelSet::kExact},
+                                                              {"grad", tltl::KernelSet::kGrad}};
+  emit->add_option("--kernels", kernels,
+                   "which kernels: exact (exact and batch only), grad (and the gradient), all "
+                   "(and the smooth kernels; the default)")
+      ->transform(CLI::CheckedTransformer(kernel_sets, CLI::ignore_case));
 
   // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`.
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -223,6 +243,6 @@ int main(int argc, char** argv) {
   }
   if (check->parsed()) return Check(spec);
   if (eval->parsed()) return Eval(spec, csv, formula, no_limit);
-  if (emit->parsed()) return Emit(spec, out, ns);
+  if (emit->parsed()) return Emit(spec, out, ns, kernels);
   return 2;
 }

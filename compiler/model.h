@@ -11,7 +11,6 @@
 
 #include "diagnostics.h"
 #include "interval.h"
-#include "lexer.h"
 
 namespace tltl {
 
@@ -177,6 +176,8 @@ struct FormulaDef {
 
 struct Model {
   std::string name;
+  SourceRange name_range;      // the `spec NAME` declaration's name (empty: from the file name)
+  bool name_declared = false;  // the name comes from a `spec` declaration
   std::vector<Field> fields;
   std::uint32_t state_dim = 0;
   ScalarGraph arith;

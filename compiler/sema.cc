@@ -3,6 +3,8 @@
 // to a typed Value: a number (a scalar or a vector of scalar DAG nodes) or a formula node.
 #include "sema.h"
 
+#include "cpp_identifiers.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,41 +16,6 @@
 namespace tltl {
 
 namespace {
-
-constexpr std::string_view kCppKeywords[] = {
-    "alignas",       "alignof",     "and",
-    "and_eq",        "asm",         "auto",
-    "bitand",        "bitor",       "bool",
-    "break",         "case",        "catch",
-    "char",          "char8_t",     "char16_t",
-    "char32_t",      "class",       "compl",
-    "concept",       "const",       "consteval",
-    "constexpr",     "constinit",   "const_cast",
-    "continue",      "co_await",    "co_return",
-    "co_yield",      "decltype",    "default",
-    "delete",        "do",          "double",
-    "dynamic_cast",  "else",        "enum",
-    "explicit",      "export",      "extern",
-    "false",         "float",       "for",
-    "friend",        "goto",        "if",
-    "inline",        "int",         "long",
-    "mutable",       "namespace",   "new",
-    "noexcept",      "not",         "not_eq",
-    "nullptr",       "operator",    "or",
-    "or_eq",         "private",     "protected",
-    "public",        "register",    "reinterpret_cast",
-    "requires",      "return",      "short",
-    "signed",        "sizeof",      "static",
-    "static_assert", "static_cast", "struct",
-    "switch",        "template",    "this",
-    "thread_local",  "throw",       "true",
-    "try",           "typedef",     "typeid",
-    "typename",      "union",       "unsigned",
-    "using",         "virtual",     "void",
-    "volatile",      "wchar_t",     "while",
-    "xor",           "xor_eq",      "final",
-    "override",      "import",      "module",
-};
 
 // Names the generated code uses inside a spec's namespace.
 constexpr std::array<std::string_view, 7> kReservedNames = {
@@ -235,7 +202,6 @@ class Analyzer {
       AnalyzeSymbol(symbols_[s]);
     }
     for (const Decl* option : options_) AnalyzeOption(*option);
-    CheckGeneratedNames();
     for (const Symbol& s : symbols_) {
       if (s.kind != SymbolKind::kFormula || s.value.kind != Value::Kind::kFormula) continue;
       FormulaDef def;
@@ -252,22 +218,6 @@ class Analyzer {
   std::string Text(SourceRange r) const { return file_.text().substr(r.begin, r.end - r.begin); }
 
   // ---- names -----------------------------------------------------------------------------
-
-  // A formula `f` generates `f_batch`, `f_spec` and `f_work_size`: no name may be one of those.
-  void CheckGeneratedNames() {
-    for (const Symbol& s : symbols_) {
-      if (s.kind != SymbolKind::kFormula) continue;
-      for (const char* suffix : {"_batch", "_spec", "_work_size"}) {
-        auto it = by_name_.find(s.name + suffix);
-        if (it == by_name_.end()) continue;
-        const Symbol& clash = symbols_[it->second];
-        diags_.Error(
-            clash.name_range,
-            fmt::format("`{}` clashes with a name generated for formula `{}`", clash.name, s.name));
-        diags_.Note(s.name_range, fmt::format("formula `{}` is defined here", s.name));
-      }
-    }
-  }
 
   bool CheckName(std::string_view name, SourceRange range) {
     if (IsCppKeyword(name)) {
@@ -330,7 +280,11 @@ class Analyzer {
             break;
           }
           spec_decl = &d;
-          if (CheckName(d.name, d.name_range)) model_.name = d.name;
+          if (CheckName(d.name, d.name_range)) {
+            model_.name = d.name;
+            model_.name_range = d.name_range;
+            model_.name_declared = true;
+          }
           break;
         case DeclKind::kOption: {
           if (d.name.empty() || !d.value) break;
@@ -1048,11 +1002,6 @@ class Analyzer {
 };
 
 }  // namespace
-
-bool IsCppKeyword(std::string_view name) {
-  return std::find(std::begin(kCppKeywords), std::end(kCppKeywords), name) !=
-         std::end(kCppKeywords);
-}
 
 bool Analyze(const SourceFile& file, const SpecAst& ast, const std::string& default_name,
              Diagnostics& diags, Model& model) {

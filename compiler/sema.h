@@ -21,7 +21,4 @@ inline constexpr std::size_t kMaxScalarNodes = 1 << 18;
 bool Analyze(const SourceFile& file, const SpecAst& ast, const std::string& default_name,
              Diagnostics& diags, Model& model);
 
-/// True when `name` is a C++ keyword (or alternative token such as `and_eq`).
-bool IsCppKeyword(std::string_view name);
-
 }  // namespace tltl

@@ -16,7 +16,7 @@ set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_executable(tltl_random_specs random_specs.cc)
 target_link_libraries(tltl_random_specs PRIVATE tltl_warnings)
 
-set(stems exhaustive functions)
+set(stems exhaustive functions edges)
 math(EXPR last "${TLTL_DIFF_FILES} - 1")
 foreach(k RANGE ${last})
   list(APPEND stems random_${k})
@@ -45,6 +45,25 @@ foreach(stem ${stems})
   list(APPEND headers ${gen_dir}/${stem}.hpp)
 endforeach()
 
+# Every random spec's header compiles cleanly under strict warnings: all of them with g++ and
+# a sample (the edge cases, the exhaustive set and one random file) with clang++. -O1 keeps
+# the optimizer's warnings (GCC's -fkeep-inline-functions compiles every kernel).
+find_program(TLTL_GXX NAMES g++ g++-12)
+find_program(TLTL_CLANGXX NAMES clang++ clang++-14)
+foreach(stem ${stems})
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/strict/random_${stem}.cc)
+  file(WRITE ${tu} "#include \"${gen_dir}/${stem}.hpp\"\nint main() { return 0; }\n")
+  set(strict -std=c++17 -Wall -Wextra -Werror -pedantic -Wshadow -O1 -c ${tu} -o /dev/null)
+  add_custom_target(tltl_random_header_${stem} ALL DEPENDS ${gen_dir}/${stem}.hpp)
+  if(TLTL_GXX)
+    add_test(NAME codegen.strict_gcc.random.${stem}
+             COMMAND ${TLTL_GXX} ${strict} -fkeep-inline-functions)
+  endif()
+  if(TLTL_CLANGXX AND stem MATCHES "^(edges|exhaustive|random_0)$")
+    add_test(NAME codegen.strict_clang.random.${stem} COMMAND ${TLTL_CLANGXX} ${strict})
+  endif()
+endforeach()
+
 # The registries (and so the generated kernels) are compiled once, into an object library
 # that both the differential test and the gradient test link.
 add_library(tltl_differential_kernels OBJECT ${registry_sources} ${headers})
@@ -61,7 +80,7 @@ foreach(test differential gradient)
   if(TLTL_SANITIZE)
     target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_DIFFERENTIAL_TRIALS=3)
   endif()
-  target_link_libraries(tltl_${test}_tests PRIVATE tltl_frontend GTest::gtest_main)
+  target_link_libraries(tltl_${test}_tests PRIVATE tltl_compiler GTest::gtest_main)
   gtest_discover_tests(tltl_${test}_tests DISCOVERY_TIMEOUT 60)
 endforeach()
 
@@ -82,8 +101,6 @@ endif()
 # in examples/ and tests/golden/. Re-bless with TLTL_BLESS=1 ctest --preset default -L golden.
 file(GLOB_RECURSE golden_specs CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
      ${PROJECT_SOURCE_DIR}/examples/*.tltl ${PROJECT_SOURCE_DIR}/tests/golden/*.tltl)
-find_program(TLTL_GXX NAMES g++ g++-12)
-find_program(TLTL_CLANGXX NAMES clang++ clang++-14)
 foreach(spec IN LISTS golden_specs)
   string(REGEX REPLACE "\\.tltl$" ".hpp" rel_header ${spec})
   string(REGEX REPLACE "[/.]" "_" test_name ${spec})

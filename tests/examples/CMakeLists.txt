@@ -6,7 +6,7 @@ gtest_discover_tests(tltl_examples_tests DISCOVERY_TIMEOUT 60)
 # The compiled arm specs against the reference interpreter on recorded rollouts.
 add_executable(tltl_arm2d_interpreter_tests arm2d_interpreter_test.cc)
 target_link_libraries(tltl_arm2d_interpreter_tests PRIVATE tltl_arm2d tltl_arm2d_specs
-                                                           tltl_frontend GTest::gtest_main)
+                                                           tltl_compiler GTest::gtest_main)
 target_compile_definitions(tltl_arm2d_interpreter_tests PRIVATE
                            TLTL_ARM2D_DIR="${PROJECT_SOURCE_DIR}/examples/arm2d")
 gtest_discover_tests(tltl_arm2d_interpreter_tests DISCOVERY_TIMEOUT 60)

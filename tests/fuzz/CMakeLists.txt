@@ -29,7 +29,7 @@ set(TLTL_FUZZ_LIBFUZZER_RUNS 20000 CACHE STRING
 
 # ---- the replay driver: any compiler -----------------------------------------------------
 add_executable(tltl_fuzz_replay fuzz_replay.cc fuzz_frontend.cc)
-target_link_libraries(tltl_fuzz_replay PRIVATE tltl_frontend tltl_warnings)
+target_link_libraries(tltl_fuzz_replay PRIVATE tltl_compiler tltl_warnings)
 
 add_test(NAME fuzz_replay
          COMMAND tltl_fuzz_replay --seed=${TLTL_FUZZ_REPLAY_SEED}

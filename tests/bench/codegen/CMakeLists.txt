@@ -22,7 +22,7 @@ target_compile_options(tltl_codegen_bench_no_errno PRIVATE ${bench_flags} -fno-m
 
 add_executable(tltl_codegen_bench codegen_bench.cc hand_fused.cc read_floor.cc)
 target_link_libraries(tltl_codegen_bench PRIVATE tltl_codegen_bench_specs
-                                                 tltl_codegen_bench_no_errno tltl_frontend
+                                                 tltl_codegen_bench_no_errno tltl_compiler
                                                  benchmark::benchmark tltl_warnings)
 target_compile_definitions(tltl_codegen_bench PRIVATE TLTL_BENCH_SPEC_DIR="${arm2d}")
 target_compile_options(tltl_codegen_bench PRIVATE ${bench_flags})
@@ -43,7 +43,8 @@ add_custom_target(run_tltl_codegen_bench
 
 # The gradient and smooth kernels against the value kernel (issue 6, docs/gradients.md):
 #   build/bench/tests/bench/codegen/tltl_grad_bench --benchmark_repetitions=5
+tltl_add_specs(tltl_grad_bench_specs SPECS ${CMAKE_CURRENT_SOURCE_DIR}/wide_window.tltl)
 add_executable(tltl_grad_bench grad_bench.cc)
-target_link_libraries(tltl_grad_bench PRIVATE tltl_codegen_bench_specs benchmark::benchmark
-                                              tltl_warnings)
+target_link_libraries(tltl_grad_bench PRIVATE tltl_codegen_bench_specs tltl_grad_bench_specs
+                                              benchmark::benchmark tltl_warnings)
 target_compile_options(tltl_grad_bench PRIVATE ${bench_flags})

@@ -1,7 +1,9 @@
 // Benchmarks of the gradient and smooth kernels (issue 6, docs/gradients.md) of the paper's arm
 // tasks at N = 500: the exact kernel NAME, the exact gradient NAME_grad, the smooth value
 // NAME_smooth and the smooth gradient NAME_smooth_grad (beta = 10), on 64 seeded arm-like
-// trajectories; then a summary of the ratios (goal: a gradient under 4x its value kernel).
+// trajectories, and the same for G[0, 999] (x < 0.5) at N = 5000 (wide_window.tltl: the van Herk
+// window in every kernel kind); then a summary of the ratios (goal: a gradient under 4x its
+// value kernel).
 // Build with the bench preset and run build/bench/tests/bench/codegen/tltl_grad_bench.
 #include <benchmark/benchmark.h>
 
@@ -16,6 +18,7 @@
 
 #include "task1.hpp"
 #include "task2.hpp"
+#include "wide_window.hpp"
 
 namespace {
 
@@ -119,6 +122,52 @@ void SmoothGrad(benchmark::State& state) {
       kTrajectories, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// G[0, 999] on 8 random walks of N = 5000 in [0, 1].
+constexpr std::size_t kWideN = 5000, kWideCount = 8;
+
+const std::vector<double>& WideStates() {
+  static const std::vector<double> states = [] {
+    std::vector<double> out(kWideN * kWideCount);
+    std::mt19937_64 rng(99);
+    std::normal_distribution<double> step(0.0, 0.02);
+    for (std::size_t j = 0; j < kWideCount; ++j) {
+      double x = 0.3;
+      for (std::size_t i = 0; i < kWideN; ++i) {
+        x = std::clamp(x + step(rng), 0.0, 1.0);
+        out[j * kWideN + i] = x;
+      }
+    }
+    return out;
+  }();
+  return states;
+}
+
+void WideValue(benchmark::State& state) {
+  const auto& s = WideStates();
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kWideCount; ++j) {
+      double r = wide::g999(s.data() + j * kWideN, kWideN);
+      benchmark::DoNotOptimize(r);
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kWideCount, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void WideGrad(benchmark::State& state) {
+  const auto& s = WideStates();
+  std::vector<double> work(wide::g999_grad_work_size(kWideN)), grad(kWideN);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < kWideCount; ++j) {
+      double r = wide::g999_grad(s.data() + j * kWideN, kWideN, grad.data(), work.data());
+      benchmark::DoNotOptimize(r);
+      benchmark::DoNotOptimize(grad.data());
+    }
+  }
+  state.counters["per_traj_ns"] = benchmark::Counter(
+      kWideCount, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // Collects the per-trajectory times (medians when repeated) and prints the ratios at the end.
 class Summary : public benchmark::ConsoleReporter {
  public:
@@ -148,6 +197,9 @@ class Summary : public benchmark::ConsoleReporter {
           "| %s N=500 | %.0f ns | %.0f ns | %.2fx | %.0f ns | %.2fx | %.0f ns | %.2fx | %.2fx |\n",
           task, v, g, g / v, sm, sm / v, sg, sg / sm, sg / v);
     }
+    const double wv = ns_["wide/value/5000"], wg = ns_["wide/grad/5000"];
+    std::printf("\n| G[0, 999] N=5000 | value %.0f ns | grad %.0f ns | grad/value %.2fx |\n", wv,
+                wg, wg / wv);
   }
 
  private:
@@ -165,6 +217,8 @@ BENCHMARK(Value<task2::phi2_spec>)->Name("task2/value/500");
 BENCHMARK(Grad<task2::phi2_spec>)->Name("task2/grad/500");
 BENCHMARK(Smooth<task2::phi2_spec>)->Name("task2/smooth/500");
 BENCHMARK(SmoothGrad<task2::phi2_spec>)->Name("task2/smooth_grad/500");
+BENCHMARK(WideValue)->Name("wide/value/5000");
+BENCHMARK(WideGrad)->Name("wide/grad/5000");
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

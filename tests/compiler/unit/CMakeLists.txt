@@ -1,8 +1,10 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
-# trajectory CSV reader and the generated header's per-step cost line.
+# trajectory CSV reader, the generated header's per-step cost line and its layout, names and
+# escaping.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
+  header_layout_test.cc
   interpreter_test.cc
   interval_test.cc
   lexer_test.cc
@@ -12,5 +14,6 @@ add_executable(tltl_frontend_tests
   test_util.h
   trajectory_csv_test.cc
 )
-target_link_libraries(tltl_frontend_tests PRIVATE tltl_frontend GTest::gtest_main tltl_warnings)
+target_link_libraries(tltl_frontend_tests PRIVATE tltl_compiler GTest::gtest_main tltl_warnings)
+target_compile_definitions(tltl_frontend_tests PRIVATE TLTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tltl_frontend_tests DISCOVERY_TIMEOUT 60)

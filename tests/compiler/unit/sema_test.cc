@@ -1,6 +1,7 @@
 // Unit tests of semantic analysis (sema.h) through CompileSpec: the model built for a spec
 // (state layout, names, options, default spec name), the arithmetic and built-in functions
 // (checked by evaluating atoms), and every class of semantic error with its location.
+#include "cpp_identifiers.h"
 #include "sema.h"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,27 @@
+# Writes OUTPUT, a C++ source that holds the embedded part (between `// tltl-embed-begin` and
+# `// tltl-embed-end`) of each helper file HELPER_DIR/<name>.h, for the comma-separated
+# HELPER_NAMES, as a string constant kHelper<Name> (compiler/helpers.h declares them). Run with
+# cmake -P at build time.
+string(REPLACE "," ";" names "${HELPER_NAMES}")
+set(out "// Generated at build time from compiler/helpers/*.h by cmake/EmbedHelpers.cmake.\n")
+string(APPEND out "#include \"helpers.h\"\n\nnamespace tltl {\n")
+foreach(name IN LISTS names)
+  set(helper ${HELPER_DIR}/${name}.h)
+  file(READ ${helper} text)
+  string(FIND "${text}" "// tltl-embed-begin\n" begin)
+  string(FIND "${text}" "// tltl-embed-end" end)
+  if(begin EQUAL -1 OR end EQUAL -1)
+    message(FATAL_ERROR "${helper}: no embed markers")
+  endif()
+  math(EXPR begin "${begin} + 19")
+  math(EXPR length "${end} - ${begin}")
+  string(SUBSTRING "${text}" ${begin} ${length} body)
+  get_filename_component(stem ${helper} NAME_WE)
+  string(SUBSTRING ${stem} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${stem} 1 -1 rest)
+  string(APPEND out "extern const char kHelper${first}${rest}[] = R\"tltl_embed(${body})tltl_embed\";\n")
+endforeach()
+string(APPEND out "\n}  // namespace tltl\n")
+file(WRITE ${OUTPUT}.tmp "${out}")
+file(RENAME ${OUTPUT}.tmp ${OUTPUT})

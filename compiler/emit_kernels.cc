@@ -1,0 +1,676 @@
+// The kernel printers (emit_kernels.h). Every loop, buffer and min/max form they print was
+// decided by the plan; the recurrences come from the one recurrence emitter.
+#include "emit_kernels.h"
+
+#include <algorithm>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "codegen.h"
+#include "derivative.h"
+#include "recurrence.h"
+
+namespace tltl {
+
+namespace {
+
+constexpr const char* kNaN = "std::numeric_limits<double>::quiet_NaN()";
+constexpr int kLanes = LaneAlgebra::kLanes;
+
+std::string L(Role role, NodeId id) { return LocalName(role, id); }
+
+// A parameter, named only when the body uses it (unnamed parameters need no cast to void).
+std::string Param(const std::string& type, const std::string& name, bool used) {
+  return used ? type + " " + name : type;
+}
+
+class Printer {
+ public:
+  Printer(const FormulaKernels& k, CodeWriter& code)
+      : model_(k.model), plan_(k.plan), names_(k.names), kn_(k.kn), code_(code) {}
+
+  // ---- atoms ----------------------------------------------------------------------------
+
+  // The scalar arithmetic the atoms need, at state row `s`; square roots from lane_sqrt in the
+  // batch kernel without a split, scalar_sqrt elsewhere (both the same bits as std::sqrt).
+  void Arithmetic(bool lane_sqrt) const {
+    for (NodeId id : plan_.kernel.scalars) {
+      const ScalarNode& n = model_.arith.node(id);
+      if (n.op == ScalarOp::kState) continue;
+      code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, lane_sqrt));
+    }
+  }
+
+  std::string Expr(NodeId id, bool lane_sqrt) const {
+    const ScalarNode& n = model_.arith.node(id);
+    if (lane_sqrt && n.op == ScalarOp::kSqrt) {
+      return "detail::lane_sqrt(" + ScalarOperandCpp(model_.arith, n.a) + ")";
+    }
+    return ScalarExprCpp(model_.arith, id);
+  }
+
+  // `const double pJ = margin * (1 / scale);` per atom.
+  void AtomScaling() const {
+    for (NodeId j : plan_.kernel.atoms) {
+      const Atom& atom = model_.atoms[j];
+      const std::string margin = ScalarOperandCpp(model_.arith, atom.margin);
+      if (atom.scale == 1) {
+        code_.Linef("const double {} = {};", L(Role::kAtom, j), margin);
+      } else {
+        code_.Linef("const double {} = {} * {};  // / {}", L(Role::kAtom, j), margin,
+                    CppDouble(1 / atom.scale), CppDouble(atom.scale));
+      }
+    }
+  }
+
+  // The generic evaluation's leaves: value and code (1 + step * atoms + slot).
+  void Leaves() const {
+    const std::size_t k = plan_.kernel.atoms.size();
+    for (std::size_t slot = 0; slot < k; ++slot) {
+      const NodeId j = plan_.kernel.atoms[slot];
+      code_.Linef("const gv {} = cx.leaf({}, static_cast<double>(i * {} + {}));", L(Role::kLeaf, j),
+                  L(Role::kAtom, j), k, slot + 1);
+    }
+  }
+
+  void RowPointer() const {
+    if (plan_.kernel.reads_state) code_.Line("const double* const s = states + i * state_dim;");
+  }
+
+  // ---- the exact kernel -----------------------------------------------------------------
+
+  void Exact() const {
+    const std::string& name = kn_.value;
+    const bool work = plan_.needs_work();
+    code_.Linef(
+        "/// rho({}, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major){}", name,
+        work ? fmt::format(",\n/// with caller work memory of {}(n) doubles;", kn_.work_size)
+             : ";");
+    code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
+    std::vector<std::string> params = {Param("const double*", "states", plan_.kernel.reads_state),
+                                       "std::size_t n"};
+    if (work) params.push_back("double* work");
+    code_.OpenCall("inline double " + name, params, " noexcept {");
+    code_.Linef("if (n == 0) return {};", kNaN);
+    if (plan_.linear) {
+      ExactAlgebra algebra;
+      RecurrenceEmitter rec(model_, plan_, algebra, code_);
+      rec.SweepState();
+      code_.Line("double result = 0;");
+      if (!plan_.flagged_atoms.empty()) {
+        code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
+      }
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      RowPointer();
+      if (plan_.needs_rem)
+        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      Arithmetic(false);
+      AtomScaling();
+      rec.NanFlagUpdate();
+      rec.Step();
+      code_.Linef("result = {};", rec.RootValue());
+      rec.BlockEnds();
+      code_.Close();
+      if (plan_.flagged_atoms.empty()) {
+        code_.Line("return result;");
+      } else {
+        code_.Linef("return nan_seen != 0 ? {} : result;", kNaN);
+      }
+    } else {
+      ExactAlgebra algebra;
+      RecurrenceEmitter rec(model_, plan_, algebra, code_);
+      rec.Columns([&] {
+        RowPointer();
+        Arithmetic(false);
+        AtomScaling();
+      });
+    }
+    code_.Close();
+  }
+
+  void WorkSize() const {
+    const bool constant = plan_.work_doubles.IsConstant();
+    code_.Linef("/// Work memory (in doubles) `{}(states, n, work)` needs for n steps{}.",
+                kn_.value, plan_.needs_work() ? "" : ": none");
+    code_.Linef("inline constexpr std::size_t {}({}) noexcept {{ return {}; }}", kn_.work_size,
+                constant ? "std::size_t" : "std::size_t n", plan_.work_doubles.Cpp());
+  }
+
+  void ExactKernels() const {
+    const std::string& name = kn_.value;
+    if (!plan_.needs_work()) {
+      Exact();
+      code_.Line("");
+      WorkSize();
+      code_.Line("");
+      code_.Linef("/// The same as `{}(states, n)`; `work` is not used.", name);
+      code_.Open(
+          fmt::format("inline double {}(const double* states, std::size_t n, double*) "
+                      "noexcept {{",
+                      name));
+      code_.Linef("return {}(states, n);", names_.Qualified(name));
+      code_.Close();
+      code_.Line("");
+      Lanes();
+      code_.Line("");
+      Batch();
+      return;
+    }
+    WorkSize();
+    code_.Line("");
+    Exact();
+    code_.Line("");
+    AllocatingWrappers();
+  }
+
+  // ---- the batch kernel -----------------------------------------------------------------
+
+  // detail::NAME_lanes: one sweep of the batch kernel over 8 trajectories. It is kept out of
+  // line: inlined into its caller (or cloned for a constant n), GCC 12 also stores every lane
+  // array to the stack at every step (dead stores it does not remove), which makes the loop
+  // 1.1 to 3.7x slower depending on where the stack lies (docs/codegen.md, "The batch
+  // kernel"). `noipa` (GCC 8 and later) stops both the inlining and the cloning.
+  void Lanes() const {
+    const SqrtSplit& split = plan_.split;
+    const bool reads_in_lanes = split.used ? split.reads_state_after : plan_.kernel.reads_state;
+    const bool reads = plan_.kernel.reads_state;
+    code_.Line("namespace detail {");
+    code_.Linef("/// One sweep of `{}`: {} trajectories `stride` doubles apart, one per lane.",
+                kn_.batch, kLanes);
+    code_.Line("#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8");
+    code_.Line("__attribute__((noipa))");
+    code_.Line("#elif defined(__GNUC__)");
+    code_.Line("__attribute__((noinline))");
+    code_.Line("#endif");
+    code_.OpenCall("inline void " + kn_.lanes,
+                   {Param("const double*", "states", reads), "std::size_t n",
+                    Param("std::size_t", "stride", reads), "double* out"},
+                   " noexcept {");
+    LaneAlgebra algebra;
+    RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    rec.SweepState();
+    code_.Linef("double result[{}] = {{}};", kLanes);
+    if (!plan_.flagged_atoms.empty()) {
+      code_.Linef("double nan_seen[{}] = {{}};  // 1 after a NaN in an atom consumed at every step",
+                  kLanes);
+    }
+    code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    if (plan_.needs_rem) code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+    if (split.used) BeforeRoots();
+    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    if (reads_in_lanes) code_.Line("const double* const s = states + l * stride + i * state_dim;");
+    if (split.used) {
+      AfterRoots();
+    } else {
+      Arithmetic(true);
+    }
+    AtomScaling();
+    rec.NanFlagUpdate();
+    rec.Step();
+    code_.Linef("result[l] = {};", rec.RootValue());
+    code_.Close();
+    rec.BlockEnds();
+    code_.Close();
+    if (plan_.flagged_atoms.empty()) {
+      code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[l] = result[l];", kLanes);
+    } else {
+      code_.Linef("for (std::size_t l = 0; l < {}; ++l)", kLanes);
+      code_.Linef("  out[l] = nan_seen[l] != 0 ? {} : result[l];", kNaN);
+    }
+    code_.Close();
+    code_.Line("}  // namespace detail");
+  }
+
+  // The first lane loop and the roots (inside the time loop of the batch kernel).
+  void BeforeRoots() const {
+    const SqrtSplit& split = plan_.split;
+    for (NodeId id : split.carried) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
+    for (NodeId id : split.roots) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
+    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    if (split.reads_state_before) {
+      code_.Line("const double* const s = states + l * stride + i * state_dim;");
+    }
+    for (NodeId id : plan_.kernel.scalars) {
+      if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
+      code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, false));
+    }
+    for (NodeId id : split.carried) {
+      code_.Linef("{}[l] = {};", L(Role::kLaneArith, id), L(Role::kArith, id));
+    }
+    for (NodeId id : split.roots) {
+      code_.Linef("{}[l] = {};  // the argument", L(Role::kLaneArith, id),
+                  ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
+    }
+    code_.Close();
+    for (NodeId id : split.roots) code_.Linef("detail::sqrt_lanes({});", L(Role::kLaneArith, id));
+  }
+
+  // The start of the second lane loop: the carried values and roots, the rest of the
+  // arithmetic.
+  void AfterRoots() const {
+    const SqrtSplit& split = plan_.split;
+    for (NodeId id : split.carried) {
+      code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
+    }
+    for (NodeId id : plan_.kernel.scalars) {
+      if (!split.after[id]) continue;
+      if (model_.arith.node(id).op == ScalarOp::kSqrt) {
+        code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
+      } else {
+        code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, false));
+      }
+    }
+  }
+
+  void Batch() const {
+    code_.Linef("/// `count` trajectories of n rows each, back to back: out[j] = {}(trajectory j).",
+                kn_.value);
+    code_.Linef("/// Runs {} trajectories per sweep, one per lane, so the compiler can vectorize.",
+                kLanes);
+    code_.OpenCall("inline void " + kn_.batch,
+                   {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
+                   " noexcept {");
+    code_.Line("const std::size_t stride = n * state_dim;");
+    // (A remainder loop that starts where the full groups end keeps GCC's
+    // -Waggressive-loop-optimizations quiet when n and count are constants.)
+    code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
+    code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
+    code_.Linef("detail::{}(states + j * stride, n, stride, out + j);", kn_.lanes);
+    code_.Close();
+    code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
+                names_.Qualified(kn_.value));
+    code_.Close();
+  }
+
+  void AllocatingWrappers() const {
+    const std::string q = names_.Qualified(kn_.value);
+    code_.Linef("/// rho({}, 0, n-1), allocating the work memory (NaN if that fails).", kn_.value);
+    code_.Open(fmt::format("inline double {}(const double* states, std::size_t n) noexcept {{",
+                           kn_.value));
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.work_size));
+    code_.Linef("return {}(states, n, work.data());", q);
+    code_.Middle("} catch (...) {");
+    code_.Linef("return {};", kNaN);
+    code_.Close();
+    code_.Close();
+    code_.Line("");
+    code_.Linef("/// `count` trajectories of n rows each, back to back: out[j] = {}(trajectory j).",
+                kn_.value);
+    code_.OpenCall("inline void " + kn_.batch,
+                   {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
+                   " noexcept {");
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.work_size));
+    code_.Open("for (std::size_t j = 0; j < count; ++j) {");
+    code_.Linef("out[j] = n == 0 ? {}", kNaN);
+    code_.Linef("             : {}(states + j * n * state_dim, n, work.data());", q);
+    code_.Close();
+    code_.Middle("} catch (...) {");
+    code_.Linef("for (std::size_t j = 0; j < count; ++j) out[j] = {};", kNaN);
+    code_.Close();
+    code_.Close();
+  }
+
+  // ---- the generic evaluation and its kernels -------------------------------------------
+
+  void Eval() const {
+    const bool work_used = !plan_.linear || plan_.needs_work();
+    code_.Linef("/// The {} of `{}` on values with the min/max of context C.",
+                plan_.linear ? "backward sweep" : "column evaluation", kn_.value);
+    code_.Line("template <class C>");
+    code_.OpenCall("inline gv " + kn_.eval,
+                   {Param("const double*", "states", plan_.kernel.reads_state), "std::size_t n",
+                    "C& cx", Param("double*", "work", work_used)},
+                   " noexcept {");
+    GenericAlgebra algebra;
+    RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    if (plan_.linear) {
+      rec.SweepState();
+      code_.Line("gv result = cx.cst(0.0);");
+      if (!plan_.flagged_atoms.empty()) {
+        code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
+      }
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      RowPointer();
+      if (plan_.needs_rem)
+        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      Arithmetic(false);
+      AtomScaling();
+      Leaves();
+      rec.NanFlagUpdate();
+      rec.Step();
+      code_.Linef("result = {};", rec.RootValue());
+      rec.BlockEnds();
+      code_.Close();
+      if (plan_.flagged_atoms.empty()) {
+        code_.Line("return result;");
+      } else {
+        code_.Linef("return nan_seen != 0 ? cx.cst({}) : result;", kNaN);
+      }
+    } else {
+      rec.Columns([&] {
+        RowPointer();
+        Arithmetic(false);
+        AtomScaling();
+        Leaves();
+      });
+    }
+    code_.Close();
+  }
+
+  void Vjp() const {
+    const std::size_t k = plan_.kernel.atoms.size();
+    std::vector<AdjointSeed> seeds;
+    for (std::size_t j = 0; j < k; ++j) {
+      const Atom& atom = model_.atoms[plan_.kernel.atoms[j]];
+      std::string w = fmt::format("w[{}]", j);
+      if (atom.scale != 1) w += " * " + CppDouble(1 / atom.scale);
+      seeds.push_back({atom.margin, w});
+    }
+    const std::vector<std::string> body =
+        EmitAdjointCode(model_.arith, plan_.kernel.scalars, seeds, "g");
+    auto uses = [&](const std::string& what) {
+      return std::any_of(body.begin(), body.end(),
+                         [&](const std::string& l) { return l.find(what) != std::string::npos; });
+    };
+    code_.Linef("/// Adds sum over j of w[j] * d(atom j of {}) / d(state row s) to g.", kn_.value);
+    code_.OpenCall("inline void " + kn_.vjp,
+                   {Param("const double*", "s", uses("s[")),
+                    Param("const double*", "w", uses("w[")), Param("double*", "g", uses("g["))},
+                   " noexcept {");
+    code_.Append(body);
+    code_.Close();
+  }
+
+  void GenericKernels(KernelSet set) const {
+    const std::string& name = kn_.value;
+    const std::size_t k = plan_.kernel.atoms.size();
+    const std::string ops = "detail::" + kn_.ops, eval_size = "detail::" + kn_.eval_size;
+    code_.Line("namespace detail {");
+    code_.Linef("/// Formula operations `{}` performs at most for n steps (the tape's length).",
+                kn_.eval);
+    code_.Linef("inline constexpr std::size_t {}({}) noexcept {{ return {}; }}", kn_.ops,
+                plan_.tape_ops.IsConstant() ? "std::size_t" : "std::size_t n",
+                plan_.tape_ops.Cpp());
+    code_.Linef("/// Doubles of work memory `{}` needs for n steps.", kn_.eval);
+    code_.Linef("inline constexpr std::size_t {}({}) noexcept {{ return {}; }}", kn_.eval_size,
+                plan_.eval_doubles.IsConstant() ? "std::size_t" : "std::size_t n",
+                plan_.eval_doubles.Cpp());
+    code_.Line("");
+    Eval();
+    if (k > 0) {
+      code_.Line("");
+      Vjp();
+    }
+    code_.Line("}  // namespace detail");
+    code_.Line("");
+    // Work size.
+    if (set == KernelSet::kGrad) {
+      code_.Linef("/// Doubles of work memory `{}(states, n, grad, work)` needs for n steps.",
+                  kn_.grad);
+    } else {
+      code_.Linef("/// Doubles of work memory `{}(states, n, grad, work)` and", kn_.grad);
+      code_.Linef("/// `{}(states, n, beta, grad, work)` need for n steps.", kn_.smooth_grad);
+    }
+    code_.Open(fmt::format("inline constexpr std::size_t {}(std::size_t n) noexcept {{",
+                           kn_.grad_work_size));
+    code_.Linef("return {}(n) + 5 * {}(n) + 1 + n * {};", eval_size, ops, k);
+    code_.Close();
+    code_.Line("");
+    // The exact gradient.
+    code_.Linef("/// rho({}, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the",
+                name);
+    code_.Line("/// gradient of the atom value the min/max recurrences select (ties: the first");
+    code_.Linef("/// operand). `work`: {}(n) doubles. NaN (and a NaN gradient) when a",
+                kn_.grad_work_size);
+    code_.Line("/// read state is NaN; NaN when n == 0.");
+    code_.OpenCall("inline double " + kn_.grad,
+                   {"const double* states", "std::size_t n", "double* grad", "double* work"},
+                   " noexcept {");
+    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Line("detail::hard_ctx cx;");
+    code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
+    code_.Line("const double fill = r.v != r.v ? r.v : 0.0;");
+    code_.Line("for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;");
+    if (k > 0) {
+      code_.Open("if (r.c != 0.0 && r.v == r.v) {");
+      code_.Line("const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;");
+      code_.Linef("const std::size_t t = code / {0}, j = code % {0};", k);
+      code_.Linef("double* const w = work + {}(n);", eval_size);
+      code_.Linef("for (std::size_t k = 0; k < {}; ++k) w[k] = 0.0;", k);
+      code_.Line("w[j] = r.c < 0.0 ? -1.0 : 1.0;");
+      code_.Linef("detail::{}(states + t * state_dim, w, grad + t * state_dim);", kn_.vjp);
+      code_.Close();
+    }
+    code_.Line("return r.v;");
+    code_.Close();
+    if (set == KernelSet::kGrad) return;
+    code_.Line("");
+    // The smooth value.
+    code_.Linef("/// The smooth robustness: the recurrences of `{}` with every min/max replaced by",
+                name);
+    code_.Line("/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read");
+    code_.Linef("/// state is NaN. |{} - {}| <= ({}) / beta.", kn_.smooth, name,
+                plan_.bound.Text());
+    code_.OpenCall("inline double " + kn_.smooth,
+                   {"const double* states", "std::size_t n", "double beta"}, " noexcept {");
+    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Line("detail::soft_ctx cx{beta};");
+    if (plan_.linear && !plan_.needs_work()) {
+      code_.Linef("return detail::{}(states, n, cx, nullptr).v;", kn_.eval);
+    } else {
+      code_.Open("try {");
+      code_.Linef("std::vector<double> work({}(n) + 1);", eval_size);
+      code_.Linef("return detail::{}(states, n, cx, work.data()).v;", kn_.eval);
+      code_.Middle("} catch (...) {");
+      code_.Linef("return {};", kNaN);
+      code_.Close();
+    }
+    code_.Close();
+    code_.Line("");
+    // The smooth gradient.
+    code_.Linef("/// {}(states, n, beta) and its gradient in grad (n x state_dim, row-major);",
+                kn_.smooth);
+    code_.Linef("/// `work`: {}(n) doubles. NaN (and a NaN gradient) as {}.", kn_.grad_work_size,
+                kn_.smooth);
+    code_.OpenCall(
+        "inline double " + kn_.smooth_grad,
+        {"const double* states", "std::size_t n", "double beta", "double* grad", "double* work"},
+        " noexcept {");
+    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Linef("double* const tape = work + {}(n);", eval_size);
+    code_.Linef("double* const adj = tape + 4 * {}(n);", ops);
+    code_.Linef("const std::size_t base = 1 + n * {};  // codes: 0 constant, then atoms, then ops",
+                k);
+    code_.Line("detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};");
+    code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
+    code_.Line("const double fill = r.v != r.v ? r.v : 0.0;");
+    code_.Line("for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;");
+    code_.Line("if (r.v != r.v) return r.v;");
+    code_.Line("for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;");
+    code_.Line("adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;");
+    code_.Open("for (std::size_t k = cx.next; k-- > 0;) {");
+    code_.Line("const double* const e = tape + 4 * k;");
+    code_.Line("const double a = adj[base + k];");
+    code_.Line("adj[static_cast<std::size_t>(e[0])] += e[1] * a;");
+    code_.Line("adj[static_cast<std::size_t>(e[2])] += e[3] * a;");
+    code_.Close();
+    if (k > 0) {
+      code_.Open("for (std::size_t i = 0; i < n; ++i) {");
+      code_.Linef("detail::{}(states + i * state_dim, adj + 1 + i * {}, grad + i * state_dim);",
+                  kn_.vjp, k);
+      code_.Close();
+    }
+    code_.Line("return r.v;");
+    code_.Close();
+  }
+
+  // ---- the spec type --------------------------------------------------------------------
+
+  void SpecType(KernelSet set) const {
+    auto q = [&](const std::string& n) { return names_.Qualified(n); };
+    code_.Linef("/// `{}` as a type, for templates that take a spec as a parameter.", kn_.value);
+    code_.Open(fmt::format("struct {} {{", kn_.spec));
+    code_.Linef("static constexpr std::size_t state_dim = ::{}::state_dim;", names_.ns());
+    code_.Linef("static constexpr const char* name = \"{}\";", kn_.value);
+    // The source text in literals of at most 80 bytes each (so lines keep to the width).
+    const std::string& text = plan_.def->text;
+    if (text.size() <= 40) {
+      code_.Linef("static constexpr const char* source = \"{}\";", CppStringBody(text));
+    } else {
+      code_.Line("static constexpr const char* source =");
+      for (std::size_t at = 0; at < text.size(); at += 80) {
+        code_.Linef("    \"{}\"{}", CppStringBody(text.substr(at, 80)),
+                    at + 80 < text.size() ? "" : ";");
+      }
+    }
+    code_.Linef("static constexpr bool linear_time = {};", plan_.linear ? "true" : "false");
+    code_.Open("static double robustness(const double* states, std::size_t n) noexcept {");
+    code_.Linef("return {}(states, n);", q(kn_.value));
+    code_.Close();
+    code_.OpenCall("static void batch",
+                   {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
+                   " noexcept {");
+    code_.Linef("{}(states, n, count, out);", q(kn_.batch));
+    code_.Close();
+    code_.Linef("static std::size_t work_size(std::size_t n) noexcept {{ return {}(n); }}",
+                q(kn_.work_size));
+    code_.OpenCall("static double robustness",
+                   {"const double* states", "std::size_t n", "double* work"}, " noexcept {");
+    code_.Linef("return {}(states, n, work);", q(kn_.value));
+    code_.Close();
+    if (set == KernelSet::kExact) {
+      code_.Close("};");
+      return;
+    }
+    code_.Open("static std::size_t grad_work_size(std::size_t n) noexcept {");
+    code_.Linef("return {}(n);", q(kn_.grad_work_size));
+    code_.Close();
+    code_.OpenCall("static double grad",
+                   {"const double* states", "std::size_t n", "double* g", "double* work"},
+                   " noexcept {");
+    code_.Linef("return {}(states, n, g, work);", q(kn_.grad));
+    code_.Close();
+    if (set == KernelSet::kGrad) {
+      code_.Close("};");
+      return;
+    }
+    code_.OpenCall("static double smooth", {"const double* states", "std::size_t n", "double beta"},
+                   " noexcept {");
+    code_.Linef("return {}(states, n, beta);", q(kn_.smooth));
+    code_.Close();
+    code_.OpenCall(
+        "static double smooth_grad",
+        {"const double* states", "std::size_t n", "double beta", "double* g", "double* work"},
+        " noexcept {");
+    code_.Linef("return {}(states, n, beta, g, work);", q(kn_.smooth_grad));
+    code_.Close();
+    code_.Close("};");
+  }
+
+  // ---- the key --------------------------------------------------------------------------
+
+  void Key() const {
+    // Entries `//   name  text`, the text cut to fit the line.
+    auto entry = [&](const std::string& var, const std::string& text) {
+      const std::size_t room = CodeWriter::kColumns - 14;
+      const std::string t = CppCommentText(text);
+      code_.Linef("//   {:<8} {}", var, t.size() > room ? t.substr(0, room - 3) + "..." : t);
+    };
+    code_.Linef("// {} = {}", kn_.value,
+                Clip(CppCommentText(plan_.def->text), CodeWriter::kColumns - 6 - kn_.value.size()));
+    code_.Linef("// Kernel class: {}.", DescribeClass(plan_.kernel.kind));
+    code_.Line("// Key (variables of the kernels and what they stand for):");
+    std::vector<std::uint32_t> components;
+    for (NodeId id : plan_.kernel.scalars) {
+      const ScalarNode& n = model_.arith.node(id);
+      if (n.op == ScalarOp::kState) components.push_back(n.index);
+    }
+    std::sort(components.begin(), components.end());
+    for (std::uint32_t c : components) {
+      entry(fmt::format("s[{}]", c), model_.ComponentName(c));
+    }
+    for (NodeId j : plan_.kernel.atoms) entry(L(Role::kAtom, j), model_.atoms[j].text);
+    for (NodeId id : plan_.kernel.nodes) {
+      if (!IsLeaf(Node(id).op)) entry(KeyName(id), KeyText(id));
+    }
+  }
+
+  // A node's variable in the key: its value's name (g for an unbounded F/G's running value).
+  std::string KeyName(NodeId id) const {
+    const FormulaNode& n = Node(id);
+    switch (n.op) {
+      case FormulaOp::kTrue:
+        return "true";
+      case FormulaOp::kFalse:
+        return "false";
+      case FormulaOp::kAtom:
+        return L(Role::kAtom, n.a);
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways:
+        return L(n.bounded ? Role::kValue : Role::kAccum, id);
+      default:
+        return L(Role::kValue, id);
+    }
+  }
+
+  // The node's operator over its operands' variables: `g5 && g6`, `F[0, 9] p0`.
+  std::string KeyText(NodeId id) const {
+    const FormulaNode& n = Node(id);
+    const std::string a = IsLeaf(n.op) ? "" : KeyName(n.a);
+    const std::string b = IsBinary(n.op) ? KeyName(n.b) : "";
+    const std::string bounds = n.bounded ? fmt::format("[{}, {}]", n.lo, n.hi) : "";
+    switch (n.op) {
+      case FormulaOp::kNot:
+        return "!" + a;
+      case FormulaOp::kAnd:
+        return a + " && " + b;
+      case FormulaOp::kOr:
+        return a + " || " + b;
+      case FormulaOp::kImplies:
+        return a + " -> " + b;
+      case FormulaOp::kNext:
+        return "X " + a;
+      case FormulaOp::kEventually:
+        return "F" + bounds + " " + a;
+      case FormulaOp::kAlways:
+        return "G" + bounds + " " + a;
+      case FormulaOp::kUntil:
+        return a + " U" + bounds + " " + b;
+      case FormulaOp::kThen:
+        return a + " T " + b;
+      default:
+        return KeyName(id);
+    }
+  }
+
+  static std::string Clip(const std::string& text, std::size_t room) {
+    return text.size() > room ? text.substr(0, room - 3) + "..." : text;
+  }
+
+ private:
+  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+
+  const Model& model_;
+  const FormulaPlan& plan_;
+  const Names& names_;
+  const KernelNames& kn_;
+  CodeWriter& code_;
+};
+
+}  // namespace
+
+void PrintKey(const FormulaKernels& k, CodeWriter& code) { Printer(k, code).Key(); }
+void PrintExactKernels(const FormulaKernels& k, CodeWriter& code) {
+  Printer(k, code).ExactKernels();
+}
+void PrintGenericKernels(const FormulaKernels& k, CodeWriter& code, KernelSet set) {
+  Printer(k, code).GenericKernels(set);
+}
+void PrintSpecType(const FormulaKernels& k, KernelSet set, CodeWriter& code) {
+  Printer(k, code).SpecType(set);
+}
+
+}  // namespace tltl

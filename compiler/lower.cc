@@ -1,0 +1,439 @@
+// The lowering step: plans every formula node's recurrence, window algorithm, NaN policy,
+// buffers and costs, the batch square-root split, the work layout, the tape length and the
+// smoothing bound (lower.h). Nothing here prints code.
+#include "lower.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+std::string Poly::Cpp(const std::string& n) const {
+  std::string out;
+  auto add = [&](const std::string& term) { out += (out.empty() ? "" : " + ") + term; };
+  for (auto it = coef.rbegin(); it != coef.rend(); ++it) {
+    const auto [power, c] = *it;
+    if (c == 0) continue;
+    std::string term = power == 0 || c != 1 ? std::to_string(c) : "";
+    for (int p = 0; p < power; ++p) term += (term.empty() ? "" : " * ") + n;
+    add(term);
+  }
+  if (tri != 0) {
+    const std::string t = fmt::format("({0} * ({0} + 1) / 2)", n);
+    add(tri == 1 ? t : fmt::format("{} * {}", tri, t));
+  }
+  return out.empty() ? "0" : out;
+}
+
+bool Poly::IsConstant() const {
+  if (tri != 0) return false;
+  for (const auto& [power, c] : coef) {
+    if (power > 0 && c != 0) return false;
+  }
+  return true;
+}
+
+std::string SoftBound::Text() const {
+  std::string out;
+  auto term = [&](double c, const char* what) {
+    if (c == 0) return;
+    std::string coefficient = c == 1 ? "" : fmt::format("{} ", c);
+    out += (out.empty() ? "" : " + ") + coefficient + what;
+  };
+  term(ln2, "ln 2");
+  term(lnn, "ln N");
+  term(nln2, "N ln 2");
+  if (constant != 0) out += (out.empty() ? "" : " + ") + fmt::format("{:.6g}", constant);
+  return out.empty() ? "0" : out;
+}
+
+namespace {
+
+class Lowering {
+ public:
+  Lowering(const Model& model, const FormulaDef& def) : model_(model) {
+    plan_.def = &def;
+    plan_.kernel = PlanKernel(model, def.root);
+    plan_.nodes.resize(model.formulas.nodes().size());
+    plan_.rho_inf = std::isinf(model.rho_max);
+    plan_.linear = plan_.kernel.kind == KernelClass::kLinear;
+  }
+
+  FormulaPlan Run() {
+    for (NodeId id : plan_.kernel.nodes) PlanNode(id);
+    plan_.stack_buffers = plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer;
+    if (plan_.linear) PlanNanFlag();
+    for (NodeId id : plan_.kernel.nodes) PlanCost(id);
+    PlanSweepFlags();
+    PlanSqrtSplit();
+    PlanStep();
+    PlanMemory();
+    plan_.bound = Bound(plan_.kernel.root);
+    return std::move(plan_);
+  }
+
+ private:
+  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+
+  void PlanNode(NodeId id) {
+    const FormulaNode& n = Node(id);
+    NodePlan& p = plan_.nodes[id];
+    p.id = id;
+    if (!n.bounded) return;
+    p.width = n.hi - n.lo + 1;
+    const bool window = n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways;
+    if (window) {
+      p.window = p.width >= kVanHerkMinWidth ? WindowAlgo::kVanHerk : WindowAlgo::kScan;
+    }
+    if (p.window == WindowAlgo::kVanHerk) {
+      // The block (W values and the identity), and for l > 0 a ring of l + 1 window values.
+      p.buffer_doubles = p.width + 1 + (n.lo > 0 ? n.lo + 1 : 0);
+    } else {
+      p.buffer_doubles = (n.op == FormulaOp::kUntil ? 2 : 1) * (n.hi + 1);
+    }
+    plan_.buffer_doubles += p.buffer_doubles;
+  }
+
+  // The sweep's NaN flag. The semantics' min and max propagate NaN, so rho(phi, 0, n-1) is NaN
+  // exactly when some value it consumes is NaN. An atom that is consumed at every time step
+  // (e.g. under an unbounded F or G of the root) can be checked once per step into a flag
+  // instead, and every node built only from such atoms ("NaN-covered") can then use the plain
+  // one-instruction min/max: while the flag is clear its values are never NaN, and when it is
+  // set the result is NaN anyway. Uncovered nodes keep the propagating min/max.
+  void PlanNanFlag() {
+    const std::size_t size = model_.formulas.nodes().size();
+    std::vector<bool> at_zero(size, false);  // consumed at step 0 of the window [0, n-1]
+    std::vector<bool> always(size, false);   // consumed at every step 0 .. n-1
+    const auto& nodes = plan_.kernel.nodes;
+    at_zero[plan_.kernel.root] = true;
+    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
+      const FormulaNode& n = Node(*it);
+      const bool zero = at_zero[*it];
+      const bool all = always[*it];
+      auto pass = [&](NodeId child, bool z, bool a) {
+        if (z) at_zero[child] = true;
+        if (a) always[child] = true;
+      };
+      switch (n.op) {
+        case FormulaOp::kNot:
+        case FormulaOp::kAnd:
+        case FormulaOp::kOr:
+        case FormulaOp::kImplies:
+          pass(n.a, zero, all);
+          if (IsBinary(n.op)) pass(n.b, zero, all);
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways:
+          // Unbounded at step t: the operand at t .. n-1. Bounded [l, h]: at t+l .. t+h.
+          if (!n.bounded) {
+            pass(n.a, zero || all, zero || all);
+          } else if (n.lo == 0) {
+            pass(n.a, zero, all);
+          }
+          break;
+        case FormulaOp::kUntil:
+        case FormulaOp::kThen:
+          // The right operand at t' in the window; the left one never at the last step.
+          if (!n.bounded) {
+            pass(n.b, zero || all, zero || all);
+          } else if (n.lo == 0) {
+            pass(n.b, zero, all);
+          }
+          break;
+        default:  // X: the operand one step later, never at step 0
+          break;
+      }
+    }
+    for (NodeId id : nodes) {  // children first
+      const FormulaNode& n = Node(id);
+      bool& covered = plan_.nodes[id].covered;
+      switch (n.op) {
+        case FormulaOp::kTrue:
+        case FormulaOp::kFalse:
+          covered = true;
+          break;
+        case FormulaOp::kAtom:
+          covered = always[id];
+          if (covered) plan_.flagged_atoms.push_back(n.a);
+          break;
+        default:
+          covered = plan_.nodes[n.a].covered && (!IsBinary(n.op) || plan_.nodes[n.b].covered);
+          break;
+      }
+    }
+  }
+
+  // What one step of node `id`'s recurrence costs as the sweep emits it. A van Herk window's
+  // run and block end (each done in W - 1 of W steps) count 1 each.
+  void PlanCost(NodeId id) {
+    const FormulaNode& n = Node(id);
+    NodePlan& p = plan_.nodes[id];
+    StepCost& c = p.cost;
+    const int lo = static_cast<int>(n.lo);
+    const int hi = static_cast<int>(n.hi);
+    const int width = hi - lo + 1;
+    switch (n.op) {
+      case FormulaOp::kNot:
+        ++c.addsub;
+        break;
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+        ++c.minmax;
+        break;
+      case FormulaOp::kImplies:
+        ++c.addsub, ++c.minmax;
+        break;
+      case FormulaOp::kNext:
+        ++c.state_doubles;
+        break;
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways:
+        if (!n.bounded) {
+          ++c.minmax, ++c.state_doubles;
+        } else if (p.window == WindowAlgo::kVanHerk) {
+          c.minmax += 3;
+          c.state_doubles += width + 2 + (lo > 0 ? lo + 1 : 0);
+        } else {
+          c.minmax += hi - lo;
+          c.state_doubles += hi + 1;
+        }
+        break;
+      case FormulaOp::kUntil:
+        if (!n.bounded) {
+          c.minmax += plan_.rho_inf ? 2 : 4;
+          ++c.state_doubles;
+        } else {
+          c.minmax += 3 * width + lo - 1;
+          c.state_doubles += 2 * (hi + 1);
+        }
+        break;
+      case FormulaOp::kThen:
+        c.minmax += p.covered && plan_.rho_inf ? 3 : 5;
+        c.state_doubles += 2;
+        break;
+      default:
+        break;
+    }
+    // The generic evaluation performs the same min/max; the bounded U's first window term
+    // (k == 0) is counted although its select skips it.
+    p.tape_per_step = c.minmax + (n.op == FormulaOp::kUntil && n.bounded ? 1 : 0);
+  }
+
+  void PlanSweepFlags() {
+    for (NodeId id : plan_.kernel.nodes) {
+      const FormulaNode& n = Node(id);
+      const bool select = (n.op == FormulaOp::kUntil && !n.bounded) || n.op == FormulaOp::kThen;
+      if (select && !plan_.nodes[id].covered) plan_.needs_last = true;
+      if (n.bounded && (n.op == FormulaOp::kUntil || (!plan_.rho_inf && n.lo > 0))) {
+        plan_.needs_rem = true;
+      }
+    }
+  }
+
+  // The batch step in three parts, so that its square roots run on whole vectors of lanes
+  // (detail::sqrt_lanes) even where std::sqrt does not vectorize: a lane loop with the
+  // arithmetic before any square root, which leaves each root's argument (and every value
+  // needed later) in an array of lanes; the roots, in place; a lane loop with the rest.
+  // Possible when no square root depends on another one.
+  void PlanSqrtSplit() {
+    SqrtSplit& split = plan_.split;
+    const auto& snodes = model_.arith.nodes();
+    split.after.assign(snodes.size(), false);
+    std::vector<bool> used_after(snodes.size(), false);
+    auto children = [&](NodeId id) {
+      std::vector<NodeId> c;
+      const int arity = Arity(snodes[id].op);
+      if (arity > 0) c.push_back(snodes[id].a);
+      if (arity > 1) c.push_back(snodes[id].b);
+      return c;
+    };
+    for (NodeId id : plan_.kernel.scalars) {  // children first
+      const ScalarNode& n = snodes[id];
+      bool depends = false;
+      for (NodeId c : children(id)) depends = depends || split.after[c];
+      if (n.op == ScalarOp::kSqrt) {
+        if (depends) return;  // a root of a root: no split
+        split.roots.push_back(id);
+        split.after[id] = true;
+        if (snodes[n.a].op == ScalarOp::kState) split.reads_state_before = true;
+        continue;
+      }
+      split.after[id] = depends;
+      for (NodeId c : children(id)) {
+        const bool state = snodes[c].op == ScalarOp::kState;
+        if (depends) {
+          if (state) split.reads_state_after = true;
+          used_after[c] = true;
+        } else if (state) {
+          split.reads_state_before = true;
+        }
+      }
+    }
+    if (split.roots.empty()) return;
+    for (NodeId j : plan_.kernel.atoms) {
+      const NodeId m = model_.atoms[j].margin;
+      used_after[m] = true;
+      if (snodes[m].op == ScalarOp::kState) split.reads_state_after = true;
+    }
+    for (NodeId id : plan_.kernel.scalars) {
+      if (used_after[id] && !split.after[id] && snodes[id].op != ScalarOp::kState) {
+        split.carried.push_back(id);
+      }
+    }
+    split.used = true;
+  }
+
+  void PlanStep() {
+    StepCost c = plan_.kernel.cost;
+    for (NodeId id : plan_.kernel.nodes) {
+      const StepCost& n = plan_.nodes[id].cost;
+      c.sqrt += n.sqrt;
+      c.minmax += n.minmax;
+      c.addsub += n.addsub;
+      c.muldiv += n.muldiv;
+      c.transcendental += n.transcendental;
+      c.state_doubles += n.state_doubles;
+    }
+    if (!plan_.flagged_atoms.empty()) ++c.state_doubles;  // nan_seen
+    plan_.step = c;
+  }
+
+  bool NeedsMatrix(const FormulaNode& n) const {
+    if (n.op != FormulaOp::kUntil && n.op != FormulaOp::kThen) return false;
+    if (plan_.kernel.left_safe[n.a]) return false;
+    return n.bounded || !plan_.kernel.window_independent[n.b];
+  }
+
+  // Work memory, and the generic evaluation's operation count (its tape's length).
+  void PlanMemory() {
+    if (plan_.linear) {
+      if (!plan_.stack_buffers) {
+        plan_.work_doubles.Add(0, plan_.buffer_doubles);
+        plan_.eval_doubles.Add(0, 2 * plan_.buffer_doubles);
+      }
+      std::int64_t per_step = 0;
+      for (NodeId id : plan_.kernel.nodes) per_step += plan_.nodes[id].tape_per_step;
+      plan_.tape_ops.Add(1, per_step);
+      return;
+    }
+    const auto& safe = plan_.kernel.left_safe;
+    const auto& independent = plan_.kernel.window_independent;
+    for (NodeId id : plan_.kernel.nodes) {
+      const FormulaNode& n = Node(id);
+      if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
+      plan_.column_arrays.push_back(id);
+      plan_.nodes[id].needs_matrix = NeedsMatrix(n);
+      if (plan_.nodes[id].needs_matrix) plan_.column_matrices.push_back(id);
+      Poly& ops = plan_.tape_ops;
+      const bool binary_bool =
+          n.op == FormulaOp::kAnd || n.op == FormulaOp::kOr || n.op == FormulaOp::kImplies;
+      if (independent[id]) {
+        if (binary_bool) ops.Add(1, 1);  // one value per step
+        continue;
+      }
+      switch (n.op) {  // per window end e and start a (n^2), and inner loops
+        case FormulaOp::kAnd:
+        case FormulaOp::kOr:
+        case FormulaOp::kImplies:
+          ops.Add(2, 1);
+          break;
+        case FormulaOp::kEventually:
+        case FormulaOp::kAlways:
+          ops.Add(2, n.bounded ? std::max<std::int64_t>(n.hi - n.lo, 1) : 1);
+          break;
+        case FormulaOp::kUntil:
+        case FormulaOp::kThen:
+          if (plan_.nodes[id].needs_matrix) {
+            ops.Add(2, 2);
+            ops.Add(3, 2);
+          } else if (safe[n.a] && !n.bounded) {
+            ops.Add(2, n.op == FormulaOp::kThen ? 5 : (plan_.rho_inf ? 2 : 4));
+          } else if (safe[n.a]) {
+            ops.Add(2, std::max<std::int64_t>(n.lo, 1) + 3 * (n.hi - n.lo + 1));
+          } else {
+            ops.Add(1, 1);
+            ops.Add(2, 3);
+          }
+          break;
+        default:
+          break;
+      }
+    }
+    const auto arrays = static_cast<std::int64_t>(plan_.column_arrays.size());
+    const auto matrices = static_cast<std::int64_t>(plan_.column_matrices.size());
+    plan_.work_doubles.Add(1, arrays);
+    plan_.work_doubles.tri = matrices;
+    plan_.eval_doubles.Add(1, 2 * arrays);
+    plan_.eval_doubles.tri = 2 * matrices;
+  }
+
+  SoftBound Bound(NodeId id) {
+    auto it = bounds_.find(id);
+    if (it != bounds_.end()) return it->second;
+    const FormulaNode& n = Node(id);
+    auto max = [](const SoftBound& x, const SoftBound& y) {
+      return SoftBound{std::max(x.ln2, y.ln2), std::max(x.lnn, y.lnn), std::max(x.nln2, y.nln2),
+                       std::max(x.constant, y.constant)};
+    };
+    SoftBound b;
+    switch (n.op) {
+      case FormulaOp::kTrue:
+      case FormulaOp::kFalse:
+      case FormulaOp::kAtom:
+        break;
+      case FormulaOp::kNot:
+      case FormulaOp::kNext:
+        b = Bound(n.a);
+        break;
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+      case FormulaOp::kImplies:
+        b = max(Bound(n.a), Bound(n.b));
+        b.ln2 += 1;
+        break;
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways:
+        b = Bound(n.a);
+        if (n.bounded) {
+          b.constant += std::log(static_cast<double>(n.hi - n.lo + 1));
+        } else {
+          b.lnn += 1;
+        }
+        break;
+      case FormulaOp::kUntil:
+      case FormulaOp::kThen:
+        b = max(Bound(n.a), Bound(n.b));
+        b.nln2 += 2;
+        b.ln2 += 1;
+        break;
+    }
+    bounds_[id] = b;
+    return b;
+  }
+
+  const Model& model_;
+  FormulaPlan plan_;
+  std::map<NodeId, SoftBound> bounds_;
+};
+
+}  // namespace
+
+FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
+  return Lowering(model, def).Run();
+}
+
+std::string CostLine(const FormulaPlan& plan) {
+  const StepCost& c = plan.step;
+  const std::size_t flagged = plan.flagged_atoms.size();
+  std::string nan_checks;
+  if (flagged > 0) {
+    nan_checks = fmt::format(", {} NaN check{}", (flagged + 1) / 2, flagged > 2 ? "s" : "");
+  }
+  return fmt::format(
+      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state", c.sqrt,
+      c.minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles);
+}
+
+}  // namespace tltl

@@ -1,0 +1,104 @@
+// The lowering step of the back end: every decision about a formula's kernels, made once and
+// before anything is printed. Per formula node: the recurrence it runs, its window algorithm
+// (scan or van Herk), its NaN policy (plain min/max under the NaN flag, or propagating), its
+// buffers and their sizes, and what one time step costs. Per formula: the kernel class, the
+// NaN-flagged atoms, the batch kernel's square-root split, the work-memory layout, the
+// gradient tape's length and the smoothing bound. The printers (recurrence.cc, emit_*.cc)
+// read this plan and decide nothing themselves; the banner's cost line is the plan's.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kernel_plan.h"
+#include "model.h"
+
+namespace tltl {
+
+/// How the linear sweep reduces a bounded F/G window.
+enum class WindowAlgo {
+  kNone,     // not a bounded F/G
+  kScan,     // a shift buffer of hi + 1 values, reduced over [lo, hi] every step
+  kVanHerk,  // van Herk/Gil-Werman blocks of the width: 3 min/max per step, any width
+};
+
+/// A polynomial in n with integer coefficients (work sizes, tape lengths), printed as C++.
+struct Poly {
+  std::map<int, std::int64_t> coef;  // power -> coefficient
+  std::int64_t tri = 0;              // times n (n + 1) / 2
+  void Add(int power, std::int64_t c) {
+    if (c != 0) coef[power] += c;
+  }
+  /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name.
+  std::string Cpp(const std::string& n = "n") const;
+  bool IsConstant() const;
+};
+
+/// The plan of one formula node.
+struct NodePlan {
+  NodeId id = 0;
+  WindowAlgo window = WindowAlgo::kNone;
+  bool covered = false;             // NaN-covered: plain min/max (see PlanNanFlag)
+  bool needs_matrix = false;        // column evaluation: U/T with a matrix of left values
+  std::int64_t width = 0;           // bounded: hi - lo + 1
+  std::int64_t buffer_doubles = 0;  // sweep buffers, per trajectory
+  StepCost cost;                    // this node's recurrence, per step of the sweep
+  std::int64_t tape_per_step = 0;   // gradient tape operations per step (linear class)
+};
+
+/// The batch kernel's square roots, on whole vectors of lanes (see lower.cc).
+struct SqrtSplit {
+  bool used = false;
+  std::vector<NodeId> roots;        // sqrt nodes, children first
+  std::vector<bool> after;          // by scalar id: depends on a root (the second lane loop)
+  std::vector<NodeId> carried;      // computed before the roots, used after them
+  bool reads_state_before = false;  // the first lane loop reads the state row
+  bool reads_state_after = false;   // the second one does
+};
+
+/// The smoothing bound |smooth - exact| <= (ln2 * c_ln2 + ln N * c_lnn + N ln2 * c_nln2 +
+/// c_const) / beta (docs/gradients.md).
+struct SoftBound {
+  double ln2 = 0, lnn = 0, nln2 = 0, constant = 0;
+  std::string Text() const;
+};
+
+/// The plan of one formula's kernels.
+struct FormulaPlan {
+  const FormulaDef* def = nullptr;
+  KernelPlan kernel;                  // reachability, class, atoms, scalars
+  std::vector<NodePlan> nodes;        // by formula node id (only the reachable ones filled)
+  std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
+  bool rho_inf = true;                // rho_max is infinite
+  bool linear = true;
+  bool stack_buffers = true;        // linear, buffers small enough for the stack
+  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory
+  bool needs_last = false;          // the exact sweep tests `i + 1 == n`
+  bool needs_rem = false;           // the sweep needs the steps after the current one
+  SqrtSplit split;                  // the batch kernel's square-root split
+  StepCost step;                    // one step of the sweep as emitted (the banner)
+  // The column evaluation's work memory: arrays of n doubles and matrices of n(n+1)/2.
+  std::vector<NodeId> column_arrays, column_matrices;
+  Poly work_doubles;  // `NAME(states, n, work)` needs this many doubles
+  Poly tape_ops;      // the most min/max operations the generic evaluation performs
+  Poly eval_doubles;  // work memory of `detail::NAME_eval` (values and codes)
+  SoftBound bound;
+
+  const NodePlan& node(NodeId id) const { return nodes[id]; }
+  bool needs_work() const { return !stack_buffers; }
+};
+
+/// Bounded F/G windows at least this wide use van Herk/Gil-Werman instead of a scan: the
+/// window benchmark (docs/window-benchmark.md) measured the scan best for 2 values, a tie at
+/// 4 and van Herk 3.4x faster at 8 (its cost per step does not grow with the width).
+inline constexpr std::int64_t kVanHerkMinWidth = 5;
+
+/// Plans the kernels of formula `def`.
+FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
+
+/// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
+std::string CostLine(const FormulaPlan& plan);
+
+}  // namespace tltl

@@ -1,0 +1,527 @@
+// The one recurrence emitter (recurrence.h). The linear class runs one backward sweep: per
+// step the atoms, then every formula node children-first by a min/max recurrence
+// (docs/codegen.md derives them from the semantics). The other classes run column by column
+// (one window end at a time) in caller work memory. Every min/max, constant and buffer
+// access is spelled by the algebra, so the exact, batch and generic kernels share this text.
+#include "recurrence.h"
+
+#include <fmt/format.h>
+
+namespace tltl {
+
+namespace {
+
+std::string L(Role role, NodeId id) { return LocalName(role, id); }
+
+constexpr const char* kRho = "detail::rho_max";
+constexpr const char* kNegRho = "-detail::rho_max";
+constexpr const char* kInf = "detail::inf";
+constexpr const char* kNegInf = "-detail::inf";
+
+}  // namespace
+
+std::string RecurrenceEmitter::Val(NodeId id) const {
+  const FormulaNode& n = Node(id);
+  switch (n.op) {
+    case FormulaOp::kTrue:
+      return al_.Const(kRho);
+    case FormulaOp::kFalse:
+      return al_.Const(kNegRho);
+    case FormulaOp::kAtom:
+      return al_.Atom(n.a);
+    case FormulaOp::kEventually:
+    case FormulaOp::kAlways:
+      if (!n.bounded) return al_.State(L(Role::kAccum, id));
+      return L(Role::kValue, id);
+    default:
+      return L(Role::kValue, id);
+  }
+}
+
+void RecurrenceEmitter::SweepState() const {
+  std::int64_t offset = 0;  // in values, for buffers in work memory
+  auto buffer = [&](Role role, NodeId id, std::int64_t size, const char* init) {
+    al_.DeclareBuffer(code_, L(role, id), size, offset, plan_.stack_buffers, al_.Const(init));
+    offset += size;
+  };
+  for (NodeId id : plan_.kernel.nodes) {
+    const FormulaNode& n = Node(id);
+    const NodePlan& p = plan_.node(id);
+    switch (n.op) {
+      case FormulaOp::kNext:
+        al_.DeclareState(code_, L(Role::kNext, id), al_.Const(kNegRho));
+        break;
+      case FormulaOp::kEventually:
+      case FormulaOp::kAlways: {
+        const char* identity = n.op == FormulaOp::kEventually ? kNegInf : kInf;
+        if (!n.bounded) {
+          al_.DeclareState(code_, L(Role::kAccum, id), al_.Const(identity));
+        } else if (p.window == WindowAlgo::kVanHerk) {
+          // The current block's values and the previous block's suffix reductions (see
+          // VanHerkStep), the block's running reduction, and for l > 0 a ring of the last
+          // l + 1 window values.
+          buffer(Role::kShift, id, p.width + 1, identity);
+          al_.DeclareState(code_, L(Role::kRun, id), al_.Const(identity));
+          if (n.lo > 0) buffer(Role::kRing, id, n.lo + 1, identity);
+        } else {
+          buffer(Role::kShift, id, n.hi + 1, identity);
+        }
+        break;
+      }
+      case FormulaOp::kUntil:
+        if (!n.bounded) {
+          al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
+        } else {
+          buffer(Role::kShift, id, n.hi + 1, kInf);
+          buffer(Role::kShiftRight, id, n.hi + 1, kNegInf);
+        }
+        break;
+      case FormulaOp::kThen:
+        al_.DeclareState(code_, L(Role::kThenMax, id), al_.Const(kNegInf));
+        al_.DeclareState(code_, L(Role::kThenValue, id), al_.Const(kNegInf));
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+void RecurrenceEmitter::NanFlagUpdate() const {
+  const auto& flagged = plan_.flagged_atoms;
+  if (flagged.empty()) return;
+  // `|`, not `||`: no branches. std::isunordered tests two values with one compare
+  // instruction (vcmpunordpd), where `p != p` needs one per value. The first term is an int
+  // so that clang's -Wbitwise-instead-of-logical does not object to bool | bool.
+  std::string any;
+  for (std::size_t k = 0; k < flagged.size(); k += 2) {
+    if (!any.empty()) any += " | ";
+    const std::string p = L(Role::kAtom, flagged[k]);
+    if (k + 1 < flagged.size()) {
+      const std::string pair =
+          fmt::format("std::isunordered({}, {})", p, L(Role::kAtom, flagged[k + 1]));
+      any += k == 0 ? "static_cast<int>(" + pair + ")" : pair;
+    } else {
+      any += fmt::format("({0} != {0})", p);
+    }
+  }
+  const std::string flag = al_.State("nan_seen");
+  code_.Linef("{0} = ({1}) ? 1.0 : {0};", flag, any);
+}
+
+void RecurrenceEmitter::Step() const {
+  for (NodeId id : plan_.kernel.nodes) StepNode(id);
+  // X nodes remember their operand for the step before.
+  for (NodeId id : plan_.kernel.nodes) {
+    const FormulaNode& n = Node(id);
+    if (n.op == FormulaOp::kNext) code_.Linef("{} = {};", al_.State(L(Role::kNext, id)), Val(n.a));
+  }
+}
+
+void RecurrenceEmitter::StepNode(NodeId id) const {
+  const FormulaNode& n = Node(id);
+  if (IsLeaf(n.op)) return;
+  const NodePlan& p = plan_.node(id);
+  const bool fast = p.covered;  // see PlanNanFlag
+  const std::string T = al_.Type();
+  const std::string f = L(Role::kValue, id);
+  const std::string a = Val(n.a);
+  const std::string b = IsBinary(n.op) ? Val(n.b) : "";
+  switch (n.op) {
+    case FormulaOp::kNot:
+      code_.Linef("const {} {} = {};", T, f, al_.Neg(a));
+      break;
+    case FormulaOp::kAnd:
+      code_.Linef("const {} {} = {};", T, f, al_.Min(a, b, fast));
+      break;
+    case FormulaOp::kOr:
+      code_.Linef("const {} {} = {};", T, f, al_.Max(a, b, fast));
+      break;
+    case FormulaOp::kImplies:
+      code_.Linef("const {} {} = {};", T, f, al_.Max(al_.Neg(a), b, fast));
+      break;
+    case FormulaOp::kNext:
+      code_.Linef("const {} {} = {};  // the operand one step later", T, f,
+                  al_.State(L(Role::kNext, id)));
+      break;
+    case FormulaOp::kEventually:
+    case FormulaOp::kAlways: {
+      const bool ev = n.op == FormulaOp::kEventually;
+      if (!n.bounded) {
+        const std::string g = al_.State(L(Role::kAccum, id));
+        code_.Linef("{} = {};", g, Op(ev, a, g, fast));
+        break;
+      }
+      if (p.window == WindowAlgo::kVanHerk) {
+        VanHerkStep(id);
+        break;
+      }
+      const std::string buf = L(Role::kShift, id), r = L(Role::kScan, id);
+      Shift(buf, n.hi, a);
+      code_.Linef("{} {} = {};", T, r, al_.Get(buf, std::to_string(n.lo)));
+      if (n.hi > n.lo) {
+        code_.Linef("for (std::size_t k = {}; k <= {}; ++k) {} = {};", n.lo + 1, n.hi, r,
+                    Op(ev, r, al_.Get(buf, "k"), fast));
+      }
+      if (!plan_.rho_inf && n.lo > 0) {
+        code_.Linef("const {} {} = rem < {} ? {} : {};  // empty window", T, f, n.lo,
+                    al_.Const(ev ? kNegRho : kRho), r);
+      } else {
+        code_.Linef("const {} {} = {};", T, f, r);
+      }
+      break;
+    }
+    case FormulaOp::kUntil:
+      if (!n.bounded) {
+        // v = max over t' > i of min(q_t', p_i .. p_{t'-1});  u = max(q_i, v). At the last
+        // step u is still its initial -inf, so min(p, u) is -inf already unless p is NaN,
+        // which only matters when p is not NaN-covered.
+        const std::string u = al_.State(L(Role::kUntil, id)), v = L(Role::kUntilStep, id);
+        if (fast) {
+          code_.Linef("const {} {} = {};", T, v, al_.Min(a, u, fast));
+        } else {
+          code_.Linef("const {} {} = i + 1 == n ? {} : {};", T, v, al_.Const(kNegInf),
+                      al_.Min(a, u, fast));
+        }
+        code_.Linef("{} = {};", u, al_.Max(b, v, fast));
+        if (plan_.rho_inf) {
+          code_.Linef("const {} {} = {};", T, f, u);
+        } else {
+          code_.Linef("const {} {} = {};", T, f,
+                      al_.Max(al_.Min(b, al_.Const(kRho), fast), v, fast));
+        }
+      } else {
+        const std::string left = L(Role::kShift, id), right = L(Role::kShiftRight, id);
+        const std::string run = L(Role::kRun, id), r = L(Role::kScan, id);
+        Shift(left, n.hi, a);
+        Shift(right, n.hi, b);
+        // run: min of p over [i, i + k), +rho_max while empty.
+        code_.Linef("{} {} = {};", T, run, al_.Const(kRho));
+        if (n.lo > 0) {
+          code_.Linef("for (std::size_t k = 0; k < {}; ++k) {} = k == 0 ? {} : {};", n.lo, run,
+                      al_.Get(left, "k"), al_.Min(run, al_.Get(left, "k"), fast));
+        }
+        code_.Linef("{} {} = {};", T, r, al_.Const(kNegInf));
+        code_.Open(fmt::format("for (std::size_t k = {}; k <= {}; ++k) {{", n.lo, n.hi));
+        code_.Linef("const {} term = {};", T, al_.Min(al_.Get(right, "k"), run, fast));
+        code_.Linef("{} = {};", r,
+                    al_.Max(r, fmt::format("k <= rem ? term : {}", al_.Const(kNegInf)), fast));
+        code_.Linef("{} = k == 0 ? {} : {};", run, al_.Get(left, "k"),
+                    al_.Min(run, al_.Get(left, "k"), fast));
+        code_.Close();
+        if (!plan_.rho_inf && n.lo > 0) {
+          code_.Linef("const {} {} = rem < {} ? {} : {};  // empty window", T, f, n.lo,
+                      al_.Const(kNegRho), r);
+        } else {
+          code_.Linef("const {} {} = {};", T, f, r);
+        }
+      }
+      break;
+    case FormulaOp::kThen: {
+      // v = max over t' > i of min(q_t', max of p over [i, t'));  m = max of q over [i, n).
+      const std::string m = al_.State(L(Role::kThenMax, id));
+      const std::string v = al_.State(L(Role::kThenValue, id));
+      const std::string next = al_.Max(al_.Min(a, m, fast), v, fast);
+      if (fast) {  // m and v are still -inf at the last step (see U)
+        code_.Linef("{} = {};", v, next);
+      } else {
+        code_.Linef("{} = i + 1 == n ? {} : {};", v, al_.Const(kNegInf), next);
+      }
+      code_.Linef("{} = {};", m, al_.Max(b, m, fast));
+      // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN. With
+      // rho_max infinite and q_i's NaN in the flag, it never changes the max.
+      if (fast && plan_.rho_inf) {
+        code_.Linef("const {} {} = {};", T, f, v);
+      } else {
+        code_.Linef("const {} {} = {};", T, f,
+                    al_.Max(al_.Min(b, al_.Const(kNegRho), fast), v, fast));
+      }
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+// One step of a van Herk/Gil-Werman window reduction of F[l,h] / G[l,h] (width W = h-l+1).
+// Steps are cut into blocks of W in sweep order; pos is the step's position in its block.
+// b[0..pos] holds the block's values so far (run is their reduction) and b[pos+1..W-1] the
+// previous block's suffix reductions, i.e. exactly its times still in the window; b[W] is
+// the identity. So the reduction over [i, i+W-1] (truncated at n-1) is op(run, b[pos+1]),
+// and F[l,h] at step i is that value at step i + l, which a ring of l + 1 values delays.
+// The window's values are a partition of it, so the soft min/max see each value once.
+void RecurrenceEmitter::VanHerkStep(NodeId id) const {
+  const FormulaNode& n = Node(id);
+  const NodePlan& p = plan_.node(id);
+  const bool ev = n.op == FormulaOp::kEventually;
+  const bool fast = p.covered;
+  const std::string T = al_.Type();
+  const std::string a = Val(n.a);
+  const std::string buf = L(Role::kShift, id), pos = L(Role::kPos, id);
+  const std::string run = al_.State(L(Role::kRun, id)), w = L(Role::kWindow, id);
+  code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos, p.width);
+  code_.Line(al_.Set(buf, pos, a));
+  code_.Linef("{} = {} == 0 ? {} : {};", run, pos, a, Op(ev, a, run, fast));
+  code_.Linef("const {} {} = {};", T, w, Op(ev, run, al_.Get(buf, pos + " + 1"), fast));
+  std::string value = w;
+  if (n.lo > 0) {
+    const std::int64_t ring = n.lo + 1;
+    const std::string d = L(Role::kRing, id);
+    code_.Line(al_.Set(d, fmt::format("(n - 1 - i) % {}", ring), w));
+    value = al_.Get(d, fmt::format("(n - i) % {}", ring));  // l steps ago
+  }
+  const std::string f = L(Role::kValue, id);
+  if (!plan_.rho_inf && n.lo > 0) {
+    code_.Linef("const {} {} = rem < {} ? {} : {};  // empty window", T, f, n.lo,
+                al_.Const(ev ? kNegRho : kRho), value);
+  } else {
+    code_.Linef("const {} {} = {};", T, f, value);
+  }
+}
+
+// At the end of a block the values become suffix reductions, for the next block.
+void RecurrenceEmitter::BlockEnds() const {
+  for (NodeId id : plan_.kernel.nodes) {
+    const NodePlan& p = plan_.node(id);
+    if (p.window != WindowAlgo::kVanHerk) continue;
+    const bool ev = Node(id).op == FormulaOp::kEventually;
+    const std::string buf = L(Role::kShift, id);
+    code_.Open(fmt::format("if ((n - 1 - i) % {} == {}) {{  // the block is complete", p.width,
+                           p.width - 1));
+    const std::string update =
+        al_.Set(buf, "k", Op(ev, al_.Get(buf, "k + 1"), al_.Get(buf, "k"), p.covered));
+    if (al_.Lanes()) {
+      code_.Open(fmt::format("for (std::size_t k = {}; k-- > 0;) {{", p.width - 1));
+      code_.Linef("for (std::size_t l = 0; l < {}; ++l) {}", LaneAlgebra::kLanes, update);
+      code_.Close();
+    } else {
+      code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", p.width - 1, update);
+    }
+    code_.Close();
+  }
+}
+
+// Shifts a window buffer one step (position k holds time i + k) and stores `value` at 0.
+void RecurrenceEmitter::Shift(const std::string& buf, std::int64_t hi,
+                              const std::string& value) const {
+  if (hi > 0) {
+    code_.Linef("for (std::size_t k = {}; k > 0; --k) {}", hi,
+                al_.Set(buf, "k", al_.Get(buf, "k - 1")));
+  }
+  code_.Line(al_.Set(buf, "0", value));
+}
+
+// ---- the column evaluation ------------------------------------------------------------
+
+// The value of node `id` at window [a, e] in the column evaluation.
+std::string RecurrenceEmitter::CVal(NodeId id, const std::string& a) const {
+  const FormulaNode& n = Node(id);
+  if (n.op == FormulaOp::kTrue) return al_.Const(kRho);
+  if (n.op == FormulaOp::kFalse) return al_.Const(kNegRho);
+  if (plan_.kernel.window_independent[id]) return al_.Get(L(Role::kStepValues, id), a);
+  return al_.Get(L(Role::kColumn, id), a);
+}
+
+void RecurrenceEmitter::Columns(const std::function<void()>& atoms) const {
+  const auto& independent = plan_.kernel.window_independent;
+  const auto& arrays = plan_.column_arrays;
+  const auto& matrices = plan_.column_matrices;
+  if (!matrices.empty() && al_.Type() == "gv")
+    code_.Line("const std::size_t tri = n * (n + 1) / 2;");
+  for (std::size_t k = 0; k < arrays.size(); ++k) {
+    const NodeId id = arrays[k];
+    al_.BindArray(code_, L(independent[id] ? Role::kStepValues : Role::kColumn, id), k);
+  }
+  for (std::size_t k = 0; k < matrices.size(); ++k) {
+    al_.BindMatrix(code_, L(Role::kMatrix, matrices[k]), k, arrays.size());
+  }
+  // Window-independent nodes: one value per time step.
+  code_.Open("for (std::size_t i = 0; i < n; ++i) {");
+  atoms();
+  for (NodeId id : plan_.kernel.nodes) {
+    if (!independent[id]) continue;
+    const FormulaNode& n = Node(id);
+    if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
+    const std::string t = L(Role::kStepValues, id);
+    const std::string a = n.op == FormulaOp::kAtom ? "" : CVal(n.a, "i");
+    const std::string b = IsBinary(n.op) ? CVal(n.b, "i") : "";
+    switch (n.op) {
+      case FormulaOp::kAtom:
+        code_.Line(al_.Set(t, "i", al_.Atom(n.a)));
+        break;
+      case FormulaOp::kNot:
+        code_.Line(al_.Set(t, "i", al_.Neg(a)));
+        break;
+      case FormulaOp::kAnd:
+        code_.Line(al_.Set(t, "i", al_.Min(a, b, false)));
+        break;
+      case FormulaOp::kOr:
+        code_.Line(al_.Set(t, "i", al_.Max(a, b, false)));
+        break;
+      case FormulaOp::kImplies:
+        code_.Line(al_.Set(t, "i", al_.Max(al_.Neg(a), b, false)));
+        break;
+      default:
+        break;
+    }
+  }
+  code_.Close();
+  // Every other node, one window end e at a time: column c[a] = rho(node, a, e), a <= e.
+  code_.Open("for (std::size_t e = 0; e < n; ++e) {");
+  for (NodeId id : plan_.kernel.nodes) {
+    if (!independent[id]) Column(id);
+  }
+  code_.Close();
+  code_.Linef("return {};", CVal(plan_.kernel.root, "0"));
+}
+
+void RecurrenceEmitter::Column(NodeId id) const {
+  const FormulaNode& n = Node(id);
+  auto va = [&](const std::string& a) { return CVal(n.a, a); };
+  auto vb = [&](const std::string& a) { return CVal(n.b, a); };
+  const std::string c = L(Role::kColumn, id);
+  const std::string T = al_.Type();
+  switch (n.op) {
+    case FormulaOp::kNot:
+      code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}", al_.Set(c, "a", al_.Neg(va("a"))));
+      break;
+    case FormulaOp::kAnd:
+    case FormulaOp::kOr:
+      code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}",
+                  al_.Set(c, "a", Op(n.op == FormulaOp::kOr, va("a"), vb("a"), false)));
+      break;
+    case FormulaOp::kImplies:
+      code_.Linef("for (std::size_t a = 0; a <= e; ++a) {}",
+                  al_.Set(c, "a", al_.Max(al_.Neg(va("a")), vb("a"), false)));
+      break;
+    case FormulaOp::kNext:
+      code_.Linef("for (std::size_t a = 0; a < e; ++a) {}", al_.Set(c, "a", va("a + 1")));
+      code_.Line(al_.Set(c, "e", al_.Const(kNegRho)));
+      break;
+    case FormulaOp::kEventually:
+    case FormulaOp::kAlways: {
+      const bool ev = n.op == FormulaOp::kEventually;
+      if (!n.bounded) {
+        code_.Line(al_.Set(c, "e", va("e")));
+        code_.Linef("for (std::size_t a = e; a-- > 0;) {}",
+                    al_.Set(c, "a", Op(ev, va("a"), al_.Get(c, "a + 1"), false)));
+        break;
+      }
+      code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+      code_.Linef("const std::size_t lo = a + {};", n.lo);
+      code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+      code_.Linef("{} r = {};", T, al_.Const(ev ? kNegRho : kRho));
+      code_.Open("if (lo <= hi) {");
+      code_.Linef("r = {};", va("lo"));
+      code_.Linef("for (std::size_t t = lo + 1; t <= hi; ++t) r = {};",
+                  Op(ev, "r", va("t"), false));
+      code_.Close();
+      code_.Line(al_.Set(c, "a", "r"));
+      code_.Close();
+      break;
+    }
+    case FormulaOp::kUntil:
+    case FormulaOp::kThen:
+      UntilColumn(id);
+      break;
+    default:
+      break;
+  }
+}
+
+void RecurrenceEmitter::UntilColumn(NodeId id) const {
+  const FormulaNode& n = Node(id);
+  const bool until = n.op == FormulaOp::kUntil;
+  const bool inner_max = !until;  // how the left operand is combined
+  const std::string empty_inner = al_.Const(until ? kRho : kNegRho);
+  const std::string c = L(Role::kColumn, id);
+  const std::string T = al_.Type();
+  auto va = [&](const std::string& a) { return CVal(n.a, a); };
+  auto vb = [&](const std::string& a) { return CVal(n.b, a); };
+  const bool safe = plan_.kernel.left_safe[n.a];
+  if (plan_.node(id).needs_matrix) {
+    // Row e of the matrix: P(a, e) = min (U) / max (T) of rho(p, t'', e) over t'' in [a, e).
+    const std::string m = L(Role::kMatrix, id), row = L(Role::kMatrixRow, id);
+    al_.BindRow(code_, row, m, "e * (e + 1) / 2");
+    code_.Line(al_.Set(row, "e", empty_inner));
+    code_.Linef("for (std::size_t a = e; a-- > 0;) {}",
+                al_.Set(row, "a",
+                        fmt::format("a + 1 == e ? {} : {}", va("a"),
+                                    Op(inner_max, va("a"), al_.Get(row, "a + 1"), false))));
+    code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+    if (n.bounded) {
+      code_.Linef("const std::size_t lo = a + {};", n.lo);
+      code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+    } else {
+      code_.Line("const std::size_t lo = a;");
+      code_.Line("const std::size_t hi = e;");
+    }
+    code_.Linef("{} r = {};", T, al_.Const(kNegRho));
+    code_.Open("if (lo <= hi) {");
+    code_.Linef("r = {};", al_.Min(vb("lo"), al_.Get(m, "lo * (lo + 1) / 2 + a"), false));
+    code_.Linef("for (std::size_t t = lo + 1; t <= hi; ++t) r = {};",
+                al_.Max("r", al_.Min(vb("t"), al_.Get(m, "t * (t + 1) / 2 + a"), false), false));
+    code_.Close();
+    code_.Line(al_.Set(c, "a", "r"));
+    code_.Close();
+    return;
+  }
+  if (safe && !n.bounded) {
+    // The left operand reads nothing past t''+1, so the sweep's recurrence holds per column.
+    code_.Open("{");
+    if (until) {
+      code_.Linef("{} w = {};", T, al_.Const(kNegInf));
+      code_.Open("for (std::size_t a = e + 1; a-- > 0;) {");
+      code_.Linef("const {} v = a == e ? {} : {};", T, al_.Const(kNegInf),
+                  al_.Min(va("a"), "w", false));
+      code_.Linef("w = {};", al_.Max(vb("a"), "v", false));
+      if (plan_.rho_inf) {
+        code_.Line(al_.Set(c, "a", "w"));
+      } else {
+        code_.Line(al_.Set(c, "a", al_.Max(al_.Min(vb("a"), al_.Const(kRho), false), "v", false)));
+      }
+    } else {
+      code_.Linef("{0} m = {1}, v = {1};", T, al_.Const(kNegInf));
+      code_.Open("for (std::size_t a = e + 1; a-- > 0;) {");
+      code_.Linef("v = a == e ? {} : {};", al_.Const(kNegInf),
+                  al_.Max(al_.Min(va("a"), "m", false), "v", false));
+      code_.Linef("m = {};", al_.Max(vb("a"), "m", false));
+      code_.Line(al_.Set(c, "a", al_.Max(al_.Min(vb("a"), al_.Const(kNegRho), false), "v", false)));
+    }
+    code_.Close();
+    code_.Close();
+    return;
+  }
+  if (safe) {
+    // Bounded U with a left operand read at single steps: a running min per start a.
+    code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+    code_.Linef("const std::size_t lo = a + {};", n.lo);
+    code_.Linef("const std::size_t hi = a + {0} < e ? a + {0} : e;", n.hi);
+    code_.Linef("{} r = {};", T, al_.Const(kNegRho));
+    code_.Open("if (lo <= hi) {");
+    code_.Linef("{} run = {};", T, al_.Const(kRho));
+    code_.Linef("for (std::size_t t = a; t < lo; ++t) run = t == a ? {} : {};", va("t"),
+                al_.Min("run", va("t"), false));
+    code_.Linef("r = {};", al_.Const(kNegInf));
+    code_.Open("for (std::size_t t = lo; t <= hi; ++t) {");
+    code_.Linef("r = {};", al_.Max("r", al_.Min(vb("t"), "run", false), false));
+    code_.Linef("run = t == a ? {} : {};", va("t"), al_.Min("run", va("t"), false));
+    code_.Close();
+    code_.Close();
+    code_.Line(al_.Set(c, "a", "r"));
+    code_.Close();
+    return;
+  }
+  // A temporal left operand with a window-independent right operand: the value for window
+  // end e extends the one for e - 1 by the term t' = e (c keeps it between columns).
+  code_.Open("{");
+  code_.Linef("const {} qe = {};", T, vb("e"));
+  code_.Line(al_.Set(c, "e", al_.Min("qe", al_.Const(until ? kRho : kNegRho), false)));
+  code_.Linef("{} run = {};", T, al_.Const("0.0"));
+  code_.Open("for (std::size_t a = e; a-- > 0;) {");
+  code_.Linef("run = a + 1 == e ? {} : {};", va("a"), Op(inner_max, va("a"), "run", false));
+  code_.Line(al_.Set(c, "a", al_.Max(al_.Get(c, "a"), al_.Min("qe", "run", false), false)));
+  code_.Close();
+  code_.Close();
+}
+
+}  // namespace tltl

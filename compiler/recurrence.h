@@ -1,0 +1,168 @@
+// The one recurrence emitter: the min/max recurrences of every formula operator (the linear
+// sweep's step and the column evaluation, docs/codegen.md), written once against an Algebra
+// that spells the value type, constants, min/max, negation, buffer access and lane state.
+// Its instances are the exact single-trajectory kernel (ExactAlgebra), the 8-lane batch
+// kernel (LaneAlgebra) and the generic evaluation behind the gradient, smooth and smooth-
+// gradient kernels (GenericAlgebra: values with derivative codes, min/max of a context).
+// Adding an operator means adding it here (and to the interpreter); every kernel kind gets it.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "code_writer.h"
+#include "lower.h"
+#include "model.h"
+#include "names.h"
+
+namespace tltl {
+
+/// How one kernel kind spells values. Stateless: every method only returns text (or writes
+/// declarations to the given writer).
+class Algebra {
+ public:
+  virtual ~Algebra() = default;
+  /// The C++ type of a value (`double`, `gv`).
+  virtual std::string Type() const = 0;
+  /// A constant: `c` is `detail::rho_max`, `-detail::inf`, `0.0`...
+  virtual std::string Const(const std::string& c) const = 0;
+  /// min/max of two values; `fast`: the plain one-instruction form (NaN-covered nodes).
+  virtual std::string Min(const std::string& a, const std::string& b, bool fast) const = 0;
+  virtual std::string Max(const std::string& a, const std::string& b, bool fast) const = 0;
+  virtual std::string Neg(const std::string& a) const = 0;
+  /// Atom j's value at the current step (a double `p{j}` or a leaf).
+  virtual std::string Atom(NodeId atom) const = 0;
+  /// A persistent per-trajectory scalar (`g5`, or `g5[l]` in lanes).
+  virtual std::string State(const std::string& var) const = 0;
+  /// Element k of a buffer, and the statement that sets it.
+  virtual std::string Get(const std::string& buf, const std::string& k) const = 0;
+  virtual std::string Set(const std::string& buf, const std::string& k,
+                          const std::string& v) const = 0;
+  /// Declares a persistent scalar with its initial value.
+  virtual void DeclareState(CodeWriter& code, const std::string& var,
+                            const std::string& init) const = 0;
+  /// Declares a sweep buffer of `size` values at `offset` values into the work memory (or on
+  /// the stack when `stack`), every element `init`.
+  virtual void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
+                             std::int64_t offset, bool stack, const std::string& init) const = 0;
+  /// Binds column array `index` (n values) and matrix `index` (n(n+1)/2 values) of the work
+  /// memory, after `arrays` arrays.
+  virtual void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const = 0;
+  virtual void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                          std::size_t arrays) const = 0;
+  /// Binds `row` to the part of matrix `matrix` that starts `offset` values in.
+  virtual void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
+                       const std::string& offset) const = 0;
+  /// True for the batch kernel: block ends run in a loop over the lanes.
+  virtual bool Lanes() const { return false; }
+};
+
+/// The exact single-trajectory kernel: doubles, detail::min/max.
+class ExactAlgebra : public Algebra {
+ public:
+  std::string Type() const override { return "double"; }
+  std::string Const(const std::string& c) const override;
+  std::string Min(const std::string& a, const std::string& b, bool fast) const override;
+  std::string Max(const std::string& a, const std::string& b, bool fast) const override;
+  std::string Neg(const std::string& a) const override { return "-" + a; }
+  std::string Atom(NodeId atom) const override { return LocalName(Role::kAtom, atom); }
+  std::string State(const std::string& var) const override { return var; }
+  std::string Get(const std::string& buf, const std::string& k) const override;
+  std::string Set(const std::string& buf, const std::string& k,
+                  const std::string& v) const override;
+  void DeclareState(CodeWriter& code, const std::string& var,
+                    const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
+                     std::int64_t offset, bool stack, const std::string& init) const override;
+  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                  std::size_t arrays) const override;
+  void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
+               const std::string& offset) const override;
+};
+
+/// The batch kernel: 8 trajectories, one per lane `l`; state and buffers are lane arrays.
+class LaneAlgebra : public ExactAlgebra {
+ public:
+  static constexpr int kLanes = 8;
+  std::string State(const std::string& var) const override { return var + "[l]"; }
+  std::string Get(const std::string& buf, const std::string& k) const override;
+  std::string Set(const std::string& buf, const std::string& k,
+                  const std::string& v) const override;
+  void DeclareState(CodeWriter& code, const std::string& var,
+                    const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
+                     std::int64_t offset, bool stack, const std::string& init) const override;
+  bool Lanes() const override { return true; }
+};
+
+/// The generic evaluation `detail::NAME_eval<C>`: values `gv` (value and derivative code),
+/// min/max of the context `cx` (hard_ctx, soft_ctx, tape_ctx), buffers `gbuf`.
+class GenericAlgebra : public Algebra {
+ public:
+  std::string Type() const override { return "gv"; }
+  std::string Const(const std::string& c) const override { return "cx.cst(" + c + ")"; }
+  std::string Min(const std::string& a, const std::string& b, bool fast) const override;
+  std::string Max(const std::string& a, const std::string& b, bool fast) const override;
+  std::string Neg(const std::string& a) const override { return "cx.neg(" + a + ")"; }
+  std::string Atom(NodeId atom) const override { return LocalName(Role::kLeaf, atom); }
+  std::string State(const std::string& var) const override { return var; }
+  std::string Get(const std::string& buf, const std::string& k) const override;
+  std::string Set(const std::string& buf, const std::string& k,
+                  const std::string& v) const override;
+  void DeclareState(CodeWriter& code, const std::string& var,
+                    const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
+                     std::int64_t offset, bool stack, const std::string& init) const override;
+  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                  std::size_t arrays) const override;
+  void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
+               const std::string& offset) const override;
+};
+
+/// Prints a formula's recurrences with one algebra. Holds no state that changes while it
+/// prints: every decision is the plan's.
+class RecurrenceEmitter {
+ public:
+  RecurrenceEmitter(const Model& model, const FormulaPlan& plan, const Algebra& algebra,
+                    CodeWriter& code)
+      : model_(model), plan_(plan), al_(algebra), code_(code) {}
+
+  /// The sweep's persistent state: declarations and initial values.
+  void SweepState() const;
+  /// The NaN flag's update from the current step's atoms (when the plan flags atoms).
+  void NanFlagUpdate() const;
+  /// One step of the backward sweep at time index `i` (atoms already computed): every
+  /// node's recurrence children-first, then X's memory of its operand.
+  void Step() const;
+  /// The van Herk block ends after a step (inside the time loop, after the lane loop).
+  void BlockEnds() const;
+  /// The root's value at the current step.
+  std::string RootValue() const { return Val(plan_.kernel.root); }
+
+  /// The column evaluation: the work bindings, the window-independent values per step (the
+  /// atoms at row `s` from `atoms()`), every column, and `return` of the root's value.
+  /// `head` runs inside the per-step loop before the atoms (the state row pointer).
+  void Columns(const std::function<void()>& atoms) const;
+
+ private:
+  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+  std::string Val(NodeId id) const;
+  std::string Op(bool max, const std::string& a, const std::string& b, bool fast) const {
+    return max ? al_.Max(a, b, fast) : al_.Min(a, b, fast);
+  }
+  void StepNode(NodeId id) const;
+  void VanHerkStep(NodeId id) const;
+  void Shift(const std::string& buf, std::int64_t hi, const std::string& value) const;
+  std::string CVal(NodeId id, const std::string& a) const;
+  void Column(NodeId id) const;
+  void UntilColumn(NodeId id) const;
+
+  const Model& model_;
+  const FormulaPlan& plan_;
+  const Algebra& al_;
+  CodeWriter& code_;
+};
+
+}  // namespace tltl
