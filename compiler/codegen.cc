@@ -13,6 +13,7 @@
 
 #include "code_writer.h"
 #include "helpers.h"
+#include "kernel_plan.h"
 #include "lower.h"
 #include "names.h"
 
@@ -67,7 +68,18 @@ std::string CppCommentText(std::string_view text) {
 }
 
 bool CheckEmittable(const Model& model, const EmitOptions& options, Diagnostics& diags) {
-  return CheckNames(model, options.ns.empty() ? model.name : options.ns, diags);
+  bool ok = CheckNames(model, options.ns.empty() ? model.name : options.ns, diags);
+  for (const FormulaDef& def : model.outputs) {
+    const std::size_t statements = PlanKernel(model, def.root).scalars.size();
+    if (statements <= kMaxKernelStatements) continue;
+    diags.Error(def.range,
+                fmt::format("formula `{}` needs {} arithmetic statements per time step; the code "
+                            "generator's limit is {} (a header that large takes the C++ compiler "
+                            "minutes)",
+                            def.name, statements, kMaxKernelStatements));
+    ok = false;
+  }
+  return ok;
 }
 
 namespace {
@@ -203,6 +215,12 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("#include <limits>");
   code.Line("#include <vector>");
   code.Line("");
+  // The NaN policy needs IEEE NaNs: under -ffast-math the NaN tests compile away.
+  code.Line("#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)");
+  code.Line("#error \"tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, "
+            "-ffinite-math-only\"");
+  code.Line("#endif");
+  code.Line("");
   code.Linef("namespace {} {{", ns);
   code.Line("");
   code.Line("/// Doubles per state row: the fields below, in order.");
@@ -212,6 +230,10 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("inline constexpr double inf = std::numeric_limits<double>::infinity();");
   code.Linef("inline constexpr double rho_max = {};  // robustness of `true`",
              CppDouble(model.rho_max));
+  // Two different headers with one namespace in one translation unit fail to compile here, the
+  // compiler naming both headers and their specs (each with a guard of its own content).
+  code.Linef("inline constexpr char header_from_spec[] = \"{}\";  // one per namespace",
+             CppStringBody(options.source_name));
   code.Line("// The helpers the kernels use, defined in the helpers section below.");
   code.Line("inline double min(double a, double b) noexcept;");
   code.Line("inline double max(double a, double b) noexcept;");

@@ -92,7 +92,7 @@ class Printer {
                                        "std::size_t n"};
     if (work) params.push_back("double* work");
     code_.OpenCall("inline double " + name, params, " noexcept {");
-    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Linef("if ({}) return {};", plan_.work_doubles.IsConstant() ? "n == 0" : TooLong(), kNaN);
     if (plan_.linear) {
       ExactAlgebra algebra;
       RecurrenceEmitter rec(model_, plan_, algebra, code_);
@@ -129,12 +129,24 @@ class Printer {
     code_.Close();
   }
 
+  // `n == 0 || n > max_n`: no steps, or so many that the work sizes saturate.
+  std::string TooLong() const { return fmt::format("n == 0 || n > {}u", plan_.max_n); }
+
+  // `return size;`, saturated to SIZE_MAX past max_n (docs/codegen.md, "Limits").
+  std::string SizeReturn(const Poly& size) const {
+    if (size.IsConstant()) return fmt::format("return {};", size.Cpp());
+    return fmt::format("return n > {}u ? ~std::size_t{{0}} : {};", plan_.max_n, size.Cpp());
+  }
+
   void WorkSize() const {
     const bool constant = plan_.work_doubles.IsConstant();
     code_.Linef("/// Work memory (in doubles) `{}(states, n, work)` needs for n steps{}.",
                 kn_.value, plan_.needs_work() ? "" : ": none");
-    code_.Linef("inline constexpr std::size_t {}({}) noexcept {{ return {}; }}", kn_.work_size,
-                constant ? "std::size_t" : "std::size_t n", plan_.work_doubles.Cpp());
+    if (!constant) {
+      code_.Linef("/// SIZE_MAX past n = {} (the kernel then returns NaN).", plan_.max_n);
+    }
+    code_.Linef("inline constexpr std::size_t {}({}) noexcept {{ {} }}", kn_.work_size,
+                constant ? "std::size_t" : "std::size_t n", SizeReturn(plan_.work_doubles));
   }
 
   void ExactKernels() const {
@@ -414,9 +426,10 @@ class Printer {
       code_.Linef("/// Doubles of work memory `{}(states, n, grad, work)` and", kn_.grad);
       code_.Linef("/// `{}(states, n, beta, grad, work)` need for n steps.", kn_.smooth_grad);
     }
-    code_.Open(fmt::format("inline constexpr std::size_t {}(std::size_t n) noexcept {{",
-                           kn_.grad_work_size));
-    code_.Linef("return {}(n) + 5 * {}(n) + 1 + n * {};", eval_size, ops, k);
+    code_.Linef("/// SIZE_MAX past n = {} (the kernels then return NaN).", plan_.max_n);
+    code_.Open(fmt::format("inline constexpr std::size_t {}({}) noexcept {{", kn_.grad_work_size,
+                           plan_.grad_doubles.IsConstant() ? "std::size_t" : "std::size_t n"));
+    code_.Line(SizeReturn(plan_.grad_doubles));
     code_.Close();
     code_.Line("");
     // The exact gradient.
@@ -425,11 +438,11 @@ class Printer {
     code_.Line("/// gradient of the atom value the min/max recurrences select (ties: the first");
     code_.Linef("/// operand). `work`: {}(n) doubles. NaN (and a NaN gradient) when a",
                 kn_.grad_work_size);
-    code_.Line("/// read state is NaN; NaN when n == 0.");
+    code_.Line("/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.");
     code_.OpenCall("inline double " + kn_.grad,
                    {"const double* states", "std::size_t n", "double* grad", "double* work"},
                    " noexcept {");
-    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Linef("if ({}) return {};", TooLong(), kNaN);
     code_.Line("detail::hard_ctx cx;");
     code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
     code_.Line("const double fill = r.v != r.v ? r.v : 0.0;");
@@ -456,7 +469,7 @@ class Printer {
                 plan_.bound.Text());
     code_.OpenCall("inline double " + kn_.smooth,
                    {"const double* states", "std::size_t n", "double beta"}, " noexcept {");
-    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Linef("if ({}) return {};", TooLong(), kNaN);
     code_.Line("detail::soft_ctx cx{beta};");
     if (plan_.linear && !plan_.needs_work()) {
       code_.Linef("return detail::{}(states, n, cx, nullptr).v;", kn_.eval);
@@ -479,7 +492,7 @@ class Printer {
         "inline double " + kn_.smooth_grad,
         {"const double* states", "std::size_t n", "double beta", "double* grad", "double* work"},
         " noexcept {");
-    code_.Linef("if (n == 0) return {};", kNaN);
+    code_.Linef("if ({}) return {};", TooLong(), kNaN);
     code_.Linef("double* const tape = work + {}(n);", eval_size);
     code_.Linef("double* const adj = tape + 4 * {}(n);", ops);
     code_.Linef("const std::size_t base = 1 + n * {};  // codes: 0 constant, then atoms, then ops",

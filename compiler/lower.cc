@@ -35,6 +35,12 @@ bool Poly::IsConstant() const {
   return true;
 }
 
+long double Poly::At(long double n) const {
+  long double v = static_cast<long double>(tri) * n * (n + 1) / 2;
+  for (const auto& [power, c] : coef) v += static_cast<long double>(c) * std::pow(n, power);
+  return v;
+}
+
 std::string SoftBound::Text() const {
   std::string out;
   auto term = [&](double c, const char* what) {
@@ -70,6 +76,7 @@ class Lowering {
     PlanSqrtSplit();
     PlanStep();
     PlanMemory();
+    PlanGradMemory();
     plan_.bound = Bound(plan_.kernel.root);
     return std::move(plan_);
   }
@@ -367,6 +374,32 @@ class Lowering {
     plan_.work_doubles.tri = matrices;
     plan_.eval_doubles.Add(1, 2 * arrays);
     plan_.eval_doubles.tri = 2 * matrices;
+  }
+
+  // The gradient kernels' work: the evaluation's, 5 doubles per tape operation (4 on the
+  // tape, 1 adjoint), 1 + n * atoms adjoints of the atom values.
+  void PlanGradMemory() {
+    Poly& g = plan_.grad_doubles;
+    g = plan_.eval_doubles;
+    for (const auto& [power, c] : plan_.tape_ops.coef) g.Add(power, 5 * c);
+    g.tri += 5 * plan_.tape_ops.tri;
+    g.Add(0, 1);
+    g.Add(1, static_cast<std::int64_t>(plan_.kernel.atoms.size()));
+    // The largest n whose sizes in bytes stay below 2^63 (binary search; the sizes grow in n).
+    const long double limit = 0x1p63L / 8;
+    auto fits = [&](long double n) {
+      return plan_.work_doubles.At(n) < limit && plan_.grad_doubles.At(n) < limit;
+    };
+    std::uint64_t lo = 1, hi = std::uint64_t{1} << 62;
+    while (lo < hi) {
+      const std::uint64_t mid = lo + (hi - lo + 1) / 2;
+      if (fits(static_cast<long double>(mid))) {
+        lo = mid;
+      } else {
+        hi = mid - 1;
+      }
+    }
+    plan_.max_n = lo;
   }
 
   SoftBound Bound(NodeId id) {

@@ -34,6 +34,8 @@ struct Poly {
   /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name.
   std::string Cpp(const std::string& n = "n") const;
   bool IsConstant() const;
+  /// The value at n (as a long double, so that it does not wrap).
+  long double At(long double n) const;
 };
 
 /// The plan of one formula node.
@@ -84,6 +86,10 @@ struct FormulaPlan {
   Poly work_doubles;  // `NAME(states, n, work)` needs this many doubles
   Poly tape_ops;      // the most min/max operations the generic evaluation performs
   Poly eval_doubles;  // work memory of `detail::NAME_eval` (values and codes)
+  Poly grad_doubles;  // work memory of NAME_grad and NAME_smooth_grad (evaluation, tape, adjoints)
+  // The largest n for which every work size above, in bytes, fits in 63 bits; past it the
+  // work sizes saturate to SIZE_MAX and the kernels that take work memory return NaN.
+  std::uint64_t max_n = 0;
   SoftBound bound;
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
@@ -94,6 +100,10 @@ struct FormulaPlan {
 /// window benchmark (docs/window-benchmark.md) measured the scan best for 2 values, a tie at
 /// 4 and van Herk 3.4x faster at 8 (its cost per step does not grow with the width).
 inline constexpr std::int64_t kVanHerkMinWidth = 5;
+
+/// Most arithmetic statements one step of a kernel may have (docs/codegen.md, "Limits"): past
+/// it a header would take the C++ compiler minutes, and `tltlc` reports an error instead.
+inline constexpr std::size_t kMaxKernelStatements = 20000;
 
 /// Plans the kernels of formula `def`.
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);

@@ -130,6 +130,31 @@ foreach(spec IN LISTS golden_specs)
   endif()
 endforeach()
 
+# Under -ffast-math, -Ofast or -ffinite-math-only the NaN tests would compile away: every
+# header refuses with #error, under both compilers.
+set(fast_tu ${CMAKE_CURRENT_BINARY_DIR}/strict/fast_math.cc)
+file(WRITE ${fast_tu} "#include \"${PROJECT_SOURCE_DIR}/generated/examples/arm2d/task1.hpp\"\nint main() {}\n")
+foreach(flag -ffast-math -Ofast -ffinite-math-only)
+  foreach(compiler gcc clang)
+    set(exe ${TLTL_GXX})
+    if(compiler STREQUAL clang)
+      set(exe ${TLTL_CLANGXX})
+    endif()
+    if(exe)
+      add_test(NAME codegen.refuses${flag}.${compiler}
+               COMMAND ${exe} -std=c++17 ${flag} -fsyntax-only ${fast_tu})
+      set_tests_properties(codegen.refuses${flag}.${compiler} PROPERTIES
+                           PASS_REGULAR_EXPRESSION "tltl kernels need IEEE NaNs")
+    endif()
+  endforeach()
+endforeach()
+
+# Two specs with one namespace in one translation unit: a compile error naming both.
+add_test(NAME codegen.same_namespace_refused
+         COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/same_ns
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_namespace.cmake)
+
 # The generated API through tltl_add_specs, as a user builds it.
 tltl_add_specs(tltl_test_specs
   SPECS ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl

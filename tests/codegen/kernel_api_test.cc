@@ -178,3 +178,24 @@ TEST(KernelApi, SmoothConvergesToExact) {
 }
 
 }  // namespace
+
+namespace {
+
+// Work sizes past the plan's limit saturate to SIZE_MAX instead of wrapping around, and the
+// kernels that take work memory then return NaN without touching it (issue 17, finding 8).
+TEST(KernelApi, WorkSizesSaturateAndTheKernelsRefuse) {
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
+  const std::size_t huge = std::size_t{1} << 32;  // a cubic work size past 2^64 bytes
+  EXPECT_EQ(test::both_temporal_work_size(huge), kMax);
+  EXPECT_EQ(test::both_temporal_grad_work_size(huge), kMax);
+  EXPECT_EQ(task1::phi1_grad_work_size(kMax / 2), kMax);
+  EXPECT_LT(test::both_temporal_work_size(1000), std::size_t{1} << 30);
+  double work[1] = {42}, grad[1] = {42}, states[1] = {0};
+  EXPECT_TRUE(std::isnan(test::both_temporal(states, huge, work)));
+  EXPECT_TRUE(std::isnan(test::both_temporal_grad(states, huge, grad, work)));
+  EXPECT_TRUE(std::isnan(test::both_temporal(states, huge)));  // allocates nothing
+  EXPECT_EQ(work[0], 42);
+  EXPECT_EQ(grad[0], 42);
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
+  helpers_test.cc
   interpreter_test.cc
   interval_test.cc
   lexer_test.cc
@@ -16,4 +17,5 @@ add_executable(tltl_frontend_tests
 )
 target_link_libraries(tltl_frontend_tests PRIVATE tltl_compiler GTest::gtest_main tltl_warnings)
 target_compile_definitions(tltl_frontend_tests PRIVATE TLTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(tltl_frontend_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler)
 gtest_discover_tests(tltl_frontend_tests DISCOVERY_TIMEOUT 60)

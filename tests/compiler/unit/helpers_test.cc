@@ -1,0 +1,51 @@
+// The helper files the generated headers embed (compiler/helpers/*.h), compiled and tested on
+// their own: they are real C++ under the project's warnings, not text in string literals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "helpers/generic.h"
+#include "helpers/minmax.h"
+#include "helpers/sqrt.h"
+
+namespace {
+
+namespace h = tltl_helpers;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(Helpers, MinAndMaxPropagateNaNAndTheFastOnesDoNot) {
+  EXPECT_EQ(h::min(1.0, 2.0), 1.0);
+  EXPECT_EQ(h::max(1.0, 2.0), 2.0);
+  EXPECT_TRUE(std::isnan(h::min(1.0, kNaN)));
+  EXPECT_TRUE(std::isnan(h::min(kNaN, 1.0)));
+  EXPECT_TRUE(std::isnan(h::max(kNaN, 1.0)));
+  EXPECT_EQ(h::min_fast(3.0, -1.0), -1.0);
+  EXPECT_EQ(h::max_fast(3.0, -1.0), 3.0);
+}
+
+TEST(Helpers, SquareRootsAreStdSqrtBitForBit) {
+  for (double x : {0.0, -0.0, 1e-310, 0.5, 2.0, 1e300, h::inf}) {
+    EXPECT_EQ(h::scalar_sqrt(x), std::sqrt(x)) << x;
+    EXPECT_EQ(h::lane_sqrt(x), std::sqrt(x)) << x;
+    EXPECT_EQ(std::signbit(h::lane_sqrt(x)), std::signbit(std::sqrt(x))) << x;
+  }
+  EXPECT_TRUE(std::isnan(h::lane_sqrt(-1.0)));
+  double v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  h::sqrt_lanes(v);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(v[k], std::sqrt(static_cast<double>(k)));
+}
+
+TEST(Helpers, ContextsSelectTheOperandAndItsCode) {
+  h::hard_ctx cx;
+  const h::gv a{1.0, 3.0}, b{2.0, 5.0};
+  EXPECT_EQ(cx.min(a, b).c, 3.0);
+  EXPECT_EQ(cx.max(a, b).c, 5.0);
+  EXPECT_EQ(cx.min_fast(b, a).c, 3.0);
+  EXPECT_EQ(cx.neg(a).c, -3.0);
+  h::soft_ctx soft{1e6};
+  EXPECT_NEAR(soft.max(a, b).v, 2.0, 1e-9);
+  EXPECT_NEAR(soft.min_fast(a, b).v, 1.0, 1e-9);
+}
+
+}  // namespace
