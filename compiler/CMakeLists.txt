@@ -12,6 +12,7 @@ add_library(tltl_frontend STATIC
   lexer.cc
   model.cc
   normalize.cc
+  output_file.cc
   parser.cc
   sema.cc
   summary.cc
@@ -21,4 +22,5 @@ target_include_directories(tltl_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tltl_frontend PUBLIC fmt::fmt PRIVATE tltl_warnings)
 
 add_executable(tltlc main.cc)
+target_compile_definitions(tltlc PRIVATE TLTL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tltlc PRIVATE tltl_frontend CLI11::CLI11 tltl_warnings)

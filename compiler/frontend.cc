@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+
 #include "lexer.h"
 #include "normalize.h"
 #include "parser.h"
@@ -40,6 +42,12 @@ std::string DefaultSpecName(std::string_view path) {
 }
 
 bool ReadFile(const std::string& path, std::string& text, std::string& error) {
+  // An ifstream opens a directory and reads it as an empty file.
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    error = "is a directory";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = std::string("cannot open file: ") + std::strerror(errno);

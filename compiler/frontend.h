@@ -18,7 +18,7 @@ bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model);
 /// start with a letter gets the prefix `spec_`.
 std::string DefaultSpecName(std::string_view path);
 
-/// Reads a whole file; false (with `error` set) when it cannot be read.
+/// Reads a whole file; false (with `error` set) when it cannot be read or is a directory.
 bool ReadFile(const std::string& path, std::string& text, std::string& error);
 
 }  // namespace tltl

@@ -4,9 +4,7 @@
 // input, 2 bad usage.
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -19,6 +17,7 @@
 #include "frontend.h"
 #include "interpreter.h"
 #include "model.h"
+#include "output_file.h"
 #include "sema.h"
 #include "summary.h"
 #include "trajectory_csv.h"
@@ -135,25 +134,52 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   return 0;
 }
 
-// True when `ns` is `a` or `a::b::c` with every part a valid, non-keyword identifier.
-bool ValidNamespace(const std::string& ns) {
+// Why `ns` cannot be the namespace of generated code, or "" when it can: it must be `a` or
+// `a::b::c`, every part an identifier that is not a C++ keyword and not reserved to the
+// implementation (a leading `_`, a `__` anywhere), and the outermost part not one the
+// standard reserves (`std`, `std` followed by digits, `posix`).
+std::string NamespaceProblem(const std::string& ns) {
   std::size_t start = 0;
-  while (true) {
+  for (bool outermost = true;; outermost = false) {
     std::size_t end = ns.find("::", start);
     std::string part = ns.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (part.empty() || tltl::IsCppKeyword(part)) return false;
-    if (!std::isalpha(static_cast<unsigned char>(part[0])) && part[0] != '_') return false;
+    if (part.empty()) return "a part of it is empty";
     for (char c : part) {
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') {
+        return fmt::format("`{}` is not an identifier", part);
+      }
     }
-    if (end == std::string::npos) return true;
+    if (std::isdigit(static_cast<unsigned char>(part[0]))) {
+      return fmt::format("`{}` starts with a digit", part);
+    }
+    if (part[0] == '_' || part.find("__") != std::string::npos) {
+      return fmt::format("`{}` is reserved (a name starting with `_` or holding `__`)", part);
+    }
+    if (tltl::IsCppKeyword(part)) return fmt::format("`{}` is a C++ keyword", part);
+    bool std_digits = part.size() > 3 && part.rfind("std", 0) == 0 &&
+                      std::all_of(part.begin() + 3, part.end(), [](char c) {
+                        return std::isdigit(static_cast<unsigned char>(c));
+                      });
+    if (outermost && (part == "std" || part == "posix" || std_digits)) {
+      return fmt::format("namespace `{}` is reserved to the standard library", part);
+    }
+    if (end == std::string::npos) return "";
     start = end + 2;
   }
 }
 
 int Emit(const std::string& spec_path, const std::string& out_path, const std::string& ns) {
-  if (!ns.empty() && !ValidNamespace(ns)) {
-    fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name\n", ns);
+  if (!ns.empty()) {
+    std::string problem = NamespaceProblem(ns);
+    if (!problem.empty()) {
+      fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name: {}\n", ns, problem);
+      return 2;
+    }
+  }
+  const bool to_stdout = out_path.empty() || out_path == "-";
+  if (!to_stdout && tltl::SameFile(spec_path, out_path)) {
+    fmt::print(stderr, "{}: error: the output is the spec itself ({}); refusing to overwrite it\n",
+               out_path, spec_path);
     return 2;
   }
   Model model;
@@ -166,18 +192,14 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
   options.source_name = slash == std::string::npos ? spec_path : spec_path.substr(slash + 1);
   options.source_text = file->text();
   std::string header = tltl::EmitHeader(model, options);
-  if (out_path.empty() || out_path == "-") {
-    std::fputs(header.c_str(), stdout);
-    return 0;
+  if (to_stdout) {
+    std::fwrite(header.data(), 1, header.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
   }
-  // Leave an up-to-date header untouched, so that builds depending on it do not rerun.
-  std::string existing, error;
-  if (tltl::ReadFile(out_path, existing, error) && existing == header) return 0;
-  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
-  out << header;
-  out.close();
-  if (!out) {
-    fmt::print(stderr, "{}: error: cannot write the header: {}\n", out_path, std::strerror(errno));
+  // An up-to-date header is left untouched, so that builds depending on it do not rerun.
+  std::string error;
+  if (!tltl::WriteOutputFile(out_path, header, error)) {
+    fmt::print(stderr, "{}: error: cannot write the header: {}\n", out_path, error);
     return 1;
   }
   return 0;
@@ -188,6 +210,7 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
 int main(int argc, char** argv) {
   CLI::App app{"tltlc: compiles TLTL task specifications into robustness kernels", "tltlc"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tltlc ") + TLTL_VERSION);
   std::string spec, csv, formula;
 
   CLI::App* check = app.add_subcommand("check", "check a spec and print its summary");
@@ -208,10 +231,22 @@ int main(int argc, char** argv) {
   emit->add_option("-o,--output", out, "the header to write (default: standard output)");
   emit->add_option("--namespace", ns, "the C++ namespace (default: the spec's name)");
 
-  // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`.
+  // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`: a first argument that is neither a
+  // subcommand nor an option is a spec when it ends in `.tltl` or names an existing file;
+  // anything else is a mistyped subcommand.
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] != "check" && args[0] != "eval" && args[0] != "emit" &&
       args[0].rfind("-", 0) != 0) {
+    const std::string& first = args[0];
+    bool spec_like = (first.size() > 5 && first.compare(first.size() - 5, 5, ".tltl") == 0) ||
+                     std::ifstream(first).good();
+    if (!spec_like) {
+      fmt::print(stderr,
+                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval and "
+                 "emit; see tltlc --help)\n",
+                 first);
+      return 2;
+    }
     args.insert(args.begin(), "emit");
   }
   std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector

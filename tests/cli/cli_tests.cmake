@@ -42,3 +42,25 @@ tltl_golden_test(cli.emit_namespace RC 0 STDOUT ${cli}/emit_namespace.stdout
 # The interpreter refuses trajectories it would take minutes on (instead of hanging).
 tltl_golden_test(cli.eval_too_long RC 1 STDERR ${cli}/eval_too_long.stderr
                  ARGS eval ${d}/nested_until.tltl ${d}/long.csv)
+
+# tltlc never loses a file (issue 17: 1, 2, 9, 10): see output_file_cases.cmake.
+foreach(case same_as_input cut_short directory pipe_output unchanged)
+  add_test(NAME cli.files_${case}
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc>
+                   -DSPEC=${cli}/paper_example.tltl
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/files_${case} -DCASE=${case}
+                   -P ${cli}/output_file_cases.cmake)
+endforeach()
+
+# The command line itself (22): --version, a mistyped subcommand, reserved namespaces.
+tltl_golden_test(cli.version RC 0 STDOUT ${cli}/version.stdout ARGS --version)
+tltl_golden_test(cli.unknown_subcommand RC 2 STDERR ${cli}/unknown_subcommand.stderr
+                 ARGS chek ${d}/paper_example.tltl)
+tltl_golden_test(cli.subcommand_help RC 0 STDOUT IGNORE ARGS emit --help)
+set(reserved_namespaces _Foo a__b std std::x)
+foreach(i RANGE 3)
+  list(GET reserved_namespaces ${i} ns)
+  tltl_golden_test(cli.emit_reserved_namespace_${i} RC 2
+                   STDERR ${cli}/emit_reserved_namespace_${i}.stderr
+                   ARGS emit ${d}/paper_example.tltl --namespace ${ns})
+endforeach()
