@@ -9,6 +9,7 @@ namespace tltl {
 
 SourceFile::SourceFile(std::string name, std::string text)
     : name_(std::move(name)), text_(std::move(text)) {
+  if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) text_.erase(0, 3);
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < text_.size(); ++i) {
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
@@ -60,6 +61,28 @@ void Diagnostics::Note(SourceRange range, std::string message) {
 
 namespace {
 
+bool IsControl(char c) {
+  unsigned char b = static_cast<unsigned char>(c);
+  return (b < 0x20 && c != '\t') || b == 0x7f;
+}
+
+}  // namespace
+
+std::string EscapeControlBytes(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (IsControl(c)) {
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+namespace {
+
 const char* SeverityName(Severity severity) {
   switch (severity) {
     case Severity::kError:
@@ -90,13 +113,22 @@ std::string RenderSnippet(const SourceFile& file, SourceRange range) {
     text = text.substr(from, to - from);
     start -= from;
   }
+  // Control bytes are shown escaped (`\x1b`), and the caret line is as wide as what is shown.
+  auto width = [](char c) -> std::size_t { return IsControl(c) ? 4 : 1; };
   std::string caret(prefix.size(), ' ');
   for (std::size_t i = 0; i < start && i < text.size(); ++i) {
-    caret += text[i] == '\t' ? '\t' : ' ';
+    if (text[i] == '\t') {
+      caret += '\t';
+    } else {
+      caret.append(width(text[i]), ' ');
+    }
   }
   caret += '^';
-  for (std::size_t i = 1; i < length && start + i < text.size(); ++i) caret += '~';
-  return fmt::format("    {}{}{}\n    {}\n", prefix, text, suffix, caret);
+  if (start < text.size()) caret.append(width(text[start]) - 1, '~');
+  for (std::size_t i = 1; i < length && start + i < text.size(); ++i) {
+    caret.append(width(text[start + i]), '~');
+  }
+  return fmt::format("    {}{}{}\n    {}\n", prefix, EscapeControlBytes(text), suffix, caret);
 }
 
 }  // namespace
@@ -122,13 +154,14 @@ std::string Diagnostics::Render() const {
     for (std::size_t i = g.first; i < g.first + g.count; ++i) {
       const Diagnostic& d = diags_[i];
       auto [line, column] = file_.LineColumn(d.range.begin);
-      out += fmt::format("{}:{}:{}: {}: {}\n", file_.name(), line, column, SeverityName(d.severity),
-                         d.message);
+      out += fmt::format("{}:{}:{}: {}: {}\n", EscapeControlBytes(file_.name()), line, column,
+                         SeverityName(d.severity), EscapeControlBytes(d.message));
       out += RenderSnippet(file_, d.range);
     }
   }
   if (at_limit()) {
-    out += fmt::format("{}: error: too many errors ({}), stopping now\n", file_.name(), kMaxErrors);
+    out += fmt::format("{}: error: too many errors ({}), stopping now\n",
+                       EscapeControlBytes(file_.name()), kMaxErrors);
   } else if (error_count_ > 0) {
     out += fmt::format("{} error{} generated.\n", error_count_, error_count_ == 1 ? "" : "s");
   }

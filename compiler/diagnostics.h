@@ -13,6 +13,7 @@ namespace tltl {
 /// A spec's text and its name as shown in messages (the path given on the command line).
 class SourceFile {
  public:
+  /// A leading UTF-8 byte-order mark is dropped from `text` (offsets count from after it).
   SourceFile(std::string name, std::string text);
 
   const std::string& name() const { return name_; }
@@ -34,6 +35,10 @@ struct SourceRange {
   std::uint32_t begin = 0;
   std::uint32_t end = 0;
 };
+
+/// `text` with every control byte except tab (NUL, ESC, BEL, CR, DEL, ...) written as
+/// `\xNN`, so that a message never cuts off at a NUL or drives the terminal.
+std::string EscapeControlBytes(std::string_view text);
 
 enum class Severity { kError, kWarning, kNote };
 

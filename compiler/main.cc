@@ -40,7 +40,7 @@ std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool
   Diagnostics diags(*file);
   ok = tltl::CompileSpec(*file, diags, model);
   std::string rendered = diags.Render();
-  std::fputs(rendered.c_str(), stderr);
+  std::fwrite(rendered.data(), 1, rendered.size(), stderr);
   return file;
 }
 

@@ -33,29 +33,36 @@ std::vector<std::string_view> SplitCells(std::string_view line) {
   return cells;
 }
 
-// Strict parse of a whole cell; nullopt unless the entire cell is a decimal number.
-bool ParseNumber(std::string_view cell, double& value) {
-  if (cell.empty()) return false;
+enum class Cell { kNumber, kNotANumber, kOutOfRange };
+
+// Strict parse of a whole cell: kNumber only when the entire cell is a decimal number;
+// kOutOfRange for one too large for a double (underflow reads as 0 or a subnormal).
+Cell ParseNumber(std::string_view cell, double& value) {
+  if (cell.empty()) return Cell::kNotANumber;
   const char* begin = cell.data();
   const char* end = begin + cell.size();
   if (*begin == '+') {  // from_chars rejects a leading '+'; "+-1" is not a number
     ++begin;
-    if (begin == end || *begin == '-' || *begin == '+') return false;
+    if (begin == end || *begin == '-' || *begin == '+') return Cell::kNotANumber;
   }
   auto result = std::from_chars(begin, end, value);
-  if (result.ptr != end) return false;
+  if (result.ptr != end) return Cell::kNotANumber;
   if (result.ec == std::errc::result_out_of_range) {
-    // Underflow reads as 0 (or a subnormal); overflow is an error.
     std::string copy(begin, end);
     value = std::strtod(copy.c_str(), nullptr);
-    return !std::isinf(value);
+    return std::isinf(value) ? Cell::kOutOfRange : Cell::kNumber;
   }
-  return result.ec == std::errc();
+  return result.ec == std::errc() ? Cell::kNumber : Cell::kNotANumber;
 }
 
-bool LooksNumeric(std::string_view cell) {
+// A first row is a header when it names the components exactly, or when its first cell is
+// not a number and does not start like one (`1e999`, `0x1p3` and `1e` are bad numbers, not
+// names).
+bool LooksLikeName(std::string_view cell) {
   double v;
-  return ParseNumber(cell, v);
+  if (ParseNumber(cell, v) != Cell::kNotANumber) return false;
+  char c = cell.empty() ? '0' : cell.front();
+  return !((c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.');
 }
 
 std::string Quote(std::string_view cell) {
@@ -75,6 +82,7 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
   const std::size_t dim = model.state_dim;
   out = Trajectory{};
   std::string_view all(text);
+  if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);  // a UTF-8 byte-order mark
   std::size_t line_no = 0;
   std::size_t pos = 0;
   bool first_row = true;
@@ -102,7 +110,7 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
       for (std::size_t c = 0; names && c < dim; ++c) {
         names = cells[c] == model.ComponentName(static_cast<std::uint32_t>(c));
       }
-      header = names || !LooksNumeric(cells[0]);
+      header = names || LooksLikeName(cells[0]);
     }
     first_row = false;
     if (cells.size() != dim) {
@@ -124,7 +132,11 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
     }
     for (std::size_t c = 0; c < dim; ++c) {
       double v;
-      if (!ParseNumber(cells[c], v)) {
+      Cell kind = ParseNumber(cells[c], v);
+      if (kind == Cell::kOutOfRange) {
+        return fail(fmt::format("{} is out of range: {}", column_label(c), Quote(cells[c])));
+      }
+      if (kind == Cell::kNotANumber) {
         if (cells[c].empty()) return fail(fmt::format("{} is empty", column_label(c)));
         return fail(fmt::format("{} is not a number: {}", column_label(c), Quote(cells[c])));
       }

@@ -15,8 +15,10 @@ struct Trajectory {
 };
 
 /// Parses `text` (the contents of `file_name`) against `model`'s layout. On failure returns
-/// false and sets `error` to `file:line: error: ...` naming the row and column. Blank lines
-/// are skipped; cells may be padded with spaces; values must be finite numbers.
+/// false and sets `error` to `file:line: error: ...` naming the row and column. A leading
+/// UTF-8 byte-order mark and blank lines are skipped; cells may be padded with spaces; values
+/// must be finite numbers ("not a number", "out of range" and "states must be finite" also
+/// in the first row, which is a header only when its first cell does not start like a number).
 bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, const Model& model,
                         Trajectory& out, std::string& error);
 

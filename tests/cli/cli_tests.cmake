@@ -15,10 +15,14 @@ tltl_golden_test(cli.eval_vector_layout RC 0 STDOUT ${cli}/eval_vector_layout.st
                  ARGS eval ${d}/vector_spec.tltl ${d}/vector_ok.csv)
 tltl_golden_test(cli.eval_unknown_formula RC 1 STDERR ${cli}/eval_unknown_formula.stderr
                  ARGS eval ${d}/paper_example.tltl ${d}/paper_example.csv --formula nope)
-foreach(bad bad_columns bad_number bad_nan bad_inf empty header_only bad_header empty_cell)
+foreach(bad bad_columns bad_number bad_nan bad_inf empty header_only bad_header empty_cell
+            bad_first_row bad_first_row_hex)
   tltl_golden_test(cli.csv_${bad} RC 1 STDERR ${cli}/csv_${bad}.stderr
                    ARGS eval ${d}/vector_spec.tltl ${d}/${bad}.csv)
 endforeach()
+# A UTF-8 byte-order mark before the header is skipped (issue 17: 17).
+tltl_golden_test(cli.csv_byte_order_mark RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/bom.csv)
 tltl_golden_test(cli.missing_spec RC 1 STDERR ${cli}/missing_spec.stderr
                  ARGS check ${d}/does_not_exist.tltl)
 tltl_golden_test(cli.missing_csv RC 1 STDERR ${cli}/missing_csv.stderr

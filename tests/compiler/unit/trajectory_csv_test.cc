@@ -144,21 +144,60 @@ TEST(TrajectoryCsvTest, EmptyFile) {
   EXPECT_TRUE(FailsWith("q[0],q[1],grip\n", "data.csv: error: ", "no data rows"));
 }
 
-// Regression (fixed): a cell "+-1" is accepted as -1. ParseNumber strips a leading '+' and hands the rest to
-// std::from_chars, which accepts a leading '-', so "+-1" (not a number) parses.
+// Regression (fixed): a cell "+-1" is accepted as -1. ParseNumber strips a leading '+' and hands
+// the rest to std::from_chars, which accepts a leading '-', so "+-1" (not a number) parses.
 TEST(TrajectoryCsvTest, PlusMinusIsNotANumber) {
   EXPECT_TRUE(FailsWith("1,+-1,3\n", "data.csv:1: error: ", "column 2 (q[1]) is not a number"));
 }
 
-// Regression (fixed): a header is recognized only when its first cell does not parse as a number, and "inf"
-// and "nan" do. With a scalar first field named `inf` (or `nan`, `infinity`, any case), the
-// correct header `inf,y` is read as a data row and rejected as non-finite.
+// Regression (fixed): a header is recognized only when its first cell does not parse as a number,
+// and "inf" and "nan" do. With a scalar first field named `inf` (or `nan`, `infinity`, any case),
+// the correct header `inf,y` is read as a data row and rejected as non-finite.
 TEST(TrajectoryCsvTest, HeaderOfAFieldNamedInf) {
   Compiled c = Compile("state inf, y\nformula f = inf > y");
   ASSERT_TRUE(c.ok) << c.Render();
   Result r = Parse("inf,y\n1,2\n", c.model);
   EXPECT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.trajectory.rows, 1u);
+}
+
+// Regression (issue 17, 18): a bad number in the first row was reported as a wrong header
+// ("header column 1 (q[0]) is \"1e999\""); it is a bad number like in any later row.
+TEST(TrajectoryCsvTest, BadNumberInTheFirstRow) {
+  EXPECT_TRUE(FailsWith("1e999,2,3\n",
+                        "data.csv:1: error: ", "column 1 (q[0]) is out of range: \"1e999\""));
+  EXPECT_TRUE(FailsWith("-1e999,2,3\n", "data.csv:1: error: ", "column 1 (q[0]) is out of range"));
+  EXPECT_TRUE(FailsWith("0x1p3,2,3\n",
+                        "data.csv:1: error: ", "column 1 (q[0]) is not a number: \"0x1p3\""));
+  EXPECT_TRUE(FailsWith("1e,2,3\n", "data.csv:1: error: ", "column 1 (q[0]) is not a number"));
+  EXPECT_TRUE(FailsWith(".,2,3\n", "data.csv:1: error: ", "column 1 (q[0]) is not a number"));
+  EXPECT_TRUE(FailsWith("1,2,3\n4,1e400,6\n",
+                        "data.csv:2: error: ", "column 2 (q[1]) is out of range: \"1e400\""));
+  // A first cell that reads as a name is still a header.
+  EXPECT_TRUE(FailsWith("x,2,3\n", "data.csv:1: error: ", "header column 1 (q[0]) is \"x\""));
+}
+
+// Regression (issue 17, 17): a UTF-8 byte-order mark made the header a mismatch.
+TEST(TrajectoryCsvTest, ByteOrderMarkIsSkipped) {
+  Result r = Parse("\xEF\xBB\xBFq[0],q[1],grip\n1,2,3\n");
+  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.rows, 1u);
+  r = Parse(
+      "\xEF\xBB\xBF"
+      "1,2,3\n");
+  EXPECT_TRUE(r.ok) << r.error;
+  // Only at the very start: elsewhere it is a bad cell, shown escaped.
+  EXPECT_TRUE(
+      FailsWith("1,2,3\n\xEF\xBB\xBF"
+                "1,2,3\n",
+                "data.csv:2: error: ", "\"\\xef\\xbb\\xbf1\""));
+}
+
+// NUL and control bytes in a cell are shown escaped, never raw (issue 17, 15 and 16).
+TEST(TrajectoryCsvTest, ControlBytesAreEscaped) {
+  EXPECT_TRUE(FailsWith(std::string("1,2\0,3\n", 7),
+                        "data.csv:1: error: ", "column 2 (q[1]) is not a number: \"2\\x00\""));
+  EXPECT_TRUE(FailsWith("1,\x1b[2J,3\n", "data.csv:1: error: ", "\"\\x1b[2J\""));
 }
 
 }  // namespace
