@@ -7,6 +7,7 @@ add_library(tltl_frontend STATIC
   diagnostics.cc
   frontend.cc
   interpreter.cc
+  interpreter_cost.cc
   interval.cc
   kernel_plan.cc
   lexer.cc

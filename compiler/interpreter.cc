@@ -38,7 +38,11 @@ std::vector<double> EvalScalars(const Model& model, const double* row) {
 Interpreter::Interpreter(const Model& model, const double* states, std::size_t n)
     : model_(model), n_(n), rho_max_(model.rho_max) {
   const std::size_t nodes = model.formulas.nodes().size();
-  dense_ = (n + 1) * (n + 1) <= (1u << 16);
+  // Dense tables are quicker, but allocate (n+1)^2 slots for every node they touch: only
+  // while all of them together stay small. Otherwise memory grows with what is evaluated.
+  const double slots =
+      static_cast<double>(nodes) * static_cast<double>(n + 1) * static_cast<double>(n + 1);
+  dense_ = slots <= kMaxDenseSlots;
   if (dense_) {
     dense_values_.resize(nodes);
     dense_known_.resize(nodes);
@@ -64,6 +68,8 @@ double Interpreter::Robustness(NodeId formula, std::size_t a, std::size_t e) {
 }
 
 double Interpreter::Rho(NodeId id, std::int64_t a, std::int64_t e) {
+  // Leaves are a table read: memoizing them would only cost memory.
+  if (IsLeaf(model_.formulas.node(id).op)) return Compute(id, a, e);
   std::uint64_t key = static_cast<std::uint64_t>(a) * (n_ + 1) + static_cast<std::uint64_t>(e);
   if (dense_) {
     std::vector<char>& known = dense_known_[id];

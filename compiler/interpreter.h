@@ -31,8 +31,10 @@ class Interpreter {
   std::size_t n_;
   double rho_max_;
   std::vector<double> atoms_;  // atoms_[atom * n + t]
-  // Memo of rho(node, a, e): dense tables (with a "known" flag) for short trajectories,
-  // hash maps per node for long ones.
+  // Memo of rho(node, a, e) for every node but the leaves: dense tables (with a "known"
+  // flag) while nodes * (n+1)^2 <= kMaxDenseSlots (about 38 MB), hash maps per node holding
+  // only the windows evaluated otherwise.
+  static constexpr double kMaxDenseSlots = 1 << 22;
   bool dense_ = false;
   std::vector<std::vector<double>> dense_values_;
   std::vector<std::vector<char>> dense_known_;

@@ -16,6 +16,7 @@
 #include "diagnostics.h"
 #include "frontend.h"
 #include "interpreter.h"
+#include "interpreter_cost.h"
 #include "model.h"
 #include "output_file.h"
 #include "sema.h"
@@ -51,26 +52,6 @@ int Check(const std::string& spec_path) {
   if (!ok) return 1;
   std::fputs(tltl::Summarize(model).c_str(), stdout);
   return 0;
-}
-
-// The interpreter's work on n steps, roughly: n^2 per temporal node and n^3 per U or T
-// (their left operands are read on every window [t'', t']).
-constexpr double kMaxInterpreterWork = 2.5e10;  // about half a minute
-
-double InterpreterWork(const Model& model, tltl::NodeId root, std::size_t n) {
-  std::vector<bool> reach = model.Reachable(root);
-  const double nn = static_cast<double>(n);
-  double work = nn;
-  for (std::size_t id = 0; id < reach.size(); ++id) {
-    if (!reach[id]) continue;
-    tltl::FormulaOp op = model.formulas.node(static_cast<tltl::NodeId>(id)).op;
-    if (op == tltl::FormulaOp::kUntil || op == tltl::FormulaOp::kThen) {
-      work += nn * nn * nn;
-    } else if (tltl::IsTemporal(op)) {
-      work += nn * nn;
-    }
-  }
-  return work;
 }
 
 int Eval(const std::string& spec_path, const std::string& csv_path, const std::string& formula,
@@ -109,18 +90,30 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     return 1;
   }
   if (!no_limit) {
+    // The work of the whole run: every formula evaluated, sharing one memo.
+    std::vector<tltl::NodeId> roots;
     for (const auto& f : model.outputs) {
-      if (only && &f != only) continue;
-      double estimate = InterpreterWork(model, f.root, traj.rows);
-      if (estimate > kMaxInterpreterWork) {
-        fmt::print(stderr,
-                   "{}: error: the reference interpreter would take too long on this trajectory "
-                   "({} steps): formula `{}` costs about {:.1e} operations (the limit is {:.1e}); "
-                   "the interpreter is meant for checking short trajectories, use the generated "
-                   "kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
-                   csv_path, traj.rows, f.name, estimate, kMaxInterpreterWork);
-        return 1;
-      }
+      if (!only || &f == only) roots.push_back(f.root);
+    }
+    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows);
+    bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
+    if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
+      std::string what = too_slow
+                             ? fmt::format("about {:.1e} operations (the limit is {:.1e})",
+                                           cost.operations, tltl::kMaxInterpreterOperations)
+                             : fmt::format("about {:.1f} GiB of memory (the limit is {:.1f} GiB)",
+                                           cost.memo_bytes / (1 << 30),
+                                           tltl::kMaxInterpreterMemoBytes / (1 << 30));
+      fmt::print(stderr,
+                 "{}: error: the reference interpreter would take too {} on this trajectory ({} "
+                 "steps): {} {} {}; the interpreter is meant for checking short trajectories, "
+                 "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
+                 csv_path, too_slow ? "long" : "much memory", traj.rows,
+                 roots.size() == 1
+                     ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
+                     : fmt::format("its {} formulas", roots.size()),
+                 roots.size() == 1 ? "costs" : "cost", what);
+      return 1;
     }
   }
   tltl::Interpreter interp(model, traj.states.data(), traj.rows);

@@ -68,3 +68,13 @@ foreach(i RANGE 3)
                    STDERR ${cli}/emit_reserved_namespace_${i}.stderr
                    ARGS emit ${d}/paper_example.tltl --namespace ${ns})
 endforeach()
+# Left-nested U costs ~n^4 (it was estimated n^3 and ran for hours) (issue 17: 12).
+tltl_golden_test(cli.eval_too_long_nested_left RC 1 STDERR ${cli}/eval_too_long_nested_left.stderr
+                 ARGS eval ${d}/nested_until_left.tltl ${d}/long.csv)
+# 3000 formulas on 255 steps fit in well under 1 GB (the dense memo took 3.4 GB) (issue 17: 11).
+if(NOT TLTL_SANITIZE)
+  add_test(NAME cli.eval_memory_linear
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc>
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/eval_memory_linear
+                   -P ${cli}/eval_memory_linear.cmake)
+endif()
