@@ -86,6 +86,7 @@ struct Decl {
 
 struct SpecAst {
   std::vector<Decl> decls;
+  bool truncated = false;  // parsing stopped at a limit (kMaxFormulas): check nothing further
 };
 
 /// The expression as a fully parenthesized S-expression, e.g. `(U (! a) (< x 0.2))`; used by

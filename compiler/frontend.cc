@@ -19,7 +19,7 @@ namespace tltl {
 bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model) {
   std::vector<Token> tokens = Tokenize(file, diags);
   SpecAst ast = Parse(tokens, diags);
-  if (diags.at_limit()) return false;
+  if (diags.at_limit() || ast.truncated) return false;
   bool ok = Analyze(file, ast, DefaultSpecName(file.name()), diags, model);
   if (!ok) return false;
   return Normalize(model, diags);

@@ -45,6 +45,12 @@ class Parser {
         SkipToDecl();
         continue;
       }
+      if (Peek().kind == Tok::kFormula && ++formulas_ > kMaxFormulas) {
+        Report(Peek().range,
+               fmt::format("too many formulas: a spec may declare at most {}", kMaxFormulas));
+        spec.truncated = true;
+        break;
+      }
       spec.decls.push_back(ParseDecl());
       if (panic_) {
         // Keep the name (so uses of it are not reported again) but not the broken value.
@@ -563,6 +569,7 @@ class Parser {
   std::size_t pos_ = 0;
   int depth_ = 0;
   bool panic_ = false;
+  int formulas_ = 0;  // `formula` declarations so far
 };
 
 }  // namespace

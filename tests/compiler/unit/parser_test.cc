@@ -11,6 +11,7 @@
 #include "ast.h"
 #include "diagnostics.h"
 #include "lexer.h"
+#include "test_util.h"
 
 namespace tltl {
 namespace {
@@ -441,15 +442,34 @@ TEST(ParserErrorTest, ModerateNestingParses) {
   EXPECT_FALSE(p.diags->has_errors()) << p.Render();
 }
 
-// Regression (fixed): docs/language.md ("Expressions nest at most 128 levels deep") and kMaxExprDepth promise
-// 128 levels, but each pair of parentheses costs four depth units (ParseExpr, ParseUntil,
-// ParsePrefix, ParseUnary), so at most 31 nested pairs are accepted: `formula f =
+// Regression (fixed): docs/language.md ("Expressions nest at most 128 levels deep") and
+// kMaxExprDepth promise 128 levels, but each pair of parentheses costs four depth units (ParseExpr,
+// ParseUntil, ParsePrefix, ParseUnary), so at most 31 nested pairs are accepted: `formula f =
 // ((...(x)...)) < 1` with 32 or more pairs is rejected with "expression is nested too deeply
 // (more than 128 levels)".
 TEST(ParserErrorTest, FortyParenthesesAreWithinTheDepthLimit) {
   std::string open(40, '('), close(40, ')');
   Parsed p = ParseText("formula f = " + open + "x" + close + " < 1");
   EXPECT_FALSE(p.diags->has_errors()) << p.Render();
+}
+
+// Regression (issue 17, 13): no limit on the number of formulas, so 1e6 of them took 1.8 GB
+// in `check` and made `emit` abort. The one beyond kMaxFormulas is a located error and
+// nothing after it is parsed or checked.
+TEST(ParserErrorTest, TooManyFormulas) {
+  std::string text = "state x\n";
+  for (int i = 0; i < kMaxFormulas; ++i) text += "formula f" + std::to_string(i) + " = x < 1\n";
+  using ::tltl::testing::Compile;
+  using ::tltl::testing::Compiled;
+  Compiled at_limit = Compile(text);
+  EXPECT_TRUE(at_limit.ok) << at_limit.Render();
+  EXPECT_EQ(at_limit.model.outputs.size(), static_cast<std::size_t>(kMaxFormulas));
+  text += "formula over = x < 1\nformula more = y < 1\n";
+  Compiled over = Compile(text);
+  EXPECT_FALSE(over.ok);
+  EXPECT_TRUE(::tltl::testing::HasError(over, "too many formulas: a spec may declare at most 4096",
+                                        kMaxFormulas + 2, 1));
+  EXPECT_EQ(over.diags->error_count(), 1) << "the rest is not checked";
 }
 
 }  // namespace
