@@ -30,6 +30,15 @@ add_test(NAME downstream.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/downstream -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+# tltl_add_specs in scratch projects (issue 17: 19, 20).
+foreach(case same_stem dash_stem make_rerun)
+  add_test(NAME specs_cmake.${case}
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc>
+                   -DSPECS_CMAKE=${PROJECT_SOURCE_DIR}/cmake/TltlSpecs.cmake
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/specs_cmake/${case}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DCASE=${case}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/specs_cmake/run.cmake)
+endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
