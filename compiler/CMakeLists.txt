@@ -6,6 +6,7 @@ add_library(tltl_frontend STATIC
   derivative.cc
   diagnostics.cc
   frontend.cc
+  infinity_check.cc
   interpreter.cc
   interpreter_cost.cc
   interval.cc

@@ -9,6 +9,7 @@
 
 #include <sys/stat.h>
 
+#include "infinity_check.h"
 #include "lexer.h"
 #include "normalize.h"
 #include "parser.h"
@@ -22,7 +23,9 @@ bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model) {
   if (diags.at_limit() || ast.truncated) return false;
   bool ok = Analyze(file, ast, DefaultSpecName(file.name()), diags, model);
   if (!ok) return false;
-  return Normalize(model, diags);
+  if (!Normalize(model, diags)) return false;
+  WarnInfiniteFormulas(model, diags);
+  return true;
 }
 
 std::string DefaultSpecName(std::string_view path) {

@@ -3,6 +3,7 @@
 # trajectory CSV reader and the generated header's per-step cost line.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
+  infinity_check_test.cc
   interpreter_cost_test.cc
   interpreter_test.cc
   interval_test.cc
