@@ -70,7 +70,15 @@ bool HoldsContents(const std::string& path, off_t size, std::string_view content
 
 // A pipe, terminal or device: written in place, never read, never renamed over.
 bool WriteStream(const std::string& path, std::string_view contents, std::string& error) {
-  int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  // Standard output and error are written through their descriptors (which keeps `>>`
+  // appending); anything else is opened (O_TRUNC does nothing to pipes and devices).
+  int std_fd = path == "/dev/stdout" ? 1 : path == "/dev/stderr" ? 2 : -1;
+  if (std_fd >= 0) {
+    if (WriteAll(std_fd, contents)) return true;
+    error = std::strerror(errno);
+    return false;
+  }
+  int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd < 0) {
     error = std::strerror(errno);
     return false;
@@ -99,7 +107,8 @@ bool WriteOutputFile(const std::string& path, std::string_view contents, std::st
   }
   if (exists && !S_ISREG(st.st_mode)) return WriteStream(path, contents, error);
   // `/dev/stdout` or `/proc/self/fd/1` redirected to a file: write through the descriptor.
-  if (path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0) {
+  for (const char* prefix : {"/dev/stdout", "/dev/stderr", "/dev/fd/", "/proc/"}) {
+    if (path.rfind(prefix, 0) != 0) continue;
     return WriteStream(path, contents, error);
   }
   std::string target = path;

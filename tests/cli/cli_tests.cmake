@@ -78,3 +78,4 @@ if(NOT TLTL_SANITIZE)
                    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/eval_memory_linear
                    -P ${cli}/eval_memory_linear.cmake)
 endif()
+tltl_golden_test(cli.help RC 0 STDOUT IGNORE ARGS --help)
