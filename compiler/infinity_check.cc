@@ -25,7 +25,7 @@ Bits Max(Bits x, Bits y) { return Swap(Min(Swap(x), Swap(y))); }
 // Longest window length analyzed; longer windows behave like it (the per-length values
 // settle once a length exceeds the formula's bounds and depth).
 constexpr std::int64_t kMaxLength = 4096;
-constexpr double kMaxCells = 1 << 24;
+constexpr double kMaxCells = 1 << 21;  // about 19 MB of tables at most
 
 // A node's bits for window lengths 1..K, with prefix counts for range questions.
 struct Lengths {

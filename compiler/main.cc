@@ -33,7 +33,7 @@ using tltl::SourceFile;
 std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool& ok) {
   std::string text, error;
   if (!tltl::ReadFile(path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", path, error);
+    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(path), error);
     ok = false;
     return nullptr;
   }
@@ -81,7 +81,7 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   }
   std::string text, error;
   if (!tltl::ReadFile(csv_path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", csv_path, error);
+    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(csv_path), error);
     return 1;
   }
   tltl::Trajectory traj;
@@ -165,7 +165,8 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
   if (!ns.empty()) {
     std::string problem = NamespaceProblem(ns);
     if (!problem.empty()) {
-      fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name: {}\n", ns, problem);
+      fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name: {}\n",
+                 tltl::EscapeControlBytes(ns), tltl::EscapeControlBytes(problem));
       return 2;
     }
   }
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
       fmt::print(stderr,
                  "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval and "
                  "emit; see tltlc --help)\n",
-                 first);
+                 tltl::EscapeControlBytes(first));
       return 2;
     }
     args.insert(args.begin(), "emit");

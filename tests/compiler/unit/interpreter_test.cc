@@ -795,5 +795,36 @@ TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
   }
 }
 
+// The infinite-robustness warning (infinity_check.h, issue 17: 21) is sound: a random formula
+// without it is finite on long trajectories with rho_max = inf. (Bounds here are at most 6,
+// depth at most 4, so 80 steps are beyond every window the analysis distinguishes.) It is
+// also not vacuous: some warned formulas are seen to be infinite.
+TEST(InterpreterOracleTest, NoInfinityWarningMeansFiniteOnLongTrajectories) {
+  std::map<std::string, int> coverage;
+  int warned = 0, seen_infinite = 0;
+  for (int seed = 0; seed < 150; ++seed) {
+    Generator gen(static_cast<std::uint32_t>(seed) * 104729u + 3u, coverage);
+    std::unique_ptr<Node> root = gen.Formula(gen.Int(1, 4));
+    std::string spec = gen.Spec(*root, Mode::kUnbounded, kInf);
+    Compiled c = Compile(spec);
+    ASSERT_TRUE(c.ok) << spec << c.Render();
+    bool warns = false;
+    for (const Diagnostic& d : c.diags->all()) {
+      warns |= d.message.find("formula `phi` can evaluate to") != std::string::npos;
+    }
+    NodeId phi = c.model.FindFormula("phi")->root;
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<double> flat;
+      for (int t = 0; t < 80; ++t) flat.insert(flat.end(), {gen.GridValue(), gen.GridValue()});
+      double rho = Interpreter(c.model, flat.data(), 80).Robustness(phi);
+      if (!warns) EXPECT_FALSE(std::isinf(rho)) << "seed " << seed << ": " << rho << "\n" << spec;
+      if (warns && std::isinf(rho)) ++seen_infinite;
+    }
+    warned += warns ? 1 : 0;
+  }
+  EXPECT_GT(warned, 0);
+  EXPECT_GT(seen_infinite, 0);
+}
+
 }  // namespace
 }  // namespace tltl
