@@ -817,7 +817,9 @@ TEST(InterpreterOracleTest, NoInfinityWarningMeansFiniteOnLongTrajectories) {
       std::vector<double> flat;
       for (int t = 0; t < 80; ++t) flat.insert(flat.end(), {gen.GridValue(), gen.GridValue()});
       double rho = Interpreter(c.model, flat.data(), 80).Robustness(phi);
-      if (!warns) EXPECT_FALSE(std::isinf(rho)) << "seed " << seed << ": " << rho << "\n" << spec;
+      if (!warns) {
+        EXPECT_FALSE(std::isinf(rho)) << "seed " << seed << ": " << rho << "\n" << spec;
+      }
       if (warns && std::isinf(rho)) ++seen_infinite;
     }
     warned += warns ? 1 : 0;
