@@ -3,7 +3,8 @@
 #   tltl_model     the checked spec (state layout, DAGs, atoms), intervals, normalization
 #   tltl_frontend  lexer, parser, sema: source text to a model, with diagnostics
 #   tltl_backend   lowering, names table, recurrence emitter and printers: a model to C++
-#   tltl_tools     the reference interpreter and the trajectory CSV reader
+#   tltl_tools     the reference interpreter and its cost estimate, the trajectory CSV reader,
+#                  and writing output files safely (temporary + rename)
 #   tltlc          the command line, on all of them
 # tltl_compiler is all four, for tests and the Python module.
 add_library(tltl_model STATIC
@@ -19,6 +20,7 @@ target_link_libraries(tltl_model PUBLIC fmt::fmt PRIVATE tltl_warnings)
 add_library(tltl_frontend STATIC
   ast.cc
   frontend.cc
+  infinity_check.cc
   lexer.cc
   parser.cc
   sema.cc
@@ -56,6 +58,8 @@ target_link_libraries(tltl_backend PUBLIC tltl_model PRIVATE tltl_warnings)
 
 add_library(tltl_tools STATIC
   interpreter.cc
+  interpreter_cost.cc
+  output_file.cc
   trajectory_csv.cc
 )
 target_link_libraries(tltl_tools PUBLIC tltl_model PRIVATE tltl_warnings)
@@ -64,4 +68,5 @@ add_library(tltl_compiler INTERFACE)
 target_link_libraries(tltl_compiler INTERFACE tltl_frontend tltl_backend tltl_tools)
 
 add_executable(tltlc main.cc)
+target_compile_definitions(tltlc PRIVATE TLTL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tltlc PRIVATE tltl_compiler CLI11::CLI11 tltl_warnings)

@@ -7,7 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+
 #include "cpp_identifiers.h"
+#include "infinity_check.h"
 #include "lexer.h"
 #include "normalize.h"
 #include "parser.h"
@@ -18,10 +21,12 @@ namespace tltl {
 bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model) {
   std::vector<Token> tokens = Tokenize(file, diags);
   SpecAst ast = Parse(tokens, diags);
-  if (diags.at_limit()) return false;
+  if (diags.at_limit() || ast.truncated) return false;
   bool ok = Analyze(file, ast, DefaultSpecName(file.name()), diags, model);
   if (!ok) return false;
-  return Normalize(model, diags);
+  if (!Normalize(model, diags)) return false;
+  WarnInfiniteFormulas(model, diags);
+  return true;
 }
 
 std::string DefaultSpecName(std::string_view path) {
@@ -41,6 +46,12 @@ std::string DefaultSpecName(std::string_view path) {
 }
 
 bool ReadFile(const std::string& path, std::string& text, std::string& error) {
+  // An ifstream opens a directory and reads it as an empty file.
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    error = "is a directory";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = std::string("cannot open file: ") + std::strerror(errno);

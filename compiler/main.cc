@@ -4,9 +4,7 @@
 // input, 2 bad usage.
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <string>
@@ -20,7 +18,9 @@
 #include "diagnostics.h"
 #include "frontend.h"
 #include "interpreter.h"
+#include "interpreter_cost.h"
 #include "model.h"
+#include "output_file.h"
 #include "sema.h"
 #include "summary.h"
 #include "trajectory_csv.h"
@@ -38,7 +38,7 @@ std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool
                                      bool backend = false, const std::string& ns = "") {
   std::string text, error;
   if (!tltl::ReadFile(path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", path, error);
+    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(path), error);
     ok = false;
     return nullptr;
   }
@@ -51,7 +51,7 @@ std::unique_ptr<SourceFile> LoadSpec(const std::string& path, Model& model, bool
     ok = tltl::CheckEmittable(model, options, diags);
   }
   std::string rendered = diags.Render();
-  std::fputs(rendered.c_str(), stderr);
+  std::fwrite(rendered.data(), 1, rendered.size(), stderr);
   return file;
 }
 
@@ -62,26 +62,6 @@ int Check(const std::string& spec_path) {
   if (!ok) return 1;
   std::fputs(tltl::Summarize(model).c_str(), stdout);
   return 0;
-}
-
-// The interpreter's work on n steps, roughly: n^2 per temporal node and n^3 per U or T
-// (their left operands are read on every window [t'', t']).
-constexpr double kMaxInterpreterWork = 2.5e10;  // about half a minute
-
-double InterpreterWork(const Model& model, tltl::NodeId root, std::size_t n) {
-  std::vector<bool> reach = model.Reachable(root);
-  const double nn = static_cast<double>(n);
-  double work = nn;
-  for (std::size_t id = 0; id < reach.size(); ++id) {
-    if (!reach[id]) continue;
-    tltl::FormulaOp op = model.formulas.node(static_cast<tltl::NodeId>(id)).op;
-    if (op == tltl::FormulaOp::kUntil || op == tltl::FormulaOp::kThen) {
-      work += nn * nn * nn;
-    } else if (tltl::IsTemporal(op)) {
-      work += nn * nn;
-    }
-  }
-  return work;
 }
 
 int Eval(const std::string& spec_path, const std::string& csv_path, const std::string& formula,
@@ -111,7 +91,7 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   }
   std::string text, error;
   if (!tltl::ReadFile(csv_path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", csv_path, error);
+    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(csv_path), error);
     return 1;
   }
   tltl::Trajectory traj;
@@ -120,18 +100,30 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     return 1;
   }
   if (!no_limit) {
+    // The work of the whole run: every formula evaluated, sharing one memo.
+    std::vector<tltl::NodeId> roots;
     for (const auto& f : model.outputs) {
-      if (only && &f != only) continue;
-      double estimate = InterpreterWork(model, f.root, traj.rows);
-      if (estimate > kMaxInterpreterWork) {
-        fmt::print(stderr,
-                   "{}: error: the reference interpreter would take too long on this trajectory "
-                   "({} steps): formula `{}` costs about {:.1e} operations (the limit is {:.1e}); "
-                   "the interpreter is meant for checking short trajectories, use the generated "
-                   "kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
-                   csv_path, traj.rows, f.name, estimate, kMaxInterpreterWork);
-        return 1;
-      }
+      if (!only || &f == only) roots.push_back(f.root);
+    }
+    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows);
+    bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
+    if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
+      std::string what = too_slow
+                             ? fmt::format("about {:.1e} operations (the limit is {:.1e})",
+                                           cost.operations, tltl::kMaxInterpreterOperations)
+                             : fmt::format("about {:.1f} GiB of memory (the limit is {:.1f} GiB)",
+                                           cost.memo_bytes / (1 << 30),
+                                           tltl::kMaxInterpreterMemoBytes / (1 << 30));
+      fmt::print(stderr,
+                 "{}: error: the reference interpreter would take too {} on this trajectory ({} "
+                 "steps): {} {} {}; the interpreter is meant for checking short trajectories, "
+                 "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
+                 csv_path, too_slow ? "long" : "much memory", traj.rows,
+                 roots.size() == 1
+                     ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
+                     : fmt::format("its {} formulas", roots.size()),
+                 roots.size() == 1 ? "costs" : "cost", what);
+      return 1;
     }
   }
   tltl::Interpreter interp(model, traj.states.data(), traj.rows);
@@ -145,26 +137,54 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
   return 0;
 }
 
-// True when `ns` is `a` or `a::b::c` with every part a valid, non-keyword identifier.
-bool ValidNamespace(const std::string& ns) {
+// Why `ns` cannot be the namespace of generated code, or "" when it can: it must be `a` or
+// `a::b::c`, every part an identifier that is not a C++ keyword and not reserved to the
+// implementation (a leading `_`, a `__` anywhere), and the outermost part not one the
+// standard reserves (`std`, `std` followed by digits, `posix`).
+std::string NamespaceProblem(const std::string& ns) {
   std::size_t start = 0;
-  while (true) {
+  for (bool outermost = true;; outermost = false) {
     std::size_t end = ns.find("::", start);
     std::string part = ns.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (part.empty() || tltl::IsCppKeyword(part)) return false;
-    if (!std::isalpha(static_cast<unsigned char>(part[0])) && part[0] != '_') return false;
+    if (part.empty()) return "a part of it is empty";
     for (char c : part) {
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') {
+        return fmt::format("`{}` is not an identifier", part);
+      }
     }
-    if (end == std::string::npos) return true;
+    if (std::isdigit(static_cast<unsigned char>(part[0]))) {
+      return fmt::format("`{}` starts with a digit", part);
+    }
+    if (part[0] == '_' || part.find("__") != std::string::npos) {
+      return fmt::format("`{}` is reserved (a name starting with `_` or holding `__`)", part);
+    }
+    if (tltl::IsCppKeyword(part)) return fmt::format("`{}` is a C++ keyword", part);
+    bool std_digits = part.size() > 3 && part.rfind("std", 0) == 0 &&
+                      std::all_of(part.begin() + 3, part.end(), [](char c) {
+                        return std::isdigit(static_cast<unsigned char>(c));
+                      });
+    if (outermost && (part == "std" || part == "posix" || std_digits)) {
+      return fmt::format("namespace `{}` is reserved to the standard library", part);
+    }
+    if (end == std::string::npos) return "";
     start = end + 2;
   }
 }
 
 int Emit(const std::string& spec_path, const std::string& out_path, const std::string& ns,
          tltl::KernelSet kernels) {
-  if (!ns.empty() && !ValidNamespace(ns)) {
-    fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name\n", ns);
+  if (!ns.empty()) {
+    std::string problem = NamespaceProblem(ns);
+    if (!problem.empty()) {
+      fmt::print(stderr, "tltlc: error: `{}` is not a valid C++ namespace name: {}\n",
+                 tltl::EscapeControlBytes(ns), tltl::EscapeControlBytes(problem));
+      return 2;
+    }
+  }
+  const bool to_stdout = out_path.empty() || out_path == "-";
+  if (!to_stdout && tltl::SameFile(spec_path, out_path)) {
+    fmt::print(stderr, "{}: error: the output is the spec itself ({}); refusing to overwrite it\n",
+               out_path, spec_path);
     return 2;
   }
   Model model;
@@ -178,18 +198,14 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
   options.source_name = slash == std::string::npos ? spec_path : spec_path.substr(slash + 1);
   options.source_text = file->text();
   std::string header = tltl::EmitHeader(model, options);
-  if (out_path.empty() || out_path == "-") {
-    std::fputs(header.c_str(), stdout);
-    return 0;
+  if (to_stdout) {
+    std::fwrite(header.data(), 1, header.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
   }
-  // Leave an up-to-date header untouched, so that builds depending on it do not rerun.
-  std::string existing, error;
-  if (tltl::ReadFile(out_path, existing, error) && existing == header) return 0;
-  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
-  out << header;
-  out.close();
-  if (!out) {
-    fmt::print(stderr, "{}: error: cannot write the header: {}\n", out_path, std::strerror(errno));
+  // An up-to-date header is left untouched, so that builds depending on it do not rerun.
+  std::string error;
+  if (!tltl::WriteOutputFile(out_path, header, error)) {
+    fmt::print(stderr, "{}: error: cannot write the header: {}\n", out_path, error);
     return 1;
   }
   return 0;
@@ -200,6 +216,7 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
 int main(int argc, char** argv) {
   CLI::App app{"tltlc: compiles TLTL task specifications into robustness kernels", "tltlc"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tltlc ") + TLTL_VERSION);
   std::string spec, csv, formula;
 
   CLI::App* check = app.add_subcommand("check", "check a spec and print its summary");
@@ -228,10 +245,22 @@ int main(int argc, char** argv) {
                    "(and the smooth kernels; the default)")
       ->transform(CLI::CheckedTransformer(kernel_sets, CLI::ignore_case));
 
-  // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`.
+  // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`: a first argument that is neither a
+  // subcommand nor an option is a spec when it ends in `.tltl` or names an existing file;
+  // anything else is a mistyped subcommand.
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] != "check" && args[0] != "eval" && args[0] != "emit" &&
       args[0].rfind("-", 0) != 0) {
+    const std::string& first = args[0];
+    bool spec_like = (first.size() > 5 && first.compare(first.size() - 5, 5, ".tltl") == 0) ||
+                     std::ifstream(first).good();
+    if (!spec_like) {
+      fmt::print(stderr,
+                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval and "
+                 "emit; see tltlc --help)\n",
+                 tltl::EscapeControlBytes(first));
+      return 2;
+    }
     args.insert(args.begin(), "emit");
   }
   std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector

@@ -15,10 +15,14 @@ tltl_golden_test(cli.eval_vector_layout RC 0 STDOUT ${cli}/eval_vector_layout.st
                  ARGS eval ${d}/vector_spec.tltl ${d}/vector_ok.csv)
 tltl_golden_test(cli.eval_unknown_formula RC 1 STDERR ${cli}/eval_unknown_formula.stderr
                  ARGS eval ${d}/paper_example.tltl ${d}/paper_example.csv --formula nope)
-foreach(bad bad_columns bad_number bad_nan bad_inf empty header_only bad_header empty_cell)
+foreach(bad bad_columns bad_number bad_nan bad_inf empty header_only bad_header empty_cell
+            bad_first_row bad_first_row_hex)
   tltl_golden_test(cli.csv_${bad} RC 1 STDERR ${cli}/csv_${bad}.stderr
                    ARGS eval ${d}/vector_spec.tltl ${d}/${bad}.csv)
 endforeach()
+# A UTF-8 byte-order mark before the header is skipped (issue 17: 17).
+tltl_golden_test(cli.csv_byte_order_mark RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/bom.csv)
 tltl_golden_test(cli.missing_spec RC 1 STDERR ${cli}/missing_spec.stderr
                  ARGS check ${d}/does_not_exist.tltl)
 tltl_golden_test(cli.missing_csv RC 1 STDERR ${cli}/missing_csv.stderr
@@ -42,3 +46,36 @@ tltl_golden_test(cli.emit_namespace RC 0 STDOUT ${cli}/emit_namespace.stdout
 # The interpreter refuses trajectories it would take minutes on (instead of hanging).
 tltl_golden_test(cli.eval_too_long RC 1 STDERR ${cli}/eval_too_long.stderr
                  ARGS eval ${d}/nested_until.tltl ${d}/long.csv)
+
+# tltlc never loses a file (issue 17: 1, 2, 9, 10): see output_file_cases.cmake.
+foreach(case same_as_input cut_short directory pipe_output unchanged)
+  add_test(NAME cli.files_${case}
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc>
+                   -DSPEC=${cli}/paper_example.tltl
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/files_${case} -DCASE=${case}
+                   -P ${cli}/output_file_cases.cmake)
+endforeach()
+
+# The command line itself (22): --version, a mistyped subcommand, reserved namespaces.
+tltl_golden_test(cli.version RC 0 STDOUT ${cli}/version.stdout ARGS --version)
+tltl_golden_test(cli.unknown_subcommand RC 2 STDERR ${cli}/unknown_subcommand.stderr
+                 ARGS chek ${d}/paper_example.tltl)
+tltl_golden_test(cli.subcommand_help RC 0 STDOUT IGNORE ARGS emit --help)
+set(reserved_namespaces _Foo a__b std std::x)
+foreach(i RANGE 3)
+  list(GET reserved_namespaces ${i} ns)
+  tltl_golden_test(cli.emit_reserved_namespace_${i} RC 2
+                   STDERR ${cli}/emit_reserved_namespace_${i}.stderr
+                   ARGS emit ${d}/paper_example.tltl --namespace ${ns})
+endforeach()
+# Left-nested U costs ~n^4 (it was estimated n^3 and ran for hours) (issue 17: 12).
+tltl_golden_test(cli.eval_too_long_nested_left RC 1 STDERR ${cli}/eval_too_long_nested_left.stderr
+                 ARGS eval ${d}/nested_until_left.tltl ${d}/long.csv)
+# 3000 formulas on 255 steps fit in well under 1 GB (the dense memo took 3.4 GB) (issue 17: 11).
+if(NOT TLTL_SANITIZE)
+  add_test(NAME cli.eval_memory_linear
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc>
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/eval_memory_linear
+                   -P ${cli}/eval_memory_linear.cmake)
+endif()
+tltl_golden_test(cli.help RC 0 STDOUT IGNORE ARGS --help)

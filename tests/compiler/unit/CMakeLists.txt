@@ -6,6 +6,8 @@ add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
   helpers_test.cc
+  infinity_check_test.cc
+  interpreter_cost_test.cc
   interpreter_test.cc
   interval_test.cc
   lexer_test.cc
