@@ -19,8 +19,12 @@ using RewardFn = std::function<double(const Trajectory&)>;
 /// state_dim doubles.
 using KernelFn = double (*)(const double* states, std::size_t n_rows);
 
-/// Returns a RewardFn that evaluates `kernel` on all states of the trajectory, s_0 .. s_N.
-RewardFn KernelReward(KernelFn kernel);
+/// Returns a RewardFn that evaluates `kernel`, which reads rows of `state_dim` doubles, on all
+/// states of the trajectory, s_0 .. s_N. On a trajectory of another state width (or with no
+/// states) it returns NaN without calling the kernel, so the trainer stops with a non-finite
+/// reward instead of training on misread rows. Prefer SpecReward (spec_reward.h), which
+/// checks the environment's width when it is built.
+RewardFn KernelReward(KernelFn kernel, std::size_t state_dim);
 
 /// The return of sample i is R_i = (use_step_rewards ? sum_t r_{i,t} : 0) + reward(tau_i).
 struct Objective {

@@ -14,6 +14,7 @@
 #include "runtime/rng.h"              // IWYU pragma: export
 #include "runtime/rollout.h"          // IWYU pragma: export
 #include "runtime/rollout_engine.h"   // IWYU pragma: export
+#include "runtime/spec_reward.h"      // IWYU pragma: export
 #include "runtime/status.h"           // IWYU pragma: export
 #include "runtime/trainer.h"          // IWYU pragma: export
 #include "runtime/training_log.h"     // IWYU pragma: export

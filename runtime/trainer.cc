@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <new>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -16,9 +17,13 @@ namespace tltl::rt {
 namespace {
 
 Status CheckOptions(const Objective& objective, const TrainerOptions& options) {
-  if (options.num_samples < 2) {
+  if (options.num_samples < 2 || options.num_samples > kMaxSamples) {
+    return Status::Error(fmt::format("samples per iteration must be in [2, {}], got {}",
+                                     kMaxSamples, options.num_samples));
+  }
+  if (options.iterations > kMaxIterations) {
     return Status::Error(
-        fmt::format("need at least 2 samples per iteration, got {}", options.num_samples));
+        fmt::format("iterations must be at most {}, got {}", kMaxIterations, options.iterations));
   }
   if (!objective.reward && !objective.use_step_rewards) {
     return Status::Error("objective has no reward: set a reward, use_step_rewards, or both");
@@ -37,6 +42,14 @@ Status CheckOptions(const Objective& objective, const TrainerOptions& options) {
 // Calls `fn` on the trajectory, naming the callable in the error of a non-finite value.
 Status Evaluate(const RewardFn& fn, const char* what, const Trajectory& trajectory, double* out) {
   const double value = fn(trajectory);
+  if (std::isinf(value)) {
+    // A TLTL robustness is +-rho_max for `true`, an empty window or a strong next at the
+    // end of the trajectory, and rho_max defaults to +inf (docs/language.md).
+    return Status::Error(fmt::format(
+        "non-finite {} ({}); if it is a TLTL robustness, set `option rho_max = C` (a finite C) "
+        "in the spec to bound `true`, empty windows and `X` at the end",
+        what, value));
+  }
   if (!std::isfinite(value)) return Status::Error(fmt::format("non-finite {} ({})", what, value));
   *out = value;
   return Status::Ok();
@@ -46,16 +59,10 @@ double Seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
-}  // namespace
-
-TrainResult TrainWithSampler(const BatchSampler& sampler, LinearGaussianPolicy policy,
-                             const Objective& objective, const TrainerOptions& options,
-                             const IterationCallback& callback) {
-  TrainResult result{Status::Ok(), std::move(policy), {}};
-  if (Status s = CheckOptions(objective, options); !s.ok()) {
-    result.status = std::move(s);
-    return result;
-  }
+// The loop of TrainWithSampler on valid options; `result` holds the initial policy.
+void TrainLoop(const BatchSampler& sampler, const Objective& objective,
+               const TrainerOptions& options, const IterationCallback& callback,
+               TrainResult& result) {
   const std::size_t n = options.num_samples;
   std::vector<double> terminal(n, 0.0);
   std::vector<double> robustness(n, 0.0);
@@ -78,7 +85,7 @@ TrainResult TrainWithSampler(const BatchSampler& sampler, LinearGaussianPolicy p
   std::vector<double> returns(n);
   double best = -std::numeric_limits<double>::infinity();
   const auto run_start = std::chrono::steady_clock::now();
-  result.history.reserve(options.iterations);
+  // No reserve by options.iterations: a huge count must not allocate up front.
 
   for (std::size_t it = 0; it < options.iterations; ++it) {
     const auto start = std::chrono::steady_clock::now();
@@ -146,6 +153,28 @@ TrainResult TrainWithSampler(const BatchSampler& sampler, LinearGaussianPolicy p
     }
   }
   progress.Finish();
+}
+
+}  // namespace
+
+TrainResult TrainWithSampler(const BatchSampler& sampler, LinearGaussianPolicy policy,
+                             const Objective& objective, const TrainerOptions& options,
+                             const IterationCallback& callback) {
+  TrainResult result{Status::Ok(), std::move(policy), {}};
+  if (Status s = CheckOptions(objective, options); !s.ok()) {
+    result.status = std::move(s);
+    return result;
+  }
+  try {
+    TrainLoop(sampler, objective, options, callback, result);
+  } catch (const std::bad_alloc&) {
+    result.status =
+        Status::Error(fmt::format("out of memory after {} iterations ({} samples per iteration)",
+                                  result.history.size(), options.num_samples));
+  } catch (const std::exception& e) {
+    result.status =
+        Status::Error(fmt::format("after {} iterations: {}", result.history.size(), e.what()));
+  }
   return result;
 }
 

@@ -22,11 +22,17 @@
 
 namespace tltl::rt {
 
+/// The most iterations Train() accepts (a larger count is an error, not a run of years).
+inline constexpr std::size_t kMaxIterations = 10'000'000;
+/// The most rollouts per iteration Train() accepts (their trajectories are all held at once).
+inline constexpr std::size_t kMaxSamples = 100'000;
+
 /// How to train.
 struct TrainerOptions {
-  /// Number of iterations (each: num_samples rollouts, then one update).
+  /// Number of iterations (each: num_samples rollouts, then one update); at most
+  /// kMaxIterations.
   std::size_t iterations = 100;
-  /// Rollouts per iteration; at least 2.
+  /// Rollouts per iteration; at least 2 and at most kMaxSamples.
   std::size_t num_samples = 30;
   /// Seed of all random streams (see Rng::ForSample).
   std::uint64_t seed = 0;
@@ -61,9 +67,12 @@ using BatchSampler = std::function<Status(const LinearGaussianPolicy&, const Rol
                                           std::vector<Rollout>*, const SampleHook&)>;
 
 /// The training loop behind Train(), for any sampler. Fails (in TrainResult::status) on bad
-/// options: fewer than 2 samples, no reward at all, an epsilon below kMinEpsilon or a bad
-/// covariance floor; on a sampler error; on a non-finite reward, robustness or return (naming
-/// the iteration and sample); or when the REPS update fails (naming the iteration).
+/// options: fewer than 2 or more than kMaxSamples samples, more than kMaxIterations
+/// iterations, no reward at all, an epsilon below kMinEpsilon or a bad covariance floor; on a
+/// sampler error; on a non-finite reward, robustness or return (naming the iteration and
+/// sample; an infinite one also names the spec's `option rho_max`, which bounds the
+/// robustness of an empty window or a strong next at the end); when the REPS update fails
+/// (naming the iteration); or when memory runs out. It throws nothing.
 TrainResult TrainWithSampler(const BatchSampler& sampler, LinearGaussianPolicy policy,
                              const Objective& objective, const TrainerOptions& options,
                              const IterationCallback& callback = nullptr);

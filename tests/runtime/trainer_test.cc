@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -328,8 +330,56 @@ TEST(TrainerTest, NonFiniteRobustnessIsAnError) {
   while (sample < batch.size() && !(batch[sample].trajectory.action(0)[1] > 0.5)) ++sample;
   ASSERT_LT(sample, 8u);
   EXPECT_EQ(result.status.message(),
-            fmt::format("iteration 0, sample {}: non-finite robustness (-inf)", sample));
+            fmt::format("iteration 0, sample {}: non-finite robustness (-inf); if it is a TLTL "
+                        "robustness, set `option rho_max = C` (a finite C) in the spec to bound "
+                        "`true`, empty windows and `X` at the end",
+                        sample));
   EXPECT_TRUE(result.history.empty());
+}
+
+// Issue 17, finding 21: a -inf reward (the default rho_max = inf) names `option rho_max`.
+TEST(TrainerTest, InfiniteRewardNamesOptionRhoMax) {
+  const testing::Bandit env(1);
+  Objective objective;
+  objective.reward = [](const Trajectory&) { return -std::numeric_limits<double>::infinity(); };
+  const TrainResult result = Train(env, InitialPolicy(1, 1, 1), objective, QuietOptions(3, 4));
+  EXPECT_EQ(result.status.message().rfind("iteration 0, sample 0: non-finite reward (-inf); ", 0),
+            0u)
+      << result.status.message();
+  EXPECT_NE(result.status.message().find("`option rho_max = C`"), std::string::npos);
+}
+
+// Issue 17, finding 14: a huge user-given count is an error, not a length_error or bad_alloc.
+TEST(TrainerTest, HugeCountsAreErrorsNotAborts) {
+  const testing::Bandit env(1);
+  Objective objective;
+  objective.reward = testing::QuadraticBanditReward(Eigen::VectorXd::Ones(1));
+  const LinearGaussianPolicy policy = InitialPolicy(1, 1, 1);
+  EXPECT_EQ(Train(env, policy, objective, QuietOptions(18446744073709551615u, 4)).status.message(),
+            "iterations must be at most 10000000, got 18446744073709551615");
+  EXPECT_EQ(Train(env, policy, objective, QuietOptions(100000000000u, 4)).status.message(),
+            "iterations must be at most 10000000, got 100000000000");
+  EXPECT_EQ(Train(env, policy, objective, QuietOptions(3, 18446744073709551615u)).status.message(),
+            "samples per iteration must be in [2, 100000], got 18446744073709551615");
+  // The largest accepted count runs (and stops at once through the callback).
+  std::size_t calls = 0;
+  const TrainResult most = Train(env, policy, objective, QuietOptions(kMaxIterations, 4),
+                                 [&](const IterationStats&, const LinearGaussianPolicy&,
+                                     std::span<const Rollout>) { return ++calls < 2; });
+  EXPECT_TRUE(most.status.ok()) << most.status.message();
+  EXPECT_EQ(most.history.size(), 2u);
+}
+
+// Memory running out inside the loop is an error value, not an exception.
+TEST(TrainerTest, BadAllocInTheSamplerIsAnError) {
+  const BatchSampler sampler = [](const LinearGaussianPolicy&, const RolloutRequest&,
+                                  std::vector<Rollout>*,
+                                  const SampleHook&) -> Status { throw std::bad_alloc(); };
+  Objective objective;
+  objective.reward = [](const Trajectory&) { return 0.0; };
+  const TrainResult result =
+      TrainWithSampler(sampler, InitialPolicy(1, 1, 1), objective, QuietOptions(3, 4));
+  EXPECT_EQ(result.status.message(), "out of memory after 0 iterations (4 samples per iteration)");
 }
 
 // A one-step bandit whose step reward is the largest double.
@@ -371,9 +421,9 @@ TEST(TrainerTest, RejectsBadConfigurations) {
   objective.reward = PointMassTerminalReward(Eigen::Vector2d(1, 1));
   const LinearGaussianPolicy policy = InitialPolicy(kHorizon, 4, 2);
   EXPECT_EQ(Train(env, policy, objective, QuietOptions(3, 0)).status.message(),
-            "need at least 2 samples per iteration, got 0");
+            "samples per iteration must be in [2, 100000], got 0");
   EXPECT_EQ(Train(env, policy, objective, QuietOptions(3, 1)).status.message(),
-            "need at least 2 samples per iteration, got 1");
+            "samples per iteration must be in [2, 100000], got 1");
   EXPECT_EQ(Train(env, policy, Objective{}, QuietOptions(3, 5)).status.message(),
             "objective has no reward: set a reward, use_step_rewards, or both");
   TrainerOptions bad_eps = QuietOptions(3, 5);
