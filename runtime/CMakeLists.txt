@@ -5,9 +5,11 @@ add_library(tltl_runtime STATIC
   adam.cc
   gaussian_update.cc
   objective.cc
+  output_file.cc
   parallel_for.cc
   point_mass.cc
   policy.cc
+  policy_run.cc
   progress.cc
   reps_update.cc
   reps_weights.cc
@@ -15,6 +17,7 @@ add_library(tltl_runtime STATIC
   trainer.cc
   training_log.cc
   trajectory.cc
+  trajectory_csv.cc
 )
 add_library(tltl::runtime ALIAS tltl_runtime)
 # Exported (by the install rules) as tltl::runtime too, the name used in the build tree.

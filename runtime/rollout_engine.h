@@ -79,20 +79,19 @@ inline Status NonFiniteState(const Eigen::VectorXd& v, Eigen::Index j, const std
 
 }  // namespace internal
 
-/// Rolls out one sample: draws its feed-forward sequence from `rng`, then resets `env` and
-/// steps it with a_t = K_t s_t + k_{i,t} until the horizon or the done signal, recording the
-/// trajectory into `out` (its buffers are reused). Fails on a non-finite state or step
-/// reward, naming the step; `env` and `policy` must be compatible (CheckCompatible).
+/// Resets `env` and steps it with a_t = K_t s_t + feed_forward.row(t) until the horizon or
+/// the done signal, recording into `trajectory` (its buffers are reused). Fails on a
+/// non-finite state or step reward, naming the step; `env` and `policy` must be compatible
+/// (CheckCompatible) and `feed_forward` must be horizon x action_dim.
 template <Environment Env>
-Status RolloutOne(const Env& env, const LinearGaussianPolicy& policy, Rng& rng, Rollout* out) {
+Status RolloutFeedForward(const Env& env, const LinearGaussianPolicy& policy,
+                          const RowMatrix& feed_forward, Rng& rng, Trajectory* trajectory) {
   const auto n = static_cast<Eigen::Index>(policy.state_dim());
   const auto m = static_cast<Eigen::Index>(policy.action_dim());
   const std::size_t horizon = policy.horizon();
-  policy.SampleFeedForward(rng, &out->feed_forward);
-  Trajectory& trajectory = out->trajectory;
-  if (trajectory.state_dim() != policy.state_dim() ||
-      trajectory.action_dim() != policy.action_dim()) {
-    trajectory = Trajectory(policy.state_dim(), policy.action_dim(), horizon);
+  if (trajectory->state_dim() != policy.state_dim() ||
+      trajectory->action_dim() != policy.action_dim()) {
+    *trajectory = Trajectory(policy.state_dim(), policy.action_dim(), horizon);
   }
   Eigen::VectorXd state = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd next = Eigen::VectorXd::Zero(n);
@@ -101,9 +100,9 @@ Status RolloutOne(const Env& env, const LinearGaussianPolicy& policy, Rng& rng, 
   if (const Eigen::Index j = internal::FirstNonFinite(state); j >= 0) {
     return internal::NonFiniteState(state, j, "non-finite initial state");
   }
-  trajectory.Reset(state);
+  trajectory->Reset(state);
   for (std::size_t t = 0; t < horizon; ++t) {
-    policy.Act(t, state, out->feed_forward.row(static_cast<Eigen::Index>(t)).transpose(), action);
+    policy.Act(t, state, feed_forward.row(static_cast<Eigen::Index>(t)).transpose(), action);
     const StepOutcome outcome = env.Step(state, action, rng, next);
     if (const Eigen::Index j = internal::FirstNonFinite(next); j >= 0) {
       return internal::NonFiniteState(next, j, fmt::format("non-finite state at step {}", t + 1));
@@ -112,14 +111,23 @@ Status RolloutOne(const Env& env, const LinearGaussianPolicy& policy, Rng& rng, 
       return Status::Error(
           fmt::format("non-finite step reward at step {} ({})", t, outcome.reward));
     }
-    trajectory.Append(action, next, outcome.reward);
+    trajectory->Append(action, next, outcome.reward);
     std::swap(state, next);
     if (outcome.done) {
-      trajectory.MarkDone();
+      trajectory->MarkDone();
       break;
     }
   }
   return Status::Ok();
+}
+
+/// Rolls out one sample: draws its feed-forward sequence from `rng`, then runs it with
+/// RolloutFeedForward (same stream), recording into out->trajectory. Fails like
+/// RolloutFeedForward.
+template <Environment Env>
+Status RolloutOne(const Env& env, const LinearGaussianPolicy& policy, Rng& rng, Rollout* out) {
+  policy.SampleFeedForward(rng, &out->feed_forward);
+  return RolloutFeedForward(env, policy, out->feed_forward, rng, &out->trajectory);
 }
 
 /// Runs request.num_samples rollouts of `policy` on `env` into `rollouts` (resized; buffers

@@ -2,8 +2,10 @@
 add_executable(tltl_runtime_tests
   gaussian_update_test.cc
   objective_test.cc
+  output_file_test.cc
   parallel_for_test.cc
   point_mass_test.cc
+  policy_run_test.cc
   policy_test.cc
   progress_test.cc
   reps_update_test.cc
