@@ -38,4 +38,4 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLU
 
 # Example: trains the point-mass reaching task and prints progress.
 add_executable(tltl_point_mass_demo examples/point_mass_demo.cc)
-target_link_libraries(tltl_point_mass_demo PRIVATE tltl::runtime tltl_warnings)
+target_link_libraries(tltl_point_mass_demo PRIVATE tltl::runtime CLI11::CLI11 tltl_warnings)

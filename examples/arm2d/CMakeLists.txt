@@ -7,7 +7,7 @@ target_link_libraries(tltl_arm2d PUBLIC tltl::runtime PRIVATE tltl_warnings)
 tltl_add_specs(tltl_arm2d_specs SPECS task1.tltl task2.tltl)
 
 add_executable(tltl_arm2d_train train.cc)
-target_link_libraries(tltl_arm2d_train PRIVATE tltl_arm2d tltl_arm2d_specs tltl_warnings)
+target_link_libraries(tltl_arm2d_train PRIVATE tltl_arm2d tltl_arm2d_specs CLI11::CLI11 tltl_warnings)
 
 # The comparison rewards of the paper (discrete, continuous; task 2's goal-order tracking) and
 # the reward-comparison study (docs/results.md).
@@ -15,11 +15,13 @@ add_library(tltl_arm2d_rewards STATIC rewards.cc)
 target_link_libraries(tltl_arm2d_rewards PUBLIC tltl_arm2d PRIVATE tltl_arm2d_specs tltl_warnings)
 
 add_executable(tltl_arm2d_study study.cc)
-target_link_libraries(tltl_arm2d_study PRIVATE tltl_arm2d_rewards tltl_warnings)
+target_link_libraries(tltl_arm2d_study PRIVATE tltl_arm2d_rewards tltl_arm2d_specs CLI11::CLI11
+                                               tltl_warnings)
 
 # The gradient-based learner (docs/gradient-learner.md): backpropagation through time of the
 # arm model and Adam on the feed-forward terms; tltl_arm2d_grad compares it with REPS.
-add_library(tltl_arm2d_gradient STATIC arm2d_gradient.cc evaluate.cc)
+add_library(tltl_arm2d_gradient STATIC arm2d_gradient.cc)
 target_link_libraries(tltl_arm2d_gradient PUBLIC tltl_arm2d PRIVATE tltl_warnings)
 add_executable(tltl_arm2d_grad grad_train.cc)
-target_link_libraries(tltl_arm2d_grad PRIVATE tltl_arm2d_gradient tltl_arm2d_specs tltl_warnings)
+target_link_libraries(tltl_arm2d_grad PRIVATE tltl_arm2d_gradient tltl_arm2d_specs CLI11::CLI11
+                                              tltl_warnings)

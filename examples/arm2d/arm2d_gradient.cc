@@ -11,6 +11,7 @@
 
 #include "runtime/parallel_for.h"
 #include "runtime/rng.h"
+#include "runtime/trainer.h"
 
 namespace tltl::examples {
 namespace {
@@ -168,7 +169,14 @@ rt::Status CheckOptions(const Arm2d& arm, const rt::LinearGaussianPolicy& policy
   if (objective.value_and_gradient == nullptr) {
     return rt::Status::Error("no smooth objective given");
   }
-  if (options.iterations == 0) return rt::Status::Error("iterations must be positive");
+  if (options.iterations == 0 || options.iterations > rt::kMaxIterations) {
+    return rt::Status::Error(fmt::format("iterations must be in [1, {}], got {}",
+                                         rt::kMaxIterations, options.iterations));
+  }
+  if (options.rollouts > rt::kMaxSamples) {
+    return rt::Status::Error(fmt::format("rollouts per iteration must be at most {}, got {}",
+                                         rt::kMaxSamples, options.rollouts));
+  }
   if (!(options.beta_start > 0) || !(options.beta_end > 0) || !std::isfinite(options.beta_start) ||
       !std::isfinite(options.beta_end)) {
     return rt::Status::Error(fmt::format("beta schedule must be positive and finite ({} -> {})",

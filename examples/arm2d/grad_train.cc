@@ -2,26 +2,26 @@
 // TLTL robustness through the arm model (backpropagation through time, Adam on the
 // feed-forward terms k_t), or, with --method reps, by episodic REPS, and logs both the same
 // way: environment steps, wall time, and the exact robustness of the mean policy on noisy
-// runs. docs/gradient-learner.md explains the method and compares the two.
-//
-//   tltl_arm2d_grad [--task 1|2] [--method bptt|reps] [--iterations N] [--seed N]
-//                   [--beta X] [--beta-end X] [--lr X] [--rollouts N]     (bptt)
-//                   [--samples N] [--epsilon X]                           (reps)
-//                   [--threads N] [--eval-every N] [--eval-runs N] [--csv FILE] [--paths FILE]
-#include <charconv>
+// runs. docs/gradient-learner.md explains the method and compares the two. `--help` lists
+// the flags.
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
+#include <optional>
 #include <string>
-#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "examples/arm2d/arm2d.h"
 #include "examples/arm2d/arm2d_gradient.h"
-#include "examples/arm2d/evaluate.h"
-#include "examples/parse_number.h"
+#include "examples/cli.h"
+#include "examples/paths.h"
+#include "runtime/output_file.h"
+#include "runtime/policy_run.h"
+#include "runtime/spec_reward.h"
 #include "runtime/trainer.h"
+#include "runtime/trajectory_csv.h"
 #include "task1.hpp"
 #include "task2.hpp"
 
@@ -44,71 +44,17 @@ struct Args {
   double epsilon = 0.5;
   unsigned threads = 1;
   std::size_t eval_every = 5;
-  int eval_runs = 10;
+  std::size_t eval_runs = 10;
   std::string csv;
   std::string paths;
+  std::string trajectories;
 };
 
-using tltl::examples::ParseNumber;
-
-bool ParseArgs(int argc, char** argv, Args* args) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "tltl_arm2d_grad: missing value after %s\n", argv[i]);
-      return false;
-    }
-    const std::string_view value = argv[++i];
-    bool ok = true;
-    if (flag == "--task") {
-      ok = ParseNumber(value, &args->task) && (args->task == 1 || args->task == 2);
-    } else if (flag == "--method") {
-      args->method = std::string(value);
-      ok = args->method == "bptt" || args->method == "reps";
-    } else if (flag == "--iterations") {
-      ok = ParseNumber(value, &args->iterations) && args->iterations > 0;
-    } else if (flag == "--seed") {
-      ok = ParseNumber(value, &args->seed);
-    } else if (flag == "--beta") {
-      ok = ParseNumber(value, &args->beta) && args->beta > 0;
-    } else if (flag == "--beta-end") {
-      ok = ParseNumber(value, &args->beta_end) && args->beta_end > 0;
-    } else if (flag == "--lr") {
-      ok = ParseNumber(value, &args->lr) && args->lr > 0;
-    } else if (flag == "--rollouts") {
-      ok = ParseNumber(value, &args->rollouts);
-    } else if (flag == "--samples") {
-      ok = ParseNumber(value, &args->samples) && args->samples >= 2;
-    } else if (flag == "--epsilon") {
-      ok = ParseNumber(value, &args->epsilon) && args->epsilon > 0;
-    } else if (flag == "--threads") {
-      ok = ParseNumber(value, &args->threads);
-    } else if (flag == "--eval-every") {
-      ok = ParseNumber(value, &args->eval_every) && args->eval_every > 0;
-    } else if (flag == "--eval-runs") {
-      ok = ParseNumber(value, &args->eval_runs) && args->eval_runs > 0;
-    } else if (flag == "--csv") {
-      args->csv = std::string(value);
-    } else if (flag == "--paths") {
-      args->paths = std::string(value);
-    } else {
-      std::fprintf(stderr, "tltl_arm2d_grad: unknown flag %s\n", argv[i - 1]);
-      return false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "tltl_arm2d_grad: bad value for %s: %s\n", argv[i - 1], argv[i]);
-      return false;
-    }
-  }
-  if (args->iterations == 0) {
-    args->iterations = args->method == "reps" ? 200 : args->task == 1 ? 300 : 1000;
-  }
-  if (args->csv.empty()) args->csv = fmt::format("arm2d_{}_task{}.csv", args->method, args->task);
-  return true;
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "tltl_arm2d_grad: %s\n", message.c_str());
+  return 1;
 }
 
-double Task1(const double* s, std::size_t n) { return task1::phi1(s, n); }
-double Task2(const double* s, std::size_t n) { return task2::phi2(s, n); }
 double Task1Smooth(const double* s, std::size_t n, double beta, double* grad, double* work) {
   return task1::phi1_smooth_grad(s, n, beta, grad, work);
 }
@@ -121,33 +67,42 @@ std::size_t Task2Work(std::size_t n) { return task2::phi2_grad_work_size(n); }
 // One CSV row per evaluated iteration: the cumulative cost so far and the policy's score.
 class Log {
  public:
-  Log(std::ostream& csv, const Args& args, const Arm2d& arm, tltl::rt::KernelFn kernel)
-      : csv_(csv), args_(args), arm_(arm), kernel_(kernel) {
+  Log(std::ostream& csv, const Args& args, const Arm2d& arm, tltl::rt::RewardFn robustness)
+      : csv_(csv), args_(args), arm_(arm), robustness_(std::move(robustness)) {
     csv_ << "method,task,iteration,env_steps,seconds,train_robustness,smooth_robustness,beta,"
             "eval_robustness,eval_satisfied\n";
   }
 
   // Records iteration `done` (completed iterations) and evaluates every eval_every-th.
-  void Record(std::size_t done, std::size_t steps, double seconds, double train, double smooth,
+  // Returns false (and keeps the error) when the evaluation fails.
+  bool Record(std::size_t done, std::size_t steps, double seconds, double train, double smooth,
               double beta, const LinearGaussianPolicy& policy, bool last) {
     env_steps_ += steps;
     seconds_ += seconds;
     std::string eval = ",";
     if (done % args_.eval_every == 0 || last) {
-      const auto e =
-          tltl::examples::EvaluateMeanPolicy(arm_, policy, kernel_, args_.seed, args_.eval_runs);
-      eval = fmt::format("{},{}", e.mean_robustness, e.satisfied_fraction);
-      final_ = e;
+      tltl::rt::PolicyRunOptions options;
+      options.episodes = args_.eval_runs;
+      options.seed = args_.seed;
+      auto runs = tltl::rt::RunPolicy(arm_, policy, robustness_, options);
+      if (!runs.ok()) {
+        error_ = runs.status();
+        return false;
+      }
+      eval = fmt::format("{},{}", runs->mean_robustness, runs->satisfied_fraction);
       fmt::print(stderr,
                  "{} {:4d}: {:9d} steps {:8.2f} s  train rho {:8.4f}  eval rho {:8.4f} ({:.0f}%)\n",
-                 args_.method, done, env_steps_, seconds_, train, e.mean_robustness,
-                 100 * e.satisfied_fraction);
+                 args_.method, done, env_steps_, seconds_, train, runs->mean_robustness,
+                 100 * runs->satisfied_fraction);
+      final_ = std::move(runs).value();
     }
     csv_ << fmt::format("{},{},{},{},{},{},{},{},{}\n", args_.method, args_.task, done, env_steps_,
                         seconds_, train, smooth, beta, eval);
+    return true;
   }
 
-  const tltl::examples::Evaluation& final_evaluation() const { return final_; }
+  const tltl::rt::PolicyRuns& final_evaluation() const { return final_; }
+  const tltl::rt::Status& error() const { return error_; }
   std::size_t env_steps() const { return env_steps_; }
   double seconds() const { return seconds_; }
 
@@ -155,40 +110,39 @@ class Log {
   std::ostream& csv_;
   const Args& args_;
   const Arm2d& arm_;
-  tltl::rt::KernelFn kernel_;
+  tltl::rt::RewardFn robustness_;
   std::size_t env_steps_ = 0;
   double seconds_ = 0;
-  tltl::examples::Evaluation final_;
+  tltl::rt::PolicyRuns final_;
+  tltl::rt::Status error_;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Args args;
-  if (!ParseArgs(argc, argv, &args)) return 2;
+template <class Spec, class Fields>
+int Run(const Args& args, const Fields& fields, tltl::rt::KernelFn kernel,
+        const tltl::examples::SmoothObjective& smooth) {
   Arm2dConfig config;
   config.horizon = args.task == 1 ? 200 : 500;
   const Arm2d arm(config);
-  const tltl::rt::KernelFn kernel = args.task == 1 ? &Task1 : &Task2;
+  const auto reward = tltl::rt::SpecReward<Spec>(arm);
+  if (!reward.ok()) return Fail(reward.status().message());
+  auto csv = tltl::rt::OutputFile::Open(args.csv);
+  if (!csv.ok()) return Fail(csv.status().message());
+  std::optional<tltl::rt::OutputFile> paths;
+  if (!args.paths.empty()) {
+    auto opened = tltl::rt::OutputFile::Open(args.paths);
+    if (!opened.ok()) return Fail(opened.status().message());
+    paths.emplace(std::move(*opened));
+  }
 
   // The initial policy of tltl_arm2d_train: k_t = 0 (the arm at rest), Sigma_t = 0.16 I.
   auto policy = LinearGaussianPolicy::Create(config.horizon, arm.state_dim(), arm.action_dim(),
                                              Eigen::VectorXd::Zero(3),
                                              0.16 * Eigen::MatrixXd::Identity(3, 3));
-  if (!policy.ok()) {
-    std::fprintf(stderr, "tltl_arm2d_grad: %s\n", policy.status().message().c_str());
-    return 1;
-  }
-  std::ofstream csv(args.csv);
-  if (!csv) {
-    std::fprintf(stderr, "tltl_arm2d_grad: cannot write %s\n", args.csv.c_str());
-    return 1;
-  }
-  Log log(csv, args, arm, kernel);
-  log.Record(0, 0, 0, NAN, NAN, NAN, *policy, false);
-  const LinearGaussianPolicy* learned = nullptr;
-  tltl::examples::GradientResult grad_result{tltl::rt::Status::Ok(), *policy, {}};
-  tltl::rt::TrainResult reps_result{tltl::rt::Status::Ok(), *policy, {}};
+  if (!policy.ok()) return Fail(policy.status().message());
+  Log log(csv->stream(), args, arm, *reward);
+  if (!log.Record(0, 0, 0, NAN, NAN, NAN, *policy, false)) return Fail(log.error().message());
+  std::optional<LinearGaussianPolicy> learned;
+  tltl::rt::Status status;
 
   if (args.method == "bptt") {
     tltl::examples::GradientLearnerOptions options;
@@ -200,29 +154,22 @@ int main(int argc, char** argv) {
     options.seed = args.seed;
     options.num_threads = args.threads;
     options.robustness = kernel;
-    const tltl::examples::SmoothObjective objective =
-        args.task == 1 ? tltl::examples::SmoothObjective{&Task1Smooth, &Task1Work}
-                       : tltl::examples::SmoothObjective{&Task2Smooth, &Task2Work};
     fmt::print(stderr,
                "BPTT + Adam: {} iterations x {} rollout(s), horizon {}, beta {} -> {}, lr {}\n",
                args.iterations, args.rollouts, config.horizon, options.beta_start, options.beta_end,
                args.lr);
-    grad_result = tltl::examples::TrainGradient(
-        arm, std::move(*policy), objective, options,
+    tltl::examples::GradientResult result = tltl::examples::TrainGradient(
+        arm, std::move(*policy), smooth, options,
         [&](const tltl::examples::GradientIterationStats& s, const LinearGaussianPolicy& p) {
-          log.Record(s.iteration + 1, s.env_steps, s.seconds, s.robustness.value_or(NAN),
-                     s.smooth_robustness, s.beta, p, s.iteration + 1 == args.iterations);
-          return true;
+          return log.Record(s.iteration + 1, s.env_steps, s.seconds, s.robustness.value_or(NAN),
+                            s.smooth_robustness, s.beta, p, s.iteration + 1 == args.iterations);
         });
-    if (!grad_result.status.ok()) {
-      std::fprintf(stderr, "tltl_arm2d_grad: %s\n", grad_result.status.message().c_str());
-      return 1;
-    }
-    learned = &grad_result.policy;
+    status = result.status;
+    learned = std::move(result.policy);
   } else {
     tltl::rt::Objective objective;
-    objective.reward = tltl::rt::KernelReward(kernel);
-    objective.robustness = objective.reward;
+    objective.reward = *reward;
+    objective.robustness = *reward;
     tltl::rt::TrainerOptions options;
     options.iterations = args.iterations;
     options.num_samples = args.samples;
@@ -232,32 +179,92 @@ int main(int argc, char** argv) {
     options.progress.mode = tltl::rt::ProgressMode::kOff;
     fmt::print(stderr, "episodic REPS: {} iterations x {} samples, horizon {}, epsilon {}\n",
                args.iterations, args.samples, config.horizon, args.epsilon);
-    reps_result =
+    tltl::rt::TrainResult result =
         tltl::rt::Train(arm, std::move(*policy), objective, options,
                         [&](const tltl::rt::IterationStats& s, const LinearGaussianPolicy& p,
                             std::span<const tltl::rt::Rollout>) {
-                          log.Record(s.iteration + 1, args.samples * config.horizon, s.seconds,
-                                     s.mean_robustness.value_or(NAN), NAN, NAN, p,
-                                     s.iteration + 1 == args.iterations);
-                          return true;
+                          return log.Record(s.iteration + 1, args.samples * config.horizon,
+                                            s.seconds, s.mean_robustness.value_or(NAN), NAN, NAN, p,
+                                            s.iteration + 1 == args.iterations);
                         });
-    if (!reps_result.status.ok()) {
-      std::fprintf(stderr, "tltl_arm2d_grad: %s\n", reps_result.status.message().c_str());
-      return 1;
-    }
-    learned = &reps_result.policy;
+    status = result.status;
+    learned = std::move(result.policy);
   }
+  // The log of the iterations that ran is kept even when training failed.
+  if (auto s = csv->Commit(); !s.ok()) return Fail(s.message());
+  if (!status.ok()) return Fail(status.message());
+  if (!log.error().ok()) return Fail(log.error().message());
 
-  if (!args.paths.empty()) {
-    std::ofstream paths(args.paths);
-    tltl::examples::EvaluateMeanPolicy(arm, *learned, kernel, args.seed, args.eval_runs, &paths);
+  const tltl::rt::PolicyRuns& runs = log.final_evaluation();
+  if (!args.trajectories.empty()) {
+    const std::vector<std::string> columns = tltl::rt::StateColumns(fields);
+    if (auto s = tltl::rt::WritePolicyRuns(args.trajectories, runs, columns); !s.ok()) {
+      return Fail(s.message());
+    }
   }
-  const auto& e = log.final_evaluation();
+  if (paths) {
+    const auto ee_offset = tltl::examples::FieldOffset(fields, "ee");
+    if (!ee_offset) return Fail(fmt::format("spec {} has no field ee", Spec::name));
+    const std::size_t ee[] = {*ee_offset, *ee_offset + 1};
+    paths->stream() << tltl::examples::PathsText(runs, ee);
+    if (auto s = paths->Commit(); !s.ok()) return Fail(s.message());
+  }
   fmt::print(
       "task {} {}: {} environment steps, {:.2f} s; learned mean policy: robustness {:.4f} "
       "over {} noisy runs, {:.0f}% satisfy the task\n",
-      args.task, args.method, log.env_steps(), log.seconds(), e.mean_robustness, args.eval_runs,
-      100 * e.satisfied_fraction);
+      args.task, args.method, log.env_steps(), log.seconds(), runs.mean_robustness, args.eval_runs,
+      100 * runs.satisfied_fraction);
   fmt::print("log (CSV): {}\n", args.csv);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app(
+      "Learns task 1 or 2 of the 2-D arm by gradient ascent on the smooth TLTL robustness "
+      "(bptt) or by episodic REPS (reps), logging both by environment steps and wall time.",
+      "tltl_arm2d_grad");
+  app.add_option("--task", args.task, "the task, 1 or 2")->check(CLI::IsMember({1, 2}));
+  app.add_option("--method", args.method, "the learner")
+      ->check(CLI::IsMember({"bptt", "reps"}))
+      ->capture_default_str();
+  tltl::examples::AddIterations(app, &args.iterations)
+      ->description("iterations (bptt: 300 for task 1, 1000 for task 2; reps: 200)");
+  tltl::examples::AddSeed(app, &args.seed)->capture_default_str();
+  app.add_option("--beta", args.beta, "bptt: the first soft-min/max sharpness (50)")
+      ->check(tltl::examples::kPositive);
+  app.add_option("--beta-end", args.beta_end, "bptt: the last sharpness (10 x --beta)")
+      ->check(tltl::examples::kPositive);
+  app.add_option("--lr", args.lr, "bptt: the Adam learning rate")
+      ->check(tltl::examples::kPositive)
+      ->capture_default_str();
+  app.add_option("--rollouts", args.rollouts,
+                 "bptt: noisy rollouts per gradient (0: one of the noise-free model)")
+      ->check(CLI::Range(std::size_t{0}, tltl::rt::kMaxSamples))
+      ->capture_default_str();
+  tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  tltl::examples::AddEpsilon(app, &args.epsilon)->capture_default_str();
+  tltl::examples::AddThreads(app, &args.threads)->capture_default_str();
+  app.add_option("--eval-every", args.eval_every, "score the mean policy every N iterations")
+      ->check(CLI::Range(std::size_t{1}, tltl::rt::kMaxIterations))
+      ->capture_default_str();
+  tltl::examples::AddEvalRuns(app, &args.eval_runs)->capture_default_str();
+  tltl::examples::AddCsv(app, &args.csv)->description("log (CSV; arm2d_METHOD_taskN.csv)");
+  tltl::examples::AddPaths(app, &args.paths);
+  tltl::examples::AddTrajectories(app, &args.trajectories);
+  if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
+    return status;
+  }
+  if (args.iterations == 0) {
+    args.iterations = args.method == "reps" ? 200 : args.task == 1 ? 300 : 1000;
+  }
+  if (args.csv.empty()) args.csv = fmt::format("arm2d_{}_task{}.csv", args.method, args.task);
+  if (args.task == 1) {
+    return Run<task1::phi1_spec>(args, task1::fields, &task1::phi1_spec::robustness,
+                                 {&Task1Smooth, &Task1Work});
+  }
+  return Run<task2::phi2_spec>(args, task2::fields, &task2::phi2_spec::robustness,
+                               {&Task2Smooth, &Task2Work});
 }

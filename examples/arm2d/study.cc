@@ -26,6 +26,7 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -36,9 +37,13 @@
 
 #include "examples/arm2d/arm2d.h"
 #include "examples/arm2d/rewards.h"
-#include "examples/parse_number.h"
+#include "examples/cli.h"
+#include "examples/paths.h"
+#include "runtime/output_file.h"
+#include "runtime/policy_run.h"
 #include "runtime/trainer.h"
 #include "runtime/training_log.h"
+#include "task1.hpp"
 
 namespace {
 
@@ -87,14 +92,17 @@ struct TrainedRun {
   std::vector<double> satisfied;
   // The learned mean policy, evaluated on kEvalRuns noisy rollouts.
   double eval_robustness = 0.0;
-  int eval_satisfied = 0;
+  std::size_t eval_satisfied = 0;
   // End-effector path (x, y) of the first evaluation rollout, and its last joint angles.
   std::vector<std::array<double, 2>> path;
   std::array<double, 3> final_q = {0, 0, 0};
   double seconds = 0.0;
 };
 
-constexpr int kEvalRuns = 10;
+constexpr std::size_t kEvalRuns = 10;
+// Where q and ee are in the arm's state (the layout of task1.tltl and task2.tltl).
+constexpr std::size_t kQ = *tltl::examples::FieldOffset(task1::fields, "q");
+constexpr std::size_t kEe = *tltl::examples::FieldOffset(task1::fields, "ee");
 
 struct RunSpec {
   int task = 1;
@@ -106,36 +114,26 @@ struct RunSpec {
   fs::path csv;
 };
 
-// Evaluates the mean of `policy` (the command noise stays on) on kEvalRuns rollouts.
-void EvaluateMeanPolicy(const Arm2dTask& env, const tltl::rt::LinearGaussianPolicy& policy,
-                        std::uint64_t seed, TrainedRun* run) {
-  const std::size_t dim = env.state_dim();
-  const std::size_t horizon = env.horizon();
-  double total = 0;
-  for (int r = 0; r < kEvalRuns; ++r) {
-    tltl::rt::Rng rng = tltl::rt::Rng::ForSample(seed, 1000000, static_cast<unsigned>(r));
-    tltl::rt::Trajectory trajectory(dim, 3, horizon);
-    Eigen::VectorXd s(dim), next(dim), action(3);
-    env.Reset(rng, s);
-    trajectory.Reset(s);
-    for (std::size_t t = 0; t < horizon; ++t) {
-      policy.MeanAction(t, s, action);
-      const tltl::rt::StepOutcome outcome = env.Step(s, action, rng, next);
-      trajectory.Append(action, next, outcome.reward);
-      s = next;
-    }
-    const double rho = tltl::examples::TaskRobustness(env.task(), trajectory);
-    total += rho;
-    run->eval_satisfied += rho > 0;
-    if (r == 0) {
-      for (std::size_t t = 0; t < trajectory.num_states(); ++t) {
-        auto st = trajectory.state(t);
-        run->path.push_back({st[6], st[7]});
-      }
-      run->final_q = {s[0], s[1], s[2]};
-    }
+// Scores the mean of `policy` (the command noise stays on) on kEvalRuns episodes.
+tltl::rt::Status EvaluateMeanPolicy(const Arm2dTask& env,
+                                    const tltl::rt::LinearGaussianPolicy& policy,
+                                    const tltl::rt::RewardFn& robustness, std::uint64_t seed,
+                                    TrainedRun* run) {
+  tltl::rt::PolicyRunOptions options;
+  options.episodes = kEvalRuns;
+  options.seed = seed;
+  const auto runs = tltl::rt::RunPolicy(env, policy, robustness, options);
+  if (!runs.ok()) return runs.status();
+  run->eval_robustness = runs->mean_robustness;
+  run->eval_satisfied = runs->satisfied;
+  const tltl::rt::Trajectory& first = runs->trajectories[0];
+  for (std::size_t t = 0; t < first.num_states(); ++t) {
+    const auto state = first.state(t);
+    run->path.push_back({state[kEe], state[kEe + 1]});
   }
-  run->eval_robustness = total / kEvalRuns;
+  const auto last = first.state(first.num_states() - 1);
+  run->final_q = {last[kQ], last[kQ + 1], last[kQ + 2]};
+  return tltl::rt::Status::Ok();
 }
 
 TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
@@ -165,15 +163,19 @@ TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
   options.num_threads = 1;  // the study runs several runs at once instead
   options.variant = variant;
   options.progress.mode = tltl::rt::ProgressMode::kOff;
-  std::ofstream csv(spec.csv);
-  if (!csv) {
-    run.error = "cannot write " + spec.csv.string();
+  auto csv = tltl::rt::OutputFile::Open(spec.csv.string());
+  if (!csv.ok()) {
+    run.error = csv.status().message();
     return run;
   }
-  options.csv = &csv;
+  options.csv = &csv->stream();
   const auto start = std::chrono::steady_clock::now();
   tltl::rt::TrainResult result = tltl::rt::Train(env, std::move(*policy), objective, options);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (auto s = csv->Commit(); !s.ok()) {
+    run.error = s.message();
+    return run;
+  }
   if (!result.status.ok()) {
     run.error = result.status.message();
     return run;
@@ -182,7 +184,11 @@ TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
     run.robustness.push_back(it.mean_robustness.value_or(0));
     run.satisfied.push_back(it.satisfied_fraction.value_or(0));
   }
-  EvaluateMeanPolicy(env, result.policy, spec.seed, &run);
+  if (auto s = EvaluateMeanPolicy(env, result.policy, objective.robustness, spec.seed, &run);
+      !s.ok()) {
+    run.error = s.message();
+    return run;
+  }
   run.ok = true;
   return run;
 }
@@ -320,8 +326,8 @@ struct TaskResults {
   std::vector<std::vector<TrainedRun>> runs;
 };
 
-void WriteCurves(const fs::path& file, const TaskResults& r) {
-  std::ofstream out(file);
+tltl::rt::Status WriteCurves(const fs::path& file, const TaskResults& r) {
+  std::ostringstream out;
   out << "# iteration, then per method: mean and std over seeds of the mean TLTL robustness of "
          "the samples\n# iteration";
   for (const Method& m : kMethods) out << ' ' << m.id << "_mean " << m.id << "_std";
@@ -338,20 +344,23 @@ void WriteCurves(const fs::path& file, const TaskResults& r) {
     }
     out << '\n';
   }
+  return tltl::rt::WriteFileAtomically(file.string(), out.str());
 }
 
-void WritePaths(const fs::path& dir, const TaskResults& r) {
+tltl::rt::Status WritePaths(const fs::path& dir, const TaskResults& r) {
   for (std::size_t m = 0; m < kNumMethods; ++m) {
-    std::ofstream out(dir / fmt::format("task{}_paths_{}.dat", r.plan.task, kMethods[m].id));
+    std::ostringstream out;
     out << "# end-effector path (x y) of the learned mean policy, first evaluation run; one "
            "block per seed\n";
     for (const TrainedRun& run : r.runs[m]) {
       for (const auto& p : run.path) out << fmt::format("{:.5f} {:.5f}\n", p[0], p[1]);
       out << '\n';
     }
+    const fs::path file = dir / fmt::format("task{}_paths_{}.dat", r.plan.task, kMethods[m].id);
+    if (auto s = tltl::rt::WriteFileAtomically(file.string(), out.str()); !s.ok()) return s;
   }
   // The arm: its start pose, and the final pose of the TLTL policy of the first seed.
-  std::ofstream out(dir / fmt::format("task{}_arm.dat", r.plan.task));
+  std::ostringstream out;
   const tltl::examples::Arm2dConfig config;
   auto pose = [&](const std::array<double, 3>& q) {
     double x = 0, y = 0, angle = 0;
@@ -366,6 +375,8 @@ void WritePaths(const fs::path& dir, const TaskResults& r) {
   };
   pose(config.start);
   if (!r.runs[0].empty() && r.runs[0][0].ok) pose(r.runs[0][0].final_q);
+  return tltl::rt::WriteFileAtomically((dir / fmt::format("task{}_arm.dat", r.plan.task)).string(),
+                                       out.str());
 }
 
 constexpr const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
@@ -464,7 +475,7 @@ std::string ResultsTable(const std::vector<TaskResults>& tasks) {
   for (const TaskResults& t : tasks) {
     for (std::size_t m = 0; m < kNumMethods; ++m) {
       std::vector<double> rho, sat, eval, secs;
-      int eval_sat = 0, eval_total = 0;
+      std::size_t eval_sat = 0, eval_total = 0;
       for (const TrainedRun& run : t.runs[m]) {
         if (!run.ok) continue;
         rho.push_back(run.robustness.back());
@@ -499,55 +510,30 @@ struct Args {
   std::string gnuplot = "gnuplot";
 };
 
-using tltl::examples::ParseNumber;
-
-bool ParseArgs(int argc, char** argv, Args* args) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--quick") {
-      args->quick = true;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "tltl_arm2d_study: missing value after %s\n", argv[i]);
-      return false;
-    }
-    const std::string_view value = argv[++i];
-    bool ok = true;
-    if (flag == "--out") {
-      args->out = std::string(value);
-    } else if (flag == "--jobs") {
-      ok = ParseNumber(value, &args->jobs) && args->jobs > 0;
-    } else if (flag == "--seeds") {
-      ok = ParseNumber(value, &args->seeds) && args->seeds > 0;
-    } else if (flag == "--samples") {
-      ok = ParseNumber(value, &args->samples) && args->samples >= 2;
-      args->samples_given = true;
-    } else if (flag == "--gnuplot") {
-      args->gnuplot = std::string(value);
-    } else {
-      std::fprintf(stderr, "tltl_arm2d_study: unknown flag %s\n", argv[i - 1]);
-      return false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "tltl_arm2d_study: bad value for %s: %s\n", argv[i - 1], argv[i]);
-      return false;
-    }
-  }
-  if (args->out.empty()) {
-    std::fprintf(stderr,
-                 "usage: tltl_arm2d_study --out DIR [--quick] [--jobs N] [--seeds N] "
-                 "[--samples N] [--gnuplot PATH|none]\n");
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, &args)) return 2;
+  CLI::App app(
+      "The reward comparison of the 2-D arm (the paper's Fig. 3): trains tasks 1 and 2 with "
+      "five methods on several seeds and writes logs, curves, paths, a results table and "
+      "gnuplot scripts to --out.",
+      "tltl_arm2d_study");
+  app.add_option("--out", args.out, "output directory (created)")->required();
+  app.add_flag("--quick", args.quick,
+               "a few iterations; checks that the outputs exist and TLTL learning improves");
+  app.add_option("--jobs", args.jobs, "runs trained at once")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  app.add_option("--seeds", args.seeds, "evaluation seeds per method")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
+      ->capture_default_str();
+  tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  app.add_option("--gnuplot", args.gnuplot, "the gnuplot program, or none")->capture_default_str();
+  if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
+    return status;
+  }
+  args.samples_given = app.count("--samples") > 0;
   if (args.quick) {
     // Small enough for the ctest in a Debug+ASan build.
     args.seeds = std::min<std::size_t>(args.seeds, 2);
@@ -684,27 +670,34 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Outputs.
+  std::vector<tltl::rt::Status> written;
   for (const TaskResults& t : tasks) {
-    WriteCurves(args.out / fmt::format("task{}_curves.dat", t.plan.task), t);
-    WritePaths(args.out, t);
+    written.push_back(WriteCurves(args.out / fmt::format("task{}_curves.dat", t.plan.task), t));
+    written.push_back(WritePaths(args.out, t));
   }
-  {
-    std::ofstream gp(args.out / "plot.gp");
-    gp << GnuplotScript(tasks);
-  }
+  written.push_back(
+      tltl::rt::WriteFileAtomically((args.out / "plot.gp").string(), GnuplotScript(tasks)));
   const std::string table = ResultsTable(tasks);
   {
-    std::ofstream md(args.out / "results.md");
-    md << fmt::format(
-        "# 2-D arm reward comparison{}\n\n{} seeds per method, {} samples per iteration; task 1: "
-        "{} iterations, task 2: {} iterations. Final robustness: the mean TLTL robustness of "
-        "the samples of the last iteration, mean ± std over seeds. Mean policy: the learned "
-        "mean feed-forward actions on {} noisy rollouts per seed. Wall time: one run on one "
-        "thread ({} runs in parallel). Total wall time of the study: {:.0f} s.\n\n{}\n"
-        "## Grid search (tuning seeds {}; the highest score is selected)\n\n{}",
-        args.quick ? " (quick mode)" : "", args.seeds, args.samples, tasks[0].plan.iterations,
-        tasks[1].plan.iterations, kEvalRuns, args.jobs, total_seconds, table,
-        fmt::join(tuning_seeds, ", "), grid_md);
+    written.push_back(tltl::rt::WriteFileAtomically(
+        (args.out / "results.md").string(),
+        fmt::format(
+            "# 2-D arm reward comparison{}\n\n{} seeds per method, {} samples per iteration; task "
+            "1: "
+            "{} iterations, task 2: {} iterations. Final robustness: the mean TLTL robustness of "
+            "the samples of the last iteration, mean ± std over seeds. Mean policy: the learned "
+            "mean feed-forward actions on {} noisy rollouts per seed. Wall time: one run on one "
+            "thread ({} runs in parallel). Total wall time of the study: {:.0f} s.\n\n{}\n"
+            "## Grid search (tuning seeds {}; the highest score is selected)\n\n{}",
+            args.quick ? " (quick mode)" : "", args.seeds, args.samples, tasks[0].plan.iterations,
+            tasks[1].plan.iterations, kEvalRuns, args.jobs, total_seconds, table,
+            fmt::join(tuning_seeds, ", "), grid_md)));
+  }
+  for (const tltl::rt::Status& s : written) {
+    if (!s.ok()) {
+      std::fprintf(stderr, "tltl_arm2d_study: %s\n", s.message().c_str());
+      return 1;
+    }
   }
   fmt::print("{}", table);
   fmt::print("study wall time: {:.0f} s\n", total_seconds);

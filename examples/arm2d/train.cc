@@ -1,21 +1,23 @@
 // tltl_arm2d_train: learns task 1 or task 2 of the paper's 2-D arm experiments with episodic
 // REPS on the TLTL robustness, compiled from examples/arm2d/task1.tltl / task2.tltl at build
-// time. Prints the learning progress, writes a CSV log, and evaluates the learned policy.
-//
-//   tltl_arm2d_train [--task 1|2] [--iterations N] [--samples N] [--threads N] [--seed N]
-//                    [--epsilon X] [--csv FILE] [--paths FILE]
-#include <charconv>
+// time. Prints the learning progress, writes a CSV log, and scores the learned mean policy
+// (optionally writing its episodes as CSV files for `tltlc eval`). `--help` lists the flags.
 #include <cstdio>
-#include <fstream>
-#include <iostream>
+#include <optional>
 #include <string>
-#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "examples/arm2d/arm2d.h"
-#include "examples/parse_number.h"
+#include "examples/cli.h"
+#include "examples/paths.h"
+#include "runtime/output_file.h"
+#include "runtime/policy_run.h"
+#include "runtime/spec_reward.h"
 #include "runtime/trainer.h"
+#include "runtime/trajectory_csv.h"
 #include "task1.hpp"
 #include "task2.hpp"
 
@@ -32,132 +34,112 @@ struct Args {
   unsigned threads = 2;
   std::uint64_t seed = 1;
   double epsilon = 0.5;
-  std::string csv = "arm2d_task1.csv";
+  std::size_t eval_runs = 10;
+  std::string csv;
   std::string paths;
+  std::string trajectories;
 };
 
-using tltl::examples::ParseNumber;
-
-bool ParseArgs(int argc, char** argv, Args* args) {
-  bool csv_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "tltl_arm2d_train: missing value after %s\n", argv[i]);
-      return false;
-    }
-    const std::string_view value = argv[++i];
-    bool ok = true;
-    if (flag == "--task") {
-      ok = ParseNumber(value, &args->task) && (args->task == 1 || args->task == 2);
-    } else if (flag == "--iterations") {
-      ok = ParseNumber(value, &args->iterations) && args->iterations > 0;
-    } else if (flag == "--samples") {
-      ok = ParseNumber(value, &args->samples) && args->samples >= 2;
-    } else if (flag == "--threads") {
-      ok = ParseNumber(value, &args->threads);
-    } else if (flag == "--seed") {
-      ok = ParseNumber(value, &args->seed);
-    } else if (flag == "--epsilon") {
-      ok = ParseNumber(value, &args->epsilon) && args->epsilon > 0;
-    } else if (flag == "--csv") {
-      args->csv = std::string(value);
-      csv_given = true;
-    } else if (flag == "--paths") {
-      args->paths = std::string(value);
-    } else {
-      std::fprintf(stderr, "tltl_arm2d_train: unknown flag %s\n", argv[i - 1]);
-      return false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "tltl_arm2d_train: bad value for %s: %s\n", argv[i - 1], argv[i]);
-      return false;
-    }
-  }
-  if (!csv_given) args->csv = fmt::format("arm2d_task{}.csv", args->task);
-  return true;
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "tltl_arm2d_train: %s\n", message.c_str());
+  return 1;
 }
 
-double Task1(const double* s, std::size_t n) { return task1::phi1(s, n); }
-double Task2(const double* s, std::size_t n) { return task2::phi2(s, n); }
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  Args args;
-  if (!ParseArgs(argc, argv, &args)) return 2;
+template <class Spec, class Fields>
+int Run(const Args& args, const Fields& fields) {
   Arm2dConfig config;
   config.horizon = args.task == 1 ? 200 : 500;
   const Arm2d arm(config);
-  tltl::rt::KernelFn kernel = args.task == 1 ? &Task1 : &Task2;
+  const auto reward = tltl::rt::SpecReward<Spec>(arm);
+  if (!reward.ok()) return Fail(reward.status().message());
+
+  // Every output asked for is created up front (a bad path fails before training).
+  auto csv = tltl::rt::OutputFile::Open(args.csv);
+  if (!csv.ok()) return Fail(csv.status().message());
+  std::optional<tltl::rt::OutputFile> paths;
+  if (!args.paths.empty()) {
+    auto opened = tltl::rt::OutputFile::Open(args.paths);
+    if (!opened.ok()) return Fail(opened.status().message());
+    paths.emplace(std::move(*opened));
+  }
 
   // k_t = 0 (the arm at rest), exploration of 0.4 rad/s per joint and step.
   auto policy = LinearGaussianPolicy::Create(config.horizon, arm.state_dim(), arm.action_dim(),
                                              Eigen::VectorXd::Zero(3),
                                              0.16 * Eigen::MatrixXd::Identity(3, 3));
-  if (!policy.ok()) {
-    std::fprintf(stderr, "tltl_arm2d_train: %s\n", policy.status().message().c_str());
-    return 1;
-  }
-  std::ofstream csv(args.csv);
-  if (!csv) {
-    std::fprintf(stderr, "tltl_arm2d_train: cannot write %s\n", args.csv.c_str());
-    return 1;
-  }
+  if (!policy.ok()) return Fail(policy.status().message());
   tltl::rt::Objective objective;
-  objective.reward = tltl::rt::KernelReward(kernel);
-  objective.robustness = objective.reward;
+  objective.reward = *reward;
+  objective.robustness = *reward;
   tltl::rt::TrainerOptions options;
   options.iterations = args.iterations;
   options.num_samples = args.samples;
   options.seed = args.seed;
   options.num_threads = args.threads;
   options.reps.epsilon = args.epsilon;
-  options.csv = &csv;
-  fmt::print(stderr, "task {}: {} = {}\n", args.task, args.task == 1 ? "phi1" : "phi2",
-             args.task == 1 ? task1::phi1_spec::source : task2::phi2_spec::source);
+  options.csv = &csv->stream();
+  fmt::print(stderr, "task {}: {} = {}\n", args.task, Spec::name, Spec::source);
   fmt::print(stderr, "episodic REPS: {} iterations x {} samples, horizon {}, epsilon {}\n",
              args.iterations, args.samples, config.horizon, args.epsilon);
   tltl::rt::TrainResult result = tltl::rt::Train(arm, std::move(*policy), objective, options);
-  if (!result.status.ok()) {
-    std::fprintf(stderr, "tltl_arm2d_train: %s\n", result.status.message().c_str());
-    return 1;
+  // The log of the iterations that ran is kept even when training failed.
+  if (auto s = csv->Commit(); !s.ok()) return Fail(s.message());
+  if (!result.status.ok()) return Fail(result.status.message());
+
+  // Score the learned mean policy (the command noise stays on).
+  tltl::rt::PolicyRunOptions run_options;
+  run_options.episodes = args.eval_runs;
+  run_options.seed = args.seed;
+  run_options.num_threads = args.threads;
+  const auto runs = tltl::rt::RunPolicy(arm, result.policy, *reward, run_options);
+  if (!runs.ok()) return Fail(runs.status().message());
+  if (!args.trajectories.empty()) {
+    const std::vector<std::string> columns = tltl::rt::StateColumns(fields);
+    if (auto s = tltl::rt::WritePolicyRuns(args.trajectories, *runs, columns); !s.ok()) {
+      return Fail(s.message());
+    }
+  }
+  if (paths) {
+    const auto ee_offset = tltl::examples::FieldOffset(fields, "ee");
+    if (!ee_offset) return Fail(fmt::format("spec {} has no field ee", Spec::name));
+    const std::size_t ee[] = {*ee_offset, *ee_offset + 1};
+    paths->stream() << tltl::examples::PathsText(*runs, ee);
+    if (auto s = paths->Commit(); !s.ok()) return Fail(s.message());
   }
 
-  // Evaluate the learned mean policy (the command noise stays on): 10 rollouts.
-  std::ofstream paths;
-  if (!args.paths.empty()) paths.open(args.paths);
-  int satisfied = 0;
-  double total = 0;
-  const int runs = 10;
-  for (int r = 0; r < runs; ++r) {
-    tltl::rt::Rng rng = tltl::rt::Rng::ForSample(args.seed, 1000000, static_cast<unsigned>(r));
-    std::vector<double> states((config.horizon + 1) * 8);
-    Eigen::Map<Eigen::VectorXd> s0(states.data(), 8);
-    arm.Reset(rng, s0);
-    Eigen::VectorXd action(3);
-    for (std::size_t t = 0; t < config.horizon; ++t) {
-      Eigen::Map<const Eigen::VectorXd> s(states.data() + t * 8, 8);
-      Eigen::Map<Eigen::VectorXd> next(states.data() + (t + 1) * 8, 8);
-      result.policy.MeanAction(t, s, action);
-      arm.Step(s, action, rng, next);
-    }
-    double rho = kernel(states.data(), config.horizon + 1);
-    total += rho;
-    satisfied += rho > 0;
-    if (paths) {
-      for (std::size_t t = 0; t <= config.horizon; ++t) {
-        paths << r << ' ' << states[t * 8 + 6] << ' ' << states[t * 8 + 7] << '\n';
-      }
-      paths << "\n\n";
-    }
-  }
   const auto& last = result.history.back();
   fmt::print("task {}: final iteration mean robustness {:.4f}, satisfied {:.0f}%\n", args.task,
              last.mean_robustness.value_or(0), 100 * last.satisfied_fraction.value_or(0));
   fmt::print("learned mean policy: mean robustness {:.4f} over {} runs, {}/{} satisfy the task\n",
-             total / runs, runs, satisfied, runs);
+             runs->mean_robustness, args.eval_runs, runs->satisfied, args.eval_runs);
   fmt::print("learning curve (CSV): {}\n", args.csv);
   if (paths) fmt::print("end-effector paths: {}\n", args.paths);
+  if (!args.trajectories.empty()) {
+    fmt::print("episodes (CSV for tltlc eval): {}/episode_*.csv\n", args.trajectories);
+  }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app("Learns task 1 or 2 of the 2-D arm with episodic REPS on the TLTL robustness.",
+               "tltl_arm2d_train");
+  app.add_option("--task", args.task, "the task, 1 or 2")->check(CLI::IsMember({1, 2}));
+  tltl::examples::AddIterations(app, &args.iterations)->capture_default_str();
+  tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  tltl::examples::AddThreads(app, &args.threads)->capture_default_str();
+  tltl::examples::AddSeed(app, &args.seed)->capture_default_str();
+  tltl::examples::AddEpsilon(app, &args.epsilon)->capture_default_str();
+  tltl::examples::AddEvalRuns(app, &args.eval_runs)->capture_default_str();
+  tltl::examples::AddCsv(app, &args.csv)->description("training log (CSV; arm2d_taskN.csv)");
+  tltl::examples::AddPaths(app, &args.paths);
+  tltl::examples::AddTrajectories(app, &args.trajectories);
+  if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
+    return status;
+  }
+  if (args.csv.empty()) args.csv = fmt::format("arm2d_task{}.csv", args.task);
+  return args.task == 1 ? Run<task1::phi1_spec>(args, task1::fields)
+                        : Run<task2::phi2_spec>(args, task2::fields);
 }

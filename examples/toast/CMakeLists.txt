@@ -7,4 +7,4 @@ target_link_libraries(tltl_toast PUBLIC tltl::runtime PRIVATE tltl_warnings)
 tltl_add_specs(tltl_toast_specs SPECS toast.tltl)
 
 add_executable(tltl_toast_train train.cc)
-target_link_libraries(tltl_toast_train PRIVATE tltl_toast tltl_toast_specs tltl_warnings)
+target_link_libraries(tltl_toast_train PRIVATE tltl_toast tltl_toast_specs CLI11::CLI11 tltl_warnings)

@@ -92,25 +92,6 @@ rt::StatusOr<rt::LinearGaussianPolicy> InitialToastPolicy(const ToastConfig& con
   return policy;
 }
 
-rt::Trajectory RunMeanPolicy(const Toast& env, const rt::LinearGaussianPolicy& policy,
-                             rt::Rng& rng) {
-  rt::Trajectory trajectory(kToastStateDim, kToastActionDim, env.horizon());
-  Eigen::VectorXd state(kToastStateDim), next(kToastStateDim), action(kToastActionDim);
-  env.Reset(rng, state);
-  trajectory.Reset(state);
-  for (std::size_t t = 0; t < env.horizon(); ++t) {
-    policy.MeanAction(t, state, action);
-    const rt::StepOutcome outcome = env.Step(state, action, rng, next);
-    trajectory.Append(action, next, outcome.reward);
-    if (outcome.done) {
-      trajectory.MarkDone();
-      break;
-    }
-    std::swap(state, next);
-  }
-  return trajectory;
-}
-
 double PaperStepReward(const ToastScene& scene, const PaperRewardOptions& options, const double* s,
                        bool reached) {
   const Eigen::Vector3d p = Position(s);

@@ -145,11 +145,6 @@ struct ToastPolicyOptions {
 rt::StatusOr<rt::LinearGaussianPolicy> InitialToastPolicy(const ToastConfig& config,
                                                           const ToastPolicyOptions& options);
 
-/// Rolls out the mean of `policy` (a_t = K_t s_t + k_t; the command noise of `env` stays on)
-/// until the horizon or a table collision; the trajectory is done() after a collision.
-rt::Trajectory RunMeanPolicy(const Toast& env, const rt::LinearGaussianPolicy& policy,
-                             rt::Rng& rng);
-
 /// The coefficients of the comparison reward, eq. (16) (c1 per metre from the slot, c2 per
 /// metre from the toaster, c3 per unit of gripper error).
 struct PaperRewardOptions {

@@ -2,31 +2,27 @@
 // episodic REPS, on the TLTL robustness of examples/toast/toast.tltl (compiled at build time)
 // or on the paper's comparison reward, eq. (16). Both are judged by the TLTL robustness:
 // after training, 10 runs of the learned mean policy succeed when their robustness is > 0.
-//
-//   tltl_toast_train [--reward tltl|paper] [--iterations N] [--samples N] [--threads N]
-//                    [--seed N] [--epsilon X] [--floor X] [--explore-joint X]
-//                    [--explore-gripper X] [--gripper relative|absolute] [--gripper-drift X]
-//                    [--c1 X] [--c2 X] [--c3 X] [--csv FILE] [--paths FILE]
-#include <charconv>
-#include <cmath>
+// `--help` lists the flags.
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iostream>
+#include <optional>
 #include <string>
-#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
-#include "examples/parse_number.h"
+#include "examples/cli.h"
+#include "examples/paths.h"
 #include "examples/toast/toast.h"
+#include "runtime/output_file.h"
+#include "runtime/policy_run.h"
+#include "runtime/spec_reward.h"
 #include "runtime/trainer.h"
+#include "runtime/trajectory_csv.h"
 #include "toast.hpp"
 
 namespace {
 
-using tltl::examples::kEe;
-using tltl::examples::kGrip;
 using tltl::examples::PaperRewardOptions;
 using tltl::examples::Toast;
 using tltl::examples::ToastConfig;
@@ -40,103 +36,36 @@ struct Args {
   double epsilon = 0.5;
   double floor = 1e-2;
   tltl::examples::ToastPolicyOptions explore;
+  std::string gripper = "relative";
   PaperRewardOptions paper;
+  std::size_t eval_runs = 10;
   std::string csv;
   std::string paths;
+  std::string trajectories;
 };
 
-using tltl::examples::ParseNumber;
-
-using tltl::examples::ParseFinite;
-
-constexpr const char* kUsage =
-    "usage: tltl_toast_train [--reward tltl|paper] [--iterations N (80)] [--samples N (10)]\n"
-    "         [--threads N (2)] [--seed N (1)] [--epsilon X (0.5)] [--floor X (0.01)]\n"
-    "         [--explore-joint X (0.3)] [--explore-gripper X (10)] [--gripper relative|absolute]\n"
-    "         [--gripper-drift X (10)] [--c1 X (1)] [--c2 X (0.2)] [--c3 X (0.01)]\n"
-    "         [--csv FILE (toast_<reward>.csv)] [--paths FILE]\n";
-
-bool ParseArgs(int argc, char** argv, Args* args) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "tltl_toast_train: missing value after %s\n", argv[i]);
-      return false;
-    }
-    const std::string_view value = argv[++i];
-    bool ok = true;
-    if (flag == "--reward") {
-      args->reward = std::string(value);
-      ok = value == "tltl" || value == "paper";
-    } else if (flag == "--iterations") {
-      ok = ParseNumber(value, &args->iterations) && args->iterations > 0;
-    } else if (flag == "--samples") {
-      ok = ParseNumber(value, &args->samples) && args->samples >= 2;
-    } else if (flag == "--threads") {
-      ok = ParseNumber(value, &args->threads);
-    } else if (flag == "--seed") {
-      ok = ParseNumber(value, &args->seed);
-    } else if (flag == "--epsilon") {
-      ok = ParseFinite(value, &args->epsilon) && args->epsilon > 0;
-    } else if (flag == "--floor") {
-      ok = ParseFinite(value, &args->floor) && args->floor > 0;
-    } else if (flag == "--explore-joint") {
-      ok = ParseFinite(value, &args->explore.joint) && args->explore.joint > 0;
-    } else if (flag == "--explore-gripper") {
-      ok = ParseFinite(value, &args->explore.gripper) && args->explore.gripper > 0;
-    } else if (flag == "--gripper") {
-      args->explore.relative_gripper = value == "relative";
-      ok = value == "relative" || value == "absolute";
-    } else if (flag == "--gripper-drift") {
-      ok = ParseFinite(value, &args->explore.gripper_mean);
-    } else if (flag == "--c1") {
-      ok = ParseFinite(value, &args->paper.c1) && args->paper.c1 >= 0;
-    } else if (flag == "--c2") {
-      ok = ParseFinite(value, &args->paper.c2) && args->paper.c2 >= 0;
-    } else if (flag == "--c3") {
-      ok = ParseFinite(value, &args->paper.c3) && args->paper.c3 >= 0;
-    } else if (flag == "--csv") {
-      args->csv = std::string(value);
-    } else if (flag == "--paths") {
-      args->paths = std::string(value);
-    } else {
-      std::fprintf(stderr, "tltl_toast_train: unknown flag %s\n%s", argv[i - 1], kUsage);
-      return false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "tltl_toast_train: bad value for %s: %s\n", argv[i - 1], argv[i]);
-      return false;
-    }
-  }
-  if (args->csv.empty()) args->csv = fmt::format("toast_{}.csv", args->reward);
-  return true;
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "tltl_toast_train: %s\n", message.c_str());
+  return 1;
 }
 
-double Phi(const double* s, std::size_t n) { return toast::phi(s, n); }
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  Args args;
-  if (!ParseArgs(argc, argv, &args)) return 2;
+int Run(const Args& args) {
   const ToastConfig config;
   const Toast arm(config);
+  const auto robustness = tltl::rt::SpecReward<toast::phi_spec>(arm);
+  if (!robustness.ok()) return Fail(robustness.status().message());
+  auto csv = tltl::rt::OutputFile::Open(args.csv);
+  if (!csv.ok()) return Fail(csv.status().message());
+  std::optional<tltl::rt::OutputFile> paths;
+  if (!args.paths.empty()) {
+    auto opened = tltl::rt::OutputFile::Open(args.paths);
+    if (!opened.ok()) return Fail(opened.status().message());
+    paths.emplace(std::move(*opened));
+  }
   auto policy = tltl::examples::InitialToastPolicy(config, args.explore);
-  if (!policy.ok()) {
-    std::fprintf(stderr, "tltl_toast_train: %s\n", policy.status().message().c_str());
-    return 1;
-  }
-  std::ofstream csv(args.csv);
-  if (!csv) {
-    std::fprintf(stderr, "tltl_toast_train: cannot write %s\n", args.csv.c_str());
-    return 1;
-  }
+  if (!policy.ok()) return Fail(policy.status().message());
   tltl::rt::Objective objective;
-  objective.robustness = tltl::rt::KernelReward(&Phi);
+  objective.robustness = *robustness;
   if (args.reward == "tltl") {
     objective.reward = objective.robustness;
   } else {
@@ -152,7 +81,7 @@ int main(int argc, char** argv) {
   options.num_threads = args.threads;
   options.reps.epsilon = args.epsilon;
   options.reps.covariance_floor = args.floor;
-  options.csv = &csv;
+  options.csv = &csv->stream();
   fmt::print(stderr, "toast: phi = {}\n", toast::phi_spec::source);
   if (args.reward == "tltl") {
     fmt::print(stderr, "reward: the TLTL robustness of phi\n");
@@ -163,38 +92,32 @@ int main(int argc, char** argv) {
   fmt::print(stderr, "episodic REPS: {} iterations x {} samples, horizon {}, epsilon {}\n",
              args.iterations, args.samples, config.horizon, args.epsilon);
   tltl::rt::TrainResult result = tltl::rt::Train(arm, std::move(*policy), objective, options);
-  if (!result.status.ok()) {
-    std::fprintf(stderr, "tltl_toast_train: %s\n", result.status.message().c_str());
-    return 1;
-  }
+  // The log of the iterations that ran is kept even when training failed.
+  if (auto s = csv->Commit(); !s.ok()) return Fail(s.message());
+  if (!result.status.ok()) return Fail(result.status.message());
 
-  // Evaluate the learned mean policy (the command noise stays on): 10 runs.
-  std::ofstream paths;
-  if (!args.paths.empty()) {
-    paths.open(args.paths);
-    if (!paths) {
-      std::fprintf(stderr, "tltl_toast_train: cannot write %s\n", args.paths.c_str());
-      return 1;
+  // Score the learned mean policy (the command noise stays on).
+  tltl::rt::PolicyRunOptions run_options;
+  run_options.episodes = args.eval_runs;
+  run_options.seed = args.seed;
+  run_options.num_threads = args.threads;
+  const auto runs = tltl::rt::RunPolicy(arm, result.policy, *robustness, run_options);
+  if (!runs.ok()) return Fail(runs.status().message());
+  std::size_t collisions = 0;
+  for (const auto& trajectory : runs->trajectories) collisions += trajectory.done() ? 1 : 0;
+  if (!args.trajectories.empty()) {
+    const std::vector<std::string> columns = tltl::rt::StateColumns(toast::fields);
+    if (auto s = tltl::rt::WritePolicyRuns(args.trajectories, *runs, columns); !s.ok()) {
+      return Fail(s.message());
     }
   }
-  int satisfied = 0, collisions = 0;
-  double total = 0;
-  const int runs = 10;
-  for (int r = 0; r < runs; ++r) {
-    tltl::rt::Rng rng = tltl::rt::Rng::ForSample(args.seed, 1000000, static_cast<unsigned>(r));
-    const tltl::rt::Trajectory trajectory = tltl::examples::RunMeanPolicy(arm, result.policy, rng);
-    const double rho = Phi(trajectory.states_data(), trajectory.num_states());
-    total += rho;
-    satisfied += rho > 0;
-    collisions += trajectory.done();
-    if (paths) {
-      for (std::size_t t = 0; t < trajectory.num_states(); ++t) {
-        const auto s = trajectory.state(t);
-        paths << r << ' ' << s[kEe] << ' ' << s[kEe + 1] << ' ' << s[kEe + 2] << ' ' << s[kGrip]
-              << '\n';
-      }
-      paths << "\n\n";
-    }
+  if (paths) {
+    constexpr auto kEe = tltl::examples::FieldOffset(toast::fields, "ee");
+    constexpr auto kGrip = tltl::examples::FieldOffset(toast::fields, "grip");
+    static_assert(kEe && kGrip, "toast.tltl declares ee and grip");
+    const std::size_t columns[] = {*kEe, *kEe + 1, *kEe + 2, *kGrip};
+    paths->stream() << tltl::examples::PathsText(*runs, columns);
+    if (auto s = paths->Commit(); !s.ok()) return Fail(s.message());
   }
   const auto& last = result.history.back();
   fmt::print("reward {}: final iteration mean robustness {:.4f}, satisfied {:.0f}%\n", args.reward,
@@ -202,8 +125,67 @@ int main(int argc, char** argv) {
   fmt::print(
       "learned mean policy: mean robustness {:.4f} over {} runs, {} table collisions, {}/{} "
       "succeed\n",
-      total / runs, runs, collisions, satisfied, runs);
+      runs->mean_robustness, args.eval_runs, collisions, runs->satisfied, args.eval_runs);
   fmt::print("learning curve (CSV): {}\n", args.csv);
   if (paths) fmt::print("end-effector paths: {}\n", args.paths);
+  if (!args.trajectories.empty()) {
+    fmt::print("episodes (CSV for tltlc eval): {}/episode_*.csv\n", args.trajectories);
+  }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using tltl::examples::kFinite;
+  using tltl::examples::kNonNegative;
+  using tltl::examples::kPositive;
+  Args args;
+  CLI::App app(
+      "Learns the toast-placing task of a simulated Baxter arm with episodic REPS, on the TLTL "
+      "robustness (tltl) or the paper's eq. (16) (paper), and scores the learned mean policy.",
+      "tltl_toast_train");
+  app.add_option("--reward", args.reward, "the reward")
+      ->check(CLI::IsMember({"tltl", "paper"}))
+      ->capture_default_str();
+  tltl::examples::AddIterations(app, &args.iterations)->capture_default_str();
+  tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  tltl::examples::AddThreads(app, &args.threads)->capture_default_str();
+  tltl::examples::AddSeed(app, &args.seed)->capture_default_str();
+  tltl::examples::AddEpsilon(app, &args.epsilon)->capture_default_str();
+  app.add_option("--floor", args.floor, "covariance floor")
+      ->check(kPositive)
+      ->capture_default_str();
+  app.add_option("--explore-joint", args.explore.joint, "initial joint exploration (rad/s)")
+      ->check(kPositive)
+      ->capture_default_str();
+  app.add_option("--explore-gripper", args.explore.gripper, "initial gripper exploration")
+      ->check(kPositive)
+      ->capture_default_str();
+  app.add_option("--gripper", args.gripper, "gripper command")
+      ->check(CLI::IsMember({"relative", "absolute"}))
+      ->capture_default_str();
+  app.add_option("--gripper-drift", args.explore.gripper_mean, "initial mean gripper command")
+      ->check(kFinite)
+      ->capture_default_str();
+  app.add_option("--c1", args.paper.c1, "eq. (16): weight of the slot distance")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  app.add_option("--c2", args.paper.c2, "eq. (16): weight of the toaster distance")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  app.add_option("--c3", args.paper.c3, "eq. (16): weight of the gripper error")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  tltl::examples::AddEvalRuns(app, &args.eval_runs)->capture_default_str();
+  tltl::examples::AddCsv(app, &args.csv)->description("training log (CSV; toast_REWARD.csv)");
+  tltl::examples::AddPaths(app, &args.paths)
+      ->description("end-effector paths and gripper of the scored episodes (gnuplot data)");
+  tltl::examples::AddTrajectories(app, &args.trajectories);
+  if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
+    return status;
+  }
+  args.explore.relative_gripper = args.gripper == "relative";
+  if (args.csv.empty()) args.csv = fmt::format("toast_{}.csv", args.reward);
+  return Run(args);
 }

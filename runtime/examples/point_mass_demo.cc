@@ -1,21 +1,18 @@
 // tltl_point_mass_demo: trains the 2-D point-mass reaching task with REPS and prints progress.
 //
-//   tltl_point_mass_demo [--iterations N] [--samples N] [--threads N] [--seed N]
-//                        [--horizon N] [--epsilon X] [--step] [--csv FILE]
-//
 // Episodic REPS (default) maximises the terminal reward -|p_N - goal|; --step uses
 // step-based REPS on the per-step reward -dt |p_t - goal| instead. Both log the robustness
-// of "eventually within 0.1 of the goal".
-#include <charconv>
+// of "eventually within 0.1 of the goal". `--help` lists the flags.
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
-#include <string_view>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
+#include "examples/cli.h"
+#include "runtime/output_file.h"
 #include "runtime/point_mass.h"
 #include "runtime/trainer.h"
 
@@ -36,52 +33,6 @@ struct Args {
   std::string csv;
 };
 
-template <class T>
-bool ParseNumber(std::string_view text, T* out) {
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return error == std::errc() && end == text.data() + text.size();
-}
-
-bool ParseArgs(int argc, char** argv, Args* args) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--step") {
-      args->step = true;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "missing value after %s\n", argv[i]);
-      return false;
-    }
-    const std::string_view value = argv[++i];
-    bool ok = false;
-    if (flag == "--iterations") {
-      ok = ParseNumber(value, &args->iterations);
-    } else if (flag == "--samples") {
-      ok = ParseNumber(value, &args->samples);
-    } else if (flag == "--threads") {
-      ok = ParseNumber(value, &args->threads);
-    } else if (flag == "--seed") {
-      ok = ParseNumber(value, &args->seed);
-    } else if (flag == "--horizon") {
-      ok = ParseNumber(value, &args->horizon);
-    } else if (flag == "--epsilon") {
-      ok = ParseNumber(value, &args->epsilon);
-    } else if (flag == "--csv") {
-      args->csv = std::string(value);
-      ok = true;
-    } else {
-      std::fprintf(stderr, "unknown flag %s\n", argv[i - 1]);
-      return false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "bad value for %s: %s\n", argv[i - 1], argv[i]);
-      return false;
-    }
-  }
-  return true;
-}
-
 // Runs the mean policy (no exploration noise) once and returns its final distance to goal.
 double MeanPolicyDistance(const PointMass& env, const LinearGaussianPolicy& policy) {
   tltl::rt::Rng rng(0);
@@ -100,7 +51,21 @@ double MeanPolicyDistance(const PointMass& env, const LinearGaussianPolicy& poli
 
 int main(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, &args)) return 2;
+  CLI::App app("Trains the 2-D point-mass reaching task with episodic or step-based REPS.",
+               "tltl_point_mass_demo");
+  tltl::examples::AddIterations(app, &args.iterations)->capture_default_str();
+  tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  tltl::examples::AddThreads(app, &args.threads)->capture_default_str();
+  tltl::examples::AddSeed(app, &args.seed)->capture_default_str();
+  app.add_option("--horizon", args.horizon, "time steps per episode")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
+      ->capture_default_str();
+  tltl::examples::AddEpsilon(app, &args.epsilon)->capture_default_str();
+  app.add_flag("--step", args.step, "step-based REPS on the per-step reward");
+  tltl::examples::AddCsv(app, &args.csv);
+  if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
+    return status;
+  }
 
   PointMassConfig config;
   config.horizon = args.horizon;
@@ -109,7 +74,7 @@ int main(int argc, char** argv) {
       LinearGaussianPolicy::Create(env.horizon(), env.state_dim(), env.action_dim(),
                                    Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Identity(2, 2));
   if (!policy.ok()) {
-    std::fprintf(stderr, "error: %s\n", policy.status().message().c_str());
+    std::fprintf(stderr, "tltl_point_mass_demo: %s\n", policy.status().message().c_str());
     return 1;
   }
 
@@ -129,14 +94,15 @@ int main(int argc, char** argv) {
   options.reps.epsilon = args.epsilon;
   options.variant =
       args.step ? tltl::rt::RepsVariant::kStepBased : tltl::rt::RepsVariant::kEpisodic;
-  std::ofstream csv;
+  std::optional<tltl::rt::OutputFile> csv;
   if (!args.csv.empty()) {
-    csv.open(args.csv);
-    if (!csv) {
-      std::fprintf(stderr, "error: cannot write %s\n", args.csv.c_str());
+    auto opened = tltl::rt::OutputFile::Open(args.csv);
+    if (!opened.ok()) {
+      std::fprintf(stderr, "tltl_point_mass_demo: %s\n", opened.status().message().c_str());
       return 1;
     }
-    options.csv = &csv;
+    csv.emplace(std::move(*opened));
+    options.csv = &csv->stream();
   }
 
   std::cout << fmt::format("point mass: {} REPS, {} iterations x {} samples, horizon {}\n",
@@ -146,8 +112,14 @@ int main(int argc, char** argv) {
                            MeanPolicyDistance(env, *policy));
   const tltl::rt::TrainResult result =
       tltl::rt::Train(env, std::move(policy).value(), objective, options);
+  if (csv) {
+    if (tltl::rt::Status s = csv->Commit(); !s.ok()) {
+      std::fprintf(stderr, "tltl_point_mass_demo: %s\n", s.message().c_str());
+      return 1;
+    }
+  }
   if (!result.status.ok()) {
-    std::fprintf(stderr, "error: %s\n", result.status.message().c_str());
+    std::fprintf(stderr, "tltl_point_mass_demo: %s\n", result.status.message().c_str());
     return 1;
   }
   if (result.history.empty()) return 0;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "examples/arm2d/arm2d.h"
+#include "runtime/spec_reward.h"
 #include "runtime/trainer.h"
 #include "task1.hpp"
 #include "task2.hpp"
@@ -77,16 +78,18 @@ TEST(Arm2dSpecs, Task1OnConstructedTrajectories) {
   EXPECT_NEAR(task1::phi1(bad.data(), 3), -0.2 / task1::atoms[2].scale, 1e-12);
 }
 
-template <class Kernel>
-std::vector<double> Curve(std::size_t horizon, Kernel kernel, std::size_t iterations) {
+template <class Spec>
+std::vector<double> Curve(std::size_t horizon, std::size_t iterations) {
   Arm2dConfig config;
   config.horizon = horizon;
   Arm2d arm(config);
   auto policy = rt::LinearGaussianPolicy::Create(horizon, 8, 3, Eigen::VectorXd::Zero(3),
                                                  0.16 * Eigen::MatrixXd::Identity(3, 3));
   EXPECT_TRUE(policy.ok());
+  const auto reward = rt::SpecReward<Spec>(arm);
+  EXPECT_TRUE(reward.ok()) << reward.status().message();
   rt::Objective objective;
-  objective.reward = rt::KernelReward(kernel);
+  objective.reward = *reward;
   objective.robustness = objective.reward;
   rt::TrainerOptions options;
   options.iterations = iterations;
@@ -101,16 +104,29 @@ std::vector<double> Curve(std::size_t horizon, Kernel kernel, std::size_t iterat
   return curve;
 }
 
+// The arm with one extra state component: a user's environment that does not fit the spec.
+class WideArm : public Arm2d {
+ public:
+  std::size_t state_dim() const { return 9; }
+};
+
+// Issue 15: the generated spec type checks the environment's state width.
+TEST(Arm2dTraining, SpecRewardRejectsAnotherStateWidth) {
+  EXPECT_TRUE(rt::SpecReward<task1::phi1_spec>(Arm2d()).ok());
+  const auto reward = rt::SpecReward<task1::phi1_spec>(WideArm());
+  ASSERT_FALSE(reward.ok());
+  EXPECT_EQ(reward.status().message(),
+            "spec formula phi1 reads states of 8 doubles, but the environment's state_dim is 9");
+}
+
 TEST(Arm2dTraining, Task1ImprovesRobustness) {
-  auto curve = Curve(
-      200, [](const double* s, std::size_t n) { return task1::phi1(s, n); }, 30);
+  auto curve = Curve<task1::phi1_spec>(200, 30);
   ASSERT_EQ(curve.size(), 30u);
   EXPECT_GT(curve.back(), curve.front() + 0.05) << curve.front() << " -> " << curve.back();
 }
 
 TEST(Arm2dTraining, Task2ImprovesRobustness) {
-  auto curve = Curve(
-      500, [](const double* s, std::size_t n) { return task2::phi2(s, n); }, 30);
+  auto curve = Curve<task2::phi2_spec>(500, 30);
   ASSERT_EQ(curve.size(), 30u);
   EXPECT_GT(curve.back(), curve.front()) << curve.front() << " -> " << curve.back();
 }

@@ -9,13 +9,24 @@
 
 #include "examples/arm2d/arm2d.h"
 #include "examples/arm2d/arm2d_gradient.h"
-#include "examples/arm2d/evaluate.h"
 #include "runtime/adam.h"
+#include "runtime/policy_run.h"
 #include "runtime/rng.h"
 #include "task1.hpp"
 
 namespace tltl::examples {
 namespace {
+
+// The mean robustness of 5 noisy runs of the policy's mean actions (seed 1), by RunPolicy.
+double MeanPolicyRobustness(const Arm2d& arm, const rt::LinearGaussianPolicy& policy,
+                            rt::KernelFn kernel) {
+  rt::PolicyRunOptions options;
+  options.episodes = 5;
+  options.seed = 1;
+  const auto runs = rt::RunPolicy(arm, policy, rt::KernelReward(kernel, 8), options);
+  EXPECT_TRUE(runs.ok()) << runs.status().message();
+  return runs.ok() ? runs->mean_robustness : -1e9;
+}
 
 constexpr double kGoal[2] = {0.6, 0.6};
 constexpr double kWeight = 0.01;  // of the joint-angle and velocity terms
@@ -252,8 +263,8 @@ TEST(GradientLearner, ShortRunImprovesTheRobustness) {
     EXPECT_GT(after, before + 0.3) << before << " -> " << after;
     EXPECT_EQ(result.history.front().env_steps, std::max<std::size_t>(rollouts, 1) * 60);
     // The learned mean policy, run on the noisy arm, reaches close to the goal.
-    const Evaluation eval = EvaluateMeanPolicy(arm, result.policy, &HardReach, 1, 5);
-    EXPECT_GT(eval.mean_robustness, -0.05) << eval.mean_robustness;
+    const double eval = MeanPolicyRobustness(arm, result.policy, &HardReach);
+    EXPECT_GT(eval, -0.05) << eval;
   }
 }
 
@@ -316,12 +327,11 @@ TEST(GradientLearner, ShortRunOnTask1Improves) {
   GradientLearnerOptions options;
   options.iterations = 60;
   options.robustness = &Phi1;
-  const Evaluation before = EvaluateMeanPolicy(arm, ZeroPolicy(200), &Phi1, 1, 5);
+  const double before = MeanPolicyRobustness(arm, ZeroPolicy(200), &Phi1);
   GradientResult result = TrainGradient(arm, ZeroPolicy(200), {&Phi1Smooth, &Phi1Work}, options);
   ASSERT_TRUE(result.status.ok()) << result.status.message();
-  const Evaluation after = EvaluateMeanPolicy(arm, result.policy, &Phi1, 1, 5);
-  EXPECT_GT(after.mean_robustness, before.mean_robustness + 0.1)
-      << before.mean_robustness << " -> " << after.mean_robustness;
+  const double after = MeanPolicyRobustness(arm, result.policy, &Phi1);
+  EXPECT_GT(after, before + 0.1) << before << " -> " << after;
 }
 
 }  // namespace

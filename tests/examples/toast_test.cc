@@ -17,7 +17,9 @@
 #include <Eigen/Geometry>
 
 #include "examples/toast/toast.h"
+#include "runtime/policy_run.h"
 #include "runtime/rollout_engine.h"
+#include "runtime/spec_reward.h"
 #include "runtime/trainer.h"
 #include "toast.hpp"
 
@@ -193,11 +195,13 @@ TEST(ToastDynamics, TableCollisionEndsTheEpisode) {
   }
   // The spec sees the collision: G !table is violated.
   EXPECT_LT(toast::phi(trajectory.states_data(), trajectory.num_states()), 0);
-  // The mean-policy runner stops there too.
-  rt::Rng rng2(7);
-  const rt::Trajectory mean_run = RunMeanPolicy(arm, ShoulderDown(), rng2);
-  EXPECT_TRUE(mean_run.done());
-  EXPECT_EQ(mean_run.num_steps(), trajectory.num_steps());
+  // The runtime's mean-policy runner stops there too.
+  rt::PolicyRunOptions options;
+  options.episodes = 1;
+  const auto runs = rt::RunPolicy(arm, ShoulderDown(), nullptr, options);
+  ASSERT_TRUE(runs.ok()) << runs.status().message();
+  EXPECT_TRUE(runs->trajectories[0].done());
+  EXPECT_EQ(runs->trajectories[0].num_steps(), trajectory.num_steps());
 }
 
 TEST(ToastPolicy, RelativeGripperReadsTheOpening) {
@@ -403,8 +407,9 @@ TEST(ToastTraining, ShortRunImprovesRobustness) {
   auto policy = InitialToastPolicy(arm.config(), {});
   ASSERT_TRUE(policy.ok());
   rt::Objective objective;
-  objective.reward =
-      rt::KernelReward([](const double* s, std::size_t n) { return toast::phi(s, n); });
+  const auto reward = rt::SpecReward<toast::phi_spec>(arm);
+  ASSERT_TRUE(reward.ok()) << reward.status().message();
+  objective.reward = *reward;
   objective.robustness = objective.reward;
   rt::TrainerOptions options;
   options.iterations = 12;
