@@ -23,3 +23,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/tltlConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/tltlConfig.cmake ${PROJECT_BINARY_DIR}/tltlConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/TltlSpecs.cmake
         DESTINATION ${TLTL_CMAKE_DIR})
+
+# The gnuplot script that plots a training log (the runtime's CSV, TrainerOptions::csv):
+#   gnuplot -e "csv='log.csv'; out='log.png'" <prefix>/share/tltl/plot_train.gp
+install(FILES ${PROJECT_SOURCE_DIR}/examples/arm2d/plot_train.gp
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/tltl)

@@ -12,6 +12,12 @@ function(run)
   endif()
 endfunction()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+# What README.md promises the install puts there.
+foreach(installed bin/tltlc share/tltl/plot_train.gp)
+  if(NOT EXISTS "${prefix}/${installed}")
+    message(FATAL_ERROR "the install did not put ${installed} under ${prefix}")
+  endif()
+endforeach()
 run(${CMAKE_COMMAND} -S "${CMAKE_CURRENT_LIST_DIR}" -B "${SCRATCH}/build"
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${SCRATCH}/build")

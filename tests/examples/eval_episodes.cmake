@@ -4,9 +4,14 @@
 #   cmake "-DCOMMAND=prog;arg;..." -DTLTLC=<tltlc> -DAPPROX_EQUAL=<approx_equal>
 #         -DSPEC=<spec.tltl> -DFORMULA=<name> -DWORKDIR=<dir> -DEPISODES=<k> -P eval_episodes.cmake
 cmake_minimum_required(VERSION 3.25)
+# -DDIR_FLAG=none passes the directory as a plain argument instead of --trajectories DIR.
 file(REMOVE_RECURSE "${WORKDIR}")
 file(MAKE_DIRECTORY "${WORKDIR}")
-execute_process(COMMAND ${COMMAND} --trajectories episodes WORKING_DIRECTORY "${WORKDIR}"
+set(dir_args --trajectories episodes)
+if(DIR_FLAG STREQUAL "none")
+  set(dir_args episodes)
+endif()
+execute_process(COMMAND ${COMMAND} ${dir_args} WORKING_DIRECTORY "${WORKDIR}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "program failed (${rc}): ${COMMAND}\n${out}\n${err}")
