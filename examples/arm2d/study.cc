@@ -519,7 +519,14 @@ int main(int argc, char** argv) {
       "five methods on several seeds and writes logs, curves, paths, a results table and "
       "gnuplot scripts to --out.",
       "tltl_arm2d_study");
-  app.add_option("--out", args.out, "output directory (created)")->required();
+  // Both go into a shell command line in single quotes (running gnuplot): no quote in them.
+  const CLI::Validator no_quote(
+      [](const std::string& text) {
+        return text.find('\'') == std::string::npos ? std::string()
+                                                    : "must not contain a single quote";
+      },
+      "NO_QUOTE");
+  app.add_option("--out", args.out, "output directory (created)")->required()->check(no_quote);
   app.add_flag("--quick", args.quick,
                "a few iterations; checks that the outputs exist and TLTL learning improves");
   app.add_option("--jobs", args.jobs, "runs trained at once")
@@ -529,7 +536,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
       ->capture_default_str();
   tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
-  app.add_option("--gnuplot", args.gnuplot, "the gnuplot program, or none")->capture_default_str();
+  app.add_option("--gnuplot", args.gnuplot, "the gnuplot program, or none")
+      ->check(no_quote)
+      ->capture_default_str();
   if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
     return status;
   }

@@ -5,6 +5,7 @@
 // of "eventually within 0.1 of the goal". `--help` lists the flags.
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "examples/cli.h"
 #include "runtime/output_file.h"
 #include "runtime/point_mass.h"
+#include "runtime/policy_run.h"
 #include "runtime/trainer.h"
 
 namespace {
@@ -33,18 +35,19 @@ struct Args {
   std::string csv;
 };
 
-// Runs the mean policy (no exploration noise) once and returns its final distance to goal.
+// The distance to the goal where one run of the mean policy ends (the runtime's RunPolicy;
+// the process noise stays on), or NaN when the run fails.
 double MeanPolicyDistance(const PointMass& env, const LinearGaussianPolicy& policy) {
-  tltl::rt::Rng rng(0);
-  Eigen::VectorXd state(4), next(4), action(2);
-  env.Reset(rng, state);
-  for (std::size_t t = 0; t < env.horizon(); ++t) {
-    policy.MeanAction(t, state, action);
-    const tltl::rt::StepOutcome outcome = env.Step(state, action, rng, next);
-    state.swap(next);
-    if (outcome.done) break;
-  }
-  return (state.head<2>() - env.config().goal).norm();
+  tltl::rt::PolicyRunOptions options;
+  options.episodes = 1;
+  const Eigen::Vector2d goal = env.config().goal;
+  const auto runs = tltl::rt::RunPolicy(
+      env, policy,
+      [goal](const tltl::rt::Trajectory& t) {
+        return (t.state(t.num_states() - 1).head<2>() - goal).norm();
+      },
+      options);
+  return runs.ok() ? runs->robustness[0] : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace

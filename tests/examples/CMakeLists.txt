@@ -104,6 +104,9 @@ foreach(program tltl_arm2d_train tltl_arm2d_grad tltl_toast_train tltl_point_mas
 endforeach()
 tltl_program_test(tltl_arm2d_study.jobs_zero 2 ARGS $<TARGET_FILE:tltl_arm2d_study> --out x --jobs 0
                   STDERR "--jobs: Value 0 not in range 1 to 256")
+tltl_program_test(tltl_arm2d_study.quote_in_gnuplot 2
+                  ARGS $<TARGET_FILE:tltl_arm2d_study> --out x "--gnuplot=a'b"
+                  STDERR "--gnuplot: must not contain a single quote")
 tltl_program_test(tltl_arm2d_study.no_out 2 ARGS $<TARGET_FILE:tltl_arm2d_study>
                   STDERR "--out is required")
 tltl_program_test(tltl_toast_train.bad_reward 2 ARGS $<TARGET_FILE:tltl_toast_train> --reward nope
