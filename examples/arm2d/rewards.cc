@@ -3,6 +3,7 @@
 #include "examples/arm2d/rewards.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "task1.hpp"
@@ -88,12 +89,16 @@ double TaskRobustness(int task, const rt::Trajectory& trajectory) {
   const std::size_t n = trajectory.num_states();
   const std::size_t dim = trajectory.state_dim();
   const double* states = trajectory.states_data();
-  if (dim != 8) {
-    // The kernels read 8 doubles per row: copy the arm columns (one buffer per thread).
+  constexpr std::size_t width = task1::phi1_spec::state_dim;
+  static_assert(width == task2::phi2_spec::state_dim, "tasks 1 and 2 share the arm's layout");
+  // A narrower state is not the arm's: NaN (the trainer stops) instead of reading past rows.
+  if (dim < width || n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (dim != width) {
+    // The kernels read the arm's columns first in every row: copy them (a buffer per thread).
     thread_local std::vector<double> buffer;
-    buffer.resize(n * 8);
+    buffer.resize(n * width);
     for (std::size_t t = 0; t < n; ++t) {
-      for (std::size_t j = 0; j < 8; ++j) buffer[t * 8 + j] = states[t * dim + j];
+      for (std::size_t j = 0; j < width; ++j) buffer[t * width + j] = states[t * dim + j];
     }
     states = buffer.data();
   }

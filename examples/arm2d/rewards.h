@@ -103,7 +103,8 @@ Task2Step Task2Reward(const Task2Progress& before, double x, double y, RewardKin
                       const Coefficients& c);
 
 /// The TLTL robustness of task 1 (phi1) or task 2 (phi2) of a trajectory whose rows start with
-/// the 8 arm columns (q, dq, ee); extra columns are dropped before the kernel runs.
+/// the 8 arm columns (q, dq, ee); extra columns are dropped before the kernel runs. NaN for a
+/// narrower state (or no states), which the trainer reports instead of misreading rows.
 /// Thread-safe.
 double TaskRobustness(int task, const rt::Trajectory& trajectory);
 

@@ -221,6 +221,11 @@ TEST(Arm2dTaskEnv, RobustnessReadsTheArmColumns) {
   EXPECT_EQ(TaskRobustness(2, narrow), direct);
   EXPECT_EQ(TaskRobustness(2, wide), direct);
   EXPECT_EQ(TaskRobustness(1, narrow), task1::phi1(narrow.states_data(), narrow.num_states()));
+  // Narrower than the arm: NaN, not a read past the rows.
+  rt::Trajectory too_narrow(5, 3, 1);
+  too_narrow.Reset(Eigen::VectorXd::Zero(5));
+  EXPECT_TRUE(std::isnan(TaskRobustness(1, too_narrow)));
+  EXPECT_TRUE(std::isnan(TaskRobustness(2, rt::Trajectory(10, 3, 0))));
 }
 
 }  // namespace
