@@ -311,6 +311,8 @@ bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
     // Entries come in order (the header's, then formula by formula), so `e` is the later.
     const Names::Entry& first = *it->second;
     if (e.formula < 0) continue;  // two header names: not the spec's doing
+    if (reported[static_cast<std::size_t>(e.formula)]) continue;  // one error per formula
+    reported[static_cast<std::size_t>(e.formula)] = true;
     diags.Error(formula_range(e.formula),
                 fmt::format("formula `{}` cannot be emitted: `{}{}`, {}, is also {}",
                             model.outputs[static_cast<std::size_t>(e.formula)].name,

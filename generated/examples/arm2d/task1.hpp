@@ -24,8 +24,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_HPP_
-#define TLTL_GENERATED_TASK1_HPP_
+#ifndef TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_
+#define TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -33,6 +33,10 @@
 #include <cstring>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace task1 {
 
@@ -42,6 +46,194 @@ inline constexpr std::size_t state_dim = 8;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
+inline constexpr char header_from_spec[] = "task1.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
+inline double scalar_sqrt(double x) noexcept;
+inline double lane_sqrt(double x) noexcept;
+inline void sqrt_lanes(double* v) noexcept;
+}  // namespace detail
+
+// phi1 = F G at_goal && G clear
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[6]     ee[0]
+//   s[7]     ee[1]
+//   p0       dist(ee, goal) < goal_r
+//   p1       dist(ee, o1) > r1
+//   p2       dist(ee, o2) > r2
+//   f3       p1 && p2
+//   g4       G p0
+//   g5       F g4
+//   g6       G f3
+//   f7       g5 && g6
+/// rho(phi1, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double phi1(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double g4 = detail::inf;
+  double g5 = (-detail::inf);
+  double g6 = detail::inf;
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a18 = s[6] - 0.6;
+    const double a19 = s[7] - 0.6;
+    const double a20 = a18 * a18;
+    const double a21 = a19 * a19;
+    const double a22 = a20 + a21;
+    const double a23 = detail::scalar_sqrt(a22);
+    const double a24 = 0.2 - a23;
+    const double a25 = s[6] - 0.3;
+    const double a26 = s[7] - 0.95;
+    const double a27 = a25 * a25;
+    const double a28 = a26 * a26;
+    const double a29 = a27 + a28;
+    const double a30 = detail::scalar_sqrt(a29);
+    const double a31 = a30 - 0.2;
+    const double a32 = s[6] - 0.95;
+    const double a33 = s[7] - 0.2;
+    const double a34 = a32 * a32;
+    const double a35 = a33 * a33;
+    const double a36 = a34 + a35;
+    const double a37 = detail::scalar_sqrt(a36);
+    const double a38 = a37 - 0.2;
+    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    g4 = detail::min_fast(p0, g4);
+    g5 = detail::max_fast(g4, g5);
+    g6 = detail::min_fast(f3, g6);
+    const double f7 = detail::min_fast(g5, g6);
+    result = f7;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `phi1(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t phi1_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `phi1(states, n)`; `work` is not used.
+inline double phi1(const double* states, std::size_t n, double*) noexcept {
+  return ::task1::phi1(states, n);
+}
+
+namespace detail {
+/// One sweep of `phi1_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double g4[8];
+  for (std::size_t k = 0; k < 8; ++k) g4[k] = detail::inf;
+  double g5[8];
+  for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
+  double g6[8];
+  for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double lane_a23[8];
+    double lane_a30[8];
+    double lane_a37[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a18 = s[6] - 0.6;
+      const double a19 = s[7] - 0.6;
+      const double a20 = a18 * a18;
+      const double a21 = a19 * a19;
+      const double a22 = a20 + a21;
+      const double a25 = s[6] - 0.3;
+      const double a26 = s[7] - 0.95;
+      const double a27 = a25 * a25;
+      const double a28 = a26 * a26;
+      const double a29 = a27 + a28;
+      const double a32 = s[6] - 0.95;
+      const double a33 = s[7] - 0.2;
+      const double a34 = a32 * a32;
+      const double a35 = a33 * a33;
+      const double a36 = a34 + a35;
+      lane_a23[l] = a22;  // the argument
+      lane_a30[l] = a29;  // the argument
+      lane_a37[l] = a36;  // the argument
+    }
+    detail::sqrt_lanes(lane_a23);
+    detail::sqrt_lanes(lane_a30);
+    detail::sqrt_lanes(lane_a37);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a23 = lane_a23[l];
+      const double a24 = 0.2 - a23;
+      const double a30 = lane_a30[l];
+      const double a31 = a30 - 0.2;
+      const double a37 = lane_a37[l];
+      const double a38 = a37 - 0.2;
+      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen[l];
+      const double f3 = detail::min_fast(p1, p2);
+      g4[l] = detail::min_fast(p0, g4[l]);
+      g5[l] = detail::max_fast(g4[l], g5[l]);
+      g6[l] = detail::min_fast(f3, g6[l]);
+      const double f7 = detail::min_fast(g5[l], g6[l]);
+      result[l] = f7;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = phi1(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void phi1_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::phi1_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[3] = {
+    {"q", 0, 3, true, (-3.1416), 3.1416},
+    {"dq", 3, 3, true, (-2.0), 2.0},
+    {"ee", 6, 2, true, (-1.5), 1.5},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[3] = {
+    {"dist(ee, goal) < goal_r", 2.9698484809834995},
+    {"dist(ee, o1) > r1", 3.0401480227120525},
+    {"dist(ee, o2) > r2", 2.9820295102496894},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
@@ -49,6 +241,7 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
 // FMA hardware it is std::sqrt.
@@ -75,13 +268,13 @@ inline double lane_sqrt(double x) noexcept {
   r = r * (1.5 - h * r * r);
   double y = xs * r;
   y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
-  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double e = std::fma(-y, y, xs);           // xs - y*y, exact
   const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
-  const double up = binade * 0x1p-52;                 // the spacing above y
-  const double down = y == binade ? 0.5 * up : up;    // and below it
+  const double up = binade * 0x1p-52;                           // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;              // and below it
   y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
   y = tiny ? y * 0x1p-300 : y;
-  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  y = x == 0 || x == inf ? x : y;                               // sqrt(+-0) = +-0, sqrt(inf) = inf
   return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
 }
 #endif
@@ -145,7 +338,7 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #else
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
-// ---- gradient and smooth kernels (docs/gradients.md) ----
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -177,6 +370,9 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -197,14 +393,16 @@ struct soft_ctx {
   static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
   gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
   gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
 };
 /// Soft min/max that record each operation on the tape: the operands' codes (absolute)
 /// and their partial derivatives (signed), 4 doubles per operation.
 struct tape_ctx {
   double beta;
   double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
   static gv cst(double x) noexcept { return {x, 0.0}; }
   static gv leaf(double x, double code) noexcept { return {x, code}; }
   static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
@@ -232,45 +430,25 @@ struct tape_ctx {
     const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
     return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
   }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
 };
 }  // namespace detail
+// ---- end of helpers ----
 
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[3] = {
-    {"q", 0, 3, true, (-3.1416), 3.1416},
-    {"dq", 3, 3, true, (-2.0), 2.0},
-    {"ee", 6, 2, true, (-1.5), 1.5},
-};
+namespace detail {
+/// Formula operations `phi1_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t phi1_ops(std::size_t n) noexcept { return 5 * n; }
+/// Doubles of work memory `phi1_eval` needs for n steps.
+inline constexpr std::size_t phi1_eval_size(std::size_t) noexcept { return 0; }
 
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[3] = {
-    {"dist(ee, goal) < goal_r", 2.9698484809834995},
-    {"dist(ee, o1) > r1", 3.0401480227120525},
-    {"dist(ee, o2) > r2", 2.9820295102496894},
-};
-
-// phi1 = F G at_goal && G clear
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(phi1, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double phi1(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g4 = detail::inf;
-  double g5 = (-detail::inf);
-  double g6 = detail::inf;
-  double result = 0;
+/// The backward sweep of `phi1` on values with the min/max of context C.
+template <class C>
+inline gv phi1_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
+  gv g4 = cx.cst(detail::inf);
+  gv g5 = cx.cst(-detail::inf);
+  gv g6 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -295,164 +473,25 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double a36 = a34 + a35;
     const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
-    const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
-    const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
-    const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-    const double f3 = detail::min_fast(p1, p2);
-    g4 = detail::min_fast(p0, g4);
-    g5 = detail::max_fast(g4, g5);
-    g6 = detail::min_fast(f3, g6);
-    const double f7 = detail::min_fast(g5, g6);
-    result = f7;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `phi1(states, n, work)` needs: none.
-inline constexpr std::size_t phi1_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `phi1(states, n)`; `work` is not used.
-inline double phi1(const double* states, std::size_t n, double*) noexcept {
-  return ::task1::phi1(states, n);
-}
-
-namespace detail {
-/// One sweep of `phi1_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double g4[8];
-  for (std::size_t k = 0; k < 8; ++k) g4[k] = detail::inf;
-  double g5[8];
-  for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
-  double g6[8];
-  for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    double w23[8];
-    double w30[8];
-    double w37[8];
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a18 = s[6] - 0.6;
-      const double a19 = s[7] - 0.6;
-      const double a20 = a18 * a18;
-      const double a21 = a19 * a19;
-      const double a22 = a20 + a21;
-      const double a25 = s[6] - 0.3;
-      const double a26 = s[7] - 0.95;
-      const double a27 = a25 * a25;
-      const double a28 = a26 * a26;
-      const double a29 = a27 + a28;
-      const double a32 = s[6] - 0.95;
-      const double a33 = s[7] - 0.2;
-      const double a34 = a32 * a32;
-      const double a35 = a33 * a33;
-      const double a36 = a34 + a35;
-      w23[l] = a22;  // the argument
-      w30[l] = a29;  // the argument
-      w37[l] = a36;  // the argument
-    }
-    detail::sqrt_lanes(w23);
-    detail::sqrt_lanes(w30);
-    detail::sqrt_lanes(w37);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a23 = w23[l];
-      const double a24 = 0.2 - a23;
-      const double a30 = w30[l];
-      const double a31 = a30 - 0.2;
-      const double a37 = w37[l];
-      const double a38 = a37 - 0.2;
-      const double p0 = a24 * 0.3367175148507369;  // a24 / 2.9698484809834995
-      const double p1 = a31 * 0.3289313522003843;  // a31 / 3.0401480227120525
-      const double p2 = a38 * 0.335342087180173;  // a38 / 2.9820295102496894
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen[l];
-      const double f3 = detail::min_fast(p1, p2);
-      g4[l] = detail::min_fast(p0, g4[l]);
-      g5[l] = detail::max_fast(g4[l], g5[l]);
-      g6[l] = detail::min_fast(f3, g6[l]);
-      const double f7 = detail::min_fast(g5[l], g6[l]);
-      result[l] = f7;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = phi1(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void phi1_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::phi1_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
-}
-
-// phi1: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
-namespace detail {
-/// Formula operations `phi1_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t phi1_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
-/// Doubles of work memory `phi1_eval` needs for n steps.
-inline constexpr std::size_t phi1_eval_size(std::size_t n) noexcept { return 0 * n; }
-
-/// The backward sweep of `phi1` on values with the min/max of context C.
-template <class C>
-inline gv phi1_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
-  gv g4 = cx.cst(detail::inf);
-  gv g5 = cx.cst(-detail::inf);
-  gv g6 = cx.cst(detail::inf);
-  gv result = cx.cst(0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a18 = s[6] - 0.6;
-    const double a19 = s[7] - 0.6;
-    const double a20 = a18 * a18;
-    const double a21 = a19 * a19;
-    const double a22 = a20 + a21;
-    const double a23 = detail::scalar_sqrt(a22);
-    const double a24 = 0.2 - a23;
-    const double a25 = s[6] - 0.3;
-    const double a26 = s[7] - 0.95;
-    const double a27 = a25 * a25;
-    const double a28 = a26 * a26;
-    const double a29 = a27 + a28;
-    const double a30 = detail::scalar_sqrt(a29);
-    const double a31 = a30 - 0.2;
-    const double a32 = s[6] - 0.95;
-    const double a33 = s[7] - 0.2;
-    const double a34 = a32 * a32;
-    const double a35 = a33 * a33;
-    const double a36 = a34 + a35;
-    const double a37 = detail::scalar_sqrt(a36);
-    const double a38 = a37 - 0.2;
-    const double p0 = a24 * 0.3367175148507369;
+    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 3 + 1));
-    const double p1 = a31 * 0.3289313522003843;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 3 + 2));
-    const double p2 = a38 * 0.335342087180173;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 3 + 3));
-    const gv f3 = cx.min(l1, l2);
-    g4 = cx.min(l0, g4);
-    g5 = cx.max(g4, g5);
-    g6 = cx.min(f3, g6);
-    const gv f7 = cx.min(g5, g6);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const gv f3 = cx.min_fast(l1, l2);
+    g4 = cx.min_fast(l0, g4);
+    g5 = cx.max_fast(g4, g5);
+    g6 = cx.min_fast(f3, g6);
+    const gv f7 = cx.min_fast(g5, g6);
     result = f7;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of phi1) / d(state row s) to g.
 inline void phi1_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
   const double a18 = s[6] - 0.6;
   const double a19 = s[7] - 0.6;
   const double a20 = a18 * a18;
@@ -524,16 +563,17 @@ inline void phi1_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `phi1_grad(states, n, grad, work)` and
 /// `phi1_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 41175768021673106 (the kernels then return NaN).
 inline constexpr std::size_t phi1_grad_work_size(std::size_t n) noexcept {
-  return detail::phi1_eval_size(n) + 5 * detail::phi1_ops(n) + 1 + n * 3;
+  return n > 41175768021673106u ? ~std::size_t{0} : 28 * n + 1;
 }
 
 /// rho(phi1, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: phi1_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: phi1_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double phi1_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 41175768021673106u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::phi1_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -550,18 +590,19 @@ inline double phi1_grad(const double* states, std::size_t n, double* grad, doubl
 }
 
 /// The smooth robustness: the recurrences of `phi1` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |phi1_smooth - phi1| <= (2 ln 2 + 2 ln N) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |phi1_smooth - phi1| <= (2 ln 2 + 2 ln N) / beta.
 inline double phi1_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 41175768021673106u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::phi1_eval(states, n, cx, nullptr).v;
 }
 
 /// phi1_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: phi1_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi1_smooth.
-inline double phi1_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double phi1_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 41175768021673106u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::phi1_eval_size(n);
   double* const adj = tape + 4 * detail::phi1_ops(n);
   const std::size_t base = 1 + n * 3;  // codes: 0 constant, then atoms, then ops
@@ -593,15 +634,16 @@ struct phi1_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::task1::phi1(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::task1::phi1_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::task1::phi1_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task1::phi1(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::task1::phi1_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::task1::phi1_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::task1::phi1_grad(states, n, g, work);
   }
@@ -609,11 +651,11 @@ struct phi1_spec {
     return ::task1::phi1_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::task1::phi1_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_HPP_
+#endif  // TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_

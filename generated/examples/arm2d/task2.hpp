@@ -31,8 +31,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-#ifndef TLTL_GENERATED_TASK2_HPP_
-#define TLTL_GENERATED_TASK2_HPP_
+#ifndef TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_
+#define TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -40,6 +40,10 @@
 #include <cstring>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace task2 {
 
@@ -49,6 +53,391 @@ inline constexpr std::size_t state_dim = 8;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
+inline constexpr char header_from_spec[] = "task2.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
+inline double scalar_sqrt(double x) noexcept;
+inline double lane_sqrt(double x) noexcept;
+inline void sqrt_lanes(double* v) noexcept;
+}  // namespace detail
+
+// phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !a...
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[6]     ee[0]
+//   s[7]     ee[1]
+//   p0       dist(ee, g_r) < goal_radius
+//   p1       dist(ee, g_g) < goal_radius
+//   p2       dist(ee, g_b) < goal_radius
+//   p3       dist(ee, o1) > obstacle_radius
+//   p4       dist(ee, o2) > obstacle_radius
+//   p5       dist(ee, o3) > obstacle_radius
+//   f5       p3 && p4
+//   f7       f5 && p5
+//   f8       p1 T p2
+//   f9       p0 T f8
+//   f10      p1 || p2
+//   f11      !f10
+//   f12      f11 U p0
+//   f13      f9 && f12
+//   f14      !p2
+//   f15      f14 U p1
+//   f16      f13 && f15
+//   f17      !p0
+//   g18      G f17
+//   f19      X g18
+//   f20      p0 -> f19
+//   g21      G f20
+//   f22      f16 && g21
+//   f23      !p1
+//   g24      G f23
+//   f25      X g24
+//   f26      p1 -> f25
+//   g27      G f26
+//   f28      f22 && g27
+//   g29      G f14
+//   f30      X g29
+//   f31      p2 -> f30
+//   g32      G f31
+//   f33      f28 && g32
+//   g34      G f7
+//   f35      f33 && g34
+/// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double phi2(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double tm8 = (-detail::inf);
+  double tv8 = (-detail::inf);
+  double tm9 = (-detail::inf);
+  double tv9 = (-detail::inf);
+  double u12 = (-detail::inf);
+  double u15 = (-detail::inf);
+  double g18 = detail::inf;
+  double x19 = (-detail::rho_max);
+  double g21 = detail::inf;
+  double g24 = detail::inf;
+  double x25 = (-detail::rho_max);
+  double g27 = detail::inf;
+  double g29 = detail::inf;
+  double x30 = (-detail::rho_max);
+  double g32 = detail::inf;
+  double g34 = detail::inf;
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a27 = s[6] - 0.9;
+    const double a28 = s[7] - 0.3;
+    const double a29 = a27 * a27;
+    const double a30 = a28 * a28;
+    const double a31 = a29 + a30;
+    const double a32 = detail::scalar_sqrt(a31);
+    const double a33 = 0.2 - a32;
+    const double a34 = s[6] - 0.3;
+    const double a35 = s[7] - 0.9;
+    const double a36 = a34 * a34;
+    const double a37 = a35 * a35;
+    const double a38 = a36 + a37;
+    const double a39 = detail::scalar_sqrt(a38);
+    const double a40 = 0.2 - a39;
+    const double a41 = s[6] - (-0.5);
+    const double a42 = s[7] - 0.7;
+    const double a43 = a41 * a41;
+    const double a44 = a42 * a42;
+    const double a45 = a43 + a44;
+    const double a46 = detail::scalar_sqrt(a45);
+    const double a47 = 0.2 - a46;
+    const double a48 = s[6] - 0.75;
+    const double a49 = s[7] - 0.75;
+    const double a50 = a48 * a48;
+    const double a51 = a49 * a49;
+    const double a52 = a50 + a51;
+    const double a53 = detail::scalar_sqrt(a52);
+    const double a54 = a53 - 0.15;
+    const double a55 = s[6] - (-0.1);
+    const double a56 = s[7] - 1.05;
+    const double a57 = a55 * a55;
+    const double a58 = a56 * a56;
+    const double a59 = a57 + a58;
+    const double a60 = detail::scalar_sqrt(a59);
+    const double a61 = a60 - 0.15;
+    const double a62 = s[7] - (-0.35);
+    const double a63 = a62 * a62;
+    const double a64 = a29 + a63;
+    const double a65 = detail::scalar_sqrt(a64);
+    const double a66 = a65 - 0.15;
+    const double p0 = a33 * 0.3333333333333333;  // / 3.0
+    const double p1 = a40 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
+    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    const double f5 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f5, p5);
+    tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
+    tm8 = detail::max_fast(p2, tm8);
+    const double f8 = tv8;
+    tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
+    tm9 = detail::max_fast(f8, tm9);
+    const double f9 = tv9;
+    const double f10 = detail::max_fast(p1, p2);
+    const double f11 = -f10;
+    const double v12 = detail::min_fast(f11, u12);
+    u12 = detail::max_fast(p0, v12);
+    const double f12 = u12;
+    const double f13 = detail::min_fast(f9, f12);
+    const double f14 = -p2;
+    const double v15 = detail::min_fast(f14, u15);
+    u15 = detail::max_fast(p1, v15);
+    const double f15 = u15;
+    const double f16 = detail::min_fast(f13, f15);
+    const double f17 = -p0;
+    g18 = detail::min_fast(f17, g18);
+    const double f19 = x19;  // the operand one step later
+    const double f20 = detail::max_fast(-p0, f19);
+    g21 = detail::min_fast(f20, g21);
+    const double f22 = detail::min_fast(f16, g21);
+    const double f23 = -p1;
+    g24 = detail::min_fast(f23, g24);
+    const double f25 = x25;  // the operand one step later
+    const double f26 = detail::max_fast(-p1, f25);
+    g27 = detail::min_fast(f26, g27);
+    const double f28 = detail::min_fast(f22, g27);
+    g29 = detail::min_fast(f14, g29);
+    const double f30 = x30;  // the operand one step later
+    const double f31 = detail::max_fast(-p2, f30);
+    g32 = detail::min_fast(f31, g32);
+    const double f33 = detail::min_fast(f28, g32);
+    g34 = detail::min_fast(f7, g34);
+    const double f35 = detail::min_fast(f33, g34);
+    x19 = g18;
+    x25 = g24;
+    x30 = g29;
+    result = f35;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `phi2(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t phi2_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `phi2(states, n)`; `work` is not used.
+inline double phi2(const double* states, std::size_t n, double*) noexcept {
+  return ::task2::phi2(states, n);
+}
+
+namespace detail {
+/// One sweep of `phi2_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double tm8[8];
+  for (std::size_t k = 0; k < 8; ++k) tm8[k] = (-detail::inf);
+  double tv8[8];
+  for (std::size_t k = 0; k < 8; ++k) tv8[k] = (-detail::inf);
+  double tm9[8];
+  for (std::size_t k = 0; k < 8; ++k) tm9[k] = (-detail::inf);
+  double tv9[8];
+  for (std::size_t k = 0; k < 8; ++k) tv9[k] = (-detail::inf);
+  double u12[8];
+  for (std::size_t k = 0; k < 8; ++k) u12[k] = (-detail::inf);
+  double u15[8];
+  for (std::size_t k = 0; k < 8; ++k) u15[k] = (-detail::inf);
+  double g18[8];
+  for (std::size_t k = 0; k < 8; ++k) g18[k] = detail::inf;
+  double x19[8];
+  for (std::size_t k = 0; k < 8; ++k) x19[k] = (-detail::rho_max);
+  double g21[8];
+  for (std::size_t k = 0; k < 8; ++k) g21[k] = detail::inf;
+  double g24[8];
+  for (std::size_t k = 0; k < 8; ++k) g24[k] = detail::inf;
+  double x25[8];
+  for (std::size_t k = 0; k < 8; ++k) x25[k] = (-detail::rho_max);
+  double g27[8];
+  for (std::size_t k = 0; k < 8; ++k) g27[k] = detail::inf;
+  double g29[8];
+  for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
+  double x30[8];
+  for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
+  double g32[8];
+  for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
+  double g34[8];
+  for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double lane_a32[8];
+    double lane_a39[8];
+    double lane_a46[8];
+    double lane_a53[8];
+    double lane_a60[8];
+    double lane_a65[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a27 = s[6] - 0.9;
+      const double a28 = s[7] - 0.3;
+      const double a29 = a27 * a27;
+      const double a30 = a28 * a28;
+      const double a31 = a29 + a30;
+      const double a34 = s[6] - 0.3;
+      const double a35 = s[7] - 0.9;
+      const double a36 = a34 * a34;
+      const double a37 = a35 * a35;
+      const double a38 = a36 + a37;
+      const double a41 = s[6] - (-0.5);
+      const double a42 = s[7] - 0.7;
+      const double a43 = a41 * a41;
+      const double a44 = a42 * a42;
+      const double a45 = a43 + a44;
+      const double a48 = s[6] - 0.75;
+      const double a49 = s[7] - 0.75;
+      const double a50 = a48 * a48;
+      const double a51 = a49 * a49;
+      const double a52 = a50 + a51;
+      const double a55 = s[6] - (-0.1);
+      const double a56 = s[7] - 1.05;
+      const double a57 = a55 * a55;
+      const double a58 = a56 * a56;
+      const double a59 = a57 + a58;
+      const double a62 = s[7] - (-0.35);
+      const double a63 = a62 * a62;
+      const double a64 = a29 + a63;
+      lane_a32[l] = a31;  // the argument
+      lane_a39[l] = a38;  // the argument
+      lane_a46[l] = a45;  // the argument
+      lane_a53[l] = a52;  // the argument
+      lane_a60[l] = a59;  // the argument
+      lane_a65[l] = a64;  // the argument
+    }
+    detail::sqrt_lanes(lane_a32);
+    detail::sqrt_lanes(lane_a39);
+    detail::sqrt_lanes(lane_a46);
+    detail::sqrt_lanes(lane_a53);
+    detail::sqrt_lanes(lane_a60);
+    detail::sqrt_lanes(lane_a65);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a32 = lane_a32[l];
+      const double a33 = 0.2 - a32;
+      const double a39 = lane_a39[l];
+      const double a40 = 0.2 - a39;
+      const double a46 = lane_a46[l];
+      const double a47 = 0.2 - a46;
+      const double a53 = lane_a53[l];
+      const double a54 = a53 - 0.15;
+      const double a60 = lane_a60[l];
+      const double a61 = a60 - 0.15;
+      const double a65 = lane_a65[l];
+      const double a66 = a65 - 0.15;
+      const double p0 = a33 * 0.3333333333333333;  // / 3.0
+      const double p1 = a40 * 0.3333333333333333;  // / 3.0
+      const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+      const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
+      const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+          | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
+      const double f5 = detail::min_fast(p3, p4);
+      const double f7 = detail::min_fast(f5, p5);
+      tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
+      tm8[l] = detail::max_fast(p2, tm8[l]);
+      const double f8 = tv8[l];
+      tv9[l] = detail::max_fast(detail::min_fast(p0, tm9[l]), tv9[l]);
+      tm9[l] = detail::max_fast(f8, tm9[l]);
+      const double f9 = tv9[l];
+      const double f10 = detail::max_fast(p1, p2);
+      const double f11 = -f10;
+      const double v12 = detail::min_fast(f11, u12[l]);
+      u12[l] = detail::max_fast(p0, v12);
+      const double f12 = u12[l];
+      const double f13 = detail::min_fast(f9, f12);
+      const double f14 = -p2;
+      const double v15 = detail::min_fast(f14, u15[l]);
+      u15[l] = detail::max_fast(p1, v15);
+      const double f15 = u15[l];
+      const double f16 = detail::min_fast(f13, f15);
+      const double f17 = -p0;
+      g18[l] = detail::min_fast(f17, g18[l]);
+      const double f19 = x19[l];  // the operand one step later
+      const double f20 = detail::max_fast(-p0, f19);
+      g21[l] = detail::min_fast(f20, g21[l]);
+      const double f22 = detail::min_fast(f16, g21[l]);
+      const double f23 = -p1;
+      g24[l] = detail::min_fast(f23, g24[l]);
+      const double f25 = x25[l];  // the operand one step later
+      const double f26 = detail::max_fast(-p1, f25);
+      g27[l] = detail::min_fast(f26, g27[l]);
+      const double f28 = detail::min_fast(f22, g27[l]);
+      g29[l] = detail::min_fast(f14, g29[l]);
+      const double f30 = x30[l];  // the operand one step later
+      const double f31 = detail::max_fast(-p2, f30);
+      g32[l] = detail::min_fast(f31, g32[l]);
+      const double f33 = detail::min_fast(f28, g32[l]);
+      g34[l] = detail::min_fast(f7, g34[l]);
+      const double f35 = detail::min_fast(f33, g34[l]);
+      x19[l] = g18[l];
+      x25[l] = g24[l];
+      x30[l] = g29[l];
+      result[l] = f35;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = phi2(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::phi2_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[3] = {
+    {"q", 0, 3, true, (-3.1416), 3.1416},
+    {"dq", 3, 3, true, (-2.0), 2.0},
+    {"ee", 6, 2, true, (-1.5), 1.5},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[6] = {
+    {"dist(ee, g_r) < goal_radius", 3.0},
+    {"dist(ee, g_g) < goal_radius", 3.0},
+    {"dist(ee, g_b) < goal_radius", 2.973213749463701},
+    {"dist(ee, o1) > obstacle_radius", 3.181980515339464},
+    {"dist(ee, o2) > obstacle_radius", 3.010398644698074},
+    {"dist(ee, o3) > obstacle_radius", 3.030264014900352},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
@@ -56,6 +445,7 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
 // FMA hardware it is std::sqrt.
@@ -82,13 +472,13 @@ inline double lane_sqrt(double x) noexcept {
   r = r * (1.5 - h * r * r);
   double y = xs * r;
   y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
-  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double e = std::fma(-y, y, xs);           // xs - y*y, exact
   const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
-  const double up = binade * 0x1p-52;                 // the spacing above y
-  const double down = y == binade ? 0.5 * up : up;    // and below it
+  const double up = binade * 0x1p-52;                           // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;              // and below it
   y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
   y = tiny ? y * 0x1p-300 : y;
-  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  y = x == 0 || x == inf ? x : y;                               // sqrt(+-0) = +-0, sqrt(inf) = inf
   return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
 }
 #endif
@@ -152,7 +542,7 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #else
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
-// ---- gradient and smooth kernels (docs/gradients.md) ----
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -184,6 +574,9 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -204,14 +597,16 @@ struct soft_ctx {
   static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
   gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
   gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
 };
 /// Soft min/max that record each operation on the tape: the operands' codes (absolute)
 /// and their partial derivatives (signed), 4 doubles per operation.
 struct tape_ctx {
   double beta;
   double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
   static gv cst(double x) noexcept { return {x, 0.0}; }
   static gv leaf(double x, double code) noexcept { return {x, code}; }
   static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
@@ -239,61 +634,38 @@ struct tape_ctx {
     const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
     return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
   }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
 };
 }  // namespace detail
+// ---- end of helpers ----
 
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[3] = {
-    {"q", 0, 3, true, (-3.1416), 3.1416},
-    {"dq", 3, 3, true, (-2.0), 2.0},
-    {"ee", 6, 2, true, (-1.5), 1.5},
-};
+namespace detail {
+/// Formula operations `phi2_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t phi2_ops(std::size_t n) noexcept { return 29 * n; }
+/// Doubles of work memory `phi2_eval` needs for n steps.
+inline constexpr std::size_t phi2_eval_size(std::size_t) noexcept { return 0; }
 
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[6] = {
-    {"dist(ee, g_r) < goal_radius", 3.0},
-    {"dist(ee, g_g) < goal_radius", 3.0},
-    {"dist(ee, g_b) < goal_radius", 2.973213749463701},
-    {"dist(ee, o1) > obstacle_radius", 3.181980515339464},
-    {"dist(ee, o2) > obstacle_radius", 3.010398644698074},
-    {"dist(ee, o3) > obstacle_radius", 3.030264014900352},
-};
-
-// phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double phi2(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double m8 = (-detail::inf);
-  double v8 = (-detail::inf);
-  double m9 = (-detail::inf);
-  double v9 = (-detail::inf);
-  double u12 = (-detail::inf);
-  double u15 = (-detail::inf);
-  double g18 = detail::inf;
-  double x19 = (-detail::rho_max);
-  double g21 = detail::inf;
-  double g24 = detail::inf;
-  double x25 = (-detail::rho_max);
-  double g27 = detail::inf;
-  double g29 = detail::inf;
-  double x30 = (-detail::rho_max);
-  double g32 = detail::inf;
-  double g34 = detail::inf;
-  double result = 0;
+/// The backward sweep of `phi2` on values with the min/max of context C.
+template <class C>
+inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
+  gv tm8 = cx.cst(-detail::inf);
+  gv tv8 = cx.cst(-detail::inf);
+  gv tm9 = cx.cst(-detail::inf);
+  gv tv9 = cx.cst(-detail::inf);
+  gv u12 = cx.cst(-detail::inf);
+  gv u15 = cx.cst(-detail::inf);
+  gv g18 = cx.cst(detail::inf);
+  gv x19 = cx.cst(-detail::rho_max);
+  gv g21 = cx.cst(detail::inf);
+  gv g24 = cx.cst(detail::inf);
+  gv x25 = cx.cst(-detail::rho_max);
+  gv g27 = cx.cst(detail::inf);
+  gv g29 = cx.cst(detail::inf);
+  gv x30 = cx.cst(-detail::rho_max);
+  gv g32 = cx.cst(detail::inf);
+  gv g34 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -337,371 +709,68 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double a64 = a29 + a63;
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
-    const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
-    const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0
-    const double p2 = a47 * 0.3363363969981562;  // a47 / 2.973213749463701
-    const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
-    const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
-    const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
-    const double f5 = detail::min_fast(p3, p4);
-    const double f7 = detail::min_fast(f5, p5);
-    v8 = detail::max_fast(detail::min_fast(p1, m8), v8);
-    m8 = detail::max_fast(p2, m8);
-    const double f8 = v8;
-    v9 = detail::max_fast(detail::min_fast(p0, m9), v9);
-    m9 = detail::max_fast(f8, m9);
-    const double f9 = v9;
-    const double f10 = detail::max_fast(p1, p2);
-    const double f11 = -f10;
-    const double v12 = detail::min_fast(f11, u12);
-    u12 = detail::max_fast(p0, v12);
-    const double f12 = u12;
-    const double f13 = detail::min_fast(f9, f12);
-    const double f14 = -p2;
-    const double v15 = detail::min_fast(f14, u15);
-    u15 = detail::max_fast(p1, v15);
-    const double f15 = u15;
-    const double f16 = detail::min_fast(f13, f15);
-    const double f17 = -p0;
-    g18 = detail::min_fast(f17, g18);
-    const double f19 = x19;  // the operand one step later
-    const double f20 = detail::max_fast(-p0, f19);
-    g21 = detail::min_fast(f20, g21);
-    const double f22 = detail::min_fast(f16, g21);
-    const double f23 = -p1;
-    g24 = detail::min_fast(f23, g24);
-    const double f25 = x25;  // the operand one step later
-    const double f26 = detail::max_fast(-p1, f25);
-    g27 = detail::min_fast(f26, g27);
-    const double f28 = detail::min_fast(f22, g27);
-    g29 = detail::min_fast(f14, g29);
-    const double f30 = x30;  // the operand one step later
-    const double f31 = detail::max_fast(-p2, f30);
-    g32 = detail::min_fast(f31, g32);
-    const double f33 = detail::min_fast(f28, g32);
-    g34 = detail::min_fast(f7, g34);
-    const double f35 = detail::min_fast(f33, g34);
-    x19 = g18;
-    x25 = g24;
-    x30 = g29;
-    result = f35;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `phi2(states, n, work)` needs: none.
-inline constexpr std::size_t phi2_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `phi2(states, n)`; `work` is not used.
-inline double phi2(const double* states, std::size_t n, double*) noexcept {
-  return ::task2::phi2(states, n);
-}
-
-namespace detail {
-/// One sweep of `phi2_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double m8[8];
-  for (std::size_t k = 0; k < 8; ++k) m8[k] = (-detail::inf);
-  double v8[8];
-  for (std::size_t k = 0; k < 8; ++k) v8[k] = (-detail::inf);
-  double m9[8];
-  for (std::size_t k = 0; k < 8; ++k) m9[k] = (-detail::inf);
-  double v9[8];
-  for (std::size_t k = 0; k < 8; ++k) v9[k] = (-detail::inf);
-  double u12[8];
-  for (std::size_t k = 0; k < 8; ++k) u12[k] = (-detail::inf);
-  double u15[8];
-  for (std::size_t k = 0; k < 8; ++k) u15[k] = (-detail::inf);
-  double g18[8];
-  for (std::size_t k = 0; k < 8; ++k) g18[k] = detail::inf;
-  double x19[8];
-  for (std::size_t k = 0; k < 8; ++k) x19[k] = (-detail::rho_max);
-  double g21[8];
-  for (std::size_t k = 0; k < 8; ++k) g21[k] = detail::inf;
-  double g24[8];
-  for (std::size_t k = 0; k < 8; ++k) g24[k] = detail::inf;
-  double x25[8];
-  for (std::size_t k = 0; k < 8; ++k) x25[k] = (-detail::rho_max);
-  double g27[8];
-  for (std::size_t k = 0; k < 8; ++k) g27[k] = detail::inf;
-  double g29[8];
-  for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
-  double x30[8];
-  for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
-  double g32[8];
-  for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
-  double g34[8];
-  for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    double w32[8];
-    double w39[8];
-    double w46[8];
-    double w53[8];
-    double w60[8];
-    double w65[8];
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a27 = s[6] - 0.9;
-      const double a28 = s[7] - 0.3;
-      const double a29 = a27 * a27;
-      const double a30 = a28 * a28;
-      const double a31 = a29 + a30;
-      const double a34 = s[6] - 0.3;
-      const double a35 = s[7] - 0.9;
-      const double a36 = a34 * a34;
-      const double a37 = a35 * a35;
-      const double a38 = a36 + a37;
-      const double a41 = s[6] - (-0.5);
-      const double a42 = s[7] - 0.7;
-      const double a43 = a41 * a41;
-      const double a44 = a42 * a42;
-      const double a45 = a43 + a44;
-      const double a48 = s[6] - 0.75;
-      const double a49 = s[7] - 0.75;
-      const double a50 = a48 * a48;
-      const double a51 = a49 * a49;
-      const double a52 = a50 + a51;
-      const double a55 = s[6] - (-0.1);
-      const double a56 = s[7] - 1.05;
-      const double a57 = a55 * a55;
-      const double a58 = a56 * a56;
-      const double a59 = a57 + a58;
-      const double a62 = s[7] - (-0.35);
-      const double a63 = a62 * a62;
-      const double a64 = a29 + a63;
-      w32[l] = a31;  // the argument
-      w39[l] = a38;  // the argument
-      w46[l] = a45;  // the argument
-      w53[l] = a52;  // the argument
-      w60[l] = a59;  // the argument
-      w65[l] = a64;  // the argument
-    }
-    detail::sqrt_lanes(w32);
-    detail::sqrt_lanes(w39);
-    detail::sqrt_lanes(w46);
-    detail::sqrt_lanes(w53);
-    detail::sqrt_lanes(w60);
-    detail::sqrt_lanes(w65);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a32 = w32[l];
-      const double a33 = 0.2 - a32;
-      const double a39 = w39[l];
-      const double a40 = 0.2 - a39;
-      const double a46 = w46[l];
-      const double a47 = 0.2 - a46;
-      const double a53 = w53[l];
-      const double a54 = a53 - 0.15;
-      const double a60 = w60[l];
-      const double a61 = a60 - 0.15;
-      const double a65 = w65[l];
-      const double a66 = a65 - 0.15;
-      const double p0 = a33 * 0.3333333333333333;  // a33 / 3.0
-      const double p1 = a40 * 0.3333333333333333;  // a40 / 3.0
-      const double p2 = a47 * 0.3363363969981562;  // a47 / 2.973213749463701
-      const double p3 = a54 * 0.31426968052735443;  // a54 / 3.181980515339464
-      const double p4 = a61 * 0.3321819194149599;  // a61 / 3.010398644698074
-      const double p5 = a66 * 0.33000424883205576;  // a66 / 3.030264014900352
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
-      const double f5 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f5, p5);
-      v8[l] = detail::max_fast(detail::min_fast(p1, m8[l]), v8[l]);
-      m8[l] = detail::max_fast(p2, m8[l]);
-      const double f8 = v8[l];
-      v9[l] = detail::max_fast(detail::min_fast(p0, m9[l]), v9[l]);
-      m9[l] = detail::max_fast(f8, m9[l]);
-      const double f9 = v9[l];
-      const double f10 = detail::max_fast(p1, p2);
-      const double f11 = -f10;
-      const double v12 = detail::min_fast(f11, u12[l]);
-      u12[l] = detail::max_fast(p0, v12);
-      const double f12 = u12[l];
-      const double f13 = detail::min_fast(f9, f12);
-      const double f14 = -p2;
-      const double v15 = detail::min_fast(f14, u15[l]);
-      u15[l] = detail::max_fast(p1, v15);
-      const double f15 = u15[l];
-      const double f16 = detail::min_fast(f13, f15);
-      const double f17 = -p0;
-      g18[l] = detail::min_fast(f17, g18[l]);
-      const double f19 = x19[l];  // the operand one step later
-      const double f20 = detail::max_fast(-p0, f19);
-      g21[l] = detail::min_fast(f20, g21[l]);
-      const double f22 = detail::min_fast(f16, g21[l]);
-      const double f23 = -p1;
-      g24[l] = detail::min_fast(f23, g24[l]);
-      const double f25 = x25[l];  // the operand one step later
-      const double f26 = detail::max_fast(-p1, f25);
-      g27[l] = detail::min_fast(f26, g27[l]);
-      const double f28 = detail::min_fast(f22, g27[l]);
-      g29[l] = detail::min_fast(f14, g29[l]);
-      const double f30 = x30[l];  // the operand one step later
-      const double f31 = detail::max_fast(-p2, f30);
-      g32[l] = detail::min_fast(f31, g32[l]);
-      const double f33 = detail::min_fast(f28, g32[l]);
-      g34[l] = detail::min_fast(f7, g34[l]);
-      const double f35 = detail::min_fast(f33, g34[l]);
-      x19[l] = g18[l];
-      x25[l] = g24[l];
-      x30[l] = g29[l];
-      result[l] = f35;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = phi2(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void phi2_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::phi2_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
-}
-
-// phi2: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
-namespace detail {
-/// Formula operations `phi2_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t phi2_ops(std::size_t n) noexcept { return 0 * n + 33 * n; }
-/// Doubles of work memory `phi2_eval` needs for n steps.
-inline constexpr std::size_t phi2_eval_size(std::size_t n) noexcept { return 0 * n; }
-
-/// The backward sweep of `phi2` on values with the min/max of context C.
-template <class C>
-inline gv phi2_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
-  gv m8 = cx.cst(-detail::inf);
-  gv v8 = cx.cst(-detail::inf);
-  gv m9 = cx.cst(-detail::inf);
-  gv v9 = cx.cst(-detail::inf);
-  gv u12 = cx.cst(-detail::inf);
-  gv u15 = cx.cst(-detail::inf);
-  gv g18 = cx.cst(detail::inf);
-  gv x19 = cx.cst(-detail::rho_max);
-  gv g21 = cx.cst(detail::inf);
-  gv g24 = cx.cst(detail::inf);
-  gv x25 = cx.cst(-detail::rho_max);
-  gv g27 = cx.cst(detail::inf);
-  gv g29 = cx.cst(detail::inf);
-  gv x30 = cx.cst(-detail::rho_max);
-  gv g32 = cx.cst(detail::inf);
-  gv g34 = cx.cst(detail::inf);
-  gv result = cx.cst(0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a27 = s[6] - 0.9;
-    const double a28 = s[7] - 0.3;
-    const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
-    const double a32 = detail::scalar_sqrt(a31);
-    const double a33 = 0.2 - a32;
-    const double a34 = s[6] - 0.3;
-    const double a35 = s[7] - 0.9;
-    const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
-    const double a39 = detail::scalar_sqrt(a38);
-    const double a40 = 0.2 - a39;
-    const double a41 = s[6] - (-0.5);
-    const double a42 = s[7] - 0.7;
-    const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
-    const double a46 = detail::scalar_sqrt(a45);
-    const double a47 = 0.2 - a46;
-    const double a48 = s[6] - 0.75;
-    const double a49 = s[7] - 0.75;
-    const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
-    const double a53 = detail::scalar_sqrt(a52);
-    const double a54 = a53 - 0.15;
-    const double a55 = s[6] - (-0.1);
-    const double a56 = s[7] - 1.05;
-    const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
-    const double a60 = detail::scalar_sqrt(a59);
-    const double a61 = a60 - 0.15;
-    const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
-    const double a65 = detail::scalar_sqrt(a64);
-    const double a66 = a65 - 0.15;
-    const double p0 = a33 * 0.3333333333333333;
+    const double p0 = a33 * 0.3333333333333333;  // / 3.0
+    const double p1 = a40 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
+    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 6 + 1));
-    const double p1 = a40 * 0.3333333333333333;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 6 + 2));
-    const double p2 = a47 * 0.3363363969981562;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 6 + 3));
-    const double p3 = a54 * 0.31426968052735443;
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 6 + 4));
-    const double p4 = a61 * 0.3321819194149599;
     const gv l4 = cx.leaf(p4, static_cast<double>(i * 6 + 5));
-    const double p5 = a66 * 0.33000424883205576;
     const gv l5 = cx.leaf(p5, static_cast<double>(i * 6 + 6));
-    const gv f5 = cx.min(l3, l4);
-    const gv f7 = cx.min(f5, l5);
-    v8 = last ? cx.cst(-detail::inf) : cx.max(cx.min(l1, m8), v8);
-    m8 = cx.max(l2, m8);
-    const gv f8 = cx.max(cx.min(l2, cx.cst(-detail::rho_max)), v8);
-    v9 = last ? cx.cst(-detail::inf) : cx.max(cx.min(l0, m9), v9);
-    m9 = cx.max(f8, m9);
-    const gv f9 = cx.max(cx.min(f8, cx.cst(-detail::rho_max)), v9);
-    const gv f10 = cx.max(l1, l2);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    const gv f5 = cx.min_fast(l3, l4);
+    const gv f7 = cx.min_fast(f5, l5);
+    tv8 = cx.max_fast(cx.min_fast(l1, tm8), tv8);
+    tm8 = cx.max_fast(l2, tm8);
+    const gv f8 = tv8;
+    tv9 = cx.max_fast(cx.min_fast(l0, tm9), tv9);
+    tm9 = cx.max_fast(f8, tm9);
+    const gv f9 = tv9;
+    const gv f10 = cx.max_fast(l1, l2);
     const gv f11 = cx.neg(f10);
-    const gv v12 = last ? cx.cst(-detail::inf) : cx.min(f11, u12);
-    u12 = cx.max(l0, v12);
+    const gv v12 = cx.min_fast(f11, u12);
+    u12 = cx.max_fast(l0, v12);
     const gv f12 = u12;
-    const gv f13 = cx.min(f9, f12);
+    const gv f13 = cx.min_fast(f9, f12);
     const gv f14 = cx.neg(l2);
-    const gv v15 = last ? cx.cst(-detail::inf) : cx.min(f14, u15);
-    u15 = cx.max(l1, v15);
+    const gv v15 = cx.min_fast(f14, u15);
+    u15 = cx.max_fast(l1, v15);
     const gv f15 = u15;
-    const gv f16 = cx.min(f13, f15);
+    const gv f16 = cx.min_fast(f13, f15);
     const gv f17 = cx.neg(l0);
-    g18 = cx.min(f17, g18);
-    const gv f19 = x19;
-    const gv f20 = cx.max(cx.neg(l0), f19);
-    g21 = cx.min(f20, g21);
-    const gv f22 = cx.min(f16, g21);
+    g18 = cx.min_fast(f17, g18);
+    const gv f19 = x19;  // the operand one step later
+    const gv f20 = cx.max_fast(cx.neg(l0), f19);
+    g21 = cx.min_fast(f20, g21);
+    const gv f22 = cx.min_fast(f16, g21);
     const gv f23 = cx.neg(l1);
-    g24 = cx.min(f23, g24);
-    const gv f25 = x25;
-    const gv f26 = cx.max(cx.neg(l1), f25);
-    g27 = cx.min(f26, g27);
-    const gv f28 = cx.min(f22, g27);
-    g29 = cx.min(f14, g29);
-    const gv f30 = x30;
-    const gv f31 = cx.max(cx.neg(l2), f30);
-    g32 = cx.min(f31, g32);
-    const gv f33 = cx.min(f28, g32);
-    g34 = cx.min(f7, g34);
-    const gv f35 = cx.min(f33, g34);
+    g24 = cx.min_fast(f23, g24);
+    const gv f25 = x25;  // the operand one step later
+    const gv f26 = cx.max_fast(cx.neg(l1), f25);
+    g27 = cx.min_fast(f26, g27);
+    const gv f28 = cx.min_fast(f22, g27);
+    g29 = cx.min_fast(f14, g29);
+    const gv f30 = x30;  // the operand one step later
+    const gv f31 = cx.max_fast(cx.neg(l2), f30);
+    g32 = cx.min_fast(f31, g32);
+    const gv f33 = cx.min_fast(f28, g32);
+    g34 = cx.min_fast(f7, g34);
+    const gv f35 = cx.min_fast(f33, g34);
     x19 = g18;
     x25 = g24;
     x30 = g29;
     result = f35;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of phi2) / d(state row s) to g.
 inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
   const double a27 = s[6] - 0.9;
   const double a28 = s[7] - 0.3;
   const double a29 = a27 * a27;
@@ -833,16 +902,17 @@ inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `phi2_grad(states, n, grad, work)` and
 /// `phi2_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 7635241752363224 (the kernels then return NaN).
 inline constexpr std::size_t phi2_grad_work_size(std::size_t n) noexcept {
-  return detail::phi2_eval_size(n) + 5 * detail::phi2_ops(n) + 1 + n * 6;
+  return n > 7635241752363224u ? ~std::size_t{0} : 151 * n + 1;
 }
 
 /// rho(phi2, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double phi2_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::phi2_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -859,18 +929,19 @@ inline double phi2_grad(const double* states, std::size_t n, double* grad, doubl
 }
 
 /// The smooth robustness: the recurrences of `phi2` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |phi2_smooth - phi2| <= (8 ln 2 + 2 ln N + 4 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |phi2_smooth - phi2| <= (8 ln 2 + 2 ln N + 4 N ln 2) / beta.
 inline double phi2_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::phi2_eval(states, n, cx, nullptr).v;
 }
 
 /// phi2_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi2_smooth.
-inline double phi2_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double phi2_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::phi2_eval_size(n);
   double* const adj = tape + 4 * detail::phi2_ops(n);
   const std::size_t base = 1 + n * 6;  // codes: 0 constant, then atoms, then ops
@@ -897,20 +968,23 @@ inline double phi2_smooth_grad(const double* states, std::size_t n, double beta,
 struct phi2_spec {
   static constexpr std::size_t state_dim = ::task2::state_dim;
   static constexpr const char* name = "phi2";
-  static constexpr const char* source = "(at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear";
+  static constexpr const char* source =
+      "(at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r ->"
+      " X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear";
   static constexpr bool linear_time = true;
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::task2::phi2(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::task2::phi2_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::task2::phi2_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task2::phi2(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::task2::phi2_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::task2::phi2_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::task2::phi2_grad(states, n, g, work);
   }
@@ -918,11 +992,11 @@ struct phi2_spec {
     return ::task2::phi2_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::task2::phi2_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_HPP_
+#endif  // TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_

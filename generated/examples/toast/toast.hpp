@@ -10,7 +10,8 @@
 //   state q[7] in [-3.06, 3.06]        # joint angles (the widest Baxter joint range)
 //   state dq[7] in [-4, 4]             # joint velocities (Baxter's wrist speed limit)
 //   state ee[3] in [-1.5, 1.5]         # end-effector position (the arm reaches 1.4 m)
-//   state rpy[3] in [-3.1416, 3.1416]  # end-effector roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll))
+//   state rpy[3] in [-3.1416, 3.1416]  # end-effector roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(ro
+//   ... ll))
 //   state grip in [0, 100]             # gripper opening: 0 closed .. 100 open
 //
 //   # The table: everything below its top. The toaster: a box standing on it.
@@ -39,13 +40,17 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
-#ifndef TLTL_GENERATED_TOAST_HPP_
-#define TLTL_GENERATED_TOAST_HPP_
+#ifndef TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_
+#define TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace toast {
 
@@ -55,102 +60,269 @@ inline constexpr std::size_t state_dim = 21;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
-// Plain min and max (one instruction each), for operands that cannot be NaN unless
-// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
-inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
-inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
-// ---- gradient and smooth kernels (docs/gradients.md) ----
-/// A value of the generic evaluation and its derivative code c: 0 for a constant,
-/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
-/// the tape slot of the operation that made it.
-struct gv {
-  double v;
-  double c;
-};
-/// An array of gv as two arrays of doubles (values, codes).
-struct gbuf {
-  double* v;
-  double* c;
-  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
-  void set(std::size_t k, gv x) const noexcept {
-    v[k] = x.v;
-    c[k] = x.c;
-  }
-};
-/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
-/// code: ties go to the first operand.
-struct hard_ctx {
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double code) noexcept { return {x, code}; }
-  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
-  static gv min(gv x, gv y) noexcept {
-    const bool t = y.v < x.v || y.v != y.v;
-    return {t ? y.v : x.v, t ? y.c : x.c};
-  }
-  static gv max(gv x, gv y) noexcept {
-    const bool t = y.v > x.v || y.v != y.v;
-    return {t ? y.v : x.v, t ? y.c : x.c};
-  }
-};
-/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
-/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
-inline double soft_max(double a, double b, double beta) noexcept {
-  const double d = a == b ? 0.0 : a - b;
-  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
-}
-/// Soft-min: -soft_max(-a, -b).
-inline double soft_min(double a, double b, double beta) noexcept {
-  const double d = a == b ? 0.0 : a - b;
-  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
-}
-/// Soft min/max, values only.
-struct soft_ctx {
-  double beta;
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
-  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
-  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
-  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
-};
-/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
-/// and their partial derivatives (signed), 4 doubles per operation.
-struct tape_ctx {
-  double beta;
-  double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double code) noexcept { return {x, code}; }
-  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
-  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
-    double* const e = tape + 4 * next;
-    e[0] = std::fabs(x.c);
-    e[1] = x.c < 0.0 ? -wx : wx;
-    e[2] = std::fabs(y.c);
-    e[3] = y.c < 0.0 ? -wy : wy;
-    return {v, base + static_cast<double>(next++)};
-  }
-  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
-  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
-  gv max(gv x, gv y) noexcept {
-    const double d = x.v == y.v ? 0.0 : x.v - y.v;
-    const double e = std::exp(-beta * std::fabs(d));
-    const double big = 1.0 / (1.0 + e), small = e * big;
-    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
-    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
-  }
-  gv min(gv x, gv y) noexcept {
-    const double d = x.v == y.v ? 0.0 : x.v - y.v;
-    const double e = std::exp(-beta * std::fabs(d));
-    const double big = 1.0 / (1.0 + e), small = e * big;
-    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
-    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
-  }
-};
+inline constexpr char header_from_spec[] = "toast.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
 }  // namespace detail
+
+// phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[14]    ee[0]
+//   s[15]    ee[1]
+//   s[16]    ee[2]
+//   s[17]    rpy[0]
+//   s[18]    rpy[1]
+//   s[20]    grip
+//   p0       ee[2] < table_top
+//   p1       toaster_lo[0] < ee[0]
+//   p2       ee[0] < toaster_hi[0]
+//   p3       toaster_lo[1] < ee[1]
+//   p4       ee[1] < toaster_hi[1]
+//   p5       toaster_lo[2] < ee[2]
+//   p6       ee[2] < toaster_hi[2]
+//   p7       slot_lo[0] < ee[0]
+//   p8       ee[0] < slot_hi[0]
+//   p9       slot_lo[1] < ee[1]
+//   p10      ee[1] < slot_hi[1]
+//   p11      slot_lo[2] < ee[2]
+//   p12      ee[2] < slot_hi[2]
+//   p13      abs(rpy[0]) > 3.1416 - tilt
+//   p14      abs(rpy[1]) < tilt
+//   p15      grip < 30
+//   p16      grip > 50
+//   f3       p1 && p2
+//   f6       p3 && p4
+//   f7       f3 && f6
+//   f10      p5 && p6
+//   f11      f7 && f10
+//   f14      p7 && p8
+//   f17      p9 && p10
+//   f18      f14 && f17
+//   f21      p11 && p12
+//   f22      f18 && f21
+//   f24      f22 && p13
+//   f26      f24 && p14
+//   f29      p0 || f11
+//   f30      !f29
+//   g31      G f30
+//   g32      F f26
+//   f33      g31 && g32
+//   f34      p15 U f26
+//   f35      f33 && f34
+//   g36      G p16
+//   f37      X g36
+//   f38      f26 -> f37
+//   g39      G f38
+//   f40      f35 && g39
+/// rho(phi, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double phi(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double g31 = detail::inf;
+  double g32 = (-detail::inf);
+  double u34 = (-detail::inf);
+  double g36 = detail::inf;
+  double x37 = (-detail::rho_max);
+  double g39 = detail::inf;
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a45 = (-0.35) - s[16];
+    const double a46 = s[14] - 0.58;
+    const double a47 = 0.78 - s[14];
+    const double a49 = s[15] - (-0.12);
+    const double a50 = 0.12 - s[15];
+    const double a51 = s[16] - (-0.35);
+    const double a52 = (-0.13) - s[16];
+    const double a53 = s[14] - 0.64;
+    const double a54 = 0.72 - s[14];
+    const double a55 = s[15] - (-0.06);
+    const double a56 = 0.06 - s[15];
+    const double a57 = s[16] - (-0.12);
+    const double a58 = (-0.06) - s[16];
+    const double a59 = std::fabs(s[17]);
+    const double a61 = a59 - 2.8416;
+    const double a62 = std::fabs(s[18]);
+    const double a63 = 0.3 - a62;
+    const double a65 = 30.0 - s[20];
+    const double a67 = s[20] - 50.0;
+    const double p0 = a45 * 0.3333333333333333;  // / 3.0
+    const double p1 = a46 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3333333333333333;  // / 3.0
+    const double p3 = a49 * 0.3333333333333333;  // / 3.0
+    const double p4 = a50 * 0.3333333333333333;  // / 3.0
+    const double p5 = a51 * 0.3333333333333333;  // / 3.0
+    const double p6 = a52 * 0.3333333333333333;  // / 3.0
+    const double p7 = a53 * 0.3333333333333333;  // / 3.0
+    const double p8 = a54 * 0.3333333333333333;  // / 3.0
+    const double p9 = a55 * 0.3333333333333333;  // / 3.0
+    const double p10 = a56 * 0.3333333333333333;  // / 3.0
+    const double p11 = a57 * 0.3333333333333333;  // / 3.0
+    const double p12 = a58 * 0.3333333333333333;  // / 3.0
+    const double p13 = a61 * 0.31830914183855363;  // / 3.1416
+    const double p14 = a63 * 0.31830914183855363;  // / 3.1416
+    const double p15 = a65 * 0.01;  // / 100.0
+    const double p16 = a67 * 0.01;  // / 100.0
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    const double f6 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f3, f6);
+    const double f10 = detail::min_fast(p5, p6);
+    const double f11 = detail::min_fast(f7, f10);
+    const double f14 = detail::min_fast(p7, p8);
+    const double f17 = detail::min_fast(p9, p10);
+    const double f18 = detail::min_fast(f14, f17);
+    const double f21 = detail::min_fast(p11, p12);
+    const double f22 = detail::min_fast(f18, f21);
+    const double f24 = detail::min_fast(f22, p13);
+    const double f26 = detail::min_fast(f24, p14);
+    const double f29 = detail::max_fast(p0, f11);
+    const double f30 = -f29;
+    g31 = detail::min_fast(f30, g31);
+    g32 = detail::max_fast(f26, g32);
+    const double f33 = detail::min_fast(g31, g32);
+    const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34);
+    u34 = detail::max(f26, v34);
+    const double f34 = u34;
+    const double f35 = detail::min(f33, f34);
+    g36 = detail::min(p16, g36);
+    const double f37 = x37;  // the operand one step later
+    const double f38 = detail::max(-f26, f37);
+    g39 = detail::min(f38, g39);
+    const double f40 = detail::min(f35, g39);
+    x37 = g36;
+    result = f40;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `phi(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t phi_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `phi(states, n)`; `work` is not used.
+inline double phi(const double* states, std::size_t n, double*) noexcept {
+  return ::toast::phi(states, n);
+}
+
+namespace detail {
+/// One sweep of `phi_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double g31[8];
+  for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
+  double g32[8];
+  for (std::size_t k = 0; k < 8; ++k) g32[k] = (-detail::inf);
+  double u34[8];
+  for (std::size_t k = 0; k < 8; ++k) u34[k] = (-detail::inf);
+  double g36[8];
+  for (std::size_t k = 0; k < 8; ++k) g36[k] = detail::inf;
+  double x37[8];
+  for (std::size_t k = 0; k < 8; ++k) x37[k] = (-detail::rho_max);
+  double g39[8];
+  for (std::size_t k = 0; k < 8; ++k) g39[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a45 = (-0.35) - s[16];
+      const double a46 = s[14] - 0.58;
+      const double a47 = 0.78 - s[14];
+      const double a49 = s[15] - (-0.12);
+      const double a50 = 0.12 - s[15];
+      const double a51 = s[16] - (-0.35);
+      const double a52 = (-0.13) - s[16];
+      const double a53 = s[14] - 0.64;
+      const double a54 = 0.72 - s[14];
+      const double a55 = s[15] - (-0.06);
+      const double a56 = 0.06 - s[15];
+      const double a57 = s[16] - (-0.12);
+      const double a58 = (-0.06) - s[16];
+      const double a59 = std::fabs(s[17]);
+      const double a61 = a59 - 2.8416;
+      const double a62 = std::fabs(s[18]);
+      const double a63 = 0.3 - a62;
+      const double a65 = 30.0 - s[20];
+      const double a67 = s[20] - 50.0;
+      const double p0 = a45 * 0.3333333333333333;  // / 3.0
+      const double p1 = a46 * 0.3333333333333333;  // / 3.0
+      const double p2 = a47 * 0.3333333333333333;  // / 3.0
+      const double p3 = a49 * 0.3333333333333333;  // / 3.0
+      const double p4 = a50 * 0.3333333333333333;  // / 3.0
+      const double p5 = a51 * 0.3333333333333333;  // / 3.0
+      const double p6 = a52 * 0.3333333333333333;  // / 3.0
+      const double p7 = a53 * 0.3333333333333333;  // / 3.0
+      const double p8 = a54 * 0.3333333333333333;  // / 3.0
+      const double p9 = a55 * 0.3333333333333333;  // / 3.0
+      const double p10 = a56 * 0.3333333333333333;  // / 3.0
+      const double p11 = a57 * 0.3333333333333333;  // / 3.0
+      const double p12 = a58 * 0.3333333333333333;  // / 3.0
+      const double p13 = a61 * 0.31830914183855363;  // / 3.1416
+      const double p14 = a63 * 0.31830914183855363;  // / 3.1416
+      const double p15 = a65 * 0.01;  // / 100.0
+      const double p16 = a67 * 0.01;  // / 100.0
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+          | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
+          | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0
+          : nan_seen[l];
+      const double f3 = detail::min_fast(p1, p2);
+      const double f6 = detail::min_fast(p3, p4);
+      const double f7 = detail::min_fast(f3, f6);
+      const double f10 = detail::min_fast(p5, p6);
+      const double f11 = detail::min_fast(f7, f10);
+      const double f14 = detail::min_fast(p7, p8);
+      const double f17 = detail::min_fast(p9, p10);
+      const double f18 = detail::min_fast(f14, f17);
+      const double f21 = detail::min_fast(p11, p12);
+      const double f22 = detail::min_fast(f18, f21);
+      const double f24 = detail::min_fast(f22, p13);
+      const double f26 = detail::min_fast(f24, p14);
+      const double f29 = detail::max_fast(p0, f11);
+      const double f30 = -f29;
+      g31[l] = detail::min_fast(f30, g31[l]);
+      g32[l] = detail::max_fast(f26, g32[l]);
+      const double f33 = detail::min_fast(g31[l], g32[l]);
+      const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34[l]);
+      u34[l] = detail::max(f26, v34);
+      const double f34 = u34[l];
+      const double f35 = detail::min(f33, f34);
+      g36[l] = detail::min(p16, g36[l]);
+      const double f37 = x37[l];  // the operand one step later
+      const double f38 = detail::max(-f26, f37);
+      g39[l] = detail::min(f38, g39[l]);
+      const double f40 = detail::min(f35, g39[l]);
+      x37[l] = g36[l];
+      result[l] = f40;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = phi(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void phi_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::phi_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
+}
 
 /// A state field: its components are [offset, offset + size) of a row.
 struct Field {
@@ -194,218 +366,123 @@ inline constexpr Atom atoms[17] = {
     {"grip > 50", 100.0},
 };
 
-// phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(phi, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double phi(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g31 = detail::inf;
-  double g32 = (-detail::inf);
-  double u34 = (-detail::inf);
-  double g36 = detail::inf;
-  double x37 = (-detail::rho_max);
-  double g39 = detail::inf;
-  double result = 0;
-  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a45 = (-0.35) - s[16];
-    const double a46 = s[14] - 0.58;
-    const double a47 = 0.78 - s[14];
-    const double a49 = s[15] - (-0.12);
-    const double a50 = 0.12 - s[15];
-    const double a51 = s[16] - (-0.35);
-    const double a52 = (-0.13) - s[16];
-    const double a53 = s[14] - 0.64;
-    const double a54 = 0.72 - s[14];
-    const double a55 = s[15] - (-0.06);
-    const double a56 = 0.06 - s[15];
-    const double a57 = s[16] - (-0.12);
-    const double a58 = (-0.06) - s[16];
-    const double a59 = std::fabs(s[17]);
-    const double a61 = a59 - 2.8416;
-    const double a62 = std::fabs(s[18]);
-    const double a63 = 0.3 - a62;
-    const double a65 = 30.0 - s[20];
-    const double a67 = s[20] - 50.0;
-    const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
-    const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
-    const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
-    const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
-    const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
-    const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
-    const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
-    const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
-    const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
-    const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
-    const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
-    const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
-    const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
-    const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
-    const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
-    const double p15 = a65 * 0.01;  // a65 / 100.0
-    const double p16 = a67 * 0.01;  // a67 / 100.0
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
-    const double f3 = detail::min_fast(p1, p2);
-    const double f6 = detail::min_fast(p3, p4);
-    const double f7 = detail::min_fast(f3, f6);
-    const double f10 = detail::min_fast(p5, p6);
-    const double f11 = detail::min_fast(f7, f10);
-    const double f14 = detail::min_fast(p7, p8);
-    const double f17 = detail::min_fast(p9, p10);
-    const double f18 = detail::min_fast(f14, f17);
-    const double f21 = detail::min_fast(p11, p12);
-    const double f22 = detail::min_fast(f18, f21);
-    const double f24 = detail::min_fast(f22, p13);
-    const double f26 = detail::min_fast(f24, p14);
-    const double f29 = detail::max_fast(p0, f11);
-    const double f30 = -f29;
-    g31 = detail::min_fast(f30, g31);
-    g32 = detail::max_fast(f26, g32);
-    const double f33 = detail::min_fast(g31, g32);
-    const double v34 = last ? -detail::inf : detail::min(p15, u34);
-    u34 = detail::max(f26, v34);
-    const double f34 = u34;
-    const double f35 = detail::min(f33, f34);
-    g36 = detail::min(p16, g36);
-    const double f37 = x37;  // the operand one step later
-    const double f38 = detail::max(-f26, f37);
-    g39 = detail::min(f38, g39);
-    const double f40 = detail::min(f35, g39);
-    x37 = g36;
-    result = f40;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `phi(states, n, work)` needs: none.
-inline constexpr std::size_t phi_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `phi(states, n)`; `work` is not used.
-inline double phi(const double* states, std::size_t n, double*) noexcept {
-  return ::toast::phi(states, n);
-}
-
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
-/// One sweep of `phi_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void phi_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double g31[8];
-  for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
-  double g32[8];
-  for (std::size_t k = 0; k < 8; ++k) g32[k] = (-detail::inf);
-  double u34[8];
-  for (std::size_t k = 0; k < 8; ++k) u34[k] = (-detail::inf);
-  double g36[8];
-  for (std::size_t k = 0; k < 8; ++k) g36[k] = detail::inf;
-  double x37[8];
-  for (std::size_t k = 0; k < 8; ++k) x37[k] = (-detail::rho_max);
-  double g39[8];
-  for (std::size_t k = 0; k < 8; ++k) g39[k] = detail::inf;
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const bool last = i + 1 == n;
-      const double a45 = (-0.35) - s[16];
-      const double a46 = s[14] - 0.58;
-      const double a47 = 0.78 - s[14];
-      const double a49 = s[15] - (-0.12);
-      const double a50 = 0.12 - s[15];
-      const double a51 = s[16] - (-0.35);
-      const double a52 = (-0.13) - s[16];
-      const double a53 = s[14] - 0.64;
-      const double a54 = 0.72 - s[14];
-      const double a55 = s[15] - (-0.06);
-      const double a56 = 0.06 - s[15];
-      const double a57 = s[16] - (-0.12);
-      const double a58 = (-0.06) - s[16];
-      const double a59 = std::fabs(s[17]);
-      const double a61 = a59 - 2.8416;
-      const double a62 = std::fabs(s[18]);
-      const double a63 = 0.3 - a62;
-      const double a65 = 30.0 - s[20];
-      const double a67 = s[20] - 50.0;
-      const double p0 = a45 * 0.3333333333333333;  // a45 / 3.0
-      const double p1 = a46 * 0.3333333333333333;  // a46 / 3.0
-      const double p2 = a47 * 0.3333333333333333;  // a47 / 3.0
-      const double p3 = a49 * 0.3333333333333333;  // a49 / 3.0
-      const double p4 = a50 * 0.3333333333333333;  // a50 / 3.0
-      const double p5 = a51 * 0.3333333333333333;  // a51 / 3.0
-      const double p6 = a52 * 0.3333333333333333;  // a52 / 3.0
-      const double p7 = a53 * 0.3333333333333333;  // a53 / 3.0
-      const double p8 = a54 * 0.3333333333333333;  // a54 / 3.0
-      const double p9 = a55 * 0.3333333333333333;  // a55 / 3.0
-      const double p10 = a56 * 0.3333333333333333;  // a56 / 3.0
-      const double p11 = a57 * 0.3333333333333333;  // a57 / 3.0
-      const double p12 = a58 * 0.3333333333333333;  // a58 / 3.0
-      const double p13 = a61 * 0.31830914183855363;  // a61 / 3.1416
-      const double p14 = a63 * 0.31830914183855363;  // a63 / 3.1416
-      const double p15 = a65 * 0.01;  // a65 / 100.0
-      const double p16 = a67 * 0.01;  // a67 / 100.0
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen[l];
-      const double f3 = detail::min_fast(p1, p2);
-      const double f6 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f3, f6);
-      const double f10 = detail::min_fast(p5, p6);
-      const double f11 = detail::min_fast(f7, f10);
-      const double f14 = detail::min_fast(p7, p8);
-      const double f17 = detail::min_fast(p9, p10);
-      const double f18 = detail::min_fast(f14, f17);
-      const double f21 = detail::min_fast(p11, p12);
-      const double f22 = detail::min_fast(f18, f21);
-      const double f24 = detail::min_fast(f22, p13);
-      const double f26 = detail::min_fast(f24, p14);
-      const double f29 = detail::max_fast(p0, f11);
-      const double f30 = -f29;
-      g31[l] = detail::min_fast(f30, g31[l]);
-      g32[l] = detail::max_fast(f26, g32[l]);
-      const double f33 = detail::min_fast(g31[l], g32[l]);
-      const double v34 = last ? -detail::inf : detail::min(p15, u34[l]);
-      u34[l] = detail::max(f26, v34);
-      const double f34 = u34[l];
-      const double f35 = detail::min(f33, f34);
-      g36[l] = detail::min(p16, g36[l]);
-      const double f37 = x37[l];  // the operand one step later
-      const double f38 = detail::max(-f26, f37);
-      g39[l] = detail::min(f38, g39[l]);
-      const double f40 = detail::min(f35, g39[l]);
-      x37[l] = g36[l];
-      result[l] = f40;
-    }
+
+// min and max that propagate NaN (std::fmin and std::fmax drop it).
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
   }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
 }
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
+};
 }  // namespace detail
+// ---- end of helpers ----
 
-/// `count` trajectories of n rows each, back to back: out[j] = phi(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void phi_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::phi_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
-}
-
-// phi: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `phi_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t phi_ops(std::size_t n) noexcept { return 0 * n + 23 * n; }
+inline constexpr std::size_t phi_ops(std::size_t n) noexcept { return 23 * n; }
 /// Doubles of work memory `phi_eval` needs for n steps.
-inline constexpr std::size_t phi_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t phi_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `phi` on values with the min/max of context C.
 template <class C>
-inline gv phi_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   gv g31 = cx.cst(detail::inf);
   gv g32 = cx.cst(-detail::inf);
   gv u34 = cx.cst(-detail::inf);
@@ -413,9 +490,9 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double* work) noe
   gv x37 = cx.cst(-detail::rho_max);
   gv g39 = cx.cst(detail::inf);
   gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
     const double a45 = (-0.35) - s[16];
     const double a46 = s[14] - 0.58;
     const double a47 = 0.78 - s[14];
@@ -435,77 +512,77 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double* work) noe
     const double a63 = 0.3 - a62;
     const double a65 = 30.0 - s[20];
     const double a67 = s[20] - 50.0;
-    const double p0 = a45 * 0.3333333333333333;
+    const double p0 = a45 * 0.3333333333333333;  // / 3.0
+    const double p1 = a46 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3333333333333333;  // / 3.0
+    const double p3 = a49 * 0.3333333333333333;  // / 3.0
+    const double p4 = a50 * 0.3333333333333333;  // / 3.0
+    const double p5 = a51 * 0.3333333333333333;  // / 3.0
+    const double p6 = a52 * 0.3333333333333333;  // / 3.0
+    const double p7 = a53 * 0.3333333333333333;  // / 3.0
+    const double p8 = a54 * 0.3333333333333333;  // / 3.0
+    const double p9 = a55 * 0.3333333333333333;  // / 3.0
+    const double p10 = a56 * 0.3333333333333333;  // / 3.0
+    const double p11 = a57 * 0.3333333333333333;  // / 3.0
+    const double p12 = a58 * 0.3333333333333333;  // / 3.0
+    const double p13 = a61 * 0.31830914183855363;  // / 3.1416
+    const double p14 = a63 * 0.31830914183855363;  // / 3.1416
+    const double p15 = a65 * 0.01;  // / 100.0
+    const double p16 = a67 * 0.01;  // / 100.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 17 + 1));
-    const double p1 = a46 * 0.3333333333333333;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 17 + 2));
-    const double p2 = a47 * 0.3333333333333333;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 17 + 3));
-    const double p3 = a49 * 0.3333333333333333;
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 17 + 4));
-    const double p4 = a50 * 0.3333333333333333;
     const gv l4 = cx.leaf(p4, static_cast<double>(i * 17 + 5));
-    const double p5 = a51 * 0.3333333333333333;
     const gv l5 = cx.leaf(p5, static_cast<double>(i * 17 + 6));
-    const double p6 = a52 * 0.3333333333333333;
     const gv l6 = cx.leaf(p6, static_cast<double>(i * 17 + 7));
-    const double p7 = a53 * 0.3333333333333333;
     const gv l7 = cx.leaf(p7, static_cast<double>(i * 17 + 8));
-    const double p8 = a54 * 0.3333333333333333;
     const gv l8 = cx.leaf(p8, static_cast<double>(i * 17 + 9));
-    const double p9 = a55 * 0.3333333333333333;
     const gv l9 = cx.leaf(p9, static_cast<double>(i * 17 + 10));
-    const double p10 = a56 * 0.3333333333333333;
     const gv l10 = cx.leaf(p10, static_cast<double>(i * 17 + 11));
-    const double p11 = a57 * 0.3333333333333333;
     const gv l11 = cx.leaf(p11, static_cast<double>(i * 17 + 12));
-    const double p12 = a58 * 0.3333333333333333;
     const gv l12 = cx.leaf(p12, static_cast<double>(i * 17 + 13));
-    const double p13 = a61 * 0.31830914183855363;
     const gv l13 = cx.leaf(p13, static_cast<double>(i * 17 + 14));
-    const double p14 = a63 * 0.31830914183855363;
     const gv l14 = cx.leaf(p14, static_cast<double>(i * 17 + 15));
-    const double p15 = a65 * 0.01;
     const gv l15 = cx.leaf(p15, static_cast<double>(i * 17 + 16));
-    const double p16 = a67 * 0.01;
     const gv l16 = cx.leaf(p16, static_cast<double>(i * 17 + 17));
-    const gv f3 = cx.min(l1, l2);
-    const gv f6 = cx.min(l3, l4);
-    const gv f7 = cx.min(f3, f6);
-    const gv f10 = cx.min(l5, l6);
-    const gv f11 = cx.min(f7, f10);
-    const gv f14 = cx.min(l7, l8);
-    const gv f17 = cx.min(l9, l10);
-    const gv f18 = cx.min(f14, f17);
-    const gv f21 = cx.min(l11, l12);
-    const gv f22 = cx.min(f18, f21);
-    const gv f24 = cx.min(f22, l13);
-    const gv f26 = cx.min(f24, l14);
-    const gv f29 = cx.max(l0, f11);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+    const gv f3 = cx.min_fast(l1, l2);
+    const gv f6 = cx.min_fast(l3, l4);
+    const gv f7 = cx.min_fast(f3, f6);
+    const gv f10 = cx.min_fast(l5, l6);
+    const gv f11 = cx.min_fast(f7, f10);
+    const gv f14 = cx.min_fast(l7, l8);
+    const gv f17 = cx.min_fast(l9, l10);
+    const gv f18 = cx.min_fast(f14, f17);
+    const gv f21 = cx.min_fast(l11, l12);
+    const gv f22 = cx.min_fast(f18, f21);
+    const gv f24 = cx.min_fast(f22, l13);
+    const gv f26 = cx.min_fast(f24, l14);
+    const gv f29 = cx.max_fast(l0, f11);
     const gv f30 = cx.neg(f29);
-    g31 = cx.min(f30, g31);
-    g32 = cx.max(f26, g32);
-    const gv f33 = cx.min(g31, g32);
-    const gv v34 = last ? cx.cst(-detail::inf) : cx.min(l15, u34);
+    g31 = cx.min_fast(f30, g31);
+    g32 = cx.max_fast(f26, g32);
+    const gv f33 = cx.min_fast(g31, g32);
+    const gv v34 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(l15, u34);
     u34 = cx.max(f26, v34);
     const gv f34 = u34;
     const gv f35 = cx.min(f33, f34);
     g36 = cx.min(l16, g36);
-    const gv f37 = x37;
+    const gv f37 = x37;  // the operand one step later
     const gv f38 = cx.max(cx.neg(f26), f37);
     g39 = cx.min(f38, g39);
     const gv f40 = cx.min(f35, g39);
     x37 = g36;
     result = f40;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of phi) / d(state row s) to g.
 inline void phi_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
   double d45 = 0.0;
   double d46 = 0.0;
   double d47 = 0.0;
@@ -566,16 +643,17 @@ inline void phi_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `phi_grad(states, n, grad, work)` and
 /// `phi_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 8734253822779143 (the kernels then return NaN).
 inline constexpr std::size_t phi_grad_work_size(std::size_t n) noexcept {
-  return detail::phi_eval_size(n) + 5 * detail::phi_ops(n) + 1 + n * 17;
+  return n > 8734253822779143u ? ~std::size_t{0} : 132 * n + 1;
 }
 
 /// rho(phi, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: phi_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: phi_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double phi_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 8734253822779143u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::phi_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -592,18 +670,19 @@ inline double phi_grad(const double* states, std::size_t n, double* grad, double
 }
 
 /// The smooth robustness: the recurrences of `phi` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |phi_smooth - phi| <= (8 ln 2 + 2 ln N + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |phi_smooth - phi| <= (8 ln 2 + 2 ln N + 2 N ln 2) / beta.
 inline double phi_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 8734253822779143u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::phi_eval(states, n, cx, nullptr).v;
 }
 
 /// phi_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: phi_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi_smooth.
-inline double phi_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double phi_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 8734253822779143u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::phi_eval_size(n);
   double* const adj = tape + 4 * detail::phi_ops(n);
   const std::size_t base = 1 + n * 17;  // codes: 0 constant, then atoms, then ops
@@ -630,20 +709,22 @@ inline double phi_smooth_grad(const double* states, std::size_t n, double beta, 
 struct phi_spec {
   static constexpr std::size_t state_dim = ::toast::state_dim;
   static constexpr const char* name = "phi";
-  static constexpr const char* source = "G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)";
+  static constexpr const char* source =
+      "G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)";
   static constexpr bool linear_time = true;
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::toast::phi(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::toast::phi_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::toast::phi_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::toast::phi(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::toast::phi_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::toast::phi_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::toast::phi_grad(states, n, g, work);
   }
@@ -651,11 +732,11 @@ struct phi_spec {
     return ::toast::phi_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::toast::phi_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_HPP_
+#endif  // TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_

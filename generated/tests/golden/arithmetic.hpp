@@ -23,8 +23,8 @@
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_HPP_
-#define TLTL_GENERATED_ARITHMETIC_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_
+#define TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -32,6 +32,10 @@
 #include <cstring>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace arithmetic {
 
@@ -41,6 +45,364 @@ inline constexpr std::size_t state_dim = 4;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
+inline constexpr char header_from_spec[] = "arithmetic.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
+inline double scalar_sqrt(double x) noexcept;
+inline double lane_sqrt(double x) noexcept;
+inline void sqrt_lanes(double* v) noexcept;
+}  // namespace detail
+
+// task = F (near && aligned) && G (inside && smooth)
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     p[0]
+//   s[1]     p[1]
+//   s[2]     heading
+//   p0       norm(offset) < 0.3
+//   p1       abs(atan2(offset[1], offset[0]) - heading) < 0.2
+//   p2       max(abs(p[0]), abs(p[1])) < 1.5
+//   p3       dot(w, p) > -1
+//   p4       pow(p[0], 2) + sin(heading) * cos(heading) < 2
+//   f4       p2 && p3
+//   f10      p0 && p1
+//   g11      F f10
+//   f12      f4 && p4
+//   g13      G f12
+//   f14      g11 && g13
+/// rho(task, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double task(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double g11 = (-detail::inf);
+  double g13 = detail::inf;
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a20 = std::atan2(a13, a12);
+    const double a21 = a20 - s[2];
+    const double a22 = std::fabs(a21);
+    const double a24 = 0.2 - a22;
+    const double a25 = std::fabs(s[0]);
+    const double a26 = std::fabs(s[1]);
+    const double a27 = detail::max(a25, a26);
+    const double a29 = 1.5 - a27;
+    const double a30 = 0.5 * s[0];
+    const double a31 = 2.0 * s[1];
+    const double a32 = a30 + a31;
+    const double a34 = a32 - (-1.0);
+    const double a35 = std::pow(s[0], 2.0);
+    const double a36 = std::sin(s[2]);
+    const double a37 = std::cos(s[2]);
+    const double a38 = a36 * a37;
+    const double a39 = a35 + a38;
+    const double a40 = 2.0 - a39;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+    const double p2 = a29 * 0.5;  // / 2.0
+    const double p3 = a34 * 0.1;  // / 10.0
+    const double p4 = a40 * 0.16666666666666666;  // / 6.0
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
+        ? 1.0 : nan_seen;
+    const double f4 = detail::min_fast(p2, p3);
+    const double f10 = detail::min_fast(p0, p1);
+    g11 = detail::max_fast(f10, g11);
+    const double f12 = detail::min_fast(f4, p4);
+    g13 = detail::min_fast(f12, g13);
+    const double f14 = detail::min_fast(g11, g13);
+    result = f14;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `task(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t task_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `task(states, n)`; `work` is not used.
+inline double task(const double* states, std::size_t n, double*) noexcept {
+  return ::arithmetic::task(states, n);
+}
+
+namespace detail {
+/// One sweep of `task_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double g11[8];
+  for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
+  double g13[8];
+  for (std::size_t k = 0; k < 8; ++k) g13[k] = detail::inf;
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double lane_a24[8];
+    double lane_a29[8];
+    double lane_a34[8];
+    double lane_a40[8];
+    double lane_a17[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a15 = a13 * a13;
+      const double a16 = a14 + a15;
+      const double a20 = std::atan2(a13, a12);
+      const double a21 = a20 - s[2];
+      const double a22 = std::fabs(a21);
+      const double a24 = 0.2 - a22;
+      const double a25 = std::fabs(s[0]);
+      const double a26 = std::fabs(s[1]);
+      const double a27 = detail::max(a25, a26);
+      const double a29 = 1.5 - a27;
+      const double a30 = 0.5 * s[0];
+      const double a31 = 2.0 * s[1];
+      const double a32 = a30 + a31;
+      const double a34 = a32 - (-1.0);
+      const double a35 = std::pow(s[0], 2.0);
+      const double a36 = std::sin(s[2]);
+      const double a37 = std::cos(s[2]);
+      const double a38 = a36 * a37;
+      const double a39 = a35 + a38;
+      const double a40 = 2.0 - a39;
+      lane_a24[l] = a24;
+      lane_a29[l] = a29;
+      lane_a34[l] = a34;
+      lane_a40[l] = a40;
+      lane_a17[l] = a16;  // the argument
+    }
+    detail::sqrt_lanes(lane_a17);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a24 = lane_a24[l];
+      const double a29 = lane_a29[l];
+      const double a34 = lane_a34[l];
+      const double a40 = lane_a40[l];
+      const double a17 = lane_a17[l];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+      const double p2 = a29 * 0.5;  // / 2.0
+      const double p3 = a34 * 0.1;  // / 10.0
+      const double p4 = a40 * 0.16666666666666666;  // / 6.0
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+          | (p4 != p4)) ? 1.0 : nan_seen[l];
+      const double f4 = detail::min_fast(p2, p3);
+      const double f10 = detail::min_fast(p0, p1);
+      g11[l] = detail::max_fast(f10, g11[l]);
+      const double f12 = detail::min_fast(f4, p4);
+      g13[l] = detail::min_fast(f12, g13[l]);
+      const double f14 = detail::min_fast(g11[l], g13[l]);
+      result[l] = f14;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = task(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void task_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::task_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
+}
+
+// gentle = G (near -> slow) && F moving
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     p[0]
+//   s[1]     p[1]
+//   s[3]     speed
+//   p0       norm(offset) < 0.3
+//   p5       speed < 0.5 scale 2
+//   p6       exp(-speed) < 0.9
+//   p7       log(1 + speed * speed) > 0.01
+//   f9       p6 && p7
+//   f15      p0 -> p5
+//   g16      G f15
+//   g17      F f9
+//   f18      g16 && g17
+/// rho(gentle, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double gentle(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double g16 = detail::inf;
+  double g17 = (-detail::inf);
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a41 = 0.5 - s[3];
+    const double a42 = -s[3];
+    const double a43 = std::exp(a42);
+    const double a45 = 0.9 - a43;
+    const double a46 = s[3] * s[3];
+    const double a47 = 1.0 + a46;
+    const double a48 = std::log(a47);
+    const double a50 = a48 - 0.01;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p5 = a41 * 0.5;  // / 2.0
+    const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+    const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+        : nan_seen;
+    const double f9 = detail::min_fast(p6, p7);
+    const double f15 = detail::max_fast(-p0, p5);
+    g16 = detail::min_fast(f15, g16);
+    g17 = detail::max_fast(f9, g17);
+    const double f18 = detail::min_fast(g16, g17);
+    result = f18;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `gentle(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t gentle_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `gentle(states, n)`; `work` is not used.
+inline double gentle(const double* states, std::size_t n, double*) noexcept {
+  return ::arithmetic::gentle(states, n);
+}
+
+namespace detail {
+/// One sweep of `gentle_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double g16[8];
+  for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
+  double g17[8];
+  for (std::size_t k = 0; k < 8; ++k) g17[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    double lane_a41[8];
+    double lane_a45[8];
+    double lane_a50[8];
+    double lane_a17[8];
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a15 = a13 * a13;
+      const double a16 = a14 + a15;
+      const double a41 = 0.5 - s[3];
+      const double a42 = -s[3];
+      const double a43 = std::exp(a42);
+      const double a45 = 0.9 - a43;
+      const double a46 = s[3] * s[3];
+      const double a47 = 1.0 + a46;
+      const double a48 = std::log(a47);
+      const double a50 = a48 - 0.01;
+      lane_a41[l] = a41;
+      lane_a45[l] = a45;
+      lane_a50[l] = a50;
+      lane_a17[l] = a16;  // the argument
+    }
+    detail::sqrt_lanes(lane_a17);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double a41 = lane_a41[l];
+      const double a45 = lane_a45[l];
+      const double a50 = lane_a50[l];
+      const double a17 = lane_a17[l];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p5 = a41 * 0.5;  // / 2.0
+      const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+      const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+          : nan_seen[l];
+      const double f9 = detail::min_fast(p6, p7);
+      const double f15 = detail::max_fast(-p0, p5);
+      g16[l] = detail::min_fast(f15, g16[l]);
+      g17[l] = detail::max_fast(f9, g17[l]);
+      const double f18 = detail::min_fast(g16[l], g17[l]);
+      result[l] = f18;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = gentle(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::gentle_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[3] = {
+    {"p", 0, 2, true, (-2.0), 2.0},
+    {"heading", 2, 1, true, (-3.1416), 3.1416},
+    {"speed", 3, 1, true, 0.0, 3.0},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[8] = {
+    {"norm(offset) < 0.3", 3.905124837953327},
+    {"abs(atan2(offset[1], offset[0]) - heading) < 0.2", 6.2831926535897935},
+    {"max(abs(p[0]), abs(p[1])) < 1.5", 2.0},
+    {"dot(w, p) > -1", 10.0},
+    {"pow(p[0], 2) + sin(heading) * cos(heading) < 2", 6.0},
+    {"speed < 0.5 scale 2", 2.0},
+    {"exp(-speed) < 0.9", 0.950212931632136},
+    {"log(1 + speed * speed) > 0.01", 2.302585092994046},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
@@ -48,6 +410,7 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
 // FMA hardware it is std::sqrt.
@@ -74,13 +437,13 @@ inline double lane_sqrt(double x) noexcept {
   r = r * (1.5 - h * r * r);
   double y = xs * r;
   y = std::fma(std::fma(-y, y, xs), 0.5 * r, y);  // within one ulp of sqrt(xs)
-  const double e = std::fma(-y, y, xs);          // xs - y*y, exact
+  const double e = std::fma(-y, y, xs);           // xs - y*y, exact
   const double binade = bits_to_double(double_to_bits(y) & 0x7FF0000000000000u);
-  const double up = binade * 0x1p-52;                 // the spacing above y
-  const double down = y == binade ? 0.5 * up : up;    // and below it
+  const double up = binade * 0x1p-52;                           // the spacing above y
+  const double down = y == binade ? 0.5 * up : up;              // and below it
   y = e > y * up ? y + up : (e <= -(y * down) ? y - down : y);  // round to nearest
   y = tiny ? y * 0x1p-300 : y;
-  y = x == 0 || x == inf ? x : y;  // sqrt(+-0) = +-0, sqrt(inf) = inf
+  y = x == 0 || x == inf ? x : y;                               // sqrt(+-0) = +-0, sqrt(inf) = inf
   return x < 0 ? std::numeric_limits<double>::quiet_NaN() : y;  // NaN stays NaN
 }
 #endif
@@ -144,7 +507,7 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #else
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
-// ---- gradient and smooth kernels (docs/gradients.md) ----
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -176,6 +539,9 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -196,14 +562,16 @@ struct soft_ctx {
   static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
   gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
   gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
 };
 /// Soft min/max that record each operation on the tape: the operands' codes (absolute)
 /// and their partial derivatives (signed), 4 doubles per operation.
 struct tape_ctx {
   double beta;
   double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
   static gv cst(double x) noexcept { return {x, 0.0}; }
   static gv leaf(double x, double code) noexcept { return {x, code}; }
   static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
@@ -231,49 +599,24 @@ struct tape_ctx {
     const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
     return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
   }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
 };
 }  // namespace detail
+// ---- end of helpers ----
 
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[3] = {
-    {"p", 0, 2, true, (-2.0), 2.0},
-    {"heading", 2, 1, true, (-3.1416), 3.1416},
-    {"speed", 3, 1, true, 0.0, 3.0},
-};
+namespace detail {
+/// Formula operations `task_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t task_ops(std::size_t n) noexcept { return 6 * n; }
+/// Doubles of work memory `task_eval` needs for n steps.
+inline constexpr std::size_t task_eval_size(std::size_t) noexcept { return 0; }
 
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[8] = {
-    {"norm(offset) < 0.3", 3.905124837953327},
-    {"abs(atan2(offset[1], offset[0]) - heading) < 0.2", 6.2831926535897935},
-    {"max(abs(p[0]), abs(p[1])) < 1.5", 2.0},
-    {"dot(w, p) > -1", 10.0},
-    {"pow(p[0], 2) + sin(heading) * cos(heading) < 2", 6.0},
-    {"speed < 0.5 scale 2", 2.0},
-    {"exp(-speed) < 0.9", 0.950212931632136},
-    {"log(1 + speed * speed) > 0.01", 2.302585092994046},
-};
-
-// task = F (near && aligned) && G (inside && smooth)
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(task, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double task(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g11 = (-detail::inf);
-  double g13 = detail::inf;
-  double result = 0;
+/// The backward sweep of `task` on values with the min/max of context C.
+template <class C>
+inline gv task_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
+  gv g11 = cx.cst(-detail::inf);
+  gv g13 = cx.cst(detail::inf);
+  gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -302,186 +645,31 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double a38 = a36 * a37;
     const double a39 = a35 + a38;
     const double a40 = 2.0 - a39;
-    const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-    const double p1 = a24 * 0.1591547570053685;  // a24 / 6.2831926535897935
-    const double p2 = a29 * 0.5;  // a29 / 2.0
-    const double p3 = a34 * 0.1;  // a34 / 10.0
-    const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4)) ? 1.0 : nan_seen;
-    const double f4 = detail::min_fast(p2, p3);
-    const double f10 = detail::min_fast(p0, p1);
-    g11 = detail::max_fast(f10, g11);
-    const double f12 = detail::min_fast(f4, p4);
-    g13 = detail::min_fast(f12, g13);
-    const double f14 = detail::min_fast(g11, g13);
-    result = f14;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `task(states, n, work)` needs: none.
-inline constexpr std::size_t task_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `task(states, n)`; `work` is not used.
-inline double task(const double* states, std::size_t n, double*) noexcept {
-  return ::arithmetic::task(states, n);
-}
-
-namespace detail {
-/// One sweep of `task_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void task_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double g11[8];
-  for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
-  double g13[8];
-  for (std::size_t k = 0; k < 8; ++k) g13[k] = detail::inf;
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    double w24[8];
-    double w29[8];
-    double w34[8];
-    double w40[8];
-    double w17[8];
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a15 = a13 * a13;
-      const double a16 = a14 + a15;
-      const double a20 = std::atan2(a13, a12);
-      const double a21 = a20 - s[2];
-      const double a22 = std::fabs(a21);
-      const double a24 = 0.2 - a22;
-      const double a25 = std::fabs(s[0]);
-      const double a26 = std::fabs(s[1]);
-      const double a27 = detail::max(a25, a26);
-      const double a29 = 1.5 - a27;
-      const double a30 = 0.5 * s[0];
-      const double a31 = 2.0 * s[1];
-      const double a32 = a30 + a31;
-      const double a34 = a32 - (-1.0);
-      const double a35 = std::pow(s[0], 2.0);
-      const double a36 = std::sin(s[2]);
-      const double a37 = std::cos(s[2]);
-      const double a38 = a36 * a37;
-      const double a39 = a35 + a38;
-      const double a40 = 2.0 - a39;
-      w24[l] = a24;
-      w29[l] = a29;
-      w34[l] = a34;
-      w40[l] = a40;
-      w17[l] = a16;  // the argument
-    }
-    detail::sqrt_lanes(w17);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a24 = w24[l];
-      const double a29 = w29[l];
-      const double a34 = w34[l];
-      const double a40 = w40[l];
-      const double a17 = w17[l];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-      const double p1 = a24 * 0.1591547570053685;  // a24 / 6.2831926535897935
-      const double p2 = a29 * 0.5;  // a29 / 2.0
-      const double p3 = a34 * 0.1;  // a34 / 10.0
-      const double p4 = a40 * 0.16666666666666666;  // a40 / 6.0
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4)) ? 1.0 : nan_seen[l];
-      const double f4 = detail::min_fast(p2, p3);
-      const double f10 = detail::min_fast(p0, p1);
-      g11[l] = detail::max_fast(f10, g11[l]);
-      const double f12 = detail::min_fast(f4, p4);
-      g13[l] = detail::min_fast(f12, g13[l]);
-      const double f14 = detail::min_fast(g11[l], g13[l]);
-      result[l] = f14;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = task(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void task_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::task_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
-}
-
-// task: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
-namespace detail {
-/// Formula operations `task_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t task_ops(std::size_t n) noexcept { return 0 * n + 6 * n; }
-/// Doubles of work memory `task_eval` needs for n steps.
-inline constexpr std::size_t task_eval_size(std::size_t n) noexcept { return 0 * n; }
-
-/// The backward sweep of `task` on values with the min/max of context C.
-template <class C>
-inline gv task_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
-  gv g11 = cx.cst(-detail::inf);
-  gv g13 = cx.cst(detail::inf);
-  gv result = cx.cst(0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a12 = s[0] - 1.0;
-    const double a13 = s[1] - 0.5;
-    const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
-    const double a17 = detail::scalar_sqrt(a16);
-    const double a19 = 0.3 - a17;
-    const double a20 = std::atan2(a13, a12);
-    const double a21 = a20 - s[2];
-    const double a22 = std::fabs(a21);
-    const double a24 = 0.2 - a22;
-    const double a25 = std::fabs(s[0]);
-    const double a26 = std::fabs(s[1]);
-    const double a27 = detail::max(a25, a26);
-    const double a29 = 1.5 - a27;
-    const double a30 = 0.5 * s[0];
-    const double a31 = 2.0 * s[1];
-    const double a32 = a30 + a31;
-    const double a34 = a32 - (-1.0);
-    const double a35 = std::pow(s[0], 2.0);
-    const double a36 = std::sin(s[2]);
-    const double a37 = std::cos(s[2]);
-    const double a38 = a36 * a37;
-    const double a39 = a35 + a38;
-    const double a40 = 2.0 - a39;
-    const double p0 = a19 * 0.25607375986579195;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+    const double p2 = a29 * 0.5;  // / 2.0
+    const double p3 = a34 * 0.1;  // / 10.0
+    const double p4 = a40 * 0.16666666666666666;  // / 6.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 5 + 1));
-    const double p1 = a24 * 0.1591547570053685;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 5 + 2));
-    const double p2 = a29 * 0.5;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 5 + 3));
-    const double p3 = a34 * 0.1;
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 5 + 4));
-    const double p4 = a40 * 0.16666666666666666;
     const gv l4 = cx.leaf(p4, static_cast<double>(i * 5 + 5));
-    const gv f4 = cx.min(l2, l3);
-    const gv f10 = cx.min(l0, l1);
-    g11 = cx.max(f10, g11);
-    const gv f12 = cx.min(f4, l4);
-    g13 = cx.min(f12, g13);
-    const gv f14 = cx.min(g11, g13);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
+        ? 1.0 : nan_seen;
+    const gv f4 = cx.min_fast(l2, l3);
+    const gv f10 = cx.min_fast(l0, l1);
+    g11 = cx.max_fast(f10, g11);
+    const gv f12 = cx.min_fast(f4, l4);
+    g13 = cx.min_fast(f12, g13);
+    const gv f14 = cx.min_fast(g11, g13);
     result = f14;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of task) / d(state row s) to g.
 inline void task_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
   const double a12 = s[0] - 1.0;
   const double a13 = s[1] - 0.5;
   const double a14 = a12 * a12;
@@ -564,16 +752,17 @@ inline void task_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `task_grad(states, n, grad, work)` and
 /// `task_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 32940614417338484 (the kernels then return NaN).
 inline constexpr std::size_t task_grad_work_size(std::size_t n) noexcept {
-  return detail::task_eval_size(n) + 5 * detail::task_ops(n) + 1 + n * 5;
+  return n > 32940614417338484u ? ~std::size_t{0} : 35 * n + 1;
 }
 
 /// rho(task, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: task_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: task_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double task_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 32940614417338484u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::task_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -590,18 +779,19 @@ inline double task_grad(const double* states, std::size_t n, double* grad, doubl
 }
 
 /// The smooth robustness: the recurrences of `task` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |task_smooth - task| <= (3 ln 2 + ln N) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |task_smooth - task| <= (3 ln 2 + ln N) / beta.
 inline double task_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 32940614417338484u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::task_eval(states, n, cx, nullptr).v;
 }
 
 /// task_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: task_grad_work_size(n) doubles. NaN (and a NaN gradient) as task_smooth.
-inline double task_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double task_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 32940614417338484u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::task_eval_size(n);
   double* const adj = tape + 4 * detail::task_ops(n);
   const std::size_t base = 1 + n * 5;  // codes: 0 constant, then atoms, then ops
@@ -628,20 +818,22 @@ inline double task_smooth_grad(const double* states, std::size_t n, double beta,
 struct task_spec {
   static constexpr std::size_t state_dim = ::arithmetic::state_dim;
   static constexpr const char* name = "task";
-  static constexpr const char* source = "F (near && aligned) && G (inside && smooth)";
+  static constexpr const char* source =
+      "F (near && aligned) && G (inside && smooth)";
   static constexpr bool linear_time = true;
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::arithmetic::task(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::arithmetic::task_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::arithmetic::task_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::task(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::arithmetic::task_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::arithmetic::task_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::arithmetic::task_grad(states, n, g, work);
   }
@@ -649,20 +841,23 @@ struct task_spec {
     return ::arithmetic::task_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::arithmetic::task_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// gentle = G (near -> slow) && F moving
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(gentle, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double gentle(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g16 = detail::inf;
-  double g17 = (-detail::inf);
-  double result = 0;
+namespace detail {
+/// Formula operations `gentle_eval` performs at most for n steps (the tape's length).
+inline constexpr std::size_t gentle_ops(std::size_t n) noexcept { return 5 * n; }
+/// Doubles of work memory `gentle_eval` needs for n steps.
+inline constexpr std::size_t gentle_eval_size(std::size_t) noexcept { return 0; }
+
+/// The backward sweep of `gentle` on values with the min/max of context C.
+template <class C>
+inline gv gentle_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
+  gv g16 = cx.cst(detail::inf);
+  gv g17 = cx.cst(-detail::inf);
+  gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -681,156 +876,28 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double a47 = 1.0 + a46;
     const double a48 = std::log(a47);
     const double a50 = a48 - 0.01;
-    const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-    const double p5 = a41 * 0.5;  // a41 / 2.0
-    const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
-    const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0 : nan_seen;
-    const double f9 = detail::min_fast(p6, p7);
-    const double f15 = detail::max_fast(-p0, p5);
-    g16 = detail::min_fast(f15, g16);
-    g17 = detail::max_fast(f9, g17);
-    const double f18 = detail::min_fast(g16, g17);
-    result = f18;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `gentle(states, n, work)` needs: none.
-inline constexpr std::size_t gentle_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `gentle(states, n)`; `work` is not used.
-inline double gentle(const double* states, std::size_t n, double*) noexcept {
-  return ::arithmetic::gentle(states, n);
-}
-
-namespace detail {
-/// One sweep of `gentle_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double g16[8];
-  for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
-  double g17[8];
-  for (std::size_t k = 0; k < 8; ++k) g17[k] = (-detail::inf);
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    double w41[8];
-    double w45[8];
-    double w50[8];
-    double w17[8];
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a15 = a13 * a13;
-      const double a16 = a14 + a15;
-      const double a41 = 0.5 - s[3];
-      const double a42 = -s[3];
-      const double a43 = std::exp(a42);
-      const double a45 = 0.9 - a43;
-      const double a46 = s[3] * s[3];
-      const double a47 = 1.0 + a46;
-      const double a48 = std::log(a47);
-      const double a50 = a48 - 0.01;
-      w41[l] = a41;
-      w45[l] = a45;
-      w50[l] = a50;
-      w17[l] = a16;  // the argument
-    }
-    detail::sqrt_lanes(w17);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a41 = w41[l];
-      const double a45 = w45[l];
-      const double a50 = w50[l];
-      const double a17 = w17[l];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // a19 / 3.905124837953327
-      const double p5 = a41 * 0.5;  // a41 / 2.0
-      const double p6 = a45 * 1.052395696491256;  // a45 / 0.950212931632136
-      const double p7 = a50 * 0.43429448190325176;  // a50 / 2.302585092994046
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0 : nan_seen[l];
-      const double f9 = detail::min_fast(p6, p7);
-      const double f15 = detail::max_fast(-p0, p5);
-      g16[l] = detail::min_fast(f15, g16[l]);
-      g17[l] = detail::max_fast(f9, g17[l]);
-      const double f18 = detail::min_fast(g16[l], g17[l]);
-      result[l] = f18;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = gentle(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void gentle_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::gentle_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
-}
-
-// gentle: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
-namespace detail {
-/// Formula operations `gentle_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t gentle_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
-/// Doubles of work memory `gentle_eval` needs for n steps.
-inline constexpr std::size_t gentle_eval_size(std::size_t n) noexcept { return 0 * n; }
-
-/// The backward sweep of `gentle` on values with the min/max of context C.
-template <class C>
-inline gv gentle_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
-  gv g16 = cx.cst(detail::inf);
-  gv g17 = cx.cst(-detail::inf);
-  gv result = cx.cst(0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a12 = s[0] - 1.0;
-    const double a13 = s[1] - 0.5;
-    const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
-    const double a17 = detail::scalar_sqrt(a16);
-    const double a19 = 0.3 - a17;
-    const double a41 = 0.5 - s[3];
-    const double a42 = -s[3];
-    const double a43 = std::exp(a42);
-    const double a45 = 0.9 - a43;
-    const double a46 = s[3] * s[3];
-    const double a47 = 1.0 + a46;
-    const double a48 = std::log(a47);
-    const double a50 = a48 - 0.01;
-    const double p0 = a19 * 0.25607375986579195;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p5 = a41 * 0.5;  // / 2.0
+    const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+    const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 4 + 1));
-    const double p5 = a41 * 0.5;
     const gv l5 = cx.leaf(p5, static_cast<double>(i * 4 + 2));
-    const double p6 = a45 * 1.052395696491256;
     const gv l6 = cx.leaf(p6, static_cast<double>(i * 4 + 3));
-    const double p7 = a50 * 0.43429448190325176;
     const gv l7 = cx.leaf(p7, static_cast<double>(i * 4 + 4));
-    const gv f9 = cx.min(l6, l7);
-    const gv f15 = cx.max(cx.neg(l0), l5);
-    g16 = cx.min(f15, g16);
-    g17 = cx.max(f9, g17);
-    const gv f18 = cx.min(g16, g17);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+        : nan_seen;
+    const gv f9 = cx.min_fast(l6, l7);
+    const gv f15 = cx.max_fast(cx.neg(l0), l5);
+    g16 = cx.min_fast(f15, g16);
+    g17 = cx.max_fast(f9, g17);
+    const gv f18 = cx.min_fast(g16, g17);
     result = f18;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of gentle) / d(state row s) to g.
 inline void gentle_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
   const double a12 = s[0] - 1.0;
   const double a13 = s[1] - 0.5;
   const double a14 = a12 * a12;
@@ -882,16 +949,18 @@ inline void gentle_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `gentle_grad(states, n, grad, work)` and
 /// `gentle_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 39755913951960240 (the kernels then return NaN).
 inline constexpr std::size_t gentle_grad_work_size(std::size_t n) noexcept {
-  return detail::gentle_eval_size(n) + 5 * detail::gentle_ops(n) + 1 + n * 4;
+  return n > 39755913951960240u ? ~std::size_t{0} : 29 * n + 1;
 }
 
 /// rho(gentle, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: gentle_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double gentle_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: gentle_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double gentle_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 39755913951960240u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::gentle_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -908,18 +977,19 @@ inline double gentle_grad(const double* states, std::size_t n, double* grad, dou
 }
 
 /// The smooth robustness: the recurrences of `gentle` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |gentle_smooth - gentle| <= (2 ln 2 + ln N) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |gentle_smooth - gentle| <= (2 ln 2 + ln N) / beta.
 inline double gentle_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 39755913951960240u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::gentle_eval(states, n, cx, nullptr).v;
 }
 
 /// gentle_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: gentle_grad_work_size(n) doubles. NaN (and a NaN gradient) as gentle_smooth.
-inline double gentle_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double gentle_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 39755913951960240u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::gentle_eval_size(n);
   double* const adj = tape + 4 * detail::gentle_ops(n);
   const std::size_t base = 1 + n * 4;  // codes: 0 constant, then atoms, then ops
@@ -951,15 +1021,16 @@ struct gentle_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::arithmetic::gentle(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::arithmetic::gentle_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::arithmetic::gentle_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::gentle(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::arithmetic::gentle_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::arithmetic::gentle_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::arithmetic::gentle_grad(states, n, g, work);
   }
@@ -967,11 +1038,11 @@ struct gentle_spec {
     return ::arithmetic::gentle_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::arithmetic::gentle_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_

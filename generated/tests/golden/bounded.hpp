@@ -23,13 +23,17 @@
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_HPP_
-#define TLTL_GENERATED_BOUNDED_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_
+#define TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace bounded {
 
@@ -39,6 +43,488 @@ inline constexpr std::size_t state_dim = 2;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = 1.0;  // robustness of `true`
+inline constexpr char header_from_spec[] = "bounded.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
+}  // namespace detail
+
+// soon = F[2, 5] low
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   p0       x < 0
+//   f2       F[2, 5] p0
+/// rho(soon, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double soon(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b2[6];
+  for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    for (std::size_t k = 5; k > 0; --k) b2[k] = b2[k - 1];
+    b2[0] = p0;
+    double r2 = b2[2];
+    for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[k]);
+    const double f2 = rem < 2 ? (-detail::rho_max) : r2;  // empty window
+    result = f2;
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `soon(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t soon_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `soon(states, n)`; `work` is not used.
+inline double soon(const double* states, std::size_t n, double*) noexcept {
+  return ::bounded::soon(states, n);
+}
+
+namespace detail {
+/// One sweep of `soon_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void soon_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b2[48];
+  for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a5 = 0.0 - s[0];
+      const double p0 = a5 * 0.5;  // / 2.0
+      for (std::size_t k = 5; k > 0; --k) b2[k * 8 + l] = b2[(k - 1) * 8 + l];
+      b2[0 * 8 + l] = p0;
+      double r2 = b2[2 * 8 + l];
+      for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[k * 8 + l]);
+      const double f2 = rem < 2 ? (-detail::rho_max) : r2;  // empty window
+      result[l] = f2;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = soon(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void soon_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::soon_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
+}
+
+// hold = G[0, 3] high
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[1]     y
+//   p1       y > 0.5
+//   f3       G[0, 3] p1
+/// rho(hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double hold(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b3[4];
+  for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a7 = s[1] - 0.5;
+    const double p1 = a7 * 0.5;  // / 2.0
+    for (std::size_t k = 3; k > 0; --k) b3[k] = b3[k - 1];
+    b3[0] = p1;
+    double r3 = b3[0];
+    for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k]);
+    const double f3 = r3;
+    result = f3;
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `hold(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t hold_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `hold(states, n)`; `work` is not used.
+inline double hold(const double* states, std::size_t n, double*) noexcept {
+  return ::bounded::hold(states, n);
+}
+
+namespace detail {
+/// One sweep of `hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void hold_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b3[32];
+  for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a7 = s[1] - 0.5;
+      const double p1 = a7 * 0.5;  // / 2.0
+      for (std::size_t k = 3; k > 0; --k) b3[k * 8 + l] = b3[(k - 1) * 8 + l];
+      b3[0 * 8 + l] = p1;
+      double r3 = b3[0 * 8 + l];
+      for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k * 8 + l]);
+      const double f3 = r3;
+      result[l] = f3;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = hold(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void hold_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::hold_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
+}
+
+// until_bounded = low U[1, 4] high
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x < 0
+//   p1       y > 0.5
+//   f4       p0 U[1, 4] p1
+/// rho(until_bounded, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double until_bounded(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b4[5];
+  for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
+  double c4[5];
+  for (std::size_t k = 0; k < 5; ++k) c4[k] = (-detail::inf);
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    for (std::size_t k = 4; k > 0; --k) b4[k] = b4[k - 1];
+    b4[0] = p0;
+    for (std::size_t k = 4; k > 0; --k) c4[k] = c4[k - 1];
+    c4[0] = p1;
+    double run4 = detail::rho_max;
+    for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
+    double r4 = (-detail::inf);
+    for (std::size_t k = 1; k <= 4; ++k) {
+      const double term = detail::min(c4[k], run4);
+      r4 = detail::max(r4, k <= rem ? term : (-detail::inf));
+      run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
+    }
+    const double f4 = rem < 1 ? (-detail::rho_max) : r4;  // empty window
+    result = f4;
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `until_bounded(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t until_bounded_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `until_bounded(states, n)`; `work` is not used.
+inline double until_bounded(const double* states, std::size_t n, double*) noexcept {
+  return ::bounded::until_bounded(states, n);
+}
+
+namespace detail {
+/// One sweep of `until_bounded_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b4[40];
+  for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
+  double c4[40];
+  for (std::size_t k = 0; k < 40; ++k) c4[k] = (-detail::inf);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a5 = 0.0 - s[0];
+      const double a7 = s[1] - 0.5;
+      const double p0 = a5 * 0.5;  // / 2.0
+      const double p1 = a7 * 0.5;  // / 2.0
+      for (std::size_t k = 4; k > 0; --k) b4[k * 8 + l] = b4[(k - 1) * 8 + l];
+      b4[0 * 8 + l] = p0;
+      for (std::size_t k = 4; k > 0; --k) c4[k * 8 + l] = c4[(k - 1) * 8 + l];
+      c4[0 * 8 + l] = p1;
+      double run4 = detail::rho_max;
+      for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[k * 8 + l] : detail::min(run4,
+          b4[k * 8 + l]);
+      double r4 = (-detail::inf);
+      for (std::size_t k = 1; k <= 4; ++k) {
+        const double term = detail::min(c4[k * 8 + l], run4);
+        r4 = detail::max(r4, k <= rem ? term : (-detail::inf));
+        run4 = k == 0 ? b4[k * 8 + l] : detail::min(run4, b4[k * 8 + l]);
+      }
+      const double f4 = rem < 1 ? (-detail::rho_max) : r4;  // empty window
+      result[l] = f4;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = until_bounded(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride,
+      n);
+}
+
+// nested = G[1, 2] F[0, 3] (low || high)
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x < 0
+//   p1       y > 0.5
+//   f5       p0 || p1
+//   f6       F[0, 3] f5
+//   f7       G[1, 2] f6
+/// rho(nested, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double nested(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b6[4];
+  for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
+  double b7[3];
+  for (std::size_t k = 0; k < 3; ++k) b7[k] = detail::inf;
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    const double f5 = detail::max(p0, p1);
+    for (std::size_t k = 3; k > 0; --k) b6[k] = b6[k - 1];
+    b6[0] = f5;
+    double r6 = b6[0];
+    for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[k]);
+    const double f6 = r6;
+    for (std::size_t k = 2; k > 0; --k) b7[k] = b7[k - 1];
+    b7[0] = f6;
+    double r7 = b7[1];
+    for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[k]);
+    const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
+    result = f7;
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `nested(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t nested_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `nested(states, n)`; `work` is not used.
+inline double nested(const double* states, std::size_t n, double*) noexcept {
+  return ::bounded::nested(states, n);
+}
+
+namespace detail {
+/// One sweep of `nested_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void nested_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b6[32];
+  for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
+  double b7[24];
+  for (std::size_t k = 0; k < 24; ++k) b7[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a5 = 0.0 - s[0];
+      const double a7 = s[1] - 0.5;
+      const double p0 = a5 * 0.5;  // / 2.0
+      const double p1 = a7 * 0.5;  // / 2.0
+      const double f5 = detail::max(p0, p1);
+      for (std::size_t k = 3; k > 0; --k) b6[k * 8 + l] = b6[(k - 1) * 8 + l];
+      b6[0 * 8 + l] = f5;
+      double r6 = b6[0 * 8 + l];
+      for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[k * 8 + l]);
+      const double f6 = r6;
+      for (std::size_t k = 2; k > 0; --k) b7[k * 8 + l] = b7[(k - 1) * 8 + l];
+      b7[0 * 8 + l] = f6;
+      double r7 = b7[1 * 8 + l];
+      for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[k * 8 + l]);
+      const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
+      result[l] = f7;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = nested(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void nested_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::nested_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
+}
+
+// chain = X X X low
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   p0       x < 0
+//   f8       X p0
+//   f9       X f8
+//   f10      X f9
+/// rho(chain, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double chain(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double x8 = (-detail::rho_max);
+  double x9 = (-detail::rho_max);
+  double x10 = (-detail::rho_max);
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double f8 = x8;  // the operand one step later
+    const double f9 = x9;  // the operand one step later
+    const double f10 = x10;  // the operand one step later
+    x8 = p0;
+    x9 = f8;
+    x10 = f9;
+    result = f10;
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `chain(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t chain_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `chain(states, n)`; `work` is not used.
+inline double chain(const double* states, std::size_t n, double*) noexcept {
+  return ::bounded::chain(states, n);
+}
+
+namespace detail {
+/// One sweep of `chain_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double x8[8];
+  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
+  double x9[8];
+  for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
+  double x10[8];
+  for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a5 = 0.0 - s[0];
+      const double p0 = a5 * 0.5;  // / 2.0
+      const double f8 = x8[l];  // the operand one step later
+      const double f9 = x9[l];  // the operand one step later
+      const double f10 = x10[l];  // the operand one step later
+      x8[l] = p0;
+      x9[l] = f8;
+      x10[l] = f9;
+      result[l] = f10;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = chain(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void chain_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::chain_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[2] = {
+    {"x", 0, 1, true, (-1.0), 1.0},
+    {"y", 1, 1, true, (-1.0), 1.0},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[2] = {
+    {"x < 0", 2.0},
+    {"y > 0.5", 2.0},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
@@ -46,7 +532,7 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
-// ---- gradient and smooth kernels (docs/gradients.md) ----
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -78,6 +564,9 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -98,14 +587,16 @@ struct soft_ctx {
   static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
   gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
   gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
 };
 /// Soft min/max that record each operation on the tape: the operands' codes (absolute)
 /// and their partial derivatives (signed), 4 doubles per operation.
 struct tape_ctx {
   double beta;
   double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
   static gv cst(double x) noexcept { return {x, 0.0}; }
   static gv leaf(double x, double code) noexcept { return {x, code}; }
   static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
@@ -133,115 +624,21 @@ struct tape_ctx {
     const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
     return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
   }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
 };
 }  // namespace detail
+// ---- end of helpers ----
 
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[2] = {
-    {"x", 0, 1, true, (-1.0), 1.0},
-    {"y", 1, 1, true, (-1.0), 1.0},
-};
-
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[2] = {
-    {"x < 0", 2.0},
-    {"y > 0.5", 2.0},
-};
-
-// soon = F[2, 5] low
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(soon, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double soon(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b2[6];
-  for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const std::size_t rem = n - 1 - i;  // steps after this one
-    const double a5 = 0.0 - s[0];
-    const double p0 = a5 * 0.5;  // a5 / 2.0
-    for (std::size_t k = 5; k > 0; --k) b2[k] = b2[k - 1];
-    b2[0] = p0;
-    double r2 = b2[2];
-    for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[k]);
-    const double f2 = rem < 2 ? -detail::rho_max : r2;  // empty window
-    result = f2;
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `soon(states, n, work)` needs: none.
-inline constexpr std::size_t soon_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `soon(states, n)`; `work` is not used.
-inline double soon(const double* states, std::size_t n, double*) noexcept {
-  return ::bounded::soon(states, n);
-}
-
-namespace detail {
-/// One sweep of `soon_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void soon_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b2[48];
-  for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const std::size_t rem = n - 1 - i;  // steps after this one
-      const double a5 = 0.0 - s[0];
-      const double p0 = a5 * 0.5;  // a5 / 2.0
-      for (std::size_t k = 5; k > 0; --k) b2[(k) * 8 + l] = b2[(k - 1) * 8 + l];
-      b2[(0) * 8 + l] = p0;
-      double r2 = b2[(2) * 8 + l];
-      for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[(k) * 8 + l]);
-      const double f2 = rem < 2 ? -detail::rho_max : r2;  // empty window
-      result[l] = f2;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = soon(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void soon_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::soon_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
-}
-
-// soon: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `soon_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t soon_ops(std::size_t n) noexcept { return 0 * n + 3 * n; }
+inline constexpr std::size_t soon_ops(std::size_t n) noexcept { return 3 * n; }
 /// Doubles of work memory `soon_eval` needs for n steps.
-inline constexpr std::size_t soon_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t soon_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `soon` on values with the min/max of context C.
 template <class C>
-inline gv soon_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv soon_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   double b2_[12];
   const gbuf b2{b2_, b2_ + 6};
   for (std::size_t k = 0; k < 6; ++k) b2.set(k, cx.cst(-detail::inf));
@@ -250,7 +647,7 @@ inline gv soon_eval(const double* states, std::size_t n, C& cx, double* work) no
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = 0.0 - s[0];
-    const double p0 = a5 * 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
     for (std::size_t k = 5; k > 0; --k) b2.set(k, b2.get(k - 1));
     b2.set(0, l0);
@@ -263,10 +660,7 @@ inline gv soon_eval(const double* states, std::size_t n, C& cx, double* work) no
 }
 
 /// Adds sum over j of w[j] * d(atom j of soon) / d(state row s) to g.
-inline void soon_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void soon_vjp(const double*, const double* w, double* g) noexcept {
   double d5 = 0.0;
   d5 += w[0] * 0.5;
   g[0] -= d5;
@@ -275,16 +669,17 @@ inline void soon_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `soon_grad(states, n, grad, work)` and
 /// `soon_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 72057594037927935 (the kernels then return NaN).
 inline constexpr std::size_t soon_grad_work_size(std::size_t n) noexcept {
-  return detail::soon_eval_size(n) + 5 * detail::soon_ops(n) + 1 + n * 1;
+  return n > 72057594037927935u ? ~std::size_t{0} : 16 * n + 1;
 }
 
 /// rho(soon, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: soon_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: soon_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double soon_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::soon_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -301,18 +696,19 @@ inline double soon_grad(const double* states, std::size_t n, double* grad, doubl
 }
 
 /// The smooth robustness: the recurrences of `soon` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |soon_smooth - soon| <= (1.38629) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |soon_smooth - soon| <= (1.38629) / beta.
 inline double soon_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::soon_eval(states, n, cx, nullptr).v;
 }
 
 /// soon_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: soon_grad_work_size(n) doubles. NaN (and a NaN gradient) as soon_smooth.
-inline double soon_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double soon_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::soon_eval_size(n);
   double* const adj = tape + 4 * detail::soon_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
@@ -344,15 +740,16 @@ struct soon_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::soon(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::bounded::soon_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::soon_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::soon(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::soon_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::bounded::soon_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::bounded::soon_grad(states, n, g, work);
   }
@@ -360,91 +757,20 @@ struct soon_spec {
     return ::bounded::soon_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::bounded::soon_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// hold = G[0, 3] high
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double hold(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b3[4];
-  for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a7 = s[1] - 0.5;
-    const double p1 = a7 * 0.5;  // a7 / 2.0
-    for (std::size_t k = 3; k > 0; --k) b3[k] = b3[k - 1];
-    b3[0] = p1;
-    double r3 = b3[0];
-    for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k]);
-    const double f3 = r3;
-    result = f3;
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `hold(states, n, work)` needs: none.
-inline constexpr std::size_t hold_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `hold(states, n)`; `work` is not used.
-inline double hold(const double* states, std::size_t n, double*) noexcept {
-  return ::bounded::hold(states, n);
-}
-
-namespace detail {
-/// One sweep of `hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void hold_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b3[32];
-  for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a7 = s[1] - 0.5;
-      const double p1 = a7 * 0.5;  // a7 / 2.0
-      for (std::size_t k = 3; k > 0; --k) b3[(k) * 8 + l] = b3[(k - 1) * 8 + l];
-      b3[(0) * 8 + l] = p1;
-      double r3 = b3[(0) * 8 + l];
-      for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[(k) * 8 + l]);
-      const double f3 = r3;
-      result[l] = f3;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = hold(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::hold_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
-}
-
-// hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `hold_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t hold_ops(std::size_t n) noexcept { return 0 * n + 3 * n; }
+inline constexpr std::size_t hold_ops(std::size_t n) noexcept { return 3 * n; }
 /// Doubles of work memory `hold_eval` needs for n steps.
-inline constexpr std::size_t hold_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t hold_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `hold` on values with the min/max of context C.
 template <class C>
-inline gv hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv hold_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   double b3_[8];
   const gbuf b3{b3_, b3_ + 4};
   for (std::size_t k = 0; k < 4; ++k) b3.set(k, cx.cst(detail::inf));
@@ -452,7 +778,7 @@ inline gv hold_eval(const double* states, std::size_t n, C& cx, double* work) no
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a7 = s[1] - 0.5;
-    const double p1 = a7 * 0.5;
+    const double p1 = a7 * 0.5;  // / 2.0
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 1 + 1));
     for (std::size_t k = 3; k > 0; --k) b3.set(k, b3.get(k - 1));
     b3.set(0, l1);
@@ -465,10 +791,7 @@ inline gv hold_eval(const double* states, std::size_t n, C& cx, double* work) no
 }
 
 /// Adds sum over j of w[j] * d(atom j of hold) / d(state row s) to g.
-inline void hold_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void hold_vjp(const double*, const double* w, double* g) noexcept {
   double d7 = 0.0;
   d7 += w[0] * 0.5;
   g[1] += d7;
@@ -477,16 +800,17 @@ inline void hold_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `hold_grad(states, n, grad, work)` and
 /// `hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 72057594037927935 (the kernels then return NaN).
 inline constexpr std::size_t hold_grad_work_size(std::size_t n) noexcept {
-  return detail::hold_eval_size(n) + 5 * detail::hold_ops(n) + 1 + n * 1;
+  return n > 72057594037927935u ? ~std::size_t{0} : 16 * n + 1;
 }
 
 /// rho(hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -503,18 +827,19 @@ inline double hold_grad(const double* states, std::size_t n, double* grad, doubl
 }
 
 /// The smooth robustness: the recurrences of `hold` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |hold_smooth - hold| <= (1.38629) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |hold_smooth - hold| <= (1.38629) / beta.
 inline double hold_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::hold_eval(states, n, cx, nullptr).v;
 }
 
 /// hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as hold_smooth.
-inline double hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::hold_eval_size(n);
   double* const adj = tape + 4 * detail::hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
@@ -546,15 +871,16 @@ struct hold_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::hold(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::bounded::hold_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::hold(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::hold_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::bounded::hold_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::bounded::hold_grad(states, n, g, work);
   }
@@ -562,142 +888,45 @@ struct hold_spec {
     return ::bounded::hold_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::bounded::hold_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// until_bounded = low U[1, 4] high
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(until_bounded, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double until_bounded(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b4[5];
-  for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
-  double c4[5];
-  for (std::size_t k = 0; k < 5; ++k) c4[k] = (-detail::inf);
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const std::size_t rem = n - 1 - i;  // steps after this one
-    const double a5 = 0.0 - s[0];
-    const double a7 = s[1] - 0.5;
-    const double p0 = a5 * 0.5;  // a5 / 2.0
-    const double p1 = a7 * 0.5;  // a7 / 2.0
-    for (std::size_t k = 4; k > 0; --k) b4[k] = b4[k - 1];
-    b4[0] = p0;
-    for (std::size_t k = 4; k > 0; --k) c4[k] = c4[k - 1];
-    c4[0] = p1;
-    double run4 = detail::rho_max;
-    for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
-    double r4 = -detail::inf;
-    for (std::size_t k = 1; k <= 4; ++k) {
-      const double term = detail::min(c4[k], run4);
-      r4 = detail::max(r4, k <= rem ? term : -detail::inf);
-      run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
-    }
-    const double f4 = rem < 1 ? -detail::rho_max : r4;  // empty window
-    result = f4;
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `until_bounded(states, n, work)` needs: none.
-inline constexpr std::size_t until_bounded_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `until_bounded(states, n)`; `work` is not used.
-inline double until_bounded(const double* states, std::size_t n, double*) noexcept {
-  return ::bounded::until_bounded(states, n);
-}
-
-namespace detail {
-/// One sweep of `until_bounded_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b4[40];
-  for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
-  double c4[40];
-  for (std::size_t k = 0; k < 40; ++k) c4[k] = (-detail::inf);
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const std::size_t rem = n - 1 - i;  // steps after this one
-      const double a5 = 0.0 - s[0];
-      const double a7 = s[1] - 0.5;
-      const double p0 = a5 * 0.5;  // a5 / 2.0
-      const double p1 = a7 * 0.5;  // a7 / 2.0
-      for (std::size_t k = 4; k > 0; --k) b4[(k) * 8 + l] = b4[(k - 1) * 8 + l];
-      b4[(0) * 8 + l] = p0;
-      for (std::size_t k = 4; k > 0; --k) c4[(k) * 8 + l] = c4[(k - 1) * 8 + l];
-      c4[(0) * 8 + l] = p1;
-      double run4 = detail::rho_max;
-      for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
-      double r4 = -detail::inf;
-      for (std::size_t k = 1; k <= 4; ++k) {
-        const double term = detail::min(c4[(k) * 8 + l], run4);
-        r4 = detail::max(r4, k <= rem ? term : -detail::inf);
-        run4 = k == 0 ? b4[(k) * 8 + l] : detail::min(run4, b4[(k) * 8 + l]);
-      }
-      const double f4 = rem < 1 ? -detail::rho_max : r4;  // empty window
-      result[l] = f4;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = until_bounded(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride, n);
-}
-
-// until_bounded: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `until_bounded_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t until_bounded_ops(std::size_t n) noexcept { return 0 * n + 13 * n; }
+inline constexpr std::size_t until_bounded_ops(std::size_t n) noexcept { return 13 * n; }
 /// Doubles of work memory `until_bounded_eval` needs for n steps.
-inline constexpr std::size_t until_bounded_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t until_bounded_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `until_bounded` on values with the min/max of context C.
 template <class C>
-inline gv until_bounded_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv until_bounded_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   double b4_[10];
   const gbuf b4{b4_, b4_ + 5};
   for (std::size_t k = 0; k < 5; ++k) b4.set(k, cx.cst(detail::inf));
-  double q4_[10];
-  const gbuf q4{q4_, q4_ + 5};
-  for (std::size_t k = 0; k < 5; ++k) q4.set(k, cx.cst(-detail::inf));
+  double c4_[10];
+  const gbuf c4{c4_, c4_ + 5};
+  for (std::size_t k = 0; k < 5; ++k) c4.set(k, cx.cst(-detail::inf));
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = 0.0 - s[0];
     const double a7 = s[1] - 0.5;
-    const double p0 = a5 * 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
-    const double p1 = a7 * 0.5;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     for (std::size_t k = 4; k > 0; --k) b4.set(k, b4.get(k - 1));
     b4.set(0, l0);
-    for (std::size_t k = 4; k > 0; --k) q4.set(k, q4.get(k - 1));
-    q4.set(0, l1);
+    for (std::size_t k = 4; k > 0; --k) c4.set(k, c4.get(k - 1));
+    c4.set(0, l1);
     gv run4 = cx.cst(detail::rho_max);
     for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4.get(k) : cx.min(run4, b4.get(k));
     gv r4 = cx.cst(-detail::inf);
     for (std::size_t k = 1; k <= 4; ++k) {
-      const gv term = cx.min(q4.get(k), run4);
+      const gv term = cx.min(c4.get(k), run4);
       r4 = cx.max(r4, k <= rem ? term : cx.cst(-detail::inf));
       run4 = k == 0 ? b4.get(k) : cx.min(run4, b4.get(k));
     }
@@ -708,10 +937,7 @@ inline gv until_bounded_eval(const double* states, std::size_t n, C& cx, double*
 }
 
 /// Adds sum over j of w[j] * d(atom j of until_bounded) / d(state row s) to g.
-inline void until_bounded_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void until_bounded_vjp(const double*, const double* w, double* g) noexcept {
   double d5 = 0.0;
   double d7 = 0.0;
   d5 += w[0] * 0.5;
@@ -723,16 +949,18 @@ inline void until_bounded_vjp(const double* s, const double* w, double* g) noexc
 
 /// Doubles of work memory `until_bounded_grad(states, n, grad, work)` and
 /// `until_bounded_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 17207783650848462 (the kernels then return NaN).
 inline constexpr std::size_t until_bounded_grad_work_size(std::size_t n) noexcept {
-  return detail::until_bounded_eval_size(n) + 5 * detail::until_bounded_ops(n) + 1 + n * 2;
+  return n > 17207783650848462u ? ~std::size_t{0} : 67 * n + 1;
 }
 
 /// rho(until_bounded, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double until_bounded_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double until_bounded_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -749,18 +977,20 @@ inline double until_bounded_grad(const double* states, std::size_t n, double* gr
 }
 
 /// The smooth robustness: the recurrences of `until_bounded` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |until_bounded_smooth - until_bounded| <= (ln 2 + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |until_bounded_smooth - until_bounded| <= (ln 2 + 2 N ln 2) / beta.
 inline double until_bounded_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::until_bounded_eval(states, n, cx, nullptr).v;
 }
 
 /// until_bounded_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
-/// `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) as until_bounded_smooth.
-inline double until_bounded_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// `work`: until_bounded_grad_work_size(n) doubles. NaN (and a NaN gradient) as
+/// until_bounded_smooth.
+inline double until_bounded_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::until_bounded_eval_size(n);
   double* const adj = tape + 4 * detail::until_bounded_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -792,15 +1022,17 @@ struct until_bounded_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::until_bounded(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::bounded::until_bounded_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::bounded::until_bounded_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::bounded::until_bounded_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::until_bounded(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::until_bounded_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::bounded::until_bounded_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::bounded::until_bounded_grad(states, n, g, work);
   }
@@ -808,113 +1040,20 @@ struct until_bounded_spec {
     return ::bounded::until_bounded_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::bounded::until_bounded_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// nested = G[1, 2] F[0, 3] (low || high)
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(nested, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double nested(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b6[4];
-  for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
-  double b7[3];
-  for (std::size_t k = 0; k < 3; ++k) b7[k] = detail::inf;
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const std::size_t rem = n - 1 - i;  // steps after this one
-    const double a5 = 0.0 - s[0];
-    const double a7 = s[1] - 0.5;
-    const double p0 = a5 * 0.5;  // a5 / 2.0
-    const double p1 = a7 * 0.5;  // a7 / 2.0
-    const double f5 = detail::max(p0, p1);
-    for (std::size_t k = 3; k > 0; --k) b6[k] = b6[k - 1];
-    b6[0] = f5;
-    double r6 = b6[0];
-    for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[k]);
-    const double f6 = r6;
-    for (std::size_t k = 2; k > 0; --k) b7[k] = b7[k - 1];
-    b7[0] = f6;
-    double r7 = b7[1];
-    for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[k]);
-    const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
-    result = f7;
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `nested(states, n, work)` needs: none.
-inline constexpr std::size_t nested_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `nested(states, n)`; `work` is not used.
-inline double nested(const double* states, std::size_t n, double*) noexcept {
-  return ::bounded::nested(states, n);
-}
-
-namespace detail {
-/// One sweep of `nested_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void nested_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b6[32];
-  for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
-  double b7[24];
-  for (std::size_t k = 0; k < 24; ++k) b7[k] = detail::inf;
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const std::size_t rem = n - 1 - i;  // steps after this one
-      const double a5 = 0.0 - s[0];
-      const double a7 = s[1] - 0.5;
-      const double p0 = a5 * 0.5;  // a5 / 2.0
-      const double p1 = a7 * 0.5;  // a7 / 2.0
-      const double f5 = detail::max(p0, p1);
-      for (std::size_t k = 3; k > 0; --k) b6[(k) * 8 + l] = b6[(k - 1) * 8 + l];
-      b6[(0) * 8 + l] = f5;
-      double r6 = b6[(0) * 8 + l];
-      for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[(k) * 8 + l]);
-      const double f6 = r6;
-      for (std::size_t k = 2; k > 0; --k) b7[(k) * 8 + l] = b7[(k - 1) * 8 + l];
-      b7[(0) * 8 + l] = f6;
-      double r7 = b7[(1) * 8 + l];
-      for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[(k) * 8 + l]);
-      const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
-      result[l] = f7;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = nested(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void nested_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::nested_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
-}
-
-// nested: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `nested_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t nested_ops(std::size_t n) noexcept { return 0 * n + 5 * n; }
+inline constexpr std::size_t nested_ops(std::size_t n) noexcept { return 5 * n; }
 /// Doubles of work memory `nested_eval` needs for n steps.
-inline constexpr std::size_t nested_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t nested_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `nested` on values with the min/max of context C.
 template <class C>
-inline gv nested_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv nested_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   double b6_[8];
   const gbuf b6{b6_, b6_ + 4};
   for (std::size_t k = 0; k < 4; ++k) b6.set(k, cx.cst(-detail::inf));
@@ -927,9 +1066,9 @@ inline gv nested_eval(const double* states, std::size_t n, C& cx, double* work) 
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = 0.0 - s[0];
     const double a7 = s[1] - 0.5;
-    const double p0 = a5 * 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
-    const double p1 = a7 * 0.5;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     const gv f5 = cx.max(l0, l1);
     for (std::size_t k = 3; k > 0; --k) b6.set(k, b6.get(k - 1));
@@ -948,10 +1087,7 @@ inline gv nested_eval(const double* states, std::size_t n, C& cx, double* work) 
 }
 
 /// Adds sum over j of w[j] * d(atom j of nested) / d(state row s) to g.
-inline void nested_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void nested_vjp(const double*, const double* w, double* g) noexcept {
   double d5 = 0.0;
   double d7 = 0.0;
   d5 += w[0] * 0.5;
@@ -963,16 +1099,18 @@ inline void nested_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `nested_grad(states, n, grad, work)` and
 /// `nested_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 42700796466920258 (the kernels then return NaN).
 inline constexpr std::size_t nested_grad_work_size(std::size_t n) noexcept {
-  return detail::nested_eval_size(n) + 5 * detail::nested_ops(n) + 1 + n * 2;
+  return n > 42700796466920258u ? ~std::size_t{0} : 27 * n + 1;
 }
 
 /// rho(nested, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: nested_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double nested_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: nested_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double nested_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::nested_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -989,18 +1127,19 @@ inline double nested_grad(const double* states, std::size_t n, double* grad, dou
 }
 
 /// The smooth robustness: the recurrences of `nested` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |nested_smooth - nested| <= (ln 2 + 2.07944) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |nested_smooth - nested| <= (ln 2 + 2.07944) / beta.
 inline double nested_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::nested_eval(states, n, cx, nullptr).v;
 }
 
 /// nested_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: nested_grad_work_size(n) doubles. NaN (and a NaN gradient) as nested_smooth.
-inline double nested_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double nested_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::nested_eval_size(n);
   double* const adj = tape + 4 * detail::nested_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -1032,15 +1171,16 @@ struct nested_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::nested(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::bounded::nested_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::nested_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::nested(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::nested_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::bounded::nested_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::bounded::nested_grad(states, n, g, work);
   }
@@ -1048,98 +1188,20 @@ struct nested_spec {
     return ::bounded::nested_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::bounded::nested_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// chain = X X X low
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(chain, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double chain(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double x8 = (-detail::rho_max);
-  double x9 = (-detail::rho_max);
-  double x10 = (-detail::rho_max);
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a5 = 0.0 - s[0];
-    const double p0 = a5 * 0.5;  // a5 / 2.0
-    const double f8 = x8;  // the operand one step later
-    const double f9 = x9;  // the operand one step later
-    const double f10 = x10;  // the operand one step later
-    x8 = p0;
-    x9 = f8;
-    x10 = f9;
-    result = f10;
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `chain(states, n, work)` needs: none.
-inline constexpr std::size_t chain_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `chain(states, n)`; `work` is not used.
-inline double chain(const double* states, std::size_t n, double*) noexcept {
-  return ::bounded::chain(states, n);
-}
-
-namespace detail {
-/// One sweep of `chain_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void chain_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double x8[8];
-  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
-  double x9[8];
-  for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
-  double x10[8];
-  for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a5 = 0.0 - s[0];
-      const double p0 = a5 * 0.5;  // a5 / 2.0
-      const double f8 = x8[l];  // the operand one step later
-      const double f9 = x9[l];  // the operand one step later
-      const double f10 = x10[l];  // the operand one step later
-      x8[l] = p0;
-      x9[l] = f8;
-      x10[l] = f9;
-      result[l] = f10;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = chain(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void chain_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::chain_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
-}
-
-// chain: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `chain_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t chain_ops(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t chain_ops(std::size_t) noexcept { return 0; }
 /// Doubles of work memory `chain_eval` needs for n steps.
-inline constexpr std::size_t chain_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t chain_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `chain` on values with the min/max of context C.
 template <class C>
-inline gv chain_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv chain_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   gv x8 = cx.cst(-detail::rho_max);
   gv x9 = cx.cst(-detail::rho_max);
   gv x10 = cx.cst(-detail::rho_max);
@@ -1147,11 +1209,11 @@ inline gv chain_eval(const double* states, std::size_t n, C& cx, double* work) n
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a5 = 0.0 - s[0];
-    const double p0 = a5 * 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const gv f8 = x8;
-    const gv f9 = x9;
-    const gv f10 = x10;
+    const gv f8 = x8;  // the operand one step later
+    const gv f9 = x9;  // the operand one step later
+    const gv f10 = x10;  // the operand one step later
     x8 = l0;
     x9 = f8;
     x10 = f9;
@@ -1161,10 +1223,7 @@ inline gv chain_eval(const double* states, std::size_t n, C& cx, double* work) n
 }
 
 /// Adds sum over j of w[j] * d(atom j of chain) / d(state row s) to g.
-inline void chain_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void chain_vjp(const double*, const double* w, double* g) noexcept {
   double d5 = 0.0;
   d5 += w[0] * 0.5;
   g[0] -= d5;
@@ -1173,16 +1232,17 @@ inline void chain_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `chain_grad(states, n, grad, work)` and
 /// `chain_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 1152921504606846974 (the kernels then return NaN).
 inline constexpr std::size_t chain_grad_work_size(std::size_t n) noexcept {
-  return detail::chain_eval_size(n) + 5 * detail::chain_ops(n) + 1 + n * 1;
+  return n > 1152921504606846974u ? ~std::size_t{0} : n + 1;
 }
 
 /// rho(chain, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: chain_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: chain_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double chain_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::chain_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -1199,18 +1259,19 @@ inline double chain_grad(const double* states, std::size_t n, double* grad, doub
 }
 
 /// The smooth robustness: the recurrences of `chain` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |chain_smooth - chain| <= (0) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |chain_smooth - chain| <= (0) / beta.
 inline double chain_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::chain_eval(states, n, cx, nullptr).v;
 }
 
 /// chain_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: chain_grad_work_size(n) doubles. NaN (and a NaN gradient) as chain_smooth.
-inline double chain_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double chain_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::chain_eval_size(n);
   double* const adj = tape + 4 * detail::chain_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
@@ -1242,15 +1303,16 @@ struct chain_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::chain(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::bounded::chain_batch(states, n, count, out);
   }
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::chain_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::chain(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::bounded::chain_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::bounded::chain_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::bounded::chain_grad(states, n, g, work);
   }
@@ -1258,11 +1320,11 @@ struct chain_spec {
     return ::bounded::chain_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::bounded::chain_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_

@@ -12,13 +12,17 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace long_window {
 
@@ -28,135 +32,30 @@ inline constexpr std::size_t state_dim = 1;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
-// Plain min and max (one instruction each), for operands that cannot be NaN unless
-// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
-inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
-inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
-// ---- gradient and smooth kernels (docs/gradients.md) ----
-/// A value of the generic evaluation and its derivative code c: 0 for a constant,
-/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
-/// the tape slot of the operation that made it.
-struct gv {
-  double v;
-  double c;
-};
-/// An array of gv as two arrays of doubles (values, codes).
-struct gbuf {
-  double* v;
-  double* c;
-  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
-  void set(std::size_t k, gv x) const noexcept {
-    v[k] = x.v;
-    c[k] = x.c;
-  }
-};
-/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
-/// code: ties go to the first operand.
-struct hard_ctx {
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double code) noexcept { return {x, code}; }
-  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
-  static gv min(gv x, gv y) noexcept {
-    const bool t = y.v < x.v || y.v != y.v;
-    return {t ? y.v : x.v, t ? y.c : x.c};
-  }
-  static gv max(gv x, gv y) noexcept {
-    const bool t = y.v > x.v || y.v != y.v;
-    return {t ? y.v : x.v, t ? y.c : x.c};
-  }
-};
-/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
-/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
-inline double soft_max(double a, double b, double beta) noexcept {
-  const double d = a == b ? 0.0 : a - b;
-  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
-}
-/// Soft-min: -soft_max(-a, -b).
-inline double soft_min(double a, double b, double beta) noexcept {
-  const double d = a == b ? 0.0 : a - b;
-  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
-}
-/// Soft min/max, values only.
-struct soft_ctx {
-  double beta;
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
-  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
-  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
-  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
-};
-/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
-/// and their partial derivatives (signed), 4 doubles per operation.
-struct tape_ctx {
-  double beta;
-  double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
-  static gv cst(double x) noexcept { return {x, 0.0}; }
-  static gv leaf(double x, double code) noexcept { return {x, code}; }
-  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
-  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
-    double* const e = tape + 4 * next;
-    e[0] = std::fabs(x.c);
-    e[1] = x.c < 0.0 ? -wx : wx;
-    e[2] = std::fabs(y.c);
-    e[3] = y.c < 0.0 ? -wy : wy;
-    return {v, base + static_cast<double>(next++)};
-  }
-  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
-  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
-  gv max(gv x, gv y) noexcept {
-    const double d = x.v == y.v ? 0.0 : x.v - y.v;
-    const double e = std::exp(-beta * std::fabs(d));
-    const double big = 1.0 / (1.0 + e), small = e * big;
-    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
-    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
-  }
-  gv min(gv x, gv y) noexcept {
-    const double d = x.v == y.v ? 0.0 : x.v - y.v;
-    const double e = std::exp(-beta * std::fabs(d));
-    const double big = 1.0 / (1.0 + e), small = e * big;
-    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
-    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
-  }
-};
+inline constexpr char header_from_spec[] = "long_window.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
 }  // namespace detail
-
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[1] = {
-    {"x", 0, 1, false, 0.0, 0.0},
-};
-
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[1] = {
-    {"x < 1", 1.0},
-};
 
 // long_hold = G[0, 999] (x < 1)
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// Work memory (in doubles) that `long_hold(states, n, work)` needs for n steps.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   p0       x < 1
+//   f1       G[0, 999] p0
+/// Work memory (in doubles) `long_hold(states, n, work)` needs for n steps.
 inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 1001; }
 
-/// rho(long_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// rho(long_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
+/// with
+/// caller work memory of long_hold_work_size(n) doubles;
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double* const b1 = work + 0;
+  double* const b1 = work;
   for (std::size_t k = 0; k < 1001; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
   double result = 0;
@@ -188,7 +87,8 @@ inline double long_hold(const double* states, std::size_t n) noexcept {
 }
 
 /// `count` trajectories of n rows each, back to back: out[j] = long_hold(trajectory j).
-inline void long_hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
+inline void long_hold_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
   try {
     std::vector<double> work(::long_window::long_hold_work_size(n) + 1);
     for (std::size_t j = 0; j < count; ++j) {
@@ -200,40 +100,258 @@ inline void long_hold_batch(const double* states, std::size_t n, std::size_t cou
   }
 }
 
-// long_hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
+// short_hold = G[0, 9] (x < 1)
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   p0       x < 1
+//   f2       G[0, 9] p0
+/// rho(short_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double short_hold(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b2[11];
+  for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
+  double run2 = detail::inf;
+  double result = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+    b2[pos2] = p0;
+    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
+    const double w2 = detail::min(run2, b2[pos2 + 1]);
+    const double f2 = w2;
+    result = f2;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+    }
+  }
+  return result;
+}
+
+/// Work memory (in doubles) `short_hold(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t short_hold_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `short_hold(states, n)`; `work` is not used.
+inline double short_hold(const double* states, std::size_t n, double*) noexcept {
+  return ::long_window::short_hold(states, n);
+}
+
+namespace detail {
+/// One sweep of `short_hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void short_hold_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b2[88];
+  for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
+  double run2[8];
+  for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
+  double result[8] = {};
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a2 = 1.0 - s[0];
+      const double p0 = a2;
+      const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+      b2[pos2 * 8 + l] = p0;
+      run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
+      const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
+      const double f2 = w2;
+      result[l] = f2;
+    }
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) {
+        for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l],
+            b2[k * 8 + l]);
+      }
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = short_hold(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void short_hold_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::short_hold_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] =
+      ::long_window::short_hold(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[1] = {
+    {"x", 0, 1, false, 0.0, 0.0},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[1] = {
+    {"x < 1", 1.0},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
+// min and max that propagate NaN (std::fmin and std::fmax drop it).
+inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
+inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// Plain min and max (one instruction each), for operands that cannot be NaN unless
+// the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
+inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
+inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
+/// A value of the generic evaluation and its derivative code c: 0 for a constant,
+/// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
+/// the tape slot of the operation that made it.
+struct gv {
+  double v;
+  double c;
+};
+/// An array of gv as two arrays of doubles (values, codes).
+struct gbuf {
+  double* v;
+  double* c;
+  gv get(std::size_t k) const noexcept { return {v[k], c[k]}; }
+  void set(std::size_t k, gv x) const noexcept {
+    v[k] = x.v;
+    c[k] = x.c;
+  }
+};
+/// Exact min/max (as detail::min/max, NaN-propagating) that keep the selected operand's
+/// code: ties go to the first operand.
+struct hard_ctx {
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  static gv min(gv x, gv y) noexcept {
+    const bool t = y.v < x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max(gv x, gv y) noexcept {
+    const bool t = y.v > x.v || y.v != y.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+};
+/// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
+/// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
+inline double soft_max(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::max(a, b) + std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft-min: -soft_max(-a, -b).
+inline double soft_min(double a, double b, double beta) noexcept {
+  const double d = a == b ? 0.0 : a - b;
+  return detail::min(a, b) - std::log1p(std::exp(-beta * std::fabs(d))) / beta;
+}
+/// Soft min/max, values only.
+struct soft_ctx {
+  double beta;
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double) noexcept { return {x, 0.0}; }
+  static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
+  gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
+  gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
+};
+/// Soft min/max that record each operation on the tape: the operands' codes (absolute)
+/// and their partial derivatives (signed), 4 doubles per operation.
+struct tape_ctx {
+  double beta;
+  double* tape;
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
+  static gv cst(double x) noexcept { return {x, 0.0}; }
+  static gv leaf(double x, double code) noexcept { return {x, code}; }
+  static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
+  gv record(double v, gv x, double wx, gv y, double wy) noexcept {
+    double* const e = tape + 4 * next;
+    e[0] = std::fabs(x.c);
+    e[1] = x.c < 0.0 ? -wx : wx;
+    e[2] = std::fabs(y.c);
+    e[3] = y.c < 0.0 ? -wy : wy;
+    return {v, base + static_cast<double>(next++)};
+  }
+  // The weights of soft_max: 1 / (1 + e) for the larger operand, e / (1 + e) for the
+  // other, e = exp(-beta |a - b|); soft_min the same with the smaller operand.
+  gv max(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::max(x.v, y.v) + std::log1p(e) / beta;
+    return record(v, x, d >= 0.0 ? big : small, y, d >= 0.0 ? small : big);
+  }
+  gv min(gv x, gv y) noexcept {
+    const double d = x.v == y.v ? 0.0 : x.v - y.v;
+    const double e = std::exp(-beta * std::fabs(d));
+    const double big = 1.0 / (1.0 + e), small = e * big;
+    const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
+    return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
+  }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
+};
+}  // namespace detail
+// ---- end of helpers ----
+
 namespace detail {
 /// Formula operations `long_hold_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t long_hold_ops(std::size_t n) noexcept { return 0 * n + 999 * n; }
+inline constexpr std::size_t long_hold_ops(std::size_t n) noexcept { return 3 * n; }
 /// Doubles of work memory `long_hold_eval` needs for n steps.
-inline constexpr std::size_t long_hold_eval_size(std::size_t n) noexcept { return 0 * n + 2000; }
+inline constexpr std::size_t long_hold_eval_size(std::size_t) noexcept { return 2002; }
 
 /// The backward sweep of `long_hold` on values with the min/max of context C.
 template <class C>
 inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  const gbuf b1{work + 0, work + 1000};
-  for (std::size_t k = 0; k < 1000; ++k) b1.set(k, cx.cst(detail::inf));
+  const gbuf b1{work, work + 1001};
+  for (std::size_t k = 0; k < 1001; ++k) b1.set(k, cx.cst(detail::inf));
+  gv run1 = cx.cst(detail::inf);
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    for (std::size_t k = 999; k > 0; --k) b1.set(k, b1.get(k - 1));
-    b1.set(0, l0);
-    gv r1 = b1.get(0);
-    for (std::size_t k = 1; k <= 999; ++k) r1 = cx.min(r1, b1.get(k));
-    const gv f1 = r1;
+    const std::size_t pos1 = (n - 1 - i) % 1000;  // position in the block
+    b1.set(pos1, l0);
+    run1 = pos1 == 0 ? l0 : cx.min(l0, run1);
+    const gv w1 = cx.min(run1, b1.get(pos1 + 1));
+    const gv f1 = w1;
     result = f1;
+    if ((n - 1 - i) % 1000 == 999) {  // the block is complete
+      for (std::size_t k = 999; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+    }
   }
   return result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of long_hold) / d(state row s) to g.
-inline void long_hold_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void long_hold_vjp(const double*, const double* w, double* g) noexcept {
   double d2 = 0.0;
   d2 += w[0];
   g[0] -= d2;
@@ -242,16 +360,18 @@ inline void long_hold_vjp(const double* s, const double* w, double* g) noexcept 
 
 /// Doubles of work memory `long_hold_grad(states, n, grad, work)` and
 /// `long_hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 72057594037927810 (the kernels then return NaN).
 inline constexpr std::size_t long_hold_grad_work_size(std::size_t n) noexcept {
-  return detail::long_hold_eval_size(n) + 5 * detail::long_hold_ops(n) + 1 + n * 1;
+  return n > 72057594037927810u ? ~std::size_t{0} : 16 * n + 2003;
 }
 
 /// rho(long_hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: long_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double long_hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: long_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double long_hold_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::long_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -268,10 +388,10 @@ inline double long_hold_grad(const double* states, std::size_t n, double* grad, 
 }
 
 /// The smooth robustness: the recurrences of `long_hold` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |long_hold_smooth - long_hold| <= (6.90776) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |long_hold_smooth - long_hold| <= (6.90776) / beta.
 inline double long_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::long_hold_eval_size(n) + 1);
@@ -283,8 +403,9 @@ inline double long_hold_smooth(const double* states, std::size_t n, double beta)
 
 /// long_hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: long_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as long_hold_smooth.
-inline double long_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double long_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::long_hold_eval_size(n);
   double* const adj = tape + 4 * detail::long_hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
@@ -316,15 +437,17 @@ struct long_hold_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::long_window::long_hold(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::long_window::long_hold_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::long_window::long_hold_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::long_window::long_hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::long_hold(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::long_window::long_hold_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::long_window::long_hold_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::long_window::long_hold_grad(states, n, g, work);
   }
@@ -332,126 +455,45 @@ struct long_hold_spec {
     return ::long_window::long_hold_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::long_window::long_hold_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// short_hold = G[0, 9] (x < 1)
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(short_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double short_hold(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b2[11];
-  for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
-  double run2 = detail::inf;
-  double result = 0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a2 = 1.0 - s[0];
-    const double p0 = a2;
-    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
-    b2[pos2] = p0;
-    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
-    const double w2 = detail::min(run2, b2[pos2 + 1]);
-    const double f2 = w2;
-    result = f2;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
-    }
-  }
-  return result;
-}
-
-/// Work memory (in doubles) `short_hold(states, n, work)` needs: none.
-inline constexpr std::size_t short_hold_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `short_hold(states, n)`; `work` is not used.
-inline double short_hold(const double* states, std::size_t n, double*) noexcept {
-  return ::long_window::short_hold(states, n);
-}
-
-namespace detail {
-/// One sweep of `short_hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void short_hold_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b2[88];
-  for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
-  double run2[8];
-  for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
-  double result[8] = {};
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const double a2 = 1.0 - s[0];
-      const double p0 = a2;
-      const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
-      b2[(pos2) * 8 + l] = p0;
-      run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
-      const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
-      const double f2 = w2;
-      result[l] = f2;
-    }
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l], b2[k * 8 + l]);
-      }
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = short_hold(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void short_hold_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::short_hold_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::long_window::short_hold(states + j * stride, n);
-}
-
-// short_hold: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `short_hold_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t short_hold_ops(std::size_t n) noexcept { return 0 * n + 9 * n; }
+inline constexpr std::size_t short_hold_ops(std::size_t n) noexcept { return 3 * n; }
 /// Doubles of work memory `short_hold_eval` needs for n steps.
-inline constexpr std::size_t short_hold_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t short_hold_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `short_hold` on values with the min/max of context C.
 template <class C>
-inline gv short_hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
-  double b2_[20];
-  const gbuf b2{b2_, b2_ + 10};
-  for (std::size_t k = 0; k < 10; ++k) b2.set(k, cx.cst(detail::inf));
+inline gv short_hold_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
+  double b2_[22];
+  const gbuf b2{b2_, b2_ + 11};
+  for (std::size_t k = 0; k < 11; ++k) b2.set(k, cx.cst(detail::inf));
+  gv run2 = cx.cst(detail::inf);
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    for (std::size_t k = 9; k > 0; --k) b2.set(k, b2.get(k - 1));
-    b2.set(0, l0);
-    gv r2 = b2.get(0);
-    for (std::size_t k = 1; k <= 9; ++k) r2 = cx.min(r2, b2.get(k));
-    const gv f2 = r2;
+    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+    b2.set(pos2, l0);
+    run2 = pos2 == 0 ? l0 : cx.min(l0, run2);
+    const gv w2 = cx.min(run2, b2.get(pos2 + 1));
+    const gv f2 = w2;
     result = f2;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b2.set(k, cx.min(b2.get(k + 1), b2.get(k)));
+    }
   }
   return result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of short_hold) / d(state row s) to g.
-inline void short_hold_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void short_hold_vjp(const double*, const double* w, double* g) noexcept {
   double d2 = 0.0;
   d2 += w[0];
   g[0] -= d2;
@@ -460,16 +502,18 @@ inline void short_hold_vjp(const double* s, const double* w, double* g) noexcept
 
 /// Doubles of work memory `short_hold_grad(states, n, grad, work)` and
 /// `short_hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 72057594037927935 (the kernels then return NaN).
 inline constexpr std::size_t short_hold_grad_work_size(std::size_t n) noexcept {
-  return detail::short_hold_eval_size(n) + 5 * detail::short_hold_ops(n) + 1 + n * 1;
+  return n > 72057594037927935u ? ~std::size_t{0} : 16 * n + 1;
 }
 
 /// rho(short_hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: short_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double short_hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: short_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double short_hold_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::short_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -486,18 +530,19 @@ inline double short_hold_grad(const double* states, std::size_t n, double* grad,
 }
 
 /// The smooth robustness: the recurrences of `short_hold` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |short_hold_smooth - short_hold| <= (2.30259) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |short_hold_smooth - short_hold| <= (2.30259) / beta.
 inline double short_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::short_hold_eval(states, n, cx, nullptr).v;
 }
 
 /// short_hold_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: short_hold_grad_work_size(n) doubles. NaN (and a NaN gradient) as short_hold_smooth.
-inline double short_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double short_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::short_hold_eval_size(n);
   double* const adj = tape + 4 * detail::short_hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
@@ -529,15 +574,17 @@ struct short_hold_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::long_window::short_hold(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::long_window::short_hold_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::long_window::short_hold_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::long_window::short_hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::short_hold(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::long_window::short_hold_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::long_window::short_hold_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::long_window::short_hold_grad(states, n, g, work);
   }
@@ -545,11 +592,11 @@ struct short_hold_spec {
     return ::long_window::short_hold_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::long_window::short_hold_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_

@@ -15,25 +15,33 @@
 //   formula short_window_left = (F[0, 1] a) T b
 //
 // Kernels: for each formula, per time step of the linear sweep:
-//   eventually_until: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory
+//   eventually_until: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time,
+//   O(N) work memory
 //     0 sqrt, 3 min/max, 2 add/sub, 0 mul/div, 0 other math; 2 doubles of state
-//   both_temporal: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory
+//   both_temporal: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
+//   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
-//   bounded_left: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory
+//   bounded_left: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
+//   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 12 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
-//   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory
+//   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N)
+//   work memory
 //     0 sqrt, 5 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
 //   shifted_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
-#ifndef TLTL_GENERATED_TRUNCATED_HPP_
-#define TLTL_GENERATED_TRUNCATED_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
+#define TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, -ffinite-math-only"
+#endif
 
 namespace truncated {
 
@@ -43,6 +51,551 @@ inline constexpr std::size_t state_dim = 2;
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 inline constexpr double rho_max = detail::inf;  // robustness of `true`
+inline constexpr char header_from_spec[] = "truncated.tltl";  // one per namespace
+// The helpers the kernels use, defined in the helpers section below.
+inline double min(double a, double b) noexcept;
+inline double max(double a, double b) noexcept;
+inline double min_fast(double a, double b) noexcept;
+inline double max_fast(double a, double b) noexcept;
+}  // namespace detail
+
+// eventually_until = (F a) U b
+// Kernel class: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N)
+//   work memory.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   g2       F p0
+//   f3       g2 U p1
+/// Work memory (in doubles) `eventually_until(states, n, work)` needs for n steps.
+/// SIZE_MAX past n = 240095970 (the kernel then returns NaN).
+inline constexpr std::size_t eventually_until_work_size(std::size_t n) noexcept {
+    return n > 240095970u ? ~std::size_t{0} : 4 * n; }
+
+/// rho(eventually_until, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
+///
+/// with caller work memory of eventually_until_work_size(n) doubles;
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double eventually_until(const double* states, std::size_t n, double* work) noexcept {
+  if (n == 0 || n > 240095970u) return std::numeric_limits<double>::quiet_NaN();
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c3 = work + 3 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    {
+      const double qe = t1[e];
+      c3[e] = detail::min(qe, detail::rho_max);
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c2[a] : detail::min(c2[a], run);
+        c3[a] = detail::max(c3[a], detail::min(qe, run));
+      }
+    }
+  }
+  return c3[0];
+}
+
+/// rho(eventually_until, 0, n-1), allocating the work memory (NaN if that fails).
+inline double eventually_until(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
+    return ::truncated::eventually_until(states, n, work.data());
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// `count` trajectories of n rows each, back to back: out[j] = eventually_until(trajectory j).
+inline void eventually_until_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
+                   : ::truncated::eventually_until(states + j * n * state_dim, n, work.data());
+    }
+  } catch (...) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// both_temporal = (F a) U (G b)
+// Kernel class: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
+//   operand); O(N^3) time, O(N^2) work memory.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   g2       F p0
+//   g4       G p1
+//   f5       g2 U g4
+/// Work memory (in doubles) `both_temporal(states, n, work)` needs for n steps.
+/// SIZE_MAX past n = 486705 (the kernel then returns NaN).
+inline constexpr std::size_t both_temporal_work_size(std::size_t n) noexcept { return n > 486705u
+    ? ~std::size_t{0} : 5 * n + (n * (n + 1) / 2); }
+
+/// rho(both_temporal, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
+/// with
+/// caller work memory of both_temporal_work_size(n) doubles;
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double both_temporal(const double* states, std::size_t n, double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c4 = work + 3 * n;
+  double* const c5 = work + 4 * n;
+  double* const m5 = work + 5 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    c4[e] = t1[e];
+    for (std::size_t a = e; a-- > 0;) c4[a] = detail::min(t1[a], c4[a + 1]);
+    double* const row5 = m5 + e * (e + 1) / 2;
+    row5[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row5[a] = a + 1 == e ? c2[a] : detail::min(c2[a],
+        row5[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a;
+      const std::size_t hi = e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(c4[lo], m5[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(c4[t],
+            m5[t * (t + 1) / 2 + a]));
+      }
+      c5[a] = r;
+    }
+  }
+  return c5[0];
+}
+
+/// rho(both_temporal, 0, n-1), allocating the work memory (NaN if that fails).
+inline double both_temporal(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
+    return ::truncated::both_temporal(states, n, work.data());
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// `count` trajectories of n rows each, back to back: out[j] = both_temporal(trajectory j).
+inline void both_temporal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
+                   : ::truncated::both_temporal(states + j * n * state_dim, n, work.data());
+    }
+  } catch (...) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// bounded_left = (G a) U[0, 3] b
+// Kernel class: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
+//   operand); O(N^3) time, O(N^2) work memory.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   g6       G p0
+//   f7       g6 U[0, 3] p1
+/// Work memory (in doubles) `bounded_left(states, n, work)` needs for n steps.
+/// SIZE_MAX past n = 486705 (the kernel then returns NaN).
+inline constexpr std::size_t bounded_left_work_size(std::size_t n) noexcept { return n > 486705u
+    ? ~std::size_t{0} : 4 * n + (n * (n + 1) / 2); }
+
+/// rho(bounded_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
+/// with
+/// caller work memory of bounded_left_work_size(n) doubles;
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double bounded_left(const double* states, std::size_t n, double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c6 = work + 2 * n;
+  double* const c7 = work + 3 * n;
+  double* const m7 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c6[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c6[a] = detail::min(t0[a], c6[a + 1]);
+    double* const row7 = m7 + e * (e + 1) / 2;
+    row7[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row7[a] = a + 1 == e ? c6[a] : detail::min(c6[a],
+        row7[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a + 0;
+      const std::size_t hi = a + 3 < e ? a + 3 : e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(t1[lo], m7[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(t1[t],
+            m7[t * (t + 1) / 2 + a]));
+      }
+      c7[a] = r;
+    }
+  }
+  return c7[0];
+}
+
+/// rho(bounded_left, 0, n-1), allocating the work memory (NaN if that fails).
+inline double bounded_left(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    return ::truncated::bounded_left(states, n, work.data());
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// `count` trajectories of n rows each, back to back: out[j] = bounded_left(trajectory j).
+inline void bounded_left_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
+                   : ::truncated::bounded_left(states + j * n * state_dim, n, work.data());
+    }
+  } catch (...) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// then_temporal = (X X a) T b
+// Kernel class: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N)
+//   work memory.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   f8       X p0
+//   f9       X f8
+//   f10      f9 T p1
+/// Work memory (in doubles) `then_temporal(states, n, work)` needs for n steps.
+/// SIZE_MAX past n = 277238946 (the kernel then returns NaN).
+inline constexpr std::size_t then_temporal_work_size(std::size_t n) noexcept { return n > 277238946u
+    ? ~std::size_t{0} : 5 * n; }
+
+/// rho(then_temporal, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
+/// with
+/// caller work memory of then_temporal_work_size(n) doubles;
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double then_temporal(const double* states, std::size_t n, double* work) noexcept {
+  if (n == 0 || n > 277238946u) return std::numeric_limits<double>::quiet_NaN();
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c8 = work + 2 * n;
+  double* const c9 = work + 3 * n;
+  double* const c10 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::size_t a = 0; a < e; ++a) c8[a] = t0[a + 1];
+    c8[e] = (-detail::rho_max);
+    for (std::size_t a = 0; a < e; ++a) c9[a] = c8[a + 1];
+    c9[e] = (-detail::rho_max);
+    {
+      const double qe = t1[e];
+      c10[e] = detail::min(qe, (-detail::rho_max));
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c9[a] : detail::max(c9[a], run);
+        c10[a] = detail::max(c10[a], detail::min(qe, run));
+      }
+    }
+  }
+  return c10[0];
+}
+
+/// rho(then_temporal, 0, n-1), allocating the work memory (NaN if that fails).
+inline double then_temporal(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
+    return ::truncated::then_temporal(states, n, work.data());
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// `count` trajectories of n rows each, back to back: out[j] = then_temporal(trajectory j).
+inline void then_temporal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
+                   : ::truncated::then_temporal(states + j * n * state_dim, n, work.data());
+    }
+  } catch (...) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// shifted_left = (X a) U b
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   f8       X p0
+//   f11      f8 U p1
+/// rho(shifted_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double shifted_left(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double x8 = (-detail::rho_max);
+  double u11 = (-detail::inf);
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    const double f8 = x8;  // the operand one step later
+    const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
+    u11 = detail::max(p1, v11);
+    const double f11 = u11;
+    x8 = p0;
+    result = f11;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `shifted_left(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t shifted_left_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `shifted_left(states, n)`; `work` is not used.
+inline double shifted_left(const double* states, std::size_t n, double*) noexcept {
+  return ::truncated::shifted_left(states, n);
+}
+
+namespace detail {
+/// One sweep of `shifted_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double x8[8];
+  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
+  double u11[8];
+  for (std::size_t k = 0; k < 8; ++k) u11[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a3 = s[0];
+      const double a5 = 0.5 - s[1];
+      const double p0 = a3;
+      const double p1 = a5;
+      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      const double f8 = x8[l];  // the operand one step later
+      const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11[l]);
+      u11[l] = detail::max(p1, v11);
+      const double f11 = u11[l];
+      x8[l] = p0;
+      result[l] = f11;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = shifted_left(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::shifted_left_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] =
+      ::truncated::shifted_left(states + j * stride, n);
+}
+
+// short_window_left = (F[0, 1] a) T b
+// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
+// Key (variables of the kernels and what they stand for):
+//   s[0]     x
+//   s[1]     y
+//   p0       x > 0
+//   p1       y < 0.5
+//   f12      F[0, 1] p0
+//   f13      f12 T p1
+/// rho(short_window_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
+/// NaN when n == 0 or when a state the formula reads is NaN.
+inline double short_window_left(const double* states, std::size_t n) noexcept {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double b12[2];
+  for (std::size_t k = 0; k < 2; ++k) b12[k] = (-detail::inf);
+  double tm13 = (-detail::inf);
+  double tv13 = (-detail::inf);
+  double result = 0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
+    b12[0] = p0;
+    double r12 = b12[0];
+    for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[k]);
+    const double f12 = r12;
+    tv13 = i + 1 == n ? (-detail::inf) : detail::max(detail::min(f12, tm13), tv13);
+    tm13 = detail::max(p1, tm13);
+    const double f13 = detail::max(detail::min(p1, (-detail::rho_max)), tv13);
+    result = f13;
+  }
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+}
+
+/// Work memory (in doubles) `short_window_left(states, n, work)` needs for n steps: none.
+inline constexpr std::size_t short_window_left_work_size(std::size_t) noexcept { return 0; }
+
+/// The same as `short_window_left(states, n)`; `work` is not used.
+inline double short_window_left(const double* states, std::size_t n, double*) noexcept {
+  return ::truncated::short_window_left(states, n);
+}
+
+namespace detail {
+/// One sweep of `short_window_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+__attribute__((noipa))
+#elif defined(__GNUC__)
+__attribute__((noinline))
+#endif
+inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t stride,
+    double* out) noexcept {
+  double b12[16];
+  for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
+  double tm13[8];
+  for (std::size_t k = 0; k < 8; ++k) tm13[k] = (-detail::inf);
+  double tv13[8];
+  for (std::size_t k = 0; k < 8; ++k) tv13[k] = (-detail::inf);
+  double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double* const s = states + l * stride + i * state_dim;
+      const double a3 = s[0];
+      const double a5 = 0.5 - s[1];
+      const double p0 = a3;
+      const double p1 = a5;
+      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      for (std::size_t k = 1; k > 0; --k) b12[k * 8 + l] = b12[(k - 1) * 8 + l];
+      b12[0 * 8 + l] = p0;
+      double r12 = b12[0 * 8 + l];
+      for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[k * 8 + l]);
+      const double f12 = r12;
+      tv13[l] = i + 1 == n ? (-detail::inf) : detail::max(detail::min(f12, tm13[l]), tv13[l]);
+      tm13[l] = detail::max(p1, tm13[l]);
+      const double f13 = detail::max(detail::min(p1, (-detail::rho_max)), tv13[l]);
+      result[l] = f13;
+    }
+  }
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+}
+}  // namespace detail
+
+/// `count` trajectories of n rows each, back to back: out[j] = short_window_left(trajectory j).
+/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
+inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  const std::size_t stride = n * state_dim;
+  const std::size_t full = n > 0 ? count - count % 8 : 0;
+  for (std::size_t j = 0; j < full; j += 8) {
+    detail::short_window_left_lanes(states + j * stride, n, stride, out + j);
+  }
+  for (std::size_t j = full; j < count; ++j) out[j] =
+      ::truncated::short_window_left(states + j * stride, n);
+}
+
+/// A state field: its components are [offset, offset + size) of a row.
+struct Field {
+  const char* name;
+  std::size_t offset;
+  std::size_t size;
+  bool bounded;  // declared with `in [lo, hi]`
+  double lo;
+  double hi;
+};
+inline constexpr Field fields[2] = {
+    {"x", 0, 1, false, 0.0, 0.0},
+    {"y", 1, 1, false, 0.0, 0.0},
+};
+
+/// A comparison: robustness = margin / scale at one time step.
+struct Atom {
+  const char* text;
+  double scale;
+};
+inline constexpr Atom atoms[2] = {
+    {"x > 0", 1.0},
+    {"y < 0.5", 1.0},
+};
+
+// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
+namespace detail {
+
 // min and max that propagate NaN (std::fmin and std::fmax drop it).
 inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
 inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
@@ -50,7 +603,7 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
-// ---- gradient and smooth kernels (docs/gradients.md) ----
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -82,6 +635,9 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
+  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
+  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -102,14 +658,16 @@ struct soft_ctx {
   static gv neg(gv x) noexcept { return {-x.v, 0.0}; }
   gv min(gv x, gv y) const noexcept { return {soft_min(x.v, y.v, beta), 0.0}; }
   gv max(gv x, gv y) const noexcept { return {soft_max(x.v, y.v, beta), 0.0}; }
+  gv min_fast(gv x, gv y) const noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) const noexcept { return max(x, y); }
 };
 /// Soft min/max that record each operation on the tape: the operands' codes (absolute)
 /// and their partial derivatives (signed), 4 doubles per operation.
 struct tape_ctx {
   double beta;
   double* tape;
-  double base;        // code of the first operation
-  std::size_t next;   // operations recorded
+  double base;       // code of the first operation
+  std::size_t next;  // operations recorded
   static gv cst(double x) noexcept { return {x, 0.0}; }
   static gv leaf(double x, double code) noexcept { return {x, code}; }
   static gv neg(gv x) noexcept { return {-x.v, -x.c}; }
@@ -137,120 +695,32 @@ struct tape_ctx {
     const double v = detail::min(x.v, y.v) - std::log1p(e) / beta;
     return record(v, x, d <= 0.0 ? big : small, y, d <= 0.0 ? small : big);
   }
+  gv min_fast(gv x, gv y) noexcept { return min(x, y); }  // NaN propagates anyway
+  gv max_fast(gv x, gv y) noexcept { return max(x, y); }
 };
 }  // namespace detail
+// ---- end of helpers ----
 
-/// A state field: its components are [offset, offset + size) of a row.
-struct Field {
-  const char* name;
-  std::size_t offset;
-  std::size_t size;
-  bool bounded;  // declared with `in [lo, hi]`
-  double lo;
-  double hi;
-};
-inline constexpr Field fields[2] = {
-    {"x", 0, 1, false, 0.0, 0.0},
-    {"y", 1, 1, false, 0.0, 0.0},
-};
-
-/// A comparison: robustness = margin / scale at one time step.
-struct Atom {
-  const char* text;
-  double scale;
-};
-inline constexpr Atom atoms[2] = {
-    {"x > 0", 1.0},
-    {"y < 0.5", 1.0},
-};
-
-// eventually_until = (F a) U b
-// Kernel class: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory.
-/// Work memory (in doubles) that `eventually_until(states, n, work)` needs for n steps.
-inline constexpr std::size_t eventually_until_work_size(std::size_t n) noexcept {
-  return 4 * n + 0 * (n * (n + 1) / 2);
-}
-
-/// rho(eventually_until, 0, n-1) with caller work memory of eventually_until_work_size(n) doubles.
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double eventually_until(const double* states, std::size_t n, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double* const t0 = work + 0 * n;
-  double* const t1 = work + 1 * n;
-  double* const c2 = work + 2 * n;
-  double* const c3 = work + 3 * n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    t0[i] = p0;
-    t1[i] = p1;
-  }
-  for (std::size_t e = 0; e < n; ++e) {
-    // node 2: F n0
-    c2[e] = t0[e];
-    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
-    // node 3: n2 U n1
-    {
-      const double qe = t1[e];
-      c3[e] = detail::min(qe, detail::rho_max);
-      double run = 0;
-      for (std::size_t a = e; a-- > 0;) {
-        run = a + 1 == e ? c2[a] : detail::min(c2[a], run);
-        c3[a] = detail::max(c3[a], detail::min(qe, run));
-      }
-    }
-  }
-  return c3[0];
-}
-
-/// rho(eventually_until, 0, n-1), allocating the work memory (NaN if that fails).
-inline double eventually_until(const double* states, std::size_t n) noexcept {
-  try {
-    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
-    return ::truncated::eventually_until(states, n, work.data());
-  } catch (...) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-/// `count` trajectories of n rows each, back to back: out[j] = eventually_until(trajectory j).
-inline void eventually_until_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  try {
-    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
-    for (std::size_t j = 0; j < count; ++j) {
-      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
-                   : ::truncated::eventually_until(states + j * n * state_dim, n, work.data());
-    }
-  } catch (...) {
-    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-// eventually_until: gradient and smooth kernels (docs/gradients.md). O(N^2) time and work memory (the tape holds every column's operations).
 namespace detail {
 /// Formula operations `eventually_until_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t eventually_until_ops(std::size_t n) noexcept { return 0 * n + 1 * n + 4 * n * n; }
+inline constexpr std::size_t eventually_until_ops(std::size_t n) noexcept { return 4 * n * n + n; }
 /// Doubles of work memory `eventually_until_eval` needs for n steps.
-inline constexpr std::size_t eventually_until_eval_size(std::size_t n) noexcept { return 2 * 4 * n + 2 * 0 * (n * (n + 1) / 2); }
+inline constexpr std::size_t eventually_until_eval_size(std::size_t n) noexcept { return 8 * n; }
 
 /// The column evaluation of `eventually_until` on values with the min/max of context C.
 template <class C>
 inline gv eventually_until_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t0{work, work + n};
   const gbuf t1{work + 2 * n, work + 3 * n};
   const gbuf c2{work + 4 * n, work + 5 * n};
   const gbuf c3{work + 6 * n, work + 7 * n};
   for (std::size_t i = 0; i < n; ++i) {
     const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     t0.set(i, l0);
     t1.set(i, l1);
@@ -272,10 +742,7 @@ inline gv eventually_until_eval(const double* states, std::size_t n, C& cx, doub
 }
 
 /// Adds sum over j of w[j] * d(atom j of eventually_until) / d(state row s) to g.
-inline void eventually_until_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void eventually_until_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -287,16 +754,18 @@ inline void eventually_until_vjp(const double* s, const double* w, double* g) no
 
 /// Doubles of work memory `eventually_until_grad(states, n, grad, work)` and
 /// `eventually_until_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 240095970 (the kernels then return NaN).
 inline constexpr std::size_t eventually_until_grad_work_size(std::size_t n) noexcept {
-  return detail::eventually_until_eval_size(n) + 5 * detail::eventually_until_ops(n) + 1 + n * 2;
+  return n > 240095970u ? ~std::size_t{0} : 20 * n * n + 15 * n + 1;
 }
 
 /// rho(eventually_until, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double eventually_until_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double eventually_until_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 240095970u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::eventually_until_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -313,10 +782,10 @@ inline double eventually_until_grad(const double* states, std::size_t n, double*
 }
 
 /// The smooth robustness: the recurrences of `eventually_until` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |eventually_until_smooth - eventually_until| <= (ln 2 + ln N + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |eventually_until_smooth - eventually_until| <= (ln 2 + ln N + 2 N ln 2) / beta.
 inline double eventually_until_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 240095970u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::eventually_until_eval_size(n) + 1);
@@ -327,9 +796,11 @@ inline double eventually_until_smooth(const double* states, std::size_t n, doubl
 }
 
 /// eventually_until_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
-/// `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) as eventually_until_smooth.
-inline double eventually_until_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// `work`: eventually_until_grad_work_size(n) doubles. NaN (and a NaN gradient) as
+/// eventually_until_smooth.
+inline double eventually_until_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 240095970u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::eventually_until_eval_size(n);
   double* const adj = tape + 4 * detail::eventually_until_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -361,15 +832,17 @@ struct eventually_until_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::eventually_until(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::eventually_until_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::eventually_until_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::eventually_until_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::eventually_until(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::eventually_until_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::eventually_until_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::eventually_until_grad(states, n, g, work);
   }
@@ -377,110 +850,36 @@ struct eventually_until_spec {
     return ::truncated::eventually_until_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::eventually_until_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// both_temporal = (F a) U (G b)
-// Kernel class: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory.
-/// Work memory (in doubles) that `both_temporal(states, n, work)` needs for n steps.
-inline constexpr std::size_t both_temporal_work_size(std::size_t n) noexcept {
-  return 5 * n + 1 * (n * (n + 1) / 2);
-}
-
-/// rho(both_temporal, 0, n-1) with caller work memory of both_temporal_work_size(n) doubles.
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double both_temporal(const double* states, std::size_t n, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double* const t0 = work + 0 * n;
-  double* const t1 = work + 1 * n;
-  double* const c2 = work + 2 * n;
-  double* const c4 = work + 3 * n;
-  double* const c5 = work + 4 * n;
-  double* const m5 = work + 5 * n + 0 * (n * (n + 1) / 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    t0[i] = p0;
-    t1[i] = p1;
-  }
-  for (std::size_t e = 0; e < n; ++e) {
-    // node 2: F n0
-    c2[e] = t0[e];
-    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
-    // node 4: G n1
-    c4[e] = t1[e];
-    for (std::size_t a = e; a-- > 0;) c4[a] = detail::min(t1[a], c4[a + 1]);
-    // node 5: n2 U n4
-    double* const row5 = m5 + e * (e + 1) / 2;
-    row5[e] = detail::rho_max;
-    for (std::size_t a = e; a-- > 0;) row5[a] = a + 1 == e ? c2[a] : detail::min(c2[a], row5[a + 1]);
-    for (std::size_t a = 0; a <= e; ++a) {
-      const std::size_t lo = a;
-      const std::size_t hi = e;
-      double r = -detail::rho_max;
-      if (lo <= hi) {
-        r = detail::min(c4[lo], m5[lo * (lo + 1) / 2 + a]);
-        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(c4[t], m5[t * (t + 1) / 2 + a]));
-      }
-      c5[a] = r;
-    }
-  }
-  return c5[0];
-}
-
-/// rho(both_temporal, 0, n-1), allocating the work memory (NaN if that fails).
-inline double both_temporal(const double* states, std::size_t n) noexcept {
-  try {
-    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
-    return ::truncated::both_temporal(states, n, work.data());
-  } catch (...) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-/// `count` trajectories of n rows each, back to back: out[j] = both_temporal(trajectory j).
-inline void both_temporal_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  try {
-    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
-    for (std::size_t j = 0; j < count; ++j) {
-      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
-                   : ::truncated::both_temporal(states + j * n * state_dim, n, work.data());
-    }
-  } catch (...) {
-    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-// both_temporal: gradient and smooth kernels (docs/gradients.md). O(N^3) time and work memory (the tape holds every operation).
 namespace detail {
 /// Formula operations `both_temporal_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t both_temporal_ops(std::size_t n) noexcept { return 0 * n + 4 * n * n + 2 * n * n * n; }
+inline constexpr std::size_t both_temporal_ops(std::size_t n) noexcept {
+    return 2 * n * n * n + 4 * n * n; }
 /// Doubles of work memory `both_temporal_eval` needs for n steps.
-inline constexpr std::size_t both_temporal_eval_size(std::size_t n) noexcept { return 2 * 5 * n + 2 * 1 * (n * (n + 1) / 2); }
+inline constexpr std::size_t both_temporal_eval_size(std::size_t n) noexcept {
+    return 10 * n + 2 * (n * (n + 1) / 2); }
 
 /// The column evaluation of `both_temporal` on values with the min/max of context C.
 template <class C>
 inline gv both_temporal_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
   const std::size_t tri = n * (n + 1) / 2;
-  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t0{work, work + n};
   const gbuf t1{work + 2 * n, work + 3 * n};
   const gbuf c2{work + 4 * n, work + 5 * n};
   const gbuf c4{work + 6 * n, work + 7 * n};
   const gbuf c5{work + 8 * n, work + 9 * n};
-  const gbuf m5{work + 10 * n + 0 * tri, work + 10 * n + 1 * tri};
+  const gbuf m5{work + 10 * n, work + 10 * n + tri};
   for (std::size_t i = 0; i < n; ++i) {
     const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     t0.set(i, l0);
     t1.set(i, l1);
@@ -492,14 +891,16 @@ inline gv both_temporal_eval(const double* states, std::size_t n, C& cx, double*
     for (std::size_t a = e; a-- > 0;) c4.set(a, cx.min(t1.get(a), c4.get(a + 1)));
     const gbuf row5{m5.v + e * (e + 1) / 2, m5.c + e * (e + 1) / 2};
     row5.set(e, cx.cst(detail::rho_max));
-    for (std::size_t a = e; a-- > 0;) row5.set(a, a + 1 == e ? c2.get(a) : cx.min(c2.get(a), row5.get(a + 1)));
+    for (std::size_t a = e; a-- > 0;) row5.set(a, a + 1 == e ? c2.get(a) : cx.min(c2.get(a),
+        row5.get(a + 1)));
     for (std::size_t a = 0; a <= e; ++a) {
       const std::size_t lo = a;
       const std::size_t hi = e;
       gv r = cx.cst(-detail::rho_max);
       if (lo <= hi) {
         r = cx.min(c4.get(lo), m5.get(lo * (lo + 1) / 2 + a));
-        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(c4.get(t), m5.get(t * (t + 1) / 2 + a)));
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(c4.get(t),
+            m5.get(t * (t + 1) / 2 + a)));
       }
       c5.set(a, r);
     }
@@ -508,10 +909,7 @@ inline gv both_temporal_eval(const double* states, std::size_t n, C& cx, double*
 }
 
 /// Adds sum over j of w[j] * d(atom j of both_temporal) / d(state row s) to g.
-inline void both_temporal_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void both_temporal_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -523,16 +921,19 @@ inline void both_temporal_vjp(const double* s, const double* w, double* g) noexc
 
 /// Doubles of work memory `both_temporal_grad(states, n, grad, work)` and
 /// `both_temporal_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 486705 (the kernels then return NaN).
 inline constexpr std::size_t both_temporal_grad_work_size(std::size_t n) noexcept {
-  return detail::both_temporal_eval_size(n) + 5 * detail::both_temporal_ops(n) + 1 + n * 2;
+  return n > 486705u ? ~std::size_t{0}
+      : 10 * n * n * n + 20 * n * n + 12 * n + 1 + 2 * (n * (n + 1) / 2);
 }
 
 /// rho(both_temporal, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double both_temporal_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double both_temporal_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::both_temporal_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -549,10 +950,10 @@ inline double both_temporal_grad(const double* states, std::size_t n, double* gr
 }
 
 /// The smooth robustness: the recurrences of `both_temporal` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |both_temporal_smooth - both_temporal| <= (ln 2 + ln N + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |both_temporal_smooth - both_temporal| <= (ln 2 + ln N + 2 N ln 2) / beta.
 inline double both_temporal_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::both_temporal_eval_size(n) + 1);
@@ -563,9 +964,11 @@ inline double both_temporal_smooth(const double* states, std::size_t n, double b
 }
 
 /// both_temporal_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
-/// `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as both_temporal_smooth.
-inline double both_temporal_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// `work`: both_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as
+/// both_temporal_smooth.
+inline double both_temporal_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::both_temporal_eval_size(n);
   double* const adj = tape + 4 * detail::both_temporal_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -597,15 +1000,17 @@ struct both_temporal_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::both_temporal(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::both_temporal_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::both_temporal_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::both_temporal_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::both_temporal(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::both_temporal_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::both_temporal_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::both_temporal_grad(states, n, g, work);
   }
@@ -613,105 +1018,35 @@ struct both_temporal_spec {
     return ::truncated::both_temporal_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::both_temporal_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// bounded_left = (G a) U[0, 3] b
-// Kernel class: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left operand); O(N^3) time, O(N^2) work memory.
-/// Work memory (in doubles) that `bounded_left(states, n, work)` needs for n steps.
-inline constexpr std::size_t bounded_left_work_size(std::size_t n) noexcept {
-  return 4 * n + 1 * (n * (n + 1) / 2);
-}
-
-/// rho(bounded_left, 0, n-1) with caller work memory of bounded_left_work_size(n) doubles.
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double bounded_left(const double* states, std::size_t n, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double* const t0 = work + 0 * n;
-  double* const t1 = work + 1 * n;
-  double* const c6 = work + 2 * n;
-  double* const c7 = work + 3 * n;
-  double* const m7 = work + 4 * n + 0 * (n * (n + 1) / 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    t0[i] = p0;
-    t1[i] = p1;
-  }
-  for (std::size_t e = 0; e < n; ++e) {
-    // node 6: G n0
-    c6[e] = t0[e];
-    for (std::size_t a = e; a-- > 0;) c6[a] = detail::min(t0[a], c6[a + 1]);
-    // node 7: n6 U[0,3] n1
-    double* const row7 = m7 + e * (e + 1) / 2;
-    row7[e] = detail::rho_max;
-    for (std::size_t a = e; a-- > 0;) row7[a] = a + 1 == e ? c6[a] : detail::min(c6[a], row7[a + 1]);
-    for (std::size_t a = 0; a <= e; ++a) {
-      const std::size_t lo = a + 0;
-      const std::size_t hi = a + 3 < e ? a + 3 : e;
-      double r = -detail::rho_max;
-      if (lo <= hi) {
-        r = detail::min(t1[lo], m7[lo * (lo + 1) / 2 + a]);
-        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(t1[t], m7[t * (t + 1) / 2 + a]));
-      }
-      c7[a] = r;
-    }
-  }
-  return c7[0];
-}
-
-/// rho(bounded_left, 0, n-1), allocating the work memory (NaN if that fails).
-inline double bounded_left(const double* states, std::size_t n) noexcept {
-  try {
-    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
-    return ::truncated::bounded_left(states, n, work.data());
-  } catch (...) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-/// `count` trajectories of n rows each, back to back: out[j] = bounded_left(trajectory j).
-inline void bounded_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  try {
-    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
-    for (std::size_t j = 0; j < count; ++j) {
-      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
-                   : ::truncated::bounded_left(states + j * n * state_dim, n, work.data());
-    }
-  } catch (...) {
-    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-// bounded_left: gradient and smooth kernels (docs/gradients.md). O(N^3) time and work memory (the tape holds every operation).
 namespace detail {
 /// Formula operations `bounded_left_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t bounded_left_ops(std::size_t n) noexcept { return 0 * n + 3 * n * n + 2 * n * n * n; }
+inline constexpr std::size_t bounded_left_ops(std::size_t n) noexcept {
+    return 2 * n * n * n + 3 * n * n; }
 /// Doubles of work memory `bounded_left_eval` needs for n steps.
-inline constexpr std::size_t bounded_left_eval_size(std::size_t n) noexcept { return 2 * 4 * n + 2 * 1 * (n * (n + 1) / 2); }
+inline constexpr std::size_t bounded_left_eval_size(std::size_t n) noexcept {
+    return 8 * n + 2 * (n * (n + 1) / 2); }
 
 /// The column evaluation of `bounded_left` on values with the min/max of context C.
 template <class C>
 inline gv bounded_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
   const std::size_t tri = n * (n + 1) / 2;
-  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t0{work, work + n};
   const gbuf t1{work + 2 * n, work + 3 * n};
   const gbuf c6{work + 4 * n, work + 5 * n};
   const gbuf c7{work + 6 * n, work + 7 * n};
-  const gbuf m7{work + 8 * n + 0 * tri, work + 8 * n + 1 * tri};
+  const gbuf m7{work + 8 * n, work + 8 * n + tri};
   for (std::size_t i = 0; i < n; ++i) {
     const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     t0.set(i, l0);
     t1.set(i, l1);
@@ -721,14 +1056,16 @@ inline gv bounded_left_eval(const double* states, std::size_t n, C& cx, double* 
     for (std::size_t a = e; a-- > 0;) c6.set(a, cx.min(t0.get(a), c6.get(a + 1)));
     const gbuf row7{m7.v + e * (e + 1) / 2, m7.c + e * (e + 1) / 2};
     row7.set(e, cx.cst(detail::rho_max));
-    for (std::size_t a = e; a-- > 0;) row7.set(a, a + 1 == e ? c6.get(a) : cx.min(c6.get(a), row7.get(a + 1)));
+    for (std::size_t a = e; a-- > 0;) row7.set(a, a + 1 == e ? c6.get(a) : cx.min(c6.get(a),
+        row7.get(a + 1)));
     for (std::size_t a = 0; a <= e; ++a) {
       const std::size_t lo = a + 0;
       const std::size_t hi = a + 3 < e ? a + 3 : e;
       gv r = cx.cst(-detail::rho_max);
       if (lo <= hi) {
         r = cx.min(t1.get(lo), m7.get(lo * (lo + 1) / 2 + a));
-        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(t1.get(t), m7.get(t * (t + 1) / 2 + a)));
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = cx.max(r, cx.min(t1.get(t),
+            m7.get(t * (t + 1) / 2 + a)));
       }
       c7.set(a, r);
     }
@@ -737,10 +1074,7 @@ inline gv bounded_left_eval(const double* states, std::size_t n, C& cx, double* 
 }
 
 /// Adds sum over j of w[j] * d(atom j of bounded_left) / d(state row s) to g.
-inline void bounded_left_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void bounded_left_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -752,16 +1086,19 @@ inline void bounded_left_vjp(const double* s, const double* w, double* g) noexce
 
 /// Doubles of work memory `bounded_left_grad(states, n, grad, work)` and
 /// `bounded_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 486705 (the kernels then return NaN).
 inline constexpr std::size_t bounded_left_grad_work_size(std::size_t n) noexcept {
-  return detail::bounded_left_eval_size(n) + 5 * detail::bounded_left_ops(n) + 1 + n * 2;
+  return n > 486705u ? ~std::size_t{0}
+      : 10 * n * n * n + 15 * n * n + 10 * n + 1 + 2 * (n * (n + 1) / 2);
 }
 
 /// rho(bounded_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: bounded_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double bounded_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: bounded_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double bounded_left_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -778,10 +1115,10 @@ inline double bounded_left_grad(const double* states, std::size_t n, double* gra
 }
 
 /// The smooth robustness: the recurrences of `bounded_left` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |bounded_left_smooth - bounded_left| <= (ln 2 + ln N + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |bounded_left_smooth - bounded_left| <= (ln 2 + ln N + 2 N ln 2) / beta.
 inline double bounded_left_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::bounded_left_eval_size(n) + 1);
@@ -793,8 +1130,9 @@ inline double bounded_left_smooth(const double* states, std::size_t n, double be
 
 /// bounded_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: bounded_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as bounded_left_smooth.
-inline double bounded_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double bounded_left_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::bounded_left_eval_size(n);
   double* const adj = tape + 4 * detail::bounded_left_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -826,15 +1164,17 @@ struct bounded_left_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::bounded_left(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::bounded_left_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::bounded_left_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::bounded_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::bounded_left(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::bounded_left_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::bounded_left_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::bounded_left_grad(states, n, g, work);
   }
@@ -842,103 +1182,32 @@ struct bounded_left_spec {
     return ::truncated::bounded_left_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::bounded_left_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// then_temporal = (X X a) T b
-// Kernel class: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N) work memory.
-/// Work memory (in doubles) that `then_temporal(states, n, work)` needs for n steps.
-inline constexpr std::size_t then_temporal_work_size(std::size_t n) noexcept {
-  return 5 * n + 0 * (n * (n + 1) / 2);
-}
-
-/// rho(then_temporal, 0, n-1) with caller work memory of then_temporal_work_size(n) doubles.
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double then_temporal(const double* states, std::size_t n, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double* const t0 = work + 0 * n;
-  double* const t1 = work + 1 * n;
-  double* const c8 = work + 2 * n;
-  double* const c9 = work + 3 * n;
-  double* const c10 = work + 4 * n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    t0[i] = p0;
-    t1[i] = p1;
-  }
-  for (std::size_t e = 0; e < n; ++e) {
-    // node 8: X n0
-    for (std::size_t a = 0; a < e; ++a) c8[a] = t0[a + 1];
-    c8[e] = -detail::rho_max;
-    // node 9: X n8
-    for (std::size_t a = 0; a < e; ++a) c9[a] = c8[a + 1];
-    c9[e] = -detail::rho_max;
-    // node 10: n9 T n1
-    {
-      const double qe = t1[e];
-      c10[e] = detail::min(qe, -detail::rho_max);
-      double run = 0;
-      for (std::size_t a = e; a-- > 0;) {
-        run = a + 1 == e ? c9[a] : detail::max(c9[a], run);
-        c10[a] = detail::max(c10[a], detail::min(qe, run));
-      }
-    }
-  }
-  return c10[0];
-}
-
-/// rho(then_temporal, 0, n-1), allocating the work memory (NaN if that fails).
-inline double then_temporal(const double* states, std::size_t n) noexcept {
-  try {
-    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
-    return ::truncated::then_temporal(states, n, work.data());
-  } catch (...) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-/// `count` trajectories of n rows each, back to back: out[j] = then_temporal(trajectory j).
-inline void then_temporal_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  try {
-    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
-    for (std::size_t j = 0; j < count; ++j) {
-      out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
-                   : ::truncated::then_temporal(states + j * n * state_dim, n, work.data());
-    }
-  } catch (...) {
-    for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-// then_temporal: gradient and smooth kernels (docs/gradients.md). O(N^2) time and work memory (the tape holds every column's operations).
 namespace detail {
 /// Formula operations `then_temporal_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t then_temporal_ops(std::size_t n) noexcept { return 0 * n + 1 * n + 3 * n * n; }
+inline constexpr std::size_t then_temporal_ops(std::size_t n) noexcept { return 3 * n * n + n; }
 /// Doubles of work memory `then_temporal_eval` needs for n steps.
-inline constexpr std::size_t then_temporal_eval_size(std::size_t n) noexcept { return 2 * 5 * n + 2 * 0 * (n * (n + 1) / 2); }
+inline constexpr std::size_t then_temporal_eval_size(std::size_t n) noexcept { return 10 * n; }
 
 /// The column evaluation of `then_temporal` on values with the min/max of context C.
 template <class C>
 inline gv then_temporal_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  const gbuf t0{work + 0 * n, work + 1 * n};
+  const gbuf t0{work, work + n};
   const gbuf t1{work + 2 * n, work + 3 * n};
   const gbuf c8{work + 4 * n, work + 5 * n};
   const gbuf c9{work + 6 * n, work + 7 * n};
   const gbuf c10{work + 8 * n, work + 9 * n};
   for (std::size_t i = 0; i < n; ++i) {
     const double* const s = states + i * state_dim;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
     t0.set(i, l0);
     t1.set(i, l1);
@@ -962,10 +1231,7 @@ inline gv then_temporal_eval(const double* states, std::size_t n, C& cx, double*
 }
 
 /// Adds sum over j of w[j] * d(atom j of then_temporal) / d(state row s) to g.
-inline void then_temporal_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void then_temporal_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -977,16 +1243,18 @@ inline void then_temporal_vjp(const double* s, const double* w, double* g) noexc
 
 /// Doubles of work memory `then_temporal_grad(states, n, grad, work)` and
 /// `then_temporal_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 277238946 (the kernels then return NaN).
 inline constexpr std::size_t then_temporal_grad_work_size(std::size_t n) noexcept {
-  return detail::then_temporal_eval_size(n) + 5 * detail::then_temporal_ops(n) + 1 + n * 2;
+  return n > 277238946u ? ~std::size_t{0} : 15 * n * n + 17 * n + 1;
 }
 
 /// rho(then_temporal, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double then_temporal_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double then_temporal_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 277238946u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::then_temporal_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -1003,10 +1271,10 @@ inline double then_temporal_grad(const double* states, std::size_t n, double* gr
 }
 
 /// The smooth robustness: the recurrences of `then_temporal` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |then_temporal_smooth - then_temporal| <= (ln 2 + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |then_temporal_smooth - then_temporal| <= (ln 2 + 2 N ln 2) / beta.
 inline double then_temporal_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 277238946u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::then_temporal_eval_size(n) + 1);
@@ -1017,9 +1285,11 @@ inline double then_temporal_smooth(const double* states, std::size_t n, double b
 }
 
 /// then_temporal_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
-/// `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as then_temporal_smooth.
-inline double then_temporal_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// `work`: then_temporal_grad_work_size(n) doubles. NaN (and a NaN gradient) as
+/// then_temporal_smooth.
+inline double then_temporal_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 277238946u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::then_temporal_eval_size(n);
   double* const adj = tape + 4 * detail::then_temporal_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -1051,15 +1321,17 @@ struct then_temporal_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::then_temporal(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::then_temporal_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::then_temporal_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::then_temporal_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::then_temporal(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::then_temporal_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::then_temporal_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::then_temporal_grad(states, n, g, work);
   }
@@ -1067,130 +1339,45 @@ struct then_temporal_spec {
     return ::truncated::then_temporal_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::then_temporal_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// shifted_left = (X a) U b
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(shifted_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double shifted_left(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double x8 = (-detail::rho_max);
-  double u11 = (-detail::inf);
-  double result = 0;
-  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
-    const double f8 = x8;  // the operand one step later
-    const double v11 = last ? -detail::inf : detail::min(f8, u11);
-    u11 = detail::max(p1, v11);
-    const double f11 = u11;
-    x8 = p0;
-    result = f11;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `shifted_left(states, n, work)` needs: none.
-inline constexpr std::size_t shifted_left_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `shifted_left(states, n)`; `work` is not used.
-inline double shifted_left(const double* states, std::size_t n, double*) noexcept {
-  return ::truncated::shifted_left(states, n);
-}
-
-namespace detail {
-/// One sweep of `shifted_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double x8[8];
-  for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
-  double u11[8];
-  for (std::size_t k = 0; k < 8; ++k) u11[k] = (-detail::inf);
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const bool last = i + 1 == n;
-      const double a3 = s[0] - 0.0;
-      const double a5 = 0.5 - s[1];
-      const double p0 = a3;
-      const double p1 = a5;
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
-      const double f8 = x8[l];  // the operand one step later
-      const double v11 = last ? -detail::inf : detail::min(f8, u11[l]);
-      u11[l] = detail::max(p1, v11);
-      const double f11 = u11[l];
-      x8[l] = p0;
-      result[l] = f11;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = shifted_left(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void shifted_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::shifted_left_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::shifted_left(states + j * stride, n);
-}
-
-// shifted_left: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `shifted_left_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t shifted_left_ops(std::size_t n) noexcept { return 0 * n + 2 * n; }
+inline constexpr std::size_t shifted_left_ops(std::size_t n) noexcept { return 2 * n; }
 /// Doubles of work memory `shifted_left_eval` needs for n steps.
-inline constexpr std::size_t shifted_left_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t shifted_left_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `shifted_left` on values with the min/max of context C.
 template <class C>
-inline gv shifted_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv shifted_left_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   gv x8 = cx.cst(-detail::rho_max);
   gv u11 = cx.cst(-detail::inf);
   gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
-    const gv f8 = x8;
-    const gv v11 = last ? cx.cst(-detail::inf) : cx.min(f8, u11);
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    const gv f8 = x8;  // the operand one step later
+    const gv v11 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(f8, u11);
     u11 = cx.max(l1, v11);
     const gv f11 = u11;
     x8 = l0;
     result = f11;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of shifted_left) / d(state row s) to g.
-inline void shifted_left_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void shifted_left_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -1202,16 +1389,18 @@ inline void shifted_left_vjp(const double* s, const double* w, double* g) noexce
 
 /// Doubles of work memory `shifted_left_grad(states, n, grad, work)` and
 /// `shifted_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 96076792050570581 (the kernels then return NaN).
 inline constexpr std::size_t shifted_left_grad_work_size(std::size_t n) noexcept {
-  return detail::shifted_left_eval_size(n) + 5 * detail::shifted_left_ops(n) + 1 + n * 2;
+  return n > 96076792050570581u ? ~std::size_t{0} : 12 * n + 1;
 }
 
 /// rho(shifted_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: shifted_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double shifted_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: shifted_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double shifted_left_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 96076792050570581u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::shifted_left_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -1228,18 +1417,19 @@ inline double shifted_left_grad(const double* states, std::size_t n, double* gra
 }
 
 /// The smooth robustness: the recurrences of `shifted_left` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |shifted_left_smooth - shifted_left| <= (ln 2 + 2 N ln 2) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |shifted_left_smooth - shifted_left| <= (ln 2 + 2 N ln 2) / beta.
 inline double shifted_left_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 96076792050570581u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::shifted_left_eval(states, n, cx, nullptr).v;
 }
 
 /// shifted_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
 /// `work`: shifted_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as shifted_left_smooth.
-inline double shifted_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+inline double shifted_left_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 96076792050570581u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::shifted_left_eval_size(n);
   double* const adj = tape + 4 * detail::shifted_left_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -1271,15 +1461,17 @@ struct shifted_left_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::shifted_left(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::shifted_left_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::shifted_left_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::shifted_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::shifted_left(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::shifted_left_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::shifted_left_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::shifted_left_grad(states, n, g, work);
   }
@@ -1287,146 +1479,51 @@ struct shifted_left_spec {
     return ::truncated::shifted_left_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::shifted_left_smooth_grad(states, n, beta, g, work);
   }
 };
 
-// short_window_left = (F[0, 1] a) T b
-// Kernel class: linear: one backward sweep, O(N) time, state independent of N.
-/// rho(short_window_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
-/// NaN when n == 0 or when a state the formula reads is NaN.
-inline double short_window_left(const double* states, std::size_t n) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double b12[2];
-  for (std::size_t k = 0; k < 2; ++k) b12[k] = (-detail::inf);
-  double m13 = (-detail::inf);
-  double v13 = (-detail::inf);
-  double result = 0;
-  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a3 = s[0] - 0.0;
-    const double a5 = 0.5 - s[1];
-    const double p0 = a3;
-    const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
-    for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
-    b12[0] = p0;
-    double r12 = b12[0];
-    for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[k]);
-    const double f12 = r12;
-    v13 = last ? -detail::inf : detail::max(detail::min(f12, m13), v13);
-    m13 = detail::max(p1, m13);
-    const double f13 = detail::max(detail::min(p1, -detail::rho_max), v13);
-    result = f13;
-  }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
-}
-
-/// Work memory (in doubles) `short_window_left(states, n, work)` needs: none.
-inline constexpr std::size_t short_window_left_work_size(std::size_t) noexcept { return 0; }
-
-/// The same as `short_window_left(states, n)`; `work` is not used.
-inline double short_window_left(const double* states, std::size_t n, double*) noexcept {
-  return ::truncated::short_window_left(states, n);
-}
-
-namespace detail {
-/// One sweep of `short_window_left_batch`: 8 trajectories `stride` doubles apart, one per lane.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-__attribute__((noipa))
-#elif defined(__GNUC__)
-__attribute__((noinline))
-#endif
-inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double b12[16];
-  for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
-  double m13[8];
-  for (std::size_t k = 0; k < 8; ++k) m13[k] = (-detail::inf);
-  double v13[8];
-  for (std::size_t k = 0; k < 8; ++k) v13[k] = (-detail::inf);
-  double result[8] = {};
-  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double* const s = states + l * stride + i * state_dim;
-      const bool last = i + 1 == n;
-      const double a3 = s[0] - 0.0;
-      const double a5 = 0.5 - s[1];
-      const double p0 = a3;
-      const double p1 = a5;
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
-      for (std::size_t k = 1; k > 0; --k) b12[(k) * 8 + l] = b12[(k - 1) * 8 + l];
-      b12[(0) * 8 + l] = p0;
-      double r12 = b12[(0) * 8 + l];
-      for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[(k) * 8 + l]);
-      const double f12 = r12;
-      v13[l] = last ? -detail::inf : detail::max(detail::min(f12, m13[l]), v13[l]);
-      m13[l] = detail::max(p1, m13[l]);
-      const double f13 = detail::max(detail::min(p1, -detail::rho_max), v13[l]);
-      result[l] = f13;
-    }
-  }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
-}
-}  // namespace detail
-
-/// `count` trajectories of n rows each, back to back: out[j] = short_window_left(trajectory j).
-/// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
-inline void short_window_left_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
-  const std::size_t stride = n * state_dim;
-  const std::size_t full = n > 0 ? count - count % 8 : 0;
-  for (std::size_t j = 0; j < full; j += 8) detail::short_window_left_lanes(states + j * stride, n, stride, out + j);
-  for (std::size_t j = full; j < count; ++j) out[j] = ::truncated::short_window_left(states + j * stride, n);
-}
-
-// short_window_left: gradient and smooth kernels (docs/gradients.md). O(N) time and work memory (the tape).
 namespace detail {
 /// Formula operations `short_window_left_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t short_window_left_ops(std::size_t n) noexcept { return 0 * n + 6 * n; }
+inline constexpr std::size_t short_window_left_ops(std::size_t n) noexcept { return 6 * n; }
 /// Doubles of work memory `short_window_left_eval` needs for n steps.
-inline constexpr std::size_t short_window_left_eval_size(std::size_t n) noexcept { return 0 * n; }
+inline constexpr std::size_t short_window_left_eval_size(std::size_t) noexcept { return 0; }
 
 /// The backward sweep of `short_window_left` on values with the min/max of context C.
 template <class C>
-inline gv short_window_left_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  static_cast<void>(cx);
-  static_cast<void>(work);
+inline gv short_window_left_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
   double b12_[4];
   const gbuf b12{b12_, b12_ + 2};
   for (std::size_t k = 0; k < 2; ++k) b12.set(k, cx.cst(-detail::inf));
-  gv m13 = cx.cst(-detail::inf);
-  gv v13 = cx.cst(-detail::inf);
+  gv tm13 = cx.cst(-detail::inf);
+  gv tv13 = cx.cst(-detail::inf);
   gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
-    const bool last = i + 1 == n;
-    const double a3 = s[0] - 0.0;
+    const double a3 = s[0];
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
-    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const double p1 = a5;
+    const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     for (std::size_t k = 1; k > 0; --k) b12.set(k, b12.get(k - 1));
     b12.set(0, l0);
     gv r12 = b12.get(0);
     for (std::size_t k = 1; k <= 1; ++k) r12 = cx.max(r12, b12.get(k));
     const gv f12 = r12;
-    v13 = last ? cx.cst(-detail::inf) : cx.max(cx.min(f12, m13), v13);
-    m13 = cx.max(l1, m13);
-    const gv f13 = cx.max(cx.min(l1, cx.cst(-detail::rho_max)), v13);
+    tv13 = i + 1 == n ? cx.cst(-detail::inf) : cx.max(cx.min(f12, tm13), tv13);
+    tm13 = cx.max(l1, tm13);
+    const gv f13 = cx.max(cx.min(l1, cx.cst(-detail::rho_max)), tv13);
     result = f13;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of short_window_left) / d(state row s) to g.
-inline void short_window_left_vjp(const double* s, const double* w, double* g) noexcept {
-  static_cast<void>(s);
-  static_cast<void>(w);
-  static_cast<void>(g);
+inline void short_window_left_vjp(const double*, const double* w, double* g) noexcept {
   double d3 = 0.0;
   double d5 = 0.0;
   d3 += w[0];
@@ -1438,16 +1535,18 @@ inline void short_window_left_vjp(const double* s, const double* w, double* g) n
 
 /// Doubles of work memory `short_window_left_grad(states, n, grad, work)` and
 /// `short_window_left_smooth_grad(states, n, beta, grad, work)` need for n steps.
+/// SIZE_MAX past n = 36028797018963967 (the kernels then return NaN).
 inline constexpr std::size_t short_window_left_grad_work_size(std::size_t n) noexcept {
-  return detail::short_window_left_eval_size(n) + 5 * detail::short_window_left_ops(n) + 1 + n * 2;
+  return n > 36028797018963967u ? ~std::size_t{0} : 32 * n + 1;
 }
 
 /// rho(short_window_left, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
-/// gradient of the atom value the min/max recurrences select (ties: the first operand).
-/// `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a read state
-/// is NaN; NaN when n == 0.
-inline double short_window_left_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// gradient of the atom value the min/max recurrences select (ties: the first
+/// operand). `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
+/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
+inline double short_window_left_grad(const double* states, std::size_t n, double* grad,
+    double* work) noexcept {
+  if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::short_window_left_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -1464,18 +1563,21 @@ inline double short_window_left_grad(const double* states, std::size_t n, double
 }
 
 /// The smooth robustness: the recurrences of `short_window_left` with every min/max replaced by
-/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read state
-/// is NaN. |short_window_left_smooth - short_window_left| <= (ln 2 + 2 N ln 2 + 0.693147) / beta.
+/// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
+/// state is NaN. |short_window_left_smooth - short_window_left| <= (ln 2 + 2 N ln 2 + 0.693147) /
+/// beta.
 inline double short_window_left_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::short_window_left_eval(states, n, cx, nullptr).v;
 }
 
 /// short_window_left_smooth(states, n, beta) and its gradient in grad (n x state_dim, row-major);
-/// `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as short_window_left_smooth.
-inline double short_window_left_smooth_grad(const double* states, std::size_t n, double beta, double* grad, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+/// `work`: short_window_left_grad_work_size(n) doubles. NaN (and a NaN gradient) as
+/// short_window_left_smooth.
+inline double short_window_left_smooth_grad(const double* states, std::size_t n, double beta,
+    double* grad, double* work) noexcept {
+  if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::short_window_left_eval_size(n);
   double* const adj = tape + 4 * detail::short_window_left_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
@@ -1507,15 +1609,17 @@ struct short_window_left_spec {
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::short_window_left(states, n);
   }
-  static void batch(const double* states, std::size_t n, std::size_t count,
-                    double* out) noexcept {
+  static void batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
     ::truncated::short_window_left_batch(states, n, count, out);
   }
-  static std::size_t work_size(std::size_t n) noexcept { return ::truncated::short_window_left_work_size(n); }
+  static std::size_t work_size(std::size_t n) noexcept {
+      return ::truncated::short_window_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::short_window_left(states, n, work);
   }
-  static std::size_t grad_work_size(std::size_t n) noexcept { return ::truncated::short_window_left_grad_work_size(n); }
+  static std::size_t grad_work_size(std::size_t n) noexcept {
+    return ::truncated::short_window_left_grad_work_size(n);
+  }
   static double grad(const double* states, std::size_t n, double* g, double* work) noexcept {
     return ::truncated::short_window_left_grad(states, n, g, work);
   }
@@ -1523,11 +1627,11 @@ struct short_window_left_spec {
     return ::truncated::short_window_left_smooth(states, n, beta);
   }
   static double smooth_grad(const double* states, std::size_t n, double beta, double* g,
-                            double* work) noexcept {
+      double* work) noexcept {
     return ::truncated::short_window_left_smooth_grad(states, n, beta, g, work);
   }
 };
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
