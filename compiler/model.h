@@ -167,6 +167,14 @@ struct Field {
   double lo = 0, hi = 0;
 };
 
+/// A `const` declaration and its folded value (for tools that draw regions or reuse goals).
+struct ConstantDef {
+  std::string name;
+  SourceRange range;  // the name in its declaration
+  bool is_vector = false;
+  std::vector<double> values;  // one per component
+};
+
 /// A `formula` declaration: one robustness kernel.
 struct FormulaDef {
   std::string name;
@@ -183,6 +191,7 @@ struct Model {
   std::vector<Atom> atoms;
   FormulaGraph formulas;
   std::vector<FormulaDef> outputs;
+  std::vector<ConstantDef> constants;  // in declaration order
   double rho_max = std::numeric_limits<double>::infinity();
   bool normalize = true;
 

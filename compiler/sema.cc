@@ -245,6 +245,15 @@ class Analyzer {
       def.text = CollapseSpace(Text(s.decl->value->range));
       model_.outputs.push_back(def);
     }
+    for (const Symbol& s : symbols_) {
+      if (s.kind != SymbolKind::kConst || s.value.kind != Value::Kind::kNumber) continue;
+      ConstantDef def;
+      def.name = s.name;
+      def.range = s.name_range;
+      def.is_vector = s.value.is_vector;
+      for (NodeId c : s.value.comps) def.values.push_back(model_.arith.ConstValue(c));
+      model_.constants.push_back(std::move(def));
+    }
     return !diags_.has_errors();
   }
 

@@ -1,0 +1,159 @@
+// The compiled core of the Python module (`tltl._tltl`): the front end, the emitted header and
+// wrapper source, formulas backed by a loaded kernel library or by the reference interpreter.
+// The pure-Python package (python/tltl) builds the user-facing API on it.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+
+#include "formula.h"
+#include "frontend_binding.h"
+
+namespace py = pybind11;
+using tltl::python::CheckedSpec;
+using tltl::python::Formula;
+using tltl::python::Library;
+
+namespace {
+
+const char* ScaleKindName(tltl::ScaleKind k) {
+  switch (k) {
+    case tltl::ScaleKind::kExplicit:
+      return "explicit";
+    case tltl::ScaleKind::kNormalized:
+      return "normalized";
+    case tltl::ScaleKind::kUnit:
+      return "unit";
+  }
+  return "unit";
+}
+
+// A NotImplementedError for the robustness-over-time kernels, which tltlc does not emit yet.
+[[noreturn]] void OverTimeMissing(const Formula& f, const char* kernel) {
+  std::string msg = std::string(kernel) + " of " + f.name() +
+                    ": tltlc does not generate the robustness-over-time kernels (NAME_signal, "
+                    "NAME_prefix, NAME_monitor) yet; until it does, evaluate a prefix with " +
+                    f.name() + "(states[:t+1])";
+  PyErr_SetString(PyExc_NotImplementedError, msg.c_str());
+  throw py::error_already_set();
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_tltl, m) {
+  m.doc() = "tltl compiled core: front end, kernel loading, interpreter (use the tltl package)";
+  m.attr("WRAPPER_ABI") = tltl::python::kWrapperAbi;
+
+  py::class_<CheckedSpec, std::shared_ptr<CheckedSpec>>(m, "CheckedSpec")
+      .def_readonly("ok", &CheckedSpec::ok)
+      .def_readonly("rendered", &CheckedSpec::rendered)
+      .def_readonly("text", &CheckedSpec::text)
+      .def_readonly("file_name", &CheckedSpec::file_name)
+      .def_property_readonly(
+          "diagnostics",
+          [](const CheckedSpec& s) {
+            py::list out;
+            for (const auto& d : s.diagnostics) {
+              out.append(py::make_tuple(d.file, d.line, d.column, d.severity, d.message));
+            }
+            return out;
+          })
+      .def_property_readonly("name", [](const CheckedSpec& s) { return s.model.name; })
+      .def_property_readonly("state_dim", [](const CheckedSpec& s) { return s.model.state_dim; })
+      .def_property_readonly("layout", &CheckedSpec::Layout)
+      .def_property_readonly("rho_max", [](const CheckedSpec& s) { return s.model.rho_max; })
+      .def_property_readonly(
+          "fields",
+          [](const CheckedSpec& s) {
+            py::list out;
+            for (const auto& f : s.model.fields) {
+              py::object lo = py::none(), hi = py::none();
+              if (f.has_bounds) lo = py::float_(f.lo), hi = py::float_(f.hi);
+              out.append(py::make_tuple(f.name, f.offset, f.size, f.is_vector, lo, hi));
+            }
+            return out;
+          })
+      .def_property_readonly(
+          "atoms",
+          [](const CheckedSpec& s) {
+            py::list out;
+            for (const auto& a : s.model.atoms) {
+              out.append(py::make_tuple(a.text, a.scale, ScaleKindName(a.scale_kind)));
+            }
+            return out;
+          })
+      .def_property_readonly("formulas",
+                             [](const CheckedSpec& s) {
+                               py::list out;
+                               for (const auto& f : s.model.outputs)
+                                 out.append(py::make_tuple(f.name, f.text));
+                               return out;
+                             })
+      .def_property_readonly("constants",
+                             [](const CheckedSpec& s) {
+                               py::list out;
+                               for (const auto& c : s.model.constants) {
+                                 out.append(py::make_tuple(c.name, c.is_vector, c.values));
+                               }
+                               return out;
+                             })
+      .def("header", &CheckedSpec::Header, "The header tltlc emit writes for this spec.")
+      .def("wrapper", &CheckedSpec::Wrapper, py::arg("header_name"),
+           "The extern \"C\" wrapper source that includes header_name.");
+
+  m.def(
+      "check_spec",
+      [](const std::string& text, const std::string& file_name, const std::string& default_name) {
+        std::shared_ptr<const CheckedSpec> s;
+        {
+          py::gil_scoped_release release;
+          s = tltl::python::CheckSpec(text, file_name, default_name);
+        }
+        return std::const_pointer_cast<CheckedSpec>(s);
+      },
+      py::arg("text"), py::arg("file_name"), py::arg("default_name") = "",
+      "Runs the front end; the result's `ok` says whether it succeeded.");
+
+  py::class_<Library, std::shared_ptr<Library>>(m, "Library")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def_property_readonly("path", &Library::path)
+      .def("abi",
+           [](const Library& l) { return reinterpret_cast<int (*)()>(l.Symbol("tltl_py_abi"))(); })
+      .def("state_dim", [](const Library& l) {
+        return reinterpret_cast<std::size_t (*)()>(l.Symbol("tltl_py_state_dim"))();
+      });
+
+  py::class_<Formula, std::shared_ptr<Formula>>(m, "Formula")
+      .def(py::init([](std::shared_ptr<CheckedSpec> s, std::size_t i, std::shared_ptr<Library> l) {
+             if (!s->ok || i >= s->model.outputs.size()) throw py::index_error("no such formula");
+             return std::make_shared<Formula>(s, i, std::move(l));
+           }),
+           py::arg("spec"), py::arg("index"), py::arg("library"))
+      .def(py::init([](std::shared_ptr<CheckedSpec> s, std::size_t i) {
+             if (!s->ok || i >= s->model.outputs.size()) throw py::index_error("no such formula");
+             return std::make_shared<Formula>(s, i);
+           }),
+           py::arg("spec"), py::arg("index"))
+      .def_property_readonly("name", &Formula::name)
+      .def_property_readonly("text", &Formula::text)
+      .def_property_readonly("compiled", &Formula::compiled)
+      .def("__repr__", &Formula::Repr)
+      .def("__call__", &Formula::Call, py::arg("states"),
+           "Robustness of (n, state_dim) states (a float) or of each of (count, n, state_dim) "
+           "trajectories (a (count,) array, through the batch kernel).")
+      .def("grad", &Formula::Grad, py::arg("states"),
+           "(robustness, gradient): the exact robustness and its subgradient, shaped like states.")
+      .def("smooth", &Formula::Smooth, py::arg("states"), py::arg("beta"),
+           "The smooth (log-sum-exp) robustness of temperature beta.")
+      .def("smooth_grad", &Formula::SmoothGrad, py::arg("states"), py::arg("beta"),
+           "(smooth robustness, its gradient).")
+      .def(
+          "signal", [](const Formula& f, py::handle) { OverTimeMissing(f, "signal"); },
+          py::arg("states"))
+      .def(
+          "prefix", [](const Formula& f, py::handle) { OverTimeMissing(f, "prefix"); },
+          py::arg("states"))
+      .def("monitor", [](const Formula& f) { OverTimeMissing(f, "monitor"); });
+}

@@ -1,0 +1,17 @@
+"""tltl: TLTL task specs compiled to robustness kernels, called on numpy arrays.
+
+    spec = tltl.compile("examples/arm2d/task1.tltl")
+    spec.phi1(states)           # (n, 8) -> float; (count, n, 8) -> (count,) via the batch kernel
+    spec.phi1.grad(states)      # (value, gradient shaped like states)
+    spec.phi1.smooth(states, beta=10.0), spec.phi1.smooth_grad(states, beta=10.0)
+
+See docs/python.md."""
+
+from ._config import VERSION as __version__
+from ._errors import CompilerError, CompilerNotFoundError, SpecError
+from ._reward import RobustnessReward
+from ._spec import Atom, Diagnostic, Field, Spec, check, compile, interpret
+from ._tltl import Formula
+
+__all__ = ["Atom", "CompilerError", "CompilerNotFoundError", "Diagnostic", "Field", "Formula",
+           "RobustnessReward", "Spec", "SpecError", "check", "compile", "interpret"]
