@@ -30,6 +30,13 @@ const char* ScaleKindName(tltl::ScaleKind k) {
   return "unit";
 }
 
+// Text from the spec as a Python str; bytes that are not UTF-8 become U+FFFD.
+py::str Utf8(const std::string& s) {
+  PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
+  if (!o) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(o);
+}
+
 // A NotImplementedError for the robustness-over-time kernels, which tltlc does not emit yet.
 [[noreturn]] void OverTimeMissing(const Formula& f, const char* kernel) {
   std::string msg = std::string(kernel) + " of " + f.name() +
@@ -48,18 +55,18 @@ PYBIND11_MODULE(_tltl, m) {
 
   py::class_<CheckedSpec, std::shared_ptr<CheckedSpec>>(m, "CheckedSpec")
       .def_readonly("ok", &CheckedSpec::ok)
-      .def_readonly("rendered", &CheckedSpec::rendered)
-      .def_readonly("text", &CheckedSpec::text)
-      .def_readonly("file_name", &CheckedSpec::file_name)
-      .def_property_readonly(
-          "diagnostics",
-          [](const CheckedSpec& s) {
-            py::list out;
-            for (const auto& d : s.diagnostics) {
-              out.append(py::make_tuple(d.file, d.line, d.column, d.severity, d.message));
-            }
-            return out;
-          })
+      .def_property_readonly("rendered", [](const CheckedSpec& s) { return Utf8(s.rendered); })
+      .def_property_readonly("text", [](const CheckedSpec& s) { return Utf8(s.text); })
+      .def_property_readonly("file_name", [](const CheckedSpec& s) { return Utf8(s.file_name); })
+      .def_property_readonly("diagnostics",
+                             [](const CheckedSpec& s) {
+                               py::list out;
+                               for (const auto& d : s.diagnostics) {
+                                 out.append(py::make_tuple(Utf8(d.file), d.line, d.column,
+                                                           d.severity, Utf8(d.message)));
+                               }
+                               return out;
+                             })
       .def_property_readonly("name", [](const CheckedSpec& s) { return s.model.name; })
       .def_property_readonly("state_dim", [](const CheckedSpec& s) { return s.model.state_dim; })
       .def_property_readonly("layout", &CheckedSpec::Layout)
@@ -80,7 +87,7 @@ PYBIND11_MODULE(_tltl, m) {
           [](const CheckedSpec& s) {
             py::list out;
             for (const auto& a : s.model.atoms) {
-              out.append(py::make_tuple(a.text, a.scale, ScaleKindName(a.scale_kind)));
+              out.append(py::make_tuple(Utf8(a.text), a.scale, ScaleKindName(a.scale_kind)));
             }
             return out;
           })
@@ -99,13 +106,21 @@ PYBIND11_MODULE(_tltl, m) {
                                }
                                return out;
                              })
-      .def("header", &CheckedSpec::Header, "The header tltlc emit writes for this spec.")
-      .def("wrapper", &CheckedSpec::Wrapper, py::arg("header_name"),
-           "The extern \"C\" wrapper source that includes header_name.");
+      .def(
+          "header", [](const CheckedSpec& s) { return py::bytes(s.Header()); },
+          "The header tltlc emit writes for this spec (bytes).")
+      .def(
+          "wrapper",
+          [](const CheckedSpec& s, const std::string& header_name) {
+            return py::bytes(s.Wrapper(header_name));
+          },
+          py::arg("header_name"), "The extern \"C\" wrapper source that includes header_name.");
 
   m.def(
       "check_spec",
-      [](const std::string& text, const std::string& file_name, const std::string& default_name) {
+      [](const py::bytes& text_bytes, const std::string& file_name,
+         const std::string& default_name) {
+        std::string text = text_bytes;
         std::shared_ptr<const CheckedSpec> s;
         {
           py::gil_scoped_release release;

@@ -32,7 +32,7 @@ def library_key(header, wrapper, version, compiler, flags, abi):
     h = hashlib.sha256()
     native = _cpu_identity() if "native" in " ".join(flags) else ""
     for part in (header, wrapper, version, compiler, "\0".join(flags), str(abi), native):
-        h.update(part.encode("utf-8"))
+        h.update(part if isinstance(part, bytes) else part.encode("utf-8"))
         h.update(b"\0\1\0")
     return h.hexdigest()[:32]
 

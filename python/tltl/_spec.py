@@ -18,24 +18,24 @@ Diagnostic.__doc__ = "One diagnostic of the front end (1-based line and column).
 
 
 def _read_source(path_or_text):
-    """(text, file name in messages, whether it came from a file)."""
+    """(text as bytes, file name in messages, whether it came from a file)."""
     if isinstance(path_or_text, os.PathLike):
         path = os.fspath(path_or_text)
     elif isinstance(path_or_text, str):
         looks_like_path = "\n" not in path_or_text and (
             path_or_text.endswith(".tltl") or os.path.isfile(path_or_text))
         if not looks_like_path:
-            return path_or_text, "<string>", False
+            return path_or_text.encode("utf-8"), "<string>", False
         path = path_or_text
     else:
         raise TypeError(f"expected a spec path or text, got {type(path_or_text).__name__}")
     try:
-        with open(path, encoding="utf-8") as f:
+        with open(path, "rb") as f:
             return f.read(), path, True
     except FileNotFoundError:
         raise FileNotFoundError(2, f"spec file not found: {path}", path) from None
-    except UnicodeDecodeError as e:
-        raise SpecError(f"{path}: error: the spec is not UTF-8 text ({e.reason})", []) from None
+    except IsADirectoryError:
+        raise IsADirectoryError(21, f"spec path is a directory: {path}", path) from None
 
 
 def check(path_or_text, *, name=None):
