@@ -49,7 +49,7 @@ def main():
     rng = np.random.default_rng(args.seed)
     phi = basis(args.horizon, args.basis)
     dim = 3 * args.basis
-    mean, std = np.zeros(dim), np.full(dim, 1.5)
+    mean, std = np.zeros(dim), np.full(dim, 0.5)
     n_elite = max(2, int(args.elite * args.population))
     for it in range(args.iterations):
         theta = mean + std * rng.standard_normal((args.population, dim))

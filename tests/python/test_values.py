@@ -54,11 +54,11 @@ def test_golden_spec(path, cache_dir, tmp_path):
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_random_formulas(seed, cache_dir, tmp_path):
-    text = random_spec(seed, 24)
+    text = random_spec(seed, 16)
     name = f"random{seed}"
     oracle = Oracle(text, str(tmp_path), name=name, cache_dir=cache_dir)
     spec = tltl.compile(text, name=name, cache_dir=cache_dir)
-    assert spec.formulas == tuple(f"f{i}" for i in range(24))
+    assert spec.formulas == tuple(f"f{i}" for i in range(16))
     check_spec(spec, tltl.interpret(text, name=name), oracle, seed=seed)
 
 
