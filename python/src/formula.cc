@@ -76,23 +76,10 @@ std::string Formula::Repr() const {
 }
 
 StatesArray Formula::Convert(const py::handle& states) const {
-  StatesArray a;
-  if (StatesArray::check_(states)) {
-    a = py::reinterpret_borrow<StatesArray>(states);  // float64 C-contiguous: no copy
-  } else {
-    py::array any = py::array::ensure(states);
-    if (!any) {
-      throw py::value_error(fmt::format("states for {} must be an array of numbers, got {}",
-                                        layout_, std::string(py::str(py::type::of(states)))));
-    }
-    const char kind = any.dtype().kind();
-    if (kind != 'f' && kind != 'i' && kind != 'u') {
-      throw py::value_error(fmt::format("states for {} must be real numbers, got dtype {}", layout_,
-                                        std::string(py::str(any.dtype()))));
-    }
-    a = StatesArray::ensure(any);  // the one copy: to float64, C order
-    if (!a) throw py::error_already_set();
-  }
+  // (A default-constructed array_t would allocate an empty numpy array: build it only once.)
+  StatesArray a = StatesArray::check_(states)
+                      ? py::reinterpret_borrow<StatesArray>(states)  // float64, C order: no copy
+                      : ConvertSlow(states);
   if (a.ndim() != 2 && a.ndim() != 3) {
     throw py::value_error(
         fmt::format("expected (n, {0}) or (count, n, {0}) states for {1}, got {2}", dim_, layout_,
@@ -102,6 +89,22 @@ StatesArray Formula::Convert(const py::handle& states) const {
     throw py::value_error(
         fmt::format("expected (..., {}) states for {}, got {}", dim_, layout_, ShapeText(a)));
   }
+  return a;
+}
+
+StatesArray Formula::ConvertSlow(const py::handle& states) const {
+  py::array any = py::array::ensure(states);
+  if (!any) {
+    throw py::value_error(fmt::format("states for {} must be an array of numbers, got {}", layout_,
+                                      std::string(py::str(py::type::of(states)))));
+  }
+  const char kind = any.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u') {
+    throw py::value_error(fmt::format("states for {} must be real numbers, got dtype {}", layout_,
+                                      std::string(py::str(any.dtype()))));
+  }
+  StatesArray a = StatesArray::ensure(any);  // the one copy: to float64, C order
+  if (!a) throw py::error_already_set();
   return a;
 }
 

@@ -70,6 +70,8 @@ class Formula {
  private:
   /// `states` as float64 C-contiguous (at most one copy), checked against the layout.
   StatesArray Convert(const pybind11::handle& states) const;
+  /// The conversion of anything but a float64 C-contiguous array.
+  StatesArray ConvertSlow(const pybind11::handle& states) const;
   void RequireCompiled(const char* what) const;
   pybind11::tuple GradImpl(const StatesArray& a, bool smooth, double beta) const;
 

@@ -24,9 +24,9 @@ ROOT = HERE.parents[2]
 
 
 def python_ns(call, calls, repeats):
-    """Median nanoseconds per call over `repeats` timings of `calls` calls."""
-    times = timeit.Timer(call).repeat(repeat=repeats, number=calls)
-    return sorted(times)[len(times) // 2] / calls * 1e9
+    """(median, minimum) nanoseconds per call over `repeats` timings of `calls` calls."""
+    times = sorted(timeit.Timer(call).repeat(repeat=repeats, number=calls))
+    return times[len(times) // 2] / calls * 1e9, times[0] / calls * 1e9
 
 
 def main():
@@ -36,7 +36,8 @@ def main():
     parser.add_argument("--formula", default="phi1")
     parser.add_argument("-n", type=int, default=200, help="steps per trajectory (200)")
     parser.add_argument("--count", type=int, default=1000, help="trajectories in the batch")
-    parser.add_argument("--repeats", type=int, default=15, help="timings per figure (median)")
+    parser.add_argument("--repeats", type=int, default=7, help="timings per round")
+    parser.add_argument("--rounds", type=int, default=5, help="alternating C++/Python rounds")
     args = parser.parse_args()
 
     spec = tltl.compile(args.spec)
@@ -62,20 +63,40 @@ def main():
                                       str(HERE / "kernel_timer.cc")], check=True)
         data = os.path.join(tmp, "states.bin")
         states.tofile(data)
-        out = subprocess.run([program, str(args.n), str(args.count), data, str(args.repeats)],
-                             check=True, capture_output=True, text=True).stdout.split()
-        cpp_single, cpp_batch = float(out[0]), float(out[1])
 
-    py_single = python_ns(lambda: f(one), 20000, args.repeats)
-    py_batch = python_ns(lambda: f(states), 20, args.repeats)
-    overhead = py_single - cpp_single
-    ratio = py_batch / cpp_batch
-    print(f"spec {spec.name}.{args.formula}, N = {args.n}, compiler: {' '.join(cxx + flags)}")
-    print(f"single: C++ {cpp_single / 1e3:.3f} us, Python {py_single / 1e3:.3f} us, "
-          f"overhead {overhead / 1e3:.3f} us (goal <= 2 us): "
-          f"{'ok' if overhead <= 2000 else 'MISSED'}")
-    print(f"batch of {args.count}: C++ {cpp_batch / 1e6:.3f} ms, Python {py_batch / 1e6:.3f} ms, "
-          f"ratio {ratio:.3f} (goal <= 1.2): {'ok' if ratio <= 1.2 else 'MISSED'}")
+        def timer(*extra):
+            out = subprocess.run([program, str(args.n), str(args.count), data,
+                                  str(args.repeats), *extra],
+                                 check=True, capture_output=True, text=True).stdout.split()
+            return [float(x) for x in out]  # single median, min; batch median, min
+
+        # Rounds that alternate C++ and Python (a busy machine's load shifts slowly): the
+        # figures are the median over rounds of each round's median, and the overall minimum.
+        runs = {"own": [], "lib": [], "py": []}
+        for _ in range(args.rounds):
+            runs["own"].append(timer())
+            runs["lib"].append(timer(spec.library))
+            single = python_ns(lambda: f(one), 20000, args.repeats)
+            batch = python_ns(lambda: f(states), 20, args.repeats)
+            runs["py"].append([single[0], single[1], batch[0], batch[1]])
+
+    def summary(rows):
+        rows = np.array(rows)
+        return [np.median(rows[:, 0]), rows[:, 1].min(), np.median(rows[:, 2]), rows[:, 3].min()]
+
+    own, lib, py = summary(runs["own"]), summary(runs["lib"]), summary(runs["py"])
+    py_single, py_batch = (py[0], py[1]), (py[2], py[3])
+    print(f"spec {spec.name}.{args.formula}, N = {args.n}, batch of {args.count}, "
+          f"compiler: {' '.join(cxx + flags)}")
+    for name, cpp in (("C++ (own build)", own), ("C++ (module's library)", lib)):
+        for k, stat in enumerate(("median", "min")):  # median of round medians; minimum
+            overhead = py_single[k] - cpp[k]
+            ratio = py_batch[k] / cpp[2 + k]
+            print(f"{stat:6s} vs {name}: single C++ {cpp[k] / 1e3:.3f} us, Python "
+                  f"{py_single[k] / 1e3:.3f} us, overhead {overhead / 1e3:+.3f} us "
+                  f"(goal <= 2 us: {'ok' if overhead <= 2000 else 'MISSED'}); batch C++ "
+                  f"{cpp[2 + k] / 1e6:.3f} ms, Python {py_batch[k] / 1e6:.3f} ms, ratio "
+                  f"{ratio:.3f} (goal <= 1.2: {'ok' if ratio <= 1.2 else 'MISSED'})")
     return 0
 
 
