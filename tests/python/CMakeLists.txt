@@ -5,8 +5,10 @@ set(tltl_python_env
     PYTHONPATH=${PROJECT_BINARY_DIR}/python
     PYTHONDONTWRITEBYTECODE=1
     TLTL_TEST_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache
-    TLTL_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
-foreach(area values errors cache reward)
+    TLTL_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache
+    TLTL_BUILD_DIR=${PROJECT_BINARY_DIR}
+    TLTL_CMAKE=${CMAKE_COMMAND})
+foreach(area values errors cache reward install)
   add_test(NAME python.${area}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.py

@@ -1,7 +1,7 @@
 // Times a spec's C++ kernels for tests/bench/python/bench_python.py: the single kernel on one
 // trajectory and the batch kernel on `count` trajectories, called through function pointers
-// (as the Python module calls them), median and minimum of repeated timings, in nanoseconds per call.
-// Built by the script with -include <header> -DTLTL_NS=<spec> -DTLTL_F=<formula>. With a
+// (as the Python module calls them), median and minimum of repeated timings, in nanoseconds per
+// call. Built by the script with -include <header> -DTLTL_NS=<spec> -DTLTL_F=<formula>. With a
 // LIBRARY argument it times the module's kernel library (tltl.compile's) instead: the same
 // machine code the Python calls run.
 #include <dlfcn.h>
@@ -39,8 +39,17 @@ std::vector<double> TimeNs(F&& run, int calls, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* usage =
+      "usage: kernel_timer N COUNT STATES_FILE REPEATS [LIBRARY]\n"
+      "Times the single kernel on the first of COUNT trajectories of N steps (raw doubles in\n"
+      "STATES_FILE) and the batch kernel on all, REPEATS timings each; prints the single's\n"
+      "median and minimum (ns), then the batch's. LIBRARY: time tltl.compile's library.\n";
+  if (argc == 2 && std::string(argv[1]) == "--help") {
+    std::fputs(usage, stdout);
+    return 0;
+  }
   if (argc != 5 && argc != 6) {
-    std::fprintf(stderr, "usage: kernel_timer N COUNT STATES_FILE REPEATS [LIBRARY]\n");
+    std::fputs(usage, stderr);
     return 2;
   }
   const std::size_t n = std::strtoul(argv[1], nullptr, 10);
@@ -58,8 +67,8 @@ int main(int argc, char** argv) {
     void* lib = dlopen(argv[5], RTLD_NOW);
     if (!lib) return 4;
     const std::string base = std::string("tltl_py_") + TLTL_STR(TLTL_F);
-    single = reinterpret_cast<double (*)(const double*, std::size_t) noexcept>(
-        dlsym(lib, base.c_str()));
+    single =
+        reinterpret_cast<double (*)(const double*, std::size_t) noexcept>(dlsym(lib, base.c_str()));
     batch = reinterpret_cast<void (*)(const double*, std::size_t, std::size_t, double*) noexcept>(
         dlsym(lib, (base + "_batch").c_str()));
     if (!single || !batch) return 4;
