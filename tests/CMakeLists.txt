@@ -30,6 +30,8 @@ add_test(NAME downstream.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/downstream -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+# python.install installs the same build: not both at once (install_manifest.txt).
+set_tests_properties(downstream.install PROPERTIES RESOURCE_LOCK tltl_install)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()

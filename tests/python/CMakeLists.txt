@@ -16,3 +16,4 @@ foreach(area values errors cache reward install)
   set_tests_properties(python.${area} PROPERTIES ENVIRONMENT "${tltl_python_env}"
                                                  LABELS python)
 endforeach()
+set_tests_properties(python.install PROPERTIES RESOURCE_LOCK tltl_install)
