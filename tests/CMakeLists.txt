@@ -30,6 +30,8 @@ add_test(NAME downstream.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/downstream -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+# python.install installs the same build: not both at once (install_manifest.txt).
+set_tests_properties(downstream.install PROPERTIES RESOURCE_LOCK tltl_install)
 # tltl_add_specs in scratch projects (issue 17: 19, 20).
 foreach(case same_stem dash_stem make_rerun)
   add_test(NAME specs_cmake.${case}
@@ -48,4 +50,7 @@ if(TLTL_BUILD_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.
 endif()
 if(TLTL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(TLTL_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
