@@ -93,40 +93,45 @@ class Printer {
     if (work) params.push_back("double* work");
     code_.OpenCall("inline double " + name, params, " noexcept {");
     code_.Linef("if ({}) return {};", plan_.work_doubles.IsConstant() ? "n == 0" : TooLong(), kNaN);
-    if (plan_.linear) {
-      ExactAlgebra algebra;
-      RecurrenceEmitter rec(model_, plan_, algebra, code_);
-      rec.SweepState();
-      code_.Line("double result = 0;");
-      if (!plan_.flagged_atoms.empty()) {
-        code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
-      }
-      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    const ExactAlgebra algebra;
+    Body(algebra, /*leaves=*/false);
+    code_.Close();
+  }
+
+  // The body of a single-trajectory kernel with `algebra` (exact or generic): the backward
+  // sweep, or the column evaluation; `leaves`: the atoms also as the generic values `lJ`.
+  void Body(const Algebra& algebra, bool leaves) const {
+    RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    auto atoms = [&] {
       RowPointer();
-      if (plan_.needs_rem)
+      if (plan_.linear && plan_.needs_rem) {
         code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      }
       Arithmetic(false);
       AtomScaling();
-      rec.NanFlagUpdate();
-      rec.Step();
-      code_.Linef("result = {};", rec.RootValue());
-      rec.BlockEnds();
-      code_.Close();
-      if (plan_.flagged_atoms.empty()) {
-        code_.Line("return result;");
-      } else {
-        code_.Linef("return nan_seen != 0 ? {} : result;", kNaN);
-      }
-    } else {
-      ExactAlgebra algebra;
-      RecurrenceEmitter rec(model_, plan_, algebra, code_);
-      rec.Columns([&] {
-        RowPointer();
-        Arithmetic(false);
-        AtomScaling();
-      });
+      if (leaves) Leaves();
+    };
+    if (!plan_.linear) {
+      rec.Columns(atoms);
+      return;
     }
+    rec.SweepState();
+    code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
+    if (!plan_.flagged_atoms.empty()) {
+      code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
+    }
+    code_.Open("for (std::size_t i = n; i-- > 0;) {");
+    atoms();
+    rec.NanFlagUpdate();
+    rec.Step();
+    code_.Linef("result = {};", rec.RootValue());
+    rec.BlockEnds();
     code_.Close();
+    if (plan_.flagged_atoms.empty()) {
+      code_.Line("return result;");
+    } else {
+      code_.Linef("return nan_seen != 0 ? {} : result;", algebra.Const(kNaN));
+    }
   }
 
   // `n == 0 || n > max_n`: no steps, or so many that the work sizes saturate.
@@ -336,39 +341,8 @@ class Printer {
                    {Param("const double*", "states", plan_.kernel.reads_state), "std::size_t n",
                     "C& cx", Param("double*", "work", work_used)},
                    " noexcept {");
-    GenericAlgebra algebra;
-    RecurrenceEmitter rec(model_, plan_, algebra, code_);
-    if (plan_.linear) {
-      rec.SweepState();
-      code_.Line("gv result = cx.cst(0.0);");
-      if (!plan_.flagged_atoms.empty()) {
-        code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
-      }
-      code_.Open("for (std::size_t i = n; i-- > 0;) {");
-      RowPointer();
-      if (plan_.needs_rem)
-        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
-      Arithmetic(false);
-      AtomScaling();
-      Leaves();
-      rec.NanFlagUpdate();
-      rec.Step();
-      code_.Linef("result = {};", rec.RootValue());
-      rec.BlockEnds();
-      code_.Close();
-      if (plan_.flagged_atoms.empty()) {
-        code_.Line("return result;");
-      } else {
-        code_.Linef("return nan_seen != 0 ? cx.cst({}) : result;", kNaN);
-      }
-    } else {
-      rec.Columns([&] {
-        RowPointer();
-        Arithmetic(false);
-        AtomScaling();
-        Leaves();
-      });
-    }
+    const GenericAlgebra algebra;
+    Body(algebra, /*leaves=*/true);
     code_.Close();
   }
 
@@ -438,7 +412,8 @@ class Printer {
     code_.Line("/// gradient of the atom value the min/max recurrences select (ties: the first");
     code_.Linef("/// operand). `work`: {}(n) doubles. NaN (and a NaN gradient) when a",
                 kn_.grad_work_size);
-    code_.Line("/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.");
+    code_.Line(
+        "/// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.");
     code_.OpenCall("inline double " + kn_.grad,
                    {"const double* states", "std::size_t n", "double* grad", "double* work"},
                    " noexcept {");
