@@ -292,9 +292,9 @@ bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
       problem = "is a reserved identifier";
     } else if (IsStandardMacro(e.name)) {
       problem = "is a macro of the C and C++ standard libraries";
-    } else if (std::find(components.begin(), components.end(), e.name) != components.end()) {
-      problem = fmt::format("is the name of the header's namespace `{}`", ns);
     }
+    // A kernel may have its namespace's name (`reach::reach`): the header refers to its own
+    // names fully qualified (`::reach::reach`), so that cannot go wrong.
     if (problem.empty()) continue;
     reported[static_cast<std::size_t>(e.formula)] = true;
     diags.Error(formula_range(e.formula),

@@ -2,8 +2,8 @@
 // each formula's kernels and `detail::` helpers, the header's own declarations, and the local
 // variables of the kernels (one prefix per role, followed by a node id). CheckNames is the
 // back end's check, run by `tltlc check` and `tltlc emit` before any text is written: names
-// that would collide with each other, with C++ keywords or reserved identifiers, with the
-// standard macros or with the namespace are errors at the offending name.
+// that would collide with each other, with C++ keywords or reserved identifiers or with the
+// standard macros, and a namespace that cannot be one, are errors at the offending name.
 #pragma once
 
 #include <string>

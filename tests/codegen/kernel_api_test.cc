@@ -186,14 +186,14 @@ namespace {
 TEST(KernelApi, WorkSizesSaturateAndTheKernelsRefuse) {
   constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
   const std::size_t huge = std::size_t{1} << 32;  // a cubic work size past 2^64 bytes
-  EXPECT_EQ(test::both_temporal_work_size(huge), kMax);
-  EXPECT_EQ(test::both_temporal_grad_work_size(huge), kMax);
+  EXPECT_EQ(truncated::both_temporal_work_size(huge), kMax);
+  EXPECT_EQ(truncated::both_temporal_grad_work_size(huge), kMax);
   EXPECT_EQ(task1::phi1_grad_work_size(kMax / 2), kMax);
-  EXPECT_LT(test::both_temporal_work_size(1000), std::size_t{1} << 30);
+  EXPECT_LT(truncated::both_temporal_work_size(1000), std::size_t{1} << 30);
   double work[1] = {42}, grad[1] = {42}, states[1] = {0};
-  EXPECT_TRUE(std::isnan(test::both_temporal(states, huge, work)));
-  EXPECT_TRUE(std::isnan(test::both_temporal_grad(states, huge, grad, work)));
-  EXPECT_TRUE(std::isnan(test::both_temporal(states, huge)));  // allocates nothing
+  EXPECT_TRUE(std::isnan(truncated::both_temporal(states, huge, work)));
+  EXPECT_TRUE(std::isnan(truncated::both_temporal_grad(states, huge, grad, work)));
+  EXPECT_TRUE(std::isnan(truncated::both_temporal(states, huge)));  // allocates nothing
   EXPECT_EQ(work[0], 42);
   EXPECT_EQ(grad[0], 42);
 }

@@ -135,9 +135,10 @@ TEST(Names, TheCheckRejectsCollisions) {
   testing::Compiled c = Compile("spec t\nstate x\nformula f = F (x > 0)\nformula f_grad = x < 1\n");
   ASSERT_TRUE(c.ok) << c.Render();
   EXPECT_FALSE(CheckNames(c.model, "t", *c.diags));
-  EXPECT_NE(c.Render().find("`f_grad_work_size`"), std::string::npos) << c.Render();
+  EXPECT_NE(c.Render().find("is also the gradient kernel of formula `f`"), std::string::npos)
+      << c.Render();
   testing::Compiled d = Compile("spec t\nstate x\nformula f = F (x > 0)\n");
-  EXPECT_FALSE(CheckNames(d.model, "f", *d.diags));  // the namespace
+  EXPECT_TRUE(CheckNames(d.model, "f", *d.diags)) << d.Render();  // f::f is fine
   EXPECT_FALSE(CheckNames(d.model, "NULL", *d.diags));
   EXPECT_FALSE(CheckNames(d.model, "a::std", *d.diags));
 }
