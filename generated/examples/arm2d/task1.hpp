@@ -24,8 +24,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_
-#define TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_
+#ifndef TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
+#define TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -77,7 +77,7 @@ inline double phi1(const double* states, std::size_t n) noexcept {
   double g4 = detail::inf;
   double g5 = (-detail::inf);
   double g6 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -370,9 +370,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -658,4 +665,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_271A822751AF6BD6_HPP_
+#endif  // TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_

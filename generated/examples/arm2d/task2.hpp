@@ -31,8 +31,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-#ifndef TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_
-#define TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_
+#ifndef TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+#define TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -125,7 +125,7 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double x30 = (-detail::rho_max);
   double g32 = detail::inf;
   double g34 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -574,9 +574,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -999,4 +1006,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_C1350537674CD0E7_HPP_
+#endif  // TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_

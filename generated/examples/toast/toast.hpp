@@ -40,8 +40,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
-#ifndef TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_
-#define TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_
+#ifndef TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
+#define TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -128,7 +128,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
   double g36 = detail::inf;
   double x37 = (-detail::rho_max);
   double g39 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -408,9 +408,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -739,4 +746,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_F626E38309E1C004_HPP_
+#endif  // TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_

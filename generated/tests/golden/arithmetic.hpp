@@ -23,8 +23,8 @@
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_
-#define TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
+#define TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -79,7 +79,7 @@ inline double task(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double g11 = (-detail::inf);
   double g13 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -248,7 +248,7 @@ inline double gentle(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double g16 = detail::inf;
   double g17 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -539,9 +539,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -1045,4 +1052,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_4D193C80DA689522_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_

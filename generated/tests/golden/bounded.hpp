@@ -23,8 +23,8 @@
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_
-#define TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
+#define TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -63,7 +63,7 @@ inline double soon(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b2[6];
   for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
@@ -141,7 +141,7 @@ inline double hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double b3[4];
   for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a7 = s[1] - 0.5;
@@ -221,7 +221,7 @@ inline double until_bounded(const double* states, std::size_t n) noexcept {
   for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
   double c4[5];
   for (std::size_t k = 0; k < 5; ++k) c4[k] = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
@@ -329,7 +329,7 @@ inline double nested(const double* states, std::size_t n) noexcept {
   for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
   double b7[3];
   for (std::size_t k = 0; k < 3; ++k) b7[k] = detail::inf;
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
@@ -428,7 +428,7 @@ inline double chain(const double* states, std::size_t n) noexcept {
   double x8 = (-detail::rho_max);
   double x9 = (-detail::rho_max);
   double x10 = (-detail::rho_max);
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a5 = 0.0 - s[0];
@@ -564,9 +564,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -1327,4 +1334,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_AE7FCFF6455180B5_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_

@@ -12,8 +12,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -58,7 +58,7 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
   double* const b1 = work;
   for (std::size_t k = 0; k < 1001; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
@@ -113,7 +113,7 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
   double b2[11];
   for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
   double run2 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
@@ -253,9 +253,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -599,4 +606,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_14B39EC823A7D607_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_

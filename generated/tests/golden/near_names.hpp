@@ -14,8 +14,8 @@
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_DBB8A4B5E081BCBF_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_DBB8A4B5E081BCBF_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -53,7 +53,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double f(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double g1 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -123,7 +123,7 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
 inline double f_gradient(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double g3 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -197,7 +197,7 @@ inline void f_gradient_batch(const double* states, std::size_t n, std::size_t co
 inline double g_batch2(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double u6 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -334,9 +334,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -795,4 +802,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_DBB8A4B5E081BCBF_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_

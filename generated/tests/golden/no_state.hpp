@@ -3,6 +3,7 @@
 // Spec source:
 //   # Formulas that read no state (issue 11): their kernels take `states` without using it.
 //   state x
+//   option rho_max = 1
 //   formula c = !false
 //   formula t = F (true && X false)
 //
@@ -11,8 +12,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 0 mul/div, 0 other math; 0 doubles of state
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_C8285D825495B95D_HPP_
-#define TLTL_GENERATED_NO_STATE_C8285D825495B95D_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
+#define TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -30,7 +31,7 @@ inline constexpr std::size_t state_dim = 1;
 
 namespace detail {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
-inline constexpr double rho_max = detail::inf;  // robustness of `true`
+inline constexpr double rho_max = 1.0;  // robustness of `true`
 inline constexpr char header_from_spec[] = "no_state.tltl";  // one per namespace
 // The helpers the kernels use, defined in the helpers section below.
 inline double min(double a, double b) noexcept;
@@ -47,7 +48,7 @@ inline double max_fast(double a, double b) noexcept;
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double c(const double*, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double f1 = -(-detail::rho_max);
     result = f1;
@@ -105,7 +106,7 @@ inline double t(const double*, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double x3 = (-detail::rho_max);
   double g5 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double f3 = x3;  // the operand one step later
     const double f4 = detail::min_fast(detail::rho_max, f3);
@@ -225,9 +226,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -502,4 +510,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_C8285D825495B95D_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_

@@ -10,8 +10,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_E9D2D680FBF25C46_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_E9D2D680FBF25C46_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -56,7 +56,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
-  double result = 0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a1 = detail::scalar_sqrt(s[0]);
@@ -299,9 +299,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -506,4 +513,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_E9D2D680FBF25C46_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_

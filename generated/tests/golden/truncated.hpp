@@ -31,8 +31,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
-#ifndef TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
-#define TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
+#define TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -392,7 +392,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double x8 = (-detail::rho_max);
   double u11 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -485,7 +485,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
   for (std::size_t k = 0; k < 2; ++k) b12[k] = (-detail::inf);
   double tm13 = (-detail::inf);
   double tv13 = (-detail::inf);
-  double result = 0;
+  double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -635,9 +635,16 @@ struct hard_ctx {
     const bool t = y.v > x.v || y.v != y.v;
     return {t ? y.v : x.v, t ? y.c : x.c};
   }
-  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons.
-  static gv min_fast(gv x, gv y) noexcept { return y.v < x.v ? y : x; }
-  static gv max_fast(gv x, gv y) noexcept { return y.v > x.v ? y : x; }
+  // For NaN-covered nodes (the kernel's NaN flag decides): plain comparisons. Two selects of
+  // doubles, as above (a select of the whole struct becomes a branch under GCC).
+  static gv min_fast(gv x, gv y) noexcept {
+    const bool t = y.v < x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
+  static gv max_fast(gv x, gv y) noexcept {
+    const bool t = y.v > x.v;
+    return {t ? y.v : x.v, t ? y.c : x.c};
+  }
 };
 /// Soft-max of temperature beta: log(exp(beta a) + exp(beta b)) / beta, computed as
 /// max(a, b) + log1p(exp(-beta |a - b|)) / beta (exact for an infinite operand).
@@ -1634,4 +1641,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_AD5A56832B50E7D4_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
