@@ -6,7 +6,6 @@
 #include <cctype>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -236,14 +235,11 @@ int main(int argc, char** argv) {
   emit->add_option("SPEC", spec, "the .tltl file")->required();
   emit->add_option("-o,--output", out, "the header to write (default: standard output)");
   emit->add_option("--namespace", ns, "the C++ namespace (default: the spec's name)");
-  tltl::KernelSet kernels = tltl::KernelSet::kAll;
-  const std::map<std::string, tltl::KernelSet> kernel_sets = {{"all", tltl::KernelSet::kAll},
-                                                              {"exact", tltl::KernelSet::kExact},
-                                                              {"grad", tltl::KernelSet::kGrad}};
-  emit->add_option("--kernels", kernels,
+  std::string kernels_name = "all";
+  emit->add_option("--kernels", kernels_name,
                    "which kernels: exact (exact and batch only), grad (and the gradient), all "
                    "(and the smooth kernels; the default)")
-      ->transform(CLI::CheckedTransformer(kernel_sets, CLI::ignore_case));
+      ->check(CLI::IsMember({"all", "exact", "grad"}));
 
   // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`: a first argument that is neither a
   // subcommand nor an option is a spec when it ends in `.tltl` or names an existing file;
@@ -272,6 +268,11 @@ int main(int argc, char** argv) {
   }
   if (check->parsed()) return Check(spec);
   if (eval->parsed()) return Eval(spec, csv, formula, no_limit);
-  if (emit->parsed()) return Emit(spec, out, ns, kernels);
+  if (emit->parsed()) {
+    const tltl::KernelSet kernels = kernels_name == "exact"  ? tltl::KernelSet::kExact
+                                    : kernels_name == "grad" ? tltl::KernelSet::kGrad
+                                                             : tltl::KernelSet::kAll;
+    return Emit(spec, out, ns, kernels);
+  }
   return 2;
 }

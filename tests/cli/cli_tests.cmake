@@ -42,6 +42,11 @@ tltl_golden_test(cli.emit_spec_with_errors RC 1 STDERR ${cli}/emit_spec_with_err
                  ARGS emit tests/diagnostics/sema_recursive.tltl)
 tltl_golden_test(cli.emit_namespace RC 0 STDOUT ${cli}/emit_namespace.stdout
                  ARGS emit ${d}/paper_example.tltl --namespace robot::tasks)
+# --kernels exact: the short header of exact and batch kernels; a wrong choice is a usage error.
+tltl_golden_test(cli.emit_kernels_exact RC 0 STDOUT ${cli}/emit_kernels_exact.stdout
+                 ARGS emit ${d}/paper_example.tltl --kernels exact)
+tltl_golden_test(cli.emit_kernels_bad RC 2 STDERR ${cli}/emit_kernels_bad.stderr
+                 ARGS emit ${d}/paper_example.tltl --kernels fast)
 
 # The interpreter refuses trajectories it would take minutes on (instead of hanging).
 tltl_golden_test(cli.eval_too_long RC 1 STDERR ${cli}/eval_too_long.stderr

@@ -45,31 +45,25 @@ if(TLTL_LIBFUZZER)
                         "${CMAKE_CXX_COMPILER_ID}")
   endif()
 
-  # A copy of the front end built with coverage instrumentation, so that libFuzzer sees the
-  # edges inside the compiler and not only in the target: tltl_frontend's sources, include
-  # directories, definitions and libraries, read from the target so that they stay in step.
-  get_target_property(tltl_frontend_dir tltl_frontend SOURCE_DIR)
-  get_target_property(tltl_frontend_sources tltl_frontend SOURCES)
+  # A copy of the compiler's model, front end and tools (the interpreter, the CSV reader)
+  # built with coverage instrumentation, so that libFuzzer sees the edges inside the compiler
+  # and not only in the target: the layers' sources, read from their targets so that they
+  # stay in step.
   set(tltl_fuzzcov_sources)
-  foreach(source IN LISTS tltl_frontend_sources)
-    if(NOT IS_ABSOLUTE ${source})
-      set(source ${tltl_frontend_dir}/${source})
-    endif()
-    list(APPEND tltl_fuzzcov_sources ${source})
+  foreach(layer tltl_model tltl_frontend tltl_tools)
+    get_target_property(layer_dir ${layer} SOURCE_DIR)
+    get_target_property(layer_sources ${layer} SOURCES)
+    foreach(source IN LISTS layer_sources)
+      if(NOT IS_ABSOLUTE ${source})
+        set(source ${layer_dir}/${source})
+      endif()
+      list(APPEND tltl_fuzzcov_sources ${source})
+    endforeach()
   endforeach()
   add_library(tltl_frontend_fuzzcov STATIC ${tltl_fuzzcov_sources})
-  foreach(property INCLUDE_DIRECTORIES COMPILE_DEFINITIONS LINK_LIBRARIES)
-    get_target_property(values tltl_frontend ${property})
-    if(values)
-      if(property STREQUAL "INCLUDE_DIRECTORIES")
-        target_include_directories(tltl_frontend_fuzzcov PUBLIC ${values})
-      elseif(property STREQUAL "COMPILE_DEFINITIONS")
-        target_compile_definitions(tltl_frontend_fuzzcov PUBLIC ${values})
-      else()
-        target_link_libraries(tltl_frontend_fuzzcov PUBLIC ${values})
-      endif()
-    endif()
-  endforeach()
+  get_target_property(model_includes tltl_model INCLUDE_DIRECTORIES)
+  target_include_directories(tltl_frontend_fuzzcov PUBLIC ${model_includes})
+  target_link_libraries(tltl_frontend_fuzzcov PUBLIC fmt::fmt)
   # -O1 even in Debug builds (the fuzz preset): unoptimized, instrumented standard-library
   # code makes libFuzzer several times slower, and -O1 -g still gives exact stacks.
   set(tltl_fuzz_opt $<$<CONFIG:Debug>:-O1>)
