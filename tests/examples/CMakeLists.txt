@@ -57,12 +57,15 @@ function(tltl_program_test name rc)
   if(DEFINED P_STDERR)
     list(APPEND defs "-DSTDERR_REGEX=${P_STDERR}")
   endif()
-  if(DEFINED P_WORKDIR)
-    string(JOIN "|" files ${P_FILES})
-    string(JOIN "|" no_files ${P_NO_FILES})
-    list(APPEND defs "-DWORKDIR=${P_WORKDIR}" "-DEXPECT_FILES=${files}"
-         "-DEXPECT_NO_FILES=${no_files}")
+  # Each test runs in a scratch directory of its own (its check for left-over temporary
+  # files must not see another test's, running beside it under ctest -j).
+  if(NOT DEFINED P_WORKDIR)
+    set(P_WORKDIR ${CMAKE_CURRENT_BINARY_DIR}/program_tests/${name})
   endif()
+  string(JOIN "|" files ${P_FILES})
+  string(JOIN "|" no_files ${P_NO_FILES})
+  list(APPEND defs "-DWORKDIR=${P_WORKDIR}" "-DEXPECT_FILES=${files}"
+       "-DEXPECT_NO_FILES=${no_files}")
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${TLTL_RUN_PROGRAM})
   set_tests_properties(${name} PROPERTIES LABELS example TIMEOUT 90)
 endfunction()
