@@ -216,9 +216,11 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("#include <vector>");
   code.Line("");
   // The NaN policy needs IEEE NaNs: under -ffast-math the NaN tests compile away.
-  code.Line("#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)");
-  code.Line("#error \"tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, "
-            "-ffinite-math-only\"");
+  code.Line(
+      "#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)");
+  code.Line(
+      "#error \"tltl kernels need IEEE NaNs (their NaN policy): no -ffast-math, -Ofast, "
+      "-ffinite-math-only\"");
   code.Line("#endif");
   code.Line("");
   code.Linef("namespace {} {{", ns);

@@ -1,8 +1,8 @@
 // Unit tests of semantic analysis (sema.h) through CompileSpec: the model built for a spec
 // (state layout, names, options, default spec name), the arithmetic and built-in functions
 // (checked by evaluating atoms), and every class of semantic error with its location.
-#include "cpp_identifiers.h"
 #include "sema.h"
+#include "cpp_identifiers.h"
 
 #include <gtest/gtest.h>
 
@@ -114,8 +114,8 @@ TEST(SemaModelTest, DefaultSpecName) {
   }
 }
 
-// Regression (fixed): the language definition says the default spec name is "the file's stem". The stem of
-// `my.spec.tltl` (as std::filesystem and Python's pathlib define it) is `my.spec`, but
+// Regression (fixed): the language definition says the default spec name is "the file's stem". The
+// stem of `my.spec.tltl` (as std::filesystem and Python's pathlib define it) is `my.spec`, but
 // DefaultSpecName cuts at the first dot and gives `my`.
 TEST(SemaModelTest, DefaultSpecNameUsesTheWholeStem) {
   EXPECT_EQ(DefaultSpecName("dir/my.spec.tltl"), "my_spec");
