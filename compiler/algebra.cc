@@ -1,5 +1,9 @@
 // The algebras of the recurrence emitter (recurrence.h): how the exact, batch and generic
 // kernels spell values, constants, min/max, buffers and lane state.
+#include <cctype>
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "recurrence.h"

@@ -3,7 +3,6 @@
 #include "emit_kernels.h"
 
 #include <algorithm>
-#include <functional>
 
 #include <fmt/format.h>
 
