@@ -231,8 +231,6 @@ class Lowering {
   void PlanSweepFlags() {
     for (NodeId id : plan_.kernel.nodes) {
       const FormulaNode& n = Node(id);
-      const bool select = (n.op == FormulaOp::kUntil && !n.bounded) || n.op == FormulaOp::kThen;
-      if (select && !plan_.nodes[id].covered) plan_.needs_last = true;
       if (n.bounded && (n.op == FormulaOp::kUntil || (!plan_.rho_inf && n.lo > 0))) {
         plan_.needs_rem = true;
       }

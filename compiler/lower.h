@@ -77,7 +77,6 @@ struct FormulaPlan {
   bool linear = true;
   bool stack_buffers = true;        // linear, buffers small enough for the stack
   std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory
-  bool needs_last = false;          // the exact sweep tests `i + 1 == n`
   bool needs_rem = false;           // the sweep needs the steps after the current one
   SqrtSplit split;                  // the batch kernel's square-root split
   StepCost step;                    // one step of the sweep as emitted (the banner)
