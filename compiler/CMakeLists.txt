@@ -57,6 +57,7 @@ target_include_directories(tltl_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tltl_backend PUBLIC tltl_model PRIVATE tltl_warnings)
 
 add_library(tltl_tools STATIC
+  eval_report.cc
   interpreter.cc
   interpreter_cost.cc
   output_file.cc

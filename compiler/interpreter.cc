@@ -67,6 +67,87 @@ double Interpreter::Robustness(NodeId formula, std::size_t a, std::size_t e) {
   return Rho(formula, static_cast<std::int64_t>(a), static_cast<std::int64_t>(e));
 }
 
+std::vector<double> Interpreter::Signal(NodeId formula) {
+  std::vector<double> out(n_);
+  for (std::size_t t = 0; t < n_; ++t) out[t] = Robustness(formula, t, n_ - 1);
+  return out;
+}
+
+std::vector<double> Interpreter::Prefix(NodeId formula) {
+  std::vector<double> out(n_);
+  for (std::size_t t = 0; t < n_; ++t) out[t] = Robustness(formula, 0, t);
+  return out;
+}
+
+Witness Interpreter::Explain(NodeId formula) {
+  Witness w;
+  if (n_ == 0 || std::isnan(Robustness(formula))) return w;
+  Follow(formula, 0, static_cast<std::int64_t>(n_) - 1, false, w);
+  return w;
+}
+
+// The same choices as Compute, replayed: at each min/max the operand whose value the result
+// took (the first of equal ones), until an atom or a constant.
+void Interpreter::Follow(NodeId id, std::int64_t a, std::int64_t e, bool negated, Witness& w) {
+  const FormulaNode& n = model_.formulas.node(id);
+  w.path.push_back(id);
+  const double value = Rho(id, a, e);
+  auto pick = [&](NodeId x, std::int64_t xa, std::int64_t xe, bool neg, NodeId y,
+                  std::int64_t ya, std::int64_t ye, bool yneg) {
+    const double vx = neg ? -Rho(x, xa, xe) : Rho(x, xa, xe);
+    if (vx == value) return Follow(x, xa, xe, negated != neg, w);
+    Follow(y, ya, ye, negated != yneg, w);
+  };
+  std::int64_t from = n.bounded ? a + n.lo : a;
+  std::int64_t to = n.bounded ? std::min(a + n.hi, e) : e;
+  switch (n.op) {
+    case FormulaOp::kTrue:
+    case FormulaOp::kFalse:
+      return;
+    case FormulaOp::kAtom:
+      w.found = true;
+      w.atom = n.a;
+      w.step = static_cast<std::size_t>(a);
+      w.negated = negated;
+      return;
+    case FormulaOp::kNot:
+      return Follow(n.a, a, e, !negated, w);
+    case FormulaOp::kAnd:
+    case FormulaOp::kOr:
+      return pick(n.a, a, e, false, n.b, a, e, false);
+    case FormulaOp::kImplies:
+      return pick(n.a, a, e, true, n.b, a, e, false);
+    case FormulaOp::kNext:
+      if (a < e) Follow(n.a, a + 1, e, negated, w);
+      return;
+    case FormulaOp::kEventually:
+    case FormulaOp::kAlways:
+      for (std::int64_t t = from; t <= to; ++t) {
+        if (Rho(n.a, t, e) == value) return Follow(n.a, t, e, negated, w);
+      }
+      return;  // an empty window: a constant
+    case FormulaOp::kUntil:
+    case FormulaOp::kThen: {
+      const bool until = n.op == FormulaOp::kUntil;
+      if (!until) from = a, to = e;
+      for (std::int64_t t1 = from; t1 <= to; ++t1) {
+        double before = until ? rho_max_ : -rho_max_;
+        std::int64_t chosen = -1;  // the step of `before`, -1 while it is the empty constant
+        for (std::int64_t t2 = a; t2 < t1; ++t2) {
+          const double p = Rho(n.a, t2, t1);
+          if (t2 == a || (until ? p < before : p > before)) before = p, chosen = t2;
+        }
+        const double q = Rho(n.b, t1, e);
+        if (Min(q, before) != value) continue;
+        if (q == value) return Follow(n.b, t1, e, negated, w);
+        if (chosen >= 0) Follow(n.a, chosen, t1, negated, w);
+        return;
+      }
+      return;
+    }
+  }
+}
+
 double Interpreter::Rho(NodeId id, std::int64_t a, std::int64_t e) {
   // Leaves are a table read: memoizing them would only cost memory.
   if (IsLeaf(model_.formulas.node(id).op)) return Compute(id, a, e);

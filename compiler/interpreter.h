@@ -11,6 +11,16 @@
 
 namespace tltl {
 
+/// Why a formula has its value: the atom value the min/max recurrences select (the path the
+/// subgradient follows; ties go to the first operand: the earlier step, the left operand).
+struct Witness {
+  bool found = false;       // false: the value is a constant (true, false, an empty window)
+  NodeId atom = 0;          // the atom
+  std::size_t step = 0;     // the step it is read at
+  bool negated = false;     // the value is minus the atom's value
+  std::vector<NodeId> path;  // the formula nodes from the root down to the atom
+};
+
 class Interpreter {
  public:
   /// `states` holds `n` rows of `model.state_dim` values, row-major; it must outlive this.
@@ -20,12 +30,20 @@ class Interpreter {
   double Robustness(NodeId formula);
   /// rho(formula, a, e) for 0 <= a <= e < n: the window s_a .. s_e, both ends included.
   double Robustness(NodeId formula, std::size_t a, std::size_t e);
+  /// The robustness signal: [t] = rho(formula, t, n-1), the suffix that starts at step t.
+  std::vector<double> Signal(NodeId formula);
+  /// The prefix robustness: [t] = rho(formula, 0, t), as if the trajectory ended at step t.
+  std::vector<double> Prefix(NodeId formula);
+  /// The witness of rho(formula, 0, n-1) (found == false when n == 0 or the value is NaN).
+  Witness Explain(NodeId formula);
   /// The value of atom `atom` (margin / scale) at step t.
   double AtomValue(NodeId atom, std::size_t t) const { return atoms_[atom * n_ + t]; }
 
  private:
   double Rho(NodeId id, std::int64_t a, std::int64_t e);
   double Compute(NodeId id, std::int64_t a, std::int64_t e);
+  // Follows the selected operand of node `id` on [a, e] down to an atom.
+  void Follow(NodeId id, std::int64_t a, std::int64_t e, bool negated, Witness& w);
 
   const Model& model_;
   std::size_t n_;

@@ -9,19 +9,21 @@ namespace tltl {
 namespace {
 
 // The windows a node is evaluated on, ordered by how many there are.
-enum Shape : int { kNone = 0, kRoot = 1, kSuffixes = 2, kAllWindows = 3 };
+// Prefixes are as many and as long as the suffixes, but below a temporal operator they ask
+// for every window [t, e].
+enum Shape : int { kNone = 0, kRoot = 1, kSuffixes = 2, kPrefixes = 3, kAllWindows = 4 };
 
 // Sums over the windows of a shape of a per-window cost that is a constant, L, or
 // L(L+1)/2 for a window of L steps (n steps in all).
 double SumConstant(Shape s, double n) {
-  return s == kRoot ? 1 : s == kSuffixes ? n : n * (n + 1) / 2;
+  return s == kRoot ? 1 : s != kAllWindows ? n : n * (n + 1) / 2;
 }
 double SumLinear(Shape s, double n) {
-  return s == kRoot ? n : s == kSuffixes ? n * (n + 1) / 2 : n * (n + 1) * (n + 2) / 6;
+  return s == kRoot ? n : s != kAllWindows ? n * (n + 1) / 2 : n * (n + 1) * (n + 2) / 6;
 }
 double SumQuadratic(Shape s, double n) {
   return s == kRoot       ? n * (n + 1) / 2
-         : s == kSuffixes ? n * (n + 1) * (n + 2) / 6
+         : s != kAllWindows ? n * (n + 1) * (n + 2) / 6
                           : n * (n + 1) * (n + 2) * (n + 3) / 24;
 }
 
@@ -48,18 +50,21 @@ double NodeOperations(const FormulaNode& node, Shape s, double n) {
 }  // namespace
 
 InterpreterCost EstimateInterpreterCost(const Model& model, const std::vector<NodeId>& roots,
-                                        std::size_t steps) {
+                                        std::size_t steps, RootWindows windows) {
   const auto& nodes = model.formulas.nodes();
   const double n = static_cast<double>(steps);
   std::vector<Shape> shape(nodes.size(), kNone);
-  for (NodeId root : roots) shape[root] = kRoot;
+  const Shape root_shape = windows == RootWindows::kWhole      ? kRoot
+                           : windows == RootWindows::kSuffixes ? kSuffixes
+                                                               : kPrefixes;
+  for (NodeId root : roots) shape[root] = std::max(shape[root], root_shape);
   // Children have smaller ids than their parents: one backward pass sees every parent first.
   auto widen = [&](NodeId child, Shape s) { shape[child] = std::max(shape[child], s); };
   for (std::size_t id = nodes.size(); id-- > 0;) {
     const FormulaNode& node = nodes[id];
     Shape s = shape[id];
     if (s == kNone || IsLeaf(node.op)) continue;
-    Shape below = s == kAllWindows ? kAllWindows : kSuffixes;
+    Shape below = s >= kPrefixes ? kAllWindows : kSuffixes;
     switch (node.op) {
       case FormulaOp::kNext:
       case FormulaOp::kEventually:

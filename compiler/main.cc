@@ -15,6 +15,7 @@
 #include "codegen.h"
 #include "cpp_identifiers.h"
 #include "diagnostics.h"
+#include "eval_report.h"
 #include "frontend.h"
 #include "interpreter.h"
 #include "interpreter_cost.h"
@@ -63,8 +64,14 @@ int Check(const std::string& spec_path) {
   return 0;
 }
 
+// What `eval` prints: the values, the robustness over time, or the explanations.
+struct EvalOutput {
+  bool signal = false, prefix = false, explain = false;
+  tltl::ExplainFormat format = tltl::ExplainFormat::kText;
+};
+
 int Eval(const std::string& spec_path, const std::string& csv_path, const std::string& formula,
-         bool no_limit) {
+         bool no_limit, const EvalOutput& output) {
   Model model;
   bool ok;
   auto file = LoadSpec(spec_path, model, ok);
@@ -104,7 +111,11 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     for (const auto& f : model.outputs) {
       if (!only || &f == only) roots.push_back(f.root);
     }
-    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows);
+    const tltl::RootWindows windows = output.signal   ? tltl::RootWindows::kSuffixes
+                                      : output.prefix ? tltl::RootWindows::kPrefixes
+                                                      : tltl::RootWindows::kWhole;
+    tltl::InterpreterCost cost =
+        tltl::EstimateInterpreterCost(model, roots, traj.rows, windows);
     bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
     if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
       std::string what = too_slow
@@ -126,6 +137,17 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     }
   }
   tltl::Interpreter interp(model, traj.states.data(), traj.rows);
+  if (output.signal || output.prefix || output.explain) {
+    std::vector<const tltl::FormulaDef*> formulas;
+    for (const auto& f : model.outputs) {
+      if (!only || &f == only) formulas.push_back(&f);
+    }
+    const std::string report =
+        output.explain ? tltl::ExplainReport(model, interp, formulas, output.format)
+                       : tltl::OverTimeCsv(interp, formulas, output.prefix);
+    std::fwrite(report.data(), 1, report.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
+  }
   if (only) {
     fmt::print("{}\n", tltl::FormatNumber(interp.Robustness(only->root)));
     return 0;
@@ -229,6 +251,22 @@ int main(int argc, char** argv) {
   bool no_limit = false;
   eval->add_flag("--no-limit", no_limit,
                  "evaluate even when the trajectory is too long for the interpreter to be quick");
+  EvalOutput eval_output;
+  CLI::Option* signal_flag = eval->add_flag(
+      "--signal", eval_output.signal,
+      "print the robustness signal: rho(formula, t, n-1) for every step t (CSV)");
+  CLI::Option* prefix_flag = eval->add_flag(
+      "--prefix", eval_output.prefix,
+      "print the prefix robustness: rho(formula, 0, t) for every step t (CSV)");
+  CLI::Option* explain_flag = eval->add_flag(
+      "--explain", eval_output.explain,
+      "say why each formula has its value: the atom, step and sign that decide it");
+  signal_flag->excludes(prefix_flag)->excludes(explain_flag);
+  prefix_flag->excludes(explain_flag);
+  std::string explain_format = "text";
+  eval->add_option("--format", explain_format, "the format of --explain: text, csv or json")
+      ->check(CLI::IsMember({"text", "csv", "json"}))
+      ->needs(explain_flag);
 
   std::string out, ns;
   CLI::App* emit = app.add_subcommand("emit", "write the C++ header with the spec's kernels");
@@ -267,7 +305,12 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (check->parsed()) return Check(spec);
-  if (eval->parsed()) return Eval(spec, csv, formula, no_limit);
+  if (eval->parsed()) {
+    eval_output.format = explain_format == "csv"    ? tltl::ExplainFormat::kCsv
+                         : explain_format == "json" ? tltl::ExplainFormat::kJson
+                                                    : tltl::ExplainFormat::kText;
+    return Eval(spec, csv, formula, no_limit, eval_output);
+  }
   if (emit->parsed()) {
     const tltl::KernelSet kernels = kernels_name == "exact"  ? tltl::KernelSet::kExact
                                     : kernels_name == "grad" ? tltl::KernelSet::kGrad

@@ -84,3 +84,17 @@ if(NOT TLTL_SANITIZE)
                    -P ${cli}/eval_memory_linear.cmake)
 endif()
 tltl_golden_test(cli.help RC 0 STDOUT IGNORE ARGS --help)
+
+# Robustness over time and explanations (docs/language.md, "The command line").
+tltl_golden_test(cli.eval_signal RC 0 STDOUT ${cli}/eval_signal.stdout
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --signal)
+tltl_golden_test(cli.eval_prefix RC 0 STDOUT ${cli}/eval_prefix.stdout
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --prefix --formula holds)
+tltl_golden_test(cli.eval_explain RC 0 STDOUT ${cli}/eval_explain.stdout
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --explain)
+foreach(format csv json)
+  tltl_golden_test(cli.eval_explain_${format} RC 0 STDOUT ${cli}/eval_explain_${format}.stdout
+                   ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --explain --format ${format})
+endforeach()
+tltl_golden_test(cli.eval_signal_explain RC 2 STDERR ${cli}/eval_signal_explain.stderr
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --signal --explain)
