@@ -49,6 +49,7 @@ add_library(tltl_backend STATIC
   emit_kernels.cc
   kernel_plan.cc
   lower.cc
+  monitor.cc
   names.cc
   recurrence.cc
   ${embedded}

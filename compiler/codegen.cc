@@ -154,10 +154,11 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
   for (std::size_t k = 0; k < plans.size(); ++k) {
     code.Linef("//   {}: {}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind));
     code.Linef("//     {}", CostLine(plans[k]));
+    code.Linef("//     {}", OverTimeCostLine(plans[k]));
   }
 }
 
-void Tables(const Model& model, CodeWriter& code) {
+void Tables(const Model& model, bool generic, CodeWriter& code) {
   code.Line("/// A state field: its components are [offset, offset + size) of a row.");
   code.Line("struct Field {");
   code.Line("  const char* name;");
@@ -187,6 +188,19 @@ void Tables(const Model& model, CodeWriter& code) {
     code.Linef("    {{\"{}\", {}}},", CppStringBody(a.text), CppDouble(a.scale));
   }
   if (model.atoms.empty()) code.Line("    {\"\", 1.0},  // no atoms");
+  code.Line("};");
+  if (!generic) return;
+  code.Line("");
+  code.Line(
+      "/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences");
+  code.Line("/// select, as the gradient follows it.");
+  code.Line("struct Explanation {");
+  code.Line("  double value;      // the robustness");
+  code.Line("  bool found;        // false: a constant decided it (true, false, an empty window),");
+  code.Line("                     // or the value is NaN");
+  code.Line("  std::size_t step;  // the step the atom is read at");
+  code.Line("  std::size_t atom;  // the atom: atoms[atom].text is its source text");
+  code.Line("  bool negated;      // the value is minus the atom's");
   code.Line("};");
 }
 
@@ -253,7 +267,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
     PrintExactKernels(kernels(k), code);
   }
   code.Line("");
-  Tables(model, code);
+  Tables(model, generic, code);
   code.Line("");
   code.Line(
       "// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----");

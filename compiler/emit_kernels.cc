@@ -3,6 +3,7 @@
 #include "emit_kernels.h"
 
 #include <algorithm>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -99,7 +100,8 @@ class Printer {
 
   // The body of a single-trajectory kernel with `algebra` (exact or generic): the backward
   // sweep, or the column evaluation; `leaves`: the atoms also as the generic values `lJ`.
-  void Body(const Algebra& algebra, bool leaves) const {
+  // `output`: return the value, or write the signal or the prefix robustness to `out`.
+  void Body(const Algebra& algebra, bool leaves, ColumnOutput output = ColumnOutput::kValue) const {
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
     auto atoms = [&] {
       RowPointer();
@@ -111,11 +113,13 @@ class Printer {
       if (leaves) Leaves();
     };
     if (!plan_.linear) {
-      rec.Columns(atoms);
+      rec.Columns(atoms, output);
       return;
     }
+    // The linear sweep runs backward, so its value at step i is the suffix's: the signal.
+    const bool signal = output == ColumnOutput::kSignal;
     rec.SweepState();
-    code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
+    if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
@@ -123,13 +127,22 @@ class Printer {
     atoms();
     rec.NanFlagUpdate();
     rec.Step();
-    code_.Linef("result = {};", rec.RootValue());
+    if (signal && plan_.flagged_atoms.empty()) {
+      code_.Linef("out[i] = {};", algebra.Result(rec.RootValue()));
+    } else if (signal) {
+      code_.Linef("out[i] = {};",
+                  algebra.Result(fmt::format("(nan_seen != 0 ? {} : {})", algebra.Const(kNaN),
+                                             rec.RootValue())));
+    } else {
+      code_.Linef("result = {};", rec.RootValue());
+    }
     rec.BlockEnds();
     code_.Close();
+    if (signal) return;
     if (plan_.flagged_atoms.empty()) {
-      code_.Line("return result;");
+      code_.Linef("return {};", algebra.Result("result"));
     } else {
-      code_.Linef("return nan_seen != 0 ? {} : result;", algebra.Const(kNaN));
+      code_.Linef("return nan_seen != 0 ? {} : {};", algebra.Const(kNaN), algebra.Result("result"));
     }
   }
 
@@ -171,6 +184,7 @@ class Printer {
       Lanes();
       code_.Line("");
       Batch();
+      OverTime();
       return;
     }
     WorkSize();
@@ -178,6 +192,168 @@ class Printer {
     Exact();
     code_.Line("");
     AllocatingWrappers();
+    OverTime();
+  }
+
+  // ---- the kernels over time --------------------------------------------------------------
+
+  // NAME_monitor, NAME_signal, NAME_prefix and their batch forms.
+  void OverTime() const {
+    code_.Line("");
+    Monitor();
+    code_.Line("");
+    Signal();
+    code_.Line("");
+    Prefix();
+    code_.Line("");
+    OverTimeBatch(kn_.signal_batch, kn_.signal, "signal");
+    code_.Line("");
+    OverTimeBatch(kn_.prefix_batch, kn_.prefix, "prefix robustness");
+  }
+
+  void Monitor() const {
+    const MonitorPlan& m = plan_.monitor;
+    const std::string q = names_.Qualified(kn_.value);
+    code_.Linef("/// The online monitor of `{}`: push(row) takes the next state row (state_dim",
+                kn_.value);
+    code_.Linef(
+        "/// doubles) and returns rho({}, 0, e) over the e + 1 rows pushed so far, equal to",
+        kn_.value);
+    if (m.constant) {
+      code_.Linef("/// `{}(rows, e + 1)` bit for bit. Constant memory and time per row.",
+                  kn_.value);
+    } else {
+      code_.Linef("/// `{}(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside",
+                  kn_.value);
+      code_.Linef("/// the constant-memory fragment ({}).", m.why_not);
+    }
+    code_.Open(fmt::format("struct {} {{", kn_.monitor));
+    code_.Linef("static constexpr bool constant_memory = {};", m.constant ? "true" : "false");
+    if (m.constant) {
+      code_.Line("std::size_t count = 0;  // rows pushed");
+      for (const auto& member : m.members) code_.Linef("double {} = {};", member.name, member.init);
+      code_.Line("/// Forgets every row.");
+      code_.Linef("void reset() noexcept {{ *this = {}(); }}", kn_.monitor);
+      code_.Line("/// The robustness of the rows so far, with `row` the last.");
+      code_.Open(fmt::format("double push({}) noexcept {{",
+                             Param("const double*", "row", plan_.kernel.reads_state)));
+      if (plan_.kernel.reads_state) code_.Line("const double* const s = row;");
+      code_.Line(m.uses_step ? "const std::size_t e = count++;  // this row's step" : "++count;");
+      Arithmetic(false);
+      AtomScaling();
+      for (const std::string& line : m.body) code_.Line(line);
+      code_.Linef("const double value = {} ? {} : {};", m.nan, kNaN, m.value);
+      for (const std::string& line : m.post) code_.Line(line);
+      code_.Line("return value + 0.0;");
+      code_.Close();
+      code_.Close("};");
+      return;
+    }
+    code_.Line("std::vector<double> rows;  // every row pushed so far");
+    code_.Line("std::size_t count = 0;");
+    if (plan_.needs_work()) code_.Line("std::vector<double> work;");
+    code_.Line("/// Forgets every row.");
+    code_.Open("void reset() noexcept {");
+    code_.Line("rows.clear();");
+    code_.Line("count = 0;");
+    code_.Close();
+    code_.Line(
+        "/// The robustness of the rows so far, with `row` the last (NaN if memory runs out).");
+    code_.Open("double push(const double* row) noexcept {");
+    code_.Open("try {");
+    code_.Line("rows.insert(rows.end(), row, row + state_dim);");
+    code_.Line("++count;");
+    if (plan_.needs_work()) {
+      code_.Linef("work.resize({}(count) + 1);", names_.Qualified(kn_.work_size));
+      code_.Linef("return {}(rows.data(), count, work.data());", q);
+    } else {
+      code_.Linef("return {}(rows.data(), count);", q);
+    }
+    code_.Middle("} catch (...) {");
+    code_.Linef("return {};", kNaN);
+    code_.Close();
+    code_.Close();
+    code_.Close("};");
+  }
+
+  // With work memory: the kernel `name` taking `work`, and the form that allocates it.
+  void OverTimeFrame(const std::string& name, const std::string& doc,
+                     const std::function<void()>& body) const {
+    const bool work = plan_.needs_work();
+    code_.Line(doc);
+    if (work)
+      code_.Linef("/// `work`: {}(n) doubles; NaN everywhere past n = {}.", kn_.work_size,
+                  plan_.max_n);
+    std::vector<std::string> params = {"const double* states", "std::size_t n", "double* out"};
+    if (work) params.push_back("double* work");
+    code_.OpenCall("inline void " + name, params, " noexcept {");
+    if (work) {
+      code_.Open(fmt::format("if (n > {}u) {{", plan_.max_n));
+      code_.Linef("for (std::size_t k = 0; k < n; ++k) out[k] = {};", kNaN);
+      code_.Line("return;");
+      code_.Close();
+    }
+    body();
+    code_.Close();
+    if (!work) return;
+    code_.Line("");
+    code_.Linef("/// `{}(states, n, out, work)`, allocating the work memory (NaN if that fails).",
+                name);
+    code_.OpenCall("inline void " + name, {"const double* states", "std::size_t n", "double* out"},
+                   " noexcept {");
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.work_size));
+    code_.Linef("{}(states, n, out, work.data());", names_.Qualified(name));
+    code_.Middle("} catch (...) {");
+    code_.Linef("for (std::size_t k = 0; k < n; ++k) out[k] = {};", kNaN);
+    code_.Close();
+    code_.Close();
+  }
+
+  void Signal() const {
+    const std::string doc = fmt::format(
+        "/// The robustness signal: out[t] = rho({0}, t, n-1) for t = 0..n-1, the value of every\n"
+        "/// suffix (`{0}(states + t * state_dim, n - t)`, bit for bit) in one evaluation.",
+        kn_.value);
+    OverTimeFrame(kn_.signal, doc, [&] {
+      if (!plan_.kernel.reads_state) code_.Line("static_cast<void>(states);");
+      const ExactAlgebra algebra;
+      Body(algebra, /*leaves=*/false, ColumnOutput::kSignal);
+    });
+  }
+
+  void Prefix() const {
+    const std::string doc = fmt::format(
+        "/// The prefix robustness: out[t] = rho({0}, 0, t) for t = 0..n-1, the value if the\n"
+        "/// trajectory ended at step t (`{0}(states, t + 1)`, bit for bit).",
+        kn_.value);
+    OverTimeFrame(kn_.prefix, doc, [&] {
+      if (!plan_.linear) {
+        if (!plan_.kernel.reads_state) code_.Line("static_cast<void>(states);");
+        const ExactAlgebra algebra;
+        Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);
+        return;
+      }
+      if (plan_.monitor.constant) {
+        code_.Linef("{} m;", kn_.monitor);
+        code_.Line("for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);");
+        return;
+      }
+      code_.Linef("for (std::size_t i = 0; i < n; ++i) out[i] = {}(states, i + 1{});",
+                  names_.Qualified(kn_.value), plan_.needs_work() ? ", work" : "");
+    });
+  }
+
+  void OverTimeBatch(const std::string& batch, const std::string& single, const char* what) const {
+    code_.Linef("/// The {} of `count` trajectories of n rows each, back to back:", what);
+    code_.Linef("/// out + j * n receives {}(trajectory j).", single);
+    code_.OpenCall("inline void " + batch,
+                   {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
+                   " noexcept {");
+    code_.Open("for (std::size_t j = 0; j < count; ++j) {");
+    code_.Linef("{}(states + j * n * state_dim, n, out + j * n);", names_.Qualified(single));
+    code_.Close();
+    code_.Close();
   }
 
   // ---- the batch kernel -----------------------------------------------------------------
@@ -224,7 +400,7 @@ class Printer {
     AtomScaling();
     rec.NanFlagUpdate();
     rec.Step();
-    code_.Linef("result[l] = {};", rec.RootValue());
+    code_.Linef("result[l] = {};", algebra.Result(rec.RootValue()));
     code_.Close();
     rec.BlockEnds();
     code_.Close();
@@ -433,6 +609,8 @@ class Printer {
     }
     code_.Line("return r.v;");
     code_.Close();
+    code_.Line("");
+    Explain();
     if (set == KernelSet::kGrad) return;
     code_.Line("");
     // The smooth value.
@@ -494,6 +672,51 @@ class Printer {
     code_.Close();
   }
 
+  // NAME_explain: the exact generic evaluation, whose result's code names the atom value the
+  // min/max recurrences selected (the one NAME_grad differentiates).
+  void Explain() const {
+    const std::size_t k = plan_.kernel.atoms.size();
+    code_.Linef("/// rho({}, 0, n-1) and why: the atom, step and sign of the value the min/max",
+                kn_.value);
+    code_.Linef("/// recurrences select (ties: the first operand), as {} follows it. `work`:",
+                kn_.grad);
+    code_.Linef("/// {}(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.",
+                kn_.grad_work_size);
+    code_.OpenCall("inline Explanation " + kn_.explain,
+                   {"const double* states", "std::size_t n", "double* work"}, " noexcept {");
+    code_.Linef("Explanation x{{{}, false, 0, 0, false}};", kNaN);
+    code_.Linef("if ({}) return x;", TooLong());
+    code_.Line("detail::hard_ctx cx;");
+    code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
+    code_.Line("x.value = r.v + 0.0;");
+    if (k > 0) {
+      std::string table;
+      for (NodeId j : plan_.kernel.atoms) table += (table.empty() ? "" : ", ") + std::to_string(j);
+      code_.Open("if (r.c != 0.0 && r.v == r.v) {");
+      code_.Linef("constexpr std::size_t atom_of[{}] = {{{}}};  // slot -> atoms[]", k, table);
+      code_.Line("const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;");
+      code_.Line("x.found = true;");
+      code_.Linef("x.step = code / {};", k);
+      code_.Linef("x.atom = atom_of[code % {}];", k);
+      code_.Line("x.negated = r.c < 0.0;");
+      code_.Close();
+    }
+    code_.Line("return x;");
+    code_.Close();
+    code_.Line("");
+    code_.Linef("/// `{}(states, n, work)`, allocating the work memory (value NaN if that fails).",
+                kn_.explain);
+    code_.OpenCall("inline Explanation " + kn_.explain, {"const double* states", "std::size_t n"},
+                   " noexcept {");
+    code_.Open("try {");
+    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.grad_work_size));
+    code_.Linef("return {}(states, n, work.data());", names_.Qualified(kn_.explain));
+    code_.Middle("} catch (...) {");
+    code_.Linef("return Explanation{{{}, false, 0, 0, false}};", kNaN);
+    code_.Close();
+    code_.Close();
+  }
+
   // ---- the spec type --------------------------------------------------------------------
 
   void SpecType(KernelSet set) const {
@@ -514,6 +737,7 @@ class Printer {
       }
     }
     code_.Linef("static constexpr bool linear_time = {};", plan_.linear ? "true" : "false");
+    code_.Linef("using monitor = {};  // the online monitor", kn_.monitor);
     code_.Open("static double robustness(const double* states, std::size_t n) noexcept {");
     code_.Linef("return {}(states, n);", q(kn_.value));
     code_.Close();
@@ -527,6 +751,14 @@ class Printer {
     code_.OpenCall("static double robustness",
                    {"const double* states", "std::size_t n", "double* work"}, " noexcept {");
     code_.Linef("return {}(states, n, work);", q(kn_.value));
+    code_.Close();
+    code_.OpenCall("static void signal", {"const double* states", "std::size_t n", "double* out"},
+                   " noexcept {");
+    code_.Linef("{}(states, n, out);", q(kn_.signal));
+    code_.Close();
+    code_.OpenCall("static void prefix", {"const double* states", "std::size_t n", "double* out"},
+                   " noexcept {");
+    code_.Linef("{}(states, n, out);", q(kn_.prefix));
     code_.Close();
     if (set == KernelSet::kExact) {
       code_.Close("};");

@@ -78,8 +78,8 @@ Account Explain(const Model& model, Interpreter& interp, const FormulaDef& def) 
 std::string Text(const Account& a) {
   if (a.nan) return fmt::format("{} = nan: a state the formula reads is NaN\n", a.name);
   if (!a.found) {
-    return fmt::format("{} = {}: decided by a constant (true, false or an empty window)\n",
-                       a.name, a.value);
+    return fmt::format("{} = {}: decided by a constant (true, false or an empty window)\n", a.name,
+                       a.value);
   }
   std::string out = fmt::format("{} = {}: decided at step {} by {}`{}` (margin {} before scaling)",
                                 a.name, a.value, a.step, a.negated ? "the negation of " : "",
@@ -95,8 +95,8 @@ std::string FormulaText(const Model& model, NodeId id) {
   auto operand = [&](NodeId child) {
     const FormulaNode& c = model.formulas.node(child);
     const std::string t = FormulaText(model, child);
-    const bool bare = c.op == FormulaOp::kTrue || c.op == FormulaOp::kFalse ||
-                      (!IsLeaf(c.op) && !IsBinary(c.op));
+    const bool bare =
+        c.op == FormulaOp::kTrue || c.op == FormulaOp::kFalse || (!IsLeaf(c.op) && !IsBinary(c.op));
     return bare ? t : "(" + t + ")";
   };
   switch (n.op) {

@@ -92,8 +92,8 @@ void Interpreter::Follow(NodeId id, std::int64_t a, std::int64_t e, bool negated
   const FormulaNode& n = model_.formulas.node(id);
   w.path.push_back(id);
   const double value = Rho(id, a, e);
-  auto pick = [&](NodeId x, std::int64_t xa, std::int64_t xe, bool neg, NodeId y,
-                  std::int64_t ya, std::int64_t ye, bool yneg) {
+  auto pick = [&](NodeId x, std::int64_t xa, std::int64_t xe, bool neg, NodeId y, std::int64_t ya,
+                  std::int64_t ye, bool yneg) {
     const double vx = neg ? -Rho(x, xa, xe) : Rho(x, xa, xe);
     if (vx == value) return Follow(x, xa, xe, negated != neg, w);
     Follow(y, ya, ye, negated != yneg, w);

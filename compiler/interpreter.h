@@ -14,10 +14,10 @@ namespace tltl {
 /// Why a formula has its value: the atom value the min/max recurrences select (the path the
 /// subgradient follows; ties go to the first operand: the earlier step, the left operand).
 struct Witness {
-  bool found = false;       // false: the value is a constant (true, false, an empty window)
-  NodeId atom = 0;          // the atom
-  std::size_t step = 0;     // the step it is read at
-  bool negated = false;     // the value is minus the atom's value
+  bool found = false;        // false: the value is a constant (true, false, an empty window)
+  NodeId atom = 0;           // the atom
+  std::size_t step = 0;      // the step it is read at
+  bool negated = false;      // the value is minus the atom's value
   std::vector<NodeId> path;  // the formula nodes from the root down to the atom
 };
 

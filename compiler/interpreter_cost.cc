@@ -22,9 +22,9 @@ double SumLinear(Shape s, double n) {
   return s == kRoot ? n : s != kAllWindows ? n * (n + 1) / 2 : n * (n + 1) * (n + 2) / 6;
 }
 double SumQuadratic(Shape s, double n) {
-  return s == kRoot       ? n * (n + 1) / 2
+  return s == kRoot         ? n * (n + 1) / 2
          : s != kAllWindows ? n * (n + 1) * (n + 2) / 6
-                          : n * (n + 1) * (n + 2) * (n + 3) / 24;
+                            : n * (n + 1) * (n + 2) * (n + 3) / 24;
 }
 
 // The operations of node `node` over the windows of shape `s`.

@@ -28,8 +28,7 @@ enum class RootWindows { kWhole, kSuffixes, kPrefixes };
 /// the suffixes, the roots are evaluated on n suffixes; with the prefixes on n prefixes, and
 /// then what sits below a temporal operator on every window.
 InterpreterCost EstimateInterpreterCost(const Model& model, const std::vector<NodeId>& roots,
-                                        std::size_t n,
-                                        RootWindows windows = RootWindows::kWhole);
+                                        std::size_t n, RootWindows windows = RootWindows::kWhole);
 
 /// Limits beyond which `tltlc eval` stops with an error (`--no-limit` overrides them):
 /// about half a minute of work (an operation takes about 20 ns: 700 steps of a right-nested

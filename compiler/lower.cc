@@ -452,7 +452,22 @@ class Lowering {
 }  // namespace
 
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
-  return Lowering(model, def).Run();
+  FormulaPlan plan = Lowering(model, def).Run();
+  plan.monitor = PlanMonitor(model, def.root);
+  return plan;
+}
+
+std::string OverTimeCostLine(const FormulaPlan& plan) {
+  const std::string signal =
+      plan.linear ? "signal in one sweep" : "signal and prefix in one column evaluation";
+  if (plan.monitor.constant) {
+    return fmt::format("over time: {}; monitor{} O(1) per row, {} doubles of state", signal,
+                       plan.linear ? " and prefix" : "", plan.monitor.members.size());
+  }
+  return fmt::format(
+      "over time: {}{}; monitor keeps every row and re-evaluates the prefix at each push "
+      "(outside the constant-memory fragment: {})",
+      signal, plan.linear ? ", prefix one evaluation per row (N^2)" : "", plan.monitor.why_not);
 }
 
 std::string CostLine(const FormulaPlan& plan) {

@@ -14,6 +14,7 @@
 
 #include "kernel_plan.h"
 #include "model.h"
+#include "monitor.h"
 
 namespace tltl {
 
@@ -90,6 +91,7 @@ struct FormulaPlan {
   // work sizes saturate to SIZE_MAX and the kernels that take work memory return NaN.
   std::uint64_t max_n = 0;
   SoftBound bound;
+  MonitorPlan monitor;  // the online monitor (monitor.h)
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
   bool needs_work() const { return !stack_buffers; }
@@ -109,5 +111,8 @@ FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
 
 /// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
 std::string CostLine(const FormulaPlan& plan);
+/// The banner's line on the kernels over time: the signal's and prefix kernels' cost, and
+/// whether the monitor keeps constant memory (and if not, why not).
+std::string OverTimeCostLine(const FormulaPlan& plan);
 
 }  // namespace tltl

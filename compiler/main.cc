@@ -114,8 +114,7 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     const tltl::RootWindows windows = output.signal   ? tltl::RootWindows::kSuffixes
                                       : output.prefix ? tltl::RootWindows::kPrefixes
                                                       : tltl::RootWindows::kWhole;
-    tltl::InterpreterCost cost =
-        tltl::EstimateInterpreterCost(model, roots, traj.rows, windows);
+    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows, windows);
     bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
     if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
       std::string what = too_slow
@@ -142,9 +141,9 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     for (const auto& f : model.outputs) {
       if (!only || &f == only) formulas.push_back(&f);
     }
-    const std::string report =
-        output.explain ? tltl::ExplainReport(model, interp, formulas, output.format)
-                       : tltl::OverTimeCsv(interp, formulas, output.prefix);
+    const std::string report = output.explain
+                                   ? tltl::ExplainReport(model, interp, formulas, output.format)
+                                   : tltl::OverTimeCsv(interp, formulas, output.prefix);
     std::fwrite(report.data(), 1, report.size(), stdout);
     return std::fflush(stdout) == 0 ? 0 : 1;
   }
@@ -252,15 +251,15 @@ int main(int argc, char** argv) {
   eval->add_flag("--no-limit", no_limit,
                  "evaluate even when the trajectory is too long for the interpreter to be quick");
   EvalOutput eval_output;
-  CLI::Option* signal_flag = eval->add_flag(
-      "--signal", eval_output.signal,
-      "print the robustness signal: rho(formula, t, n-1) for every step t (CSV)");
-  CLI::Option* prefix_flag = eval->add_flag(
-      "--prefix", eval_output.prefix,
-      "print the prefix robustness: rho(formula, 0, t) for every step t (CSV)");
-  CLI::Option* explain_flag = eval->add_flag(
-      "--explain", eval_output.explain,
-      "say why each formula has its value: the atom, step and sign that decide it");
+  CLI::Option* signal_flag =
+      eval->add_flag("--signal", eval_output.signal,
+                     "print the robustness signal: rho(formula, t, n-1) for every step t (CSV)");
+  CLI::Option* prefix_flag =
+      eval->add_flag("--prefix", eval_output.prefix,
+                     "print the prefix robustness: rho(formula, 0, t) for every step t (CSV)");
+  CLI::Option* explain_flag =
+      eval->add_flag("--explain", eval_output.explain,
+                     "say why each formula has its value: the atom, step and sign that decide it");
   signal_flag->excludes(prefix_flag)->excludes(explain_flag);
   prefix_flag->excludes(explain_flag);
   std::string explain_format = "text";

@@ -18,7 +18,7 @@ struct RoleInfo {
   std::string_view prefix;
 };
 
-constexpr std::array<RoleInfo, 22> kRoles = {{
+constexpr std::array<RoleInfo, 23> kRoles = {{
     {Role::kArith, "a"},          {Role::kAtom, "p"},       {Role::kLeaf, "l"},
     {Role::kLaneArith, "lane_a"}, {Role::kValue, "f"},      {Role::kAccum, "g"},
     {Role::kNext, "x"},           {Role::kShift, "b"},      {Role::kShiftRight, "c"},
@@ -26,7 +26,7 @@ constexpr std::array<RoleInfo, 22> kRoles = {{
     {Role::kPos, "pos"},          {Role::kScan, "r"},       {Role::kUntil, "u"},
     {Role::kUntilStep, "v"},      {Role::kThenMax, "tm"},   {Role::kThenValue, "tv"},
     {Role::kColumn, "c"},         {Role::kStepValues, "t"}, {Role::kMatrix, "m"},
-    {Role::kMatrixRow, "row"},
+    {Role::kMatrixRow, "row"},    {Role::kMonitor, "mon"},
 }};
 
 // The macros of the C and C++ standard library headers (and the GNU dialect's predefined
@@ -182,6 +182,7 @@ void Names::AddHeaderNames() {
   top("atoms", "the header's table of atoms");
   top("Field", "the header's field type");
   top("Atom", "the header's atom type");
+  top("Explanation", "the header's explanation type");
   top("detail", "the header's namespace of helpers");
   top("std", "the C++ standard library's namespace");
   // Helpers in namespace detail (emitted when a kernel uses them).
@@ -219,6 +220,12 @@ void Names::AddFormula(std::size_t index, const std::string& name) {
   k.smooth = name + "_smooth";
   k.smooth_grad = name + "_smooth_grad";
   k.spec = name + "_spec";
+  k.signal = name + "_signal";
+  k.signal_batch = name + "_signal_batch";
+  k.prefix = name + "_prefix";
+  k.prefix_batch = name + "_prefix_batch";
+  k.monitor = name + "_monitor";
+  k.explain = name + "_explain";
   k.lanes = name + "_lanes";
   k.eval = name + "_eval";
   k.vjp = name + "_vjp";
@@ -236,6 +243,12 @@ void Names::AddFormula(std::size_t index, const std::string& name) {
   add(k.smooth, false, "the smooth kernel");
   add(k.smooth_grad, false, "the smooth gradient kernel");
   add(k.spec, false, "the spec type");
+  add(k.signal, false, "the robustness signal kernel");
+  add(k.signal_batch, false, "the batch signal kernel");
+  add(k.prefix, false, "the prefix robustness kernel");
+  add(k.prefix_batch, false, "the batch prefix kernel");
+  add(k.monitor, false, "the online monitor");
+  add(k.explain, false, "the explanation kernel");
   add(k.lanes, true, "the batch sweep");
   add(k.eval, true, "the generic evaluation");
   add(k.vjp, true, "the atoms' vector-Jacobian product");

@@ -40,6 +40,7 @@ enum class Role {
   kStepValues,  // t7: a window-independent node's value per step (column evaluation)
   kMatrix,      // m7: a U/T's matrix of left-operand reductions (column evaluation)
   kMatrixRow,   // row7: one row of that matrix
+  kMonitor,     // mon7: a quantity of the online monitor (a member)
 };
 
 /// `prefix + id` for a local of role `role`.
@@ -57,6 +58,12 @@ struct KernelNames {
   std::string smooth;          // NAME_smooth
   std::string smooth_grad;     // NAME_smooth_grad
   std::string spec;            // NAME_spec
+  std::string signal;          // NAME_signal: rho(NAME, t, n-1) for every t
+  std::string signal_batch;    // NAME_signal_batch
+  std::string prefix;          // NAME_prefix: rho(NAME, 0, t) for every t
+  std::string prefix_batch;    // NAME_prefix_batch
+  std::string monitor;         // NAME_monitor: the online monitor (a struct)
+  std::string explain;         // NAME_explain: the value and its witness
   // In namespace detail:
   std::string lanes;      // NAME_lanes: one 8-lane sweep of the batch kernel
   std::string eval;       // NAME_eval: the generic evaluation (gradient and smooth kernels)

@@ -321,7 +321,7 @@ std::string RecurrenceEmitter::CVal(NodeId id, const std::string& a) const {
   return al_.Get(L(Role::kColumn, id), a);
 }
 
-void RecurrenceEmitter::Columns(const std::function<void()>& atoms) const {
+void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput output) const {
   const auto& independent = plan_.kernel.window_independent;
   const auto& arrays = plan_.column_arrays;
   const auto& matrices = plan_.column_matrices;
@@ -370,8 +370,13 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms) const {
   for (NodeId id : plan_.kernel.nodes) {
     if (!independent[id]) Column(id);
   }
+  const NodeId root = plan_.kernel.root;
+  if (output == ColumnOutput::kPrefix) code_.Linef("out[e] = {};", al_.Result(CVal(root, "0")));
   code_.Close();
-  code_.Linef("return {};", CVal(plan_.kernel.root, "0"));
+  if (output == ColumnOutput::kValue) code_.Linef("return {};", al_.Result(CVal(root, "0")));
+  if (output == ColumnOutput::kSignal) {
+    code_.Linef("for (std::size_t a = 0; a < n; ++a) out[a] = {};", al_.Result(CVal(root, "a")));
+  }
 }
 
 void RecurrenceEmitter::Column(NodeId id) const {

@@ -55,12 +55,16 @@ class Algebra {
                        const std::string& offset) const = 0;
   /// True for the batch kernel: block ends run in a loop over the lanes.
   virtual bool Lanes() const { return false; }
+  /// A result as the kernel returns it: exact kernels add 0.0, so that a zero is +0.0
+  /// whichever operand a min/max selected (every exact kernel kind then returns the same bits).
+  virtual std::string Result(const std::string& v) const { return v; }
 };
 
 /// The exact single-trajectory kernel: doubles, detail::min/max.
 class ExactAlgebra : public Algebra {
  public:
   std::string Type() const override { return "double"; }
+  std::string Result(const std::string& v) const override { return v + " + 0.0"; }
   std::string Const(const std::string& c) const override;
   std::string Min(const std::string& a, const std::string& b, bool fast) const override;
   std::string Max(const std::string& a, const std::string& b, bool fast) const override;
@@ -121,6 +125,11 @@ class GenericAlgebra : public Algebra {
                const std::string& offset) const override;
 };
 
+/// What the column evaluation gives its caller: `return` of the root's value on [0, n-1], or
+/// `out[a]` = its value on [a, n-1] for every a (the signal), or `out[e]` = its value on [0, e]
+/// for every e (the prefix robustness).
+enum class ColumnOutput { kValue, kSignal, kPrefix };
+
 /// Prints a formula's recurrences with one algebra. Holds no state that changes while it
 /// prints: every decision is the plan's.
 class RecurrenceEmitter {
@@ -144,7 +153,8 @@ class RecurrenceEmitter {
   /// The column evaluation: the work bindings, the window-independent values per step (the
   /// atoms at row `s` from `atoms()`), every column, and `return` of the root's value.
   /// `head` runs inside the per-step loop before the atoms (the state row pointer).
-  void Columns(const std::function<void()>& atoms) const;
+  void Columns(const std::function<void()>& atoms,
+               ColumnOutput output = ColumnOutput::kValue) const;
 
  private:
   const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <span>
 
 #include "runtime/trajectory.h"
 
@@ -26,6 +27,11 @@ using KernelFn = double (*)(const double* states, std::size_t n_rows);
 /// checks the environment's width when it is built.
 RewardFn KernelReward(KernelFn kernel, std::size_t state_dim);
 
+/// Per-step rewards computed from a finished trajectory: writes r_0 .. r_{N-1} (N =
+/// num_steps() entries), e.g. the dense TLTL rewards of dense_reward.h. Called concurrently
+/// for different trajectories, like RewardFn.
+using StepRewardFn = std::function<void(const Trajectory&, std::span<double>)>;
+
 /// The return of sample i is R_i = (use_step_rewards ? sum_t r_{i,t} : 0) + reward(tau_i).
 struct Objective {
   /// The reward of a finished trajectory (the paper's terminal TLTL reward). May be empty
@@ -34,6 +40,9 @@ struct Objective {
   /// Whether the environment's per-step rewards count towards the return (and give the
   /// returns-to-go of step-based REPS).
   bool use_step_rewards = false;
+  /// Optional: step rewards computed from each finished trajectory, which replace the
+  /// environment's (they count towards the return when use_step_rewards is set).
+  StepRewardFn step_reward;
   /// Optional: the TLTL robustness rho(tau) of a trajectory; only logged (its mean over the
   /// samples and the fraction with rho > 0), never optimised.
   RewardFn robustness;

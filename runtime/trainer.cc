@@ -55,6 +55,27 @@ Status Evaluate(const RewardFn& fn, const char* what, const Trajectory& trajecto
   return Status::Ok();
 }
 
+// Replaces every rollout's step rewards by objective.step_reward's (when it is set).
+Status ReplaceStepRewards(const Objective& objective, std::size_t iteration,
+                          std::vector<Rollout>& rollouts) {
+  if (!objective.step_reward) return Status::Ok();
+  std::vector<double> rewards;
+  for (std::size_t i = 0; i < rollouts.size(); ++i) {
+    Trajectory& trajectory = rollouts[i].trajectory;
+    rewards.assign(trajectory.num_steps(), 0.0);
+    objective.step_reward(trajectory, rewards);
+    for (std::size_t t = 0; t < rewards.size(); ++t) {
+      if (std::isfinite(rewards[t])) continue;
+      return Status::Error(fmt::format(
+          "iteration {}, sample {}: non-finite step reward ({}) at step {}; a dense TLTL reward "
+          "needs finite prefix values: set `option rho_max = C` (a finite C) in the spec",
+          iteration, i, rewards[t], t));
+    }
+    trajectory.SetStepRewards(rewards);
+  }
+  return Status::Ok();
+}
+
 double Seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
@@ -91,6 +112,10 @@ void TrainLoop(const BatchSampler& sampler, const Objective& objective,
     const auto start = std::chrono::steady_clock::now();
     const RolloutRequest request{options.seed, it, n, options.num_threads};
     if (Status s = sampler(result.policy, request, &rollouts, hook); !s.ok()) {
+      result.status = std::move(s);
+      break;
+    }
+    if (Status s = ReplaceStepRewards(objective, it, rollouts); !s.ok()) {
       result.status = std::move(s);
       break;
     }

@@ -1,6 +1,7 @@
 // Trajectory storage: appending steps and the matrix views over the contiguous buffers.
 #include "runtime/trajectory.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace tltl::rt {
@@ -48,6 +49,11 @@ Eigen::Map<const Eigen::VectorXd> Trajectory::state(std::size_t t) const {
 Eigen::Map<const Eigen::VectorXd> Trajectory::action(std::size_t t) const {
   assert(t < num_steps());
   return {actions_.data() + t * action_dim_, static_cast<Eigen::Index>(action_dim_)};
+}
+
+void Trajectory::SetStepRewards(std::span<const double> rewards) {
+  assert(rewards.size() == rewards_.size());
+  std::copy(rewards.begin(), rewards.end(), rewards_.begin());
 }
 
 }  // namespace tltl::rt

@@ -34,6 +34,9 @@ class Trajectory {
   /// Appends a_t, the next state s_{t+1} and the reward r_t. Reset() must have been called and
   /// the sizes must match the dimensions (checked by assert).
   void Append(ConstVectorRef action, ConstVectorRef next_state, double reward = 0.0);
+  /// Replaces the step rewards r_0 .. r_{N-1}; `rewards` must have num_steps() entries (checked
+  /// by assert).
+  void SetStepRewards(std::span<const double> rewards);
   /// Marks the episode as ended early by the environment's done signal.
   void MarkDone() { done_ = true; }
 

@@ -75,7 +75,7 @@ target_include_directories(tltl_differential_kernels PRIVATE ${gen_dir} ${CMAKE_
 # that the test builds in reasonable time (it checks values, not speed).
 set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;-O1")
 
-foreach(test differential gradient)
+foreach(test differential gradient over_time)
   add_executable(tltl_${test}_tests ${test}_test.cc $<TARGET_OBJECTS:tltl_differential_kernels>)
   target_include_directories(tltl_${test}_tests PRIVATE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(tltl_${test}_tests PRIVATE TLTL_GENERATED_SPEC_DIR="${gen_dir}"

@@ -135,7 +135,23 @@ void WriteRegistry(const std::string& dir, const std::string& stem,
         << "::" << n << "_batch(s, n, c, o); },\n"
         << "     &" << stem << "::" << n << "_grad, &" << stem << "::" << n << "_smooth, &" << stem
         << "::" << n << "_smooth_grad,\n"
-        << "     [](std::size_t n) { return " << stem << "::" << n << "_grad_work_size(n); }},\n";
+        << "     [](std::size_t n) { return " << stem << "::" << n << "_grad_work_size(n); },\n";
+    const std::string f = stem + "::" + n;
+    out << "     [](const double* s, std::size_t n, double* o) { " << f << "_signal(s, n, o); },\n"
+        << "     [](const double* s, std::size_t n, double* o) { " << f << "_prefix(s, n, o); },\n"
+        << "     &" << f << "_signal_batch, &" << f << "_prefix_batch,\n"
+        << "     [](const double* s, std::size_t n, double* o, double* again) {\n"
+        << "       " << f << "_monitor m;\n"
+        << "       for (std::size_t t = 0; t < n; ++t) o[t] = m.push(s + t * " << stem
+        << "::state_dim);\n"
+        << "       m.reset();\n"
+        << "       *again = n > 0 ? m.push(s) : 0.0;\n"
+        << "     },\n"
+        << "     " << f << "_monitor::constant_memory,\n"
+        << "     [](const double* s, std::size_t n) {\n"
+        << "       const auto x = " << f << "_explain(s, n);\n"
+        << "       return tltl::test::ExplainResult{x.value, x.found, x.step, x.atom, x.negated};\n"
+        << "     }},\n";
   }
   out << "};\nconst tltl::test::Registrar kRegistrar(kEntries, sizeof kEntries / sizeof "
          "kEntries[0]);\n}  // namespace\n";

@@ -39,3 +39,9 @@ add_test(NAME docs.runtime_example_in_sync
                  -DSOURCE=${PROJECT_SOURCE_DIR}/docs/examples/train_point_mass.cc
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_example_sync.cmake)
 set_tests_properties(docs.runtime_example_in_sync PROPERTIES LABELS docs)
+
+# Dense rewards from a spec's prefix kernel, on the same spec.
+add_executable(tltl_dense_reward_tests dense_reward_test.cc)
+target_link_libraries(tltl_dense_reward_tests PRIVATE tltl::runtime tltl_docs_example_specs
+                                                      GTest::gtest_main tltl_warnings)
+gtest_discover_tests(tltl_dense_reward_tests DISCOVERY_TIMEOUT 60)

@@ -48,3 +48,10 @@ add_executable(tltl_grad_bench grad_bench.cc)
 target_link_libraries(tltl_grad_bench PRIVATE tltl_codegen_bench_specs tltl_grad_bench_specs
                                               benchmark::benchmark tltl_warnings)
 target_compile_options(tltl_grad_bench PRIVATE ${bench_flags})
+
+# The kernels over time (signal, prefix, monitor) against the value kernel:
+#   build/bench/tests/bench/codegen/tltl_over_time_bench --benchmark_repetitions=5
+add_executable(tltl_over_time_bench over_time_bench.cc)
+target_link_libraries(tltl_over_time_bench PRIVATE tltl_codegen_bench_specs benchmark::benchmark
+                                                   tltl_warnings)
+target_compile_options(tltl_over_time_bench PRIVATE ${bench_flags})

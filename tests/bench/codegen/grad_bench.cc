@@ -16,53 +16,22 @@
 #include <string>
 #include <vector>
 
+#include "arm_trajectories.h"
 #include "task1.hpp"
 #include "task2.hpp"
 #include "wide_window.hpp"
 
 namespace {
 
+using tltl::bench::ArmTrajectories;
+
 constexpr std::size_t kDim = 8;  // q[3], dq[3], ee[2]
 constexpr std::size_t kTrajectories = 64;
 constexpr std::size_t kN = 500;
 constexpr double kBeta = 10;
 
-// A planar three-link arm whose joint velocities follow a clamped damped random walk (as in
-// codegen_bench.cc); ee is the forward kinematics.
-std::vector<double> ArmTrajectories(std::size_t n, std::size_t count) {
-  constexpr double kLinks[3] = {0.6, 0.5, 0.4};
-  constexpr double kDt = 0.02, kPi = std::numbers::pi;
-  std::vector<double> out(n * count * kDim);
-  for (std::size_t j = 0; j < count; ++j) {
-    std::mt19937_64 rng(1000003 * n + j);
-    std::uniform_real_distribution<double> angle(-kPi, kPi);
-    std::normal_distribution<double> noise(0.0, 1.0);
-    double q[3], dq[3] = {0, 0, 0};
-    for (double& v : q) v = angle(rng);
-    for (std::size_t i = 0; i < n; ++i) {
-      double* const s = out.data() + (j * n + i) * kDim;
-      double phase = 0, x = 0, y = 0;
-      for (int k = 0; k < 3; ++k) {
-        phase += q[k];
-        x += kLinks[k] * std::cos(phase);
-        y += kLinks[k] * std::sin(phase);
-        s[k] = q[k];
-        s[3 + k] = dq[k];
-      }
-      s[6] = x;
-      s[7] = y;
-      for (int k = 0; k < 3; ++k) {
-        dq[k] += -0.5 * dq[k] * kDt + 1.5 * std::sqrt(kDt) * noise(rng);
-        dq[k] = std::clamp(dq[k], -2.0, 2.0);
-        q[k] = std::remainder(q[k] + dq[k] * kDt, 2 * kPi);
-      }
-    }
-  }
-  return out;
-}
-
 const std::vector<double>& States() {
-  static const std::vector<double> states = ArmTrajectories(kN, kTrajectories);
+  static const std::vector<double> states = ArmTrajectories(kN, kTrajectories, kN);
   return states;
 }
 
