@@ -242,7 +242,11 @@ class Printer {
       Arithmetic(false);
       AtomScaling();
       for (const std::string& line : m.body) code_.Line(line);
-      code_.Linef("const double value = {} ? {} : {};", m.nan, kNaN, m.value);
+      if (m.nan == "false") {
+        code_.Linef("const double value = {};", m.value);
+      } else {
+        code_.Linef("const double value = {} ? {} : {};", m.nan, kNaN, m.value);
+      }
       for (const std::string& line : m.post) code_.Line(line);
       code_.Line("return value + 0.0;");
       code_.Close();
@@ -277,14 +281,17 @@ class Printer {
   }
 
   // With work memory: the kernel `name` taking `work`, and the form that allocates it.
-  void OverTimeFrame(const std::string& name, const std::string& doc,
+  // `reads`: the body reads `states`.
+  void OverTimeFrame(const std::string& name, const std::vector<std::string>& doc, bool reads,
                      const std::function<void()>& body) const {
     const bool work = plan_.needs_work();
-    code_.Line(doc);
-    if (work)
+    for (const std::string& line : doc) code_.Line(line);
+    if (work) {
       code_.Linef("/// `work`: {}(n) doubles; NaN everywhere past n = {}.", kn_.work_size,
                   plan_.max_n);
-    std::vector<std::string> params = {"const double* states", "std::size_t n", "double* out"};
+    }
+    std::vector<std::string> params = {Param("const double*", "states", reads), "std::size_t n",
+                                       "double* out"};
     if (work) params.push_back("double* work");
     code_.OpenCall("inline void " + name, params, " noexcept {");
     if (work) {
@@ -311,25 +318,29 @@ class Printer {
   }
 
   void Signal() const {
-    const std::string doc = fmt::format(
-        "/// The robustness signal: out[t] = rho({0}, t, n-1) for t = 0..n-1, the value of every\n"
-        "/// suffix (`{0}(states + t * state_dim, n - t)`, bit for bit) in one evaluation.",
-        kn_.value);
-    OverTimeFrame(kn_.signal, doc, [&] {
-      if (!plan_.kernel.reads_state) code_.Line("static_cast<void>(states);");
+    const std::vector<std::string> doc = {
+        fmt::format("/// The robustness signal: out[t] = rho({}, t, n-1) for t = 0..n-1, the value",
+                    kn_.value),
+        fmt::format(
+            "/// of every suffix (`{}(states + t * state_dim, n - t)`, bit for bit), in one",
+            kn_.value),
+        "/// evaluation."};
+    OverTimeFrame(kn_.signal, doc, plan_.kernel.reads_state, [&] {
       const ExactAlgebra algebra;
       Body(algebra, /*leaves=*/false, ColumnOutput::kSignal);
     });
   }
 
   void Prefix() const {
-    const std::string doc = fmt::format(
-        "/// The prefix robustness: out[t] = rho({0}, 0, t) for t = 0..n-1, the value if the\n"
-        "/// trajectory ended at step t (`{0}(states, t + 1)`, bit for bit).",
-        kn_.value);
-    OverTimeFrame(kn_.prefix, doc, [&] {
+    const std::vector<std::string> doc = {
+        fmt::format(
+            "/// The prefix robustness: out[t] = rho({}, 0, t) for t = 0..n-1, the value if",
+            kn_.value),
+        fmt::format("/// the trajectory ended at step t (`{}(states, t + 1)`, bit for bit).",
+                    kn_.value)};
+    const bool reads = plan_.linear || plan_.kernel.reads_state;
+    OverTimeFrame(kn_.prefix, doc, reads, [&] {
       if (!plan_.linear) {
-        if (!plan_.kernel.reads_state) code_.Line("static_cast<void>(states);");
         const ExactAlgebra algebra;
         Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);
         return;

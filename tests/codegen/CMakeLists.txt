@@ -71,9 +71,11 @@ endif()
 # that both the differential test and the gradient test link.
 add_library(tltl_differential_kernels OBJECT ${registry_sources} ${headers})
 target_include_directories(tltl_differential_kernels PRIVATE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-# The generated sources are large and straight-line: no debug info, light optimization, so
-# that the test builds in reasonable time (it checks values, not speed).
-set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;-O1")
+# The generated sources are large and straight-line: no debug info and no optimization, so
+# that the test builds in reasonable time (it checks values, not speed; -O0 compiles a
+# registry about 5x faster than -O1). The kernels are compiled optimized by the golden
+# headers' strict -O2 builds, the examples and the benchmarks.
+set_source_files_properties(${registry_sources} PROPERTIES COMPILE_OPTIONS "-g0;-O0")
 
 foreach(test differential gradient over_time)
   add_executable(tltl_${test}_tests ${test}_test.cc $<TARGET_OBJECTS:tltl_differential_kernels>)

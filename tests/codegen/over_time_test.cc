@@ -139,8 +139,8 @@ TEST(OverTime, EmptyTrajectoryWritesNothing) {
   }
 }
 
-// The witness names an atom value equal to the result (with its sign), and on tie-free
-// trajectories the same step and value as the interpreter's witness.
+// The witness names an atom value equal to the result (with its sign), or there is none and
+// the value is +-rho_max; on tie-free trajectories it is the interpreter's witness.
 TEST(OverTime, ExplainNamesTheDecidingAtom) {
   std::mt19937_64 rng(11);
   std::size_t failures = 0, found = 0;
@@ -167,8 +167,10 @@ TEST(OverTime, ExplainNamesTheDecidingAtom) {
             (w.step != x.step || interp.AtomValue(w.atom, w.step) != atom)) {
           problem = "a different witness than the interpreter's on a tie-free trajectory";
         }
-      } else if (w.found && !std::isnan(value)) {
-        problem = "no witness where the interpreter has one";
+      } else if (!std::isnan(value) && std::fabs(value) != spec.model.rho_max) {
+        // Without a witness the value is a constant's: +-rho_max (on a tie with an atom, the
+        // recurrences may select either).
+        problem = "no witness, but the value is not +-rho_max";
       }
       if (problem.empty()) continue;
       ++failures;

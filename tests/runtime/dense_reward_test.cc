@@ -90,6 +90,7 @@ TEST(DenseRewardTest, StepBasedRepsTrainsOnTheDenseReward) {
   options.num_samples = 30;
   options.seed = 4;
   options.variant = RepsVariant::kStepBased;
+  options.progress.mode = ProgressMode::kOff;
   auto policy = LinearGaussianPolicy::Create(env.horizon(), env.state_dim(), env.action_dim(),
                                              Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity());
   ASSERT_TRUE(policy.ok());

@@ -24,8 +24,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
-#define TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
+#ifndef TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_
+#define TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -113,7 +114,7 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double f7 = detail::min_fast(g5, g6);
     result = f7;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `phi1(states, n, work)` needs for n steps: none.
@@ -185,7 +186,7 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride,
       g5[l] = detail::max_fast(g4[l], g5[l]);
       g6[l] = detail::min_fast(f3, g6[l]);
       const double f7 = detail::min_fast(g5[l], g6[l]);
-      result[l] = f7;
+      result[l] = f7 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -203,6 +204,129 @@ inline void phi1_batch(const double* states, std::size_t n, std::size_t count,
     detail::phi1_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
+}
+
+/// The online monitor of `phi1`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(phi1, 0, e) over the e + 1 rows pushed so far, equal to
+/// `phi1(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct phi1_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon1 = detail::inf;
+  double mon3 = 0.0;
+  double mon4 = 0.0;
+  double mon6 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = phi1_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    ++count;
+    const double a18 = s[6] - 0.6;
+    const double a19 = s[7] - 0.6;
+    const double a20 = a18 * a18;
+    const double a21 = a19 * a19;
+    const double a22 = a20 + a21;
+    const double a23 = detail::scalar_sqrt(a22);
+    const double a24 = 0.2 - a23;
+    const double a25 = s[6] - 0.3;
+    const double a26 = s[7] - 0.95;
+    const double a27 = a25 * a25;
+    const double a28 = a26 * a26;
+    const double a29 = a27 + a28;
+    const double a30 = detail::scalar_sqrt(a29);
+    const double a31 = a30 - 0.2;
+    const double a32 = s[6] - 0.95;
+    const double a33 = s[7] - 0.2;
+    const double a34 = a32 * a32;
+    const double a35 = a33 * a33;
+    const double a36 = a34 + a35;
+    const double a37 = detail::scalar_sqrt(a36);
+    const double a38 = a37 - 0.2;
+    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+    const double mon0 = detail::min(p1, p2);
+    mon1 = detail::min(mon1, mon0);
+    const double mon2 = detail::min(p0, mon1);
+    mon3 = p0 != p0 ? 1.0 : mon3;
+    mon4 = p1 != p1 ? 1.0 : mon4;
+    const double mon5 = detail::max_fast(mon3, mon4);
+    mon6 = p2 != p2 ? 1.0 : mon6;
+    const double mon7 = detail::max_fast(mon5, mon6);
+    const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(phi1, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`phi1(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void phi1_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g4 = detail::inf;
+  double g5 = (-detail::inf);
+  double g6 = detail::inf;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a18 = s[6] - 0.6;
+    const double a19 = s[7] - 0.6;
+    const double a20 = a18 * a18;
+    const double a21 = a19 * a19;
+    const double a22 = a20 + a21;
+    const double a23 = detail::scalar_sqrt(a22);
+    const double a24 = 0.2 - a23;
+    const double a25 = s[6] - 0.3;
+    const double a26 = s[7] - 0.95;
+    const double a27 = a25 * a25;
+    const double a28 = a26 * a26;
+    const double a29 = a27 + a28;
+    const double a30 = detail::scalar_sqrt(a29);
+    const double a31 = a30 - 0.2;
+    const double a32 = s[6] - 0.95;
+    const double a33 = s[7] - 0.2;
+    const double a34 = a32 * a32;
+    const double a35 = a33 * a33;
+    const double a36 = a34 + a35;
+    const double a37 = detail::scalar_sqrt(a36);
+    const double a38 = a37 - 0.2;
+    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    g4 = detail::min_fast(p0, g4);
+    g5 = detail::max_fast(g4, g5);
+    g6 = detail::min_fast(f3, g6);
+    const double f7 = detail::min_fast(g5, g6);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(phi1, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`phi1(states, t + 1)`, bit for bit).
+inline void phi1_prefix(const double* states, std::size_t n, double* out) noexcept {
+  phi1_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi1_signal(trajectory j).
+inline void phi1_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::task1::phi1_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi1_prefix(trajectory j).
+inline void phi1_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::task1::phi1_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -229,6 +353,17 @@ inline constexpr Atom atoms[3] = {
     {"dist(ee, goal) < goal_r", 2.9698484809834995},
     {"dist(ee, o1) > r1", 3.0401480227120525},
     {"dist(ee, o2) > r2", 2.9820295102496894},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -596,6 +731,36 @@ inline double phi1_grad(const double* states, std::size_t n, double* grad, doubl
   return r.v;
 }
 
+/// rho(phi1, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as phi1_grad follows it. `work`:
+/// phi1_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation phi1_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 41175768021673106u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi1_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[3] = {0, 1, 2};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 3;
+    x.atom = atom_of[code % 3];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `phi1_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation phi1_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::task1::phi1_grad_work_size(n) + 1);
+    return ::task1::phi1_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `phi1` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |phi1_smooth - phi1| <= (2 ln 2 + 2 ln N) / beta.
@@ -638,6 +803,7 @@ struct phi1_spec {
   static constexpr const char* name = "phi1";
   static constexpr const char* source = "F G at_goal && G clear";
   static constexpr bool linear_time = true;
+  using monitor = phi1_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::task1::phi1(states, n);
   }
@@ -647,6 +813,12 @@ struct phi1_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::task1::phi1_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task1::phi1(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::task1::phi1_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::task1::phi1_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::task1::phi1_grad_work_size(n);
@@ -665,4 +837,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
+#endif  // TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_

@@ -31,8 +31,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-#ifndef TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
-#define TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 36 doubles of state
+#ifndef TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_
+#define TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -220,7 +221,7 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     x30 = g29;
     result = f35;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `phi2(states, n, work)` needs for n steps: none.
@@ -386,7 +387,7 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       x19[l] = g18[l];
       x25[l] = g24[l];
       x30[l] = g29[l];
-      result[l] = f35;
+      result[l] = f35 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -404,6 +405,332 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
     detail::phi2_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task2::phi2(states + j * stride, n);
+}
+
+/// The online monitor of `phi2`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(phi2, 0, e) over the e + 1 rows pushed so far, equal to
+/// `phi2(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct phi2_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon2 = detail::inf;
+  double mon4 = 0.0;
+  double mon6 = detail::inf;
+  double mon9 = detail::inf;
+  double mon13 = 0.0;
+  double mon15 = detail::inf;
+  double mon18 = detail::inf;
+  double mon22 = 0.0;
+  double mon24 = detail::inf;
+  double mon27 = detail::inf;
+  double mon30 = detail::inf;
+  double mon32 = -detail::inf;
+  double mon34 = detail::inf;
+  double mon36 = -detail::inf;
+  double mon40 = -detail::inf;
+  double mon41 = 0.0;
+  double mon44 = 0.0;
+  double mon46 = -detail::inf;
+  double mon47 = -detail::inf;
+  double mon48 = 0.0;
+  double mon52 = -detail::inf;
+  double mon59 = 0.0;
+  double mon60 = 0.0;
+  double mon61 = 0.0;
+  double mon63 = 0.0;
+  double mon65 = 0.0;
+  double mon67 = 0.0;
+  double mon68 = 0.0;
+  double mon70 = 0.0;
+  double mon72 = 0.0;
+  double mon74 = 0.0;
+  double mon75 = 0.0;
+  double mon77 = 0.0;
+  double mon79 = 0.0;
+  double mon81 = 0.0;
+  double mon83 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = phi2_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a27 = s[6] - 0.9;
+    const double a28 = s[7] - 0.3;
+    const double a29 = a27 * a27;
+    const double a30 = a28 * a28;
+    const double a31 = a29 + a30;
+    const double a32 = detail::scalar_sqrt(a31);
+    const double a33 = 0.2 - a32;
+    const double a34 = s[6] - 0.3;
+    const double a35 = s[7] - 0.9;
+    const double a36 = a34 * a34;
+    const double a37 = a35 * a35;
+    const double a38 = a36 + a37;
+    const double a39 = detail::scalar_sqrt(a38);
+    const double a40 = 0.2 - a39;
+    const double a41 = s[6] - (-0.5);
+    const double a42 = s[7] - 0.7;
+    const double a43 = a41 * a41;
+    const double a44 = a42 * a42;
+    const double a45 = a43 + a44;
+    const double a46 = detail::scalar_sqrt(a45);
+    const double a47 = 0.2 - a46;
+    const double a48 = s[6] - 0.75;
+    const double a49 = s[7] - 0.75;
+    const double a50 = a48 * a48;
+    const double a51 = a49 * a49;
+    const double a52 = a50 + a51;
+    const double a53 = detail::scalar_sqrt(a52);
+    const double a54 = a53 - 0.15;
+    const double a55 = s[6] - (-0.1);
+    const double a56 = s[7] - 1.05;
+    const double a57 = a55 * a55;
+    const double a58 = a56 * a56;
+    const double a59 = a57 + a58;
+    const double a60 = detail::scalar_sqrt(a59);
+    const double a61 = a60 - 0.15;
+    const double a62 = s[7] - (-0.35);
+    const double a63 = a62 * a62;
+    const double a64 = a29 + a63;
+    const double a65 = detail::scalar_sqrt(a64);
+    const double a66 = a65 - 0.15;
+    const double p0 = a33 * 0.3333333333333333;  // / 3.0
+    const double p1 = a40 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
+    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+    const double mon0 = detail::min(p3, p4);
+    const double mon1 = detail::min(mon0, p5);
+    mon2 = detail::min(mon2, mon1);
+    const double mon3 = -p2;
+    const double mon5 = mon4;
+    mon6 = e >= 1u ? detail::min(mon6, mon5) : mon6;
+    const double mon7 = -p2;
+    const double mon8 = detail::max(mon6, mon7);
+    mon9 = e >= 1u ? detail::min(mon9, mon8) : mon9;
+    const double mon10 = detail::max(mon3, -detail::rho_max);
+    const double mon11 = detail::min(mon9, mon10);
+    const double mon12 = -p1;
+    const double mon14 = mon13;
+    mon15 = e >= 1u ? detail::min(mon15, mon14) : mon15;
+    const double mon16 = -p1;
+    const double mon17 = detail::max(mon15, mon16);
+    mon18 = e >= 1u ? detail::min(mon18, mon17) : mon18;
+    const double mon19 = detail::max(mon12, -detail::rho_max);
+    const double mon20 = detail::min(mon18, mon19);
+    const double mon21 = -p0;
+    const double mon23 = mon22;
+    mon24 = e >= 1u ? detail::min(mon24, mon23) : mon24;
+    const double mon25 = -p0;
+    const double mon26 = detail::max(mon24, mon25);
+    mon27 = e >= 1u ? detail::min(mon27, mon26) : mon27;
+    const double mon28 = detail::max(mon21, -detail::rho_max);
+    const double mon29 = detail::min(mon27, mon28);
+    const double mon31 = e == 0u ? detail::rho_max : mon30;
+    const double mon33 = detail::min(p1, mon31);
+    mon32 = detail::max(mon32, mon33);
+    mon30 = detail::min(mon30, mon7);
+    const double mon35 = e == 0u ? detail::rho_max : mon34;
+    const double mon37 = detail::min(p0, mon35);
+    mon36 = detail::max(mon36, mon37);
+    const double mon38 = detail::max(p1, p2);
+    const double mon39 = -mon38;
+    mon34 = detail::min(mon34, mon39);
+    mon40 = detail::max(mon40, p0);
+    const double mon42 = mon41;
+    const double mon43 = e == 0u ? -detail::rho_max : mon42;
+    const double mon45 = mon44;
+    mon47 = detail::max(mon47, mon43);
+    const double mon49 = mon48;
+    mon46 = e >= 1u ? detail::max(mon46, detail::min(mon49, mon45)) : mon46;
+    const double mon50 = detail::max(mon46, detail::min(mon43, -detail::rho_max));
+    const double mon51 = detail::min(mon50, p2);
+    mon52 = detail::max(mon52, mon51);
+    const double mon53 = detail::min(mon52, mon36);
+    const double mon54 = detail::min(mon53, mon32);
+    const double mon55 = detail::min(mon54, mon29);
+    const double mon56 = detail::min(mon55, mon20);
+    const double mon57 = detail::min(mon56, mon11);
+    const double mon58 = detail::min(mon57, mon2);
+    mon59 = p0 != p0 ? 1.0 : mon59;
+    mon61 = mon60 != mon60 && e >= 1u ? 1.0 : mon61;
+    const double mon62 = detail::max_fast(mon59, mon61);
+    mon63 = p0 != p0 && e >= 1u ? 1.0 : mon63;
+    const double mon64 = detail::max_fast(mon62, mon63);
+    mon65 = p1 != p1 ? 1.0 : mon65;
+    const double mon66 = detail::max_fast(mon64, mon65);
+    mon68 = mon67 != mon67 && e >= 1u ? 1.0 : mon68;
+    const double mon69 = detail::max_fast(mon66, mon68);
+    mon70 = p1 != p1 && e >= 1u ? 1.0 : mon70;
+    const double mon71 = detail::max_fast(mon69, mon70);
+    mon72 = p2 != p2 ? 1.0 : mon72;
+    const double mon73 = detail::max_fast(mon71, mon72);
+    mon75 = mon74 != mon74 && e >= 1u ? 1.0 : mon75;
+    const double mon76 = detail::max_fast(mon73, mon75);
+    mon77 = p2 != p2 && e >= 1u ? 1.0 : mon77;
+    const double mon78 = detail::max_fast(mon76, mon77);
+    mon79 = p3 != p3 ? 1.0 : mon79;
+    const double mon80 = detail::max_fast(mon78, mon79);
+    mon81 = p4 != p4 ? 1.0 : mon81;
+    const double mon82 = detail::max_fast(mon80, mon81);
+    mon83 = p5 != p5 ? 1.0 : mon83;
+    const double mon84 = detail::max_fast(mon82, mon83);
+    const double value = mon84 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
+    mon4 = mon3;
+    mon13 = mon12;
+    mon22 = mon21;
+    mon41 = mon40;
+    mon44 = p1;
+    mon48 = mon47;
+    mon60 = p0;
+    mon67 = p1;
+    mon74 = p2;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(phi2, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`phi2(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void phi2_signal(const double* states, std::size_t n, double* out) noexcept {
+  double tm8 = (-detail::inf);
+  double tv8 = (-detail::inf);
+  double tm9 = (-detail::inf);
+  double tv9 = (-detail::inf);
+  double u12 = (-detail::inf);
+  double u15 = (-detail::inf);
+  double g18 = detail::inf;
+  double x19 = (-detail::rho_max);
+  double g21 = detail::inf;
+  double g24 = detail::inf;
+  double x25 = (-detail::rho_max);
+  double g27 = detail::inf;
+  double g29 = detail::inf;
+  double x30 = (-detail::rho_max);
+  double g32 = detail::inf;
+  double g34 = detail::inf;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a27 = s[6] - 0.9;
+    const double a28 = s[7] - 0.3;
+    const double a29 = a27 * a27;
+    const double a30 = a28 * a28;
+    const double a31 = a29 + a30;
+    const double a32 = detail::scalar_sqrt(a31);
+    const double a33 = 0.2 - a32;
+    const double a34 = s[6] - 0.3;
+    const double a35 = s[7] - 0.9;
+    const double a36 = a34 * a34;
+    const double a37 = a35 * a35;
+    const double a38 = a36 + a37;
+    const double a39 = detail::scalar_sqrt(a38);
+    const double a40 = 0.2 - a39;
+    const double a41 = s[6] - (-0.5);
+    const double a42 = s[7] - 0.7;
+    const double a43 = a41 * a41;
+    const double a44 = a42 * a42;
+    const double a45 = a43 + a44;
+    const double a46 = detail::scalar_sqrt(a45);
+    const double a47 = 0.2 - a46;
+    const double a48 = s[6] - 0.75;
+    const double a49 = s[7] - 0.75;
+    const double a50 = a48 * a48;
+    const double a51 = a49 * a49;
+    const double a52 = a50 + a51;
+    const double a53 = detail::scalar_sqrt(a52);
+    const double a54 = a53 - 0.15;
+    const double a55 = s[6] - (-0.1);
+    const double a56 = s[7] - 1.05;
+    const double a57 = a55 * a55;
+    const double a58 = a56 * a56;
+    const double a59 = a57 + a58;
+    const double a60 = detail::scalar_sqrt(a59);
+    const double a61 = a60 - 0.15;
+    const double a62 = s[7] - (-0.35);
+    const double a63 = a62 * a62;
+    const double a64 = a29 + a63;
+    const double a65 = detail::scalar_sqrt(a64);
+    const double a66 = a65 - 0.15;
+    const double p0 = a33 * 0.3333333333333333;  // / 3.0
+    const double p1 = a40 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
+    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    const double f5 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f5, p5);
+    tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
+    tm8 = detail::max_fast(p2, tm8);
+    const double f8 = tv8;
+    tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
+    tm9 = detail::max_fast(f8, tm9);
+    const double f9 = tv9;
+    const double f10 = detail::max_fast(p1, p2);
+    const double f11 = -f10;
+    const double v12 = detail::min_fast(f11, u12);
+    u12 = detail::max_fast(p0, v12);
+    const double f12 = u12;
+    const double f13 = detail::min_fast(f9, f12);
+    const double f14 = -p2;
+    const double v15 = detail::min_fast(f14, u15);
+    u15 = detail::max_fast(p1, v15);
+    const double f15 = u15;
+    const double f16 = detail::min_fast(f13, f15);
+    const double f17 = -p0;
+    g18 = detail::min_fast(f17, g18);
+    const double f19 = x19;  // the operand one step later
+    const double f20 = detail::max_fast(-p0, f19);
+    g21 = detail::min_fast(f20, g21);
+    const double f22 = detail::min_fast(f16, g21);
+    const double f23 = -p1;
+    g24 = detail::min_fast(f23, g24);
+    const double f25 = x25;  // the operand one step later
+    const double f26 = detail::max_fast(-p1, f25);
+    g27 = detail::min_fast(f26, g27);
+    const double f28 = detail::min_fast(f22, g27);
+    g29 = detail::min_fast(f14, g29);
+    const double f30 = x30;  // the operand one step later
+    const double f31 = detail::max_fast(-p2, f30);
+    g32 = detail::min_fast(f31, g32);
+    const double f33 = detail::min_fast(f28, g32);
+    g34 = detail::min_fast(f7, g34);
+    const double f35 = detail::min_fast(f33, g34);
+    x19 = g18;
+    x25 = g24;
+    x30 = g29;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f35) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(phi2, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`phi2(states, t + 1)`, bit for bit).
+inline void phi2_prefix(const double* states, std::size_t n, double* out) noexcept {
+  phi2_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi2_signal(trajectory j).
+inline void phi2_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::task2::phi2_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi2_prefix(trajectory j).
+inline void phi2_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::task2::phi2_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -433,6 +760,17 @@ inline constexpr Atom atoms[6] = {
     {"dist(ee, o1) > obstacle_radius", 3.181980515339464},
     {"dist(ee, o2) > obstacle_radius", 3.010398644698074},
     {"dist(ee, o3) > obstacle_radius", 3.030264014900352},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -935,6 +1273,36 @@ inline double phi2_grad(const double* states, std::size_t n, double* grad, doubl
   return r.v;
 }
 
+/// rho(phi2, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as phi2_grad follows it. `work`:
+/// phi2_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation phi2_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 7635241752363224u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi2_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[6] = {0, 1, 2, 3, 4, 5};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 6;
+    x.atom = atom_of[code % 6];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `phi2_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation phi2_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::task2::phi2_grad_work_size(n) + 1);
+    return ::task2::phi2_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `phi2` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |phi2_smooth - phi2| <= (8 ln 2 + 2 ln N + 4 N ln 2) / beta.
@@ -979,6 +1347,7 @@ struct phi2_spec {
       "(at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r ->"
       " X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear";
   static constexpr bool linear_time = true;
+  using monitor = phi2_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::task2::phi2(states, n);
   }
@@ -988,6 +1357,12 @@ struct phi2_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::task2::phi2_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::task2::phi2(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::task2::phi2_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::task2::phi2_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::task2::phi2_grad_work_size(n);
@@ -1006,4 +1381,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+#endif  // TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_

@@ -40,8 +40,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
-#ifndef TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
-#define TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 25 doubles of state
+#ifndef TLTL_GENERATED_TOAST_D092E69478745A42_HPP_
+#define TLTL_GENERATED_TOAST_D092E69478745A42_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -200,7 +201,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
     x37 = g36;
     result = f40;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `phi(states, n, work)` needs for n steps: none.
@@ -304,7 +305,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       g39[l] = detail::min(f38, g39[l]);
       const double f40 = detail::min(f35, g39[l]);
       x37[l] = g36[l];
-      result[l] = f40;
+      result[l] = f40 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -322,6 +323,272 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
     detail::phi_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
+}
+
+/// The online monitor of `phi`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(phi, 0, e) over the e + 1 rows pushed so far, equal to
+/// `phi(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct phi_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon15 = 0.0;
+  double mon17 = detail::inf;
+  double mon19 = detail::inf;
+  double mon22 = detail::inf;
+  double mon24 = -detail::inf;
+  double mon33 = -detail::inf;
+  double mon41 = detail::inf;
+  double mon45 = 0.0;
+  double mon46 = 0.0;
+  double mon48 = 0.0;
+  double mon50 = 0.0;
+  double mon52 = 0.0;
+  double mon54 = 0.0;
+  double mon56 = 0.0;
+  double mon58 = 0.0;
+  double mon60 = 0.0;
+  double mon62 = 0.0;
+  double mon64 = 0.0;
+  double mon66 = 0.0;
+  double mon68 = 0.0;
+  double mon70 = 0.0;
+  double mon72 = 0.0;
+  double mon74 = 0.0;
+  double mon75 = 0.0;
+  double mon77 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = phi_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a45 = (-0.35) - s[16];
+    const double a46 = s[14] - 0.58;
+    const double a47 = 0.78 - s[14];
+    const double a49 = s[15] - (-0.12);
+    const double a50 = 0.12 - s[15];
+    const double a51 = s[16] - (-0.35);
+    const double a52 = (-0.13) - s[16];
+    const double a53 = s[14] - 0.64;
+    const double a54 = 0.72 - s[14];
+    const double a55 = s[15] - (-0.06);
+    const double a56 = 0.06 - s[15];
+    const double a57 = s[16] - (-0.12);
+    const double a58 = (-0.06) - s[16];
+    const double a59 = std::fabs(s[17]);
+    const double a61 = a59 - 2.8416;
+    const double a62 = std::fabs(s[18]);
+    const double a63 = 0.3 - a62;
+    const double a65 = 30.0 - s[20];
+    const double a67 = s[20] - 50.0;
+    const double p0 = a45 * 0.3333333333333333;  // / 3.0
+    const double p1 = a46 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3333333333333333;  // / 3.0
+    const double p3 = a49 * 0.3333333333333333;  // / 3.0
+    const double p4 = a50 * 0.3333333333333333;  // / 3.0
+    const double p5 = a51 * 0.3333333333333333;  // / 3.0
+    const double p6 = a52 * 0.3333333333333333;  // / 3.0
+    const double p7 = a53 * 0.3333333333333333;  // / 3.0
+    const double p8 = a54 * 0.3333333333333333;  // / 3.0
+    const double p9 = a55 * 0.3333333333333333;  // / 3.0
+    const double p10 = a56 * 0.3333333333333333;  // / 3.0
+    const double p11 = a57 * 0.3333333333333333;  // / 3.0
+    const double p12 = a58 * 0.3333333333333333;  // / 3.0
+    const double p13 = a61 * 0.31830914183855363;  // / 3.1416
+    const double p14 = a63 * 0.31830914183855363;  // / 3.1416
+    const double p15 = a65 * 0.01;  // / 100.0
+    const double p16 = a67 * 0.01;  // / 100.0
+    const double mon0 = -p7;
+    const double mon1 = -p8;
+    const double mon2 = detail::max(mon0, mon1);
+    const double mon3 = -p9;
+    const double mon4 = detail::max(mon2, mon3);
+    const double mon5 = -p10;
+    const double mon6 = detail::max(mon4, mon5);
+    const double mon7 = -p11;
+    const double mon8 = detail::max(mon6, mon7);
+    const double mon9 = -p12;
+    const double mon10 = detail::max(mon8, mon9);
+    const double mon11 = -p13;
+    const double mon12 = detail::max(mon10, mon11);
+    const double mon13 = -p14;
+    const double mon14 = detail::max(mon12, mon13);
+    const double mon16 = mon15;
+    mon17 = e >= 1u ? detail::min(mon17, mon16) : mon17;
+    const double mon18 = detail::max(mon17, p16);
+    mon19 = e >= 1u ? detail::min(mon19, mon18) : mon19;
+    const double mon20 = detail::max(mon14, -detail::rho_max);
+    const double mon21 = detail::min(mon19, mon20);
+    const double mon23 = e == 0u ? detail::rho_max : mon22;
+    const double mon25 = detail::min(p11, p12);
+    const double mon26 = detail::min(p9, p10);
+    const double mon27 = detail::min(p7, p8);
+    const double mon28 = detail::min(mon27, mon26);
+    const double mon29 = detail::min(mon28, mon25);
+    const double mon30 = detail::min(mon29, p13);
+    const double mon31 = detail::min(mon30, p14);
+    const double mon32 = detail::min(mon31, mon23);
+    mon24 = detail::max(mon24, mon32);
+    mon22 = detail::min(mon22, p15);
+    mon33 = detail::max(mon33, mon31);
+    const double mon34 = detail::min(p5, p6);
+    const double mon35 = detail::min(p3, p4);
+    const double mon36 = detail::min(p1, p2);
+    const double mon37 = detail::min(mon36, mon35);
+    const double mon38 = detail::min(mon37, mon34);
+    const double mon39 = detail::max(p0, mon38);
+    const double mon40 = -mon39;
+    mon41 = detail::min(mon41, mon40);
+    const double mon42 = detail::min(mon41, mon33);
+    const double mon43 = detail::min(mon42, mon24);
+    const double mon44 = detail::min(mon43, mon21);
+    mon45 = p0 != p0 ? 1.0 : mon45;
+    mon46 = p1 != p1 ? 1.0 : mon46;
+    const double mon47 = detail::max_fast(mon45, mon46);
+    mon48 = p2 != p2 ? 1.0 : mon48;
+    const double mon49 = detail::max_fast(mon47, mon48);
+    mon50 = p3 != p3 ? 1.0 : mon50;
+    const double mon51 = detail::max_fast(mon49, mon50);
+    mon52 = p4 != p4 ? 1.0 : mon52;
+    const double mon53 = detail::max_fast(mon51, mon52);
+    mon54 = p5 != p5 ? 1.0 : mon54;
+    const double mon55 = detail::max_fast(mon53, mon54);
+    mon56 = p6 != p6 ? 1.0 : mon56;
+    const double mon57 = detail::max_fast(mon55, mon56);
+    mon58 = p7 != p7 ? 1.0 : mon58;
+    const double mon59 = detail::max_fast(mon57, mon58);
+    mon60 = p8 != p8 ? 1.0 : mon60;
+    const double mon61 = detail::max_fast(mon59, mon60);
+    mon62 = p9 != p9 ? 1.0 : mon62;
+    const double mon63 = detail::max_fast(mon61, mon62);
+    mon64 = p10 != p10 ? 1.0 : mon64;
+    const double mon65 = detail::max_fast(mon63, mon64);
+    mon66 = p11 != p11 ? 1.0 : mon66;
+    const double mon67 = detail::max_fast(mon65, mon66);
+    mon68 = p12 != p12 ? 1.0 : mon68;
+    const double mon69 = detail::max_fast(mon67, mon68);
+    mon70 = p13 != p13 ? 1.0 : mon70;
+    const double mon71 = detail::max_fast(mon69, mon70);
+    mon72 = p14 != p14 ? 1.0 : mon72;
+    const double mon73 = detail::max_fast(mon71, mon72);
+    mon75 = mon74 != mon74 && e >= 1u ? 1.0 : mon75;
+    const double mon76 = detail::max_fast(mon73, mon75);
+    mon77 = p16 != p16 && e >= 1u ? 1.0 : mon77;
+    const double mon78 = detail::max_fast(mon76, mon77);
+    const double value = mon78 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon44;
+    mon15 = mon14;
+    mon74 = p15;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`phi(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void phi_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g31 = detail::inf;
+  double g32 = (-detail::inf);
+  double u34 = (-detail::inf);
+  double g36 = detail::inf;
+  double x37 = (-detail::rho_max);
+  double g39 = detail::inf;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a45 = (-0.35) - s[16];
+    const double a46 = s[14] - 0.58;
+    const double a47 = 0.78 - s[14];
+    const double a49 = s[15] - (-0.12);
+    const double a50 = 0.12 - s[15];
+    const double a51 = s[16] - (-0.35);
+    const double a52 = (-0.13) - s[16];
+    const double a53 = s[14] - 0.64;
+    const double a54 = 0.72 - s[14];
+    const double a55 = s[15] - (-0.06);
+    const double a56 = 0.06 - s[15];
+    const double a57 = s[16] - (-0.12);
+    const double a58 = (-0.06) - s[16];
+    const double a59 = std::fabs(s[17]);
+    const double a61 = a59 - 2.8416;
+    const double a62 = std::fabs(s[18]);
+    const double a63 = 0.3 - a62;
+    const double a65 = 30.0 - s[20];
+    const double a67 = s[20] - 50.0;
+    const double p0 = a45 * 0.3333333333333333;  // / 3.0
+    const double p1 = a46 * 0.3333333333333333;  // / 3.0
+    const double p2 = a47 * 0.3333333333333333;  // / 3.0
+    const double p3 = a49 * 0.3333333333333333;  // / 3.0
+    const double p4 = a50 * 0.3333333333333333;  // / 3.0
+    const double p5 = a51 * 0.3333333333333333;  // / 3.0
+    const double p6 = a52 * 0.3333333333333333;  // / 3.0
+    const double p7 = a53 * 0.3333333333333333;  // / 3.0
+    const double p8 = a54 * 0.3333333333333333;  // / 3.0
+    const double p9 = a55 * 0.3333333333333333;  // / 3.0
+    const double p10 = a56 * 0.3333333333333333;  // / 3.0
+    const double p11 = a57 * 0.3333333333333333;  // / 3.0
+    const double p12 = a58 * 0.3333333333333333;  // / 3.0
+    const double p13 = a61 * 0.31830914183855363;  // / 3.1416
+    const double p14 = a63 * 0.31830914183855363;  // / 3.1416
+    const double p15 = a65 * 0.01;  // / 100.0
+    const double p16 = a67 * 0.01;  // / 100.0
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    const double f6 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f3, f6);
+    const double f10 = detail::min_fast(p5, p6);
+    const double f11 = detail::min_fast(f7, f10);
+    const double f14 = detail::min_fast(p7, p8);
+    const double f17 = detail::min_fast(p9, p10);
+    const double f18 = detail::min_fast(f14, f17);
+    const double f21 = detail::min_fast(p11, p12);
+    const double f22 = detail::min_fast(f18, f21);
+    const double f24 = detail::min_fast(f22, p13);
+    const double f26 = detail::min_fast(f24, p14);
+    const double f29 = detail::max_fast(p0, f11);
+    const double f30 = -f29;
+    g31 = detail::min_fast(f30, g31);
+    g32 = detail::max_fast(f26, g32);
+    const double f33 = detail::min_fast(g31, g32);
+    const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34);
+    u34 = detail::max(f26, v34);
+    const double f34 = u34;
+    const double f35 = detail::min(f33, f34);
+    g36 = detail::min(p16, g36);
+    const double f37 = x37;  // the operand one step later
+    const double f38 = detail::max(-f26, f37);
+    g39 = detail::min(f38, g39);
+    const double f40 = detail::min(f35, g39);
+    x37 = g36;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f40) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`phi(states, t + 1)`, bit for bit).
+inline void phi_prefix(const double* states, std::size_t n, double* out) noexcept {
+  phi_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi_signal(trajectory j).
+inline void phi_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::toast::phi_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi_prefix(trajectory j).
+inline void phi_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::toast::phi_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -364,6 +631,17 @@ inline constexpr Atom atoms[17] = {
     {"abs(rpy[1]) < tilt", 3.1416},
     {"grip < 30", 100.0},
     {"grip > 50", 100.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -676,6 +954,37 @@ inline double phi_grad(const double* states, std::size_t n, double* grad, double
   return r.v;
 }
 
+/// rho(phi, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as phi_grad follows it. `work`:
+/// phi_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation phi_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 8734253822779143u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    // slot -> atoms[]
+    constexpr std::size_t atom_of[17] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 17;
+    x.atom = atom_of[code % 17];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `phi_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation phi_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::toast::phi_grad_work_size(n) + 1);
+    return ::toast::phi_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `phi` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |phi_smooth - phi| <= (8 ln 2 + 2 ln N + 2 N ln 2) / beta.
@@ -719,6 +1028,7 @@ struct phi_spec {
   static constexpr const char* source =
       "G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)";
   static constexpr bool linear_time = true;
+  using monitor = phi_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::toast::phi(states, n);
   }
@@ -728,6 +1038,12 @@ struct phi_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::toast::phi_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::toast::phi(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::toast::phi_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::toast::phi_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::toast::phi_grad_work_size(n);
@@ -746,4 +1062,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
+#endif  // TLTL_GENERATED_TOAST_D092E69478745A42_HPP_

@@ -21,10 +21,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   task: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 7 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
-#define TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
+#ifndef TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_
+#define TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -123,7 +125,7 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double f14 = detail::min_fast(g11, g13);
     result = f14;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `task(states, n, work)` needs for n steps: none.
@@ -207,7 +209,7 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
       const double f12 = detail::min_fast(f4, p4);
       g13[l] = detail::min_fast(f12, g13[l]);
       const double f14 = detail::min_fast(g11[l], g13[l]);
-      result[l] = f14;
+      result[l] = f14 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -225,6 +227,152 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count,
     detail::task_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
+}
+
+/// The online monitor of `task`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(task, 0, e) over the e + 1 rows pushed so far, equal to
+/// `task(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct task_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon2 = detail::inf;
+  double mon4 = -detail::inf;
+  double mon6 = 0.0;
+  double mon7 = 0.0;
+  double mon9 = 0.0;
+  double mon11 = 0.0;
+  double mon13 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = task_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    ++count;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a20 = std::atan2(a13, a12);
+    const double a21 = a20 - s[2];
+    const double a22 = std::fabs(a21);
+    const double a24 = 0.2 - a22;
+    const double a25 = std::fabs(s[0]);
+    const double a26 = std::fabs(s[1]);
+    const double a27 = detail::max(a25, a26);
+    const double a29 = 1.5 - a27;
+    const double a30 = 0.5 * s[0];
+    const double a31 = 2.0 * s[1];
+    const double a32 = a30 + a31;
+    const double a34 = a32 - (-1.0);
+    const double a35 = std::pow(s[0], 2.0);
+    const double a36 = std::sin(s[2]);
+    const double a37 = std::cos(s[2]);
+    const double a38 = a36 * a37;
+    const double a39 = a35 + a38;
+    const double a40 = 2.0 - a39;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+    const double p2 = a29 * 0.5;  // / 2.0
+    const double p3 = a34 * 0.1;  // / 10.0
+    const double p4 = a40 * 0.16666666666666666;  // / 6.0
+    const double mon0 = detail::min(p2, p3);
+    const double mon1 = detail::min(mon0, p4);
+    mon2 = detail::min(mon2, mon1);
+    const double mon3 = detail::min(p0, p1);
+    mon4 = detail::max(mon4, mon3);
+    const double mon5 = detail::min(mon4, mon2);
+    mon6 = p0 != p0 ? 1.0 : mon6;
+    mon7 = p1 != p1 ? 1.0 : mon7;
+    const double mon8 = detail::max_fast(mon6, mon7);
+    mon9 = p2 != p2 ? 1.0 : mon9;
+    const double mon10 = detail::max_fast(mon8, mon9);
+    mon11 = p3 != p3 ? 1.0 : mon11;
+    const double mon12 = detail::max_fast(mon10, mon11);
+    mon13 = p4 != p4 ? 1.0 : mon13;
+    const double mon14 = detail::max_fast(mon12, mon13);
+    const double value = mon14 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon5;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(task, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`task(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void task_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g11 = (-detail::inf);
+  double g13 = detail::inf;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a20 = std::atan2(a13, a12);
+    const double a21 = a20 - s[2];
+    const double a22 = std::fabs(a21);
+    const double a24 = 0.2 - a22;
+    const double a25 = std::fabs(s[0]);
+    const double a26 = std::fabs(s[1]);
+    const double a27 = detail::max(a25, a26);
+    const double a29 = 1.5 - a27;
+    const double a30 = 0.5 * s[0];
+    const double a31 = 2.0 * s[1];
+    const double a32 = a30 + a31;
+    const double a34 = a32 - (-1.0);
+    const double a35 = std::pow(s[0], 2.0);
+    const double a36 = std::sin(s[2]);
+    const double a37 = std::cos(s[2]);
+    const double a38 = a36 * a37;
+    const double a39 = a35 + a38;
+    const double a40 = 2.0 - a39;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+    const double p2 = a29 * 0.5;  // / 2.0
+    const double p3 = a34 * 0.1;  // / 10.0
+    const double p4 = a40 * 0.16666666666666666;  // / 6.0
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
+        ? 1.0 : nan_seen;
+    const double f4 = detail::min_fast(p2, p3);
+    const double f10 = detail::min_fast(p0, p1);
+    g11 = detail::max_fast(f10, g11);
+    const double f12 = detail::min_fast(f4, p4);
+    g13 = detail::min_fast(f12, g13);
+    const double f14 = detail::min_fast(g11, g13);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f14) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(task, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`task(states, t + 1)`, bit for bit).
+inline void task_prefix(const double* states, std::size_t n, double* out) noexcept {
+  task_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives task_signal(trajectory j).
+inline void task_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::arithmetic::task_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives task_prefix(trajectory j).
+inline void task_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::arithmetic::task_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // gentle = G (near -> slow) && F moving
@@ -280,7 +428,7 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double f18 = detail::min_fast(g16, g17);
     result = f18;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `gentle(states, n, work)` needs for n steps: none.
@@ -349,7 +497,7 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride
       g16[l] = detail::min_fast(f15, g16[l]);
       g17[l] = detail::max_fast(f9, g17[l]);
       const double f18 = detail::min_fast(g16[l], g17[l]);
-      result[l] = f18;
+      result[l] = f18 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -367,6 +515,125 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
     detail::gentle_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
+}
+
+/// The online monitor of `gentle`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(gentle, 0, e) over the e + 1 rows pushed so far, equal to
+/// `gentle(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct gentle_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon1 = -detail::inf;
+  double mon3 = detail::inf;
+  double mon5 = 0.0;
+  double mon6 = 0.0;
+  double mon8 = 0.0;
+  double mon10 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = gentle_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    ++count;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a41 = 0.5 - s[3];
+    const double a42 = -s[3];
+    const double a43 = std::exp(a42);
+    const double a45 = 0.9 - a43;
+    const double a46 = s[3] * s[3];
+    const double a47 = 1.0 + a46;
+    const double a48 = std::log(a47);
+    const double a50 = a48 - 0.01;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p5 = a41 * 0.5;  // / 2.0
+    const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+    const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+    const double mon0 = detail::min(p6, p7);
+    mon1 = detail::max(mon1, mon0);
+    const double mon2 = detail::max(-p0, p5);
+    mon3 = detail::min(mon3, mon2);
+    const double mon4 = detail::min(mon3, mon1);
+    mon5 = p0 != p0 ? 1.0 : mon5;
+    mon6 = p5 != p5 ? 1.0 : mon6;
+    const double mon7 = detail::max_fast(mon5, mon6);
+    mon8 = p6 != p6 ? 1.0 : mon8;
+    const double mon9 = detail::max_fast(mon7, mon8);
+    mon10 = p7 != p7 ? 1.0 : mon10;
+    const double mon11 = detail::max_fast(mon9, mon10);
+    const double value = mon11 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(gentle, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`gentle(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void gentle_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g16 = detail::inf;
+  double g17 = (-detail::inf);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a12 = s[0] - 1.0;
+    const double a13 = s[1] - 0.5;
+    const double a14 = a12 * a12;
+    const double a15 = a13 * a13;
+    const double a16 = a14 + a15;
+    const double a17 = detail::scalar_sqrt(a16);
+    const double a19 = 0.3 - a17;
+    const double a41 = 0.5 - s[3];
+    const double a42 = -s[3];
+    const double a43 = std::exp(a42);
+    const double a45 = 0.9 - a43;
+    const double a46 = s[3] * s[3];
+    const double a47 = 1.0 + a46;
+    const double a48 = std::log(a47);
+    const double a50 = a48 - 0.01;
+    const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+    const double p5 = a41 * 0.5;  // / 2.0
+    const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+    const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+        : nan_seen;
+    const double f9 = detail::min_fast(p6, p7);
+    const double f15 = detail::max_fast(-p0, p5);
+    g16 = detail::min_fast(f15, g16);
+    g17 = detail::max_fast(f9, g17);
+    const double f18 = detail::min_fast(g16, g17);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f18) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(gentle, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`gentle(states, t + 1)`, bit for bit).
+inline void gentle_prefix(const double* states, std::size_t n, double* out) noexcept {
+  gentle_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives gentle_signal(trajectory j).
+inline void gentle_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::arithmetic::gentle_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives gentle_prefix(trajectory j).
+inline void gentle_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::arithmetic::gentle_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -398,6 +665,17 @@ inline constexpr Atom atoms[8] = {
     {"speed < 0.5 scale 2", 2.0},
     {"exp(-speed) < 0.9", 0.950212931632136},
     {"log(1 + speed * speed) > 0.01", 2.302585092994046},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -785,6 +1063,36 @@ inline double task_grad(const double* states, std::size_t n, double* grad, doubl
   return r.v;
 }
 
+/// rho(task, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as task_grad follows it. `work`:
+/// task_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation task_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 32940614417338484u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::task_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[5] = {0, 1, 2, 3, 4};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 5;
+    x.atom = atom_of[code % 5];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `task_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation task_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::arithmetic::task_grad_work_size(n) + 1);
+    return ::arithmetic::task_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `task` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |task_smooth - task| <= (3 ln 2 + ln N) / beta.
@@ -828,6 +1136,7 @@ struct task_spec {
   static constexpr const char* source =
       "F (near && aligned) && G (inside && smooth)";
   static constexpr bool linear_time = true;
+  using monitor = task_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::arithmetic::task(states, n);
   }
@@ -837,6 +1146,12 @@ struct task_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::arithmetic::task_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::task(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::arithmetic::task_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::arithmetic::task_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::arithmetic::task_grad_work_size(n);
@@ -983,6 +1298,36 @@ inline double gentle_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(gentle, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as gentle_grad follows it. `work`:
+/// gentle_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation gentle_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 39755913951960240u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::gentle_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[4] = {0, 5, 6, 7};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 4;
+    x.atom = atom_of[code % 4];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `gentle_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation gentle_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::arithmetic::gentle_grad_work_size(n) + 1);
+    return ::arithmetic::gentle_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `gentle` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |gentle_smooth - gentle| <= (2 ln 2 + ln N) / beta.
@@ -1025,6 +1370,7 @@ struct gentle_spec {
   static constexpr const char* name = "gentle";
   static constexpr const char* source = "G (near -> slow) && F moving";
   static constexpr bool linear_time = true;
+  using monitor = gentle_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::arithmetic::gentle(states, n);
   }
@@ -1034,6 +1380,12 @@ struct gentle_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::arithmetic::gentle_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::arithmetic::gentle(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::arithmetic::gentle_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::arithmetic::gentle_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::arithmetic::gentle_grad_work_size(n);
@@ -1052,4 +1404,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_

@@ -15,16 +15,21 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   soon: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 6 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   until_bounded: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 12 min/max, 2 add/sub, 2 mul/div, 0 other math; 10 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
 //   nested: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
-#define TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+#ifndef TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_
+#define TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -76,7 +81,7 @@ inline double soon(const double* states, std::size_t n) noexcept {
     const double f2 = rem < 2 ? (-detail::rho_max) : r2;  // empty window
     result = f2;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `soon(states, n, work)` needs for n steps: none.
@@ -110,7 +115,7 @@ inline void soon_lanes(const double* states, std::size_t n, std::size_t stride,
       double r2 = b2[2 * 8 + l];
       for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[k * 8 + l]);
       const double f2 = rem < 2 ? (-detail::rho_max) : r2;  // empty window
-      result[l] = f2;
+      result[l] = f2 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -127,6 +132,76 @@ inline void soon_batch(const double* states, std::size_t n, std::size_t count,
     detail::soon_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
+}
+
+/// The online monitor of `soon`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(soon, 0, e) over the e + 1 rows pushed so far, equal to
+/// `soon(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct soon_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = -detail::inf;
+  double mon2 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = soon_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    mon0 = e >= 2u && e <= 5u ? detail::max(mon0, p0) : mon0;
+    const double mon1 = e >= 2u ? mon0 : -detail::rho_max;
+    mon2 = p0 != p0 && e >= 2u && e <= 5u ? 1.0 : mon2;
+    const double value = mon2 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon1;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(soon, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`soon(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void soon_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b2[6];
+  for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    for (std::size_t k = 5; k > 0; --k) b2[k] = b2[k - 1];
+    b2[0] = p0;
+    double r2 = b2[2];
+    for (std::size_t k = 3; k <= 5; ++k) r2 = detail::max(r2, b2[k]);
+    const double f2 = rem < 2 ? (-detail::rho_max) : r2;  // empty window
+    out[i] = f2 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(soon, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`soon(states, t + 1)`, bit for bit).
+inline void soon_prefix(const double* states, std::size_t n, double* out) noexcept {
+  soon_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives soon_signal(trajectory j).
+inline void soon_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::soon_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives soon_prefix(trajectory j).
+inline void soon_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::soon_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // hold = G[0, 3] high
@@ -153,7 +228,7 @@ inline double hold(const double* states, std::size_t n) noexcept {
     const double f3 = r3;
     result = f3;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `hold(states, n, work)` needs for n steps: none.
@@ -186,7 +261,7 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t stride,
       double r3 = b3[0 * 8 + l];
       for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k * 8 + l]);
       const double f3 = r3;
-      result[l] = f3;
+      result[l] = f3 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -203,6 +278,74 @@ inline void hold_batch(const double* states, std::size_t n, std::size_t count,
     detail::hold_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
+}
+
+/// The online monitor of `hold`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(hold, 0, e) over the e + 1 rows pushed so far, equal to
+/// `hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct hold_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = hold_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a7 = s[1] - 0.5;
+    const double p1 = a7 * 0.5;  // / 2.0
+    mon0 = e <= 3u ? detail::min(mon0, p1) : mon0;
+    mon1 = p1 != p1 && e <= 3u ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(hold, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void hold_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b3[4];
+  for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a7 = s[1] - 0.5;
+    const double p1 = a7 * 0.5;  // / 2.0
+    for (std::size_t k = 3; k > 0; --k) b3[k] = b3[k - 1];
+    b3[0] = p1;
+    double r3 = b3[0];
+    for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k]);
+    const double f3 = r3;
+    out[i] = f3 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(hold, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`hold(states, t + 1)`, bit for bit).
+inline void hold_prefix(const double* states, std::size_t n, double* out) noexcept {
+  hold_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives hold_signal(trajectory j).
+inline void hold_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::hold_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives hold_prefix(trajectory j).
+inline void hold_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::hold_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // until_bounded = low U[1, 4] high
@@ -244,7 +387,7 @@ inline double until_bounded(const double* states, std::size_t n) noexcept {
     const double f4 = rem < 1 ? (-detail::rho_max) : r4;  // empty window
     result = f4;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `until_bounded(states, n, work)` needs for n steps: none.
@@ -291,7 +434,7 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
         run4 = k == 0 ? b4[k * 8 + l] : detail::min(run4, b4[k * 8 + l]);
       }
       const double f4 = rem < 1 ? (-detail::rho_max) : r4;  // empty window
-      result[l] = f4;
+      result[l] = f4 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -309,6 +452,101 @@ inline void until_bounded_batch(const double* states, std::size_t n, std::size_t
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride,
       n);
+}
+
+/// The online monitor of `until_bounded`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(until_bounded, 0, e) over the e + 1 rows pushed so far, equal to
+/// `until_bounded(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct until_bounded_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon2 = -detail::inf;
+  double mon5 = 0.0;
+  double mon6 = 0.0;
+  double mon8 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = until_bounded_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    const double mon1 = e == 0u ? detail::rho_max : mon0;
+    const double mon3 = detail::min(p1, mon1);
+    mon2 = e >= 1u && e <= 4u ? detail::max(mon2, mon3) : mon2;
+    mon0 = detail::min(mon0, p0);
+    const double mon4 = e >= 1u ? mon2 : -detail::rho_max;
+    mon6 = mon5 != mon5 && e >= 1u && e <= 4u ? 1.0 : mon6;
+    const double mon7 = e >= 1u ? mon6 : 0.0;
+    mon8 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon8;
+    const double mon9 = detail::max_fast(mon7, mon8);
+    const double value = mon9 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
+    mon5 = p0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(until_bounded, t, n-1) for t = 0..n-1, the value of
+/// every
+/// suffix (`until_bounded(states + t * state_dim, n - t)`, bit for bit) in one
+/// evaluation.
+inline void until_bounded_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b4[5];
+  for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
+  double c4[5];
+  for (std::size_t k = 0; k < 5; ++k) c4[k] = (-detail::inf);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    for (std::size_t k = 4; k > 0; --k) b4[k] = b4[k - 1];
+    b4[0] = p0;
+    for (std::size_t k = 4; k > 0; --k) c4[k] = c4[k - 1];
+    c4[0] = p1;
+    double run4 = detail::rho_max;
+    for (std::size_t k = 0; k < 1; ++k) run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
+    double r4 = (-detail::inf);
+    for (std::size_t k = 1; k <= 4; ++k) {
+      const double term = detail::min(c4[k], run4);
+      r4 = detail::max(r4, k <= rem ? term : (-detail::inf));
+      run4 = k == 0 ? b4[k] : detail::min(run4, b4[k]);
+    }
+    const double f4 = rem < 1 ? (-detail::rho_max) : r4;  // empty window
+    out[i] = f4 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(until_bounded, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`until_bounded(states, t + 1)`, bit for bit).
+inline void until_bounded_prefix(const double* states, std::size_t n, double* out) noexcept {
+  until_bounded_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives until_bounded_signal(trajectory j).
+inline void until_bounded_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::until_bounded_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives until_bounded_prefix(trajectory j).
+inline void until_bounded_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::until_bounded_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // nested = G[1, 2] F[0, 3] (low || high)
@@ -350,7 +588,7 @@ inline double nested(const double* states, std::size_t n) noexcept {
     const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
     result = f7;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `nested(states, n, work)` needs for n steps: none.
@@ -394,7 +632,7 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t stride
       double r7 = b7[1 * 8 + l];
       for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[k * 8 + l]);
       const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
-      result[l] = f7;
+      result[l] = f7 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -411,6 +649,106 @@ inline void nested_batch(const double* states, std::size_t n, std::size_t count,
     detail::nested_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
+}
+
+/// The online monitor of `nested`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(nested, 0, e) over the e + 1 rows pushed so far, equal to
+/// `nested(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct nested_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = -detail::inf;
+  double mon5 = -detail::inf;
+  double mon10 = 0.0;
+  double mon11 = 0.0;
+  double mon13 = 0.0;
+  double mon15 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = nested_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    const double mon1 = detail::max(p0, p1);
+    mon0 = e >= 1u && e <= 4u ? detail::max(mon0, mon1) : mon0;
+    const double mon2 = e >= 1u ? mon0 : -detail::rho_max;
+    const double mon3 = e >= 1u ? mon2 : detail::inf;
+    const double mon4 = detail::min(detail::inf, mon3);
+    mon5 = e >= 2u && e <= 5u ? detail::max(mon5, mon1) : mon5;
+    const double mon6 = e >= 2u ? mon5 : -detail::rho_max;
+    const double mon7 = e >= 2u ? mon6 : detail::inf;
+    const double mon8 = detail::min(mon4, mon7);
+    const double mon9 = e >= 1u ? mon8 : detail::rho_max;
+    mon10 = p0 != p0 && e >= 1u && e <= 4u ? 1.0 : mon10;
+    mon11 = p0 != p0 && e >= 2u && e <= 5u ? 1.0 : mon11;
+    const double mon12 = detail::max_fast(mon10, mon11);
+    mon13 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon13;
+    const double mon14 = detail::max_fast(mon12, mon13);
+    mon15 = p1 != p1 && e >= 2u && e <= 5u ? 1.0 : mon15;
+    const double mon16 = detail::max_fast(mon14, mon15);
+    const double value = mon16 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon9;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(nested, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`nested(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void nested_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b6[4];
+  for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
+  double b7[3];
+  for (std::size_t k = 0; k < 3; ++k) b7[k] = detail::inf;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const std::size_t rem = n - 1 - i;  // steps after this one
+    const double a5 = 0.0 - s[0];
+    const double a7 = s[1] - 0.5;
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double p1 = a7 * 0.5;  // / 2.0
+    const double f5 = detail::max(p0, p1);
+    for (std::size_t k = 3; k > 0; --k) b6[k] = b6[k - 1];
+    b6[0] = f5;
+    double r6 = b6[0];
+    for (std::size_t k = 1; k <= 3; ++k) r6 = detail::max(r6, b6[k]);
+    const double f6 = r6;
+    for (std::size_t k = 2; k > 0; --k) b7[k] = b7[k - 1];
+    b7[0] = f6;
+    double r7 = b7[1];
+    for (std::size_t k = 2; k <= 2; ++k) r7 = detail::min(r7, b7[k]);
+    const double f7 = rem < 1 ? detail::rho_max : r7;  // empty window
+    out[i] = f7 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(nested, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`nested(states, t + 1)`, bit for bit).
+inline void nested_prefix(const double* states, std::size_t n, double* out) noexcept {
+  nested_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives nested_signal(trajectory j).
+inline void nested_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::nested_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives nested_prefix(trajectory j).
+inline void nested_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::nested_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // chain = X X X low
@@ -441,7 +779,7 @@ inline double chain(const double* states, std::size_t n) noexcept {
     x10 = f9;
     result = f10;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `chain(states, n, work)` needs for n steps: none.
@@ -479,7 +817,7 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
       x8[l] = p0;
       x9[l] = f8;
       x10[l] = f9;
-      result[l] = f10;
+      result[l] = f10 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -496,6 +834,79 @@ inline void chain_batch(const double* states, std::size_t n, std::size_t count,
     detail::chain_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
+}
+
+/// The online monitor of `chain`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(chain, 0, e) over the e + 1 rows pushed so far, equal to
+/// `chain(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct chain_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = 0.0;
+  double mon4 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = chain_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    mon0 = e == 3u ? p0 : mon0;
+    const double mon1 = e >= 3u ? mon0 : -detail::rho_max;
+    const double mon2 = e >= 2u ? mon1 : -detail::rho_max;
+    const double mon3 = e >= 1u ? mon2 : -detail::rho_max;
+    mon4 = p0 != p0 && e >= 3u && e <= 3u ? 1.0 : mon4;
+    const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon3;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(chain, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`chain(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void chain_signal(const double* states, std::size_t n, double* out) noexcept {
+  double x8 = (-detail::rho_max);
+  double x9 = (-detail::rho_max);
+  double x10 = (-detail::rho_max);
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a5 = 0.0 - s[0];
+    const double p0 = a5 * 0.5;  // / 2.0
+    const double f8 = x8;  // the operand one step later
+    const double f9 = x9;  // the operand one step later
+    const double f10 = x10;  // the operand one step later
+    x8 = p0;
+    x9 = f8;
+    x10 = f9;
+    out[i] = f10 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(chain, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`chain(states, t + 1)`, bit for bit).
+inline void chain_prefix(const double* states, std::size_t n, double* out) noexcept {
+  chain_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives chain_signal(trajectory j).
+inline void chain_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::chain_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives chain_prefix(trajectory j).
+inline void chain_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::bounded::chain_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -520,6 +931,17 @@ struct Atom {
 inline constexpr Atom atoms[2] = {
     {"x < 0", 2.0},
     {"y > 0.5", 2.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -702,6 +1124,36 @@ inline double soon_grad(const double* states, std::size_t n, double* grad, doubl
   return r.v;
 }
 
+/// rho(soon, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as soon_grad follows it. `work`:
+/// soon_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation soon_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 72057594037927935u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::soon_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `soon_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation soon_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::bounded::soon_grad_work_size(n) + 1);
+    return ::bounded::soon_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `soon` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |soon_smooth - soon| <= (1.38629) / beta.
@@ -744,6 +1196,7 @@ struct soon_spec {
   static constexpr const char* name = "soon";
   static constexpr const char* source = "F[2, 5] low";
   static constexpr bool linear_time = true;
+  using monitor = soon_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::soon(states, n);
   }
@@ -753,6 +1206,12 @@ struct soon_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::soon_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::soon(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::soon_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::soon_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::bounded::soon_grad_work_size(n);
@@ -833,6 +1292,36 @@ inline double hold_grad(const double* states, std::size_t n, double* grad, doubl
   return r.v;
 }
 
+/// rho(hold, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as hold_grad follows it. `work`:
+/// hold_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation hold_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 72057594037927935u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::hold_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation hold_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::bounded::hold_grad_work_size(n) + 1);
+    return ::bounded::hold_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `hold` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |hold_smooth - hold| <= (1.38629) / beta.
@@ -875,6 +1364,7 @@ struct hold_spec {
   static constexpr const char* name = "hold";
   static constexpr const char* source = "G[0, 3] high";
   static constexpr bool linear_time = true;
+  using monitor = hold_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::hold(states, n);
   }
@@ -884,6 +1374,12 @@ struct hold_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::hold(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::hold_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::hold_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::bounded::hold_grad_work_size(n);
@@ -983,6 +1479,38 @@ inline double until_bounded_grad(const double* states, std::size_t n, double* gr
   return r.v;
 }
 
+/// rho(until_bounded, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as until_bounded_grad follows it. `work`:
+/// until_bounded_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation until_bounded_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 17207783650848462u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `until_bounded_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation until_bounded_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::bounded::until_bounded_grad_work_size(n) + 1);
+    return ::bounded::until_bounded_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `until_bounded` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |until_bounded_smooth - until_bounded| <= (ln 2 + 2 N ln 2) / beta.
@@ -1026,6 +1554,7 @@ struct until_bounded_spec {
   static constexpr const char* name = "until_bounded";
   static constexpr const char* source = "low U[1, 4] high";
   static constexpr bool linear_time = true;
+  using monitor = until_bounded_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::until_bounded(states, n);
   }
@@ -1036,6 +1565,12 @@ struct until_bounded_spec {
       return ::bounded::until_bounded_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::until_bounded(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::until_bounded_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::until_bounded_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::bounded::until_bounded_grad_work_size(n);
@@ -1133,6 +1668,36 @@ inline double nested_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(nested, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as nested_grad follows it. `work`:
+/// nested_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation nested_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 42700796466920258u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::nested_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `nested_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation nested_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::bounded::nested_grad_work_size(n) + 1);
+    return ::bounded::nested_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `nested` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |nested_smooth - nested| <= (ln 2 + 2.07944) / beta.
@@ -1175,6 +1740,7 @@ struct nested_spec {
   static constexpr const char* name = "nested";
   static constexpr const char* source = "G[1, 2] F[0, 3] (low || high)";
   static constexpr bool linear_time = true;
+  using monitor = nested_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::nested(states, n);
   }
@@ -1184,6 +1750,12 @@ struct nested_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::nested_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::nested(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::nested_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::nested_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::bounded::nested_grad_work_size(n);
@@ -1265,6 +1837,36 @@ inline double chain_grad(const double* states, std::size_t n, double* grad, doub
   return r.v;
 }
 
+/// rho(chain, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as chain_grad follows it. `work`:
+/// chain_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation chain_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 1152921504606846974u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::chain_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `chain_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation chain_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::bounded::chain_grad_work_size(n) + 1);
+    return ::bounded::chain_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `chain` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |chain_smooth - chain| <= (0) / beta.
@@ -1307,6 +1909,7 @@ struct chain_spec {
   static constexpr const char* name = "chain";
   static constexpr const char* source = "X X X low";
   static constexpr bool linear_time = true;
+  using monitor = chain_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::bounded::chain(states, n);
   }
@@ -1316,6 +1919,12 @@ struct chain_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::bounded::chain_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::bounded::chain(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::chain_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::bounded::chain_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::bounded::chain_grad_work_size(n);
@@ -1334,4 +1943,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_

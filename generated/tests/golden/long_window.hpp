@@ -10,10 +10,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   long_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+#ifndef TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -73,7 +75,7 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
       for (std::size_t k = 999; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
   }
-  return result;
+  return result + 0.0;
 }
 
 /// rho(long_hold, 0, n-1), allocating the work memory (NaN if that fails).
@@ -97,6 +99,110 @@ inline void long_hold_batch(const double* states, std::size_t n, std::size_t cou
     }
   } catch (...) {
     for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The online monitor of `long_hold`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(long_hold, 0, e) over the e + 1 rows pushed so far, equal to
+/// `long_hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct long_hold_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = long_hold_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    mon0 = e <= 999u ? detail::min(mon0, p0) : mon0;
+    mon1 = p0 != p0 && e <= 999u ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(long_hold, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`long_hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// `work`: long_hold_work_size(n) doubles; NaN everywhere past n = 72057594037927810.
+inline void long_hold_signal(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 72057594037927810u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const b1 = work;
+  for (std::size_t k = 0; k < 1001; ++k) b1[k] = detail::inf;
+  double run1 = detail::inf;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    const std::size_t pos1 = (n - 1 - i) % 1000;  // position in the block
+    b1[pos1] = p0;
+    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    const double f1 = w1;
+    out[i] = f1 + 0.0;
+    if ((n - 1 - i) % 1000 == 999) {  // the block is complete
+      for (std::size_t k = 999; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    }
+  }
+}
+
+/// `long_hold_signal(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void long_hold_signal(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::long_window::long_hold_work_size(n) + 1);
+    ::long_window::long_hold_signal(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The prefix robustness: out[t] = rho(long_hold, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`long_hold(states, t + 1)`, bit for bit).
+/// `work`: long_hold_work_size(n) doubles; NaN everywhere past n = 72057594037927810.
+inline void long_hold_prefix(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 72057594037927810u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  long_hold_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// `long_hold_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void long_hold_prefix(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::long_window::long_hold_work_size(n) + 1);
+    ::long_window::long_hold_prefix(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives long_hold_signal(trajectory j).
+inline void long_hold_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::long_window::long_hold_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives long_hold_prefix(trajectory j).
+inline void long_hold_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::long_window::long_hold_prefix(states + j * n * state_dim, n, out + j * n);
   }
 }
 
@@ -128,7 +234,7 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
       for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
     }
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `short_hold(states, n, work)` needs for n steps: none.
@@ -163,7 +269,7 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t st
       run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
       const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
       const double f2 = w2;
-      result[l] = f2;
+      result[l] = f2 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) {
@@ -189,6 +295,78 @@ inline void short_hold_batch(const double* states, std::size_t n, std::size_t co
       ::long_window::short_hold(states + j * stride, n);
 }
 
+/// The online monitor of `short_hold`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(short_hold, 0, e) over the e + 1 rows pushed so far, equal to
+/// `short_hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct short_hold_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = short_hold_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
+    mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(short_hold, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`short_hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void short_hold_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b2[11];
+  for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
+  double run2 = detail::inf;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a2 = 1.0 - s[0];
+    const double p0 = a2;
+    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
+    b2[pos2] = p0;
+    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
+    const double w2 = detail::min(run2, b2[pos2 + 1]);
+    const double f2 = w2;
+    out[i] = f2 + 0.0;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+    }
+  }
+}
+
+/// The prefix robustness: out[t] = rho(short_hold, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`short_hold(states, t + 1)`, bit for bit).
+inline void short_hold_prefix(const double* states, std::size_t n, double* out) noexcept {
+  short_hold_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives short_hold_signal(trajectory j).
+inline void short_hold_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::long_window::short_hold_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives short_hold_prefix(trajectory j).
+inline void short_hold_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::long_window::short_hold_prefix(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
 /// A state field: its components are [offset, offset + size) of a row.
 struct Field {
   const char* name;
@@ -209,6 +387,17 @@ struct Atom {
 };
 inline constexpr Atom atoms[1] = {
     {"x < 1", 1.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -394,6 +583,37 @@ inline double long_hold_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(long_hold, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as long_hold_grad follows it. `work`:
+/// long_hold_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation long_hold_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 72057594037927810u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::long_hold_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `long_hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation long_hold_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::long_window::long_hold_grad_work_size(n) + 1);
+    return ::long_window::long_hold_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `long_hold` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |long_hold_smooth - long_hold| <= (6.90776) / beta.
@@ -441,6 +661,7 @@ struct long_hold_spec {
   static constexpr const char* name = "long_hold";
   static constexpr const char* source = "G[0, 999] (x < 1)";
   static constexpr bool linear_time = true;
+  using monitor = long_hold_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::long_window::long_hold(states, n);
   }
@@ -451,6 +672,12 @@ struct long_hold_spec {
       return ::long_window::long_hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::long_hold(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::long_window::long_hold_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::long_window::long_hold_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::long_window::long_hold_grad_work_size(n);
@@ -536,6 +763,37 @@ inline double short_hold_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(short_hold, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as short_hold_grad follows it. `work`:
+/// short_hold_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation short_hold_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 72057594037927935u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::short_hold_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `short_hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation short_hold_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::long_window::short_hold_grad_work_size(n) + 1);
+    return ::long_window::short_hold_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `short_hold` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |short_hold_smooth - short_hold| <= (2.30259) / beta.
@@ -578,6 +836,7 @@ struct short_hold_spec {
   static constexpr const char* name = "short_hold";
   static constexpr const char* source = "G[0, 9] (x < 1)";
   static constexpr bool linear_time = true;
+  using monitor = short_hold_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::long_window::short_hold(states, n);
   }
@@ -588,6 +847,12 @@ struct short_hold_spec {
       return ::long_window::short_hold_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::long_window::short_hold(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::long_window::short_hold_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::long_window::short_hold_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::long_window::short_hold_grad_work_size(n);
@@ -606,4 +871,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_

@@ -10,12 +10,15 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   f: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   f_gradient: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
+#ifndef TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -63,7 +66,7 @@ inline double f(const double* states, std::size_t n) noexcept {
     g1 = detail::max_fast(p0, g1);
     result = g1;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `f(states, n, work)` needs for n steps: none.
@@ -93,7 +96,7 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t stride, dou
       const double p0 = a4;
       nan_seen[l] = ((p0 != p0)) ? 1.0 : nan_seen[l];
       g1[l] = detail::max_fast(p0, g1[l]);
-      result[l] = g1[l];
+      result[l] = g1[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -110,6 +113,71 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
     detail::f_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f(states + j * stride, n);
+}
+
+/// The online monitor of `f`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(f, 0, e) over the e + 1 rows pushed so far, equal to
+/// `f(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct f_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = -detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = f_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    ++count;
+    const double a4 = s[0] - 0.5;
+    const double p0 = a4;
+    mon0 = detail::max(mon0, p0);
+    mon1 = p0 != p0 ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(f, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`f(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void f_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g1 = (-detail::inf);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a4 = s[0] - 0.5;
+    const double p0 = a4;
+    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    g1 = detail::max_fast(p0, g1);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(f, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`f(states, t + 1)`, bit for bit).
+inline void f_prefix(const double* states, std::size_t n, double* out) noexcept {
+  f_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives f_signal(trajectory j).
+inline void f_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::f_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives f_prefix(trajectory j).
+inline void f_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::f_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // f_gradient = G (x < 0.9)
@@ -133,7 +201,7 @@ inline double f_gradient(const double* states, std::size_t n) noexcept {
     g3 = detail::min_fast(p1, g3);
     result = g3;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `f_gradient(states, n, work)` needs for n steps: none.
@@ -164,7 +232,7 @@ inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t st
       const double p1 = a6;
       nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
       g3[l] = detail::min_fast(p1, g3[l]);
-      result[l] = g3[l];
+      result[l] = g3[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -183,6 +251,71 @@ inline void f_gradient_batch(const double* states, std::size_t n, std::size_t co
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f_gradient(states + j * stride,
       n);
+}
+
+/// The online monitor of `f_gradient`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(f_gradient, 0, e) over the e + 1 rows pushed so far, equal to
+/// `f_gradient(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct f_gradient_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = f_gradient_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    ++count;
+    const double a6 = 0.9 - s[0];
+    const double p1 = a6;
+    mon0 = detail::min(mon0, p1);
+    mon1 = p1 != p1 ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(f_gradient, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`f_gradient(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void f_gradient_signal(const double* states, std::size_t n, double* out) noexcept {
+  double g3 = detail::inf;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a6 = 0.9 - s[0];
+    const double p1 = a6;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    g3 = detail::min_fast(p1, g3);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g3) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(f_gradient, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`f_gradient(states, t + 1)`, bit for bit).
+inline void f_gradient_prefix(const double* states, std::size_t n, double* out) noexcept {
+  f_gradient_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives f_gradient_signal(trajectory j).
+inline void f_gradient_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::f_gradient_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives f_gradient_prefix(trajectory j).
+inline void f_gradient_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::f_gradient_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // g_batch2 = x < 0.2 U x > 0.7
@@ -211,7 +344,7 @@ inline double g_batch2(const double* states, std::size_t n) noexcept {
     const double f6 = u6;
     result = f6;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `g_batch2(states, n, work)` needs for n steps: none.
@@ -246,7 +379,7 @@ inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t stri
       const double v6 = i + 1 == n ? (-detail::inf) : detail::min(p2, u6[l]);
       u6[l] = detail::max(p3, v6);
       const double f6 = u6[l];
-      result[l] = f6;
+      result[l] = f6 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -265,6 +398,86 @@ inline void g_batch2_batch(const double* states, std::size_t n, std::size_t coun
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::g_batch2(states + j * stride,
       n);
+}
+
+/// The online monitor of `g_batch2`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(g_batch2, 0, e) over the e + 1 rows pushed so far, equal to
+/// `g_batch2(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct g_batch2_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon2 = -detail::inf;
+  double mon4 = 0.0;
+  double mon5 = 0.0;
+  double mon6 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = g_batch2_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a8 = 0.2 - s[0];
+    const double a10 = s[0] - 0.7;
+    const double p2 = a8;
+    const double p3 = a10;
+    const double mon1 = e == 0u ? detail::rho_max : mon0;
+    const double mon3 = detail::min(p3, mon1);
+    mon2 = detail::max(mon2, mon3);
+    mon0 = detail::min(mon0, p2);
+    mon5 = mon4 != mon4 && e >= 1u ? 1.0 : mon5;
+    mon6 = p3 != p3 ? 1.0 : mon6;
+    const double mon7 = detail::max_fast(mon5, mon6);
+    const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
+    mon4 = p2;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(g_batch2, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`g_batch2(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void g_batch2_signal(const double* states, std::size_t n, double* out) noexcept {
+  double u6 = (-detail::inf);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a8 = 0.2 - s[0];
+    const double a10 = s[0] - 0.7;
+    const double p2 = a8;
+    const double p3 = a10;
+    nan_seen = ((p3 != p3)) ? 1.0 : nan_seen;
+    const double v6 = i + 1 == n ? (-detail::inf) : detail::min(p2, u6);
+    u6 = detail::max(p3, v6);
+    const double f6 = u6;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f6) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(g_batch2, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`g_batch2(states, t + 1)`, bit for bit).
+inline void g_batch2_prefix(const double* states, std::size_t n, double* out) noexcept {
+  g_batch2_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives g_batch2_signal(trajectory j).
+inline void g_batch2_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::g_batch2_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives g_batch2_prefix(trajectory j).
+inline void g_batch2_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::near_names::g_batch2_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -290,6 +503,17 @@ inline constexpr Atom atoms[4] = {
     {"x < 0.9", 1.0},
     {"x < 0.2", 1.0},
     {"x > 0.7", 1.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -467,6 +691,36 @@ inline double f_grad(const double* states, std::size_t n, double* grad, double* 
   return r.v;
 }
 
+/// rho(f, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as f_grad follows it. `work`:
+/// f_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation f_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 192153584101141162u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::f_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `f_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation f_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::near_names::f_grad_work_size(n) + 1);
+    return ::near_names::f_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `f` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |f_smooth - f| <= (ln N) / beta.
@@ -509,6 +763,7 @@ struct f_spec {
   static constexpr const char* name = "f";
   static constexpr const char* source = "F (x > 0.5)";
   static constexpr bool linear_time = true;
+  using monitor = f_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::near_names::f(states, n);
   }
@@ -518,6 +773,12 @@ struct f_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::near_names::f_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::near_names::f(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::f_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::f_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::near_names::f_grad_work_size(n);
@@ -595,6 +856,37 @@ inline double f_gradient_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(f_gradient, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as f_gradient_grad follows it. `work`:
+/// f_gradient_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation f_gradient_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 192153584101141162u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::f_gradient_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `f_gradient_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation f_gradient_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::near_names::f_gradient_grad_work_size(n) + 1);
+    return ::near_names::f_gradient_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `f_gradient` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |f_gradient_smooth - f_gradient| <= (ln N) / beta.
@@ -637,6 +929,7 @@ struct f_gradient_spec {
   static constexpr const char* name = "f_gradient";
   static constexpr const char* source = "G (x < 0.9)";
   static constexpr bool linear_time = true;
+  using monitor = f_gradient_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::near_names::f_gradient(states, n);
   }
@@ -647,6 +940,12 @@ struct f_gradient_spec {
       return ::near_names::f_gradient_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::near_names::f_gradient(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::f_gradient_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::f_gradient_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::near_names::f_gradient_grad_work_size(n);
@@ -732,6 +1031,37 @@ inline double g_batch2_grad(const double* states, std::size_t n, double* grad,
   return r.v;
 }
 
+/// rho(g_batch2, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as g_batch2_grad follows it. `work`:
+/// g_batch2_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation g_batch2_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 96076792050570581u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::g_batch2_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {2, 3};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `g_batch2_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation g_batch2_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::near_names::g_batch2_grad_work_size(n) + 1);
+    return ::near_names::g_batch2_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `g_batch2` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |g_batch2_smooth - g_batch2| <= (ln 2 + 2 N ln 2) / beta.
@@ -774,6 +1104,7 @@ struct g_batch2_spec {
   static constexpr const char* name = "g_batch2";
   static constexpr const char* source = "x < 0.2 U x > 0.7";
   static constexpr bool linear_time = true;
+  using monitor = g_batch2_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::near_names::g_batch2(states, n);
   }
@@ -784,6 +1115,12 @@ struct g_batch2_spec {
       return ::near_names::g_batch2_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::near_names::g_batch2(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::g_batch2_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::near_names::g_batch2_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::near_names::g_batch2_grad_work_size(n);
@@ -802,4 +1139,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_

@@ -10,10 +10,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   c: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 0 mul/div, 0 other math; 0 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 1 doubles of state
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
-#define TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+#ifndef TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_
+#define TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -53,7 +55,7 @@ inline double c(const double*, std::size_t n) noexcept {
     const double f1 = -(-detail::rho_max);
     result = f1;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `c(states, n, work)` needs for n steps: none.
@@ -76,7 +78,7 @@ inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noex
   for (std::size_t i = n; i-- > 0;) {
     for (std::size_t l = 0; l < 8; ++l) {
       const double f1 = -(-detail::rho_max);
-      result[l] = f1;
+      result[l] = f1 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -92,6 +94,62 @@ inline void c_batch(const double* states, std::size_t n, std::size_t count, doub
     detail::c_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::c(states + j * stride, n);
+}
+
+/// The online monitor of `c`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(c, 0, e) over the e + 1 rows pushed so far, equal to
+/// `c(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct c_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = c_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double*) noexcept {
+    const std::size_t e = count++;  // this row's step
+    const double mon1 = detail::rho_max;
+    mon0 = e == 0u ? mon1 : mon0;
+    const double value = false ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(c, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`c(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void c_signal(const double* states, std::size_t n, double* out) noexcept {
+  static_cast<void>(states);
+  for (std::size_t i = n; i-- > 0;) {
+    const double f1 = -(-detail::rho_max);
+    out[i] = f1 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(c, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`c(states, t + 1)`, bit for bit).
+inline void c_prefix(const double* states, std::size_t n, double* out) noexcept {
+  c_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives c_signal(trajectory j).
+inline void c_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::no_state::c_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives c_prefix(trajectory j).
+inline void c_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::no_state::c_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // t = F (true && X false)
@@ -114,7 +172,7 @@ inline double t(const double*, std::size_t n) noexcept {
     x3 = (-detail::rho_max);
     result = g5;
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `t(states, n, work)` needs for n steps: none.
@@ -144,7 +202,7 @@ inline void t_lanes(const double*, std::size_t n, std::size_t, double* out) noex
       const double f4 = detail::min_fast(detail::rho_max, f3);
       g5[l] = detail::max_fast(f4, g5[l]);
       x3[l] = (-detail::rho_max);
-      result[l] = g5[l];
+      result[l] = g5[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
@@ -160,6 +218,72 @@ inline void t_batch(const double* states, std::size_t n, std::size_t count, doub
     detail::t_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::t(states + j * stride, n);
+}
+
+/// The online monitor of `t`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(t, 0, e) over the e + 1 rows pushed so far, equal to
+/// `t(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct t_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = 0.0;
+  double mon3 = -detail::inf;
+  /// Forgets every row.
+  void reset() noexcept { *this = t_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double*) noexcept {
+    const std::size_t e = count++;  // this row's step
+    const double mon1 = mon0;
+    const double mon2 = detail::min(mon1, -detail::rho_max);
+    mon3 = e >= 1u ? detail::max(mon3, mon2) : mon3;
+    const double mon4 = detail::min(detail::rho_max, -detail::rho_max);
+    const double mon5 = detail::max(mon3, mon4);
+    const double value = false ? std::numeric_limits<double>::quiet_NaN() : mon5;
+    mon0 = detail::rho_max;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(t, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`t(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void t_signal(const double* states, std::size_t n, double* out) noexcept {
+  static_cast<void>(states);
+  double x3 = (-detail::rho_max);
+  double g5 = (-detail::inf);
+  for (std::size_t i = n; i-- > 0;) {
+    const double f3 = x3;  // the operand one step later
+    const double f4 = detail::min_fast(detail::rho_max, f3);
+    g5 = detail::max_fast(f4, g5);
+    x3 = (-detail::rho_max);
+    out[i] = g5 + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(t, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`t(states, t + 1)`, bit for bit).
+inline void t_prefix(const double* states, std::size_t n, double* out) noexcept {
+  t_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives t_signal(trajectory j).
+inline void t_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::no_state::t_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives t_prefix(trajectory j).
+inline void t_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::no_state::t_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -182,6 +306,17 @@ struct Atom {
 };
 inline constexpr Atom atoms[1] = {
     {"", 1.0},  // no atoms
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -337,6 +472,28 @@ inline double c_grad(const double* states, std::size_t n, double* grad, double* 
   return r.v;
 }
 
+/// rho(c, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as c_grad follows it. `work`:
+/// c_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation c_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 4611686018427387904u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::c_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  return x;
+}
+
+/// `c_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation c_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::no_state::c_grad_work_size(n) + 1);
+    return ::no_state::c_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `c` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |c_smooth - c| <= (0) / beta.
@@ -376,6 +533,7 @@ struct c_spec {
   static constexpr const char* name = "c";
   static constexpr const char* source = "!false";
   static constexpr bool linear_time = true;
+  using monitor = c_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::no_state::c(states, n);
   }
@@ -385,6 +543,12 @@ struct c_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::no_state::c_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::no_state::c(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::no_state::c_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::no_state::c_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::no_state::c_grad_work_size(n);
@@ -444,6 +608,28 @@ inline double t_grad(const double* states, std::size_t n, double* grad, double* 
   return r.v;
 }
 
+/// rho(t, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as t_grad follows it. `work`:
+/// t_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation t_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 115292150460684697u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::t_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  return x;
+}
+
+/// `t_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation t_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::no_state::t_grad_work_size(n) + 1);
+    return ::no_state::t_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `t` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |t_smooth - t| <= (ln 2 + ln N) / beta.
@@ -483,6 +669,7 @@ struct t_spec {
   static constexpr const char* name = "t";
   static constexpr const char* source = "F (true && X false)";
   static constexpr bool linear_time = true;
+  using monitor = t_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::no_state::t(states, n);
   }
@@ -492,6 +679,12 @@ struct t_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::no_state::t_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::no_state::t(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::no_state::t_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::no_state::t_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::no_state::t_grad_work_size(n);
@@ -510,4 +703,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_

@@ -10,8 +10,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+#ifndef TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -72,7 +73,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
   }
-  return result;
+  return result + 0.0;
 }
 
 /// Work memory (in doubles) `phi(states, n, work)` needs for n steps: none.
@@ -113,7 +114,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       run1[l] = pos1 == 0 ? p0 : detail::min(p0, run1[l]);
       const double w1 = detail::min(run1[l], b1[(pos1 + 1) * 8 + l]);
       const double f1 = w1;
-      result[l] = f1;
+      result[l] = f1 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) {
@@ -138,6 +139,80 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
   for (std::size_t j = full; j < count; ++j) out[j] = ::sqrt_window::phi(states + j * stride, n);
 }
 
+/// The online monitor of `phi`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(phi, 0, e) over the e + 1 rows pushed so far, equal to
+/// `phi(rows, e + 1)` bit for bit. Constant memory and time per row.
+struct phi_monitor {
+  static constexpr bool constant_memory = true;
+  std::size_t count = 0;  // rows pushed
+  double mon0 = detail::inf;
+  double mon1 = 0.0;
+  /// Forgets every row.
+  void reset() noexcept { *this = phi_monitor(); }
+  /// The robustness of the rows so far, with `row` the last.
+  double push(const double* row) noexcept {
+    const double* const s = row;
+    const std::size_t e = count++;  // this row's step
+    const double a1 = detail::scalar_sqrt(s[0]);
+    const double a3 = 1.0 - a1;
+    const double p0 = a3;
+    mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
+    mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
+    const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    return value + 0.0;
+  }
+};
+
+/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value of every
+/// suffix
+/// (`phi(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void phi_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b1[11];
+  for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
+  double run1 = detail::inf;
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a1 = detail::scalar_sqrt(s[0]);
+    const double a3 = 1.0 - a1;
+    const double p0 = a3;
+    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
+    b1[pos1] = p0;
+    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    const double f1 = w1;
+    out[i] = f1 + 0.0;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    }
+  }
+}
+
+/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if the
+/// trajectory
+/// ended at step t (`phi(states, t + 1)`, bit for bit).
+inline void phi_prefix(const double* states, std::size_t n, double* out) noexcept {
+  phi_monitor m;
+  for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi_signal(trajectory j).
+inline void phi_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::sqrt_window::phi_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives phi_prefix(trajectory j).
+inline void phi_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::sqrt_window::phi_prefix(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
 /// A state field: its components are [offset, offset + size) of a row.
 struct Field {
   const char* name;
@@ -158,6 +233,17 @@ struct Atom {
 };
 inline constexpr Atom atoms[1] = {
     {"sqrt(x) < 1", 1.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -444,6 +530,36 @@ inline double phi_grad(const double* states, std::size_t n, double* grad, double
   return r.v;
 }
 
+/// rho(phi, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as phi_grad follows it. `work`:
+/// phi_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the limit.
+inline Explanation phi_explain(const double* states, std::size_t n, double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 72057594037927935u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::phi_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[1] = {0};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 1;
+    x.atom = atom_of[code % 1];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `phi_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation phi_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::sqrt_window::phi_grad_work_size(n) + 1);
+    return ::sqrt_window::phi_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `phi` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |phi_smooth - phi| <= (2.30259) / beta.
@@ -486,6 +602,7 @@ struct phi_spec {
   static constexpr const char* name = "phi";
   static constexpr const char* source = "G[0, 9] (sqrt(x) < 1)";
   static constexpr bool linear_time = true;
+  using monitor = phi_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::sqrt_window::phi(states, n);
   }
@@ -495,6 +612,12 @@ struct phi_spec {
   static std::size_t work_size(std::size_t n) noexcept { return ::sqrt_window::phi_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::sqrt_window::phi(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::sqrt_window::phi_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::sqrt_window::phi_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::sqrt_window::phi_grad_work_size(n);
@@ -513,4 +636,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_

@@ -18,21 +18,39 @@
 //   eventually_until: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time,
 //   O(N) work memory
 //     0 sqrt, 3 min/max, 2 add/sub, 0 mul/div, 0 other math; 2 doubles of state
+//     over time: signal and prefix in one column evaluation; monitor keeps every row and
+//   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
+//   temporal left operand)
 //   both_temporal: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
 //   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
+//     over time: signal and prefix in one column evaluation; monitor keeps every row and
+//   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
+//   temporal left operand)
 //   bounded_left: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
 //   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 12 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
+//     over time: signal and prefix in one column evaluation; monitor keeps every row and
+//   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
+//   temporal left operand)
 //   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N)
 //   work memory
 //     0 sqrt, 5 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
+//     over time: signal and prefix in one column evaluation; monitor keeps every row and
+//   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
+//   temporal left operand)
 //   shifted_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
+//     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
+//   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
+//   a temporal left operand)
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
-#ifndef TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
-#define TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
+//     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
+//   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
+//   a temporal left operand)
+#ifndef TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
+#define TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -106,7 +124,7 @@ inline double eventually_until(const double* states, std::size_t n, double* work
       }
     }
   }
-  return c3[0];
+  return c3[0] + 0.0;
 }
 
 /// rho(eventually_until, 0, n-1), allocating the work memory (NaN if that fails).
@@ -130,6 +148,150 @@ inline void eventually_until_batch(const double* states, std::size_t n, std::siz
     }
   } catch (...) {
     for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The online monitor of `eventually_until`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(eventually_until, 0, e) over the e + 1 rows pushed so far, equal to
+/// `eventually_until(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct eventually_until_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  std::vector<double> work;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      work.resize(::truncated::eventually_until_work_size(count) + 1);
+      return ::truncated::eventually_until(rows.data(), count, work.data());
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(eventually_until, t, n-1) for t = 0..n-1, the value of
+/// every
+/// suffix (`eventually_until(states + t * state_dim, n - t)`, bit for bit) in one
+/// evaluation.
+/// `work`: eventually_until_work_size(n) doubles; NaN everywhere past n = 240095970.
+inline void eventually_until_signal(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 240095970u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c3 = work + 3 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    {
+      const double qe = t1[e];
+      c3[e] = detail::min(qe, detail::rho_max);
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c2[a] : detail::min(c2[a], run);
+        c3[a] = detail::max(c3[a], detail::min(qe, run));
+      }
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) out[a] = c3[a] + 0.0;
+}
+
+/// `eventually_until_signal(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void eventually_until_signal(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
+    ::truncated::eventually_until_signal(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The prefix robustness: out[t] = rho(eventually_until, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`eventually_until(states, t + 1)`, bit for bit).
+/// `work`: eventually_until_work_size(n) doubles; NaN everywhere past n = 240095970.
+inline void eventually_until_prefix(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 240095970u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c3 = work + 3 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    {
+      const double qe = t1[e];
+      c3[e] = detail::min(qe, detail::rho_max);
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c2[a] : detail::min(c2[a], run);
+        c3[a] = detail::max(c3[a], detail::min(qe, run));
+      }
+    }
+    out[e] = c3[0] + 0.0;
+  }
+}
+
+/// `eventually_until_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void eventually_until_prefix(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::eventually_until_work_size(n) + 1);
+    ::truncated::eventually_until_prefix(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives eventually_until_signal(trajectory j).
+inline void eventually_until_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::eventually_until_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives eventually_until_prefix(trajectory j).
+inline void eventually_until_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::eventually_until_prefix(states + j * n * state_dim, n, out + j * n);
   }
 }
 
@@ -191,7 +353,7 @@ inline double both_temporal(const double* states, std::size_t n, double* work) n
       c5[a] = r;
     }
   }
-  return c5[0];
+  return c5[0] + 0.0;
 }
 
 /// rho(both_temporal, 0, n-1), allocating the work memory (NaN if that fails).
@@ -215,6 +377,170 @@ inline void both_temporal_batch(const double* states, std::size_t n, std::size_t
     }
   } catch (...) {
     for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The online monitor of `both_temporal`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(both_temporal, 0, e) over the e + 1 rows pushed so far, equal to
+/// `both_temporal(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct both_temporal_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  std::vector<double> work;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      work.resize(::truncated::both_temporal_work_size(count) + 1);
+      return ::truncated::both_temporal(rows.data(), count, work.data());
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(both_temporal, t, n-1) for t = 0..n-1, the value of
+/// every
+/// suffix (`both_temporal(states + t * state_dim, n - t)`, bit for bit) in one
+/// evaluation.
+/// `work`: both_temporal_work_size(n) doubles; NaN everywhere past n = 486705.
+inline void both_temporal_signal(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 486705u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c4 = work + 3 * n;
+  double* const c5 = work + 4 * n;
+  double* const m5 = work + 5 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    c4[e] = t1[e];
+    for (std::size_t a = e; a-- > 0;) c4[a] = detail::min(t1[a], c4[a + 1]);
+    double* const row5 = m5 + e * (e + 1) / 2;
+    row5[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row5[a] = a + 1 == e ? c2[a] : detail::min(c2[a],
+        row5[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a;
+      const std::size_t hi = e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(c4[lo], m5[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(c4[t],
+            m5[t * (t + 1) / 2 + a]));
+      }
+      c5[a] = r;
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) out[a] = c5[a] + 0.0;
+}
+
+/// `both_temporal_signal(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void both_temporal_signal(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
+    ::truncated::both_temporal_signal(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The prefix robustness: out[t] = rho(both_temporal, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`both_temporal(states, t + 1)`, bit for bit).
+/// `work`: both_temporal_work_size(n) doubles; NaN everywhere past n = 486705.
+inline void both_temporal_prefix(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 486705u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c2 = work + 2 * n;
+  double* const c4 = work + 3 * n;
+  double* const c5 = work + 4 * n;
+  double* const m5 = work + 5 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c2[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c2[a] = detail::max(t0[a], c2[a + 1]);
+    c4[e] = t1[e];
+    for (std::size_t a = e; a-- > 0;) c4[a] = detail::min(t1[a], c4[a + 1]);
+    double* const row5 = m5 + e * (e + 1) / 2;
+    row5[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row5[a] = a + 1 == e ? c2[a] : detail::min(c2[a],
+        row5[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a;
+      const std::size_t hi = e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(c4[lo], m5[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(c4[t],
+            m5[t * (t + 1) / 2 + a]));
+      }
+      c5[a] = r;
+    }
+    out[e] = c5[0] + 0.0;
+  }
+}
+
+/// `both_temporal_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void both_temporal_prefix(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::both_temporal_work_size(n) + 1);
+    ::truncated::both_temporal_prefix(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives both_temporal_signal(trajectory j).
+inline void both_temporal_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::both_temporal_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives both_temporal_prefix(trajectory j).
+inline void both_temporal_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::both_temporal_prefix(states + j * n * state_dim, n, out + j * n);
   }
 }
 
@@ -272,7 +598,7 @@ inline double bounded_left(const double* states, std::size_t n, double* work) no
       c7[a] = r;
     }
   }
-  return c7[0];
+  return c7[0] + 0.0;
 }
 
 /// rho(bounded_left, 0, n-1), allocating the work memory (NaN if that fails).
@@ -296,6 +622,163 @@ inline void bounded_left_batch(const double* states, std::size_t n, std::size_t 
     }
   } catch (...) {
     for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The online monitor of `bounded_left`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(bounded_left, 0, e) over the e + 1 rows pushed so far, equal to
+/// `bounded_left(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct bounded_left_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  std::vector<double> work;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      work.resize(::truncated::bounded_left_work_size(count) + 1);
+      return ::truncated::bounded_left(rows.data(), count, work.data());
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(bounded_left, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`bounded_left(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// `work`: bounded_left_work_size(n) doubles; NaN everywhere past n = 486705.
+inline void bounded_left_signal(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 486705u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c6 = work + 2 * n;
+  double* const c7 = work + 3 * n;
+  double* const m7 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c6[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c6[a] = detail::min(t0[a], c6[a + 1]);
+    double* const row7 = m7 + e * (e + 1) / 2;
+    row7[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row7[a] = a + 1 == e ? c6[a] : detail::min(c6[a],
+        row7[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a + 0;
+      const std::size_t hi = a + 3 < e ? a + 3 : e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(t1[lo], m7[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(t1[t],
+            m7[t * (t + 1) / 2 + a]));
+      }
+      c7[a] = r;
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) out[a] = c7[a] + 0.0;
+}
+
+/// `bounded_left_signal(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void bounded_left_signal(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    ::truncated::bounded_left_signal(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The prefix robustness: out[t] = rho(bounded_left, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`bounded_left(states, t + 1)`, bit for bit).
+/// `work`: bounded_left_work_size(n) doubles; NaN everywhere past n = 486705.
+inline void bounded_left_prefix(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 486705u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c6 = work + 2 * n;
+  double* const c7 = work + 3 * n;
+  double* const m7 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    c6[e] = t0[e];
+    for (std::size_t a = e; a-- > 0;) c6[a] = detail::min(t0[a], c6[a + 1]);
+    double* const row7 = m7 + e * (e + 1) / 2;
+    row7[e] = detail::rho_max;
+    for (std::size_t a = e; a-- > 0;) row7[a] = a + 1 == e ? c6[a] : detail::min(c6[a],
+        row7[a + 1]);
+    for (std::size_t a = 0; a <= e; ++a) {
+      const std::size_t lo = a + 0;
+      const std::size_t hi = a + 3 < e ? a + 3 : e;
+      double r = (-detail::rho_max);
+      if (lo <= hi) {
+        r = detail::min(t1[lo], m7[lo * (lo + 1) / 2 + a]);
+        for (std::size_t t = lo + 1; t <= hi; ++t) r = detail::max(r, detail::min(t1[t],
+            m7[t * (t + 1) / 2 + a]));
+      }
+      c7[a] = r;
+    }
+    out[e] = c7[0] + 0.0;
+  }
+}
+
+/// `bounded_left_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void bounded_left_prefix(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    ::truncated::bounded_left_prefix(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives bounded_left_signal(trajectory j).
+inline void bounded_left_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::bounded_left_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives bounded_left_prefix(trajectory j).
+inline void bounded_left_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::bounded_left_prefix(states + j * n * state_dim, n, out + j * n);
   }
 }
 
@@ -350,7 +833,7 @@ inline double then_temporal(const double* states, std::size_t n, double* work) n
       }
     }
   }
-  return c10[0];
+  return c10[0] + 0.0;
 }
 
 /// rho(then_temporal, 0, n-1), allocating the work memory (NaN if that fails).
@@ -374,6 +857,156 @@ inline void then_temporal_batch(const double* states, std::size_t n, std::size_t
     }
   } catch (...) {
     for (std::size_t j = 0; j < count; ++j) out[j] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The online monitor of `then_temporal`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(then_temporal, 0, e) over the e + 1 rows pushed so far, equal to
+/// `then_temporal(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct then_temporal_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  std::vector<double> work;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      work.resize(::truncated::then_temporal_work_size(count) + 1);
+      return ::truncated::then_temporal(rows.data(), count, work.data());
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(then_temporal, t, n-1) for t = 0..n-1, the value of
+/// every
+/// suffix (`then_temporal(states + t * state_dim, n - t)`, bit for bit) in one
+/// evaluation.
+/// `work`: then_temporal_work_size(n) doubles; NaN everywhere past n = 277238946.
+inline void then_temporal_signal(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 277238946u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c8 = work + 2 * n;
+  double* const c9 = work + 3 * n;
+  double* const c10 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::size_t a = 0; a < e; ++a) c8[a] = t0[a + 1];
+    c8[e] = (-detail::rho_max);
+    for (std::size_t a = 0; a < e; ++a) c9[a] = c8[a + 1];
+    c9[e] = (-detail::rho_max);
+    {
+      const double qe = t1[e];
+      c10[e] = detail::min(qe, (-detail::rho_max));
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c9[a] : detail::max(c9[a], run);
+        c10[a] = detail::max(c10[a], detail::min(qe, run));
+      }
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) out[a] = c10[a] + 0.0;
+}
+
+/// `then_temporal_signal(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void then_temporal_signal(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
+    ::truncated::then_temporal_signal(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The prefix robustness: out[t] = rho(then_temporal, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`then_temporal(states, t + 1)`, bit for bit).
+/// `work`: then_temporal_work_size(n) doubles; NaN everywhere past n = 277238946.
+inline void then_temporal_prefix(const double* states, std::size_t n, double* out,
+    double* work) noexcept {
+  if (n > 277238946u) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  double* const t0 = work;
+  double* const t1 = work + n;
+  double* const c8 = work + 2 * n;
+  double* const c9 = work + 3 * n;
+  double* const c10 = work + 4 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    t0[i] = p0;
+    t1[i] = p1;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::size_t a = 0; a < e; ++a) c8[a] = t0[a + 1];
+    c8[e] = (-detail::rho_max);
+    for (std::size_t a = 0; a < e; ++a) c9[a] = c8[a + 1];
+    c9[e] = (-detail::rho_max);
+    {
+      const double qe = t1[e];
+      c10[e] = detail::min(qe, (-detail::rho_max));
+      double run = 0.0;
+      for (std::size_t a = e; a-- > 0;) {
+        run = a + 1 == e ? c9[a] : detail::max(c9[a], run);
+        c10[a] = detail::max(c10[a], detail::min(qe, run));
+      }
+    }
+    out[e] = c10[0] + 0.0;
+  }
+}
+
+/// `then_temporal_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
+inline void then_temporal_prefix(const double* states, std::size_t n, double* out) noexcept {
+  try {
+    std::vector<double> work(::truncated::then_temporal_work_size(n) + 1);
+    ::truncated::then_temporal_prefix(states, n, out, work.data());
+  } catch (...) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives then_temporal_signal(trajectory j).
+inline void then_temporal_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::then_temporal_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives then_temporal_prefix(trajectory j).
+inline void then_temporal_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::then_temporal_prefix(states + j * n * state_dim, n, out + j * n);
   }
 }
 
@@ -408,7 +1041,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
     x8 = p0;
     result = f11;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `shifted_left(states, n, work)` needs for n steps: none.
@@ -447,7 +1080,7 @@ inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t 
       u11[l] = detail::max(p1, v11);
       const double f11 = u11[l];
       x8[l] = p0;
-      result[l] = f11;
+      result[l] = f11 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -466,6 +1099,79 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
   }
   for (std::size_t j = full; j < count; ++j) out[j] =
       ::truncated::shifted_left(states + j * stride, n);
+}
+
+/// The online monitor of `shifted_left`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(shifted_left, 0, e) over the e + 1 rows pushed so far, equal to
+/// `shifted_left(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct shifted_left_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      return ::truncated::shifted_left(rows.data(), count);
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(shifted_left, t, n-1) for t = 0..n-1, the value of every
+///
+/// suffix (`shifted_left(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+inline void shifted_left_signal(const double* states, std::size_t n, double* out) noexcept {
+  double x8 = (-detail::rho_max);
+  double u11 = (-detail::inf);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    const double f8 = x8;  // the operand one step later
+    const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
+    u11 = detail::max(p1, v11);
+    const double f11 = u11;
+    x8 = p0;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f11) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(shifted_left, 0, t) for t = 0..n-1, the value if the
+///
+/// trajectory ended at step t (`shifted_left(states, t + 1)`, bit for bit).
+inline void shifted_left_prefix(const double* states, std::size_t n, double* out) noexcept {
+  for (std::size_t i = 0; i < n; ++i) out[i] = ::truncated::shifted_left(states, i + 1);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives shifted_left_signal(trajectory j).
+inline void shifted_left_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::shifted_left_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives shifted_left_prefix(trajectory j).
+inline void shifted_left_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::shifted_left_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 // short_window_left = (F[0, 1] a) T b
@@ -504,7 +1210,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
     const double f13 = detail::max(detail::min(p1, (-detail::rho_max)), tv13);
     result = f13;
   }
-  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `short_window_left(states, n, work)` needs for n steps: none.
@@ -548,7 +1254,7 @@ inline void short_window_left_lanes(const double* states, std::size_t n, std::si
       tv13[l] = i + 1 == n ? (-detail::inf) : detail::max(detail::min(f12, tm13[l]), tv13[l]);
       tm13[l] = detail::max(p1, tm13[l]);
       const double f13 = detail::max(detail::min(p1, (-detail::rho_max)), tv13[l]);
-      result[l] = f13;
+      result[l] = f13 + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -567,6 +1273,85 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
   }
   for (std::size_t j = full; j < count; ++j) out[j] =
       ::truncated::short_window_left(states + j * stride, n);
+}
+
+/// The online monitor of `short_window_left`: push(row) takes the next state row (state_dim
+/// doubles) and returns rho(short_window_left, 0, e) over the e + 1 rows pushed so far, equal to
+/// `short_window_left(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
+/// the constant-memory fragment (`U` or `T` with a temporal left operand).
+struct short_window_left_monitor {
+  static constexpr bool constant_memory = false;
+  std::vector<double> rows;  // every row pushed so far
+  std::size_t count = 0;
+  /// Forgets every row.
+  void reset() noexcept {
+    rows.clear();
+    count = 0;
+  }
+  /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
+  double push(const double* row) noexcept {
+    try {
+      rows.insert(rows.end(), row, row + state_dim);
+      ++count;
+      return ::truncated::short_window_left(rows.data(), count);
+    } catch (...) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
+/// The robustness signal: out[t] = rho(short_window_left, t, n-1) for t = 0..n-1, the value of
+/// every
+/// suffix (`short_window_left(states + t * state_dim, n - t)`, bit for bit) in one
+/// evaluation.
+inline void short_window_left_signal(const double* states, std::size_t n, double* out) noexcept {
+  double b12[2];
+  for (std::size_t k = 0; k < 2; ++k) b12[k] = (-detail::inf);
+  double tm13 = (-detail::inf);
+  double tv13 = (-detail::inf);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  for (std::size_t i = n; i-- > 0;) {
+    const double* const s = states + i * state_dim;
+    const double a3 = s[0];
+    const double a5 = 0.5 - s[1];
+    const double p0 = a3;
+    const double p1 = a5;
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
+    b12[0] = p0;
+    double r12 = b12[0];
+    for (std::size_t k = 1; k <= 1; ++k) r12 = detail::max(r12, b12[k]);
+    const double f12 = r12;
+    tv13 = i + 1 == n ? (-detail::inf) : detail::max(detail::min(f12, tm13), tv13);
+    tm13 = detail::max(p1, tm13);
+    const double f13 = detail::max(detail::min(p1, (-detail::rho_max)), tv13);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f13) + 0.0;
+  }
+}
+
+/// The prefix robustness: out[t] = rho(short_window_left, 0, t) for t = 0..n-1, the value if
+/// the
+/// trajectory ended at step t (`short_window_left(states, t + 1)`, bit for bit).
+inline void short_window_left_prefix(const double* states, std::size_t n, double* out) noexcept {
+  for (std::size_t i = 0; i < n; ++i) out[i] = ::truncated::short_window_left(states, i + 1);
+}
+
+/// The signal of `count` trajectories of n rows each, back to back:
+/// out + j * n receives short_window_left_signal(trajectory j).
+inline void short_window_left_signal_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::short_window_left_signal(states + j * n * state_dim, n, out + j * n);
+  }
+}
+
+/// The prefix robustness of `count` trajectories of n rows each, back to back:
+/// out + j * n receives short_window_left_prefix(trajectory j).
+inline void short_window_left_prefix_batch(const double* states, std::size_t n, std::size_t count,
+    double* out) noexcept {
+  for (std::size_t j = 0; j < count; ++j) {
+    ::truncated::short_window_left_prefix(states + j * n * state_dim, n, out + j * n);
+  }
 }
 
 /// A state field: its components are [offset, offset + size) of a row.
@@ -591,6 +1376,17 @@ struct Atom {
 inline constexpr Atom atoms[2] = {
     {"x > 0", 1.0},
     {"y < 0.5", 1.0},
+};
+
+/// Why a formula has its value (NAME_explain): the atom value its min/max recurrences
+/// select, as the gradient follows it.
+struct Explanation {
+  double value;      // the robustness
+  bool found;        // false: a constant decided it (true, false, an empty window),
+                     // or the value is NaN
+  std::size_t step;  // the step the atom is read at
+  std::size_t atom;  // the atom: atoms[atom].text is its source text
+  bool negated;      // the value is minus the atom's
 };
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
@@ -788,6 +1584,39 @@ inline double eventually_until_grad(const double* states, std::size_t n, double*
   return r.v;
 }
 
+/// rho(eventually_until, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as eventually_until_grad follows it. `work`:
+/// eventually_until_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past
+/// the limit.
+inline Explanation eventually_until_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 240095970u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::eventually_until_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `eventually_until_explain(states, n, work)`, allocating the work memory (value NaN if that
+/// fails).
+inline Explanation eventually_until_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::eventually_until_grad_work_size(n) + 1);
+    return ::truncated::eventually_until_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `eventually_until` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |eventually_until_smooth - eventually_until| <= (ln 2 + ln N + 2 N ln 2) / beta.
@@ -836,6 +1665,7 @@ struct eventually_until_spec {
   static constexpr const char* name = "eventually_until";
   static constexpr const char* source = "(F a) U b";
   static constexpr bool linear_time = false;
+  using monitor = eventually_until_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::eventually_until(states, n);
   }
@@ -846,6 +1676,12 @@ struct eventually_until_spec {
       return ::truncated::eventually_until_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::eventually_until(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::eventually_until_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::eventually_until_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::eventually_until_grad_work_size(n);
@@ -956,6 +1792,38 @@ inline double both_temporal_grad(const double* states, std::size_t n, double* gr
   return r.v;
 }
 
+/// rho(both_temporal, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as both_temporal_grad follows it. `work`:
+/// both_temporal_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation both_temporal_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 486705u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::both_temporal_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `both_temporal_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation both_temporal_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::both_temporal_grad_work_size(n) + 1);
+    return ::truncated::both_temporal_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `both_temporal` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |both_temporal_smooth - both_temporal| <= (ln 2 + ln N + 2 N ln 2) / beta.
@@ -1004,6 +1872,7 @@ struct both_temporal_spec {
   static constexpr const char* name = "both_temporal";
   static constexpr const char* source = "(F a) U (G b)";
   static constexpr bool linear_time = false;
+  using monitor = both_temporal_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::both_temporal(states, n);
   }
@@ -1014,6 +1883,12 @@ struct both_temporal_spec {
       return ::truncated::both_temporal_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::both_temporal(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::both_temporal_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::both_temporal_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::both_temporal_grad_work_size(n);
@@ -1121,6 +1996,38 @@ inline double bounded_left_grad(const double* states, std::size_t n, double* gra
   return r.v;
 }
 
+/// rho(bounded_left, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as bounded_left_grad follows it. `work`:
+/// bounded_left_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation bounded_left_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 486705u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `bounded_left_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation bounded_left_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::bounded_left_grad_work_size(n) + 1);
+    return ::truncated::bounded_left_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `bounded_left` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |bounded_left_smooth - bounded_left| <= (ln 2 + ln N + 2 N ln 2) / beta.
@@ -1168,6 +2075,7 @@ struct bounded_left_spec {
   static constexpr const char* name = "bounded_left";
   static constexpr const char* source = "(G a) U[0, 3] b";
   static constexpr bool linear_time = false;
+  using monitor = bounded_left_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::bounded_left(states, n);
   }
@@ -1178,6 +2086,12 @@ struct bounded_left_spec {
       return ::truncated::bounded_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::bounded_left(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::bounded_left_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::bounded_left_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::bounded_left_grad_work_size(n);
@@ -1277,6 +2191,38 @@ inline double then_temporal_grad(const double* states, std::size_t n, double* gr
   return r.v;
 }
 
+/// rho(then_temporal, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as then_temporal_grad follows it. `work`:
+/// then_temporal_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation then_temporal_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 277238946u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::then_temporal_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `then_temporal_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation then_temporal_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::then_temporal_grad_work_size(n) + 1);
+    return ::truncated::then_temporal_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `then_temporal` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |then_temporal_smooth - then_temporal| <= (ln 2 + 2 N ln 2) / beta.
@@ -1325,6 +2271,7 @@ struct then_temporal_spec {
   static constexpr const char* name = "then_temporal";
   static constexpr const char* source = "(X X a) T b";
   static constexpr bool linear_time = false;
+  using monitor = then_temporal_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::then_temporal(states, n);
   }
@@ -1335,6 +2282,12 @@ struct then_temporal_spec {
       return ::truncated::then_temporal_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::then_temporal(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::then_temporal_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::then_temporal_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::then_temporal_grad_work_size(n);
@@ -1423,6 +2376,38 @@ inline double shifted_left_grad(const double* states, std::size_t n, double* gra
   return r.v;
 }
 
+/// rho(shifted_left, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as shifted_left_grad follows it. `work`:
+/// shifted_left_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past the
+/// limit.
+inline Explanation shifted_left_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 96076792050570581u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::shifted_left_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `shifted_left_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
+inline Explanation shifted_left_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::shifted_left_grad_work_size(n) + 1);
+    return ::truncated::shifted_left_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `shifted_left` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |shifted_left_smooth - shifted_left| <= (ln 2 + 2 N ln 2) / beta.
@@ -1465,6 +2450,7 @@ struct shifted_left_spec {
   static constexpr const char* name = "shifted_left";
   static constexpr const char* source = "(X a) U b";
   static constexpr bool linear_time = true;
+  using monitor = shifted_left_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::shifted_left(states, n);
   }
@@ -1475,6 +2461,12 @@ struct shifted_left_spec {
       return ::truncated::shifted_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::shifted_left(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::shifted_left_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::shifted_left_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::shifted_left_grad_work_size(n);
@@ -1569,6 +2561,39 @@ inline double short_window_left_grad(const double* states, std::size_t n, double
   return r.v;
 }
 
+/// rho(short_window_left, 0, n-1) and why: the atom, step and sign of the value the min/max
+/// recurrences select (ties: the first operand), as short_window_left_grad follows it. `work`:
+/// short_window_left_grad_work_size(n) doubles. found == false for a constant, NaN, n == 0 or past
+/// the limit.
+inline Explanation short_window_left_explain(const double* states, std::size_t n,
+    double* work) noexcept {
+  Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  if (n == 0 || n > 36028797018963967u) return x;
+  detail::hard_ctx cx;
+  const detail::gv r = detail::short_window_left_eval(states, n, cx, work);
+  x.value = r.v + 0.0;
+  if (r.c != 0.0 && r.v == r.v) {
+    constexpr std::size_t atom_of[2] = {0, 1};  // slot -> atoms[]
+    const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
+    x.found = true;
+    x.step = code / 2;
+    x.atom = atom_of[code % 2];
+    x.negated = r.c < 0.0;
+  }
+  return x;
+}
+
+/// `short_window_left_explain(states, n, work)`, allocating the work memory (value NaN if that
+/// fails).
+inline Explanation short_window_left_explain(const double* states, std::size_t n) noexcept {
+  try {
+    std::vector<double> work(::truncated::short_window_left_grad_work_size(n) + 1);
+    return ::truncated::short_window_left_explain(states, n, work.data());
+  } catch (...) {
+    return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
+  }
+}
+
 /// The smooth robustness: the recurrences of `short_window_left` with every min/max replaced by
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |short_window_left_smooth - short_window_left| <= (ln 2 + 2 N ln 2 + 0.693147) /
@@ -1613,6 +2638,7 @@ struct short_window_left_spec {
   static constexpr const char* name = "short_window_left";
   static constexpr const char* source = "(F[0, 1] a) T b";
   static constexpr bool linear_time = true;
+  using monitor = short_window_left_monitor;  // the online monitor
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::truncated::short_window_left(states, n);
   }
@@ -1623,6 +2649,12 @@ struct short_window_left_spec {
       return ::truncated::short_window_left_work_size(n); }
   static double robustness(const double* states, std::size_t n, double* work) noexcept {
     return ::truncated::short_window_left(states, n, work);
+  }
+  static void signal(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::short_window_left_signal(states, n, out);
+  }
+  static void prefix(const double* states, std::size_t n, double* out) noexcept {
+    ::truncated::short_window_left_prefix(states, n, out);
   }
   static std::size_t grad_work_size(std::size_t n) noexcept {
     return ::truncated::short_window_left_grad_work_size(n);
@@ -1641,4 +2673,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
