@@ -281,9 +281,9 @@ class Printer {
   }
 
   // With work memory: the kernel `name` taking `work`, and the form that allocates it.
-  // `reads`: the body reads `states`.
+  // `reads`: the body reads `states`; `uses_work`: it reads `work`.
   void OverTimeFrame(const std::string& name, const std::vector<std::string>& doc, bool reads,
-                     const std::function<void()>& body) const {
+                     bool uses_work, const std::function<void()>& body) const {
     const bool work = plan_.needs_work();
     for (const std::string& line : doc) code_.Line(line);
     if (work) {
@@ -292,7 +292,7 @@ class Printer {
     }
     std::vector<std::string> params = {Param("const double*", "states", reads), "std::size_t n",
                                        "double* out"};
-    if (work) params.push_back("double* work");
+    if (work) params.push_back(Param("double*", "work", uses_work));
     code_.OpenCall("inline void " + name, params, " noexcept {");
     if (work) {
       code_.Open(fmt::format("if (n > {}u) {{", plan_.max_n));
@@ -325,7 +325,7 @@ class Printer {
             "/// of every suffix (`{}(states + t * state_dim, n - t)`, bit for bit), in one",
             kn_.value),
         "/// evaluation."};
-    OverTimeFrame(kn_.signal, doc, plan_.kernel.reads_state, [&] {
+    OverTimeFrame(kn_.signal, doc, plan_.kernel.reads_state, /*uses_work=*/true, [&] {
       const ExactAlgebra algebra;
       Body(algebra, /*leaves=*/false, ColumnOutput::kSignal);
     });
@@ -339,7 +339,8 @@ class Printer {
         fmt::format("/// the trajectory ended at step t (`{}(states, t + 1)`, bit for bit).",
                     kn_.value)};
     const bool reads = plan_.linear || plan_.kernel.reads_state;
-    OverTimeFrame(kn_.prefix, doc, reads, [&] {
+    const bool uses_work = !plan_.linear || !plan_.monitor.constant;
+    OverTimeFrame(kn_.prefix, doc, reads, uses_work, [&] {
       if (!plan_.linear) {
         const ExactAlgebra algebra;
         Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);

@@ -25,8 +25,8 @@
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_
-#define TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_
+#ifndef TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_
+#define TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -259,9 +259,9 @@ struct phi1_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(phi1, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`phi1(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(phi1, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`phi1(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void phi1_signal(const double* states, std::size_t n, double* out) noexcept {
   double g4 = detail::inf;
   double g5 = (-detail::inf);
@@ -303,9 +303,8 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
   }
 }
 
-/// The prefix robustness: out[t] = rho(phi1, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`phi1(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(phi1, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`phi1(states, t + 1)`, bit for bit).
 inline void phi1_prefix(const double* states, std::size_t n, double* out) noexcept {
   phi1_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -837,4 +836,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_B4801934A9BBDF82_HPP_
+#endif  // TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_

@@ -32,8 +32,8 @@
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 36 doubles of state
-#ifndef TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_
-#define TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_
+#ifndef TLTL_GENERATED_TASK2_08E431AB3C095D9D_HPP_
+#define TLTL_GENERATED_TASK2_08E431AB3C095D9D_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -591,9 +591,9 @@ struct phi2_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(phi2, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`phi2(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(phi2, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`phi2(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void phi2_signal(const double* states, std::size_t n, double* out) noexcept {
   double tm8 = (-detail::inf);
   double tv8 = (-detail::inf);
@@ -707,9 +707,8 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
   }
 }
 
-/// The prefix robustness: out[t] = rho(phi2, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`phi2(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(phi2, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`phi2(states, t + 1)`, bit for bit).
 inline void phi2_prefix(const double* states, std::size_t n, double* out) noexcept {
   phi2_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -1381,4 +1380,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_D138FF999B201B5A_HPP_
+#endif  // TLTL_GENERATED_TASK2_08E431AB3C095D9D_HPP_

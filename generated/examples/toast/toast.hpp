@@ -41,8 +41,8 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 25 doubles of state
-#ifndef TLTL_GENERATED_TOAST_D092E69478745A42_HPP_
-#define TLTL_GENERATED_TOAST_D092E69478745A42_HPP_
+#ifndef TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_
+#define TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -482,9 +482,9 @@ struct phi_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`phi(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`phi(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void phi_signal(const double* states, std::size_t n, double* out) noexcept {
   double g31 = detail::inf;
   double g32 = (-detail::inf);
@@ -565,9 +565,8 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   }
 }
 
-/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`phi(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`phi(states, t + 1)`, bit for bit).
 inline void phi_prefix(const double* states, std::size_t n, double* out) noexcept {
   phi_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -1062,4 +1061,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_D092E69478745A42_HPP_
+#endif  // TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_

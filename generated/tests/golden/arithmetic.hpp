@@ -25,8 +25,8 @@
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_
-#define TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_
+#define TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -298,9 +298,9 @@ struct task_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(task, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`task(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(task, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`task(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void task_signal(const double* states, std::size_t n, double* out) noexcept {
   double g11 = (-detail::inf);
   double g13 = detail::inf;
@@ -349,9 +349,8 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
   }
 }
 
-/// The prefix robustness: out[t] = rho(task, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`task(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(task, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`task(states, t + 1)`, bit for bit).
 inline void task_prefix(const double* states, std::size_t n, double* out) noexcept {
   task_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -571,9 +570,9 @@ struct gentle_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(gentle, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`gentle(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(gentle, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`gentle(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void gentle_signal(const double* states, std::size_t n, double* out) noexcept {
   double g16 = detail::inf;
   double g17 = (-detail::inf);
@@ -610,9 +609,8 @@ inline void gentle_signal(const double* states, std::size_t n, double* out) noex
   }
 }
 
-/// The prefix robustness: out[t] = rho(gentle, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`gentle(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(gentle, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`gentle(states, t + 1)`, bit for bit).
 inline void gentle_prefix(const double* states, std::size_t n, double* out) noexcept {
   gentle_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -1404,4 +1402,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_70844EBB008EF0B5_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_

@@ -28,8 +28,8 @@
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_
-#define TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_
+#define TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -158,9 +158,9 @@ struct soon_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(soon, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`soon(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(soon, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`soon(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void soon_signal(const double* states, std::size_t n, double* out) noexcept {
   double b2[6];
   for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
@@ -178,9 +178,8 @@ inline void soon_signal(const double* states, std::size_t n, double* out) noexce
   }
 }
 
-/// The prefix robustness: out[t] = rho(soon, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`soon(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(soon, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`soon(states, t + 1)`, bit for bit).
 inline void soon_prefix(const double* states, std::size_t n, double* out) noexcept {
   soon_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -303,9 +302,9 @@ struct hold_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(hold, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(hold, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`hold(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void hold_signal(const double* states, std::size_t n, double* out) noexcept {
   double b3[4];
   for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
@@ -322,9 +321,8 @@ inline void hold_signal(const double* states, std::size_t n, double* out) noexce
   }
 }
 
-/// The prefix robustness: out[t] = rho(hold, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`hold(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(hold, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`hold(states, t + 1)`, bit for bit).
 inline void hold_prefix(const double* states, std::size_t n, double* out) noexcept {
   hold_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -490,9 +488,8 @@ struct until_bounded_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(until_bounded, t, n-1) for t = 0..n-1, the value of
-/// every
-/// suffix (`until_bounded(states + t * state_dim, n - t)`, bit for bit) in one
+/// The robustness signal: out[t] = rho(until_bounded, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`until_bounded(states + t * state_dim, n - t)`, bit for bit), in one
 /// evaluation.
 inline void until_bounded_signal(const double* states, std::size_t n, double* out) noexcept {
   double b4[5];
@@ -523,9 +520,8 @@ inline void until_bounded_signal(const double* states, std::size_t n, double* ou
   }
 }
 
-/// The prefix robustness: out[t] = rho(until_bounded, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`until_bounded(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(until_bounded, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`until_bounded(states, t + 1)`, bit for bit).
 inline void until_bounded_prefix(const double* states, std::size_t n, double* out) noexcept {
   until_bounded_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -695,9 +691,9 @@ struct nested_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(nested, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`nested(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(nested, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`nested(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void nested_signal(const double* states, std::size_t n, double* out) noexcept {
   double b6[4];
   for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
@@ -725,9 +721,8 @@ inline void nested_signal(const double* states, std::size_t n, double* out) noex
   }
 }
 
-/// The prefix robustness: out[t] = rho(nested, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`nested(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(nested, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`nested(states, t + 1)`, bit for bit).
 inline void nested_prefix(const double* states, std::size_t n, double* out) noexcept {
   nested_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -862,9 +857,9 @@ struct chain_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(chain, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`chain(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(chain, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`chain(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void chain_signal(const double* states, std::size_t n, double* out) noexcept {
   double x8 = (-detail::rho_max);
   double x9 = (-detail::rho_max);
@@ -883,9 +878,8 @@ inline void chain_signal(const double* states, std::size_t n, double* out) noexc
   }
 }
 
-/// The prefix robustness: out[t] = rho(chain, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`chain(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(chain, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`chain(states, t + 1)`, bit for bit).
 inline void chain_prefix(const double* states, std::size_t n, double* out) noexcept {
   chain_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -1943,4 +1937,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_8BA6B6D0F478560B_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_

@@ -14,8 +14,8 @@
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_A93A346540FAD862_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_A93A346540FAD862_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -125,9 +125,9 @@ struct long_hold_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(long_hold, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`long_hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(long_hold, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`long_hold(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 /// `work`: long_hold_work_size(n) doubles; NaN everywhere past n = 72057594037927810.
 inline void long_hold_signal(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -164,12 +164,10 @@ inline void long_hold_signal(const double* states, std::size_t n, double* out) n
   }
 }
 
-/// The prefix robustness: out[t] = rho(long_hold, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`long_hold(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(long_hold, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`long_hold(states, t + 1)`, bit for bit).
 /// `work`: long_hold_work_size(n) doubles; NaN everywhere past n = 72057594037927810.
-inline void long_hold_prefix(const double* states, std::size_t n, double* out,
-    double* work) noexcept {
+inline void long_hold_prefix(const double* states, std::size_t n, double* out, double*) noexcept {
   if (n > 72057594037927810u) {
     for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
     return;
@@ -318,9 +316,9 @@ struct short_hold_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(short_hold, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`short_hold(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(short_hold, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`short_hold(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void short_hold_signal(const double* states, std::size_t n, double* out) noexcept {
   double b2[11];
   for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
@@ -341,9 +339,8 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
   }
 }
 
-/// The prefix robustness: out[t] = rho(short_hold, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`short_hold(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(short_hold, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`short_hold(states, t + 1)`, bit for bit).
 inline void short_hold_prefix(const double* states, std::size_t n, double* out) noexcept {
   short_hold_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -871,4 +868,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_84B0EA88E0E5F447_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_A93A346540FAD862_HPP_

@@ -17,8 +17,8 @@
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -138,9 +138,9 @@ struct f_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(f, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`f(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(f, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`f(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void f_signal(const double* states, std::size_t n, double* out) noexcept {
   double g1 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
@@ -154,9 +154,8 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
   }
 }
 
-/// The prefix robustness: out[t] = rho(f, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`f(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(f, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`f(states, t + 1)`, bit for bit).
 inline void f_prefix(const double* states, std::size_t n, double* out) noexcept {
   f_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -276,9 +275,9 @@ struct f_gradient_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(f_gradient, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`f_gradient(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(f_gradient, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`f_gradient(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void f_gradient_signal(const double* states, std::size_t n, double* out) noexcept {
   double g3 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
@@ -292,9 +291,8 @@ inline void f_gradient_signal(const double* states, std::size_t n, double* out) 
   }
 }
 
-/// The prefix robustness: out[t] = rho(f_gradient, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`f_gradient(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(f_gradient, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`f_gradient(states, t + 1)`, bit for bit).
 inline void f_gradient_prefix(const double* states, std::size_t n, double* out) noexcept {
   f_gradient_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -434,9 +432,9 @@ struct g_batch2_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(g_batch2, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`g_batch2(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(g_batch2, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`g_batch2(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void g_batch2_signal(const double* states, std::size_t n, double* out) noexcept {
   double u6 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
@@ -454,9 +452,8 @@ inline void g_batch2_signal(const double* states, std::size_t n, double* out) no
   }
 }
 
-/// The prefix robustness: out[t] = rho(g_batch2, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`g_batch2(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(g_batch2, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`g_batch2(states, t + 1)`, bit for bit).
 inline void g_batch2_prefix(const double* states, std::size_t n, double* out) noexcept {
   g_batch2_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -1139,4 +1136,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_2DA1935C932F9A9B_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_

@@ -14,8 +14,8 @@
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_
-#define TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_
+#define TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -110,25 +110,23 @@ struct c_monitor {
     const std::size_t e = count++;  // this row's step
     const double mon1 = detail::rho_max;
     mon0 = e == 0u ? mon1 : mon0;
-    const double value = false ? std::numeric_limits<double>::quiet_NaN() : mon0;
+    const double value = mon0;
     return value + 0.0;
   }
 };
 
-/// The robustness signal: out[t] = rho(c, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`c(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
-inline void c_signal(const double* states, std::size_t n, double* out) noexcept {
-  static_cast<void>(states);
+/// The robustness signal: out[t] = rho(c, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`c(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
+inline void c_signal(const double*, std::size_t n, double* out) noexcept {
   for (std::size_t i = n; i-- > 0;) {
     const double f1 = -(-detail::rho_max);
     out[i] = f1 + 0.0;
   }
 }
 
-/// The prefix robustness: out[t] = rho(c, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`c(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(c, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`c(states, t + 1)`, bit for bit).
 inline void c_prefix(const double* states, std::size_t n, double* out) noexcept {
   c_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -238,17 +236,16 @@ struct t_monitor {
     mon3 = e >= 1u ? detail::max(mon3, mon2) : mon3;
     const double mon4 = detail::min(detail::rho_max, -detail::rho_max);
     const double mon5 = detail::max(mon3, mon4);
-    const double value = false ? std::numeric_limits<double>::quiet_NaN() : mon5;
+    const double value = mon5;
     mon0 = detail::rho_max;
     return value + 0.0;
   }
 };
 
-/// The robustness signal: out[t] = rho(t, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`t(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
-inline void t_signal(const double* states, std::size_t n, double* out) noexcept {
-  static_cast<void>(states);
+/// The robustness signal: out[t] = rho(t, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`t(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
+inline void t_signal(const double*, std::size_t n, double* out) noexcept {
   double x3 = (-detail::rho_max);
   double g5 = (-detail::inf);
   for (std::size_t i = n; i-- > 0;) {
@@ -260,9 +257,8 @@ inline void t_signal(const double* states, std::size_t n, double* out) noexcept 
   }
 }
 
-/// The prefix robustness: out[t] = rho(t, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`t(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(t, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`t(states, t + 1)`, bit for bit).
 inline void t_prefix(const double* states, std::size_t n, double* out) noexcept {
   t_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -703,4 +699,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_0FC5D5A76E603A98_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_

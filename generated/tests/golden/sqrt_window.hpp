@@ -11,8 +11,8 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -163,9 +163,9 @@ struct phi_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value of every
-/// suffix
-/// (`phi(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(phi, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`phi(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void phi_signal(const double* states, std::size_t n, double* out) noexcept {
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
@@ -187,9 +187,8 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   }
 }
 
-/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if the
-/// trajectory
-/// ended at step t (`phi(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`phi(states, t + 1)`, bit for bit).
 inline void phi_prefix(const double* states, std::size_t n, double* out) noexcept {
   phi_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
@@ -636,4 +635,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_C8643E954CB4CC37_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_

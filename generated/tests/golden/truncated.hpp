@@ -49,8 +49,8 @@
 //     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
-#ifndef TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
-#define TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
+#define TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -178,9 +178,8 @@ struct eventually_until_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(eventually_until, t, n-1) for t = 0..n-1, the value of
-/// every
-/// suffix (`eventually_until(states + t * state_dim, n - t)`, bit for bit) in one
+/// The robustness signal: out[t] = rho(eventually_until, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`eventually_until(states + t * state_dim, n - t)`, bit for bit), in one
 /// evaluation.
 /// `work`: eventually_until_work_size(n) doubles; NaN everywhere past n = 240095970.
 inline void eventually_until_signal(const double* states, std::size_t n, double* out,
@@ -228,9 +227,8 @@ inline void eventually_until_signal(const double* states, std::size_t n, double*
   }
 }
 
-/// The prefix robustness: out[t] = rho(eventually_until, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`eventually_until(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(eventually_until, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`eventually_until(states, t + 1)`, bit for bit).
 /// `work`: eventually_until_work_size(n) doubles; NaN everywhere past n = 240095970.
 inline void eventually_until_prefix(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -407,9 +405,8 @@ struct both_temporal_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(both_temporal, t, n-1) for t = 0..n-1, the value of
-/// every
-/// suffix (`both_temporal(states + t * state_dim, n - t)`, bit for bit) in one
+/// The robustness signal: out[t] = rho(both_temporal, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`both_temporal(states + t * state_dim, n - t)`, bit for bit), in one
 /// evaluation.
 /// `work`: both_temporal_work_size(n) doubles; NaN everywhere past n = 486705.
 inline void both_temporal_signal(const double* states, std::size_t n, double* out,
@@ -467,9 +464,8 @@ inline void both_temporal_signal(const double* states, std::size_t n, double* ou
   }
 }
 
-/// The prefix robustness: out[t] = rho(both_temporal, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`both_temporal(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(both_temporal, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`both_temporal(states, t + 1)`, bit for bit).
 /// `work`: both_temporal_work_size(n) doubles; NaN everywhere past n = 486705.
 inline void both_temporal_prefix(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -652,9 +648,9 @@ struct bounded_left_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(bounded_left, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`bounded_left(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(bounded_left, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`bounded_left(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 /// `work`: bounded_left_work_size(n) doubles; NaN everywhere past n = 486705.
 inline void bounded_left_signal(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -708,9 +704,8 @@ inline void bounded_left_signal(const double* states, std::size_t n, double* out
   }
 }
 
-/// The prefix robustness: out[t] = rho(bounded_left, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`bounded_left(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(bounded_left, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`bounded_left(states, t + 1)`, bit for bit).
 /// `work`: bounded_left_work_size(n) doubles; NaN everywhere past n = 486705.
 inline void bounded_left_prefix(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -887,9 +882,8 @@ struct then_temporal_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(then_temporal, t, n-1) for t = 0..n-1, the value of
-/// every
-/// suffix (`then_temporal(states + t * state_dim, n - t)`, bit for bit) in one
+/// The robustness signal: out[t] = rho(then_temporal, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`then_temporal(states + t * state_dim, n - t)`, bit for bit), in one
 /// evaluation.
 /// `work`: then_temporal_work_size(n) doubles; NaN everywhere past n = 277238946.
 inline void then_temporal_signal(const double* states, std::size_t n, double* out,
@@ -940,9 +934,8 @@ inline void then_temporal_signal(const double* states, std::size_t n, double* ou
   }
 }
 
-/// The prefix robustness: out[t] = rho(then_temporal, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`then_temporal(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(then_temporal, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`then_temporal(states, t + 1)`, bit for bit).
 /// `work`: then_temporal_work_size(n) doubles; NaN everywhere past n = 277238946.
 inline void then_temporal_prefix(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -1126,9 +1119,9 @@ struct shifted_left_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(shifted_left, t, n-1) for t = 0..n-1, the value of every
-///
-/// suffix (`shifted_left(states + t * state_dim, n - t)`, bit for bit) in one evaluation.
+/// The robustness signal: out[t] = rho(shifted_left, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`shifted_left(states + t * state_dim, n - t)`, bit for bit), in one
+/// evaluation.
 inline void shifted_left_signal(const double* states, std::size_t n, double* out) noexcept {
   double x8 = (-detail::rho_max);
   double u11 = (-detail::inf);
@@ -1149,9 +1142,8 @@ inline void shifted_left_signal(const double* states, std::size_t n, double* out
   }
 }
 
-/// The prefix robustness: out[t] = rho(shifted_left, 0, t) for t = 0..n-1, the value if the
-///
-/// trajectory ended at step t (`shifted_left(states, t + 1)`, bit for bit).
+/// The prefix robustness: out[t] = rho(shifted_left, 0, t) for t = 0..n-1, the value if
+/// the trajectory ended at step t (`shifted_left(states, t + 1)`, bit for bit).
 inline void shifted_left_prefix(const double* states, std::size_t n, double* out) noexcept {
   for (std::size_t i = 0; i < n; ++i) out[i] = ::truncated::shifted_left(states, i + 1);
 }
@@ -1300,9 +1292,8 @@ struct short_window_left_monitor {
   }
 };
 
-/// The robustness signal: out[t] = rho(short_window_left, t, n-1) for t = 0..n-1, the value of
-/// every
-/// suffix (`short_window_left(states + t * state_dim, n - t)`, bit for bit) in one
+/// The robustness signal: out[t] = rho(short_window_left, t, n-1) for t = 0..n-1, the value
+/// of every suffix (`short_window_left(states + t * state_dim, n - t)`, bit for bit), in one
 /// evaluation.
 inline void short_window_left_signal(const double* states, std::size_t n, double* out) noexcept {
   double b12[2];
@@ -1330,8 +1321,7 @@ inline void short_window_left_signal(const double* states, std::size_t n, double
 }
 
 /// The prefix robustness: out[t] = rho(short_window_left, 0, t) for t = 0..n-1, the value if
-/// the
-/// trajectory ended at step t (`short_window_left(states, t + 1)`, bit for bit).
+/// the trajectory ended at step t (`short_window_left(states, t + 1)`, bit for bit).
 inline void short_window_left_prefix(const double* states, std::size_t n, double* out) noexcept {
   for (std::size_t i = 0; i < n; ++i) out[i] = ::truncated::short_window_left(states, i + 1);
 }
@@ -2673,4 +2663,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_D3C12B6B32D4A42F_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
