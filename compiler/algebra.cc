@@ -38,6 +38,17 @@ constexpr const char* kTri = "(n * (n + 1) / 2)";
 
 }  // namespace
 
+std::string Extent::Cpp(std::int64_t factor) const {
+  if (terms.empty()) return std::to_string(factor * constant);
+  const std::string sum = constant == 0 ? terms : fmt::format("{} + {}", terms, constant);
+  return factor == 1 ? sum : fmt::format("{} * ({})", factor, sum);
+}
+
+void Extent::Add(const Extent& other) {
+  constant += other.constant;
+  if (!other.terms.empty()) terms += (terms.empty() ? "" : " + ") + other.terms;
+}
+
 // ---- ExactAlgebra -------------------------------------------------------------------------
 
 std::string ExactAlgebra::Const(const std::string& c) const {
@@ -66,15 +77,14 @@ void ExactAlgebra::DeclareState(CodeWriter& code, const std::string& var,
   code.Linef("double {} = {};", var, init);
 }
 
-void ExactAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                                 std::int64_t offset, bool stack, const std::string& init) const {
+void ExactAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                                 const Extent& offset, bool stack, const std::string& init) const {
   if (stack) {
-    code.Linef("double {}[{}];", var, size);
+    code.Linef("double {}[{}];", var, size.Cpp());
   } else {
-    code.Linef("double* const {} = {};", var,
-               WorkPlus({offset == 0 ? "" : std::to_string(offset)}));
+    code.Linef("double* const {} = {};", var, WorkPlus({offset.IsZero() ? "" : offset.Cpp()}));
   }
-  code.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", size, var, init);
+  code.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", size.Cpp(), var, init);
 }
 
 void ExactAlgebra::BindArray(CodeWriter& code, const std::string& var, std::size_t index) const {
@@ -108,9 +118,11 @@ void LaneAlgebra::DeclareState(CodeWriter& code, const std::string& var,
   code.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", kLanes, var, init);
 }
 
-void LaneAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                                std::int64_t, bool, const std::string& init) const {
-  const std::int64_t total = size * kLanes;  // batch kernels keep their buffers on the stack
+void LaneAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                                const Extent&, bool, const std::string& init) const {
+  // Batch kernels keep their buffers on the stack: only formulas whose buffers fit it have
+  // one (the others loop over the single kernel), so the sizes are constants.
+  const std::string total = size.Cpp(kLanes);
   code.Linef("double {}[{}];", var, total);
   code.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", total, var, init);
 }
@@ -139,17 +151,18 @@ void GenericAlgebra::DeclareState(CodeWriter& code, const std::string& var,
   code.Linef("gv {} = {};", var, init);
 }
 
-void GenericAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                                   std::int64_t offset, bool stack, const std::string& init) const {
+void GenericAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                                   const Extent& offset, bool stack,
+                                   const std::string& init) const {
   // Values and codes: 2 * size doubles.
   if (stack) {
-    code.Linef("double {}_[{}];", var, 2 * size);
-    code.Linef("const gbuf {0}{{{0}_, {0}_ + {1}}};", var, size);
+    code.Linef("double {}_[{}];", var, size.Cpp(2));
+    code.Linef("const gbuf {0}{{{0}_, {0}_ + {1}}};", var, size.Cpp());
   } else {
-    const std::string v = WorkPlus({offset == 0 ? "" : std::to_string(2 * offset)});
-    code.Linef("const gbuf {}{{{}, {} + {}}};", var, v, v, size);
+    const std::string v = WorkPlus({offset.IsZero() ? "" : offset.Cpp(2)});
+    code.Linef("const gbuf {}{{{}, {} + {}}};", var, v, v, size.Cpp());
   }
-  code.Linef("for (std::size_t k = 0; k < {}; ++k) {}.set(k, {});", size, var, init);
+  code.Linef("for (std::size_t k = 0; k < {}; ++k) {}.set(k, {});", size.Cpp(), var, init);
 }
 
 void GenericAlgebra::BindArray(CodeWriter& code, const std::string& var, std::size_t index) const {

@@ -5,26 +5,56 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <fmt/format.h>
 
 namespace tltl {
 
-std::string Poly::Cpp(const std::string& n) const {
+void Poly::AddScaled(const Poly& other, std::int64_t factor) {
+  for (const auto& [power, c] : other.coef) Add(power, factor * c);
+  tri += factor * other.tri;
+  for (const auto& [key, c] : other.clamped) AddClamped(key.first, key.second, factor * c);
+}
+
+namespace {
+
+// The terms of a Poly: the powers of n, highest first, then the triangular and the clamped
+// terms; `min` spells min(n, K).
+std::string PolyTerms(const Poly& poly, const std::string& n,
+                      const std::function<std::string(std::int64_t)>& min) {
   std::string out;
   auto add = [&](const std::string& term) { out += (out.empty() ? "" : " + ") + term; };
-  for (auto it = coef.rbegin(); it != coef.rend(); ++it) {
+  auto term = [&](std::int64_t c, int power, const std::string& extra) {
+    std::string t = (power == 0 && extra.empty()) || c != 1 ? std::to_string(c) : "";
+    for (int p = 0; p < power; ++p) t += (t.empty() ? "" : " * ") + n;
+    if (!extra.empty()) t += (t.empty() ? "" : " * ") + extra;
+    add(t);
+  };
+  for (auto it = poly.coef.rbegin(); it != poly.coef.rend(); ++it) {
     const auto [power, c] = *it;
-    if (c == 0) continue;
-    std::string term = power == 0 || c != 1 ? std::to_string(c) : "";
-    for (int p = 0; p < power; ++p) term += (term.empty() ? "" : " * ") + n;
-    add(term);
+    if (c != 0) term(c, power, "");
   }
-  if (tri != 0) {
+  if (poly.tri != 0) {
     const std::string t = fmt::format("({0} * ({0} + 1) / 2)", n);
-    add(tri == 1 ? t : fmt::format("{} * {}", tri, t));
+    add(poly.tri == 1 ? t : fmt::format("{} * {}", poly.tri, t));
+  }
+  for (auto it = poly.clamped.rbegin(); it != poly.clamped.rend(); ++it) {
+    const auto [key, c] = *it;
+    if (c != 0) term(c, key.first, min(key.second));
   }
   return out.empty() ? "0" : out;
+}
+
+}  // namespace
+
+std::string Poly::Cpp(const std::string& n) const {
+  return PolyTerms(*this, n,
+                   [&](std::int64_t k) { return fmt::format("({0} < {1} ? {0} : {1})", n, k); });
+}
+
+std::string Poly::Text() const {
+  return PolyTerms(*this, "n", [](std::int64_t k) { return fmt::format("min(n, {})", k); });
 }
 
 bool Poly::IsConstant() const {
@@ -32,12 +62,19 @@ bool Poly::IsConstant() const {
   for (const auto& [power, c] : coef) {
     if (power > 0 && c != 0) return false;
   }
+  for (const auto& [key, c] : clamped) {
+    if (c != 0) return false;
+  }
   return true;
 }
 
 long double Poly::At(long double n) const {
   long double v = static_cast<long double>(tri) * n * (n + 1) / 2;
   for (const auto& [power, c] : coef) v += static_cast<long double>(c) * std::pow(n, power);
+  for (const auto& [key, c] : clamped) {
+    v += static_cast<long double>(c) * std::pow(n, key.first) *
+         std::min(n, static_cast<long double>(key.second));
+  }
   return v;
 }
 
@@ -70,6 +107,9 @@ class Lowering {
   FormulaPlan Run() {
     for (NodeId id : plan_.kernel.nodes) PlanNode(id);
     plan_.stack_buffers = plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer;
+    if (plan_.linear) {
+      for (NodeId id : plan_.kernel.nodes) PlanBufferSize(id);
+    }
     if (plan_.linear) PlanNanFlag();
     for (NodeId id : plan_.kernel.nodes) PlanCost(id);
     PlanSweepFlags();
@@ -101,6 +141,34 @@ class Lowering {
       p.buffer_doubles = (n.op == FormulaOp::kUntil ? 2 : 1) * (n.hi + 1);
     }
     plan_.buffer_doubles += p.buffer_doubles;
+  }
+
+  // Huge time bounds (docs/codegen.md): in a kernel whose buffers live in work memory, every
+  // bounded node clamps its bounds to the trajectory's length n at run time, so that its
+  // buffers hold min(bound, n) + 1 values and a step costs O(min(bound, n)) at most; F/G then
+  // always use van Herk (O(1) per step, any width), whose block width is min(W, n) and whose
+  // delay ring min(l, n) + 1. The windows [i + l, min(i + h, n - 1)] stay the same.
+  void PlanBufferSize(NodeId id) {
+    const FormulaNode& n = Node(id);
+    NodePlan& p = plan_.nodes[id];
+    if (!n.bounded) return;
+    if (plan_.stack_buffers) {
+      p.buffer_size.Add(0, p.buffer_doubles);
+      return;
+    }
+    p.clamped = true;
+    if (p.window != WindowAlgo::kNone) {
+      p.window = WindowAlgo::kVanHerk;
+      p.buffer_size.AddClamped(0, p.width, 1);  // the block, min(W, n) values and the identity
+      p.buffer_size.Add(0, 1);
+      if (n.lo > 0) {  // the ring, min(l, n) + 1 values
+        p.buffer_size.AddClamped(0, n.lo, 1);
+        p.buffer_size.Add(0, 1);
+      }
+    } else {  // U: buffers of p and q, min(h, n) + 1 values each
+      p.buffer_size.AddClamped(0, n.hi, 2);
+      p.buffer_size.Add(0, 2);
+    }
   }
 
   // The sweep's NaN flag. The semantics' min and max propagate NaN, so rho(phi, 0, n-1) is NaN
@@ -178,6 +246,9 @@ class Lowering {
     const FormulaNode& n = Node(id);
     NodePlan& p = plan_.nodes[id];
     StepCost& c = p.cost;
+    // Figures that grow with the bounds are only used for bounds small enough for the stack;
+    // clamped ones (and huge ones of the column evaluation) count as clamped (no int overflow).
+    const bool huge = p.clamped || (!plan_.linear && n.bounded && n.hi > kMaxStackBuffer);
     const int lo = static_cast<int>(n.lo);
     const int hi = static_cast<int>(n.hi);
     const int width = hi - lo + 1;
@@ -199,6 +270,9 @@ class Lowering {
       case FormulaOp::kAlways:
         if (!n.bounded) {
           ++c.minmax, ++c.state_doubles;
+        } else if (huge) {  // the buffers are in work memory; the run is state
+          c.minmax += 3;
+          ++c.state_doubles;
         } else if (p.window == WindowAlgo::kVanHerk) {
           c.minmax += 3;
           c.state_doubles += width + 2 + (lo > 0 ? lo + 1 : 0);
@@ -211,6 +285,12 @@ class Lowering {
         if (!n.bounded) {
           c.minmax += plan_.rho_inf ? 2 : 4;
           ++c.state_doubles;
+        } else if (huge) {
+          // 3 per k in [min(l, n), min(h, n)] and the run's min(l, n) - 1: at most
+          // 3 * min(h, n) + min(l, n) + 2, in work memory.
+          plan_.clamped_minmax.AddClamped(0, n.hi, 3);
+          plan_.clamped_minmax.AddClamped(0, n.lo, 1);
+          plan_.clamped_minmax.Add(0, 2);
         } else {
           c.minmax += 3 * width + lo - 1;
           c.state_doubles += 2 * (hi + 1);
@@ -226,6 +306,7 @@ class Lowering {
     // The generic evaluation performs the same min/max; the bounded U's first window term
     // (k == 0) is counted although its select skips it.
     p.tape_per_step = c.minmax + (n.op == FormulaOp::kUntil && n.bounded ? 1 : 0);
+    if (p.clamped && n.op == FormulaOp::kUntil) p.tape_per_step = 0;  // see PlanMemory
   }
 
   void PlanSweepFlags() {
@@ -314,12 +395,22 @@ class Lowering {
   // Work memory, and the generic evaluation's operation count (its tape's length).
   void PlanMemory() {
     if (plan_.linear) {
-      if (!plan_.stack_buffers) {
-        plan_.work_doubles.Add(0, plan_.buffer_doubles);
-        plan_.eval_doubles.Add(0, 2 * plan_.buffer_doubles);
-      }
       std::int64_t per_step = 0;
-      for (NodeId id : plan_.kernel.nodes) per_step += plan_.nodes[id].tape_per_step;
+      for (NodeId id : plan_.kernel.nodes) {
+        const NodePlan& p = plan_.nodes[id];
+        per_step += p.tape_per_step;
+        if (!plan_.stack_buffers) {
+          plan_.work_doubles.AddScaled(p.buffer_size, 1);
+          plan_.eval_doubles.AddScaled(p.buffer_size, 2);
+        }
+        if (p.clamped && Node(id).op == FormulaOp::kUntil) {
+          // The clamped U's scan: at most 3 * (min(h, n) + 1) + min(l, n) per step.
+          const FormulaNode& n = Node(id);
+          plan_.tape_ops.AddClamped(1, n.hi, 3);
+          plan_.tape_ops.AddClamped(1, n.lo, 1);
+          plan_.tape_ops.Add(1, 3);
+        }
+      }
       plan_.tape_ops.Add(1, per_step);
       return;
     }
@@ -346,7 +437,12 @@ class Lowering {
           break;
         case FormulaOp::kEventually:
         case FormulaOp::kAlways:
-          ops.Add(2, n.bounded ? std::max<std::int64_t>(n.hi - n.lo, 1) : 1);
+          // Per (e, a): min(h - l, n) at most. Wide windows count min(n, h - l) (huge bounds).
+          if (n.bounded && n.hi - n.lo > kMaxStackBuffer) {
+            ops.AddClamped(2, n.hi - n.lo, 1);
+          } else {
+            ops.Add(2, n.bounded ? std::max<std::int64_t>(n.hi - n.lo, 1) : 1);
+          }
           break;
         case FormulaOp::kUntil:
         case FormulaOp::kThen:
@@ -355,6 +451,10 @@ class Lowering {
             ops.Add(3, 2);
           } else if (safe[n.a] && !n.bounded) {
             ops.Add(2, n.op == FormulaOp::kThen ? 5 : (plan_.rho_inf ? 2 : 4));
+          } else if (safe[n.a] && n.hi > kMaxStackBuffer) {  // huge bounds: clamped to n
+            ops.AddClamped(2, n.lo, 1);
+            ops.AddClamped(2, n.hi - n.lo + 1, 3);
+            ops.Add(2, 1);
           } else if (safe[n.a]) {
             ops.Add(2, std::max<std::int64_t>(n.lo, 1) + 3 * (n.hi - n.lo + 1));
           } else {
@@ -379,8 +479,7 @@ class Lowering {
   void PlanGradMemory() {
     Poly& g = plan_.grad_doubles;
     g = plan_.eval_doubles;
-    for (const auto& [power, c] : plan_.tape_ops.coef) g.Add(power, 5 * c);
-    g.tri += 5 * plan_.tape_ops.tri;
+    g.AddScaled(plan_.tape_ops, 5);
     g.Add(0, 1);
     g.Add(1, static_cast<std::int64_t>(plan_.kernel.atoms.size()));
     // The largest n whose sizes in bytes stay below 2^63 (binary search; the sizes grow in n).
@@ -462,9 +561,18 @@ std::string CostLine(const FormulaPlan& plan) {
   if (flagged > 0) {
     nan_checks = fmt::format(", {} NaN check{}", (flagged + 1) / 2, flagged > 2 ? "s" : "");
   }
+  std::string minmax = std::to_string(c.minmax);
+  if (!plan.clamped_minmax.IsConstant() || plan.clamped_minmax.At(0) != 0) {
+    minmax = c.minmax == 0 ? plan.clamped_minmax.Text()
+                           : fmt::format("{} + {}", c.minmax, plan.clamped_minmax.Text());
+  }
+  std::string work;
+  if (plan.linear && plan.needs_work()) {
+    work = fmt::format(", and {} in work memory", plan.work_doubles.Text());
+  }
   return fmt::format(
-      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state", c.sqrt,
-      c.minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles);
+      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state{}", c.sqrt,
+      minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles, work);
 }
 
 }  // namespace tltl

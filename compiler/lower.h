@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel_plan.h"
@@ -25,14 +26,32 @@ enum class WindowAlgo {
 };
 
 /// A polynomial in n with integer coefficients (work sizes, tape lengths), printed as C++.
+/// Besides powers of n it has terms n^p * min(n, K) for a time bound K: sizes of windows that
+/// the kernels clamp to the trajectory's length (docs/codegen.md, "Huge time bounds").
 struct Poly {
   std::map<int, std::int64_t> coef;  // power -> coefficient
   std::int64_t tri = 0;              // times n (n + 1) / 2
+  // (power p, bound K) -> coefficient of n^p * min(n, K)
+  std::map<std::pair<int, std::int64_t>, std::int64_t> clamped;
   void Add(int power, std::int64_t c) {
     if (c != 0) coef[power] += c;
   }
-  /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name.
+  /// Adds c * n^power * min(n, bound); for a small bound, c * bound * n^power (an upper bound).
+  void AddClamped(int power, std::int64_t bound, std::int64_t c) {
+    if (bound <= kSmallClamp) {
+      Add(power, c * bound);
+    } else if (c != 0) {
+      clamped[{power, bound}] += c;
+    }
+  }
+  static constexpr std::int64_t kSmallClamp = 16;
+  /// Adds `factor` times `other`.
+  void AddScaled(const Poly& other, std::int64_t factor);
+  /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name. A clamped term is
+  /// `(n < K ? n : K)` (no <algorithm> needed).
   std::string Cpp(const std::string& n = "n") const;
+  /// The same for a reader: `2 * min(n, 1000000000) + 3`.
+  std::string Text() const;
   bool IsConstant() const;
   /// The value at n (as a long double, so that it does not wrap).
   long double At(long double n) const;
@@ -42,10 +61,15 @@ struct Poly {
 struct NodePlan {
   NodeId id = 0;
   WindowAlgo window = WindowAlgo::kNone;
-  bool covered = false;             // NaN-covered: plain min/max (see PlanNanFlag)
-  bool needs_matrix = false;        // column evaluation: U/T with a matrix of left values
+  bool covered = false;       // NaN-covered: plain min/max (see PlanNanFlag)
+  bool needs_matrix = false;  // column evaluation: U/T with a matrix of left values
+  // Bounds clamped to the trajectory's length at run time (a kernel with buffers in work
+  // memory): the buffers hold min(bound, n) + 1 values, and the work per step is bounded by
+  // min(bound, n) (docs/codegen.md, "Huge time bounds").
+  bool clamped = false;
   std::int64_t width = 0;           // bounded: hi - lo + 1
-  std::int64_t buffer_doubles = 0;  // sweep buffers, per trajectory
+  std::int64_t buffer_doubles = 0;  // sweep buffers, per trajectory, as the bounds give them
+  Poly buffer_size;                 // the same, clamped to n when `clamped`
   StepCost cost;                    // this node's recurrence, per step of the sweep
   std::int64_t tape_per_step = 0;   // gradient tape operations per step (linear class)
 };
@@ -76,10 +100,11 @@ struct FormulaPlan {
   bool rho_inf = true;                // rho_max is infinite
   bool linear = true;
   bool stack_buffers = true;        // linear, buffers small enough for the stack
-  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory
+  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory (unclamped)
   bool needs_rem = false;           // the sweep needs the steps after the current one
   SqrtSplit split;                  // the batch kernel's square-root split
   StepCost step;                    // one step of the sweep as emitted (the banner)
+  Poly clamped_minmax;              // min/max per step of clamped bounded U scans (not in step)
   // The column evaluation's work memory: arrays of n doubles and matrices of n(n+1)/2.
   std::vector<NodeId> column_arrays, column_matrices;
   Poly work_doubles;  // `NAME(states, n, work)` needs this many doubles

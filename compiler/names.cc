@@ -18,7 +18,7 @@ struct RoleInfo {
   std::string_view prefix;
 };
 
-constexpr std::array<RoleInfo, 22> kRoles = {{
+constexpr std::array<RoleInfo, 25> kRoles = {{
     {Role::kArith, "a"},          {Role::kAtom, "p"},       {Role::kLeaf, "l"},
     {Role::kLaneArith, "lane_a"}, {Role::kValue, "f"},      {Role::kAccum, "g"},
     {Role::kNext, "x"},           {Role::kShift, "b"},      {Role::kShiftRight, "c"},
@@ -26,7 +26,8 @@ constexpr std::array<RoleInfo, 22> kRoles = {{
     {Role::kPos, "pos"},          {Role::kScan, "r"},       {Role::kUntil, "u"},
     {Role::kUntilStep, "v"},      {Role::kThenMax, "tm"},   {Role::kThenValue, "tv"},
     {Role::kColumn, "c"},         {Role::kStepValues, "t"}, {Role::kMatrix, "m"},
-    {Role::kMatrixRow, "row"},
+    {Role::kMatrixRow, "row"},    {Role::kLowBound, "lo"},  {Role::kHighBound, "hi"},
+    {Role::kWidthBound, "wd"},
 }};
 
 // The macros of the C and C++ standard library headers (and the GNU dialect's predefined

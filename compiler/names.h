@@ -40,6 +40,9 @@ enum class Role {
   kStepValues,  // t7: a window-independent node's value per step (column evaluation)
   kMatrix,      // m7: a U/T's matrix of left-operand reductions (column evaluation)
   kMatrixRow,   // row7: one row of that matrix
+  kLowBound,    // lo7: a clamped lower time bound, min(l, n) (huge bounds)
+  kHighBound,   // hi7: a clamped upper time bound, min(h, n)
+  kWidthBound,  // wd7: a clamped van Herk block width, min(h - l + 1, n)
 };
 
 /// `prefix + id` for a local of role `role`.

@@ -38,12 +38,45 @@ std::string RecurrenceEmitter::Val(NodeId id) const {
   }
 }
 
+std::string RecurrenceEmitter::Lo(NodeId id) const {
+  const bool clamped = plan_.node(id).clamped && Node(id).lo > 0;
+  return clamped ? L(Role::kLowBound, id) : std::to_string(Node(id).lo);
+}
+
+std::string RecurrenceEmitter::Hi(NodeId id) const {
+  return plan_.node(id).clamped ? L(Role::kHighBound, id) : std::to_string(Node(id).hi);
+}
+
+std::string RecurrenceEmitter::Width(NodeId id) const {
+  const NodePlan& p = plan_.node(id);
+  return p.clamped ? L(Role::kWidthBound, id) : std::to_string(p.width);
+}
+
 void RecurrenceEmitter::SweepState() const {
-  std::int64_t offset = 0;  // in values, for buffers in work memory
-  auto buffer = [&](Role role, NodeId id, std::int64_t size, const char* init) {
+  Extent offset;  // in values, for buffers in work memory
+  auto buffer = [&](Role role, NodeId id, const Extent& size, const char* init) {
     al_.DeclareBuffer(code_, L(role, id), size, offset, plan_.stack_buffers, al_.Const(init));
-    offset += size;
+    offset.Add(size);
   };
+  // `bound + 1` values: a constant, or a clamped bound's variable and 1.
+  auto plus_one = [&](NodeId id, const std::string& bound, std::int64_t value) {
+    return plan_.node(id).clamped ? Extent{1, bound} : Extent{value + 1, ""};
+  };
+  // Huge time bounds: the clamped bounds, min(bound, n), first (see PlanBufferSize).
+  auto clamp = [&](Role role, NodeId id, std::int64_t bound) {
+    code_.Linef("const std::size_t {0} = n < {1} ? n : {1};  // clamped to n", L(role, id), bound);
+  };
+  for (NodeId id : plan_.kernel.nodes) {
+    const FormulaNode& n = Node(id);
+    if (!plan_.node(id).clamped) continue;
+    if (n.op == FormulaOp::kUntil) {
+      if (n.lo > 0) clamp(Role::kLowBound, id, n.lo);
+      clamp(Role::kHighBound, id, n.hi);
+    } else {
+      clamp(Role::kWidthBound, id, plan_.node(id).width);
+      if (n.lo > 0) clamp(Role::kLowBound, id, n.lo);
+    }
+  }
   for (NodeId id : plan_.kernel.nodes) {
     const FormulaNode& n = Node(id);
     const NodePlan& p = plan_.node(id);
@@ -60,11 +93,11 @@ void RecurrenceEmitter::SweepState() const {
           // The current block's values and the previous block's suffix reductions (see
           // VanHerkStep), the block's running reduction, and for l > 0 a ring of the last
           // l + 1 window values.
-          buffer(Role::kShift, id, p.width + 1, identity);
+          buffer(Role::kShift, id, plus_one(id, Width(id), p.width), identity);
           al_.DeclareState(code_, L(Role::kRun, id), al_.Const(identity));
-          if (n.lo > 0) buffer(Role::kRing, id, n.lo + 1, identity);
+          if (n.lo > 0) buffer(Role::kRing, id, plus_one(id, Lo(id), n.lo), identity);
         } else {
-          buffer(Role::kShift, id, n.hi + 1, identity);
+          buffer(Role::kShift, id, plus_one(id, Hi(id), n.hi), identity);
         }
         break;
       }
@@ -72,8 +105,8 @@ void RecurrenceEmitter::SweepState() const {
         if (!n.bounded) {
           al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
         } else {
-          buffer(Role::kShift, id, n.hi + 1, kInf);
-          buffer(Role::kShiftRight, id, n.hi + 1, kNegInf);
+          buffer(Role::kShift, id, plus_one(id, Hi(id), n.hi), kInf);
+          buffer(Role::kShiftRight, id, plus_one(id, Hi(id), n.hi), kNegInf);
         }
         break;
       case FormulaOp::kThen:
@@ -156,7 +189,7 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
         break;
       }
       const std::string buf = L(Role::kShift, id), r = L(Role::kScan, id);
-      Shift(buf, n.hi, a);
+      Shift(buf, std::to_string(n.hi), a);
       code_.Linef("{} {} = {};", T, r, al_.Get(buf, std::to_string(n.lo)));
       if (n.hi > n.lo) {
         code_.Linef("for (std::size_t k = {}; k <= {}; ++k) {} = {};", n.lo + 1, n.hi, r,
@@ -192,16 +225,16 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
       } else {
         const std::string left = L(Role::kShift, id), right = L(Role::kShiftRight, id);
         const std::string run = L(Role::kRun, id), r = L(Role::kScan, id);
-        Shift(left, n.hi, a);
-        Shift(right, n.hi, b);
+        Shift(left, Hi(id), a);
+        Shift(right, Hi(id), b);
         // run: min of p over [i, i + k), +rho_max while empty.
         code_.Linef("{} {} = {};", T, run, al_.Const(kRho));
         if (n.lo > 0) {
-          code_.Linef("for (std::size_t k = 0; k < {}; ++k) {} = k == 0 ? {} : {};", n.lo, run,
+          code_.Linef("for (std::size_t k = 0; k < {}; ++k) {} = k == 0 ? {} : {};", Lo(id), run,
                       al_.Get(left, "k"), al_.Min(run, al_.Get(left, "k"), fast));
         }
         code_.Linef("{} {} = {};", T, r, al_.Const(kNegInf));
-        code_.Open(fmt::format("for (std::size_t k = {}; k <= {}; ++k) {{", n.lo, n.hi));
+        code_.Open(fmt::format("for (std::size_t k = {}; k <= {}; ++k) {{", Lo(id), Hi(id)));
         code_.Linef("const {} term = {};", T, al_.Min(al_.Get(right, "k"), run, fast));
         code_.Linef("{} = {};", r,
                     al_.Max(r, fmt::format("k <= rem ? term : {}", al_.Const(kNegInf)), fast));
@@ -258,13 +291,13 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
   const std::string a = Val(n.a);
   const std::string buf = L(Role::kShift, id), pos = L(Role::kPos, id);
   const std::string run = al_.State(L(Role::kRun, id)), w = L(Role::kWindow, id);
-  code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos, p.width);
+  code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos, Width(id));
   code_.Line(al_.Set(buf, pos, a));
   code_.Linef("{} = {} == 0 ? {} : {};", run, pos, a, Op(ev, a, run, fast));
   code_.Linef("const {} {} = {};", T, w, Op(ev, run, al_.Get(buf, pos + " + 1"), fast));
   std::string value = w;
   if (n.lo > 0) {
-    const std::int64_t ring = n.lo + 1;
+    const std::string ring = p.clamped ? fmt::format("({} + 1)", Lo(id)) : std::to_string(n.lo + 1);
     const std::string d = L(Role::kRing, id);
     code_.Line(al_.Set(d, fmt::format("(n - 1 - i) % {}", ring), w));
     value = al_.Get(d, fmt::format("(n - i) % {}", ring));  // l steps ago
@@ -285,25 +318,26 @@ void RecurrenceEmitter::BlockEnds() const {
     if (p.window != WindowAlgo::kVanHerk) continue;
     const bool ev = Node(id).op == FormulaOp::kEventually;
     const std::string buf = L(Role::kShift, id);
-    code_.Open(fmt::format("if ((n - 1 - i) % {} == {}) {{  // the block is complete", p.width,
-                           p.width - 1));
+    const std::string last = p.clamped ? Width(id) + " - 1" : std::to_string(p.width - 1);
+    code_.Open(
+        fmt::format("if ((n - 1 - i) % {} == {}) {{  // the block is complete", Width(id), last));
     const std::string update =
         al_.Set(buf, "k", Op(ev, al_.Get(buf, "k + 1"), al_.Get(buf, "k"), p.covered));
     if (al_.Lanes()) {
-      code_.Open(fmt::format("for (std::size_t k = {}; k-- > 0;) {{", p.width - 1));
+      code_.Open(fmt::format("for (std::size_t k = {}; k-- > 0;) {{", last));
       code_.Linef("for (std::size_t l = 0; l < {}; ++l) {}", LaneAlgebra::kLanes, update);
       code_.Close();
     } else {
-      code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", p.width - 1, update);
+      code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", last, update);
     }
     code_.Close();
   }
 }
 
 // Shifts a window buffer one step (position k holds time i + k) and stores `value` at 0.
-void RecurrenceEmitter::Shift(const std::string& buf, std::int64_t hi,
+void RecurrenceEmitter::Shift(const std::string& buf, const std::string& hi,
                               const std::string& value) const {
-  if (hi > 0) {
+  if (hi != "0") {
     code_.Linef("for (std::size_t k = {}; k > 0; --k) {}", hi,
                 al_.Set(buf, "k", al_.Get(buf, "k - 1")));
   }

@@ -17,6 +17,17 @@
 
 namespace tltl {
 
+/// A buffer's length or offset in values: a constant plus run-time terms (the clamped bounds
+/// of huge time bounds, `wd5 + lo5`), or only a constant.
+struct Extent {
+  std::int64_t constant = 0;
+  std::string terms;  // empty, or a sum of size_t variables
+  /// `factor` times the extent: `12`, `wd5 + 2`, `2 * (wd5 + 2)`.
+  std::string Cpp(std::int64_t factor = 1) const;
+  bool IsZero() const { return constant == 0 && terms.empty(); }
+  void Add(const Extent& other);
+};
+
 /// How one kernel kind spells values. Stateless: every method only returns text (or writes
 /// declarations to the given writer).
 class Algebra {
@@ -42,9 +53,9 @@ class Algebra {
   virtual void DeclareState(CodeWriter& code, const std::string& var,
                             const std::string& init) const = 0;
   /// Declares a sweep buffer of `size` values at `offset` values into the work memory (or on
-  /// the stack when `stack`), every element `init`.
-  virtual void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                             std::int64_t offset, bool stack, const std::string& init) const = 0;
+  /// the stack when `stack`; then both are constants), every element `init`.
+  virtual void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                             const Extent& offset, bool stack, const std::string& init) const = 0;
   /// Binds column array `index` (n values) and matrix `index` (n(n+1)/2 values) of the work
   /// memory, after `arrays` arrays.
   virtual void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const = 0;
@@ -72,8 +83,8 @@ class ExactAlgebra : public Algebra {
                   const std::string& v) const override;
   void DeclareState(CodeWriter& code, const std::string& var,
                     const std::string& init) const override;
-  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                     std::int64_t offset, bool stack, const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                     const Extent& offset, bool stack, const std::string& init) const override;
   void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
   void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
                   std::size_t arrays) const override;
@@ -91,8 +102,8 @@ class LaneAlgebra : public ExactAlgebra {
                   const std::string& v) const override;
   void DeclareState(CodeWriter& code, const std::string& var,
                     const std::string& init) const override;
-  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                     std::int64_t offset, bool stack, const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                     const Extent& offset, bool stack, const std::string& init) const override;
   bool Lanes() const override { return true; }
 };
 
@@ -112,8 +123,8 @@ class GenericAlgebra : public Algebra {
                   const std::string& v) const override;
   void DeclareState(CodeWriter& code, const std::string& var,
                     const std::string& init) const override;
-  void DeclareBuffer(CodeWriter& code, const std::string& var, std::int64_t size,
-                     std::int64_t offset, bool stack, const std::string& init) const override;
+  void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
+                     const Extent& offset, bool stack, const std::string& init) const override;
   void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
   void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
                   std::size_t arrays) const override;
@@ -154,7 +165,12 @@ class RecurrenceEmitter {
   }
   void StepNode(NodeId id) const;
   void VanHerkStep(NodeId id) const;
-  void Shift(const std::string& buf, std::int64_t hi, const std::string& value) const;
+  void Shift(const std::string& buf, const std::string& hi, const std::string& value) const;
+  // A bounded node's lower bound, upper bound and van Herk width as the kernel spells them:
+  // the constants, or the clamped run-time values (lower.h, NodePlan::clamped).
+  std::string Lo(NodeId id) const;
+  std::string Hi(NodeId id) const;
+  std::string Width(NodeId id) const;
   std::string CVal(NodeId id, const std::string& a) const;
   void Column(NodeId id) const;
   void UntilColumn(NodeId id) const;

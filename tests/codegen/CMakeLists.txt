@@ -172,3 +172,20 @@ if(TLTL_HOST_RUNS_FMA)
   target_link_libraries(tltl_lane_sqrt_tests PRIVATE tltl_test_specs GTest::gtest_main)
   gtest_discover_tests(tltl_lane_sqrt_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Huge time bounds (issue 17: 7): every kernel kind of huge_bounds.tltl on a few steps against
+# the interpreter, under a 1 GB address-space limit (not under the sanitizers, which reserve
+# more than that; there the test checks the work sizes and values without the limit).
+tltl_add_specs(tltl_huge_bounds_specs SPECS ${CMAKE_CURRENT_SOURCE_DIR}/huge_bounds.tltl)
+add_executable(tltl_huge_bounds_tests huge_bounds_test.cc)
+target_compile_definitions(tltl_huge_bounds_tests PRIVATE
+                           TLTL_HUGE_BOUNDS_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/huge_bounds.tltl")
+target_link_libraries(tltl_huge_bounds_tests PRIVATE tltl_huge_bounds_specs tltl_compiler
+                                                     GTest::gtest_main)
+if(TLTL_SANITIZE)
+  add_test(NAME codegen.huge_bounds COMMAND tltl_huge_bounds_tests)
+else()
+  add_test(NAME codegen.huge_bounds
+           COMMAND sh -c "ulimit -v 1000000 && exec \"$0\"" $<TARGET_FILE:tltl_huge_bounds_tests>)
+endif()
+set_tests_properties(codegen.huge_bounds PROPERTIES TIMEOUT 120)

@@ -9,11 +9,12 @@
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   long_hold: linear: one backward sweep, O(N) time, state independent of N
-//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1 doubles of state, and 1 + min(n,
+//   1000) in work memory
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_B2AFB41B45B35238_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_B2AFB41B45B35238_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -47,30 +48,33 @@ inline double max_fast(double a, double b) noexcept;
 //   p0       x < 1
 //   f1       G[0, 999] p0
 /// Work memory (in doubles) `long_hold(states, n, work)` needs for n steps.
-inline constexpr std::size_t long_hold_work_size(std::size_t) noexcept { return 1001; }
+/// SIZE_MAX past n = 72057594037927810 (the kernel then returns NaN).
+inline constexpr std::size_t long_hold_work_size(std::size_t n) noexcept {
+    return n > 72057594037927810u ? ~std::size_t{0} : 1 + (n < 1000 ? n : 1000); }
 
 /// rho(long_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major),
 /// with
 /// caller work memory of long_hold_work_size(n) doubles;
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t wd1 = n < 1000 ? n : 1000;  // clamped to n
   double* const b1 = work;
-  for (std::size_t k = 0; k < 1001; ++k) b1[k] = detail::inf;
+  for (std::size_t k = 0; k < wd1 + 1; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    const std::size_t pos1 = (n - 1 - i) % 1000;  // position in the block
+    const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1[pos1] = p0;
     run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 1000 == 999) {  // the block is complete
-      for (std::size_t k = 999; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    if ((n - 1 - i) % wd1 == wd1 - 1) {  // the block is complete
+      for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
   }
   return result;
@@ -330,13 +334,15 @@ namespace detail {
 /// Formula operations `long_hold_eval` performs at most for n steps (the tape's length).
 inline constexpr std::size_t long_hold_ops(std::size_t n) noexcept { return 3 * n; }
 /// Doubles of work memory `long_hold_eval` needs for n steps.
-inline constexpr std::size_t long_hold_eval_size(std::size_t) noexcept { return 2002; }
+inline constexpr std::size_t long_hold_eval_size(std::size_t n) noexcept { return 2 + 2 * (n < 1000
+    ? n : 1000); }
 
 /// The backward sweep of `long_hold` on values with the min/max of context C.
 template <class C>
 inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* work) noexcept {
-  const gbuf b1{work, work + 1001};
-  for (std::size_t k = 0; k < 1001; ++k) b1.set(k, cx.cst(detail::inf));
+  const std::size_t wd1 = n < 1000 ? n : 1000;  // clamped to n
+  const gbuf b1{work, work + wd1 + 1};
+  for (std::size_t k = 0; k < wd1 + 1; ++k) b1.set(k, cx.cst(detail::inf));
   gv run1 = cx.cst(detail::inf);
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
@@ -344,14 +350,14 @@ inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* wor
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const std::size_t pos1 = (n - 1 - i) % 1000;  // position in the block
+    const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1.set(pos1, l0);
     run1 = pos1 == 0 ? l0 : cx.min(l0, run1);
     const gv w1 = cx.min(run1, b1.get(pos1 + 1));
     const gv f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 1000 == 999) {  // the block is complete
-      for (std::size_t k = 999; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+    if ((n - 1 - i) % wd1 == wd1 - 1) {  // the block is complete
+      for (std::size_t k = wd1 - 1; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
     }
   }
   return result;
@@ -369,7 +375,7 @@ inline void long_hold_vjp(const double*, const double* w, double* g) noexcept {
 /// `long_hold_smooth_grad(states, n, beta, grad, work)` need for n steps.
 /// SIZE_MAX past n = 72057594037927810 (the kernels then return NaN).
 inline constexpr std::size_t long_hold_grad_work_size(std::size_t n) noexcept {
-  return n > 72057594037927810u ? ~std::size_t{0} : 16 * n + 2003;
+  return n > 72057594037927810u ? ~std::size_t{0} : 16 * n + 3 + 2 * (n < 1000 ? n : 1000);
 }
 
 /// rho(long_hold, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
@@ -606,4 +612,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_B2AFB41B45B35238_HPP_
