@@ -51,6 +51,7 @@ add_library(tltl_backend STATIC
   lower.cc
   names.cc
   recurrence.cc
+  reduction.cc
   ${embedded}
 )
 target_include_directories(tltl_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <set>
 #include <vector>
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "kernel_plan.h"
 #include "lower.h"
 #include "names.h"
+#include "reduction.h"
 
 namespace tltl {
 
@@ -70,7 +72,11 @@ std::string CppCommentText(std::string_view text) {
 bool CheckEmittable(const Model& model, const EmitOptions& options, Diagnostics& diags) {
   bool ok = CheckNames(model, options.ns.empty() ? model.name : options.ns, diags);
   for (const FormulaDef& def : model.outputs) {
-    const std::size_t statements = PlanKernel(model, def.root).scalars.size();
+    const KernelPlan kernel = PlanKernel(model, def.root);
+    std::vector<NodeId> margins;
+    for (NodeId j : kernel.atoms) margins.push_back(model.atoms[j].margin);
+    const std::size_t statements =
+        EmittedStatements(model.arith, PlanVectorLoops(model.arith, kernel.scalars, margins));
     if (statements <= kMaxKernelStatements) continue;
     diags.Error(def.range,
                 fmt::format("formula `{}` needs {} arithmetic statements per time step; the code "
@@ -113,8 +119,32 @@ bool UsesSqrt(const Model& model, const std::vector<FormulaPlan>& plans) {
     for (NodeId id : p.kernel.scalars) {
       if (model.arith.node(id).op == ScalarOp::kSqrt) return true;
     }
+    for (const auto& [root, r] : p.loops.by_root) {  // and in the loops' terms
+      for (const LoopRun& run : r.runs) {
+        for (const ScalarNode& n : run.body.nodes()) {
+          if (n.op == ScalarOp::kSqrt) return true;
+        }
+      }
+    }
   }
   return false;
+}
+
+// The constants of the wide reductions' loops, once each (two formulas share a reduction's
+// tables: its scalar node ids are the spec's).
+void PrintReductionTables(const std::vector<FormulaPlan>& plans, CodeWriter& code) {
+  std::set<NodeId> done;
+  std::vector<std::string> lines;
+  for (const FormulaPlan& p : plans) {
+    for (const auto& [root, r] : p.loops.by_root) {
+      if (!done.insert(root).second) continue;
+      const std::vector<std::string> t = ReductionTables(r);
+      lines.insert(lines.end(), t.begin(), t.end());
+    }
+  }
+  if (lines.empty()) return;
+  code.Line("// The constants of the loops over wide vectors (one per term of a reduction).");
+  code.Append(lines);
 }
 
 void Embed(CodeWriter& code, const char* helper) {
@@ -246,6 +276,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
     code.Line("inline double lane_sqrt(double x) noexcept;");
     code.Line("inline void sqrt_lanes(double* v) noexcept;");
   }
+  PrintReductionTables(plans, code);
   code.Line("}  // namespace detail");
   for (std::size_t k = 0; k < plans.size(); ++k) {
     code.Line("");

@@ -4,6 +4,8 @@
 // operation's partial derivative takes where the operation is not differentiable.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +13,21 @@
 #include "model.h"
 
 namespace tltl {
+
+struct Reduction;  // reduction.h
+
+/// How generated code spells the scalars: value and adjoint prefixes, temporaries' suffix,
+/// and the text of a kState node's value and of its adjoint's target ("" drops it).
+struct ScalarNaming {
+  std::string value = "a", adjoint = "d", temp;
+  std::function<std::string(std::uint32_t)> state;  // default: s[i]
+  std::function<std::string(std::uint32_t)> grad;   // default: GRAD[i]
+};
+
+/// The C++ operand for scalar node `id` under `naming`.
+std::string ScalarOperandCpp(const ScalarGraph& graph, NodeId id, const ScalarNaming& naming);
+/// The C++ expression of node `id` under `naming`.
+std::string ScalarExprCpp(const ScalarGraph& graph, NodeId id, const ScalarNaming& naming);
 
 /// The C++ operand for scalar node `id`: a literal for a constant, `s[i]` for state component
 /// i, `aID` for any other node (the name of its value in generated code).
@@ -32,9 +49,14 @@ struct AdjointSeed {
 /// from the state row `s`), then one adjoint `dK` per node, propagated parents first. Partial
 /// derivatives at points where an operation is not differentiable are finite (documented in
 /// docs/gradients.md); min and max follow the operand the value took (the first on ties).
+/// `reductions` (by root, may be null): the wide reductions among `scalars`, whose terms are
+/// computed and differentiated in loops (reduction.h). `naming` spells the values (default:
+/// `aK`, `dK`, `s[i]`, `grad[i]`).
 std::vector<std::string> EmitAdjointCode(const ScalarGraph& graph,
                                          const std::vector<NodeId>& scalars,
                                          const std::vector<AdjointSeed>& seeds,
-                                         const std::string& grad);
+                                         const std::string& grad,
+                                         const std::map<NodeId, Reduction>* reductions = nullptr,
+                                         const ScalarNaming* naming = nullptr);
 
 }  // namespace tltl

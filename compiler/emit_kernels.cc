@@ -37,8 +37,18 @@ class Printer {
     for (NodeId id : plan_.kernel.scalars) {
       const ScalarNode& n = model_.arith.node(id);
       if (n.op == ScalarOp::kState) continue;
-      code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, lane_sqrt));
+      Statement(id, lane_sqrt);
     }
+  }
+
+  // `const double aK = ...;`, or a wide reduction's loops (reduction.h).
+  void Statement(NodeId id, bool lane_sqrt) const {
+    const auto r = plan_.loops.by_root.find(id);
+    if (r != plan_.loops.by_root.end()) {
+      for (const std::string& line : ReductionForward(model_.arith, r->second)) code_.Line(line);
+      return;
+    }
+    code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, lane_sqrt));
   }
 
   std::string Expr(NodeId id, bool lane_sqrt) const {
@@ -249,7 +259,7 @@ class Printer {
     }
     for (NodeId id : plan_.kernel.scalars) {
       if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
-      code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, false));
+      Statement(id, false);
     }
     for (NodeId id : split.carried) {
       code_.Linef("{}[l] = {};", L(Role::kLaneArith, id), L(Role::kArith, id));
@@ -274,7 +284,7 @@ class Printer {
       if (model_.arith.node(id).op == ScalarOp::kSqrt) {
         code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
       } else {
-        code_.Linef("const double {} = {};", L(Role::kArith, id), Expr(id, false));
+        Statement(id, false);
       }
     }
   }
@@ -355,7 +365,7 @@ class Printer {
       seeds.push_back({atom.margin, w});
     }
     const std::vector<std::string> body =
-        EmitAdjointCode(model_.arith, plan_.kernel.scalars, seeds, "g");
+        EmitAdjointCode(model_.arith, plan_.kernel.scalars, seeds, "g", &plan_.loops.by_root);
     auto uses = [&](const std::string& what) {
       return std::any_of(body.begin(), body.end(),
                          [&](const std::string& l) { return l.find(what) != std::string::npos; });
@@ -578,6 +588,19 @@ class Printer {
     std::sort(components.begin(), components.end());
     for (std::uint32_t c : components) {
       entry(fmt::format("s[{}]", c), model_.ComponentName(c));
+    }
+    for (const auto& [root, r] : plan_.loops.by_root) {  // the components a loop reads
+      for (const LoopRun& run : r.runs) {
+        for (const LoopLeaf& leaf : run.leaves) {
+          if (leaf.kind != LoopLeaf::kIndexed || leaf.stride == 0) continue;
+          const auto last = static_cast<std::uint32_t>(
+              leaf.base + static_cast<std::int64_t>(run.count - 1) * leaf.stride);
+          const auto first = static_cast<std::uint32_t>(leaf.base);
+          entry(fmt::format("s[{}..{}]", first, last),
+                fmt::format("{} .. {} (in a loop of a{})", model_.ComponentName(first),
+                            model_.ComponentName(last), root));
+        }
+      }
     }
     for (NodeId j : plan_.kernel.atoms) entry(L(Role::kAtom, j), model_.atoms[j].text);
     for (NodeId id : plan_.kernel.nodes) {

@@ -99,6 +99,10 @@ class Lowering {
   Lowering(const Model& model, const FormulaDef& def) : model_(model) {
     plan_.def = &def;
     plan_.kernel = PlanKernel(model, def.root);
+    std::vector<NodeId> margins;
+    for (NodeId j : plan_.kernel.atoms) margins.push_back(model.atoms[j].margin);
+    plan_.loops = PlanVectorLoops(model.arith, plan_.kernel.scalars, margins);
+    plan_.kernel.scalars = plan_.loops.scalars;  // the reductions' terms are in their loops
     plan_.nodes.resize(model.formulas.nodes().size());
     plan_.rho_inf = std::isinf(model.rho_max);
     plan_.linear = plan_.kernel.kind == KernelClass::kLinear;
@@ -330,6 +334,9 @@ class Lowering {
     std::vector<bool> used_after(snodes.size(), false);
     auto children = [&](NodeId id) {
       std::vector<NodeId> c;
+      if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
+        return r->second.deps;  // a loop: what it reads besides the state row
+      }
       const int arity = Arity(snodes[id].op);
       if (arity > 0) c.push_back(snodes[id].a);
       if (arity > 1) c.push_back(snodes[id].b);
@@ -347,6 +354,10 @@ class Lowering {
         continue;
       }
       split.after[id] = depends;
+      if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
+        if (r->second.reads_state)
+          (depends ? split.reads_state_after : split.reads_state_before) = true;
+      }
       for (NodeId c : children(id)) {
         const bool state = snodes[c].op == ScalarOp::kState;
         if (depends) {

@@ -15,6 +15,7 @@
 
 #include "kernel_plan.h"
 #include "model.h"
+#include "reduction.h"
 
 namespace tltl {
 
@@ -94,7 +95,8 @@ struct SoftBound {
 /// The plan of one formula's kernels.
 struct FormulaPlan {
   const FormulaDef* def = nullptr;
-  KernelPlan kernel;                  // reachability, class, atoms, scalars
+  KernelPlan kernel;                  // reachability, class, atoms, scalars (straight-line)
+  VectorLoops loops;                  // wide vector reductions, as loops (reduction.h)
   std::vector<NodePlan> nodes;        // by formula node id (only the reachable ones filled)
   std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
   bool rho_inf = true;                // rho_max is infinite

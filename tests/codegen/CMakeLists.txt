@@ -189,3 +189,11 @@ else()
            COMMAND sh -c "ulimit -v 1000000 && exec \"$0\"" $<TARGET_FILE:tltl_huge_bounds_tests>)
 endif()
 set_tests_properties(codegen.huge_bounds PROPERTIES TIMEOUT 120)
+
+# Wide vectors (issue 17: 13): norm of a 65536-component state, dist and dot with a constant
+# vector; the header's size, its -O2 compile, and every kernel kind against the interpreter.
+add_test(NAME codegen.wide_vector
+         COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/wide_vector
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/wide_vector.cmake)
+set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
