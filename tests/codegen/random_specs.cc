@@ -9,7 +9,8 @@
 // OUT_DIR/exhaustive.tltl with OUT_DIR/registry_exhaustive.cc, and OUT_DIR/functions.tltl (random
 // formulas over atoms that use every function) with OUT_DIR/registry_functions.cc, and
 // OUT_DIR/edges.tltl with OUT_DIR/registry_edges.cc: the back end's edge cases (formulas that
-// read no state, square-root atoms under wide windows, names next to the generated suffixes).
+// read no state, square-root atoms under wide windows, names next to the generated suffixes,
+// huge time bounds and sums over wide vectors).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -225,7 +226,10 @@ int main(int argc, char** argv) {
     // (the batch kernel's square-root split beside van Herk windows); formula names that end
     // like the generated ones without colliding with them.
     Flavor flavor;
-    flavor.header = "state x, y\noption normalize = off\n";
+    flavor.header =
+        "state x, y, v[24]\noption normalize = off\n"
+        "const c = [0.5, -0.25, 0.75, 0, 1, -1, 0.125, 0.5, -0.5, 0.25, 0, 0, 0.375, -0.75, 1, "
+        "0.5, -0.125, 0.25, 0.5, -1, 0.75, 0, 0.25, -0.5]\n";
     flavor.atoms = {"sqrt(x * x + 1) < 1.2", "sqrt(abs(y)) > 0.4", "dist([x, y], [0.5, 0]) < 1",
                     "x < 0.25", "norm([x, y]) > 0.5 scale 2"};
     FormulaGen gen(seed * 104729u + 3u, flavor, /*wide=*/60);
@@ -255,6 +259,26 @@ int main(int argc, char** argv) {
          << "formula wide_fg = F[0, 20] G[2, 25] (dist([x, y], [0.5, 0]) < 1)\n"
          << "formula constant = !false\n";
     for (const char* n : {"wide_g", "wide_f", "wide_fg", "constant"}) names.push_back(n);
+    // Huge time bounds (issue 17: 7): the kernels clamp them to the trajectory's length.
+    const char* huge[][2] = {
+        {"huge_at", "F[1000000000, 1000000000] (x < 0.25)"},
+        {"huge_to", "F[0, 1000000000] (sqrt(abs(y)) > 0.4)"},
+        {"huge_g", "G[2, 1000000000] (x < 0.25) && F[0, 3] (y > 0)"},
+        {"huge_u", "(x < 0.25) U[0, 1000000000] (norm([x, y]) > 0.5 scale 2)"},
+        {"huge_u3", "(x < 0.25) U[3, 1000000000] (sqrt(x * x + 1) < 1.2)"},
+        {"huge_nested", "G[0, 1000000000] F[1, 1000000000] (x < 0.25)"},
+        {"huge_left", "(F[0, 1000000000] (x < 0.25)) U (y > 0)"},
+        {"huge_cubic", "(G[0, 2] (x < 0.25)) U[0, 1000000000] (y > 0)"},
+        // Wide vectors (issue 17: 13): sums of more than 16 terms are loops.
+        {"vec_norm", "G (norm(v) < 3)"},
+        {"vec_dist", "F (dist(v, c) > 2) && G[0, 3] (norm(v - x) < 4)"},
+        {"vec_dot", "(dot(v, c) > 0.5) U (dot(v, v) < 6)"},
+        {"vec_sqrt", "F[0, 8] (norm(sqrt(abs(v))) < 3)"},
+    };
+    for (const auto& f : huge) {
+      spec << "formula " << f[0] << " = " << f[1] << "\n";
+      names.push_back(f[0]);
+    }
     WriteRegistry(dir, "edges", names);
   }
   std::ofstream spec(dir + "/exhaustive.tltl");
