@@ -126,11 +126,12 @@ class TemplateBuilder {
   std::map<NodeId, Info> info_;
 };
 
-// The runs of terms [1, m) of one shape, each longer than kMaxStraightTerms.
+// The runs of terms [1, m) of one shape, each of kMaxStraightTerms terms or more (a vector of
+// 17 components: t_0 and a loop of 16).
 std::vector<LoopRun> FindRuns(const ScalarGraph& graph, const std::vector<NodeId>& terms) {
   std::vector<LoopRun> runs;
   std::size_t j = 1;
-  while (j + kMaxStraightTerms < terms.size()) {
+  while (j + kMaxStraightTerms <= terms.size()) {
     LoopRun run;
     TemplateBuilder builder(graph);
     std::size_t end = j + 1;
@@ -141,7 +142,7 @@ std::vector<LoopRun> FindRuns(const ScalarGraph& graph, const std::vector<NodeId
         ++end;
       }
     }
-    if (end - j > kMaxStraightTerms) {
+    if (end - j >= kMaxStraightTerms) {
       run.first = j;
       run.count = end - j;
       runs.push_back(std::move(run));
@@ -206,7 +207,7 @@ VectorLoops PlanVectorLoops(const ScalarGraph& graph, const std::vector<NodeId>&
       }
       at = left;
     }
-    if (rights.size() <= kMaxStraightTerms + 1) continue;
+    if (rights.size() <= kMaxStraightTerms) continue;
     Reduction r;
     r.root = id;
     r.terms.assign(rights.rbegin(), rights.rend());

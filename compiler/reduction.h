@@ -18,8 +18,9 @@
 
 namespace tltl {
 
-/// Chains of more than this many terms of one shape become loops; shorter ones (and every
-/// golden header's) stay straight-line.
+/// A sum of more than this many terms (norm of a vector of 17 components or more) becomes
+/// its first term and loops over runs of at least this many terms of one shape; shorter sums
+/// (and every golden header's) stay straight-line.
 inline constexpr std::size_t kMaxStraightTerms = 16;
 
 /// A leaf of a loop's term template, term k of the loop (k = 0 .. count - 1).

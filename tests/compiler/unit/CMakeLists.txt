@@ -1,7 +1,7 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
 # trajectory CSV reader, the generated header's per-step cost line and its layout, names and
-# escaping.
+# escaping, and the loops of wide vector sums.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
@@ -16,6 +16,7 @@ add_executable(tltl_frontend_tests
   sema_test.cc
   test_util.h
   trajectory_csv_test.cc
+  vector_loops_test.cc
 )
 target_link_libraries(tltl_frontend_tests PRIVATE tltl_compiler GTest::gtest_main tltl_warnings)
 target_compile_definitions(tltl_frontend_tests PRIVATE TLTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
