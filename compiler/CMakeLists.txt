@@ -52,6 +52,7 @@ add_library(tltl_backend STATIC
   monitor.cc
   names.cc
   recurrence.cc
+  reduction.cc
   ${embedded}
 )
 target_include_directories(tltl_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
