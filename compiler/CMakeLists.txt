@@ -3,8 +3,9 @@
 #   tltl_model     the checked spec (state layout, DAGs, atoms), intervals, normalization
 #   tltl_frontend  lexer, parser, sema: source text to a model, with diagnostics
 #   tltl_backend   lowering, names table, recurrence emitter and printers: a model to C++
-#   tltl_tools     the reference interpreter and its cost estimate, the trajectory CSV reader,
-#                  and writing output files safely (temporary + rename)
+#   tltl_tools     the reference interpreter and its cost estimate, the trajectory readers
+#                  (CSV, .npy, standard input), and writing output files safely (temporary +
+#                  rename)
 #   tltlc          the command line, on all of them
 # tltl_compiler is all four, for tests and the Python module.
 add_library(tltl_model STATIC
@@ -59,8 +60,10 @@ target_link_libraries(tltl_backend PUBLIC tltl_model PRIVATE tltl_warnings)
 add_library(tltl_tools STATIC
   interpreter.cc
   interpreter_cost.cc
+  npy_reader.cc
   output_file.cc
   trajectory_csv.cc
+  trajectory_input.cc
 )
 target_link_libraries(tltl_tools PUBLIC tltl_model PRIVATE tltl_warnings)
 

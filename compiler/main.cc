@@ -22,7 +22,7 @@
 #include "output_file.h"
 #include "sema.h"
 #include "summary.h"
-#include "trajectory_csv.h"
+#include "trajectory_input.h"
 
 namespace {
 
@@ -88,23 +88,28 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
       return 1;
     }
   }
-  std::string text, error;
-  if (!tltl::ReadFile(csv_path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(csv_path), error);
-    return 1;
-  }
+  std::string error, note;
   tltl::Trajectory traj;
-  if (!tltl::ParseTrajectoryCsv(csv_path, text, model, traj, error)) {
+  if (!tltl::ReadTrajectory(csv_path, model, traj, error, note)) {
     fmt::print(stderr, "{}\n", error);
     return 1;
   }
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
+  // A file without an `episode` column is one trajectory, printed without a label.
+  const bool labelled = !traj.episodes.empty();
+  if (!labelled) traj.episodes.push_back({"", 0, traj.rows, 0});
   if (!no_limit) {
     // The work of the whole run: every formula evaluated, sharing one memo.
     std::vector<tltl::NodeId> roots;
     for (const auto& f : model.outputs) {
       if (!only || &f == only) roots.push_back(f.root);
     }
-    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows);
+    tltl::InterpreterCost cost;  // episodes run one after another: their work adds up
+    for (const tltl::Episode& ep : traj.episodes) {
+      tltl::InterpreterCost one = tltl::EstimateInterpreterCost(model, roots, ep.rows);
+      cost.operations += one.operations;
+      cost.memo_bytes = std::max(cost.memo_bytes, one.memo_bytes);
+    }
     bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
     if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
       std::string what = too_slow
@@ -113,25 +118,32 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
                              : fmt::format("about {:.1f} GiB of memory (the limit is {:.1f} GiB)",
                                            cost.memo_bytes / (1 << 30),
                                            tltl::kMaxInterpreterMemoBytes / (1 << 30));
-      fmt::print(stderr,
-                 "{}: error: the reference interpreter would take too {} on this trajectory ({} "
-                 "steps): {} {} {}; the interpreter is meant for checking short trajectories, "
-                 "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
-                 csv_path, too_slow ? "long" : "much memory", traj.rows,
-                 roots.size() == 1
-                     ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
-                     : fmt::format("its {} formulas", roots.size()),
-                 roots.size() == 1 ? "costs" : "cost", what);
+      fmt::print(
+          stderr,
+          "{}: error: the reference interpreter would take too {} on this trajectory ("
+          "{}): {} {} {}; the interpreter is meant for checking short trajectories, "
+          "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
+          csv_path == "-" ? "<stdin>" : csv_path, too_slow ? "long" : "much memory",
+          labelled ? fmt::format("{} episodes, {} steps in all", traj.episodes.size(), traj.rows)
+                   : fmt::format("{} steps", traj.rows),
+          roots.size() == 1 ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
+                            : fmt::format("its {} formulas", roots.size()),
+          roots.size() == 1 ? "costs" : "cost", what);
       return 1;
     }
   }
-  tltl::Interpreter interp(model, traj.states.data(), traj.rows);
-  if (only) {
-    fmt::print("{}\n", tltl::FormatNumber(interp.Robustness(only->root)));
-    return 0;
-  }
-  for (const auto& f : model.outputs) {
-    fmt::print("{} {}\n", f.name, tltl::FormatNumber(interp.Robustness(f.root)));
+  // With episodes, every line starts with the episode's label: `LABEL VALUE` or
+  // `LABEL NAME VALUE`.
+  for (const tltl::Episode& ep : traj.episodes) {
+    const std::string label = labelled ? tltl::EscapeControlBytes(ep.label) + " " : "";
+    tltl::Interpreter interp(model, traj.states.data() + ep.first_row * model.state_dim, ep.rows);
+    if (only) {
+      fmt::print("{}{}\n", label, tltl::FormatNumber(interp.Robustness(only->root)));
+      continue;
+    }
+    for (const auto& f : model.outputs) {
+      fmt::print("{}{} {}\n", label, f.name, tltl::FormatNumber(interp.Robustness(f.root)));
+    }
   }
   return 0;
 }
@@ -224,7 +236,10 @@ int main(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand(
       "eval", "evaluate every formula of a spec on a trajectory with the reference interpreter");
   eval->add_option("SPEC", spec, "the .tltl file")->required();
-  eval->add_option("TRAJ", csv, "the trajectory: CSV, one row per step")->required();
+  eval->add_option("TRAJ", csv,
+                   "the trajectory: CSV (one row per step; with a header, an `episode` column "
+                   "for several episodes) or .npy (2-D float64/float32); `-` reads standard input")
+      ->required();
   eval->add_option("--formula", formula, "print only this formula's value");
   bool no_limit = false;
   eval->add_flag("--no-limit", no_limit,

@@ -6,10 +6,12 @@ include(GoogleTest)
 set(TLTL_GOLDEN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
 set(TLTL_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests)
 
-# tltl_golden_test(NAME RC <n|nonzero> [STDOUT <file>] [STDERR <file>] ARGS <args...>)
-# Runs `tltlc ARGS` from the source root (so paths in messages are relative).
+# tltl_golden_test(NAME RC <n|nonzero> [STDOUT <file>] [STDERR <file>] [STDIN <file>]
+#                  ARGS <args...>)
+# Runs `tltlc ARGS` from the source root (so paths in messages are relative), with STDIN's
+# contents on its standard input.
 function(tltl_golden_test name)
-  cmake_parse_arguments(G "" "RC;STDOUT;STDERR" "ARGS" ${ARGN})
+  cmake_parse_arguments(G "" "RC;STDOUT;STDERR;STDIN" "ARGS" ${ARGN})
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND}
                    "-DCOMMAND=$<TARGET_FILE:tltlc>;${G_ARGS}"
@@ -17,6 +19,7 @@ function(tltl_golden_test name)
                    -DEXPECT_RC=${G_RC}
                    -DSTDOUT_FILE=${G_STDOUT}
                    -DSTDERR_FILE=${G_STDERR}
+                   -DSTDIN_FILE=${G_STDIN}
                    -DACTUAL_DIR=${CMAKE_CURRENT_BINARY_DIR}/actual
                    -P ${TLTL_GOLDEN_RUNNER})
   set_tests_properties(${name} PROPERTIES LABELS golden)

@@ -2,14 +2,20 @@
 #
 #   cmake -DCOMMAND="tltlc;check;spec.tltl" -DWORKDIR=<dir> -DEXPECT_RC=<n|nonzero|auto>
 #         -DSTDOUT_FILE=<golden or empty> -DSTDERR_FILE=<golden or empty>
-#         -DACTUAL_DIR=<dir> -P run_golden.cmake
+#         -DACTUAL_DIR=<dir> [-DSTDIN_FILE=<file>] -P run_golden.cmake
 #
 # A golden file that does not exist means "expect no output"; IGNORE skips the stream. With the environment variable
 # TLTL_BLESS=1 the goldens are rewritten instead of compared (never in CI).
 cmake_minimum_required(VERSION 3.25)
 
+# -DSTDIN_FILE=<file> feeds that file to the command's standard input.
+set(input_args)
+if(STDIN_FILE)
+  set(input_args INPUT_FILE "${STDIN_FILE}")
+endif()
 execute_process(COMMAND ${COMMAND}
                 WORKING_DIRECTORY "${WORKDIR}"
+                ${input_args}
                 OUTPUT_VARIABLE actual_stdout
                 ERROR_VARIABLE actual_stderr
                 RESULT_VARIABLE rc)

@@ -84,3 +84,34 @@ if(NOT TLTL_SANITIZE)
                    -P ${cli}/eval_memory_linear.cmake)
 endif()
 tltl_golden_test(cli.help RC 0 STDOUT IGNORE ARGS --help)
+
+# Trajectory inputs (issue 15): header columns picked by name (others ignored with a note),
+# episodes, standard input, and NumPy .npy files.
+tltl_golden_test(cli.eval_extra_columns RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDERR ${cli}/eval_extra_columns.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/extra_columns.csv)
+tltl_golden_test(cli.eval_missing_column RC 1 STDERR ${cli}/eval_missing_column.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/missing_column.csv)
+tltl_golden_test(cli.eval_episodes RC 0 STDOUT ${cli}/eval_episodes.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes.csv)
+tltl_golden_test(cli.eval_episodes_one_formula RC 0 STDOUT ${cli}/eval_episodes_one_formula.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes.csv --formula hold)
+tltl_golden_test(cli.eval_episodes_repeated RC 1 STDERR ${cli}/eval_episodes_repeated.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes_repeated.csv)
+tltl_golden_test(cli.eval_stdin RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDIN ${cli}/vector_ok.csv ARGS eval ${d}/vector_spec.tltl -)
+tltl_golden_test(cli.eval_stdin_error RC 1 STDERR ${cli}/eval_stdin_error.stderr
+                 STDIN ${cli}/bad_number.csv ARGS eval ${d}/vector_spec.tltl -)
+tltl_golden_test(cli.eval_npy RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/vector_ok.npy)
+tltl_golden_test(cli.eval_npy_f4_big_fortran RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/vector_ok_f4_big_fortran.npy)
+tltl_golden_test(cli.eval_npy_stdin RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDIN ${cli}/npy/vector_ok.npy ARGS eval ${d}/vector_spec.tltl -)
+foreach(bad bad_dtype bad_1d bad_width bad_nan truncated)
+  tltl_golden_test(cli.npy_${bad} RC 1 STDERR ${cli}/npy_${bad}.stderr
+                   ARGS eval ${d}/vector_spec.tltl ${d}/npy/${bad}.npy)
+endforeach()
+# A .npy name on a file that is not one: the magic is named.
+tltl_golden_test(cli.npy_not_npy RC 1 STDERR ${cli}/npy_not_npy.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/not_npy.npy)

@@ -1,7 +1,7 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
-# trajectory CSV reader, the generated header's per-step cost line and its layout, names and
-# escaping.
+# trajectory CSV and .npy readers, the generated header's per-step cost line and its layout,
+# names and escaping.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
@@ -12,6 +12,7 @@ add_executable(tltl_frontend_tests
   interval_test.cc
   lexer_test.cc
   normalize_test.cc
+  npy_reader_test.cc
   parser_test.cc
   sema_test.cc
   test_util.h

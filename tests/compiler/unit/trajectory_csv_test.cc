@@ -1,6 +1,7 @@
-// Unit tests of the trajectory CSV reader (trajectory_csv.h): rows and the optional header in
-// declaration order, tolerated padding and blank lines, and errors that name the file, the
-// line and the column (wrong column count, bad header, non-numeric, NaN or infinite, empty).
+// Unit tests of the trajectory CSV reader (trajectory_csv.h): rows in declaration order or
+// picked by the header's names (other columns ignored), episodes, tolerated padding and blank
+// lines, and errors that name the file, the line and the column (wrong column count, bad or
+// missing header names, non-numeric, NaN or infinite, empty, an episode that comes back).
 #include "trajectory_csv.h"
 
 #include <gtest/gtest.h>
@@ -94,7 +95,9 @@ TEST(TrajectoryCsvTest, WrongColumnCount) {
   EXPECT_TRUE(FailsWith("1,2,3,4\n", "data.csv:1: error: ", "4 columns"));
   EXPECT_TRUE(FailsWith("1,2,3\n1,2,3,\n", "data.csv:2: error: ", "4 columns"));
   EXPECT_TRUE(FailsWith("1\n", "data.csv:1: error: ", "1 column, but the state has 3"));
-  EXPECT_TRUE(FailsWith("q[0],q[1]\n1,2\n", "data.csv:1: error: ", "the header has 2 columns"));
+  // A header without a component: the component is named.
+  EXPECT_TRUE(FailsWith("q[0],q[1]\n1,2\n", "data.csv:1: error: ",
+                        "the header has no column \"grip\" (state component 3 of 3)"));
 }
 
 TEST(TrajectoryCsvTest, LineNumbersCountBlankLines) {
@@ -104,8 +107,66 @@ TEST(TrajectoryCsvTest, LineNumbersCountBlankLines) {
 TEST(TrajectoryCsvTest, BadHeader) {
   EXPECT_TRUE(FailsWith("q[0],q1,grip\n1,2,3\n", "data.csv:1: error: ",
                         "header column 2 (q[1]) is \"q1\", expected \"q[1]\""));
-  EXPECT_TRUE(FailsWith("grip,q[0],q[1]\n1,2,3\n",
-                        "data.csv:1: error: ", "header column 1 (q[0]) is \"grip\""));
+}
+
+// The header picks the components by name: in any order, with other columns ignored and
+// named in one note (issue 15).
+TEST(TrajectoryCsvTest, HeaderPicksComponentsByName) {
+  Result r = Parse("grip,q[0],q[1]\n3,1,2\n6,4,5\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.states, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  std::string note, error;
+  Trajectory t;
+  ASSERT_TRUE(ParseTrajectoryCsv("data.csv",
+                                 "t, q[1], reward, grip, q[0], label\n0, 2, x, 3, 1, a\n", Layout(),
+                                 t, error, &note))
+      << error;
+  EXPECT_EQ(t.states, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(note,
+            "data.csv:1: note: ignoring 3 columns that are not state components: \"t\" (column "
+            "1), \"reward\" (column 3), \"label\" (column 6)");
+  ASSERT_TRUE(ParseTrajectoryCsv("data.csv", "q[0],q[1],grip\n1,2,3\n", Layout(), t, error, &note));
+  EXPECT_EQ(note, "");
+  // Errors in picked columns carry their header name; rows must match the header's width.
+  EXPECT_TRUE(FailsWith("t,grip,q[0],q[1]\n0,1,x,3\n",
+                        "data.csv:2: error: ", "column 3 (q[0]) is not a number: \"x\""));
+  EXPECT_TRUE(FailsWith("t,grip,q[0],q[1]\n0,1,2\n",
+                        "data.csv:2: error: ", "the row has 3 columns, but the header has 4"));
+  EXPECT_TRUE(FailsWith("t,grip,q[0],q[1],q[0]\n",
+                        "data.csv:1: error: ", "header columns 3 and 5 are both \"q[0]\""));
+  EXPECT_TRUE(FailsWith("t,grip,q[0]\n", "data.csv:1: error: ",
+                        "the header has no column \"q[1]\" (state component 2 of 3)"));
+}
+
+// An `episode` column splits the rows into episodes of consecutive equal labels; a label may
+// not come back (issue 15).
+TEST(TrajectoryCsvTest, Episodes) {
+  Result r = Parse("episode,q[0],q[1],grip\n0,1,1,1\n0,2,2,2\n\n7,3,3,3\nx,4,4,4\nx,5,5,5\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.rows, 5u);
+  ASSERT_EQ(r.trajectory.episodes.size(), 3u);
+  const std::vector<Episode>& e = r.trajectory.episodes;
+  EXPECT_EQ(e[0].label, "0");
+  EXPECT_EQ(e[0].first_row, 0u);
+  EXPECT_EQ(e[0].rows, 2u);
+  EXPECT_EQ(e[1].label, "7");
+  EXPECT_EQ(e[1].first_row, 2u);
+  EXPECT_EQ(e[1].rows, 1u);
+  EXPECT_EQ(e[1].first_line, 5u);
+  EXPECT_EQ(e[2].label, "x");
+  EXPECT_EQ(e[2].first_row, 3u);
+  EXPECT_EQ(e[2].rows, 2u);
+  EXPECT_EQ(r.trajectory.states[9], 4);  // row 3 (x's first), grip
+  // No episode column: no episodes.
+  EXPECT_TRUE(Parse("q[0],q[1],grip\n1,2,3\n").trajectory.episodes.empty());
+  EXPECT_TRUE(FailsWith("episode,q[0],q[1],grip\n0,1,1,1\n1,2,2,2\n0,3,3,3\n",
+                        "data.csv:4: error: ",
+                        "episode \"0\" appears again; its rows (from line 2) must be contiguous"));
+  EXPECT_TRUE(FailsWith("q[0],q[1],grip,episode\n1,1,1, \n",
+                        "data.csv:2: error: ", "column 4 (episode) is empty"));
+  EXPECT_TRUE(FailsWith("episode,q[0],q[1],grip,episode\n",
+                        "data.csv:1: error: ", "header columns 1 and 5 are both \"episode\""));
+  EXPECT_TRUE(FailsWith("episode,q[0],q[1],grip\n", "data.csv: error: ", "no data rows"));
 }
 
 TEST(TrajectoryCsvTest, NonNumericCells) {
