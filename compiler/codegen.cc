@@ -190,6 +190,35 @@ void Tables(const Model& model, CodeWriter& code) {
   code.Line("};");
 }
 
+// A constant's value as an exact C++ literal: the shortest decimal that reads back as the same
+// double (constants are finite; sema checks it).
+std::string ConstantLiteral(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+// The spec's `const` values in `namespace constants`, under the names the names table gives
+// them: a number as a double, a vector as an array of its length.
+void Constants(const Model& model, const Names& names, CodeWriter& code) {
+  code.Line("/// The spec's `const` values, exact (shortest round-trip decimals): a number is a");
+  code.Line("/// double, a vector an array of its length (std::size(constants::NAME)).");
+  code.Line("namespace constants {");
+  for (const Names::Entry& e : names.entries()) {
+    if (e.constant < 0) continue;
+    const ConstantDef& c = model.constants[static_cast<std::size_t>(e.constant)];
+    if (!c.is_vector) {
+      code.Linef("inline constexpr double {} = {};", e.name, ConstantLiteral(c.values[0]));
+      continue;
+    }
+    std::string values;
+    for (double v : c.values) values += (values.empty() ? "" : ", ") + ConstantLiteral(v);
+    code.Linef("inline constexpr double {}[{}] = {{{}}};", e.name, c.values.size(), values);
+  }
+  if (model.constants.empty()) code.Line("// (the spec declares no `const`)");
+  code.Line("}  // namespace constants");
+}
+
 }  // namespace
 
 std::string EmitHeader(const Model& model, const EmitOptions& options) {
@@ -254,6 +283,8 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   }
   code.Line("");
   Tables(model, code);
+  code.Line("");
+  Constants(model, names, code);
   code.Line("");
   code.Line(
       "// ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -167,6 +168,18 @@ bool IsStandardMacro(std::string_view name) {
 Names::Names(const Model& model, std::string ns) : ns_(std::move(ns)) {
   AddHeaderNames();
   for (std::size_t k = 0; k < model.outputs.size(); ++k) AddFormula(k, model.outputs[k].name);
+  for (std::size_t k = 0; k < model.constants.size(); ++k) {
+    AddConstant(k, model.constants[k].name);
+  }
+}
+
+void Names::AddConstant(std::size_t index, const std::string& name) {
+  Entry e;
+  e.name = name;
+  e.what = "the spec's constant";
+  e.in_constants = true;
+  e.constant = static_cast<int>(index);
+  entries_.push_back(std::move(e));
 }
 
 std::string Names::Qualified(std::string_view name) const {
@@ -183,6 +196,7 @@ void Names::AddHeaderNames() {
   top("Field", "the header's field type");
   top("Atom", "the header's atom type");
   top("detail", "the header's namespace of helpers");
+  top("constants", "the header's namespace of the spec's constants");
   top("std", "the C++ standard library's namespace");
   // Helpers in namespace detail (emitted when a kernel uses them).
   for (const char* helper : {"inf",
@@ -303,10 +317,28 @@ bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
                             describe(e), problem));
   }
 
-  // Collisions within a scope: the first owner keeps the name.
-  std::map<std::pair<bool, std::string>, const Names::Entry*> owner;
+  // Each constant against keywords, reserved identifiers and macros (`constants::NAME`: no
+  // other name shares that namespace, and sema has rejected duplicates).
   for (const Names::Entry& e : names.entries()) {
-    auto [it, inserted] = owner.emplace(std::make_pair(e.in_detail, e.name), &e);
+    if (e.constant < 0) continue;
+    std::string problem;
+    if (IsCppKeyword(e.name)) {
+      problem = "is a C++ keyword";
+    } else if (IsReservedIdentifier(e.name)) {
+      problem = "is a reserved identifier";
+    } else if (IsStandardMacro(e.name)) {
+      problem = "is a macro of the C and C++ standard libraries";
+    }
+    if (problem.empty()) continue;
+    diags.Error(model.constants[static_cast<std::size_t>(e.constant)].range,
+                fmt::format("constant `{}` cannot be emitted: `constants::{}`, {}, {}", e.name,
+                            e.name, e.what, problem));
+  }
+
+  // Collisions within a scope: the first owner keeps the name.
+  std::map<std::tuple<bool, bool, std::string>, const Names::Entry*> owner;
+  for (const Names::Entry& e : names.entries()) {
+    auto [it, inserted] = owner.emplace(std::make_tuple(e.in_detail, e.in_constants, e.name), &e);
     if (inserted) continue;
     // Entries come in order (the header's, then formula by formula), so `e` is the later.
     const Names::Entry& first = *it->second;

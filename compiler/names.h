@@ -1,5 +1,6 @@
 // The names table: the one owner of every identifier a spec puts into C++ — the namespace,
-// each formula's kernels and `detail::` helpers, the header's own declarations, and the local
+// each formula's kernels and `detail::` helpers, the spec's constants (`constants::NAME`),
+// the header's own declarations, and the local
 // variables of the kernels (one prefix per role, followed by a node id). CheckNames is the
 // back end's check, run by `tltlc check` and `tltlc emit` before any text is written: names
 // that would collide with each other, with C++ keywords or reserved identifiers or with the
@@ -79,15 +80,18 @@ class Names {
   /// One identifier of the header, with its scope and what it is (for messages).
   struct Entry {
     std::string name;
-    bool in_detail = false;  // in namespace detail
-    int formula = -1;        // the formula it belongs to (index in model.outputs), or -1
-    std::string what;        // "the gradient's work size"
+    bool in_detail = false;     // in namespace detail
+    int formula = -1;           // the formula it belongs to (index in model.outputs), or -1
+    std::string what;           // "the gradient's work size"
+    bool in_constants = false;  // in namespace constants
+    int constant = -1;          // the constant it is (index in model.constants), or -1
   };
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:
   void AddHeaderNames();
   void AddFormula(std::size_t index, const std::string& name);
+  void AddConstant(std::size_t index, const std::string& name);
 
   std::string ns_;
   std::vector<KernelNames> kernels_;
@@ -96,9 +100,8 @@ class Names {
 
 /// The back end's name check: every collision among the header's identifiers, and every one
 /// that is a C++ keyword, a reserved identifier or a standard macro, is reported at the formula
-/// (or spec name) that produces it, with a note naming what it collides with. `ns` is the
-/// header's namespace (the spec's name or `--namespace`). Returns false when there were
-/// errors.
+/// (or constant, or spec name) that produces it, with a note naming what it collides with. `ns` is
+/// the header's namespace (the spec's name or `--namespace`). Returns false when there were errors.
 bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags);
 
 /// True for the macros of the C and C++ standard libraries (and the GNU dialect's `unix`,

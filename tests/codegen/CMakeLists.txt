@@ -172,3 +172,13 @@ if(TLTL_HOST_RUNS_FMA)
   target_link_libraries(tltl_lane_sqrt_tests PRIVATE tltl_test_specs GTest::gtest_main)
   gtest_discover_tests(tltl_lane_sqrt_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The spec constants of generated headers equal the model's values, bit for bit (issue 15).
+tltl_add_specs(tltl_constants_specs
+  SPECS ${PROJECT_SOURCE_DIR}/tests/golden/constants.tltl
+        ${PROJECT_SOURCE_DIR}/examples/toast/toast.tltl)
+add_executable(tltl_constants_tests constants_test.cc)
+target_link_libraries(tltl_constants_tests PRIVATE tltl_test_specs tltl_constants_specs
+                      tltl_compiler GTest::gtest_main tltl_warnings)
+target_compile_definitions(tltl_constants_tests PRIVATE TLTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tltl_constants_tests DISCOVERY_TIMEOUT 60)

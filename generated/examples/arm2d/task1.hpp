@@ -24,8 +24,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
-#define TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
+#ifndef TLTL_GENERATED_TASK1_B10544E29EC9971F_HPP_
+#define TLTL_GENERATED_TASK1_B10544E29EC9971F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -230,6 +230,17 @@ inline constexpr Atom atoms[3] = {
     {"dist(ee, o1) > r1", 3.0401480227120525},
     {"dist(ee, o2) > r2", 2.9820295102496894},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double goal[2] = {0.6, 0.6};
+inline constexpr double goal_r = 0.2;
+inline constexpr double o1[2] = {0.3, 0.95};
+inline constexpr double r1 = 0.2;
+inline constexpr double o2[2] = {0.95, 0.2};
+inline constexpr double r2 = 0.2;
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -665,4 +676,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_95EEC65F1D5BF9E5_HPP_
+#endif  // TLTL_GENERATED_TASK1_B10544E29EC9971F_HPP_

@@ -31,8 +31,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-#ifndef TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
-#define TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+#ifndef TLTL_GENERATED_TASK2_ED1B958E9B69FE13_HPP_
+#define TLTL_GENERATED_TASK2_ED1B958E9B69FE13_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -434,6 +434,19 @@ inline constexpr Atom atoms[6] = {
     {"dist(ee, o2) > obstacle_radius", 3.010398644698074},
     {"dist(ee, o3) > obstacle_radius", 3.030264014900352},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double g_r[2] = {0.9, 0.3};
+inline constexpr double g_g[2] = {0.3, 0.9};
+inline constexpr double g_b[2] = {-0.5, 0.7};
+inline constexpr double goal_radius = 0.2;
+inline constexpr double o1[2] = {0.75, 0.75};
+inline constexpr double o2[2] = {-0.1, 1.05};
+inline constexpr double o3[2] = {0.9, -0.35};
+inline constexpr double obstacle_radius = 0.15;
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1006,4 +1019,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+#endif  // TLTL_GENERATED_TASK2_ED1B958E9B69FE13_HPP_

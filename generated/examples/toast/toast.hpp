@@ -40,8 +40,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
-#ifndef TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
-#define TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
+#ifndef TLTL_GENERATED_TOAST_CB18D154BC738FF8_HPP_
+#define TLTL_GENERATED_TOAST_CB18D154BC738FF8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -365,6 +365,17 @@ inline constexpr Atom atoms[17] = {
     {"grip < 30", 100.0},
     {"grip > 50", 100.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double table_top = -0.35;
+inline constexpr double toaster_lo[3] = {0.58, -0.12, -0.35};
+inline constexpr double toaster_hi[3] = {0.78, 0.12, -0.13};
+inline constexpr double slot_lo[3] = {0.64, -0.06, -0.12};
+inline constexpr double slot_hi[3] = {0.72, 0.06, -0.06};
+inline constexpr double tilt = 0.3;
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -746,4 +757,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_74EDEF4F4B7550F7_HPP_
+#endif  // TLTL_GENERATED_TOAST_CB18D154BC738FF8_HPP_

@@ -23,8 +23,8 @@
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
-#define TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_94D3E955A25A5DE6_HPP_
+#define TLTL_GENERATED_ARITHMETIC_94D3E955A25A5DE6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -399,6 +399,13 @@ inline constexpr Atom atoms[8] = {
     {"exp(-speed) < 0.9", 0.950212931632136},
     {"log(1 + speed * speed) > 0.01", 2.302585092994046},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double target[2] = {1.0, 0.5};
+inline constexpr double w[2] = {0.5, 2.0};
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1052,4 +1059,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_3F3DE41CD510A3F9_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_94D3E955A25A5DE6_HPP_

@@ -23,8 +23,8 @@
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
-#define TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_DE3961AE80B74EE4_HPP_
+#define TLTL_GENERATED_BOUNDED_DE3961AE80B74EE4_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -521,6 +521,12 @@ inline constexpr Atom atoms[2] = {
     {"x < 0", 2.0},
     {"y > 0.5", 2.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1334,4 +1340,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_86FB94AEC0EA8792_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_DE3961AE80B74EE4_HPP_

@@ -12,8 +12,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1002 doubles of state
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_B6A3DE4A7FCF0BD4_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_B6A3DE4A7FCF0BD4_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -210,6 +210,12 @@ struct Atom {
 inline constexpr Atom atoms[1] = {
     {"x < 1", 1.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -606,4 +612,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_44E9D938A40280E6_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_B6A3DE4A7FCF0BD4_HPP_

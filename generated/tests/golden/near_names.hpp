@@ -14,8 +14,8 @@
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_03F1F13CF99D6990_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_03F1F13CF99D6990_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -291,6 +291,12 @@ inline constexpr Atom atoms[4] = {
     {"x < 0.2", 1.0},
     {"x > 0.7", 1.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -802,4 +808,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_657923D2DF5AD8DA_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_03F1F13CF99D6990_HPP_

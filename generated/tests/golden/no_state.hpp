@@ -12,8 +12,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 0 mul/div, 0 other math; 0 doubles of state
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
-#define TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_D42242E6C3BC5F4D_HPP_
+#define TLTL_GENERATED_NO_STATE_D42242E6C3BC5F4D_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -183,6 +183,12 @@ struct Atom {
 inline constexpr Atom atoms[1] = {
     {"", 1.0},  // no atoms
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -510,4 +516,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_24AE012E8A08A56F_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_D42242E6C3BC5F4D_HPP_

@@ -10,8 +10,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_A8964FD74B519283_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_A8964FD74B519283_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -159,6 +159,12 @@ struct Atom {
 inline constexpr Atom atoms[1] = {
     {"sqrt(x) < 1", 1.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -513,4 +519,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_66E2AD86E765D58D_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_A8964FD74B519283_HPP_

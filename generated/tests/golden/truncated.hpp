@@ -31,8 +31,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
-#ifndef TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
-#define TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_AFD5C61638432971_HPP_
+#define TLTL_GENERATED_TRUNCATED_AFD5C61638432971_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -592,6 +592,12 @@ inline constexpr Atom atoms[2] = {
     {"x > 0", 1.0},
     {"y < 0.5", 1.0},
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1641,4 +1647,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_5ED0C51189646843_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_AFD5C61638432971_HPP_
