@@ -4,8 +4,8 @@
 #   tltl_frontend  lexer, parser, sema: source text to a model, with diagnostics
 #   tltl_backend   lowering, names table, recurrence emitter and printers: a model to C++
 #   tltl_tools     the reference interpreter and its cost estimate, the trajectory readers
-#                  (CSV, .npy, standard input), and writing output files safely (temporary +
-#                  rename)
+#                  (CSV, .npy, standard input), `tltlc plot` (regions, gnuplot script, running
+#                  gnuplot), and writing output files safely (temporary + rename)
 #   tltlc          the command line, on all of them
 # tltl_compiler is all four, for tests and the Python module.
 add_library(tltl_model STATIC
@@ -58,10 +58,13 @@ target_include_directories(tltl_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tltl_backend PUBLIC tltl_model PRIVATE tltl_warnings)
 
 add_library(tltl_tools STATIC
+  gnuplot.cc
   interpreter.cc
   interpreter_cost.cc
   npy_reader.cc
   output_file.cc
+  plot.cc
+  plot_command.cc
   trajectory_csv.cc
   trajectory_input.cc
 )

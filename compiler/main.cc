@@ -1,5 +1,6 @@
 // tltlc: the command line. `check` reports diagnostics and a summary; `eval` runs the
-// reference interpreter on a trajectory CSV; `emit` writes the C++ header of a spec
+// reference interpreter on a trajectory (CSV, .npy, stdin); `plot` draws a spec's regions
+// and a trajectory through gnuplot (plot_command.h); `emit` writes the C++ header of a spec
 // (`tltlc SPEC -o OUT` is short for `tltlc emit SPEC -o OUT`). Exit status: 0 ok, 1 bad
 // input, 2 bad usage.
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "interpreter_cost.h"
 #include "model.h"
 #include "output_file.h"
+#include "plot_command.h"
 #include "sema.h"
 #include "summary.h"
 #include "trajectory_input.h"
@@ -222,6 +224,19 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
   return 0;
 }
 
+int Plot(const tltl::PlotRequest& request) {
+  const std::string problem = tltl::PlotUsageProblem(request);
+  if (!problem.empty()) {
+    fmt::print(stderr, "tltlc plot: error: {}\n", problem);
+    return 2;
+  }
+  Model model;
+  bool ok;
+  auto file = LoadSpec(request.spec_path, model, ok);
+  if (!ok) return 1;
+  return tltl::RunPlot(model, request);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -256,19 +271,35 @@ int main(int argc, char** argv) {
                    "(and the smooth kernels; the default)")
       ->check(CLI::IsMember({"all", "exact", "grad"}));
 
+  tltl::PlotRequest plot_request;
+  CLI::App* plot = app.add_subcommand(
+      "plot",
+      "draw the regions of a spec's atoms and a trajectory in the plane of two state "
+      "components, through gnuplot");
+  plot->add_option("SPEC", plot_request.spec_path, "the .tltl file")->required();
+  plot->add_option("TRAJ", plot_request.traj_path, "the trajectory, as for eval (CSV, .npy, -)")
+      ->required();
+  plot->add_option("--x", plot_request.x, "the state component on the x axis (e.g. ee[0])")
+      ->required();
+  plot->add_option("--y", plot_request.y, "the state component on the y axis (e.g. ee[1])")
+      ->required();
+  plot->add_option("-o,--output", plot_request.output, "the picture to write: OUT.png or OUT.svg");
+  plot->add_option("--script", plot_request.script,
+                   "also (or only) write the gnuplot script to this file (- for standard output)");
+
   // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`: a first argument that is neither a
   // subcommand nor an option is a spec when it ends in `.tltl` or names an existing file;
   // anything else is a mistyped subcommand.
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] != "check" && args[0] != "eval" && args[0] != "emit" &&
-      args[0].rfind("-", 0) != 0) {
+      args[0] != "plot" && args[0].rfind("-", 0) != 0) {
     const std::string& first = args[0];
     bool spec_like = (first.size() > 5 && first.compare(first.size() - 5, 5, ".tltl") == 0) ||
                      std::ifstream(first).good();
     if (!spec_like) {
       fmt::print(stderr,
-                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval and "
-                 "emit; see tltlc --help)\n",
+                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval, emit "
+                 "and plot; see tltlc --help)\n",
                  tltl::EscapeControlBytes(first));
       return 2;
     }
@@ -282,6 +313,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (check->parsed()) return Check(spec);
+  if (plot->parsed()) return Plot(plot_request);
   if (eval->parsed()) return Eval(spec, csv, formula, no_limit);
   if (emit->parsed()) {
     const tltl::KernelSet kernels = kernels_name == "exact"  ? tltl::KernelSet::kExact

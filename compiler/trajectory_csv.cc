@@ -188,10 +188,10 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
           names += fmt::format("{}{} (column {})", names.empty() ? "" : ", ", Quote(cols.names[j]),
                                j + 1);
         }
-        *note = fmt::format("{}:{}: note: ignoring {} column{} that {} not state components: {}",
-                            file_name, line_no, cols.ignored.size(),
-                            cols.ignored.size() == 1 ? "" : "s",
-                            cols.ignored.size() == 1 ? "is" : "are", names);
+        const bool one = cols.ignored.size() == 1;
+        *note = fmt::format("{}:{}: note: ignoring {} column{} that {}: {}", file_name, line_no,
+                            cols.ignored.size(), one ? "" : "s",
+                            one ? "is not a state component" : "are not state components", names);
       }
       continue;
     }

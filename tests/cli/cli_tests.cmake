@@ -115,3 +115,48 @@ endforeach()
 # A .npy name on a file that is not one: the magic is named.
 tltl_golden_test(cli.npy_not_npy RC 1 STDERR ${cli}/npy_not_npy.stderr
                  ARGS eval ${d}/vector_spec.tltl ${d}/npy/not_npy.npy)
+
+# tltlc plot (issue 15): the gnuplot scripts of the example specs (goldens), usage errors,
+# and pictures through gnuplot (plot_cases.cmake).
+tltl_golden_test(cli.plot_task1_script RC 0 STDOUT ${cli}/plot_task1.gp
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+tltl_golden_test(cli.plot_task2_script RC 0 STDOUT ${cli}/plot_task2.gp
+                 ARGS plot examples/arm2d/task2.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+# The toast scene from above (boxes: the toaster, the slot) and from the side (the table).
+tltl_golden_test(cli.plot_toast_script RC 0 STDOUT ${cli}/plot_toast.gp
+                 STDERR ${cli}/plot_toast.stderr
+                 ARGS plot examples/toast/toast.tltl ${d}/toast_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+tltl_golden_test(cli.plot_toast_side_script RC 0 STDOUT ${cli}/plot_toast_side.gp
+                 STDERR ${cli}/plot_toast.stderr
+                 ARGS plot examples/toast/toast.tltl ${d}/toast_sample.csv
+                      --x ee[0] --y ee[2] --script -)
+# Several episodes, from standard input.
+tltl_golden_test(cli.plot_episodes_script RC 0 STDOUT ${cli}/plot_episodes.gp
+                 STDIN ${cli}/episodes.csv
+                 ARGS plot ${d}/vector_spec.tltl - --x q[0] --y q[1] --script -)
+tltl_golden_test(cli.plot_no_output RC 2 STDERR ${cli}/plot_no_output.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1])
+tltl_golden_test(cli.plot_bad_extension RC 2 STDERR ${cli}/plot_bad_extension.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] -o out.jpg)
+tltl_golden_test(cli.plot_output_is_input RC 2 STDERR ${cli}/plot_output_is_input.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script examples/arm2d/task1_sample.csv)
+tltl_golden_test(cli.plot_unknown_component RC 1 STDERR ${cli}/plot_unknown_component.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[2] --script -)
+tltl_golden_test(cli.plot_same_component RC 1 STDERR ${cli}/plot_same_component.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[0] --script -)
+tltl_golden_test(cli.plot_missing_axis RC 2 STDOUT IGNORE STDERR IGNORE
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv --x ee[0])
+foreach(case png svg no_gnuplot gnuplot_fails)
+  add_test(NAME cli.plot_${case}
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plot_${case} -DCASE=${case}
+                   -P ${cli}/plot_cases.cmake)
+endforeach()

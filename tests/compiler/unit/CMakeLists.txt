@@ -1,7 +1,7 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
-# trajectory CSV and .npy readers, the generated header's per-step cost line and its layout,
-# names and escaping.
+# trajectory CSV and .npy readers, `tltlc plot`'s regions and script, the generated header's
+# per-step cost line and its layout, names and escaping.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
@@ -14,6 +14,7 @@ add_executable(tltl_frontend_tests
   normalize_test.cc
   npy_reader_test.cc
   parser_test.cc
+  plot_test.cc
   sema_test.cc
   test_util.h
   trajectory_csv_test.cc
