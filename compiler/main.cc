@@ -277,8 +277,8 @@ int main(int argc, char** argv) {
       "draw the regions of a spec's atoms and a trajectory in the plane of two state "
       "components, through gnuplot");
   plot->add_option("SPEC", plot_request.spec_path, "the .tltl file")->required();
-  plot->add_option("TRAJ", plot_request.traj_path, "the trajectory, as for eval (CSV, .npy, -)")
-      ->required();
+  plot->add_option("TRAJ", plot_request.traj_path,
+                   "the trajectory, as for eval (CSV, .npy, -); without it, the regions only");
   plot->add_option("--x", plot_request.x, "the state component on the x axis (e.g. ee[0])")
       ->required();
   plot->add_option("--y", plot_request.y, "the state component on the y axis (e.g. ee[1])")

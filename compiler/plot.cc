@@ -354,15 +354,20 @@ std::string PlotScript(const Model& model, const Trajectory& traj,
   line("set key outside top center horizontal");
   line(fmt::format("set xrange [{}:{}]", Num(x_lo), Num(x_hi)));
   line(fmt::format("set yrange [{}:{}]", Num(y_lo), Num(y_hi)));
-  std::size_t longest = 1;
-  if (traj.episodes.empty()) {
-    longest = traj.rows;
+  const bool with_trajectory = traj.rows > 0;
+  if (with_trajectory) {
+    std::size_t longest = 1;
+    if (traj.episodes.empty()) {
+      longest = traj.rows;
+    } else {
+      for (const Episode& ep : traj.episodes) longest = std::max(longest, ep.rows);
+    }
+    line(fmt::format("set cbrange [0:{}]", std::max<std::size_t>(longest, 2) - 1));
+    line("set cblabel 'time step'");
+    line("set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')");
   } else {
-    for (const Episode& ep : traj.episodes) longest = std::max(longest, ep.rows);
+    line("unset colorbox");
   }
-  line(fmt::format("set cbrange [0:{}]", std::max<std::size_t>(longest, 2) - 1));
-  line("set cblabel 'time step'");
-  line("set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')");
   int id = 1;
   if (bounded) {
     line(fmt::format("# the declared bounds: {} in [{}, {}], {} in [{}, {}]", xname, Num(fx.lo),
@@ -389,6 +394,19 @@ std::string PlotScript(const Model& model, const Trajectory& traj,
                       Num(std::min(r.x_hi, x_hi)), Num(std::min(r.y_hi, y_hi)), color, color));
     }
   }
+  const std::string goal_key = fmt::format(
+      "plot keyentry with boxes fc rgb '{}' fs transparent solid 0.3 title "
+      "'goal (inside satisfies)', \\",
+      kGoalColor);
+  const std::string obstacle_key = fmt::format(
+      "     keyentry with boxes fc rgb '{}' fs transparent solid 0.3 title "
+      "'obstacle (inside violates)'",
+      kObstacleColor);
+  if (!with_trajectory) {
+    line(goal_key);
+    line(obstacle_key + ", NaN notitle");  // gnuplot needs one plot that is not a key entry
+    return s;
+  }
   // The trajectory: x, y, time step; a blank line between episodes.
   line("$trajectory << EOD");
   std::vector<Episode> episodes = traj.episodes;
@@ -401,14 +419,8 @@ std::string PlotScript(const Model& model, const Trajectory& traj,
     }
   }
   line("EOD");
-  line(
-      fmt::format("plot keyentry with boxes fc rgb '{}' fs transparent solid 0.3 title "
-                  "'goal (inside satisfies)', \\",
-                  kGoalColor));
-  line(
-      fmt::format("     keyentry with boxes fc rgb '{}' fs transparent solid 0.3 title "
-                  "'obstacle (inside violates)', \\",
-                  kObstacleColor));
+  line(goal_key);
+  line(obstacle_key + ", \\");
   line(fmt::format(
       "     $trajectory using 1:2:3 with linespoints lw 1.5 pt 7 ps 0.5 lc palette "
       "title '{}'",

@@ -45,7 +45,8 @@ struct PlotOptions {
 
 /// The gnuplot script: terminal, ranges (the declared bounds, the regions and the trajectory),
 /// the bounds as a dashed rectangle, the regions shaded (green goals, red obstacles), and the
-/// trajectory `traj` (every episode) as lines and points coloured by time step.
+/// trajectory `traj` (every episode; none when it has no rows) as lines and points coloured
+/// by time step.
 std::string PlotScript(const Model& model, const Trajectory& traj,
                        const std::vector<PlotRegion>& regions, const PlotOptions& options);
 

@@ -34,7 +34,7 @@ std::string PlotUsageProblem(const PlotRequest& r) {
   }
   for (const std::string* out : {&r.output, &r.script}) {
     for (const std::string* in : {&r.spec_path, &r.traj_path}) {
-      if (!out->empty() && *out != "-" && SameFile(*out, *in)) {
+      if (!out->empty() && *out != "-" && !in->empty() && SameFile(*out, *in)) {
         return fmt::format("the output `{}` is the input `{}`; refusing to overwrite it",
                            EscapeControlBytes(*out), EscapeControlBytes(*in));
       }
@@ -63,9 +63,9 @@ int RunPlot(const Model& model, const PlotRequest& r) {
                r.spec_path, r.x);
     return 1;
   }
-  Trajectory traj;
+  Trajectory traj;  // no TRAJ: the regions only
   std::string error, note;
-  if (!ReadTrajectory(r.traj_path, model, traj, error, note)) {
+  if (!r.traj_path.empty() && !ReadTrajectory(r.traj_path, model, traj, error, note)) {
     fmt::print(stderr, "{}\n", error);
     return 1;
   }

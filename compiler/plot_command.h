@@ -1,4 +1,4 @@
-// `tltlc plot SPEC TRAJ --x A --y B -o OUT.png|OUT.svg [--script FILE]`: the command behind
+// `tltlc plot SPEC [TRAJ] --x A --y B -o OUT.png|OUT.svg [--script FILE]`: the command behind
 // the subcommand, on a compiled spec (main.cc loads it and parses the flags).
 #pragma once
 
@@ -9,7 +9,7 @@
 namespace tltl {
 
 struct PlotRequest {
-  std::string spec_path, traj_path;  // TRAJ: a CSV, a .npy or `-`
+  std::string spec_path, traj_path;  // TRAJ: a CSV, a .npy or `-`; empty: none
   std::string x, y;                  // state components, as in a CSV header
   std::string output;                // the picture (.png or .svg), or ""
   std::string script;                // where to write the gnuplot script ("-": stdout), or ""

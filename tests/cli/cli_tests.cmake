@@ -133,6 +133,9 @@ tltl_golden_test(cli.plot_toast_side_script RC 0 STDOUT ${cli}/plot_toast_side.g
                  STDERR ${cli}/plot_toast.stderr
                  ARGS plot examples/toast/toast.tltl ${d}/toast_sample.csv
                       --x ee[0] --y ee[2] --script -)
+# No trajectory: the regions only.
+tltl_golden_test(cli.plot_regions_only_script RC 0 STDOUT ${cli}/plot_task2_regions.gp
+                 ARGS plot examples/arm2d/task2.tltl --x ee[0] --y ee[1] --script -)
 # Several episodes, from standard input.
 tltl_golden_test(cli.plot_episodes_script RC 0 STDOUT ${cli}/plot_episodes.gp
                  STDIN ${cli}/episodes.csv
@@ -154,7 +157,7 @@ tltl_golden_test(cli.plot_same_component RC 1 STDERR ${cli}/plot_same_component.
                       --x ee[0] --y ee[0] --script -)
 tltl_golden_test(cli.plot_missing_axis RC 2 STDOUT IGNORE STDERR IGNORE
                  ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv --x ee[0])
-foreach(case png svg no_gnuplot gnuplot_fails)
+foreach(case png svg regions_only no_gnuplot gnuplot_fails)
   add_test(NAME cli.plot_${case}
            COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plot_${case} -DCASE=${case}

@@ -4,7 +4,7 @@
 #
 # png / svg: the arm's task specs drawn with examples/arm2d/task1_sample.csv into a PNG (its
 # magic bytes) or an SVG (an <svg> element), no temporary file left behind, and `--script`
-# written beside it naming the picture. no_gnuplot: with PATH an empty directory, the error
+# written beside it naming the picture. regions_only: no trajectory, a PNG. no_gnuplot: with PATH an empty directory, the error
 # names gnuplot, the status is 1 and no picture is written. gnuplot_fails: a `gnuplot` on PATH
 # that fails: the error names its exit status and an old picture is kept.
 cmake_minimum_required(VERSION 3.25)
@@ -56,6 +56,13 @@ elseif(CASE STREQUAL "svg")
   expect("task1.svg has no <svg> element" svg MATCHES "<svg")
   expect("task1.svg has no circle of the goal" svg MATCHES "circle|path")
   expect_no_temporaries()
+elseif(CASE STREQUAL "regions_only")
+  execute_process(COMMAND "${TLTLC}" plot "${SOURCE_DIR}/examples/arm2d/task2.tltl" --x ee[0]
+                          --y ee[1] -o task2.png
+                  WORKING_DIRECTORY "${SCRATCH}" TIMEOUT 120 RESULT_VARIABLE rc ERROR_VARIABLE err)
+  expect("exit status ${rc}: ${err}" rc EQUAL 0)
+  file(READ "${SCRATCH}/task2.png" magic LIMIT 8 HEX)
+  expect("task2.png is not a PNG (${magic})" magic STREQUAL "89504e470d0a1a0a")
 elseif(CASE STREQUAL "no_gnuplot")
   file(MAKE_DIRECTORY "${SCRATCH}/empty")
   run("${SCRATCH}/empty" -o task1.png)

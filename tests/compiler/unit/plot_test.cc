@@ -141,6 +141,13 @@ TEST(PlotScript, ObjectsRangesAndData) {
   const std::string piped = PlotScript(c.model, traj, FindPlotRegions(c.model, 0, 1), options);
   EXPECT_EQ(piped.find("set output"), std::string::npos);
   EXPECT_NE(piped.find("set terminal pngcairo"), std::string::npos);
+  // No trajectory: the regions, no data and no colour bar.
+  const std::string regions =
+      PlotScript(c.model, Trajectory{}, FindPlotRegions(c.model, 0, 1), options);
+  EXPECT_EQ(regions.find("$trajectory"), std::string::npos);
+  EXPECT_NE(regions.find("unset colorbox\n"), std::string::npos);
+  EXPECT_NE(regions.find("set object 2 circle at 1,1 size 0.5"), std::string::npos);
+  EXPECT_NE(regions.find("'obstacle (inside violates)', NaN notitle\n"), std::string::npos);
 }
 
 }  // namespace
