@@ -12,7 +12,8 @@ target_link_libraries(tltl_arm2d_train PRIVATE tltl_arm2d tltl_arm2d_specs CLI11
 # The comparison rewards of the paper (discrete, continuous; task 2's goal-order tracking) and
 # the reward-comparison study (docs/results.md).
 add_library(tltl_arm2d_rewards STATIC rewards.cc)
-target_link_libraries(tltl_arm2d_rewards PUBLIC tltl_arm2d PRIVATE tltl_arm2d_specs tltl_warnings)
+# Public: rewards.h takes the layouts from the specs' constants.
+target_link_libraries(tltl_arm2d_rewards PUBLIC tltl_arm2d tltl_arm2d_specs PRIVATE tltl_warnings)
 
 add_executable(tltl_arm2d_study study.cc)
 target_link_libraries(tltl_arm2d_study PRIVATE tltl_arm2d_rewards tltl_arm2d_specs CLI11::CLI11
@@ -25,3 +26,20 @@ target_link_libraries(tltl_arm2d_gradient PUBLIC tltl_arm2d PRIVATE tltl_warning
 add_executable(tltl_arm2d_grad grad_train.cc)
 target_link_libraries(tltl_arm2d_grad PRIVATE tltl_arm2d_gradient tltl_arm2d_specs CLI11::CLI11
                                               tltl_warnings)
+
+# The layout pictures of the two tasks, drawn by `tltlc plot` from the specs (goals green,
+# obstacles red, the end-effector bounds dashed): build/default/examples/arm2d/task{1,2}_spec.png
+# and .svg. Not part of `all`: cmake --build --preset default --target tltl_arm2d_layouts
+set(layouts)
+foreach(task task1 task2)
+  foreach(ext png svg)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/${task}_spec.${ext})
+    add_custom_command(OUTPUT ${out}
+                       COMMAND tltlc plot ${CMAKE_CURRENT_SOURCE_DIR}/${task}.tltl --x ee[0]
+                               --y ee[1] -o ${out}
+                       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${task}.tltl tltlc
+                       COMMENT "tltlc plot ${task}.tltl -o ${task}_spec.${ext}" VERBATIM)
+    list(APPEND layouts ${out})
+  endforeach()
+endforeach()
+add_custom_target(tltl_arm2d_layouts DEPENDS ${layouts})

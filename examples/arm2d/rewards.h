@@ -20,6 +20,8 @@
 #include "runtime/rng.h"
 #include "runtime/trajectory.h"
 #include "runtime/types.h"
+#include "task1.hpp"
+#include "task2.hpp"
 
 namespace tltl::examples {
 
@@ -33,15 +35,26 @@ struct Circle {
 /// Returns the distance of (x, y) to the centre of `c`.
 double Distance(const Circle& c, double x, double y);
 
-/// The layouts; they repeat the constants of task1.tltl and task2.tltl (tested against the
-/// generated kernels in tests/examples/rewards_test.cc).
-inline constexpr Circle kTask1Goal = {0.6, 0.6, 0.2};
-inline constexpr std::array<Circle, 2> kTask1Obstacles = {{{0.3, 0.95, 0.2}, {0.95, 0.2, 0.2}}};
+/// The disc at `centre` (a spec constant of two components) with `radius`.
+constexpr Circle Disc(const double (&centre)[2], double radius) {
+  return {centre[0], centre[1], radius};
+}
+
+/// The layouts: the constants of task1.tltl and task2.tltl, from their generated headers
+/// (tested against the generated kernels in tests/examples/rewards_test.cc).
+inline constexpr Circle kTask1Goal = Disc(::task1::constants::goal, ::task1::constants::goal_r);
+inline constexpr std::array<Circle, 2> kTask1Obstacles = {
+    {Disc(::task1::constants::o1, ::task1::constants::r1),
+     Disc(::task1::constants::o2, ::task1::constants::r2)}};
 /// Task 2's goals in the order they must be visited: r, g, b.
 inline constexpr std::array<Circle, 3> kTask2Goals = {
-    {{0.9, 0.3, 0.2}, {0.3, 0.9, 0.2}, {-0.5, 0.7, 0.2}}};
+    {Disc(::task2::constants::g_r, ::task2::constants::goal_radius),
+     Disc(::task2::constants::g_g, ::task2::constants::goal_radius),
+     Disc(::task2::constants::g_b, ::task2::constants::goal_radius)}};
 inline constexpr std::array<Circle, 3> kTask2Obstacles = {
-    {{0.75, 0.75, 0.15}, {-0.1, 1.05, 0.15}, {0.9, -0.35, 0.15}}};
+    {Disc(::task2::constants::o1, ::task2::constants::obstacle_radius),
+     Disc(::task2::constants::o2, ::task2::constants::obstacle_radius),
+     Disc(::task2::constants::o3, ::task2::constants::obstacle_radius)}};
 
 /// Which reward the learner maximises.
 enum class RewardKind {

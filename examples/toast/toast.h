@@ -15,6 +15,7 @@
 #include "runtime/rng.h"
 #include "runtime/trajectory.h"
 #include "runtime/types.h"
+#include "toast.hpp"
 
 namespace tltl::examples {
 
@@ -60,15 +61,18 @@ struct Box {
   }
 };
 
-/// The scene, in the arm's base frame. The numbers are those of toast.tltl (the tests check
-/// that the two agree).
+/// A point of the spec's constants (three components) as a vector.
+inline Eigen::Vector3d SpecPoint(const double (&p)[3]) { return {p[0], p[1], p[2]}; }
+
+/// The scene, in the arm's base frame: the constants of toast.tltl, from its generated header
+/// (`toast::constants`; the tests check the regions against the kernel).
 struct ToastScene {
   /// The table top: the end effector below this height is a collision.
-  double table_top = -0.35;
+  double table_top = ::toast::constants::table_top;
   /// The toaster standing on the table (penetrable: only the robustness penalizes it).
-  Box toaster{{0.58, -0.12, -0.35}, {0.78, 0.12, -0.13}};
+  Box toaster{SpecPoint(::toast::constants::toaster_lo), SpecPoint(::toast::constants::toaster_hi)};
   /// Where the end effector must be to drop the toast: just above the toaster's opening.
-  Box slot{{0.64, -0.06, -0.12}, {0.72, 0.06, -0.06}};
+  Box slot{SpecPoint(::toast::constants::slot_lo), SpecPoint(::toast::constants::slot_hi)};
 };
 
 /// Parameters of the arm (documented in examples/toast/README.md).

@@ -4,7 +4,7 @@
 //   # The paper's toast-placing task (Baxter arm, in simulation): carry the toast to the slot above
 //   # the toaster with the gripper closed, open it there and keep it open, and never touch the
 //   # table or the toaster. Regions are boxes in the arm's base frame (z up); lengths in metres,
-//   # angles in radians. examples/toast/toast.h holds the same numbers (ToastScene).
+//   # angles in radians. examples/toast/toast.h takes them from the generated header (ToastScene).
 //   spec toast
 //
 //   state q[7] in [-3.06, 3.06]        # joint angles (the widest Baxter joint range)
