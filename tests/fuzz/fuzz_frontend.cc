@@ -1,8 +1,9 @@
 // The front-end fuzz target: compiles the input bytes as a spec and renders the diagnostics;
 // when the spec compiles it also prints the summary, runs the reference interpreter on a
 // small trajectory derived from the bytes (every formula, every window) and reads two CSV
-// trajectories (one synthesized from that trajectory, one taken from the input). Built into
-// the libFuzzer binary tltl_fuzz_frontend and into the replay driver tltl_fuzz_replay.
+// trajectories (one synthesized from that trajectory, one taken from the input) and the
+// input's CSV part as a .npy file (behind the magic and a version). Built into the libFuzzer
+// binary tltl_fuzz_frontend and into the replay driver tltl_fuzz_replay.
 #include "fuzz_frontend.h"
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "frontend.h"
 #include "interpreter.h"
 #include "model.h"
+#include "npy_reader.h"
 #include "summary.h"
 #include "trajectory_csv.h"
 
@@ -183,6 +185,18 @@ Outcome RunFrontendInput(const std::uint8_t* data, std::size_t size, std::size_t
     if (error.empty()) Fail("the CSV reader failed without a message");
   } else if (traj.states.size() != traj.rows * model.state_dim) {
     Fail("the CSV reader returned a ragged trajectory");
+  }
+  // The .npy reader on the same bytes behind its magic and a version, so that the header
+  // parser and the shape checks see arbitrary text.
+  for (const char* preamble : {"\x93NUMPY\x01", "\x93NUMPY\x02", "\x93NUMPY\x03"}) {
+    std::string npy = std::string(preamble) + '\0' + std::string(csv_text);
+    Trajectory array;
+    std::string npy_error;
+    if (!ParseNpy("fuzz.npy", npy, model, array, npy_error)) {
+      if (npy_error.empty()) Fail("the .npy reader failed without a message");
+    } else if (array.states.size() != array.rows * model.state_dim || array.rows == 0) {
+      Fail("the .npy reader returned a ragged trajectory");
+    }
   }
 
   if (model.state_dim == 0 || model.state_dim > kInterpMaxStateDim ||
