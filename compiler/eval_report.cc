@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "diagnostics.h"
 #include "summary.h"
 
 namespace tltl {
@@ -129,17 +130,19 @@ std::string FormulaText(const Model& model, NodeId id) {
 }
 
 std::string OverTimeCsv(Interpreter& interp, const std::vector<const FormulaDef*>& formulas,
-                        bool prefix) {
+                        bool prefix, const std::string& episode, bool header) {
   std::vector<std::vector<double>> columns;
-  std::string out = "step";
+  std::string out = episode.empty() ? "step" : "episode,step";
   for (const FormulaDef* f : formulas) {
     out += "," + f->name;
     columns.push_back(prefix ? interp.Prefix(f->root) : interp.Signal(f->root));
   }
   out += "\n";
+  if (!header) out.clear();
+  const std::string label = episode.empty() ? "" : CsvCell(episode) + ",";
   const std::size_t n = columns.empty() ? 0 : columns[0].size();
   for (std::size_t t = 0; t < n; ++t) {
-    out += std::to_string(t);
+    out += label + std::to_string(t);
     for (const auto& c : columns) out += "," + FormatNumber(c[t]);
     out += "\n";
   }
@@ -147,32 +150,41 @@ std::string OverTimeCsv(Interpreter& interp, const std::vector<const FormulaDef*
 }
 
 std::string ExplainReport(const Model& model, Interpreter& interp,
-                          const std::vector<const FormulaDef*>& formulas, ExplainFormat format) {
+                          const std::vector<const FormulaDef*>& formulas, ExplainFormat format,
+                          const std::string& episode, bool first) {
   std::vector<Account> accounts;
   for (const FormulaDef* f : formulas) accounts.push_back(Explain(model, interp, *f));
+  const bool labelled = !episode.empty();
   std::string out;
   switch (format) {
     case ExplainFormat::kText:
-      for (const Account& a : accounts) out += Text(a);
+      for (const Account& a : accounts) {
+        out += (labelled ? EscapeControlBytes(episode) + " " : "") + Text(a);
+      }
       break;
-    case ExplainFormat::kCsv:
-      out = "formula,value,step,atom,sign,margin,inside\n";
+    case ExplainFormat::kCsv: {
+      if (first)
+        out = std::string(labelled ? "episode," : "") +
+              "formula,value,step,atom,sign,margin,inside\n";
+      const std::string label = labelled ? CsvCell(episode) + "," : "";
       for (const Account& a : accounts) {
         if (!a.found) {
-          out += fmt::format("{},{},,,,,\n", CsvCell(a.name), a.value);
+          out += fmt::format("{}{},{},,,,,\n", label, CsvCell(a.name), a.value);
           continue;
         }
-        out += fmt::format("{},{},{},{},{},{},{}\n", CsvCell(a.name), a.value, a.step,
+        out += fmt::format("{}{},{},{},{},{},{},{}\n", label, CsvCell(a.name), a.value, a.step,
                            CsvCell(a.atom_text), a.negated ? -1 : 1, FormatNumber(a.margin),
                            CsvCell(a.inside));
       }
       break;
+    }
     case ExplainFormat::kJson:
-      out = "[";
       for (std::size_t k = 0; k < accounts.size(); ++k) {
         const Account& a = accounts[k];
-        out += k ? ",\n " : "";
-        out += fmt::format("{{\"formula\": {}, \"value\": {}", JsonString(a.name),
+        out += k > 0 || !first ? ",\n " : "";
+        out += "{";
+        if (labelled) out += fmt::format("\"episode\": {}, ", JsonString(episode));
+        out += fmt::format("\"formula\": {}, \"value\": {}", JsonString(a.name),
                            a.nan ? "\"nan\"" : JsonNumber(interp.Robustness(formulas[k]->root)));
         if (a.found) {
           out += fmt::format(
@@ -182,7 +194,6 @@ std::string ExplainReport(const Model& model, Interpreter& interp,
         }
         out += "}";
       }
-      out += "]\n";
       break;
   }
   return out;

@@ -12,16 +12,21 @@
 
 namespace tltl {
 
-/// `step,NAME1,NAME2...` and one row per step: rho(NAME, t, n-1) (`prefix` false) or
-/// rho(NAME, 0, t) (`prefix` true) for t = 0..n-1.
+/// `step,NAME1,NAME2...` (when `header`) and one row per step: rho(NAME, t, n-1) (`prefix`
+/// false) or rho(NAME, 0, t) (`prefix` true) for t = 0..n-1. With an `episode` label, a first
+/// column `episode` holds it.
 std::string OverTimeCsv(Interpreter& interp, const std::vector<const FormulaDef*>& formulas,
-                        bool prefix);
+                        bool prefix, const std::string& episode = "", bool header = true);
 
 enum class ExplainFormat { kText, kCsv, kJson };
 
-/// The witness of every formula in `formulas`, in `format`.
+/// The witness of every formula in `formulas`, in `format`: text lines, CSV rows (after a
+/// header when `first`), or JSON objects (separated by commas, after one unless `first`; the
+/// caller writes the enclosing brackets). With an `episode` label, the text lines start with
+/// it, the CSV has an `episode` column and the objects an "episode" key.
 std::string ExplainReport(const Model& model, Interpreter& interp,
-                          const std::vector<const FormulaDef*>& formulas, ExplainFormat format);
+                          const std::vector<const FormulaDef*>& formulas, ExplainFormat format,
+                          const std::string& episode = "", bool first = true);
 
 /// A formula node as source-like text: atoms as written, operands parenthesized unless they
 /// are `true`, `false` or a unary operator (`F (x > 0.5) && !(y < 1)`).

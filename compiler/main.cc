@@ -1,5 +1,6 @@
 // tltlc: the command line. `check` reports diagnostics and a summary; `eval` runs the
-// reference interpreter on a trajectory CSV; `emit` writes the C++ header of a spec
+// reference interpreter on a trajectory (CSV, .npy, stdin); `plot` draws a spec's regions
+// and a trajectory through gnuplot (plot_command.h); `emit` writes the C++ header of a spec
 // (`tltlc SPEC -o OUT` is short for `tltlc emit SPEC -o OUT`). Exit status: 0 ok, 1 bad
 // input, 2 bad usage.
 #include <algorithm>
@@ -21,9 +22,10 @@
 #include "interpreter_cost.h"
 #include "model.h"
 #include "output_file.h"
+#include "plot_command.h"
 #include "sema.h"
 #include "summary.h"
-#include "trajectory_csv.h"
+#include "trajectory_input.h"
 
 namespace {
 
@@ -95,16 +97,16 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
       return 1;
     }
   }
-  std::string text, error;
-  if (!tltl::ReadFile(csv_path, text, error)) {
-    fmt::print(stderr, "{}: error: {}\n", tltl::EscapeControlBytes(csv_path), error);
-    return 1;
-  }
+  std::string error, note;
   tltl::Trajectory traj;
-  if (!tltl::ParseTrajectoryCsv(csv_path, text, model, traj, error)) {
+  if (!tltl::ReadTrajectory(csv_path, model, traj, error, note)) {
     fmt::print(stderr, "{}\n", error);
     return 1;
   }
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
+  // A file without an `episode` column is one trajectory, printed without a label.
+  const bool labelled = !traj.episodes.empty();
+  if (!labelled) traj.episodes.push_back({"", 0, traj.rows, 0});
   if (!no_limit) {
     // The work of the whole run: every formula evaluated, sharing one memo.
     std::vector<tltl::NodeId> roots;
@@ -114,7 +116,12 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
     const tltl::RootWindows windows = output.signal   ? tltl::RootWindows::kSuffixes
                                       : output.prefix ? tltl::RootWindows::kPrefixes
                                                       : tltl::RootWindows::kWhole;
-    tltl::InterpreterCost cost = tltl::EstimateInterpreterCost(model, roots, traj.rows, windows);
+    tltl::InterpreterCost cost;  // episodes run one after another: their work adds up
+    for (const tltl::Episode& ep : traj.episodes) {
+      tltl::InterpreterCost one = tltl::EstimateInterpreterCost(model, roots, ep.rows, windows);
+      cost.operations += one.operations;
+      cost.memo_bytes = std::max(cost.memo_bytes, one.memo_bytes);
+    }
     bool too_slow = cost.operations > tltl::kMaxInterpreterOperations;
     if (too_slow || cost.memo_bytes > tltl::kMaxInterpreterMemoBytes) {
       std::string what = too_slow
@@ -123,38 +130,51 @@ int Eval(const std::string& spec_path, const std::string& csv_path, const std::s
                              : fmt::format("about {:.1f} GiB of memory (the limit is {:.1f} GiB)",
                                            cost.memo_bytes / (1 << 30),
                                            tltl::kMaxInterpreterMemoBytes / (1 << 30));
-      fmt::print(stderr,
-                 "{}: error: the reference interpreter would take too {} on this trajectory ({} "
-                 "steps): {} {} {}; the interpreter is meant for checking short trajectories, "
-                 "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
-                 csv_path, too_slow ? "long" : "much memory", traj.rows,
-                 roots.size() == 1
-                     ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
-                     : fmt::format("its {} formulas", roots.size()),
-                 roots.size() == 1 ? "costs" : "cost", what);
+      fmt::print(
+          stderr,
+          "{}: error: the reference interpreter would take too {} on this trajectory ("
+          "{}): {} {} {}; the interpreter is meant for checking short trajectories, "
+          "use the generated kernel (`tltlc emit`) for long ones, or pass --no-limit\n",
+          csv_path == "-" ? "<stdin>" : csv_path, too_slow ? "long" : "much memory",
+          labelled ? fmt::format("{} episodes, {} steps in all", traj.episodes.size(), traj.rows)
+                   : fmt::format("{} steps", traj.rows),
+          roots.size() == 1 ? fmt::format("formula `{}`", only ? only->name : model.outputs[0].name)
+                            : fmt::format("its {} formulas", roots.size()),
+          roots.size() == 1 ? "costs" : "cost", what);
       return 1;
     }
   }
-  tltl::Interpreter interp(model, traj.states.data(), traj.rows);
-  if (output.signal || output.prefix || output.explain) {
-    std::vector<const tltl::FormulaDef*> formulas;
-    for (const auto& f : model.outputs) {
-      if (!only || &f == only) formulas.push_back(&f);
-    }
-    const std::string report = output.explain
-                                   ? tltl::ExplainReport(model, interp, formulas, output.format)
-                                   : tltl::OverTimeCsv(interp, formulas, output.prefix);
-    std::fwrite(report.data(), 1, report.size(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : 1;
-  }
-  if (only) {
-    fmt::print("{}\n", tltl::FormatNumber(interp.Robustness(only->root)));
-    return 0;
-  }
+  std::vector<const tltl::FormulaDef*> formulas;
   for (const auto& f : model.outputs) {
-    fmt::print("{} {}\n", f.name, tltl::FormatNumber(interp.Robustness(f.root)));
+    if (!only || &f == only) formulas.push_back(&f);
   }
-  return 0;
+  const bool over_time = output.signal || output.prefix || output.explain;
+  // With episodes, every line starts with the episode's label: `LABEL VALUE` or
+  // `LABEL NAME VALUE` (the over-time and explanation reports name it in their own way).
+  std::string report = output.explain && output.format == tltl::ExplainFormat::kJson ? "[" : "";
+  for (std::size_t k = 0; k < traj.episodes.size(); ++k) {
+    const tltl::Episode& ep = traj.episodes[k];
+    tltl::Interpreter interp(model, traj.states.data() + ep.first_row * model.state_dim, ep.rows);
+    if (over_time) {
+      const std::string episode = labelled ? ep.label : "";
+      report += output.explain
+                    ? tltl::ExplainReport(model, interp, formulas, output.format, episode, k == 0)
+                    : tltl::OverTimeCsv(interp, formulas, output.prefix, episode, k == 0);
+      continue;
+    }
+    const std::string label = labelled ? tltl::EscapeControlBytes(ep.label) + " " : "";
+    if (only) {
+      fmt::print("{}{}\n", label, tltl::FormatNumber(interp.Robustness(only->root)));
+      continue;
+    }
+    for (const auto& f : model.outputs) {
+      fmt::print("{}{} {}\n", label, f.name, tltl::FormatNumber(interp.Robustness(f.root)));
+    }
+  }
+  if (!over_time) return 0;
+  if (output.explain && output.format == tltl::ExplainFormat::kJson) report += "]\n";
+  std::fwrite(report.data(), 1, report.size(), stdout);
+  return std::fflush(stdout) == 0 ? 0 : 1;
 }
 
 // Why `ns` cannot be the namespace of generated code, or "" when it can: it must be `a` or
@@ -231,6 +251,19 @@ int Emit(const std::string& spec_path, const std::string& out_path, const std::s
   return 0;
 }
 
+int Plot(const tltl::PlotRequest& request) {
+  const std::string problem = tltl::PlotUsageProblem(request);
+  if (!problem.empty()) {
+    fmt::print(stderr, "tltlc plot: error: {}\n", problem);
+    return 2;
+  }
+  Model model;
+  bool ok;
+  auto file = LoadSpec(request.spec_path, model, ok);
+  if (!ok) return 1;
+  return tltl::RunPlot(model, request);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -245,7 +278,10 @@ int main(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand(
       "eval", "evaluate every formula of a spec on a trajectory with the reference interpreter");
   eval->add_option("SPEC", spec, "the .tltl file")->required();
-  eval->add_option("TRAJ", csv, "the trajectory: CSV, one row per step")->required();
+  eval->add_option("TRAJ", csv,
+                   "the trajectory: CSV (one row per step; with a header, an `episode` column "
+                   "for several episodes) or .npy (2-D float64/float32); `-` reads standard input")
+      ->required();
   eval->add_option("--formula", formula, "print only this formula's value");
   bool no_limit = false;
   eval->add_flag("--no-limit", no_limit,
@@ -278,19 +314,35 @@ int main(int argc, char** argv) {
                    "(and the smooth kernels; the default)")
       ->check(CLI::IsMember({"all", "exact", "grad"}));
 
+  tltl::PlotRequest plot_request;
+  CLI::App* plot = app.add_subcommand(
+      "plot",
+      "draw the regions of a spec's atoms and a trajectory in the plane of two state "
+      "components, through gnuplot");
+  plot->add_option("SPEC", plot_request.spec_path, "the .tltl file")->required();
+  plot->add_option("TRAJ", plot_request.traj_path,
+                   "the trajectory, as for eval (CSV, .npy, -); without it, the regions only");
+  plot->add_option("--x", plot_request.x, "the state component on the x axis (e.g. ee[0])")
+      ->required();
+  plot->add_option("--y", plot_request.y, "the state component on the y axis (e.g. ee[1])")
+      ->required();
+  plot->add_option("-o,--output", plot_request.output, "the picture to write: OUT.png or OUT.svg");
+  plot->add_option("--script", plot_request.script,
+                   "also (or only) write the gnuplot script to this file (- for standard output)");
+
   // `tltlc SPEC -o OUT` is `tltlc emit SPEC -o OUT`: a first argument that is neither a
   // subcommand nor an option is a spec when it ends in `.tltl` or names an existing file;
   // anything else is a mistyped subcommand.
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] != "check" && args[0] != "eval" && args[0] != "emit" &&
-      args[0].rfind("-", 0) != 0) {
+      args[0] != "plot" && args[0].rfind("-", 0) != 0) {
     const std::string& first = args[0];
     bool spec_like = (first.size() > 5 && first.compare(first.size() - 5, 5, ".tltl") == 0) ||
                      std::ifstream(first).good();
     if (!spec_like) {
       fmt::print(stderr,
-                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval and "
-                 "emit; see tltlc --help)\n",
+                 "tltlc: error: unknown subcommand `{}` (the subcommands are check, eval, emit "
+                 "and plot; see tltlc --help)\n",
                  tltl::EscapeControlBytes(first));
       return 2;
     }
@@ -304,6 +356,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (check->parsed()) return Check(spec);
+  if (plot->parsed()) return Plot(plot_request);
   if (eval->parsed()) {
     eval_output.format = explain_format == "csv"    ? tltl::ExplainFormat::kCsv
                          : explain_format == "json" ? tltl::ExplainFormat::kJson

@@ -98,3 +98,86 @@ foreach(format csv json)
 endforeach()
 tltl_golden_test(cli.eval_signal_explain RC 2 STDERR ${cli}/eval_signal_explain.stderr
                  ARGS eval ${d}/over_time.tltl ${d}/over_time.csv --signal --explain)
+# Trajectory inputs (issue 15): header columns picked by name (others ignored with a note),
+# episodes, standard input, and NumPy .npy files.
+tltl_golden_test(cli.eval_extra_columns RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDERR ${cli}/eval_extra_columns.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/extra_columns.csv)
+tltl_golden_test(cli.eval_missing_column RC 1 STDERR ${cli}/eval_missing_column.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/missing_column.csv)
+tltl_golden_test(cli.eval_episodes RC 0 STDOUT ${cli}/eval_episodes.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes.csv)
+tltl_golden_test(cli.eval_episodes_one_formula RC 0 STDOUT ${cli}/eval_episodes_one_formula.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes.csv --formula hold)
+tltl_golden_test(cli.eval_episodes_repeated RC 1 STDERR ${cli}/eval_episodes_repeated.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/episodes_repeated.csv)
+tltl_golden_test(cli.eval_stdin RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDIN ${cli}/vector_ok.csv ARGS eval ${d}/vector_spec.tltl -)
+tltl_golden_test(cli.eval_stdin_error RC 1 STDERR ${cli}/eval_stdin_error.stderr
+                 STDIN ${cli}/bad_number.csv ARGS eval ${d}/vector_spec.tltl -)
+tltl_golden_test(cli.eval_npy RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/vector_ok.npy)
+tltl_golden_test(cli.eval_npy_f4_big_fortran RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/vector_ok_f4_big_fortran.npy)
+tltl_golden_test(cli.eval_npy_stdin RC 0 STDOUT ${cli}/eval_vector_layout.stdout
+                 STDIN ${cli}/npy/vector_ok.npy ARGS eval ${d}/vector_spec.tltl -)
+foreach(bad bad_dtype bad_1d bad_width bad_nan truncated)
+  tltl_golden_test(cli.npy_${bad} RC 1 STDERR ${cli}/npy_${bad}.stderr
+                   ARGS eval ${d}/vector_spec.tltl ${d}/npy/${bad}.npy)
+endforeach()
+# A .npy name on a file that is not one: the magic is named.
+tltl_golden_test(cli.npy_not_npy RC 1 STDERR ${cli}/npy_not_npy.stderr
+                 ARGS eval ${d}/vector_spec.tltl ${d}/npy/not_npy.npy)
+
+# tltlc plot (issue 15): the gnuplot scripts of the example specs (goldens), usage errors,
+# and pictures through gnuplot (plot_cases.cmake).
+tltl_golden_test(cli.plot_task1_script RC 0 STDOUT ${cli}/plot_task1.gp
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+tltl_golden_test(cli.plot_task2_script RC 0 STDOUT ${cli}/plot_task2.gp
+                 ARGS plot examples/arm2d/task2.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+# The toast scene from above (boxes: the toaster, the slot) and from the side (the table).
+tltl_golden_test(cli.plot_toast_script RC 0 STDOUT ${cli}/plot_toast.gp
+                 STDERR ${cli}/plot_toast.stderr
+                 ARGS plot examples/toast/toast.tltl ${d}/toast_sample.csv
+                      --x ee[0] --y ee[1] --script -)
+tltl_golden_test(cli.plot_toast_side_script RC 0 STDOUT ${cli}/plot_toast_side.gp
+                 STDERR ${cli}/plot_toast.stderr
+                 ARGS plot examples/toast/toast.tltl ${d}/toast_sample.csv
+                      --x ee[0] --y ee[2] --script -)
+# No trajectory: the regions only.
+tltl_golden_test(cli.plot_regions_only_script RC 0 STDOUT ${cli}/plot_task2_regions.gp
+                 ARGS plot examples/arm2d/task2.tltl --x ee[0] --y ee[1] --script -)
+# Several episodes, from standard input.
+tltl_golden_test(cli.plot_episodes_script RC 0 STDOUT ${cli}/plot_episodes.gp
+                 STDIN ${cli}/episodes.csv
+                 ARGS plot ${d}/vector_spec.tltl - --x q[0] --y q[1] --script -)
+tltl_golden_test(cli.plot_no_output RC 2 STDERR ${cli}/plot_no_output.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1])
+tltl_golden_test(cli.plot_bad_extension RC 2 STDERR ${cli}/plot_bad_extension.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] -o out.jpg)
+tltl_golden_test(cli.plot_output_is_input RC 2 STDERR ${cli}/plot_output_is_input.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[1] --script examples/arm2d/task1_sample.csv)
+tltl_golden_test(cli.plot_unknown_component RC 1 STDERR ${cli}/plot_unknown_component.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[2] --script -)
+tltl_golden_test(cli.plot_same_component RC 1 STDERR ${cli}/plot_same_component.stderr
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv
+                      --x ee[0] --y ee[0] --script -)
+tltl_golden_test(cli.plot_missing_axis RC 2 STDOUT IGNORE STDERR IGNORE
+                 ARGS plot examples/arm2d/task1.tltl examples/arm2d/task1_sample.csv --x ee[0])
+foreach(case png svg regions_only no_gnuplot gnuplot_fails)
+  add_test(NAME cli.plot_${case}
+           COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plot_${case} -DCASE=${case}
+                   -P ${cli}/plot_cases.cmake)
+endforeach()
+# Episodes: an `episode` column in the signal's CSV, an "episode" key in the explanations.
+tltl_golden_test(cli.eval_signal_episodes RC 0 STDOUT ${cli}/eval_signal_episodes.stdout
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time_episodes.csv --signal)
+tltl_golden_test(cli.eval_explain_episodes RC 0 STDOUT ${cli}/eval_explain_episodes.stdout
+                 ARGS eval ${d}/over_time.tltl ${d}/over_time_episodes.csv --explain --format json)

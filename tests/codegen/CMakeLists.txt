@@ -199,3 +199,12 @@ add_test(NAME codegen.wide_vector
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/wide_vector
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/wide_vector.cmake)
 set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
+# The spec constants of generated headers equal the model's values, bit for bit (issue 15).
+tltl_add_specs(tltl_constants_specs
+  SPECS ${PROJECT_SOURCE_DIR}/tests/golden/constants.tltl
+        ${PROJECT_SOURCE_DIR}/examples/toast/toast.tltl)
+add_executable(tltl_constants_tests constants_test.cc)
+target_link_libraries(tltl_constants_tests PRIVATE tltl_test_specs tltl_constants_specs
+                      tltl_compiler GTest::gtest_main tltl_warnings)
+target_compile_definitions(tltl_constants_tests PRIVATE TLTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tltl_constants_tests DISCOVERY_TIMEOUT 60)

@@ -25,8 +25,8 @@
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_
-#define TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_
+#ifndef TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_
+#define TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -364,6 +364,17 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double goal[2] = {0.6, 0.6};
+inline constexpr double goal_r = 0.2;
+inline constexpr double o1[2] = {0.3, 0.95};
+inline constexpr double r1 = 0.2;
+inline constexpr double o2[2] = {0.95, 0.2};
+inline constexpr double r2 = 0.2;
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -836,4 +847,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_2653E92B573C7239_HPP_
+#endif  // TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_

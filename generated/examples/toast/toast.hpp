@@ -4,7 +4,7 @@
 //   # The paper's toast-placing task (Baxter arm, in simulation): carry the toast to the slot above
 //   # the toaster with the gripper closed, open it there and keep it open, and never touch the
 //   # table or the toaster. Regions are boxes in the arm's base frame (z up); lengths in metres,
-//   # angles in radians. examples/toast/toast.h holds the same numbers (ToastScene).
+//   # angles in radians. examples/toast/toast.h takes them from the generated header (ToastScene).
 //   spec toast
 //
 //   state q[7] in [-3.06, 3.06]        # joint angles (the widest Baxter joint range)
@@ -41,8 +41,8 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 25 doubles of state
-#ifndef TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_
-#define TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_
+#ifndef TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_
+#define TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -643,6 +643,17 @@ struct Explanation {
   bool negated;      // the value is minus the atom's
 };
 
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double table_top = -0.35;
+inline constexpr double toaster_lo[3] = {0.58, -0.12, -0.35};
+inline constexpr double toaster_hi[3] = {0.78, 0.12, -0.13};
+inline constexpr double slot_lo[3] = {0.64, -0.06, -0.12};
+inline constexpr double slot_hi[3] = {0.72, 0.06, -0.06};
+inline constexpr double tilt = 0.3;
+}  // namespace constants
+
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
@@ -1061,4 +1072,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_019BC86AA0479601_HPP_
+#endif  // TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_

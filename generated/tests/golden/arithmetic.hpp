@@ -25,8 +25,8 @@
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_
-#define TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_
+#define TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -675,6 +675,13 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+inline constexpr double target[2] = {1.0, 0.5};
+inline constexpr double w[2] = {0.5, 2.0};
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1402,4 +1409,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_12AAD679B1C1D881_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_

@@ -28,8 +28,8 @@
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_
-#define TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_
+#define TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -937,6 +937,12 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1937,4 +1943,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_34C90D05745BACF3_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_

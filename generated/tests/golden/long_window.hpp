@@ -15,8 +15,8 @@
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_A53C6ABD8E669A3C_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_A53C6ABD8E669A3C_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -401,6 +401,12 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -875,4 +881,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_A53C6ABD8E669A3C_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_

@@ -17,8 +17,8 @@
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -512,6 +512,12 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -1136,4 +1142,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_A5089F000355D490_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_

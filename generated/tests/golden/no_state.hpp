@@ -14,8 +14,8 @@
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_
-#define TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
+#define TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -314,6 +314,12 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -699,4 +705,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_361968C05CDAC1F6_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_

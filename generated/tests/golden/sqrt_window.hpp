@@ -11,8 +11,8 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -244,6 +244,12 @@ struct Explanation {
   std::size_t atom;  // the atom: atoms[atom].text is its source text
   bool negated;      // the value is minus the atom's
 };
+
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
 
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
@@ -635,4 +641,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_23D7B816A210BC20_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_

@@ -49,8 +49,8 @@
 //     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
-#ifndef TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
-#define TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
+#define TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1379,6 +1379,12 @@ struct Explanation {
   bool negated;      // the value is minus the atom's
 };
 
+/// The spec's `const` values, exact (shortest round-trip decimals): a number is a
+/// double, a vector an array of its length (std::size(constants::NAME)).
+namespace constants {
+// (the spec declares no `const`)
+}  // namespace constants
+
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
@@ -2663,4 +2669,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_85A1401E6B2937C9_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
