@@ -4,7 +4,8 @@ add_library(tltl_arm2d STATIC arm2d.cc)
 target_include_directories(tltl_arm2d PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tltl_arm2d PUBLIC tltl::runtime PRIVATE tltl_warnings)
 
-tltl_add_specs(tltl_arm2d_specs SPECS task1.tltl task2.tltl)
+# task2_literal.tltl: the literal reading of the paper's equation (13) (tested, not trained).
+tltl_add_specs(tltl_arm2d_specs SPECS task1.tltl task2.tltl task2_literal.tltl)
 
 add_executable(tltl_arm2d_train train.cc)
 target_link_libraries(tltl_arm2d_train PRIVATE tltl_arm2d tltl_arm2d_specs CLI11::CLI11 tltl_warnings)

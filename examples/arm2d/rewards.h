@@ -41,7 +41,7 @@ inline constexpr std::array<Circle, 2> kTask1Obstacles = {{{0.3, 0.95, 0.2}, {0.
 inline constexpr std::array<Circle, 3> kTask2Goals = {
     {{0.9, 0.3, 0.2}, {0.3, 0.9, 0.2}, {-0.5, 0.7, 0.2}}};
 inline constexpr std::array<Circle, 3> kTask2Obstacles = {
-    {{0.75, 0.75, 0.15}, {-0.1, 1.05, 0.15}, {0.9, -0.35, 0.15}}};
+    {{0.6, 0.6, 0.15}, {-0.1, 0.8, 0.15}, {0.9, -0.35, 0.15}}};
 
 /// Which reward the learner maximises.
 enum class RewardKind {

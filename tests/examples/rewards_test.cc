@@ -12,6 +12,7 @@
 #include "examples/arm2d/rewards.h"
 #include "task1.hpp"
 #include "task2.hpp"
+#include "task2_literal.hpp"
 
 namespace tltl::examples {
 namespace {
@@ -78,9 +79,9 @@ TEST(Task1Rewards, LayoutMatchesSpec) {
 }
 
 TEST(Task2Tracking, RightOrder) {
-  // start, r, between, g, between, b, away: each goal entered once, in order.
-  const std::vector<Point> path = {{1.2, 0.0}, {0.9, 0.3},  {0.6, 0.5}, {0.3, 0.9},
-                                   {0.0, 0.8}, {-0.5, 0.7}, {-0.8, 0.4}};
+  // start, r, around o1, g, around o2, b, away: each goal entered once, in order.
+  const std::vector<Point> path = {{1.2, 0.0},  {0.9, 0.3},  {0.85, 0.8}, {0.3, 0.9},
+                                   {-0.1, 1.1}, {-0.5, 0.7}, {-0.8, 0.4}};
   const std::vector<double> rewards = {5, 0, 5, 0, 5, 0};
   const std::vector<int> visited = {1, 1, 2, 2, 3, 3};
   const std::vector<int> inside = {0, -1, 1, -1, 2, -1};
@@ -98,6 +99,32 @@ TEST(Task2Tracking, RightOrder) {
   EXPECT_GT(TaskRobustness(2, t), 0);
 }
 
+// The two readings of "visit each goal only once": task2.tltl (the paper's text: once left, a
+// goal is never re-entered) allows staying in a goal for several steps; task2_literal.tltl
+// (equation (13) as written: G (at_i -> X G !at_i)) allows one step only. Neither allows a
+// revisit.
+TEST(Task2Readings, LingeringAndRevisits) {
+  // Two steps in each goal, around the obstacles.
+  const std::vector<Point> linger = {{1.2, 0.0},   {0.9, 0.3},   {0.92, 0.32}, {0.85, 0.8},
+                                     {0.3, 0.9},   {0.32, 0.92}, {-0.1, 1.1},  {-0.5, 0.7},
+                                     {-0.52, 0.7}, {-0.8, 0.4}};
+  const rt::Trajectory t = ArmTrajectory(linger);
+  EXPECT_GT(TaskRobustness(2, t), 0);
+  EXPECT_LT(task2_literal::phi2(t.states_data(), t.num_states()), 0);
+  // One step in each goal: both readings are satisfied.
+  const std::vector<Point> once = {{1.2, 0.0},  {0.9, 0.3},  {0.85, 0.8}, {0.3, 0.9},
+                                   {-0.1, 1.1}, {-0.5, 0.7}, {-0.8, 0.4}};
+  const rt::Trajectory u = ArmTrajectory(once);
+  EXPECT_GT(TaskRobustness(2, u), 0);
+  EXPECT_GT(task2_literal::phi2(u.states_data(), u.num_states()), 0);
+  // Leaving r and coming back violates both.
+  const std::vector<Point> revisit = {{1.2, 0.0}, {0.9, 0.3},  {1.1, -0.1}, {0.9, 0.3}, {0.85, 0.8},
+                                      {0.3, 0.9}, {-0.1, 1.1}, {-0.5, 0.7}, {-0.8, 0.4}};
+  const rt::Trajectory v = ArmTrajectory(revisit);
+  EXPECT_LT(TaskRobustness(2, v), 0);
+  EXPECT_LT(task2_literal::phi2(v.states_data(), v.num_states()), 0);
+}
+
 TEST(Task2Tracking, WrongOrderLingeringAndObstacles) {
   Task2Progress p;
   auto step = [&](double x, double y) {
@@ -108,19 +135,19 @@ TEST(Task2Tracking, WrongOrderLingeringAndObstacles) {
   EXPECT_EQ(step(0.3, 0.9), -5);  // g before r: wrong order, not counted
   EXPECT_EQ(p.visited, 0);
   EXPECT_EQ(step(0.35, 0.9), 0);  // still in g: no new event
-  EXPECT_EQ(step(0.6, 0.5), 0);   // free space
+  EXPECT_EQ(step(0.9, 0.8), 0);   // free space
   EXPECT_EQ(step(0.9, 0.3), 5);   // r: right order
   EXPECT_EQ(p.visited, 1);
   EXPECT_EQ(step(0.95, 0.3), 0);  // lingering in r pays nothing
   EXPECT_EQ(p.visited, 1);
   EXPECT_EQ(step(-0.5, 0.7), -5);  // b before g: wrong order
-  EXPECT_EQ(step(0.0, 0.8), 0);
+  EXPECT_EQ(step(0.0, 0.5), 0);
   EXPECT_EQ(step(0.9, 0.3), -5);  // back to r: a revisit is the wrong order too
   EXPECT_EQ(p.visited, 1);
-  EXPECT_EQ(step(0.75, 0.75), -2);          // o1 centre
-  EXPECT_EQ(step(-0.1, 1.05 - 0.149), -2);  // just inside o2
-  EXPECT_EQ(step(0.9, -0.35), -2);          // o3
-  EXPECT_EQ(step(0.3, 0.9), 5);             // g, now in order
+  EXPECT_EQ(step(0.6, 0.6), -2);           // o1 centre
+  EXPECT_EQ(step(-0.1, 0.8 + 0.149), -2);  // just inside o2
+  EXPECT_EQ(step(0.9, -0.35), -2);         // o3
+  EXPECT_EQ(step(0.3, 0.9), 5);            // g, now in order
   EXPECT_EQ(p.visited, 2);
   // The TLTL kind pays nothing but tracks the same progress.
   const Task2Step s = Task2Reward(p, -0.5, 0.7, RewardKind::kTltl, {});

@@ -2,7 +2,13 @@
 //
 // Spec source:
 //   # Task 2 of the paper (2-D three-link arm): visit the red, green and blue goals in that
-//   # order, each only once, avoiding three obstacles.
+//   # order, each only once, avoiding three obstacles. "Only once" is the paper's gloss "don't
+//   # revisit goals": once the end effector has left a goal it never re-enters it,
+//   # G ((at_i && X !at_i) -> X G !at_i). The paper's equation (13) literally writes
+//   # G (at_i -> X G !at_i), which allows one time step inside each goal: task2_literal.tltl.
+//   # Layout (docs/results.md): o1 and o2 sit on the straight moves r -> g and g -> b, o3 below
+//   # the start; every obstacle lies inside the arm's 1.2 m reach, so each can be passed on
+//   # either side.
 //   spec task2
 //
 //   state q[3] in [-3.1416, 3.1416]   # joint angles (rad)
@@ -13,8 +19,8 @@
 //   const g_g = [0.3, 0.9]
 //   const g_b = [-0.5, 0.7]
 //   const goal_radius = 0.2
-//   const o1 = [0.75, 0.75]
-//   const o2 = [-0.1, 1.05]
+//   const o1 = [0.6, 0.6]
+//   const o2 = [-0.1, 0.8]
 //   const o3 = [0.9, -0.35]
 //   const obstacle_radius = 0.15
 //
@@ -25,14 +31,15 @@
 //                && dist(ee, o3) > obstacle_radius
 //
 //   formula phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g)
-//                  && G (at_r -> X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b)
+//                  && G ((at_r && X !at_r) -> X G !at_r) && G ((at_g && X !at_g) -> X G !at_g)
+//                  && G ((at_b && X !at_b) -> X G !at_b)
 //                  && G clear
 //
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
-//     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-#ifndef TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
-#define TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+//     6 sqrt, 32 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
+#ifndef TLTL_GENERATED_TASK2_DE062511A67AFE86_HPP_
+#define TLTL_GENERATED_TASK2_DE062511A67AFE86_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -64,7 +71,7 @@ inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
 }  // namespace detail
 
-// phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !a...
+// phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G ((at_r && X !at...
 // Kernel class: linear: one backward sweep, O(N) time, state independent of N.
 // Key (variables of the kernels and what they stand for):
 //   s[6]     ee[0]
@@ -87,24 +94,30 @@ inline void sqrt_lanes(double* v) noexcept;
 //   f15      f14 U p1
 //   f16      f13 && f15
 //   f17      !p0
-//   g18      G f17
-//   f19      X g18
-//   f20      p0 -> f19
-//   g21      G f20
-//   f22      f16 && g21
-//   f23      !p1
-//   g24      G f23
-//   f25      X g24
-//   f26      p1 -> f25
-//   g27      G f26
-//   f28      f22 && g27
-//   g29      G f14
-//   f30      X g29
-//   f31      p2 -> f30
-//   g32      G f31
-//   f33      f28 && g32
-//   g34      G f7
-//   f35      f33 && g34
+//   f18      X f17
+//   f19      p0 && f18
+//   g20      G f17
+//   f21      X g20
+//   f22      f19 -> f21
+//   g23      G f22
+//   f24      f16 && g23
+//   f25      !p1
+//   f26      X f25
+//   f27      p1 && f26
+//   g28      G f25
+//   f29      X g28
+//   f30      f27 -> f29
+//   g31      G f30
+//   f32      f24 && g31
+//   f33      X f14
+//   f34      p2 && f33
+//   g35      G f14
+//   f36      X g35
+//   f37      f34 -> f36
+//   g38      G f37
+//   f39      f32 && g38
+//   g40      G f7
+//   f41      f39 && g40
 /// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double phi2(const double* states, std::size_t n) noexcept {
@@ -115,16 +128,19 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double tv9 = (-detail::inf);
   double u12 = (-detail::inf);
   double u15 = (-detail::inf);
-  double g18 = detail::inf;
-  double x19 = (-detail::rho_max);
-  double g21 = detail::inf;
-  double g24 = detail::inf;
-  double x25 = (-detail::rho_max);
-  double g27 = detail::inf;
-  double g29 = detail::inf;
-  double x30 = (-detail::rho_max);
-  double g32 = detail::inf;
-  double g34 = detail::inf;
+  double x18 = (-detail::rho_max);
+  double g20 = detail::inf;
+  double x21 = (-detail::rho_max);
+  double g23 = detail::inf;
+  double x26 = (-detail::rho_max);
+  double g28 = detail::inf;
+  double x29 = (-detail::rho_max);
+  double g31 = detail::inf;
+  double x33 = (-detail::rho_max);
+  double g35 = detail::inf;
+  double x36 = (-detail::rho_max);
+  double g38 = detail::inf;
+  double g40 = detail::inf;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -150,15 +166,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double a45 = a43 + a44;
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
-    const double a48 = s[6] - 0.75;
-    const double a49 = s[7] - 0.75;
+    const double a48 = s[6] - 0.6;
+    const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
     const double a51 = a49 * a49;
     const double a52 = a50 + a51;
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
-    const double a56 = s[7] - 1.05;
+    const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
     const double a58 = a56 * a56;
     const double a59 = a57 + a58;
@@ -172,8 +188,8 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
     const double p1 = a40 * 0.3333333333333333;  // / 3.0
     const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
-    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
         | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
@@ -197,28 +213,37 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double f15 = u15;
     const double f16 = detail::min_fast(f13, f15);
     const double f17 = -p0;
-    g18 = detail::min_fast(f17, g18);
-    const double f19 = x19;  // the operand one step later
-    const double f20 = detail::max_fast(-p0, f19);
-    g21 = detail::min_fast(f20, g21);
-    const double f22 = detail::min_fast(f16, g21);
-    const double f23 = -p1;
-    g24 = detail::min_fast(f23, g24);
-    const double f25 = x25;  // the operand one step later
-    const double f26 = detail::max_fast(-p1, f25);
-    g27 = detail::min_fast(f26, g27);
-    const double f28 = detail::min_fast(f22, g27);
-    g29 = detail::min_fast(f14, g29);
-    const double f30 = x30;  // the operand one step later
-    const double f31 = detail::max_fast(-p2, f30);
-    g32 = detail::min_fast(f31, g32);
-    const double f33 = detail::min_fast(f28, g32);
-    g34 = detail::min_fast(f7, g34);
-    const double f35 = detail::min_fast(f33, g34);
-    x19 = g18;
-    x25 = g24;
-    x30 = g29;
-    result = f35;
+    const double f18 = x18;  // the operand one step later
+    const double f19 = detail::min_fast(p0, f18);
+    g20 = detail::min_fast(f17, g20);
+    const double f21 = x21;  // the operand one step later
+    const double f22 = detail::max_fast(-f19, f21);
+    g23 = detail::min_fast(f22, g23);
+    const double f24 = detail::min_fast(f16, g23);
+    const double f25 = -p1;
+    const double f26 = x26;  // the operand one step later
+    const double f27 = detail::min_fast(p1, f26);
+    g28 = detail::min_fast(f25, g28);
+    const double f29 = x29;  // the operand one step later
+    const double f30 = detail::max_fast(-f27, f29);
+    g31 = detail::min_fast(f30, g31);
+    const double f32 = detail::min_fast(f24, g31);
+    const double f33 = x33;  // the operand one step later
+    const double f34 = detail::min_fast(p2, f33);
+    g35 = detail::min_fast(f14, g35);
+    const double f36 = x36;  // the operand one step later
+    const double f37 = detail::max_fast(-f34, f36);
+    g38 = detail::min_fast(f37, g38);
+    const double f39 = detail::min_fast(f32, g38);
+    g40 = detail::min_fast(f7, g40);
+    const double f41 = detail::min_fast(f39, g40);
+    x18 = f17;
+    x21 = g20;
+    x26 = f25;
+    x29 = g28;
+    x33 = f14;
+    x36 = g35;
+    result = f41;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result;
 }
@@ -252,26 +277,32 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
   for (std::size_t k = 0; k < 8; ++k) u12[k] = (-detail::inf);
   double u15[8];
   for (std::size_t k = 0; k < 8; ++k) u15[k] = (-detail::inf);
-  double g18[8];
-  for (std::size_t k = 0; k < 8; ++k) g18[k] = detail::inf;
-  double x19[8];
-  for (std::size_t k = 0; k < 8; ++k) x19[k] = (-detail::rho_max);
-  double g21[8];
-  for (std::size_t k = 0; k < 8; ++k) g21[k] = detail::inf;
-  double g24[8];
-  for (std::size_t k = 0; k < 8; ++k) g24[k] = detail::inf;
-  double x25[8];
-  for (std::size_t k = 0; k < 8; ++k) x25[k] = (-detail::rho_max);
-  double g27[8];
-  for (std::size_t k = 0; k < 8; ++k) g27[k] = detail::inf;
-  double g29[8];
-  for (std::size_t k = 0; k < 8; ++k) g29[k] = detail::inf;
-  double x30[8];
-  for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
-  double g32[8];
-  for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
-  double g34[8];
-  for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
+  double x18[8];
+  for (std::size_t k = 0; k < 8; ++k) x18[k] = (-detail::rho_max);
+  double g20[8];
+  for (std::size_t k = 0; k < 8; ++k) g20[k] = detail::inf;
+  double x21[8];
+  for (std::size_t k = 0; k < 8; ++k) x21[k] = (-detail::rho_max);
+  double g23[8];
+  for (std::size_t k = 0; k < 8; ++k) g23[k] = detail::inf;
+  double x26[8];
+  for (std::size_t k = 0; k < 8; ++k) x26[k] = (-detail::rho_max);
+  double g28[8];
+  for (std::size_t k = 0; k < 8; ++k) g28[k] = detail::inf;
+  double x29[8];
+  for (std::size_t k = 0; k < 8; ++k) x29[k] = (-detail::rho_max);
+  double g31[8];
+  for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
+  double x33[8];
+  for (std::size_t k = 0; k < 8; ++k) x33[k] = (-detail::rho_max);
+  double g35[8];
+  for (std::size_t k = 0; k < 8; ++k) g35[k] = detail::inf;
+  double x36[8];
+  for (std::size_t k = 0; k < 8; ++k) x36[k] = (-detail::rho_max);
+  double g38[8];
+  for (std::size_t k = 0; k < 8; ++k) g38[k] = detail::inf;
+  double g40[8];
+  for (std::size_t k = 0; k < 8; ++k) g40[k] = detail::inf;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -298,13 +329,13 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a43 = a41 * a41;
       const double a44 = a42 * a42;
       const double a45 = a43 + a44;
-      const double a48 = s[6] - 0.75;
-      const double a49 = s[7] - 0.75;
+      const double a48 = s[6] - 0.6;
+      const double a49 = s[7] - 0.6;
       const double a50 = a48 * a48;
       const double a51 = a49 * a49;
       const double a52 = a50 + a51;
       const double a55 = s[6] - (-0.1);
-      const double a56 = s[7] - 1.05;
+      const double a56 = s[7] - 0.8;
       const double a57 = a55 * a55;
       const double a58 = a56 * a56;
       const double a59 = a57 + a58;
@@ -340,8 +371,8 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double p0 = a33 * 0.3333333333333333;  // / 3.0
       const double p1 = a40 * 0.3333333333333333;  // / 3.0
       const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
-      const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
       const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
       nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
           | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
@@ -365,28 +396,37 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double f15 = u15[l];
       const double f16 = detail::min_fast(f13, f15);
       const double f17 = -p0;
-      g18[l] = detail::min_fast(f17, g18[l]);
-      const double f19 = x19[l];  // the operand one step later
-      const double f20 = detail::max_fast(-p0, f19);
-      g21[l] = detail::min_fast(f20, g21[l]);
-      const double f22 = detail::min_fast(f16, g21[l]);
-      const double f23 = -p1;
-      g24[l] = detail::min_fast(f23, g24[l]);
-      const double f25 = x25[l];  // the operand one step later
-      const double f26 = detail::max_fast(-p1, f25);
-      g27[l] = detail::min_fast(f26, g27[l]);
-      const double f28 = detail::min_fast(f22, g27[l]);
-      g29[l] = detail::min_fast(f14, g29[l]);
-      const double f30 = x30[l];  // the operand one step later
-      const double f31 = detail::max_fast(-p2, f30);
-      g32[l] = detail::min_fast(f31, g32[l]);
-      const double f33 = detail::min_fast(f28, g32[l]);
-      g34[l] = detail::min_fast(f7, g34[l]);
-      const double f35 = detail::min_fast(f33, g34[l]);
-      x19[l] = g18[l];
-      x25[l] = g24[l];
-      x30[l] = g29[l];
-      result[l] = f35;
+      const double f18 = x18[l];  // the operand one step later
+      const double f19 = detail::min_fast(p0, f18);
+      g20[l] = detail::min_fast(f17, g20[l]);
+      const double f21 = x21[l];  // the operand one step later
+      const double f22 = detail::max_fast(-f19, f21);
+      g23[l] = detail::min_fast(f22, g23[l]);
+      const double f24 = detail::min_fast(f16, g23[l]);
+      const double f25 = -p1;
+      const double f26 = x26[l];  // the operand one step later
+      const double f27 = detail::min_fast(p1, f26);
+      g28[l] = detail::min_fast(f25, g28[l]);
+      const double f29 = x29[l];  // the operand one step later
+      const double f30 = detail::max_fast(-f27, f29);
+      g31[l] = detail::min_fast(f30, g31[l]);
+      const double f32 = detail::min_fast(f24, g31[l]);
+      const double f33 = x33[l];  // the operand one step later
+      const double f34 = detail::min_fast(p2, f33);
+      g35[l] = detail::min_fast(f14, g35[l]);
+      const double f36 = x36[l];  // the operand one step later
+      const double f37 = detail::max_fast(-f34, f36);
+      g38[l] = detail::min_fast(f37, g38[l]);
+      const double f39 = detail::min_fast(f32, g38[l]);
+      g40[l] = detail::min_fast(f7, g40[l]);
+      const double f41 = detail::min_fast(f39, g40[l]);
+      x18[l] = f17;
+      x21[l] = g20[l];
+      x26[l] = f25;
+      x29[l] = g28[l];
+      x33[l] = f14;
+      x36[l] = g35[l];
+      result[l] = f41;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -430,8 +470,8 @@ inline constexpr Atom atoms[6] = {
     {"dist(ee, g_r) < goal_radius", 3.0},
     {"dist(ee, g_g) < goal_radius", 3.0},
     {"dist(ee, g_b) < goal_radius", 2.973213749463701},
-    {"dist(ee, o1) > obstacle_radius", 3.181980515339464},
-    {"dist(ee, o2) > obstacle_radius", 3.010398644698074},
+    {"dist(ee, o1) > obstacle_radius", 2.9698484809834995},
+    {"dist(ee, o2) > obstacle_radius", 2.80178514522438},
     {"dist(ee, o3) > obstacle_radius", 3.030264014900352},
 };
 
@@ -649,7 +689,7 @@ struct tape_ctx {
 
 namespace detail {
 /// Formula operations `phi2_eval` performs at most for n steps (the tape's length).
-inline constexpr std::size_t phi2_ops(std::size_t n) noexcept { return 29 * n; }
+inline constexpr std::size_t phi2_ops(std::size_t n) noexcept { return 32 * n; }
 /// Doubles of work memory `phi2_eval` needs for n steps.
 inline constexpr std::size_t phi2_eval_size(std::size_t) noexcept { return 0; }
 
@@ -662,16 +702,19 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
   gv tv9 = cx.cst(-detail::inf);
   gv u12 = cx.cst(-detail::inf);
   gv u15 = cx.cst(-detail::inf);
-  gv g18 = cx.cst(detail::inf);
-  gv x19 = cx.cst(-detail::rho_max);
-  gv g21 = cx.cst(detail::inf);
-  gv g24 = cx.cst(detail::inf);
-  gv x25 = cx.cst(-detail::rho_max);
-  gv g27 = cx.cst(detail::inf);
-  gv g29 = cx.cst(detail::inf);
-  gv x30 = cx.cst(-detail::rho_max);
-  gv g32 = cx.cst(detail::inf);
-  gv g34 = cx.cst(detail::inf);
+  gv x18 = cx.cst(-detail::rho_max);
+  gv g20 = cx.cst(detail::inf);
+  gv x21 = cx.cst(-detail::rho_max);
+  gv g23 = cx.cst(detail::inf);
+  gv x26 = cx.cst(-detail::rho_max);
+  gv g28 = cx.cst(detail::inf);
+  gv x29 = cx.cst(-detail::rho_max);
+  gv g31 = cx.cst(detail::inf);
+  gv x33 = cx.cst(-detail::rho_max);
+  gv g35 = cx.cst(detail::inf);
+  gv x36 = cx.cst(-detail::rho_max);
+  gv g38 = cx.cst(detail::inf);
+  gv g40 = cx.cst(detail::inf);
   gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -697,15 +740,15 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a45 = a43 + a44;
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
-    const double a48 = s[6] - 0.75;
-    const double a49 = s[7] - 0.75;
+    const double a48 = s[6] - 0.6;
+    const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
     const double a51 = a49 * a49;
     const double a52 = a50 + a51;
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
-    const double a56 = s[7] - 1.05;
+    const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
     const double a58 = a56 * a56;
     const double a59 = a57 + a58;
@@ -719,8 +762,8 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
     const double p1 = a40 * 0.3333333333333333;  // / 3.0
     const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-    const double p3 = a54 * 0.31426968052735443;  // / 3.181980515339464
-    const double p4 = a61 * 0.3321819194149599;  // / 3.010398644698074
+    const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+    const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 6 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 6 + 2));
@@ -750,28 +793,37 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv f15 = u15;
     const gv f16 = cx.min_fast(f13, f15);
     const gv f17 = cx.neg(l0);
-    g18 = cx.min_fast(f17, g18);
-    const gv f19 = x19;  // the operand one step later
-    const gv f20 = cx.max_fast(cx.neg(l0), f19);
-    g21 = cx.min_fast(f20, g21);
-    const gv f22 = cx.min_fast(f16, g21);
-    const gv f23 = cx.neg(l1);
-    g24 = cx.min_fast(f23, g24);
-    const gv f25 = x25;  // the operand one step later
-    const gv f26 = cx.max_fast(cx.neg(l1), f25);
-    g27 = cx.min_fast(f26, g27);
-    const gv f28 = cx.min_fast(f22, g27);
-    g29 = cx.min_fast(f14, g29);
-    const gv f30 = x30;  // the operand one step later
-    const gv f31 = cx.max_fast(cx.neg(l2), f30);
-    g32 = cx.min_fast(f31, g32);
-    const gv f33 = cx.min_fast(f28, g32);
-    g34 = cx.min_fast(f7, g34);
-    const gv f35 = cx.min_fast(f33, g34);
-    x19 = g18;
-    x25 = g24;
-    x30 = g29;
-    result = f35;
+    const gv f18 = x18;  // the operand one step later
+    const gv f19 = cx.min_fast(l0, f18);
+    g20 = cx.min_fast(f17, g20);
+    const gv f21 = x21;  // the operand one step later
+    const gv f22 = cx.max_fast(cx.neg(f19), f21);
+    g23 = cx.min_fast(f22, g23);
+    const gv f24 = cx.min_fast(f16, g23);
+    const gv f25 = cx.neg(l1);
+    const gv f26 = x26;  // the operand one step later
+    const gv f27 = cx.min_fast(l1, f26);
+    g28 = cx.min_fast(f25, g28);
+    const gv f29 = x29;  // the operand one step later
+    const gv f30 = cx.max_fast(cx.neg(f27), f29);
+    g31 = cx.min_fast(f30, g31);
+    const gv f32 = cx.min_fast(f24, g31);
+    const gv f33 = x33;  // the operand one step later
+    const gv f34 = cx.min_fast(l2, f33);
+    g35 = cx.min_fast(f14, g35);
+    const gv f36 = x36;  // the operand one step later
+    const gv f37 = cx.max_fast(cx.neg(f34), f36);
+    g38 = cx.min_fast(f37, g38);
+    const gv f39 = cx.min_fast(f32, g38);
+    g40 = cx.min_fast(f7, g40);
+    const gv f41 = cx.min_fast(f39, g40);
+    x18 = f17;
+    x21 = g20;
+    x26 = f25;
+    x29 = g28;
+    x33 = f14;
+    x36 = g35;
+    result = f41;
   }
   return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
@@ -796,14 +848,14 @@ inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
   const double a44 = a42 * a42;
   const double a45 = a43 + a44;
   const double a46 = detail::scalar_sqrt(a45);
-  const double a48 = s[6] - 0.75;
-  const double a49 = s[7] - 0.75;
+  const double a48 = s[6] - 0.6;
+  const double a49 = s[7] - 0.6;
   const double a50 = a48 * a48;
   const double a51 = a49 * a49;
   const double a52 = a50 + a51;
   const double a53 = detail::scalar_sqrt(a52);
   const double a55 = s[6] - (-0.1);
-  const double a56 = s[7] - 1.05;
+  const double a56 = s[7] - 0.8;
   const double a57 = a55 * a55;
   const double a58 = a56 * a56;
   const double a59 = a57 + a58;
@@ -855,8 +907,8 @@ inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
   d33 += w[0] * 0.3333333333333333;
   d40 += w[1] * 0.3333333333333333;
   d47 += w[2] * 0.3363363969981562;
-  d54 += w[3] * 0.31426968052735443;
-  d61 += w[4] * 0.3321819194149599;
+  d54 += w[3] * 0.3367175148507369;
+  d61 += w[4] * 0.35691530512412484;
   d66 += w[5] * 0.33000424883205576;
   d65 += d66;
   d64 += (a65 > 0.0 ? 0.5 * d65 / a65 : 0.0);
@@ -909,9 +961,9 @@ inline void phi2_vjp(const double* s, const double* w, double* g) noexcept {
 
 /// Doubles of work memory `phi2_grad(states, n, grad, work)` and
 /// `phi2_smooth_grad(states, n, beta, grad, work)` need for n steps.
-/// SIZE_MAX past n = 7635241752363224 (the kernels then return NaN).
+/// SIZE_MAX past n = 6945310268715945 (the kernels then return NaN).
 inline constexpr std::size_t phi2_grad_work_size(std::size_t n) noexcept {
-  return n > 7635241752363224u ? ~std::size_t{0} : 151 * n + 1;
+  return n > 6945310268715945u ? ~std::size_t{0} : 166 * n + 1;
 }
 
 /// rho(phi2, 0, n-1), and its subgradient in grad (n x state_dim, row-major): the
@@ -919,7 +971,7 @@ inline constexpr std::size_t phi2_grad_work_size(std::size_t n) noexcept {
 /// operand). `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) when a
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double phi2_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
-  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 6945310268715945u) return std::numeric_limits<double>::quiet_NaN();
   detail::hard_ctx cx;
   const detail::gv r = detail::phi2_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
@@ -939,7 +991,7 @@ inline double phi2_grad(const double* states, std::size_t n, double* grad, doubl
 /// the soft-min/max of temperature beta (finite, > 0); NaN when n == 0 or a read
 /// state is NaN. |phi2_smooth - phi2| <= (8 ln 2 + 2 ln N + 4 N ln 2) / beta.
 inline double phi2_smooth(const double* states, std::size_t n, double beta) noexcept {
-  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 6945310268715945u) return std::numeric_limits<double>::quiet_NaN();
   detail::soft_ctx cx{beta};
   return detail::phi2_eval(states, n, cx, nullptr).v;
 }
@@ -948,7 +1000,7 @@ inline double phi2_smooth(const double* states, std::size_t n, double beta) noex
 /// `work`: phi2_grad_work_size(n) doubles. NaN (and a NaN gradient) as phi2_smooth.
 inline double phi2_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
-  if (n == 0 || n > 7635241752363224u) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || n > 6945310268715945u) return std::numeric_limits<double>::quiet_NaN();
   double* const tape = work + detail::phi2_eval_size(n);
   double* const adj = tape + 4 * detail::phi2_ops(n);
   const std::size_t base = 1 + n * 6;  // codes: 0 constant, then atoms, then ops
@@ -976,8 +1028,9 @@ struct phi2_spec {
   static constexpr std::size_t state_dim = ::task2::state_dim;
   static constexpr const char* name = "phi2";
   static constexpr const char* source =
-      "(at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r ->"
-      " X G !at_r) && G (at_g -> X G !at_g) && G (at_b -> X G !at_b) && G clear";
+      "(at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G ((at_r &"
+      "& X !at_r) -> X G !at_r) && G ((at_g && X !at_g) -> X G !at_g) && G ((at_b && X "
+      "!at_b) -> X G !at_b) && G clear";
   static constexpr bool linear_time = true;
   static double robustness(const double* states, std::size_t n) noexcept {
     return ::task2::phi2(states, n);
@@ -1006,4 +1059,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_5A90FE7E61D5B554_HPP_
+#endif  // TLTL_GENERATED_TASK2_DE062511A67AFE86_HPP_
