@@ -106,13 +106,46 @@ Status LinearGaussianPolicy::SetCovariance(std::size_t t, const Eigen::MatrixXd&
   return Status::Ok();
 }
 
+Status LinearGaussianPolicy::SetNoiseKnotInterval(std::size_t interval) {
+  if (interval == 0 || interval > horizon()) {
+    return Status::Error(
+        fmt::format("noise knot interval must be in [1, horizon {}], got {}", horizon(), interval));
+  }
+  noise_knot_interval_ = interval;
+  return Status::Ok();
+}
+
+std::size_t LinearGaussianPolicy::NoiseDraws() const {
+  const std::size_t l = noise_knot_interval_;
+  return ((horizon() - 1 + l - 1) / l + 1) * action_dim_;
+}
+
 void LinearGaussianPolicy::SampleFeedForward(Rng& rng, RowMatrix* feed_forward) const {
   const auto m = static_cast<Eigen::Index>(action_dim_);
   feed_forward->resize(static_cast<Eigen::Index>(horizon()), m);
-  // k_{i,t} = k_t + L_t z with z ~ N(0, I), written out so no temporaries are allocated.
-  Eigen::VectorXd z(m);
+  const std::size_t l = noise_knot_interval_;
+  // k_{i,t} = k_t + L_t z_t with z_t ~ N(0, I), written out so no temporaries are allocated.
+  // z_t interpolates the knots left (at t0 = l floor(t / l)) and right (t0 + l): with
+  // a = (t - t0) / l, z_t = ((1 - a) left + a right) / sqrt((1 - a)^2 + a^2), exactly N(0, I).
+  Eigen::VectorXd left(m), right(m), z(m);
+  for (Eigen::Index j = 0; j < m; ++j) right[j] = rng.Normal();
   for (std::size_t t = 0; t < horizon(); ++t) {
-    for (Eigen::Index j = 0; j < m; ++j) z[j] = rng.Normal();
+    const std::size_t offset = t % l;
+    if (offset == 0) {
+      left.swap(right);
+      // The next knot, if a step of this segment (or the last step) needs it.
+      if (l > 1 && t + 1 < horizon()) {
+        for (Eigen::Index j = 0; j < m; ++j) right[j] = rng.Normal();
+      }
+      z = left;
+    } else {
+      const double a = static_cast<double>(offset) / static_cast<double>(l);
+      const double scale = 1.0 / std::sqrt((1 - a) * (1 - a) + a * a);
+      for (Eigen::Index j = 0; j < m; ++j) z[j] = scale * ((1 - a) * left[j] + a * right[j]);
+    }
+    if (l == 1 && t + 1 < horizon()) {
+      for (Eigen::Index j = 0; j < m; ++j) right[j] = rng.Normal();
+    }
     const Eigen::MatrixXd& factor = cholesky_factors_[t];
     const Eigen::VectorXd& mean = means_[t];
     double* row = feed_forward->row(static_cast<Eigen::Index>(t)).data();

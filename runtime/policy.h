@@ -49,9 +49,23 @@ class LinearGaussianPolicy {
   /// finite, exactly symmetric up to 1e-12 relative, and positive definite (Cholesky).
   Status SetCovariance(std::size_t t, const Eigen::MatrixXd& covariance);
 
+  /// Sets the spacing of the exploration noise's knots (time steps; 1, the default, is the
+  /// paper's independent noise per step). With spacing L > 1 the standard normals z_t of
+  /// SampleFeedForward are drawn at the knots t = 0, L, 2L, ... and interpolated linearly in
+  /// between, rescaled so that every z_t is still exactly N(0, I): k_{i,t} ~ N(k_t, Sigma_t)
+  /// per step as before, but neighbouring steps are correlated (smooth perturbations). Fails
+  /// when `interval` is 0 or exceeds horizon().
+  Status SetNoiseKnotInterval(std::size_t interval);
+  /// Returns the knot spacing of the exploration noise (1: independent per step).
+  std::size_t noise_knot_interval() const { return noise_knot_interval_; }
+  /// Returns the number of standard normals one SampleFeedForward draws:
+  /// (ceil((horizon() - 1) / L) + 1) * action_dim(), i.e. horizon() * action_dim() for L = 1.
+  std::size_t NoiseDraws() const;
+
   /// Writes one feed-forward sequence k_{i,t} ~ N(k_t, Sigma_t) into `feed_forward`
-  /// (resized to horizon() x action_dim(), row t = k_{i,t}). Draws exactly
-  /// horizon() * action_dim() normals from `rng`, in row order.
+  /// (resized to horizon() x action_dim(), row t = k_{i,t}). Draws exactly NoiseDraws()
+  /// normals from `rng` (knot by knot, in row order); with the default knot spacing 1 these
+  /// are horizon() * action_dim() normals, one row per step.
   void SampleFeedForward(Rng& rng, RowMatrix* feed_forward) const;
   /// Writes a_t = K_t s + k into `action` (action_dim entries). `state` has state_dim entries.
   void Act(std::size_t t, ConstVectorRef state, ConstVectorRef feed_forward,
@@ -66,6 +80,7 @@ class LinearGaussianPolicy {
 
   std::size_t state_dim_ = 0;
   std::size_t action_dim_ = 0;
+  std::size_t noise_knot_interval_ = 1;
   std::vector<Eigen::MatrixXd> gains_;
   std::vector<bool> gain_is_zero_;
   std::vector<Eigen::VectorXd> means_;

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 namespace tltl::rt {
 namespace {
@@ -118,6 +120,88 @@ TEST(PolicyTest, SamplingIsAFunctionOfTheStream) {
   Rng r3(9);
   for (int i = 0; i < 8; ++i) r3.Normal();
   EXPECT_EQ(r1.Normal(), r3.Normal());
+}
+
+TEST(PolicyTest, NoiseKnotIntervalValidates) {
+  auto p = LinearGaussianPolicy::Create(10, 1, 2, Eigen::Vector2d(0, 0), Cov2(1, 0, 1));
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p->noise_knot_interval(), 1u);
+  EXPECT_EQ(p->NoiseDraws(), 20u);
+  EXPECT_EQ(p->SetNoiseKnotInterval(0).message(),
+            "noise knot interval must be in [1, horizon 10], got 0");
+  EXPECT_FALSE(p->SetNoiseKnotInterval(11).ok());
+  EXPECT_EQ(p->noise_knot_interval(), 1u);  // unchanged by a failed set
+  ASSERT_TRUE(p->SetNoiseKnotInterval(4).ok());
+  EXPECT_EQ(p->NoiseDraws(), 8u);  // knots at t = 0, 4, 8, 12
+  ASSERT_TRUE(p->SetNoiseKnotInterval(3).ok());
+  EXPECT_EQ(p->NoiseDraws(), 8u);  // knots at t = 0, 3, 6, 9: the last step is a knot
+  ASSERT_TRUE(p->SetNoiseKnotInterval(10).ok());
+  EXPECT_EQ(p->NoiseDraws(), 4u);  // t = 0 and 10
+}
+
+// With knots every L steps the sample is k_t + L_t z_t, z_t interpolating the knots' normals
+// (drawn in order from the stream), and exactly NoiseDraws() normals are drawn.
+TEST(PolicyTest, KnotNoiseInterpolatesTheKnotsNormals) {
+  const Eigen::MatrixXd cov = Cov2(2.0, -0.8, 0.5);
+  auto p = LinearGaussianPolicy::Create(7, 1, 2, Eigen::Vector2d(1, -3), cov);
+  ASSERT_TRUE(p.ok());
+  ASSERT_TRUE(p->SetNoiseKnotInterval(4).ok());  // knots at 0, 4, 8
+  Rng rng(5), reference(5);
+  RowMatrix ff;
+  p->SampleFeedForward(rng, &ff);
+  std::vector<Eigen::Vector2d> knots;
+  for (int k = 0; k < 3; ++k) {
+    const double a = reference.Normal();
+    knots.emplace_back(a, reference.Normal());
+  }
+  EXPECT_EQ(rng.Normal(), reference.Normal());  // 6 normals drawn, no more
+  const Eigen::Matrix2d factor = cov.llt().matrixL();
+  for (int t = 0; t < 7; ++t) {
+    const int k = t / 4;
+    const double a = (t % 4) / 4.0;
+    const Eigen::Vector2d z =
+        ((1 - a) * knots[k] + a * knots[k + 1]) / std::sqrt((1 - a) * (1 - a) + a * a);
+    const Eigen::Vector2d expected = Eigen::Vector2d(1, -3) + factor * z;
+    EXPECT_NEAR(ff(t, 0), expected[0], 1e-14) << "t " << t;
+    EXPECT_NEAR(ff(t, 1), expected[1], 1e-14) << "t " << t;
+  }
+  EXPECT_EQ(ff(0, 0), 1 + factor(0, 0) * knots[0][0]);  // a knot step is the knot itself
+}
+
+// Every step keeps the marginal N(k_t, Sigma_t); neighbouring steps are correlated only with
+// knots (the REPS update's per-step fit stays the maximum-likelihood fit of the marginals).
+TEST(PolicyTest, KnotNoiseKeepsTheMarginalsAndCorrelatesNeighbours) {
+  for (std::size_t interval : {1u, 5u}) {
+    auto p = LinearGaussianPolicy::Create(6, 1, 1, Eigen::VectorXd::Constant(1, 2.0),
+                                          Eigen::MatrixXd::Constant(1, 1, 0.25));
+    ASSERT_TRUE(p.ok());
+    ASSERT_TRUE(p->SetNoiseKnotInterval(interval).ok());
+    Rng rng(17);
+    RowMatrix ff;
+    const int n = 40000;
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(6), sum_sq = Eigen::VectorXd::Zero(6);
+    double sum_cross = 0;  // steps 2 and 3 (inside the first segment for interval 5)
+    for (int i = 0; i < n; ++i) {
+      p->SampleFeedForward(rng, &ff);
+      for (Eigen::Index t = 0; t < 6; ++t) {
+        sum[t] += ff(t, 0);
+        sum_sq[t] += ff(t, 0) * ff(t, 0);
+      }
+      sum_cross += (ff(2, 0) - 2.0) * (ff(3, 0) - 2.0);
+    }
+    for (Eigen::Index t = 0; t < 6; ++t) {
+      const double mean = sum[t] / n;
+      EXPECT_NEAR(mean, 2.0, 0.01) << "t " << t;
+      EXPECT_NEAR(sum_sq[t] / n - mean * mean, 0.25, 0.01) << "t " << t;
+    }
+    const double correlation = sum_cross / n / 0.25;
+    if (interval == 1) {
+      EXPECT_NEAR(correlation, 0.0, 0.02);
+    } else {
+      // (0.6 * 0.4 + 0.4 * 0.6) / sqrt((0.36 + 0.16) (0.16 + 0.36)) = 0.923
+      EXPECT_NEAR(correlation, 0.48 / 0.52, 0.02);
+    }
+  }
 }
 
 }  // namespace

@@ -188,6 +188,38 @@ TEST(TrainerTest, BitIdenticalForOneTwoAndEightThreads) {
   }
 }
 
+// Smooth exploration (knots every 4 steps) keeps runs bit-identical across thread counts, and
+// is another run than independent noise.
+TEST(TrainerTest, KnotNoiseRunsAreBitIdenticalForOneAndTwoThreads) {
+  PointMassConfig config = ReachingConfig();
+  config.horizon = 20;
+  const PointMass env(config);
+  Objective objective;
+  objective.reward = PointMassTerminalReward(config.goal);
+  std::vector<std::string> logs;
+  std::vector<LinearGaussianPolicy> policies;
+  for (unsigned threads : {1u, 2u}) {
+    LinearGaussianPolicy policy = InitialPolicy(20, 4, 2);
+    ASSERT_TRUE(policy.SetNoiseKnotInterval(4).ok());
+    TrainerOptions options = QuietOptions(6, 12);
+    options.num_threads = threads;
+    std::ostringstream csv;
+    options.csv = &csv;
+    TrainResult result = Train(env, std::move(policy), objective, options);
+    ASSERT_TRUE(result.status.ok()) << result.status.message();
+    EXPECT_EQ(result.policy.noise_knot_interval(), 4u);  // kept through the updates
+    logs.push_back(WithoutSeconds(csv.str()));
+    policies.push_back(std::move(result.policy));
+  }
+  EXPECT_EQ(logs[0], logs[1]);
+  ExpectSamePolicy(policies[0], policies[1]);
+  TrainerOptions options = QuietOptions(6, 12);
+  std::ostringstream csv;
+  options.csv = &csv;
+  ASSERT_TRUE(Train(env, InitialPolicy(20, 4, 2), objective, options).status.ok());
+  EXPECT_NE(WithoutSeconds(csv.str()), logs[0]);
+}
+
 TEST(TrainerTest, CsvLogAndProgressLines) {
   PointMassConfig config = ReachingConfig();
   config.horizon = 10;
