@@ -8,7 +8,11 @@
 // policies, a results table, and gnuplot scripts; it runs gnuplot when it is installed.
 //
 //   tltl_arm2d_study --out DIR [--quick] [--jobs N] [--seeds N] [--samples N]
-//                    [--gnuplot PATH|none]
+//                    [--noise-knots N] [--covariance-floor F] [--gain G]
+//                    [--task 1|2 [--grid POINTS]] [--gnuplot PATH|none]
+//
+// The exploration flags apply to every method alike; --task runs one task only, and --grid
+// replaces its grid of continuous-reward coefficients (e.g. to re-run selected points).
 //
 // --quick runs a few iterations (the CI smoke test) and checks that the outputs exist and that
 // TLTL training improved the robustness on both tasks (exit status 1 otherwise).
@@ -36,6 +40,7 @@
 #include <fmt/ranges.h>
 
 #include "examples/arm2d/arm2d.h"
+#include "examples/arm2d/exploration.h"
 #include "examples/arm2d/rewards.h"
 #include "examples/cli.h"
 #include "examples/paths.h"
@@ -111,6 +116,7 @@ struct RunSpec {
   std::uint64_t seed = 1;
   std::size_t iterations = 0;
   std::size_t samples = 30;
+  tltl::examples::Exploration exploration;
   fs::path csv;
 };
 
@@ -139,9 +145,8 @@ tltl::rt::Status EvaluateMeanPolicy(const Arm2dTask& env,
 TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
   TrainedRun run;
   const Arm2dTask env(spec.task, spec.method->reward, spec.coefficients);
-  auto policy = tltl::rt::LinearGaussianPolicy::Create(
-      env.horizon(), env.state_dim(), env.action_dim(), Eigen::VectorXd::Zero(3),
-      0.16 * Eigen::MatrixXd::Identity(3, 3));  // as tltl_arm2d_train
+  // As tltl_arm2d_train: k_t = 0, Sigma_t = 0.16 I, the same exploration for every method.
+  auto policy = tltl::examples::ArmPolicy(env.horizon(), env.state_dim(), spec.exploration);
   if (!policy.ok()) {
     run.error = policy.status().message();
     return run;
@@ -162,6 +167,7 @@ TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
   options.seed = spec.seed;
   options.num_threads = 1;  // the study runs several runs at once instead
   options.variant = variant;
+  options.reps.covariance_floor = spec.exploration.covariance_floor;
   options.progress.mode = tltl::rt::ProgressMode::kOff;
   auto csv = tltl::rt::OutputFile::Open(spec.csv.string());
   if (!csv.ok()) {
@@ -508,7 +514,43 @@ struct Args {
   std::size_t samples = 30;
   bool samples_given = false;
   std::string gnuplot = "gnuplot";
+  tltl::examples::Exploration exploration;
+  int task = 0;      // 0: both
+  std::string grid;  // replaces the grid of --task when set
 };
+
+// Parses --grid: comma-separated c2 values (task 1) or c2:c3 pairs (task 2), each finite and
+// >= 0. Returns false (with `error`) on bad text.
+bool ParseGrid(const std::string& text, int task, std::vector<Coefficients>* grid,
+               std::string* error) {
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    std::vector<double> values;
+    std::stringstream parts(item);
+    std::string part;
+    while (std::getline(parts, part, ':')) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+      if (ec != std::errc() || end != part.data() + part.size() || !std::isfinite(v) || v < 0) {
+        *error = fmt::format("--grid: not a finite number >= 0: '{}'", part);
+        return false;
+      }
+      values.push_back(v);
+    }
+    if (values.size() != (task == 1 ? 1u : 2u)) {
+      *error = fmt::format("--grid: task {} takes {} per point, got '{}'", task,
+                           task == 1 ? "c2" : "c2:c3", item);
+      return false;
+    }
+    grid->push_back({1, values[0], task == 1 ? 0.0 : values[1]});
+  }
+  if (grid->empty()) {
+    *error = "--grid: no points";
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -536,6 +578,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
       ->capture_default_str();
   tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
+  tltl::examples::AddExplorationFlags(app, &args.exploration);
+  app.add_option("--task", args.task, "only this task (0: both)")
+      ->check(CLI::IsMember({0, 1, 2}))
+      ->capture_default_str();
+  app.add_option("--grid", args.grid,
+                 "the continuous rewards' grid for --task 1|2: c2 values (task 1) or c2:c3 pairs "
+                 "(task 2), comma-separated");
   app.add_option("--gnuplot", args.gnuplot, "the gnuplot program, or none")
       ->check(no_quote)
       ->capture_default_str();
@@ -543,6 +592,16 @@ int main(int argc, char** argv) {
     return status;
   }
   args.samples_given = app.count("--samples") > 0;
+  std::vector<Coefficients> grid;
+  if (!args.grid.empty()) {
+    std::string error;
+    if (args.task == 0) error = "--grid needs --task 1 or --task 2";
+    if (error.empty()) ParseGrid(args.grid, args.task, &grid, &error);
+    if (!error.empty()) {
+      std::fprintf(stderr, "tltl_arm2d_study: %s\n", error.c_str());
+      return 2;
+    }
+  }
   if (args.quick) {
     // Small enough for the ctest in a Debug+ASan build.
     args.seeds = std::min<std::size_t>(args.seeds, 2);
@@ -559,7 +618,9 @@ int main(int argc, char** argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<TaskResults> tasks;
-  for (const TaskPlan& plan : MakePlan(args.quick)) {
+  for (TaskPlan plan : MakePlan(args.quick)) {
+    if (args.task != 0 && plan.task != args.task) continue;
+    if (!grid.empty()) plan.grid = grid;
     TaskResults r;
     r.plan = plan;
     r.runs.resize(kNumMethods);
@@ -585,6 +646,7 @@ int main(int argc, char** argv) {
         for (std::size_t g = 0; g < plan.grid.size(); ++g) {
           for (std::uint64_t seed : tuning_seeds) {
             specs.push_back({plan.task, &method, plan.grid[g], seed, plan.iterations, args.samples,
+                             args.exploration,
                              args.out / "grid" /
                                  fmt::format("task{}_{}_{}_seed{}.csv", plan.task, method.id,
                                              CoefficientsId(plan.task, plan.grid[g]), seed)});
@@ -599,6 +661,7 @@ int main(int argc, char** argv) {
                            s + 1,
                            plan.iterations,
                            args.samples,
+                           args.exploration,
                            args.out / "runs" /
                                fmt::format("task{}_{}_seed{}.csv", plan.task, method.id, s + 1)});
           slots.push_back({ti, m, s, false});
@@ -665,6 +728,7 @@ int main(int argc, char** argv) {
       for (std::size_t s = 0; s < args.seeds; ++s) {
         specs.push_back(
             {plan.task, &method, tasks[ti].coefficients[m], s + 1, plan.iterations, args.samples,
+             args.exploration,
              args.out / "runs" / fmt::format("task{}_{}_seed{}.csv", plan.task, method.id, s + 1)});
         slots.push_back({ti, m, s, false});
       }
@@ -687,20 +751,25 @@ int main(int argc, char** argv) {
   written.push_back(
       tltl::rt::WriteFileAtomically((args.out / "plot.gp").string(), GnuplotScript(tasks)));
   const std::string table = ResultsTable(tasks);
+  std::vector<std::string> per_task;
+  for (const TaskResults& t : tasks) {
+    per_task.push_back(fmt::format("task {}: {} iterations", t.plan.task, t.plan.iterations));
+  }
+  const std::string iterations_text = fmt::format("{}", fmt::join(per_task, ", "));
   {
     written.push_back(tltl::rt::WriteFileAtomically(
         (args.out / "results.md").string(),
         fmt::format(
-            "# 2-D arm reward comparison{}\n\n{} seeds per method, {} samples per iteration; task "
-            "1: "
-            "{} iterations, task 2: {} iterations. Final robustness: the mean TLTL robustness of "
+            "# 2-D arm reward comparison{}\n\n{} seeds per method, {} samples per iteration; {}; "
+            "noise knots every {} steps, covariance floor {:g}, gain {:g}. Final robustness: the "
+            "mean TLTL robustness of "
             "the samples of the last iteration, mean ± std over seeds. Mean policy: the learned "
             "mean feed-forward actions on {} noisy rollouts per seed. Wall time: one run on one "
             "thread ({} runs in parallel). Total wall time of the study: {:.0f} s.\n\n{}\n"
             "## Grid search (tuning seeds {}; the highest score is selected)\n\n{}",
-            args.quick ? " (quick mode)" : "", args.seeds, args.samples, tasks[0].plan.iterations,
-            tasks[1].plan.iterations, kEvalRuns, args.jobs, total_seconds, table,
-            fmt::join(tuning_seeds, ", "), grid_md)));
+            args.quick ? " (quick mode)" : "", args.seeds, args.samples, iterations_text,
+            args.exploration.noise_knots, args.exploration.covariance_floor, args.exploration.gain,
+            kEvalRuns, args.jobs, total_seconds, table, fmt::join(tuning_seeds, ", "), grid_md)));
   }
   for (const tltl::rt::Status& s : written) {
     if (!s.ok()) {
@@ -739,11 +808,16 @@ int main(int argc, char** argv) {
     // The smoke test: every output exists and TLTL training improved the mean robustness of
     // the samples (mean over seeds) by more than 0.05 from the first to the last iteration.
     bool ok = true;
-    std::vector<fs::path> files = {"results.md", "plot.gp", "task1_curves.dat", "task2_curves.dat"};
+    std::vector<fs::path> files = {"results.md", "plot.gp"};
     if (plotted) {
-      for (const char* f : {"curves.png", "curves.svg", "task1_layout.png", "task1_layout.svg",
-                            "task2_layout.png", "task2_layout.svg"}) {
-        files.emplace_back(f);
+      files.emplace_back("curves.png");
+      files.emplace_back("curves.svg");
+    }
+    for (const TaskResults& t : tasks) {
+      files.emplace_back(fmt::format("task{}_curves.dat", t.plan.task));
+      if (plotted) {
+        files.emplace_back(fmt::format("task{}_layout.png", t.plan.task));
+        files.emplace_back(fmt::format("task{}_layout.svg", t.plan.task));
       }
     }
     for (const TaskResults& t : tasks) {

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "examples/arm2d/arm2d.h"
+#include "examples/arm2d/exploration.h"
 #include "examples/cli.h"
 #include "examples/paths.h"
 #include "runtime/output_file.h"
@@ -20,15 +21,16 @@
 #include "runtime/trajectory_csv.h"
 #include "task1.hpp"
 #include "task2.hpp"
+#include "task2_literal.hpp"
 
 namespace {
 
 using tltl::examples::Arm2d;
 using tltl::examples::Arm2dConfig;
-using tltl::rt::LinearGaussianPolicy;
 
 struct Args {
   int task = 1;
+  bool literal = false;
   std::size_t iterations = 100;
   std::size_t samples = 30;
   unsigned threads = 2;
@@ -38,6 +40,7 @@ struct Args {
   std::string csv;
   std::string paths;
   std::string trajectories;
+  tltl::examples::Exploration exploration;
 };
 
 int Fail(const std::string& message) {
@@ -64,9 +67,7 @@ int Run(const Args& args, const Fields& fields) {
   }
 
   // k_t = 0 (the arm at rest), exploration of 0.4 rad/s per joint and step.
-  auto policy = LinearGaussianPolicy::Create(config.horizon, arm.state_dim(), arm.action_dim(),
-                                             Eigen::VectorXd::Zero(3),
-                                             0.16 * Eigen::MatrixXd::Identity(3, 3));
+  auto policy = tltl::examples::ArmPolicy(config.horizon, arm.state_dim(), args.exploration);
   if (!policy.ok()) return Fail(policy.status().message());
   tltl::rt::Objective objective;
   objective.reward = *reward;
@@ -77,10 +78,15 @@ int Run(const Args& args, const Fields& fields) {
   options.seed = args.seed;
   options.num_threads = args.threads;
   options.reps.epsilon = args.epsilon;
+  options.reps.covariance_floor = args.exploration.covariance_floor;
   options.csv = &csv->stream();
   fmt::print(stderr, "task {}: {} = {}\n", args.task, Spec::name, Spec::source);
-  fmt::print(stderr, "episodic REPS: {} iterations x {} samples, horizon {}, epsilon {}\n",
-             args.iterations, args.samples, config.horizon, args.epsilon);
+  fmt::print(stderr,
+             "episodic REPS: {} iterations x {} samples, horizon {}, epsilon {}, noise knots "
+             "every {} steps, covariance floor {:g}, gain {:g}\n",
+             args.iterations, args.samples, config.horizon, args.epsilon,
+             args.exploration.noise_knots, args.exploration.covariance_floor,
+             args.exploration.gain);
   tltl::rt::TrainResult result = tltl::rt::Train(arm, std::move(*policy), objective, options);
   // The log of the iterations that ran is kept even when training failed.
   if (auto s = csv->Commit(); !s.ok()) return Fail(s.message());
@@ -127,6 +133,8 @@ int main(int argc, char** argv) {
   CLI::App app("Learns task 1 or 2 of the 2-D arm with episodic REPS on the TLTL robustness.",
                "tltl_arm2d_train");
   app.add_option("--task", args.task, "the task, 1 or 2")->check(CLI::IsMember({1, 2}));
+  app.add_flag("--literal", args.literal,
+               "task 2: train on task2_literal.tltl (the paper's equation as written)");
   tltl::examples::AddIterations(app, &args.iterations)->capture_default_str();
   tltl::examples::AddSamples(app, &args.samples)->capture_default_str();
   tltl::examples::AddThreads(app, &args.threads)->capture_default_str();
@@ -136,10 +144,16 @@ int main(int argc, char** argv) {
   tltl::examples::AddCsv(app, &args.csv)->description("training log (CSV; arm2d_taskN.csv)");
   tltl::examples::AddPaths(app, &args.paths);
   tltl::examples::AddTrajectories(app, &args.trajectories);
+  tltl::examples::AddExplorationFlags(app, &args.exploration);
   if (const int status = tltl::examples::ParseCommandLine(app, argc, argv); status >= 0) {
     return status;
   }
   if (args.csv.empty()) args.csv = fmt::format("arm2d_task{}.csv", args.task);
-  return args.task == 1 ? Run<task1::phi1_spec>(args, task1::fields)
-                        : Run<task2::phi2_spec>(args, task2::fields);
+  if (args.literal && args.task != 2) {
+    std::fprintf(stderr, "tltl_arm2d_train: --literal needs --task 2\n");
+    return 2;
+  }
+  if (args.task == 1) return Run<task1::phi1_spec>(args, task1::fields);
+  return args.literal ? Run<task2_literal::phi2_spec>(args, task2_literal::fields)
+                      : Run<task2::phi2_spec>(args, task2::fields);
 }

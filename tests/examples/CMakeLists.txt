@@ -71,7 +71,7 @@ function(tltl_program_test name rc)
 endfunction()
 
 set(tltl_programs tltl_arm2d_train tltl_arm2d_grad tltl_toast_train tltl_point_mass_demo
-                  tltl_arm2d_study)
+                  tltl_arm2d_study tltl_arm2d_cost)
 foreach(program IN LISTS tltl_programs)
   tltl_program_test(${program}.help 0 ARGS $<TARGET_FILE:${program}> --help
                     STDOUT "Usage: ${program} .OPTIONS.")
@@ -110,12 +110,44 @@ tltl_program_test(tltl_arm2d_study.jobs_zero 2 ARGS $<TARGET_FILE:tltl_arm2d_stu
 tltl_program_test(tltl_arm2d_study.quote_in_gnuplot 2
                   ARGS $<TARGET_FILE:tltl_arm2d_study> --out x "--gnuplot=a'b"
                   STDERR "--gnuplot: must not contain a single quote")
+tltl_program_test(tltl_arm2d_study.grid_without_task 2
+                  ARGS $<TARGET_FILE:tltl_arm2d_study> --out x --grid 0.1
+                  STDERR "--grid needs --task 1 or --task 2")
+tltl_program_test(tltl_arm2d_study.grid_bad_point 2
+                  ARGS $<TARGET_FILE:tltl_arm2d_study> --out x --task 2 --grid 0.1:0.05,0.2
+                  STDERR "--grid: task 2 takes c2:c3 per point, got '0.2'")
+tltl_program_test(tltl_arm2d_study.grid_negative 2
+                  ARGS $<TARGET_FILE:tltl_arm2d_study> --out x --task 1 --grid -0.5
+                  STDERR "--grid: not a finite number >= 0: '-0.5'")
 tltl_program_test(tltl_arm2d_study.no_out 2 ARGS $<TARGET_FILE:tltl_arm2d_study>
                   STDERR "--out is required")
 tltl_program_test(tltl_toast_train.bad_reward 2 ARGS $<TARGET_FILE:tltl_toast_train> --reward nope
                   STDERR "--reward: nope not in")
 tltl_program_test(tltl_arm2d_train.bad_task 2 ARGS $<TARGET_FILE:tltl_arm2d_train> --task 3
                   STDERR "--task: 3 not in")
+# The exploration flags of the arm programs (examples/arm2d/exploration.h).
+foreach(program tltl_arm2d_train tltl_arm2d_study tltl_arm2d_cost)
+  set(required)
+  if(program STREQUAL "tltl_arm2d_study")
+    set(required --out unused)
+  endif()
+  tltl_program_test(${program}.noise_knots_zero 2
+                    ARGS $<TARGET_FILE:${program}> ${required} --noise-knots 0
+                    STDERR "--noise-knots: Value 0 not in range 1 to 100000")
+  tltl_program_test(${program}.covariance_floor_negative 2
+                    ARGS $<TARGET_FILE:${program}> ${required} --covariance-floor -1
+                    STDERR "--covariance-floor: must be finite and > 0, got -1")
+  tltl_program_test(${program}.gain_inf 2 ARGS $<TARGET_FILE:${program}> ${required} --gain inf
+                    STDERR "--gain: must be finite and >= 0, got inf")
+endforeach()
+tltl_program_test(tltl_arm2d_train.noise_knots_beyond_horizon 1
+                  ARGS $<TARGET_FILE:tltl_arm2d_train> --iterations 1 --noise-knots 201
+                  STDERR "noise knot interval must be in .1, horizon 200., got 201")
+tltl_program_test(tltl_arm2d_train.literal_task1 2 ARGS $<TARGET_FILE:tltl_arm2d_train> --literal
+                  STDERR "--literal needs --task 2")
+tltl_program_test(tltl_arm2d_cost.smoke 0
+                  ARGS $<TARGET_FILE:tltl_arm2d_cost> --repeats 1 --samples 2
+                  STDOUT "episodic REPS update: +[0-9.]+ ns per step")
 # Issue 17, finding 3: --paths (and --trajectories) in a missing directory fail with a
 # message, before training, and write nothing.
 foreach(program tltl_arm2d_train tltl_arm2d_grad tltl_toast_train)
