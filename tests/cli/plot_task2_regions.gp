@@ -19,9 +19,9 @@ set object 3 circle at 0.3,0.9 size 0.2 fc rgb '#2ca02c' fs transparent solid 0.
 # goal: dist(ee, g_b) < goal_radius
 set object 4 circle at -0.5,0.7 size 0.2 fc rgb '#2ca02c' fs transparent solid 0.3 border lc rgb '#2ca02c' back
 # obstacle: dist(ee, o1) > obstacle_radius
-set object 5 circle at 0.75,0.75 size 0.15 fc rgb '#d62728' fs transparent solid 0.3 border lc rgb '#d62728' back
+set object 5 circle at 0.6,0.6 size 0.15 fc rgb '#d62728' fs transparent solid 0.3 border lc rgb '#d62728' back
 # obstacle: dist(ee, o2) > obstacle_radius
-set object 6 circle at -0.1,1.05 size 0.15 fc rgb '#d62728' fs transparent solid 0.3 border lc rgb '#d62728' back
+set object 6 circle at -0.1,0.8 size 0.15 fc rgb '#d62728' fs transparent solid 0.3 border lc rgb '#d62728' back
 # obstacle: dist(ee, o3) > obstacle_radius
 set object 7 circle at 0.9,-0.35 size 0.15 fc rgb '#d62728' fs transparent solid 0.3 border lc rgb '#d62728' back
 plot keyentry with boxes fc rgb '#2ca02c' fs transparent solid 0.3 title 'goal (inside satisfies)', \
