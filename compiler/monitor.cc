@@ -586,10 +586,23 @@ class Builder {
     }
   }
 
+  // True when read `a` reports every NaN read `b` does, no later: the same atom, read at every
+  // step of b's range as soon as its row arrives.
+  static bool Covers(const Read& a, const Read& b) {
+    return a.atom == b.atom && a.delay == 0 && a.start == 0 && a.lo <= b.lo && a.hi >= b.hi;
+  }
+
+  // One sticky flag per first row `start` (0 for most reads): set when a read step is NaN.
   void Nan() {
-    std::map<NodeId, std::string> late;  // atoms one row late
-    std::string any;
+    std::vector<Read> reads;
     for (const Read& r : reads_) {
+      bool covered = false;
+      for (const Read& o : reads_) covered = covered || ((o < r || r < o) && Covers(o, r));
+      if (!covered) reads.push_back(r);
+    }
+    std::map<NodeId, std::string> late;                   // atoms one row late
+    std::map<std::int64_t, std::vector<std::string>> by;  // start -> conditions
+    for (const Read& r : reads) {
       std::string v = LocalName(Role::kAtom, r.atom);
       if (r.delay > 0) {
         auto it = late.find(r.atom);
@@ -601,18 +614,24 @@ class Builder {
         v = it->second;
       }
       // Row e brings step e - delay, read when it lies in [lo, hi].
-      std::vector<std::string> cond;
-      if (r.lo + r.delay > 0) cond.push_back(fmt::format("e >= {}u", r.lo + r.delay));
-      if (r.hi != kEndless) cond.push_back(fmt::format("e <= {}u", r.hi + r.delay));
       std::string c = fmt::format("{0} != {0}", v);
-      for (const std::string& x : cond) c += " && " + x;
-      if (!cond.empty()) plan_.uses_step = true;
+      if (r.lo + r.delay > 0) c += fmt::format(" && e >= {}u", r.lo + r.delay);
+      if (r.hi != kEndless) c += fmt::format(" && e <= {}u", r.hi + r.delay);
+      if (r.lo + r.delay > 0 || r.hi != kEndless) plan_.uses_step = true;
+      by[r.start].push_back(c);
+    }
+    std::string any;
+    for (auto& [start, conds] : by) {
+      std::string c;
+      for (const std::string& x : conds) {
+        c += (c.empty() ? "" : " || ") + (conds.size() > 1 ? "(" + x + ")" : x);
+      }
       const std::string seen = Member("0.0");
       plan_.body.push_back(fmt::format("{0} = {1} ? 1.0 : {0};", seen, c));
       std::string counts = seen;
-      if (r.start > 0) {
+      if (start > 0) {
         plan_.uses_step = true;
-        counts = Local(fmt::format("e >= {}u ? {} : 0.0", r.start, seen));
+        counts = Local(fmt::format("e >= {}u ? {} : 0.0", start, seen));
       }
       any = any.empty() ? counts : Local(fmt::format("detail::max_fast({}, {})", any, counts));
     }

@@ -5,7 +5,8 @@ target_include_directories(tltl_arm2d PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tltl_arm2d PUBLIC tltl::runtime PRIVATE tltl_warnings)
 
 # task2_literal.tltl: the literal reading of the paper's equation (13) (tested, not trained).
-tltl_add_specs(tltl_arm2d_specs SPECS task1.tltl task2.tltl task2_literal.tltl)
+# task2_dense.tltl: task 2 with a finite rho_max, for the study's dense TLTL reward.
+tltl_add_specs(tltl_arm2d_specs SPECS task1.tltl task2.tltl task2_literal.tltl task2_dense.tltl)
 
 # The initial policy and the exploration flags shared by the training programs.
 add_library(tltl_arm2d_exploration STATIC exploration.cc)

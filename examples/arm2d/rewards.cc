@@ -8,6 +8,7 @@
 
 #include "task1.hpp"
 #include "task2.hpp"
+#include "task2_dense.hpp"
 
 namespace tltl::examples {
 
@@ -21,6 +22,8 @@ std::string_view RewardKindName(RewardKind kind) {
       return "discrete";
     case RewardKind::kContinuous:
       return "continuous";
+    case RewardKind::kTltlDense:
+      return "tltl_dense";
   }
   return "?";
 }
@@ -85,24 +88,54 @@ Task2Step Task2Reward(const Task2Progress& before, double x, double y, RewardKin
   return out;
 }
 
-double TaskRobustness(int task, const rt::Trajectory& trajectory) {
+namespace {
+
+// The arm's 8 columns of every row of `trajectory` (a copy in a per-thread buffer when it has
+// more), or nullptr for a narrower state or no states.
+const double* ArmRows(const rt::Trajectory& trajectory) {
   const std::size_t n = trajectory.num_states();
   const std::size_t dim = trajectory.state_dim();
   const double* states = trajectory.states_data();
   constexpr std::size_t width = task1::phi1_spec::state_dim;
   static_assert(width == task2::phi2_spec::state_dim, "tasks 1 and 2 share the arm's layout");
-  // A narrower state is not the arm's: NaN (the trainer stops) instead of reading past rows.
-  if (dim < width || n == 0) return std::numeric_limits<double>::quiet_NaN();
-  if (dim != width) {
-    // The kernels read the arm's columns first in every row: copy them (a buffer per thread).
-    thread_local std::vector<double> buffer;
-    buffer.resize(n * width);
-    for (std::size_t t = 0; t < n; ++t) {
-      for (std::size_t j = 0; j < width; ++j) buffer[t * width + j] = states[t * dim + j];
-    }
-    states = buffer.data();
+  static_assert(width == task2_dense::phi2_spec::state_dim, "and the dense variant");
+  if (dim < width || n == 0) return nullptr;
+  if (dim == width) return states;
+  thread_local std::vector<double> buffer;
+  buffer.resize(n * width);
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::size_t j = 0; j < width; ++j) buffer[t * width + j] = states[t * dim + j];
   }
+  return buffer.data();
+}
+
+}  // namespace
+
+double TaskRobustness(int task, const rt::Trajectory& trajectory) {
+  // A narrower state is not the arm's: NaN (the trainer stops) instead of reading past rows.
+  const double* states = ArmRows(trajectory);
+  if (states == nullptr) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = trajectory.num_states();
   return task == 1 ? task1::phi1(states, n) : task2::phi2(states, n);
+}
+
+void TaskPrefixRewards(int task, const rt::Trajectory& trajectory, std::span<double> rewards) {
+  const double* states = ArmRows(trajectory);
+  if (states == nullptr) {
+    for (double& r : rewards) r = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const std::size_t n = trajectory.num_states();
+  thread_local std::vector<double> prefix;
+  prefix.resize(n);
+  if (task == 1) {
+    task1::phi1_prefix(states, n, prefix.data());
+  } else {
+    task2_dense::phi2_prefix(states, n, prefix.data());
+  }
+  for (std::size_t t = 0; t < rewards.size() && t + 1 < n; ++t) {
+    rewards[t] = t == 0 ? prefix[1] : prefix[t + 1] - prefix[t];
+  }
 }
 
 namespace {

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string_view>
 
 #include "examples/arm2d/arm2d.h"
@@ -64,6 +65,9 @@ enum class RewardKind {
   kDiscrete,
   /// The paper's distance-based continuous per-step reward with coefficients c_i.
   kContinuous,
+  /// Beyond the paper: the TLTL robustness of every prefix as step rewards, r_t = rho(0..t+1)
+  /// - rho(0..t) (TaskPrefixRewards); they sum to the terminal robustness.
+  kTltlDense,
 };
 
 /// Returns "tltl", "discrete" or "continuous".
@@ -120,6 +124,12 @@ Task2Step Task2Reward(const Task2Progress& before, double x, double y, RewardKin
 /// narrower state (or no states), which the trainer reports instead of misreading rows.
 /// Thread-safe.
 double TaskRobustness(int task, const rt::Trajectory& trajectory);
+
+/// The dense TLTL step rewards of a trajectory (rows as for TaskRobustness): r_0 = rho(0..1),
+/// r_t = rho(0..t+1) - rho(0..t), from the prefix kernel of task1.tltl or task2_dense.tltl
+/// (task 2 with rho_max = 1, so that short prefixes are finite), as PrefixDifferenceReward
+/// (runtime/dense_reward.h) computes them. NaN rewards for a narrower state. Thread-safe.
+void TaskPrefixRewards(int task, const rt::Trajectory& trajectory, std::span<double> rewards);
 
 /// The arm of task 1 or 2 (horizon 200 or 500) with the step reward of a RewardKind: state
 /// (q, dq, ee) for task 1; (q, dq, ee, visited, inside) for task 2. Obstacles are penetrable:

@@ -85,6 +85,8 @@ constexpr Method kMethods[] = {
      RewardKind::kContinuous},
     {"discrete_step", "discrete, step-based REPS", Learner::kStepReps, RewardKind::kDiscrete},
     {"continuous_step", "continuous, step-based REPS", Learner::kStepReps, RewardKind::kContinuous},
+    // Beyond the paper: the TLTL robustness of every prefix as step rewards (issue 12).
+    {"tltl_dense_step", "TLTL dense, step-based REPS", Learner::kStepReps, RewardKind::kTltlDense},
 };
 constexpr std::size_t kNumMethods = std::size(kMethods);
 
@@ -158,6 +160,11 @@ TrainedRun RunReps(const RunSpec& spec, RepsVariant variant) {
   };
   if (spec.method->reward == RewardKind::kTltl) {
     objective.reward = objective.robustness;
+  } else if (spec.method->reward == RewardKind::kTltlDense) {
+    objective.step_reward = [task](const tltl::rt::Trajectory& t, std::span<double> rewards) {
+      tltl::examples::TaskPrefixRewards(task, t, rewards);
+    };
+    objective.use_step_rewards = true;
   } else {
     objective.use_step_rewards = true;  // episodic REPS: the sum; step-based: returns-to-go
   }

@@ -12,6 +12,7 @@
 #include "examples/arm2d/rewards.h"
 #include "task1.hpp"
 #include "task2.hpp"
+#include "task2_dense.hpp"
 #include "task2_literal.hpp"
 
 namespace tltl::examples {
@@ -253,6 +254,41 @@ TEST(Arm2dTaskEnv, RobustnessReadsTheArmColumns) {
   too_narrow.Reset(Eigen::VectorXd::Zero(5));
   EXPECT_TRUE(std::isnan(TaskRobustness(1, too_narrow)));
   EXPECT_TRUE(std::isnan(TaskRobustness(2, rt::Trajectory(10, 3, 0))));
+}
+
+// The study's dense TLTL reward: the prefix differences sum to the terminal robustness, and
+// task2_dense.tltl is task 2 with rho_max = 1 (the same value wherever task 2's is finite).
+TEST(Arm2dTaskEnv, DensePrefixRewardsSumToTheRobustness) {
+  std::vector<Point> path;
+  for (int t = 0; t < 60; ++t) {  // through red, green and blue in order, then away
+    const double a = 0.35 + 0.025 * t;
+    path.push_back({std::cos(a) * 0.95, std::sin(a) * 0.95});
+  }
+  for (int task : {1, 2}) {
+    rt::Trajectory wide = ArmTrajectory(path, 10);
+    std::vector<double> rewards(wide.num_steps());
+    TaskPrefixRewards(task, wide, rewards);
+    double sum = 0;
+    for (double r : rewards) {
+      EXPECT_TRUE(std::isfinite(r)) << "task " << task;
+      sum += r;
+    }
+    const rt::Trajectory narrow = ArmTrajectory(path, 8);
+    const double terminal = task == 1
+                                ? task1::phi1(narrow.states_data(), narrow.num_states())
+                                : task2_dense::phi2(narrow.states_data(), narrow.num_states());
+    EXPECT_NEAR(sum, terminal, 1e-12) << "task " << task;
+    if (task == 2) {
+      const double standard = task2::phi2(narrow.states_data(), narrow.num_states());
+      ASSERT_TRUE(std::isfinite(standard));
+      EXPECT_EQ(terminal, standard);
+    }
+  }
+  std::vector<double> rewards(2, 0.0);
+  rt::Trajectory too_narrow(5, 3, 2);
+  too_narrow.Reset(Eigen::VectorXd::Zero(5));
+  TaskPrefixRewards(1, too_narrow, rewards);
+  EXPECT_TRUE(std::isnan(rewards[0]));
 }
 
 }  // namespace

@@ -66,11 +66,13 @@ TEST(DenseRewardTest, PrefixRobustnessIsTheValueOfEveryPrefix) {
 
 // An environment one state component wider than the spec.
 struct WidePointMass : PointMass {
+  WidePointMass() : PointMass(PointMassConfig{}) {}
   std::size_t state_dim() const { return PointMass::state_dim() + 1; }
 };
 
 TEST(DenseRewardTest, WrongStateWidthIsAnError) {
-  const StatusOr<StepRewardFn> dense = PrefixDifferenceReward<Spec>(WidePointMass{});
+  const WidePointMass wide;
+  const StatusOr<StepRewardFn> dense = PrefixDifferenceReward<Spec>(wide);
   ASSERT_FALSE(dense.ok());
   EXPECT_NE(dense.status().message().find("state_dim is 5"), std::string::npos)
       << dense.status().message();
