@@ -24,9 +24,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
-#ifndef TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_
-#define TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+#ifndef TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_
+#define TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -214,8 +214,6 @@ struct phi1_monitor {
   std::size_t count = 0;  // rows pushed
   double mon1 = detail::inf;
   double mon3 = 0.0;
-  double mon4 = 0.0;
-  double mon6 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi1_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -249,12 +247,8 @@ struct phi1_monitor {
     const double mon0 = detail::min(p1, p2);
     mon1 = detail::min(mon1, mon0);
     const double mon2 = detail::min(p0, mon1);
-    mon3 = p0 != p0 ? 1.0 : mon3;
-    mon4 = p1 != p1 ? 1.0 : mon4;
-    const double mon5 = detail::max_fast(mon3, mon4);
-    mon6 = p2 != p2 ? 1.0 : mon6;
-    const double mon7 = detail::max_fast(mon5, mon6);
-    const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
+    mon3 = (p0 != p0) || (p1 != p1) || (p2 != p2) ? 1.0 : mon3;
+    const double value = mon3 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
     return value + 0.0;
   }
 };
@@ -847,4 +841,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_571411EEDCC84DDF_HPP_
+#endif  // TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_

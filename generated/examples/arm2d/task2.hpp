@@ -38,9 +38,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 32 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 36 doubles of state
-#ifndef TLTL_GENERATED_TASK2_C63083376805D223_HPP_
-#define TLTL_GENERATED_TASK2_C63083376805D223_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
+#ifndef TLTL_GENERATED_TASK2_5228C7DC31831E05_HPP_
+#define TLTL_GENERATED_TASK2_5228C7DC31831E05_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -475,20 +475,6 @@ struct phi2_monitor {
   double mon57 = 0.0;
   double mon61 = -detail::inf;
   double mon68 = 0.0;
-  double mon69 = 0.0;
-  double mon70 = 0.0;
-  double mon72 = 0.0;
-  double mon74 = 0.0;
-  double mon76 = 0.0;
-  double mon77 = 0.0;
-  double mon79 = 0.0;
-  double mon81 = 0.0;
-  double mon83 = 0.0;
-  double mon84 = 0.0;
-  double mon86 = 0.0;
-  double mon88 = 0.0;
-  double mon90 = 0.0;
-  double mon92 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -603,39 +589,15 @@ struct phi2_monitor {
     const double mon65 = detail::min(mon64, mon26);
     const double mon66 = detail::min(mon65, mon14);
     const double mon67 = detail::min(mon66, mon2);
-    mon68 = p0 != p0 ? 1.0 : mon68;
-    mon70 = mon69 != mon69 && e >= 1u ? 1.0 : mon70;
-    const double mon71 = detail::max_fast(mon68, mon70);
-    mon72 = p0 != p0 && e >= 1u ? 1.0 : mon72;
-    const double mon73 = detail::max_fast(mon71, mon72);
-    mon74 = p1 != p1 ? 1.0 : mon74;
-    const double mon75 = detail::max_fast(mon73, mon74);
-    mon77 = mon76 != mon76 && e >= 1u ? 1.0 : mon77;
-    const double mon78 = detail::max_fast(mon75, mon77);
-    mon79 = p1 != p1 && e >= 1u ? 1.0 : mon79;
-    const double mon80 = detail::max_fast(mon78, mon79);
-    mon81 = p2 != p2 ? 1.0 : mon81;
-    const double mon82 = detail::max_fast(mon80, mon81);
-    mon84 = mon83 != mon83 && e >= 1u ? 1.0 : mon84;
-    const double mon85 = detail::max_fast(mon82, mon84);
-    mon86 = p2 != p2 && e >= 1u ? 1.0 : mon86;
-    const double mon87 = detail::max_fast(mon85, mon86);
-    mon88 = p3 != p3 ? 1.0 : mon88;
-    const double mon89 = detail::max_fast(mon87, mon88);
-    mon90 = p4 != p4 ? 1.0 : mon90;
-    const double mon91 = detail::max_fast(mon89, mon90);
-    mon92 = p5 != p5 ? 1.0 : mon92;
-    const double mon93 = detail::max_fast(mon91, mon92);
-    const double value = mon93 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon67;
+    mon68 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
+        : mon68;
+    const double value = mon68 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon67;
     mon5 = mon3;
     mon17 = mon15;
     mon29 = mon27;
     mon50 = mon49;
     mon53 = p1;
     mon57 = mon56;
-    mon69 = p0;
-    mon76 = p1;
-    mon83 = p2;
     return value + 0.0;
   }
 };
@@ -1467,4 +1429,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_C63083376805D223_HPP_
+#endif  // TLTL_GENERATED_TASK2_5228C7DC31831E05_HPP_

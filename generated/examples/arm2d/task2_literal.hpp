@@ -33,9 +33,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 36 doubles of state
-#ifndef TLTL_GENERATED_TASK2_LITERAL_2CA2B58F38859E3E_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_2CA2B58F38859E3E_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
+#ifndef TLTL_GENERATED_TASK2_LITERAL_1635A36DDA1A11AE_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_1635A36DDA1A11AE_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -437,20 +437,6 @@ struct phi2_monitor {
   double mon48 = 0.0;
   double mon52 = -detail::inf;
   double mon59 = 0.0;
-  double mon60 = 0.0;
-  double mon61 = 0.0;
-  double mon63 = 0.0;
-  double mon65 = 0.0;
-  double mon67 = 0.0;
-  double mon68 = 0.0;
-  double mon70 = 0.0;
-  double mon72 = 0.0;
-  double mon74 = 0.0;
-  double mon75 = 0.0;
-  double mon77 = 0.0;
-  double mon79 = 0.0;
-  double mon81 = 0.0;
-  double mon83 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -556,39 +542,15 @@ struct phi2_monitor {
     const double mon56 = detail::min(mon55, mon20);
     const double mon57 = detail::min(mon56, mon11);
     const double mon58 = detail::min(mon57, mon2);
-    mon59 = p0 != p0 ? 1.0 : mon59;
-    mon61 = mon60 != mon60 && e >= 1u ? 1.0 : mon61;
-    const double mon62 = detail::max_fast(mon59, mon61);
-    mon63 = p0 != p0 && e >= 1u ? 1.0 : mon63;
-    const double mon64 = detail::max_fast(mon62, mon63);
-    mon65 = p1 != p1 ? 1.0 : mon65;
-    const double mon66 = detail::max_fast(mon64, mon65);
-    mon68 = mon67 != mon67 && e >= 1u ? 1.0 : mon68;
-    const double mon69 = detail::max_fast(mon66, mon68);
-    mon70 = p1 != p1 && e >= 1u ? 1.0 : mon70;
-    const double mon71 = detail::max_fast(mon69, mon70);
-    mon72 = p2 != p2 ? 1.0 : mon72;
-    const double mon73 = detail::max_fast(mon71, mon72);
-    mon75 = mon74 != mon74 && e >= 1u ? 1.0 : mon75;
-    const double mon76 = detail::max_fast(mon73, mon75);
-    mon77 = p2 != p2 && e >= 1u ? 1.0 : mon77;
-    const double mon78 = detail::max_fast(mon76, mon77);
-    mon79 = p3 != p3 ? 1.0 : mon79;
-    const double mon80 = detail::max_fast(mon78, mon79);
-    mon81 = p4 != p4 ? 1.0 : mon81;
-    const double mon82 = detail::max_fast(mon80, mon81);
-    mon83 = p5 != p5 ? 1.0 : mon83;
-    const double mon84 = detail::max_fast(mon82, mon83);
-    const double value = mon84 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
+    mon59 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
+        : mon59;
+    const double value = mon59 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
     mon4 = mon3;
     mon13 = mon12;
     mon22 = mon21;
     mon41 = mon40;
     mon44 = p1;
     mon48 = mon47;
-    mon60 = p0;
-    mon67 = p1;
-    mon74 = p2;
     return value + 0.0;
   }
 };
@@ -1396,4 +1358,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_2CA2B58F38859E3E_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_1635A36DDA1A11AE_HPP_

@@ -40,9 +40,9 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 25 doubles of state
-#ifndef TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_
-#define TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
+#ifndef TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
+#define TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -340,22 +340,6 @@ struct phi_monitor {
   double mon41 = detail::inf;
   double mon45 = 0.0;
   double mon46 = 0.0;
-  double mon48 = 0.0;
-  double mon50 = 0.0;
-  double mon52 = 0.0;
-  double mon54 = 0.0;
-  double mon56 = 0.0;
-  double mon58 = 0.0;
-  double mon60 = 0.0;
-  double mon62 = 0.0;
-  double mon64 = 0.0;
-  double mon66 = 0.0;
-  double mon68 = 0.0;
-  double mon70 = 0.0;
-  double mon72 = 0.0;
-  double mon74 = 0.0;
-  double mon75 = 0.0;
-  double mon77 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -442,42 +426,13 @@ struct phi_monitor {
     const double mon42 = detail::min(mon41, mon33);
     const double mon43 = detail::min(mon42, mon24);
     const double mon44 = detail::min(mon43, mon21);
-    mon45 = p0 != p0 ? 1.0 : mon45;
-    mon46 = p1 != p1 ? 1.0 : mon46;
-    const double mon47 = detail::max_fast(mon45, mon46);
-    mon48 = p2 != p2 ? 1.0 : mon48;
-    const double mon49 = detail::max_fast(mon47, mon48);
-    mon50 = p3 != p3 ? 1.0 : mon50;
-    const double mon51 = detail::max_fast(mon49, mon50);
-    mon52 = p4 != p4 ? 1.0 : mon52;
-    const double mon53 = detail::max_fast(mon51, mon52);
-    mon54 = p5 != p5 ? 1.0 : mon54;
-    const double mon55 = detail::max_fast(mon53, mon54);
-    mon56 = p6 != p6 ? 1.0 : mon56;
-    const double mon57 = detail::max_fast(mon55, mon56);
-    mon58 = p7 != p7 ? 1.0 : mon58;
-    const double mon59 = detail::max_fast(mon57, mon58);
-    mon60 = p8 != p8 ? 1.0 : mon60;
-    const double mon61 = detail::max_fast(mon59, mon60);
-    mon62 = p9 != p9 ? 1.0 : mon62;
-    const double mon63 = detail::max_fast(mon61, mon62);
-    mon64 = p10 != p10 ? 1.0 : mon64;
-    const double mon65 = detail::max_fast(mon63, mon64);
-    mon66 = p11 != p11 ? 1.0 : mon66;
-    const double mon67 = detail::max_fast(mon65, mon66);
-    mon68 = p12 != p12 ? 1.0 : mon68;
-    const double mon69 = detail::max_fast(mon67, mon68);
-    mon70 = p13 != p13 ? 1.0 : mon70;
-    const double mon71 = detail::max_fast(mon69, mon70);
-    mon72 = p14 != p14 ? 1.0 : mon72;
-    const double mon73 = detail::max_fast(mon71, mon72);
-    mon75 = mon74 != mon74 && e >= 1u ? 1.0 : mon75;
-    const double mon76 = detail::max_fast(mon73, mon75);
-    mon77 = p16 != p16 && e >= 1u ? 1.0 : mon77;
-    const double mon78 = detail::max_fast(mon76, mon77);
-    const double value = mon78 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon44;
+    mon46 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5)
+        || (p6 != p6) || (p7 != p7) || (p8 != p8) || (p9 != p9) || (p10 != p10) || (p11 != p11)
+        || (p12 != p12) || (p13 != p13) || (p14 != p14) || (mon45 != mon45 && e >= 1u)
+        || (p16 != p16 && e >= 1u) ? 1.0 : mon46;
+    const double value = mon46 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon44;
     mon15 = mon14;
-    mon74 = p15;
+    mon45 = p15;
     return value + 0.0;
   }
 };
@@ -1072,4 +1027,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_C0537F2142165E90_HPP_
+#endif  // TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_

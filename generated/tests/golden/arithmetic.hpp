@@ -21,12 +21,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   task: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 7 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_
-#define TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
+#ifndef TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_
+#define TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -238,10 +238,6 @@ struct task_monitor {
   double mon2 = detail::inf;
   double mon4 = -detail::inf;
   double mon6 = 0.0;
-  double mon7 = 0.0;
-  double mon9 = 0.0;
-  double mon11 = 0.0;
-  double mon13 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = task_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -284,16 +280,8 @@ struct task_monitor {
     const double mon3 = detail::min(p0, p1);
     mon4 = detail::max(mon4, mon3);
     const double mon5 = detail::min(mon4, mon2);
-    mon6 = p0 != p0 ? 1.0 : mon6;
-    mon7 = p1 != p1 ? 1.0 : mon7;
-    const double mon8 = detail::max_fast(mon6, mon7);
-    mon9 = p2 != p2 ? 1.0 : mon9;
-    const double mon10 = detail::max_fast(mon8, mon9);
-    mon11 = p3 != p3 ? 1.0 : mon11;
-    const double mon12 = detail::max_fast(mon10, mon11);
-    mon13 = p4 != p4 ? 1.0 : mon13;
-    const double mon14 = detail::max_fast(mon12, mon13);
-    const double value = mon14 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon5;
+    mon6 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) ? 1.0 : mon6;
+    const double value = mon6 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon5;
     return value + 0.0;
   }
 };
@@ -525,9 +513,6 @@ struct gentle_monitor {
   double mon1 = -detail::inf;
   double mon3 = detail::inf;
   double mon5 = 0.0;
-  double mon6 = 0.0;
-  double mon8 = 0.0;
-  double mon10 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = gentle_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -558,14 +543,8 @@ struct gentle_monitor {
     const double mon2 = detail::max(-p0, p5);
     mon3 = detail::min(mon3, mon2);
     const double mon4 = detail::min(mon3, mon1);
-    mon5 = p0 != p0 ? 1.0 : mon5;
-    mon6 = p5 != p5 ? 1.0 : mon6;
-    const double mon7 = detail::max_fast(mon5, mon6);
-    mon8 = p6 != p6 ? 1.0 : mon8;
-    const double mon9 = detail::max_fast(mon7, mon8);
-    mon10 = p7 != p7 ? 1.0 : mon10;
-    const double mon11 = detail::max_fast(mon9, mon10);
-    const double value = mon11 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
+    mon5 = (p0 != p0) || (p5 != p5) || (p6 != p6) || (p7 != p7) ? 1.0 : mon5;
+    const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     return value + 0.0;
   }
 };
@@ -1409,4 +1388,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_9D7EE6807A0A8040_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_

@@ -24,12 +24,12 @@
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
 //   nested: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_
-#define TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_
+#define TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -462,7 +462,7 @@ struct until_bounded_monitor {
   double mon2 = -detail::inf;
   double mon5 = 0.0;
   double mon6 = 0.0;
-  double mon8 = 0.0;
+  double mon7 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = until_bounded_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -478,10 +478,10 @@ struct until_bounded_monitor {
     mon2 = e >= 1u && e <= 4u ? detail::max(mon2, mon3) : mon2;
     mon0 = detail::min(mon0, p0);
     const double mon4 = e >= 1u ? mon2 : -detail::rho_max;
-    mon6 = mon5 != mon5 && e >= 1u && e <= 4u ? 1.0 : mon6;
-    const double mon7 = e >= 1u ? mon6 : 0.0;
-    mon8 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon8;
-    const double mon9 = detail::max_fast(mon7, mon8);
+    mon6 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon6;
+    mon7 = mon5 != mon5 && e >= 1u && e <= 4u ? 1.0 : mon7;
+    const double mon8 = e >= 1u ? mon7 : 0.0;
+    const double mon9 = detail::max_fast(mon6, mon8);
     const double value = mon9 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     mon5 = p0;
     return value + 0.0;
@@ -656,9 +656,6 @@ struct nested_monitor {
   double mon0 = -detail::inf;
   double mon5 = -detail::inf;
   double mon10 = 0.0;
-  double mon11 = 0.0;
-  double mon13 = 0.0;
-  double mon15 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = nested_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -679,14 +676,9 @@ struct nested_monitor {
     const double mon7 = e >= 2u ? mon6 : detail::inf;
     const double mon8 = detail::min(mon4, mon7);
     const double mon9 = e >= 1u ? mon8 : detail::rho_max;
-    mon10 = p0 != p0 && e >= 1u && e <= 4u ? 1.0 : mon10;
-    mon11 = p0 != p0 && e >= 2u && e <= 5u ? 1.0 : mon11;
-    const double mon12 = detail::max_fast(mon10, mon11);
-    mon13 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon13;
-    const double mon14 = detail::max_fast(mon12, mon13);
-    mon15 = p1 != p1 && e >= 2u && e <= 5u ? 1.0 : mon15;
-    const double mon16 = detail::max_fast(mon14, mon15);
-    const double value = mon16 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon9;
+    mon10 = (p0 != p0 && e >= 1u && e <= 4u) || (p0 != p0 && e >= 2u && e <= 5u) || (p1 != p1
+        && e >= 1u && e <= 4u) || (p1 != p1 && e >= 2u && e <= 5u) ? 1.0 : mon10;
+    const double value = mon10 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon9;
     return value + 0.0;
   }
 };
@@ -1943,4 +1935,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_557AF58366B69E35_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_

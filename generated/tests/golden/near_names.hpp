@@ -16,9 +16,9 @@
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
-//     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
-#ifndef TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_
+//     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
+#ifndef TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -408,7 +408,6 @@ struct g_batch2_monitor {
   double mon2 = -detail::inf;
   double mon4 = 0.0;
   double mon5 = 0.0;
-  double mon6 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = g_batch2_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -423,10 +422,8 @@ struct g_batch2_monitor {
     const double mon3 = detail::min(p3, mon1);
     mon2 = detail::max(mon2, mon3);
     mon0 = detail::min(mon0, p2);
-    mon5 = mon4 != mon4 && e >= 1u ? 1.0 : mon5;
-    mon6 = p3 != p3 ? 1.0 : mon6;
-    const double mon7 = detail::max_fast(mon5, mon6);
-    const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
+    mon5 = (mon4 != mon4 && e >= 1u) || (p3 != p3) ? 1.0 : mon5;
+    const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
     mon4 = p2;
     return value + 0.0;
   }
@@ -1142,4 +1139,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_2222CA2BD292EA62_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
