@@ -45,6 +45,19 @@ Status CheckWidth(const Env& env) {
       Spec::name, Spec::state_dim, env.state_dim()));
 }
 
+// The step rewards from the prefix values: r_t = prefix[t+1] - prefix[t] (r_0 = prefix[1])
+// with `differences`, else r_t = prefix[t+1].
+template <PrefixSpecType Spec, Environment Env>
+StatusOr<StepRewardFn> PrefixStepRewards(const Env& env, bool differences) {
+  if (Status s = CheckWidth<Spec>(env); !s.ok()) return s;
+  return StepRewardFn([differences](const Trajectory& trajectory, std::span<double> rewards) {
+    const std::vector<double> prefix = PrefixValues<Spec>(trajectory);
+    for (std::size_t t = 0; t < rewards.size() && t + 1 < prefix.size(); ++t) {
+      rewards[t] = differences && t > 0 ? prefix[t + 1] - prefix[t] : prefix[t + 1];
+    }
+  });
+}
+
 }  // namespace detail
 
 /// Step rewards r_t = rho(0..t+1) - rho(0..t) for the step from s_t to s_{t+1}, with the first
@@ -55,25 +68,13 @@ Status CheckWidth(const Env& env) {
 /// naming `option rho_max`.
 template <PrefixSpecType Spec, Environment Env>
 StatusOr<StepRewardFn> PrefixDifferenceReward(const Env& env) {
-  if (Status s = detail::CheckWidth<Spec>(env); !s.ok()) return s;
-  return StepRewardFn([](const Trajectory& trajectory, std::span<double> rewards) {
-    const std::vector<double> prefix = detail::PrefixValues<Spec>(trajectory);
-    for (std::size_t t = 0; t < rewards.size() && t + 1 < prefix.size(); ++t) {
-      rewards[t] = t == 0 ? prefix[1] : prefix[t + 1] - prefix[t];
-    }
-  });
+  return detail::PrefixStepRewards<Spec>(env, /*differences=*/true);
 }
 
 /// Step rewards r_t = rho(0..t+1): the robustness if the episode ended after step t.
 template <PrefixSpecType Spec, Environment Env>
 StatusOr<StepRewardFn> PrefixRobustnessReward(const Env& env) {
-  if (Status s = detail::CheckWidth<Spec>(env); !s.ok()) return s;
-  return StepRewardFn([](const Trajectory& trajectory, std::span<double> rewards) {
-    const std::vector<double> prefix = detail::PrefixValues<Spec>(trajectory);
-    for (std::size_t t = 0; t < rewards.size() && t + 1 < prefix.size(); ++t) {
-      rewards[t] = prefix[t + 1];
-    }
-  });
+  return detail::PrefixStepRewards<Spec>(env, /*differences=*/false);
 }
 
 }  // namespace tltl::rt

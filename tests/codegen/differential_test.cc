@@ -20,14 +20,9 @@
 namespace tltl {
 namespace {
 
+using test::Agree;
 using test::Load;
 using test::LoadedSpec;
-
-bool Agree(double kernel, double oracle) {
-  if (std::isnan(kernel) || std::isnan(oracle)) return std::isnan(kernel) && std::isnan(oracle);
-  if (kernel == oracle) return true;
-  return std::fabs(kernel - oracle) <= 1e-12 * std::max(std::fabs(kernel), std::fabs(oracle));
-}
 
 std::string Show(const std::vector<double>& states, std::size_t n, std::size_t dim) {
   std::string out;

@@ -1,9 +1,12 @@
-// The generated random specs the differential and gradient tests check their kernels on,
-// compiled by the front end once each (the model holds the interpreter's meaning).
+// The generated random specs the differential, gradient and over-time tests check their
+// kernels on, compiled by the front end once each (the model holds the interpreter's
+// meaning), and how a kernel's value is compared with the interpreter's.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,6 +37,14 @@ inline const LoadedSpec& Load(const std::string& name) {
     if (!CompileSpec(*slot->file, diags, slot->model)) ADD_FAILURE() << diags.Render();
   }
   return *slot;
+}
+
+/// A kernel's value against the interpreter's: both NaN, equal, or within 1e-12 relative (the
+/// atoms' arithmetic may be contracted differently).
+inline bool Agree(double kernel, double oracle) {
+  if (std::isnan(kernel) || std::isnan(oracle)) return std::isnan(kernel) && std::isnan(oracle);
+  if (kernel == oracle) return true;
+  return std::fabs(kernel - oracle) <= 1e-12 * std::max(std::fabs(kernel), std::fabs(oracle));
 }
 
 }  // namespace tltl::test

@@ -18,14 +18,9 @@
 namespace tltl {
 namespace {
 
+using test::Agree;
 using test::Load;
 using test::LoadedSpec;
-
-bool Agree(double kernel, double oracle) {
-  if (std::isnan(kernel) || std::isnan(oracle)) return std::isnan(kernel) && std::isnan(oracle);
-  if (kernel == oracle) return true;
-  return std::fabs(kernel - oracle) <= 1e-12 * std::max(std::fabs(kernel), std::fabs(oracle));
-}
 
 // The same bits (any NaN equals any NaN: the payload of an input NaN is not the policy's).
 bool SameBits(double a, double b) {
