@@ -101,13 +101,15 @@ class Builder {
   std::string Sel(const std::string& cond, const std::string& a, const std::string& b) {
     return cond.empty() ? a : Local(fmt::format("{} ? {} : {}", cond, a, b));
   }
+  // `reg = next;`, only on the rows where `cond` holds ("": every row).
+  void Update(const std::string& reg, const std::string& cond, const std::string& next) {
+    plan_.body.push_back(cond.empty() ? fmt::format("{} = {};", reg, next)
+                                      : fmt::format("{0} = {1} ? {2} : {0};", reg, cond, next));
+  }
   // A register that takes op(register, x) at every row from row k on.
   std::string Running(bool max, std::int64_t k, const std::string& x) {
     const std::string r = Member(max ? kNegInf : kInf);
-    const std::string cond = Ge(k);
-    plan_.body.push_back(cond.empty()
-                             ? fmt::format("{} = {};", r, Op(max, r, x))
-                             : fmt::format("{} = {} ? {} : {};", r, cond, Op(max, r, x), r));
+    Update(r, Ge(k), Op(max, r, x));
     return r;
   }
 
@@ -160,7 +162,7 @@ class Builder {
       const std::string r = Member("0.0");
       const std::string v = Cur(id);
       plan_.uses_step = true;
-      plan_.body.push_back(fmt::format("{0} = e == {1}u ? {2} : {0};", r, k, v));
+      Update(r, fmt::format("e == {}u", k), v);
       return r;
     }
     switch (n.op) {
@@ -185,7 +187,7 @@ class Builder {
           std::string cond = Ge(k + n.lo);
           plan_.uses_step = true;
           cond += fmt::format("{}e <= {}u", cond.empty() ? "" : " && ", k + n.hi);
-          plan_.body.push_back(fmt::format("{0} = {1} ? {2} : {0};", r, cond, Op(ev, r, v)));
+          Update(r, cond, Op(ev, r, v));
           return Sel(Ge(k + n.lo), r, empty);
         }
         if (n.hi - n.lo + 1 > kMaxMonitorWindow) {
@@ -227,14 +229,9 @@ class Builder {
           plan_.uses_step = true;
           cond += (cond.empty() ? "" : " && ") + fmt::format("e <= {}u", hi);
         }
-        plan_.body.push_back(
-            cond.empty() ? fmt::format("{} = {};", best, Op(true, best, term))
-                         : fmt::format("{0} = {1} ? {2} : {0};", best, cond, Op(true, best, term)));
+        Update(best, cond, Op(true, best, term));
         const std::string from_k = Ge(k);
-        const std::string next = Op(!until, run, Cur(n.a));
-        plan_.body.push_back(from_k.empty()
-                                 ? fmt::format("{} = {};", run, next)
-                                 : fmt::format("{0} = {1} ? {2} : {0};", run, from_k, next));
+        Update(run, from_k, Op(!until, run, Cur(n.a)));
         return Sel(Ge(k + lo), best, kNegRho);
       }
       default:
@@ -489,9 +486,7 @@ class Builder {
         // M(e) = min(max(M(e-1), S_e), q_e) (sup); the dual for !sup.
         const std::string m = Member(identity);
         const std::string cond = Ge(k);
-        const std::string next = Op(!sup, Op(sup, m, s), Cur(n.a));
-        plan_.body.push_back(cond.empty() ? fmt::format("{} = {};", m, next)
-                                          : fmt::format("{0} = {1} ? {2} : {0};", m, cond, next));
+        Update(m, cond, Op(!sup, Op(sup, m, s), Cur(n.a)));
         return m;
       }
       case FormulaOp::kUntil:
@@ -512,8 +507,7 @@ class Builder {
         const std::string after = Ge(k + 1);
         const std::string next = until ? Op(false, Op(true, g, Delay(s)), p_late)
                                        : Op(true, g, Op(false, Delay(Running(true, k, s)), p_late));
-        plan_.uses_step = true;
-        plan_.body.push_back(fmt::format("{0} = {1} ? {2} : {0};", g, after, next));
+        Update(g, after, next);
         const std::string w = Local(Op(true, g, Op(false, s, until ? kRho : kNegRho)));
         return Running(true, k, Local(Op(false, w, Cur(n.b))));
       }
