@@ -20,9 +20,11 @@
 // whole-trajectory kernel.
 #include "monitor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <regex>
 #include <set>
 #include <tuple>
 
@@ -41,9 +43,6 @@ constexpr const char* kNegInf = "-detail::inf";
 constexpr std::int64_t kEndless = std::numeric_limits<std::int64_t>::max();
 
 std::string Neg(const std::string& a) { return a[0] == '-' ? a.substr(1) : "-" + a; }
-std::string Op(bool max, const std::string& a, const std::string& b) {
-  return fmt::format("detail::{}({}, {})", max ? "max" : "min", a, b);
-}
 
 // A read of atom `atom` at the steps s in [lo, hi] (hi kEndless: up to e), each once row
 // s + delay has arrived and not before row `start`.
@@ -68,6 +67,7 @@ class Builder {
       return none;
     }
     Nan();
+    Prune();
     plan_.constant = true;
     return plan_;
   }
@@ -81,6 +81,26 @@ class Builder {
     ok_ = false;
     return "0.0";
   }
+  // The place of a constant operand in -inf <= -rho < +rho <= +inf (1..4), 0 for a variable.
+  int Rank(const std::string& a) const {
+    if (a == kNegInf) return 1;
+    if (a == kNegRho) return rho_inf_ ? 1 : 2;
+    if (a == kRho) return rho_inf_ ? 4 : 3;
+    if (a == kInf) return 4;
+    return 0;
+  }
+  // max (or min) of a and b, folded when an operand is a constant. The plain min and max
+  // suffice (detail::min_fast): an operand is NaN only when the NaN flag makes the value NaN.
+  std::string Op(bool max, const std::string& a, const std::string& b) const {
+    const int ra = Rank(a), rb = Rank(b);
+    if (ra != 0 && rb != 0) return (max ? ra >= rb : ra <= rb) ? a : b;
+    const int identity = max ? 1 : 4, absorbing = max ? 4 : 1;
+    if (ra == identity) return b;
+    if (rb == identity) return a;
+    if (ra == absorbing) return a;
+    if (rb == absorbing) return b;
+    return fmt::format("detail::{}_fast({}, {})", max ? "max" : "min", a, b);
+  }
   std::string Fresh() { return LocalName(Role::kMonitor, next_++); }
   std::string Member(const std::string& init) {
     std::string name = Fresh();
@@ -88,6 +108,7 @@ class Builder {
     return name;
   }
   std::string Local(const std::string& expr) {
+    if (Rank(expr) != 0) return expr;  // a constant stays one, for Op to fold
     std::string name = Fresh();
     plan_.body.push_back(fmt::format("const double {} = {};", name, expr));
     return name;
@@ -103,6 +124,7 @@ class Builder {
   }
   // `reg = next;`, only on the rows where `cond` holds ("": every row).
   void Update(const std::string& reg, const std::string& cond, const std::string& next) {
+    if (next == reg) return;  // folded away: the register keeps its value
     plan_.body.push_back(cond.empty() ? fmt::format("{} = {};", reg, next)
                                       : fmt::format("{0} = {1} ? {2} : {0};", reg, cond, next));
   }
@@ -630,6 +652,62 @@ class Builder {
       any = any.empty() ? counts : Local(fmt::format("detail::max_fast({}, {})", any, counts));
     }
     plan_.nan = any.empty() ? "false" : any + " != 0";
+  }
+
+  // ---- dead code -------------------------------------------------------------------------
+
+  // The register or local a line assigns ("" for none).
+  static std::string Defined(const std::string& line) {
+    static const std::regex assign(R"(^(?:const double )?(\w+) = )");
+    std::smatch m;
+    return std::regex_search(line, m, assign) ? m[1].str() : "";
+  }
+
+  // Drops the locals and registers that nothing reads (folded constants leave some), so that
+  // the header has no unused variables; then whether `e` is still read.
+  void Prune() {
+    static const std::regex word(R"(\w+)");
+    auto words = [](const std::string& text, const std::string& except, auto&& add) {
+      for (std::sregex_iterator it(text.begin(), text.end(), word), end; it != end; ++it) {
+        if (it->str() != except) add(it->str());
+      }
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::set<std::string> read;
+      auto add = [&](const std::string& w) { read.insert(w); };
+      words(plan_.value, "", add);
+      words(plan_.nan, "", add);
+      for (const auto* lines : {&plan_.body, &plan_.post}) {
+        for (const std::string& line : *lines) {
+          const std::string d = Defined(line);
+          words(line.substr(line.find(" = ") + 3), d, add);
+        }
+      }
+      for (auto* lines : {&plan_.body, &plan_.post}) {
+        const std::size_t before = lines->size();
+        lines->erase(std::remove_if(lines->begin(), lines->end(),
+                                    [&](const std::string& line) {
+                                      const std::string d = Defined(line);
+                                      return !d.empty() && read.count(d) == 0;
+                                    }),
+                     lines->end());
+        changed = changed || lines->size() != before;
+      }
+      auto& members = plan_.members;
+      members.erase(
+          std::remove_if(members.begin(), members.end(),
+                         [&](const MonitorPlan::Member& m) { return read.count(m.name) == 0; }),
+          members.end());
+    }
+    bool step = false;
+    auto find_e = [&](const std::string& w) { step = step || w == "e"; };
+    words(plan_.value, "", find_e);
+    words(plan_.nan, "", find_e);
+    for (const auto* lines : {&plan_.body, &plan_.post}) {
+      for (const std::string& line : *lines) words(line, "", find_e);
+    }
+    plan_.uses_step = step;
   }
 
   const Model& model_;

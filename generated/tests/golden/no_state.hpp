@@ -14,8 +14,8 @@
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
-#define TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_247A1B3C21BFC89E_HPP_
+#define TLTL_GENERATED_NO_STATE_247A1B3C21BFC89E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -108,8 +108,7 @@ struct c_monitor {
   /// The robustness of the rows so far, with `row` the last.
   double push(const double*) noexcept {
     const std::size_t e = count++;  // this row's step
-    const double mon1 = detail::rho_max;
-    mon0 = e == 0u ? mon1 : mon0;
+    mon0 = e == 0u ? detail::rho_max : mon0;
     const double value = mon0;
     return value + 0.0;
   }
@@ -232,11 +231,10 @@ struct t_monitor {
   double push(const double*) noexcept {
     const std::size_t e = count++;  // this row's step
     const double mon1 = mon0;
-    const double mon2 = detail::min(mon1, -detail::rho_max);
-    mon3 = e >= 1u ? detail::max(mon3, mon2) : mon3;
-    const double mon4 = detail::min(detail::rho_max, -detail::rho_max);
-    const double mon5 = detail::max(mon3, mon4);
-    const double value = mon5;
+    const double mon2 = detail::min_fast(mon1, -detail::rho_max);
+    mon3 = e >= 1u ? detail::max_fast(mon3, mon2) : mon3;
+    const double mon4 = detail::max_fast(mon3, -detail::rho_max);
+    const double value = mon4;
     mon0 = detail::rho_max;
     return value + 0.0;
   }
@@ -705,4 +703,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_247A1B3C21BFC89E_HPP_
