@@ -1,8 +1,9 @@
 // The kernels over time against the reference interpreter and against the whole-trajectory
 // kernel, on every random formula of the differential test: NAME_signal (rho on every
 // suffix), NAME_prefix and NAME_monitor (rho on every prefix, the monitor checked after every
-// push and after reset), their batch forms, and NAME_explain's witness. N from 1 to 40, ties
-// (values on a coarse grid) and NaN states; the explanation also on tie-free trajectories.
+// push and after reset), their batch forms, and NAME_explain's witness (also by perturbing
+// it). N from 1 to 40, ties (values on a coarse grid) and NaN states; the explanation also on
+// tie-free trajectories.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,6 +178,63 @@ TEST(OverTime, ExplainNamesTheDecidingAtom) {
   }
   EXPECT_EQ(failures, 0u);
   EXPECT_GT(found, 0u);
+}
+
+// The perturbation check: moving the named atom at the named step moves the value
+// with it. On tie-free trajectories, each state component of the named row is moved by +h and
+// by -h; where the atom changes, the kernel's value on the moved trajectory must be the moved
+// atom's value (with its sign) on both sides. A side that keeps the old value is a kink (the
+// critical path switched to a near-tied competitor: the kernel is not differentiable there),
+// which may happen rarely; a side that is neither is a failure.
+TEST(OverTime, PerturbingTheExplainedAtomMovesTheValueByTheSameAmount) {
+  std::mt19937_64 rng(12);
+  std::size_t failures = 0, moved = 0, kinks = 0;
+  for (const test::KernelEntry& k : test::Registry()) {
+    const LoadedSpec& spec = Load(k.spec);
+    const FormulaDef* def = spec.model.FindFormula(k.formula);
+    const std::size_t dim = spec.model.state_dim;
+    for (int trial = 0; trial < 2 && failures < 10; ++trial) {
+      const std::size_t n = 1 + rng() % 30;
+      const std::vector<double> s = SmoothStates(rng, n, dim);
+      const test::ExplainResult x = k.explain(s.data(), n);
+      if (!x.found || std::isnan(x.value)) continue;
+      const double sign = x.negated ? -1.0 : 1.0;
+      const double atom_before = Interpreter(spec.model, s.data(), n).AtomValue(x.atom, x.step);
+      for (std::size_t j = 0; j < dim; ++j) {
+        int sides = 0;
+        bool atom_moved = false;
+        std::string problem;
+        for (const double h : {1e-6, -1e-6}) {
+          std::vector<double> moved_states = s;
+          moved_states[x.step * dim + j] += h;
+          const double atom =
+              Interpreter(spec.model, moved_states.data(), n).AtomValue(x.atom, x.step);
+          if (atom == atom_before) continue;  // the atom does not read component j
+          atom_moved = true;
+          const double value = k.single(moved_states.data(), n);
+          if (value == sign * atom) {
+            ++sides;
+          } else if (value != x.value) {
+            problem = "the value moved by another amount than the atom: " +
+                      std::to_string(value - x.value) + " against " +
+                      std::to_string(sign * (atom - atom_before));
+          }
+        }
+        if (!atom_moved) continue;
+        ++moved;
+        if (problem.empty() && sides == 1) ++kinks;
+        if (problem.empty() && sides == 0) problem = "the value did not move with the atom";
+        if (problem.empty()) continue;
+        ++failures;
+        ADD_FAILURE() << k.spec << ": formula " << k.formula << " = " << def->text << ", n = " << n
+                      << ", atom " << x.atom << " at step " << x.step << ", component " << j << ": "
+                      << problem;
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(moved, 100u);
+  EXPECT_LE(kinks * 50, moved) << kinks << " kinks in " << moved << " perturbations";
 }
 
 }  // namespace
