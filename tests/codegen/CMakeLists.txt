@@ -112,7 +112,11 @@ foreach(spec IN LISTS golden_specs)
   set(golden ${PROJECT_SOURCE_DIR}/generated/${rel_header})
   tltl_golden_test(codegen.golden.${test_name} RC 0 STDOUT ${golden} ARGS emit ${spec})
   # Every golden header compiles cleanly under strict warnings with both compilers; GCC is
-  # made to emit every inline function so that warnings of the optimizer show up too.
+  # made to emit every inline function so that warnings of the optimizer show up too. Not
+  # under the sanitizers: the same headers with the same compilers (and CI's time).
+  if(TLTL_SANITIZE)
+    continue()
+  endif()
   set(tu ${CMAKE_CURRENT_BINARY_DIR}/strict/${test_name}.cc)
   file(WRITE ${tu} "#include \"${golden}\"\nint main() { return 0; }\n")
   set(strict -std=c++17 -Wall -Wextra -Werror -pedantic -Wshadow -O2 -c ${tu} -o /dev/null)
