@@ -6,9 +6,10 @@
 set(TLTL_DIFF_FILES 10)
 set(TLTL_DIFF_PER_FILE 100)
 if(TLTL_SANITIZE)
-  # Under the sanitizers (memory errors, not coverage) 300 random formulas and the exhaustive
-  # set; the default build checks all 1000.
-  set(TLTL_DIFF_FILES 3)
+  # Under the sanitizers (memory errors, not coverage) 100 random formulas, the exhaustive set,
+  # the edge cases and the functions; the default build checks all 1000 random formulas. (A
+  # registry compiles in about 50 s under the sanitizers, 20 s without.)
+  set(TLTL_DIFF_FILES 1)
 endif()
 math(EXPR TLTL_DIFF_MIN_KERNELS "${TLTL_DIFF_FILES} * ${TLTL_DIFF_PER_FILE}")
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
