@@ -10,7 +10,8 @@ set_target_properties(tltl_model tltl_frontend tltl_backend tltl_tools
 set(TLTL_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set(TLTL_PYTHON_PACKAGE_DIR ${TLTL_PYTHON_DIR}/tltl)
 
-pybind11_add_module(_tltl MODULE src/module.cc src/formula.cc src/frontend_binding.cc)
+pybind11_add_module(_tltl MODULE src/module.cc src/formula.cc src/frontend_binding.cc
+                    src/over_time.cc src/monitor.cc)
 target_link_libraries(_tltl PRIVATE tltl_compiler fmt::fmt ${CMAKE_DL_LIBS} tltl_warnings)
 set_target_properties(_tltl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TLTL_PYTHON_PACKAGE_DIR})
 

@@ -13,7 +13,6 @@
 namespace py = pybind11;
 
 namespace tltl::python {
-namespace {
 
 std::string ShapeText(const py::array& a) {
   std::string s = "(";
@@ -23,6 +22,8 @@ std::string ShapeText(const py::array& a) {
   }
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
+
+namespace {
 
 template <typename F>
 F Lookup(const Library& lib, const std::string& name) {
@@ -59,6 +60,17 @@ Formula::Formula(std::shared_ptr<const CheckedSpec> spec, std::size_t index,
   k_.grad = Lookup<decltype(k_.grad)>(*library_, base + "_grad");
   k_.smooth = Lookup<decltype(k_.smooth)>(*library_, base + "_smooth");
   k_.smooth_grad = Lookup<decltype(k_.smooth_grad)>(*library_, base + "_smooth_grad");
+  k_.signal = Lookup<decltype(k_.signal)>(*library_, base + "_signal");
+  k_.prefix = Lookup<decltype(k_.prefix)>(*library_, base + "_prefix");
+  k_.signal_batch = Lookup<decltype(k_.signal_batch)>(*library_, base + "_signal_batch");
+  k_.prefix_batch = Lookup<decltype(k_.prefix_batch)>(*library_, base + "_prefix_batch");
+  k_.explain = Lookup<decltype(k_.explain)>(*library_, base + "_explain");
+  k_.monitor_new = Lookup<decltype(k_.monitor_new)>(*library_, base + "_monitor_new");
+  k_.monitor_delete = Lookup<decltype(k_.monitor_delete)>(*library_, base + "_monitor_delete");
+  k_.monitor_push = Lookup<decltype(k_.monitor_push)>(*library_, base + "_monitor_push");
+  k_.monitor_reset = Lookup<decltype(k_.monitor_reset)>(*library_, base + "_monitor_reset");
+  k_.monitor_constant =
+      Lookup<decltype(k_.monitor_constant)>(*library_, base + "_monitor_constant");
 }
 
 Formula::Formula(std::shared_ptr<const CheckedSpec> spec, std::size_t index)
@@ -68,6 +80,7 @@ Formula::Formula(std::shared_ptr<const CheckedSpec> spec, std::size_t index)
 }
 
 const std::string& Formula::name() const { return spec_->model.outputs[index_].name; }
+NodeId Formula::root() const { return spec_->model.outputs[index_].root; }
 const std::string& Formula::text() const { return spec_->model.outputs[index_].text; }
 
 std::string Formula::Repr() const {

@@ -35,7 +35,9 @@ struct CheckedSpec {
   /// The header `tltlc emit` would write for this spec (namespace: the spec's name).
   std::string Header() const;
   /// A C++ file that includes `header_name` and exports every kernel as extern "C"
-  /// (`tltl_py_<formula>`, `_batch`, `_grad`, `_grad_work_size`, `_smooth`, `_smooth_grad`).
+  /// (`tltl_py_<formula>`, `_batch`, `_grad`, `_grad_work_size`, `_smooth`, `_smooth_grad`,
+  /// `_signal`, `_prefix` and their `_batch` forms, `_explain`, and `_monitor_new`, `_delete`,
+  /// `_push`, `_reset`, `_constant`).
   std::string Wrapper(const std::string& header_name) const;
 };
 
@@ -45,6 +47,6 @@ std::shared_ptr<const CheckedSpec> CheckSpec(const std::string& text, const std:
                                              const std::string& default_name);
 
 /// The ABI number the wrapper exports as `tltl_py_abi`; bump it when the wrapper changes.
-inline constexpr int kWrapperAbi = 1;
+inline constexpr int kWrapperAbi = 2;
 
 }  // namespace tltl::python

@@ -5,16 +5,21 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <fmt/format.h>
+
 #include <memory>
 #include <string>
 
 #include "formula.h"
 #include "frontend_binding.h"
+#include "monitor.h"
 
 namespace py = pybind11;
 using tltl::python::CheckedSpec;
+using tltl::python::Explanation;
 using tltl::python::Formula;
 using tltl::python::Library;
+using tltl::python::Monitor;
 
 namespace {
 
@@ -35,16 +40,6 @@ py::str Utf8(const std::string& s) {
   PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
   if (!o) throw py::error_already_set();
   return py::reinterpret_steal<py::str>(o);
-}
-
-// A NotImplementedError for the robustness-over-time kernels, which tltlc does not emit yet.
-[[noreturn]] void OverTimeMissing(const Formula& f, const char* kernel) {
-  std::string msg = std::string(kernel) + " of " + f.name() +
-                    ": tltlc does not generate the robustness-over-time kernels (NAME_signal, "
-                    "NAME_prefix, NAME_monitor) yet; until it does, evaluate a prefix with " +
-                    f.name() + "(states[:t+1])";
-  PyErr_SetString(PyExc_NotImplementedError, msg.c_str());
-  throw py::error_already_set();
 }
 
 }  // namespace
@@ -164,11 +159,46 @@ PYBIND11_MODULE(_tltl, m) {
            "The smooth (log-sum-exp) robustness of temperature beta.")
       .def("smooth_grad", &Formula::SmoothGrad, py::arg("states"), py::arg("beta"),
            "(smooth robustness, its gradient).")
+      .def("signal", &Formula::Signal, py::arg("states"),
+           "The robustness signal: out[t] = rho of the suffix states[t:], for every t ((n,) for "
+           "(n, state_dim) states, (count, n) for (count, n, state_dim)).")
+      .def("prefix", &Formula::Prefix, py::arg("states"),
+           "The prefix robustness: out[t] = rho of states[:t+1], for every t (shaped as signal).")
+      .def("explain", &Formula::Explain, py::arg("states"),
+           "The robustness of (n, state_dim) states and the atom, step and sign that decided it.")
       .def(
-          "signal", [](const Formula& f, py::handle) { OverTimeMissing(f, "signal"); },
-          py::arg("states"))
-      .def(
-          "prefix", [](const Formula& f, py::handle) { OverTimeMissing(f, "prefix"); },
-          py::arg("states"))
-      .def("monitor", [](const Formula& f) { OverTimeMissing(f, "monitor"); });
+          "monitor",
+          [](std::shared_ptr<Formula> f) {
+            return std::make_shared<Monitor>(std::const_pointer_cast<const Formula>(f));
+          },
+          "A fresh online monitor: push(row) returns the robustness of the rows so far.");
+
+  py::class_<Explanation>(m, "Explanation",
+                          "What decided a robustness value: the atom `atom` (its source text "
+                          "`atom_text`) read at step `step`, negated or not; `found` is false "
+                          "when a constant decided it or the value is NaN.")
+      .def_readonly("value", &Explanation::value)
+      .def_readonly("found", &Explanation::found)
+      .def_readonly("step", &Explanation::step)
+      .def_readonly("atom", &Explanation::atom)
+      .def_property_readonly("atom_text", [](const Explanation& x) { return Utf8(x.atom_text); })
+      .def_readonly("negated", &Explanation::negated)
+      .def("__repr__", [](const Explanation& x) {
+        if (!x.found) return fmt::format("<tltl.Explanation value={} (no atom)>", x.value);
+        return fmt::format("<tltl.Explanation value={}: {}`{}` at step {}>", x.value,
+                           x.negated ? "minus " : "", x.atom_text, x.step);
+      });
+
+  py::class_<Monitor, std::shared_ptr<Monitor>>(
+      m, "Monitor",
+      "The online monitor of a formula: push(row) takes the next (state_dim,) state row and "
+      "returns the robustness of the rows so far, equal to the formula on them.")
+      .def("push", &Monitor::Push, py::arg("row"))
+      .def("reset", &Monitor::Reset, "Forgets every row.")
+      .def_property_readonly("count", &Monitor::count)
+      .def_property_readonly("constant_memory", &Monitor::constant_memory)
+      .def("__repr__", [](const Monitor& mon) {
+        return fmt::format("<tltl.Monitor of {} after {} rows ({})>", mon.formula().name(),
+                           mon.count(), mon.constant_memory() ? "constant memory" : "keeps rows");
+      });
 }

@@ -11,8 +11,9 @@ class RobustnessReward:
     observation itself) and pays, with ``mode="terminal"``, the robustness of the whole
     episode at its last step (0 before), or with ``mode="prefix_difference"``,
     ``rho(s_0..s_t) - rho(s_0..s_{t-1})`` at step t, where the first step pays
-    ``rho(s_0..s_1)``: the rewards sum to the terminal robustness. The prefix values are
-    exact kernel calls on the recorded prefix, O(t) per step until the monitor kernels exist.
+    ``rho(s_0..s_1)``: the rewards sum to the terminal robustness. The prefix values come
+    from the formula's online monitor (``formula.monitor()``), equal to the formula on the
+    recorded prefix: O(1) per step for the monitor's constant-memory fragment.
     The environment's own reward goes to ``info["env_reward"]``, the current robustness to
     ``info["robustness"]``."""
 
@@ -27,6 +28,8 @@ class RobustnessReward:
         self._states = np.empty((64, spec.state_dim))
         self._n = 0
         self._last = 0.0  # rho of the prefix paid so far
+        self._monitor = self.formula.monitor() if mode == "prefix_difference" else None
+        self._rho = 0.0  # the monitor's value after the last row
 
     # The gymnasium attributes, passed through.
     @property
@@ -64,11 +67,15 @@ class RobustnessReward:
             self._states = grown
         self._states[self._n] = row
         self._n += 1
+        if self._monitor is not None:
+            self._rho = self._monitor.push(row)
 
     def reset(self, *, seed=None, options=None):
         obs, info = self.env.reset(seed=seed, options=options)
         self._n = 0
         self._last = 0.0
+        if self._monitor is not None:
+            self._monitor.reset()
         self._record(obs, info)
         return obs, info
 
@@ -86,7 +93,7 @@ class RobustnessReward:
             else:
                 reward = 0.0
         else:
-            rho = self.formula(self._states[: self._n])
+            rho = self._rho  # the monitor's, equal to self.formula(self.states)
             reward = 0.0 if rho == self._last else rho - self._last  # inf - inf is not NaN
             self._last = rho
             info["robustness"] = rho

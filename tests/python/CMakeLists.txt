@@ -8,7 +8,7 @@ set(tltl_python_env
     TLTL_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache
     TLTL_BUILD_DIR=${PROJECT_BINARY_DIR}
     TLTL_CMAKE=${CMAKE_COMMAND})
-foreach(area values errors cache reward install)
+foreach(area values over_time errors cache reward install)
   add_test(NAME python.${area}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.py

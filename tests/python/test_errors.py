@@ -60,16 +60,25 @@ def test_bad_beta(task1, beta, text):
         task1.phi1.smooth_grad(np.zeros((5, 8)), beta=beta)
 
 
-def test_over_time_kernels_not_there_yet(task1):
-    for kernel, call in [("signal", lambda: task1.phi1.signal(np.zeros((5, 8)))),
-                         ("prefix", lambda: task1.phi1.prefix(np.zeros((5, 8)))),
-                         ("monitor", lambda: task1.phi1.monitor())]:
-        with pytest.raises(NotImplementedError) as e:
-            call()
-        assert str(e.value) == (
-            f"{kernel} of phi1: tltlc does not generate the robustness-over-time kernels "
-            "(NAME_signal, NAME_prefix, NAME_monitor) yet; until it does, evaluate a prefix "
-            "with phi1(states[:t+1])")
+def test_over_time_shapes_are_checked(task1):
+    f = task1.phi1
+    with pytest.raises(ValueError) as e:
+        f.signal(np.zeros((5, 7)))
+    assert str(e.value) == ("expected (..., 8) states for task1 (q[3], dq[3], ee[2]), "
+                            "got (5, 7)")
+    with pytest.raises(ValueError) as e:
+        f.explain(np.zeros((2, 5, 8)))
+    assert str(e.value) == ("explain takes one trajectory, (n, 8) states for task1 (q[3], dq[3], "
+                            "ee[2]); call it per trajectory")
+    m = f.monitor()
+    for row in (np.zeros(7), np.zeros((1, 8)), [[0.0] * 8]):
+        with pytest.raises(ValueError) as e:
+            m.push(row)
+        assert str(e.value).startswith("expected a (8,) state row for task1 (q[3], dq[3], ee[2])")
+    with pytest.raises(ValueError) as e:
+        m.push(["a"] * 8)
+    assert "must be real numbers" in str(e.value)
+    assert m.count == 0  # a refused row is not pushed
 
 
 def test_interpreter_has_values_only():
