@@ -77,12 +77,18 @@ std::string ToSExpr(const Expr& e) {
       return Join(e, "||");
     case ExprKind::kImplies:
       return Join(e, "->");
+    case ExprKind::kIff:
+      return Join(e, "<->");
+    case ExprKind::kXor:
+      return Join(e, "xor");
     case ExprKind::kEventually:
       return Join(e, "F" + BoundsSuffix(e));
     case ExprKind::kAlways:
       return Join(e, "G" + BoundsSuffix(e));
     case ExprKind::kNext:
       return Join(e, "X");
+    case ExprKind::kWeakNext:
+      return Join(e, "WX");
     case ExprKind::kUntil:
       return Join(e, "U" + BoundsSuffix(e));
     case ExprKind::kThen:

@@ -31,19 +31,26 @@ enum class ExprKind {
   kAnd,
   kOr,
   kImplies,
+  kIff,         // args[0] <-> args[1]
+  kXor,         // args[0] xor args[1]
   kEventually,  // F[lo,hi] args[0]
   kAlways,      // G[lo,hi] args[0]
   kNext,        // X args[0]
+  kWeakNext,    // WX args[0]
   kUntil,       // args[0] U[lo,hi] args[1]
   kThen,        // args[0] T args[1]
   kError,       // placeholder after a syntax error
 };
 
-/// Optional STL-style time bounds `[lo, hi]`, in steps.
+/// Optional STL-style time bounds `[lo, hi]`, in steps; a bound written in seconds (`2.5s`)
+/// keeps its value in `seconds[i]` until sema converts it with `option dt`.
 struct TimeBounds {
   std::int64_t lo = 0;
   std::int64_t hi = 0;
   SourceRange range;
+  bool in_seconds[2] = {false, false};  // lo, hi
+  double seconds[2] = {0, 0};
+  SourceRange bound_range[2];
 };
 
 struct Expr {

@@ -19,7 +19,7 @@ struct Keyword {
   Tok kind;
 };
 
-constexpr std::array<Keyword, 25> kKeywords = {{
+constexpr std::array<Keyword, 29> kKeywords = {{
     {"spec", Tok::kSpec},
     {"state", Tok::kState},
     {"const", Tok::kConst},
@@ -35,12 +35,16 @@ constexpr std::array<Keyword, 25> kKeywords = {{
     {"and", Tok::kAnd},
     {"or", Tok::kOr},
     {"implies", Tok::kImplies},
+    {"iff", Tok::kIff},
+    {"xor", Tok::kXor},
     {"F", Tok::kEventually},
     {"eventually", Tok::kEventually},
     {"G", Tok::kAlways},
     {"always", Tok::kAlways},
     {"X", Tok::kNext},
     {"next", Tok::kNext},
+    {"WX", Tok::kWeakNext},
+    {"wnext", Tok::kWeakNext},
     {"U", Tok::kUntil},
     {"until", Tok::kUntil},
     {"T", Tok::kThen},
@@ -152,6 +156,11 @@ class Lexer {
         length = two('>') ? 2 : 1;
         break;
       case '<':
+        if (two('-') && pos_ + 2 < text_.size() && text_[pos_ + 2] == '>') {
+          kind = Tok::kIff;  // `<->`; `x <-1` stays `x < -1`
+          length = 3;
+          break;
+        }
         kind = two('=') ? Tok::kLessEq : Tok::kLess;
         length = two('=') ? 2 : 1;
         break;
@@ -192,7 +201,7 @@ class Lexer {
     return false;
   }
 
-  // number = digits [ "." digits ] [ ("e" | "E") ["+" | "-"] digits ] | "." digits ...
+  // number = digits [ "." digits ] [ ("e" | "E") ["+" | "-"] digits ] [ "s" ] | "." digits ...
   bool LexNumber(Token& tok) {
     std::size_t begin = pos_;
     bool integer = true;
@@ -213,7 +222,12 @@ class Lexer {
         pos_ = save;
       }
     }
-    if (pos_ < text_.size() && IsIdentChar(text_[pos_])) {
+    // The unit of a time bound in seconds: `2.5s` (only `s`, directly after the digits).
+    bool seconds = pos_ < text_.size() && text_[pos_] == 's' &&
+                   (pos_ + 1 >= text_.size() || !IsIdentChar(text_[pos_ + 1]));
+    std::size_t digits_end = pos_;
+    if (seconds) ++pos_;
+    if (!seconds && pos_ < text_.size() && IsIdentChar(text_[pos_])) {
       while (pos_ < text_.size() && IsIdentChar(text_[pos_])) ++pos_;
       diags_.Error(Range(begin, pos_),
                    fmt::format("malformed number `{}`", text_.substr(begin, pos_ - begin)));
@@ -227,8 +241,9 @@ class Lexer {
     tok.kind = Tok::kNumber;
     tok.text = text_.substr(begin, pos_ - begin);
     tok.range = Range(begin, pos_);
-    tok.is_integer = integer;
-    std::string copy(tok.text);
+    tok.is_integer = integer && !seconds;
+    tok.seconds = seconds;
+    std::string copy(text_.substr(begin, digits_end - begin));
     double value = 0;
     auto result = std::from_chars(copy.data(), copy.data() + copy.size(), value);
     if (result.ec == std::errc::result_out_of_range) {
@@ -294,12 +309,18 @@ std::string_view TokName(Tok kind) {
       return "`||`";
     case Tok::kImplies:
       return "`->`";
+    case Tok::kIff:
+      return "`<->`";
+    case Tok::kXor:
+      return "`xor`";
     case Tok::kEventually:
       return "`F`";
     case Tok::kAlways:
       return "`G`";
     case Tok::kNext:
       return "`X`";
+    case Tok::kWeakNext:
+      return "`WX`";
     case Tok::kUntil:
       return "`U`";
     case Tok::kThen:

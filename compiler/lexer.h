@@ -30,9 +30,12 @@ enum class Tok {
   kAnd,         // && and
   kOr,          // || or
   kImplies,     // -> implies
+  kIff,         // <-> iff
+  kXor,         // xor
   kEventually,  // F eventually
   kAlways,      // G always
   kNext,        // X next
+  kWeakNext,    // WX wnext
   kUntil,       // U until
   kThen,        // T then
   // Punctuation.
@@ -59,6 +62,7 @@ struct Token {
   std::string_view text;
   double number = 0;        // for kNumber
   bool is_integer = false;  // for kNumber: digits only, no '.' or exponent
+  bool seconds = false;     // for kNumber: written with the unit `s` (`2.5s`), a time bound
 };
 
 /// Tokenizes `file`, reporting bad characters and malformed numbers to `diags`. The result

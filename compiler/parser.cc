@@ -255,15 +255,27 @@ class Parser {
 
   // ---- formulas ----------------------------------------------------------------------------
 
-  // expr = implies
-  // implies = or [ ("->" | "implies") implies ]
+  // expr = iff
+  // iff = implies { ("<->" | "iff" | "xor") implies }
   ExprPtr ParseExpr() {
     DepthGuard guard(*this);
     if (!guard.ok()) return ErrorExpr();
+    ExprPtr lhs = ParseImplies();
+    while (Peek().kind == Tok::kIff || Peek().kind == Tok::kXor) {
+      ExprKind kind = Next().kind == Tok::kIff ? ExprKind::kIff : ExprKind::kXor;
+      lhs = Binary(kind, std::move(lhs), ParseImplies());
+    }
+    return lhs;
+  }
+
+  // implies = or [ ("->" | "implies") implies ]
+  ExprPtr ParseImplies() {
     ExprPtr lhs = ParseOr();
     if (Peek().kind != Tok::kImplies) return lhs;
     Next();
-    ExprPtr rhs = ParseExpr();
+    DepthGuard guard(*this);  // the right operand nests one level deeper
+    if (!guard.ok()) return ErrorExpr();
+    ExprPtr rhs = ParseImplies();
     return Binary(ExprKind::kImplies, std::move(lhs), std::move(rhs));
   }
 
@@ -327,7 +339,8 @@ class Parser {
     return e;
   }
 
-  // bounds = "[" INTEGER "," INTEGER "]"
+  // bounds = "[" bound "," bound "]"
+  // bound = INTEGER | SECONDS
   std::optional<TimeBounds> ParseBounds(const Token& op) {
     TimeBounds b;
     SourceRange begin = Next().range;  // "["
@@ -335,14 +348,18 @@ class Parser {
     for (int i = 0; i < 2; ++i) {
       const Token& t = Peek();
       bool negative = t.kind == Tok::kMinus;
-      if (negative || t.kind != Tok::kNumber || !t.is_integer) {
-        Report(t.range, fmt::format("time bounds of `{}` are whole numbers of steps >= 0, "
-                                    "found {}",
+      if (negative || t.kind != Tok::kNumber || (!t.is_integer && !t.seconds)) {
+        Report(t.range, fmt::format("time bounds of `{}` are whole numbers of steps >= 0 or "
+                                    "times in seconds (`2.5s`), found {}",
                                     op.text, Describe(t)));
         return std::nullopt;
       }
       Next();
-      if (t.number > 1e9) {
+      b.bound_range[i] = t.range;
+      if (t.seconds) {  // converted to steps by sema, with `option dt`
+        b.in_seconds[i] = true;
+        b.seconds[i] = t.number;
+      } else if (t.number > 1e9) {
         diags_.Error(t.range, "time bound is too large (at most 1000000000 steps)");
         values[i] = 1000000000;
       } else {
@@ -354,7 +371,7 @@ class Parser {
     b.lo = values[0];
     b.hi = values[1];
     b.range = Span(begin, PrevRange());
-    if (b.lo > b.hi) {
+    if (!b.in_seconds[0] && !b.in_seconds[1] && b.lo > b.hi) {
       diags_.Error(b.range, fmt::format("bad time bounds: the lower bound {} is greater than "
                                         "the upper bound {}",
                                         b.lo, b.hi));
@@ -362,7 +379,7 @@ class Parser {
     return b;
   }
 
-  // prefix = ("!" | "not" | "X" | "next") prefix
+  // prefix = ("!" | "not" | "X" | "next" | "WX" | "wnext") prefix
   //        | ("F" | "eventually" | "G" | "always") [ bounds ] prefix
   //        | comparison
   ExprPtr ParsePrefix() {
@@ -374,6 +391,9 @@ class Parser {
         break;
       case Tok::kNext:
         ek = ExprKind::kNext;
+        break;
+      case Tok::kWeakNext:
+        ek = ExprKind::kWeakNext;
         break;
       case Tok::kEventually:
         ek = ExprKind::kEventually;
@@ -390,13 +410,16 @@ class Parser {
     std::optional<TimeBounds> bounds;
     if ((ek == ExprKind::kEventually || ek == ExprKind::kAlways) && Peek().kind == Tok::kLBracket) {
       bounds = ParseBounds(op);
-    } else if (ek == ExprKind::kNext && Peek().kind == Tok::kLBracket &&
-               Peek(1).kind == Tok::kNumber && Peek(2).kind == Tok::kComma &&
-               Peek(3).kind == Tok::kNumber && Peek(4).kind == Tok::kRBracket &&
-               Peek(5).kind != Tok::kLBracket) {
+    } else if ((ek == ExprKind::kNext || ek == ExprKind::kWeakNext) &&
+               Peek().kind == Tok::kLBracket && Peek(1).kind == Tok::kNumber &&
+               Peek(2).kind == Tok::kComma && Peek(3).kind == Tok::kNumber &&
+               Peek(4).kind == Tok::kRBracket && Peek(5).kind != Tok::kLBracket) {
       // `X[1,2] p` looks like time bounds (a vector literal would be indexed: `X [1,2][0]`).
       ParseBounds(op);
-      diags_.Error(PrevRange(), "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`");
+      diags_.Error(PrevRange(),
+                   ek == ExprKind::kNext
+                       ? "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`"
+                       : "`WX` (weak next) takes no time bounds; write `WX WX p` or `G[k,k] p`");
     }
     ExprPtr operand = ParsePrefix();
     ExprPtr e = Make(ek, Span(op.range, operand->range));
@@ -432,7 +455,7 @@ class Parser {
       SourceRange begin = Peek().range;
       bool negative = Accept(Tok::kMinus);
       const Token& t = Peek();
-      if (t.kind != Tok::kNumber) {
+      if (t.kind != Tok::kNumber || t.seconds) {
         Report(MissingAt(), fmt::format("expected a number after `scale`, found {}", Describe(t)));
         return e;
       }
@@ -504,6 +527,12 @@ class Parser {
     switch (t.kind) {
       case Tok::kNumber: {
         Next();
+        if (t.seconds) {
+          Report(t.range, fmt::format("`{}` is a time in seconds; times are allowed only as time "
+                                      "bounds (`F[0s, {}]`)",
+                                      t.text, t.text));
+          return Make(ExprKind::kError, t.range);
+        }
         ExprPtr e = Make(ExprKind::kNumber, t.range);
         e->number = t.number;
         return e;

@@ -17,6 +17,11 @@ namespace tltl {
 
 namespace {
 
+// A bound in seconds is a whole number of steps when seconds / dt is within this relative
+// distance of one (docs/language.md), and at most this many steps.
+constexpr double kStepTolerance = 1e-9;
+constexpr double kMaxBoundSteps = 1e9;
+
 // Names the generated code uses inside a spec's namespace.
 constexpr std::array<std::string_view, 7> kReservedNames = {
     "std", "state_dim", "detail", "fields", "atoms", "Field", "Atom"};
@@ -197,11 +202,17 @@ class Analyzer {
     model_.name = default_name;
     CollectSymbols(ast);
     std::vector<std::size_t> order = SortByDependencies();
+    // The time options first: formulas read them when they convert bounds in seconds.
+    for (const Decl* option : options_) {
+      if (IsTimeOption(*option)) AnalyzeOption(*option);
+    }
     for (std::size_t s : order) {
       if (diags_.at_limit()) break;
       AnalyzeSymbol(symbols_[s]);
     }
-    for (const Decl* option : options_) AnalyzeOption(*option);
+    for (const Decl* option : options_) {
+      if (!IsTimeOption(*option)) AnalyzeOption(*option);
+    }
     for (const Symbol& s : symbols_) {
       if (s.kind != SymbolKind::kFormula || s.value.kind != Value::Kind::kFormula) continue;
       FormulaDef def;
@@ -462,8 +473,8 @@ class Analyzer {
       case SymbolKind::kPred:
         if (!ExpectFormula(v, e, fmt::format("predicate `{}`", s.name))) return;
         if (model_.formulas.node(v.formula).temporal) {
-          diags_.Error(e.range, fmt::format("predicate `{}` uses temporal operators (X, F, G, "
-                                            "U, T); declare it with `formula` instead",
+          diags_.Error(e.range, fmt::format("predicate `{}` uses temporal operators (X, WX, F, "
+                                            "G, U, T); declare it with `formula` instead",
                                             s.name));
           return;
         }
@@ -513,9 +524,41 @@ class Analyzer {
     return model_.arith.ConstValue(v.comps[0]);
   }
 
+  static bool IsTimeOption(const Decl& d) { return d.name == "dt" || d.name == "round_bounds"; }
+
+  static bool HasName(const Expr& e) {
+    if (e.kind == ExprKind::kName) return true;
+    for (const ExprPtr& a : e.args) {
+      if (HasName(*a)) return true;
+    }
+    return false;
+  }
+
   void AnalyzeOption(const Decl& d) {
     const Expr& e = *d.value;
-    if (d.name == "rho_max") {
+    if (d.name == "dt") {
+      // Read before the declarations are, so it may not use their names.
+      if (HasName(e)) {
+        diags_.Error(e.range, "`dt` must be a number (seconds per step), written without names");
+        return;
+      }
+      std::optional<double> v = ConstScalar(e, "`dt`");
+      if (!v) return;
+      if (!(*v > 0)) {
+        diags_.Error(e.range, fmt::format("`dt` must be greater than zero, not {}", *v));
+        return;
+      }
+      dt_ = *v;
+      dt_text_ = CollapseSpace(Text(e.range));
+    } else if (d.name == "round_bounds") {
+      bool nearest = e.kind == ExprKind::kName && e.name == "nearest";
+      bool exact = e.kind == ExprKind::kName && e.name == "exact";
+      if (!nearest && !exact) {
+        diags_.Error(e.range, "`round_bounds` is `exact` (the default) or `nearest`");
+        return;
+      }
+      round_nearest_ = nearest;
+    } else if (d.name == "rho_max") {
       std::optional<double> v = ConstScalar(e, "`rho_max`");
       if (!v) return;
       if (!(*v > 0)) {
@@ -533,7 +576,7 @@ class Analyzer {
       model_.normalize = on;
     } else {
       diags_.Error(d.name_range, fmt::format("unknown option `{}` (options: `rho_max`, "
-                                             "`normalize`)",
+                                             "`normalize`, `dt`, `round_bounds`)",
                                              d.name));
     }
   }
@@ -670,12 +713,15 @@ class Analyzer {
         return EvalCompare(e);
       case ExprKind::kNot:
       case ExprKind::kNext:
+      case ExprKind::kWeakNext:
       case ExprKind::kEventually:
       case ExprKind::kAlways:
         return EvalUnaryFormula(e);
       case ExprKind::kAnd:
       case ExprKind::kOr:
       case ExprKind::kImplies:
+      case ExprKind::kIff:
+      case ExprKind::kXor:
       case ExprKind::kUntil:
       case ExprKind::kThen:
         return EvalBinaryFormula(e);
@@ -935,6 +981,8 @@ class Analyzer {
         return "`!`";
       case ExprKind::kNext:
         return "`X`";
+      case ExprKind::kWeakNext:
+        return "`WX`";
       case ExprKind::kEventually:
         return "`F`";
       case ExprKind::kAlways:
@@ -945,6 +993,10 @@ class Analyzer {
         return "`||`";
       case ExprKind::kImplies:
         return "`->`";
+      case ExprKind::kIff:
+        return "`<->`";
+      case ExprKind::kXor:
+        return "`xor`";
       case ExprKind::kUntil:
         return "`U`";
       case ExprKind::kThen:
@@ -954,11 +1006,60 @@ class Analyzer {
     }
   }
 
-  void SetBounds(FormulaNode& node, const Expr& e) {
-    if (!e.bounds) return;
+  // A bound in seconds as a whole number of steps of `option dt` (nullopt after an error).
+  std::optional<std::int64_t> SecondsToSteps(double seconds, SourceRange range) {
+    std::string text = Text(range);
+    if (!dt_) {
+      diags_.Error(range, fmt::format("time bound `{}` is in seconds, but the spec sets no "
+                                      "`option dt` (seconds per step)",
+                                      text));
+      return std::nullopt;
+    }
+    double steps = seconds / *dt_;
+    double whole = std::round(steps);
+    if (!(whole <= kMaxBoundSteps)) {
+      diags_.Error(range, fmt::format("time bound `{}` is {} steps at `dt = {}`, too large "
+                                      "(at most 1000000000 steps)",
+                                      text, steps, dt_text_));
+      return std::nullopt;
+    }
+    if (!round_nearest_ && std::fabs(steps - whole) > kStepTolerance * std::max(1.0, whole)) {
+      diags_.Error(range, fmt::format("time bound `{}` is {} steps at `dt = {}`, not a whole "
+                                      "number of steps; write a multiple of `dt`, or set "
+                                      "`option round_bounds = nearest`",
+                                      text, steps, dt_text_));
+      return std::nullopt;
+    }
+    return static_cast<std::int64_t>(whole);
+  }
+
+  // The bounds of `e` in steps, in `node`; false after an error (reported here or by the
+  // parser).
+  bool SetBounds(FormulaNode& node, const Expr& e) {
+    if (!e.bounds) return true;
+    const TimeBounds& b = *e.bounds;
+    std::int64_t steps[2] = {b.lo, b.hi};
+    bool ok = true;
+    for (int i = 0; i < 2; ++i) {
+      if (!b.in_seconds[i]) continue;
+      std::optional<std::int64_t> k = SecondsToSteps(b.seconds[i], b.bound_range[i]);
+      ok = ok && k.has_value();
+      if (k) steps[i] = *k;
+    }
+    if (!ok) return false;
+    if (steps[0] > steps[1]) {
+      if (b.in_seconds[0] || b.in_seconds[1]) {
+        diags_.Error(b.range, fmt::format("bad time bounds: the lower bound `{}` ({} steps) is "
+                                          "greater than the upper bound `{}` ({} steps)",
+                                          Text(b.bound_range[0]), steps[0], Text(b.bound_range[1]),
+                                          steps[1]));
+      }
+      return false;  // in steps, the parser reported it
+    }
     node.bounded = true;
-    node.lo = e.bounds->lo;
-    node.hi = e.bounds->hi;
+    node.lo = steps[0];
+    node.hi = steps[1];
+    return true;
   }
 
   Value EvalUnaryFormula(const Expr& e) {
@@ -967,14 +1068,14 @@ class Analyzer {
                        fmt::format("the operand of {}", FormulaOpSpelling(e.kind)))) {
       return Value::Error();
     }
-    if (e.bounds && e.bounds->lo > e.bounds->hi) return Value::Error();
+    if (e.kind == ExprKind::kWeakNext) return WeakNext(a.formula, e);
     FormulaNode node;
     node.op = e.kind == ExprKind::kNot          ? FormulaOp::kNot
               : e.kind == ExprKind::kNext       ? FormulaOp::kNext
               : e.kind == ExprKind::kEventually ? FormulaOp::kEventually
                                                 : FormulaOp::kAlways;
     node.a = a.formula;
-    SetBounds(node, e);
+    if (!SetBounds(node, e)) return Value::Error();
     return Formula(node, e);
   }
 
@@ -985,7 +1086,9 @@ class Analyzer {
     bool ok = ExpectFormula(a, *e.args[0], fmt::format("the left operand of {}", op));
     ok = ExpectFormula(b, *e.args[1], fmt::format("the right operand of {}", op)) && ok;
     if (!ok) return Value::Error();
-    if (e.bounds && e.bounds->lo > e.bounds->hi) return Value::Error();
+    if (e.kind == ExprKind::kIff || e.kind == ExprKind::kXor) {
+      return Iff(a.formula, b.formula, e.kind == ExprKind::kXor, e);
+    }
     FormulaNode node;
     node.op = e.kind == ExprKind::kAnd       ? FormulaOp::kAnd
               : e.kind == ExprKind::kOr      ? FormulaOp::kOr
@@ -994,8 +1097,44 @@ class Analyzer {
                                              : FormulaOp::kThen;
     node.a = a.formula;
     node.b = b.formula;
-    SetBounds(node, e);
+    if (!SetBounds(node, e)) return Value::Error();
     return Formula(node, e);
+  }
+
+  // The derived operators are defined by the core ones (docs/language.md), and built from
+  // them here, so that every kernel kind and the interpreter share one definition:
+  // `WX p` is `!X !p`, `p <-> q` is `(p -> q) && (q -> p)` and `p xor q` is `!(p <-> q)`.
+  Value Unary(FormulaOp op, NodeId a, const Expr& e) {
+    FormulaNode node;
+    node.op = op;
+    node.a = a;
+    return Formula(node, e);
+  }
+
+  Value Binary(FormulaOp op, NodeId a, NodeId b, const Expr& e) {
+    FormulaNode node;
+    node.op = op;
+    node.a = a;
+    node.b = b;
+    return Formula(node, e);
+  }
+
+  Value WeakNext(NodeId a, const Expr& e) {
+    Value not_a = Unary(FormulaOp::kNot, a, e);
+    if (!not_a.ok()) return not_a;
+    Value next = Unary(FormulaOp::kNext, not_a.formula, e);
+    if (!next.ok()) return next;
+    return Unary(FormulaOp::kNot, next.formula, e);
+  }
+
+  Value Iff(NodeId a, NodeId b, bool exclusive, const Expr& e) {
+    Value ab = Binary(FormulaOp::kImplies, a, b, e);
+    if (!ab.ok()) return ab;
+    Value ba = Binary(FormulaOp::kImplies, b, a, e);
+    if (!ba.ok()) return ba;
+    Value both = Binary(FormulaOp::kAnd, ab.formula, ba.formula, e);
+    if (!both.ok() || !exclusive) return both;
+    return Unary(FormulaOp::kNot, both.formula, e);
   }
 
   const SourceFile& file_;
@@ -1008,6 +1147,9 @@ class Analyzer {
   std::map<std::pair<NodeId, double>, NodeId> atom_index_;
   bool reported_size_ = false;
   bool reported_depth_ = false;
+  std::optional<double> dt_;    // `option dt`, seconds per step
+  std::string dt_text_;         // as written, for messages
+  bool round_nearest_ = false;  // `option round_bounds = nearest`
 };
 
 }  // namespace

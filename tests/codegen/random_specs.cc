@@ -1,5 +1,6 @@
 // Writes the specs of the differential test: seeded random formulas over every operator and
-// bound (temporal operators inside U/T left operands, X chains, nested bounded operators), and
+// bound (temporal operators inside U/T left operands, X and WX chains, nested bounded
+// operators, `<->` and `xor`), and
 // an exhaustive set of every formula up to depth 2 over two atoms. For each spec it also
 // writes a registry source that lists the generated kernels for the test to call.
 //
@@ -54,7 +55,7 @@ class FormulaGen {
 
   std::string Formula(int depth) {
     if (depth <= 0) return Leaf();
-    int pick = Uniform(0, 15);
+    int pick = Uniform(0, 18);
     auto sub = [&] { return Formula(depth - 1 - Uniform(0, 1)); };
     switch (pick) {
       case 0:
@@ -85,15 +86,21 @@ class FormulaGen {
       case 13:
       case 14:
         return "(" + sub() + " T " + sub() + ")";
+      case 15:
+        return "(WX " + sub() + ")";
+      case 16:
+        return "(" + sub() + " <-> " + sub() + ")";
+      case 17:
+        return "(" + sub() + " xor " + sub() + ")";
       default:
-        return "(X (X " + sub() + "))";
+        return Uniform(0, 1) ? "(X (X " + sub() + "))" : "(WX (X " + sub() + "))";
     }
   }
 
   // A formula with a temporal operator in the left operand of U or T.
   std::string TemporalLeft(int depth) {
-    const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]"};
-    std::string left = std::string("(") + ops[Uniform(0, 4)] + " " + Formula(depth - 1) + ")";
+    const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]", "WX"};
+    std::string left = std::string("(") + ops[Uniform(0, 5)] + " " + Formula(depth - 1) + ")";
     std::string op = Uniform(0, 2) == 0 ? " T " : Uniform(0, 1) ? " U " : " U" + Bounds() + " ";
     return "(" + left + op + Formula(depth - 1) + ")";
   }
@@ -161,8 +168,9 @@ void WriteRegistry(const std::string& dir, const std::string& stem,
 // Every formula up to depth 2 over the atoms a and b.
 std::vector<std::string> Exhaustive() {
   std::vector<std::string> d1 = {"a", "b", "true"};
-  std::vector<std::string> unary = {"!", "X ", "F ", "G ", "F[1,2] ", "G[0,1] "};
-  std::vector<std::string> binary = {" && ", " || ", " -> ", " U ", " T ", " U[1,3] "};
+  std::vector<std::string> unary = {"!", "X ", "WX ", "F ", "G ", "F[1,2] ", "G[0,1] "};
+  std::vector<std::string> binary = {" && ",  " || ", " -> ", " <-> ",
+                                     " xor ", " U ",  " T ",  " U[1,3] "};
   std::vector<std::string> d2 = d1;
   for (const auto& u : unary) {
     for (const auto& p : d1) d2.push_back("(" + u + p + ")");

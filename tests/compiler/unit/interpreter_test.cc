@@ -134,6 +134,46 @@ TEST(InterpreterTest, StrongNext) {
   EXPECT_EQ(interp.Robustness(f, 1, 1), -kInf);  // the window ends at its start
 }
 
+TEST(InterpreterTest, WeakNext) {
+  std::vector<std::vector<double>> s = {{1, 0}, {4, 0}, {9, 0}};
+  EXPECT_EQ(Rho(XY("WX x > 0"), s), 4);
+  EXPECT_EQ(Rho(XY("wnext wnext x > 0"), s), 9);
+  EXPECT_EQ(Rho(XY("WX WX WX x > 0"), s), kInf);  // past the end of the window: +rho_max
+  EXPECT_EQ(Rho(XY("WX WX WX x > 0", "option rho_max = 5"), s), 5);
+  EXPECT_EQ(Rho(XY("WX false"), {{0, 0}}), kInf);  // N = 1
+  EXPECT_EQ(Rho(XY("WX false", "option rho_max = 2"), {{0, 0}}), 2);
+  EXPECT_EQ(Rho(XY("WX false", "option rho_max = 2"), {{0, 0}, {0, 0}}), -2);
+  // The dual of X: WX p is !X !p, and G WX p does not fail at the last step as G X p does.
+  EXPECT_EQ(Rho(XY("G WX x > 0"), s), 4);
+  EXPECT_EQ(Rho(XY("G X x > 0"), s), -kInf);
+  EXPECT_EQ(Rho(XY("WX x > 0 U x > 5"), s), 4);  // t' = 2: min(4, WX p at 0 and 1)
+}
+
+TEST(InterpreterTest, IffAndXor) {
+  // p = x > 0, q = y > 0 on one step: p <-> q is min(max(-p, q), max(-q, p)).
+  auto iff = [](double p, double q) { return std::min(std::max(-p, q), std::max(-q, p)); };
+  for (double x : {-2.0, -0.5, 0.0, 1.0, 3.0}) {
+    for (double y : {-3.0, 0.0, 0.5, 3.0}) {
+      std::vector<std::vector<double>> s = {{x, y}};
+      EXPECT_EQ(Rho(XY("x > 0 <-> y > 0"), s), iff(x, y)) << x << " " << y;
+      EXPECT_EQ(Rho(XY("x > 0 iff y > 0"), s), iff(x, y)) << x << " " << y;
+      EXPECT_EQ(Rho(XY("x > 0 xor y > 0"), s), -iff(x, y)) << x << " " << y;
+    }
+  }
+  // Sound: both true by 1 and 3 gives +1, both false by 1 and 3 gives +1 too.
+  EXPECT_EQ(Rho(XY("x > 0 <-> y > 0"), {{1, 3}}), 1);
+  EXPECT_EQ(Rho(XY("x > 0 <-> y > 0"), {{-1, -3}}), 1);
+  EXPECT_EQ(Rho(XY("x > 0 xor y > 0"), {{1, -3}}), 1);
+  EXPECT_EQ(Rho(XY("true <-> true"), {{0, 0}}), kInf);
+  EXPECT_EQ(Rho(XY("true xor false", "option rho_max = 4"), {{0, 0}}), 4);
+  // The lowest precedence, left-associative: a -> b <-> c is (a -> b) <-> c.
+  EXPECT_EQ(Rho(XY("x > 0 -> y > 0 <-> y > 1"), {{1, -3}}), 1);  // not 3
+  EXPECT_EQ(Rho(XY("x > 0 <-> y > 0 <-> y > 1"), {{1, 3}}), 1);
+  // RTAMT's reading of iff, -|a - b|, spelled as one atom over the two margins (scale 1).
+  EXPECT_EQ(Rho(XY("abs((x - 0) - (y - 0)) < 0"), {{1, 3}}), -2);
+  EXPECT_EQ(Rho(XY("abs((x - 0) - (y - 0)) > 0"), {{1, 3}}), 2);
+}
+
 TEST(InterpreterTest, PaperExample) {
   // F (s < 10) over [11, 5] is max(10 - 11, 10 - 5) = 5; G is the min, -1.
   EXPECT_EQ(Rho("state s\nformula f = F (s < 10)", {{11}, {5}}), 5);
@@ -270,7 +310,23 @@ struct Side {
   double value = 0;
 };
 
-enum class Op { kTrue, kFalse, kAtom, kNot, kAnd, kOr, kImplies, kNext, kF, kG, kU, kT };
+enum class Op {
+  kTrue,
+  kFalse,
+  kAtom,
+  kNot,
+  kAnd,
+  kOr,
+  kImplies,
+  kIff,
+  kXor,
+  kNext,
+  kWeakNext,
+  kF,
+  kG,
+  kU,
+  kT
+};
 
 // The oracle's own formula tree. An atom is a chain `s[0] c[0] s[1] ... c[k-1] s[k]`, k = 1
 // or 2, each comparison one of "<", "<=", ">", ">=", with an optional explicit scale.
@@ -367,8 +423,18 @@ class Oracle {
         return MaxOf({Rho(*n.a, a, e), Rho(*n.b, a, e)});
       case Op::kImplies:
         return MaxOf({-Rho(*n.a, a, e), Rho(*n.b, a, e)});
+      case Op::kIff: {  // both implications
+        double p = Rho(*n.a, a, e), q = Rho(*n.b, a, e);
+        return MinOf({MaxOf({-p, q}), MaxOf({-q, p})});
+      }
+      case Op::kXor: {  // one but not the other
+        double p = Rho(*n.a, a, e), q = Rho(*n.b, a, e);
+        return MaxOf({MinOf({p, -q}), MinOf({q, -p})});
+      }
       case Op::kNext:
         return a < e ? Rho(*n.a, a + 1, e) : -rho_max_;
+      case Op::kWeakNext:
+        return a < e ? Rho(*n.a, a + 1, e) : rho_max_;
       case Op::kF:
         for (int t : Times(n, a, e)) vals.push_back(Rho(*n.a, t, e));
         return MaxOf(vals);
@@ -409,8 +475,14 @@ class Oracle {
         return Sat(*n.a, a, e) || Sat(*n.b, a, e);
       case Op::kImplies:
         return !Sat(*n.a, a, e) || Sat(*n.b, a, e);
+      case Op::kIff:
+        return Sat(*n.a, a, e) == Sat(*n.b, a, e);
+      case Op::kXor:
+        return Sat(*n.a, a, e) != Sat(*n.b, a, e);
       case Op::kNext:
         return a < e && Sat(*n.a, a + 1, e);
+      case Op::kWeakNext:
+        return a >= e || Sat(*n.a, a + 1, e);
       case Op::kF:
         for (int t : Times(n, a, e)) {
           if (Sat(*n.a, t, e)) return true;
@@ -524,15 +596,16 @@ class Generator {
   std::unique_ptr<Node> Formula(int depth, bool temporal = false) {
     if (depth <= 0 && !temporal) return Leaf();
     if (!temporal && Coin(0.15)) return Leaf();
-    static const Op kAll[] = {Op::kNot, Op::kAnd, Op::kOr, Op::kImplies, Op::kNext,
-                              Op::kF,   Op::kG,   Op::kU,  Op::kT};
-    static const Op kTemporal[] = {Op::kNext, Op::kF, Op::kG, Op::kU, Op::kT};
+    static const Op kAll[] = {Op::kNot,  Op::kAnd,      Op::kOr, Op::kImplies, Op::kIff, Op::kXor,
+                              Op::kNext, Op::kWeakNext, Op::kF,  Op::kG,       Op::kU,   Op::kT};
+    static const Op kTemporal[] = {Op::kNext, Op::kWeakNext, Op::kF, Op::kG, Op::kU, Op::kT};
     auto n = std::make_unique<Node>();
-    n->op = temporal ? kTemporal[Int(0, 4)] : kAll[Int(0, 8)];
+    n->op = temporal ? kTemporal[Int(0, 5)] : kAll[Int(0, 11)];
     int sub = std::max(depth - 1, 0);
     switch (n->op) {
       case Op::kNot:
       case Op::kNext:
+      case Op::kWeakNext:
         n->a = Formula(sub);
         break;
       case Op::kF:
@@ -543,6 +616,8 @@ class Generator {
       case Op::kAnd:
       case Op::kOr:
       case Op::kImplies:
+      case Op::kIff:
+      case Op::kXor:
         n->a = Formula(sub);
         n->b = Formula(sub);
         break;
@@ -578,8 +653,14 @@ class Generator {
         return "||";
       case Op::kImplies:
         return "->";
+      case Op::kIff:
+        return "<->";
+      case Op::kXor:
+        return "xor";
       case Op::kNext:
         return "X";
+      case Op::kWeakNext:
+        return "WX";
       case Op::kF:
         return n.bounded ? "F[]" : "F";
       case Op::kG:
@@ -593,11 +674,14 @@ class Generator {
     }
   }
 
-  // Binding strength per the language definition: 1 `->`, 2 `||`, 3 `&&`, 4 `U` `T`,
-  // 5 prefix operators, 6 comparisons and primaries.
+  // Binding strength per the language definition: 0 `<->` `xor`, 1 `->`, 2 `||`, 3 `&&`,
+  // 4 `U` `T`, 5 prefix operators, 6 comparisons and primaries.
   static int Prec(const Node& n) {
     if (!n.alias.empty()) return 6;
     switch (n.op) {
+      case Op::kIff:
+      case Op::kXor:
+        return 0;
       case Op::kImplies:
         return 1;
       case Op::kOr:
@@ -609,6 +693,7 @@ class Generator {
         return 4;
       case Op::kNot:
       case Op::kNext:
+      case Op::kWeakNext:
       case Op::kF:
       case Op::kG:
         return 5;
@@ -665,6 +750,8 @@ class Generator {
         return (words ? "not " : "!") + Print(*n.a, 5);
       case Op::kNext:
         return (words ? "next " : "X ") + Print(*n.a, 5);
+      case Op::kWeakNext:
+        return (words ? "wnext " : "WX ") + Print(*n.a, 5);
       case Op::kF:
         return (words ? "eventually" : "F") + Bounds(n) + " " + Print(*n.a, 5);
       case Op::kG:
@@ -675,6 +762,10 @@ class Generator {
         return Print(*n.a, 2) + (words ? " or " : " || ") + Print(*n.b, 3);
       case Op::kImplies:
         return Print(*n.a, 2) + (words ? " implies " : " -> ") + Print(*n.b, 1);
+      case Op::kIff:  // left-associative
+        return Print(*n.a, 0) + (words ? " iff " : " <-> ") + Print(*n.b, 1);
+      case Op::kXor:
+        return Print(*n.a, 0) + " xor " + Print(*n.b, 1);
       case Op::kU:
         return Print(*n.a, 5) + (words ? " until" : " U") + Bounds(n) + " " + Print(*n.b, 4);
       case Op::kT:
@@ -771,7 +862,10 @@ TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
                            "&&",
                            "||",
                            "->",
+                           "<->",
+                           "xor",
                            "X",
+                           "WX",
                            "F",
                            "F[]",
                            "G",

@@ -74,6 +74,25 @@ TEST(ParserPrecedenceTest, ImpliesIsLoosestAndRightAssociative) {
   EXPECT_EQ(S("a U b -> c"), "(-> (U a b) c)");
 }
 
+TEST(ParserPrecedenceTest, IffAndXorAreLoosestAndLeftAssociative) {
+  EXPECT_EQ(S("a <-> b"), "(<-> a b)");
+  EXPECT_EQ(S("a iff b xor c"), "(xor (<-> a b) c)");
+  EXPECT_EQ(S("a <-> b <-> c"), "(<-> (<-> a b) c)");
+  EXPECT_EQ(S("a -> b <-> c -> d"), "(<-> (-> a b) (-> c d))");
+  EXPECT_EQ(S("a || b xor c && d"), "(xor (|| a b) (&& c d))");
+  EXPECT_EQ(S("a <-> (b <-> c)"), "(<-> a (<-> b c))");
+  EXPECT_EQ(S("F a <-> G !b"), "(<-> (F a) (G (! b)))");
+  // `<-` not followed by `>` is still `<` and unary minus.
+  EXPECT_EQ(S("x <-1"), "(cmp x < (neg 1))");
+  EXPECT_EQ(S("x<->y<1"), "(<-> x (cmp y < 1))");
+}
+
+TEST(ParserPrecedenceTest, WeakNextIsAPrefixOperator) {
+  EXPECT_EQ(S("WX a"), "(WX a)");
+  EXPECT_EQ(S("wnext X WX a U b"), "(U (WX (X (WX a))) b)");
+  EXPECT_EQ(S("WX x < 1 && b"), "(&& (WX (cmp x < 1)) b)");
+}
+
 TEST(ParserPrecedenceTest, OrAndAndAreLeftAssociative) {
   EXPECT_EQ(S("a || b || c"), "(|| (|| a b) c)");
   EXPECT_EQ(S("a && b && c"), "(&& (&& a b) c)");
@@ -215,6 +234,8 @@ TEST(ParserBoundsTest, ThenAndNextTakeNoBounds) {
                       line == 1 && column >= 14 && column <= 18);
   }
   EXPECT_TRUE(found) << x.Render();
+  Parsed w = ParseText("formula f = WX[0,1] p");
+  EXPECT_TRUE(HasError(w, "`WX` (weak next) takes no time bounds", 1, 19)) << w.Render();
 }
 
 // ---- declarations -------------------------------------------------------------------------

@@ -615,6 +615,73 @@ TEST(SemaErrorTest, BadOptions) {
   EXPECT_TRUE(HasError(e, "`rho_max` must be a constant number", 2, 18));
 }
 
+// The bounds of the formula `f` of a compiled spec, as the model holds them (in steps).
+std::pair<std::int64_t, std::int64_t> BoundsOf(const Compiled& c) {
+  const FormulaNode& n = c.model.formulas.node(c.model.FindFormula("f")->root);
+  EXPECT_TRUE(n.bounded);
+  return {n.lo, n.hi};
+}
+
+TEST(SemaTimeUnitsTest, BoundsInSecondsAreSteps) {
+  auto bounds = [](const std::string& spec) {
+    Compiled c = Compile("state x\n" + spec);
+    EXPECT_TRUE(c.ok) << spec << "\n" << c.Render();
+    return c.ok ? BoundsOf(c) : std::make_pair(std::int64_t{-1}, std::int64_t{-1});
+  };
+  using B = std::pair<std::int64_t, std::int64_t>;
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = F[0s, 2.5s] x > 0"), B(0, 50));
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = G[2, 0.5s] x > 0"), B(2, 10));
+  // 0.15 / 0.05 is 2.9999999999999996: within the tolerance of 3 steps.
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = x > 0 U[0.15s, 0.3s] x < 1"), B(3, 6));
+  EXPECT_EQ(bounds("option dt = 1 / 20\nformula f = F[1e-1s, 1s] x > 0"), B(2, 20));
+  // The options may come after the formulas that use them.
+  EXPECT_EQ(bounds("formula f = F[0s, 1s] x > 0\noption dt = 0.25"), B(0, 4));
+  EXPECT_EQ(bounds("option dt = 0.05\noption round_bounds = nearest\n"
+                   "formula f = F[0.07s, 0.125s] x > 0"),
+            B(1, 3));
+  EXPECT_EQ(bounds("option dt = 0.05\noption round_bounds = exact\n"
+                   "formula f = F[0s, 0.1s] x > 0"),
+            B(0, 2));
+  // Plain numbers stay steps, with or without dt.
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = F[1, 3] x > 0"), B(1, 3));
+  // The same formula written in steps and in seconds is the same node.
+  Compiled c = Compile(
+      "state x\noption dt = 0.5\nformula f = F[0s, 1s] x > 0\n"
+      "formula g = F[0, 2] x > 0");
+  ASSERT_TRUE(c.ok) << c.Render();
+  EXPECT_EQ(c.model.FindFormula("f")->root, c.model.FindFormula("g")->root);
+}
+
+TEST(SemaTimeUnitsTest, Errors) {
+  Compiled a = Compile("state x\nformula f = F[0s, 2.5s] x > 0");
+  EXPECT_TRUE(
+      HasError(a, "time bound `2.5s` is in seconds, but the spec sets no `option dt`", 2, 19));
+  EXPECT_TRUE(HasError(a, "time bound `0s` is in seconds", 2, 15));
+  Compiled b = Compile("state x\noption dt = 0.05\nformula f = F[0s, 0.07s] x > 0");
+  EXPECT_TRUE(HasError(b,
+                       "time bound `0.07s` is 1.4000000000000001 steps at `dt = 0.05`, not a "
+                       "whole number of steps",
+                       3, 19));
+  EXPECT_FALSE(b.ok);
+  Compiled c = Compile("state x\noption dt = 0.5\nformula f = G[1s, 1] x > 0");
+  EXPECT_TRUE(
+      HasError(c, "the lower bound `1s` (2 steps) is greater than the upper bound `1`", 3, 14));
+  Compiled d = Compile("state x\noption dt = 1e-9\nformula f = F[0s, 2s] x > 0");
+  EXPECT_TRUE(HasError(d, "too large (at most 1000000000 steps)", 3, 19));
+  Compiled e = Compile("state x\noption dt = 0\nformula f = F[0, 1] x > 0");
+  EXPECT_TRUE(HasError(e, "`dt` must be greater than zero, not 0", 2, 13));
+  Compiled f = Compile("state x\nconst step = 0.1\noption dt = step\nformula f = x > 0");
+  EXPECT_TRUE(
+      HasError(f, "`dt` must be a number (seconds per step), written without names", 3, 13));
+  Compiled g = Compile("state x\noption round_bounds = up\nformula f = x > 0");
+  EXPECT_TRUE(HasError(g, "`round_bounds` is `exact` (the default) or `nearest`", 2, 23));
+  Compiled h = Compile("state x\noption dt = 0.1\nformula f = F x > 2s");
+  EXPECT_TRUE(
+      HasError(h, "`2s` is a time in seconds; times are allowed only as time bounds", 3, 19));
+  Compiled i = Compile("state x[2s]\nformula f = x[0] > 0");
+  EXPECT_FALSE(i.ok);
+}
+
 TEST(SemaErrorTest, SeveralErrorsAreAllReported) {
   Compiled c = Compile("state x\nformula f = y > 0\nformula g = F z\nconst k = x");
   EXPECT_TRUE(HasError(c, "unknown name `y`", 2, 13));
