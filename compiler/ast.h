@@ -77,6 +77,8 @@ struct FieldDecl {
   SourceRange name_range;
   std::optional<std::int64_t> size;  // present for `name[n]`
   SourceRange size_range;
+  bool boolean = false;  // `name : bool`
+  SourceRange type_range;
   ExprPtr lo;  // bounds, both or neither
   ExprPtr hi;
   SourceRange bounds_range;

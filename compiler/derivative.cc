@@ -97,6 +97,8 @@ std::string ScalarExprCpp(const ScalarGraph& graph, NodeId id, const ScalarNamin
       return "detail::max(" + x + ", " + y + ")";
     case ScalarOp::kPow:
       return "std::pow(" + x + ", " + y + ")";
+    case ScalarOp::kTruth:  // ApplyOp's definition; NaN fails both tests and stays NaN
+      return "(" + x + " > 0.5 ? " + y + " : (" + x + " <= 0.5 ? -" + y + " : " + x + "))";
   }
   return x;
 }
@@ -124,7 +126,7 @@ class AdjointEmitter {
   // Adds `expr` (negated when `minus`) to the adjoint of `id`; constants take nothing.
   void Add(NodeId id, const std::string& expr, bool minus = false) {
     const ScalarNode& n = g_.node(id);
-    if (n.op == ScalarOp::kConst) return;
+    if (n.op == ScalarOp::kConst || n.op == ScalarOp::kTruth) return;  // zero derivative
     const char* op = minus ? "-=" : "+=";
     if (n.op == ScalarOp::kState) {
       const std::string target =
@@ -179,6 +181,7 @@ class AdjointEmitter {
     switch (n.op) {
       case ScalarOp::kConst:
       case ScalarOp::kState:
+      case ScalarOp::kTruth:  // a step: its derivative is zero (it has no adjoint)
         return;
       case ScalarOp::kNeg:
         Add(a, d, true);
@@ -276,7 +279,7 @@ class AdjointEmitter {
     std::vector<std::string> adjoints;
     for (NodeId id : scalars) {
       const ScalarOp op = g_.node(id).op;
-      if (op != ScalarOp::kConst && op != ScalarOp::kState) {
+      if (op != ScalarOp::kConst && op != ScalarOp::kState && op != ScalarOp::kTruth) {
         adjoints.push_back(fmt::format("double {} = 0.0;", Adj(id)));
       }
     }

@@ -150,7 +150,8 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
         case FormulaOp::kFalse:
           b = kMinus;
           break;
-        case FormulaOp::kAtom:
+        case FormulaOp::kAtom:  // a Boolean field is +-rho_max; a comparison is finite
+          if (model.atoms[n.a].boolean) b = kPlus | kMinus;
           break;
         case FormulaOp::kNot:
           b = Swap(at[n.a].bits[len]);
@@ -192,12 +193,12 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
     Bits b = at[f.root].bits[k];
     if (!b) continue;
     const char* which = b == (kPlus | kMinus) ? "+inf or -inf" : b == kPlus ? "+inf" : "-inf";
-    diags.Warning(f.range,
-                  fmt::format("formula `{}` can evaluate to {} however long the trajectory: "
-                              "with `option rho_max` at its default (inf), `true`, `false`, `X` "
-                              "on a window's last step and empty bounded windows are infinite; "
-                              "set a finite `option rho_max`",
-                              f.name, which));
+    diags.Warning(
+        f.range, fmt::format("formula `{}` can evaluate to {} however long the trajectory: "
+                             "with `option rho_max` at its default (inf), `true`, `false`, Boolean "
+                             "fields, `X` on a window's last step and empty bounded windows are "
+                             "infinite; set a finite `option rho_max`",
+                             f.name, which));
   }
 }
 

@@ -133,6 +133,9 @@ class Lexer {
       case ',':
         kind = Tok::kComma;
         break;
+      case ':':
+        kind = Tok::kColon;
+        break;
       case ';':
         kind = Tok::kSemicolon;
         break;
@@ -335,6 +338,8 @@ std::string_view TokName(Tok kind) {
       return "`]`";
     case Tok::kComma:
       return "`,`";
+    case Tok::kColon:
+      return "`:`";
     case Tok::kSemicolon:
       return "`;`";
     case Tok::kAssign:

@@ -44,6 +44,7 @@ enum class Tok {
   kLBracket,
   kRBracket,
   kComma,
+  kColon,  // `:` before a field's type
   kSemicolon,
   kAssign,  // =
   kPlus,

@@ -22,6 +22,7 @@ int Arity(ScalarOp op) {
     case ScalarOp::kMin:
     case ScalarOp::kMax:
     case ScalarOp::kPow:
+    case ScalarOp::kTruth:
       return 2;
     default:
       return 1;
@@ -68,6 +69,8 @@ const char* OpName(ScalarOp op) {
       return "max";
     case ScalarOp::kPow:
       return "pow";
+    case ScalarOp::kTruth:
+      return "truth";
   }
   return "?";
 }
@@ -112,6 +115,9 @@ double ApplyOp(ScalarOp op, double a, double b) {
       return (a != a || b != b) ? a + b : (b > a ? b : a);
     case ScalarOp::kPow:
       return std::pow(a, b);
+    // A Boolean component: 1 (any value above 0.5) is true, +b; 0 is false, -b; NaN stays.
+    case ScalarOp::kTruth:
+      return a > 0.5 ? b : (a <= 0.5 ? -b : a);
   }
   return a;
 }
@@ -227,6 +233,13 @@ std::string Model::ComponentName(std::uint32_t i) const {
     }
   }
   return fmt::format("s[{}]", i);
+}
+
+bool Model::IsBoolean(std::uint32_t i) const {
+  for (const Field& f : fields) {
+    if (i >= f.offset && i < f.offset + f.size) return f.boolean;
+  }
+  return false;
 }
 
 std::vector<bool> Model::Reachable(NodeId root) const {

@@ -36,6 +36,7 @@ enum class ScalarOp : std::uint8_t {
   kMin,
   kMax,
   kPow,
+  kTruth,  // a Boolean state component a as a robustness: a > 0.5 ? b : -b (NaN stays NaN)
 };
 
 /// Number of operands of an op (0, 1 or 2).
@@ -141,6 +142,7 @@ enum class ScaleKind {
   kExplicit,    // `scale w` in the source
   kNormalized,  // width of the margin's interval over the declared bounds
   kUnit,        // 1: normalization off, or a field without bounds, or no state read
+  kBoolean,     // 1: a Boolean field, whose robustness is +rho_max or -rho_max
 };
 
 /// A comparison `l < r` (or <=, >, >=): robustness margin / scale, read at one time step.
@@ -152,8 +154,10 @@ struct Atom {
   bool explicit_scale = false;
   Interval margin_range;  // the margin over the bounds box (whole line when unbounded)
   bool reads_state = false;
-  SourceRange range;  // first occurrence
-  std::string text;   // source text of the first occurrence
+  SourceRange range;            // first occurrence
+  std::string text;             // source text of the first occurrence
+  bool boolean = false;         // a Boolean field: margin = truth(s[component], rho_max)
+  std::uint32_t component = 0;  // for a Boolean field: its state component
 };
 
 struct Field {
@@ -162,6 +166,7 @@ struct Field {
   std::uint32_t offset = 0;
   std::uint32_t size = 1;
   bool is_vector = false;  // declared with [n]
+  bool boolean = false;    // declared `: bool`: values 0 and 1 (docs/language.md)
   bool has_bounds = false;
   double lo = 0, hi = 0;
 };
@@ -198,6 +203,8 @@ struct Model {
 
   /// The name of state component i as a CSV header uses it: `q[0]`, or `grip`.
   std::string ComponentName(std::uint32_t i) const;
+  /// Whether state component i belongs to a Boolean field (its values are 0 and 1).
+  bool IsBoolean(std::uint32_t i) const;
   /// By formula node id: whether `root` reaches the node (one pass, children have smaller ids).
   std::vector<bool> Reachable(NodeId root) const;
   /// The atoms `root` uses, ascending.

@@ -78,6 +78,9 @@ std::vector<Interval> ScalarIntervals(const Model& model) {
       case ScalarOp::kPow:
         r = Pow(a, b);
         break;
+      case ScalarOp::kTruth:
+        r = {-b.hi, b.hi};
+        break;
     }
     if (std::isnan(r.lo) || std::isnan(r.hi)) r = Interval::Whole();
     iv[id] = r;
@@ -131,6 +134,11 @@ bool Normalize(Model& model, Diagnostics& diags) {
     atom.margin_range = iv[atom.margin];
     const Reads& r = reads[atom.margin];
     atom.reads_state = r.state;
+    if (atom.boolean) {  // +-rho_max: no scale
+      atom.scale = 1;
+      atom.scale_kind = ScaleKind::kBoolean;
+      continue;
+    }
     if (!r.state) {
       diags.Warning(atom.range, "this comparison does not depend on the state");
     }
@@ -168,7 +176,7 @@ bool Normalize(Model& model, Diagnostics& diags) {
     bool scaled = false;
     for (NodeId a : model.AtomsOf(def.root)) {
       const Atom& atom = model.atoms[a];
-      if (!atom.reads_state) continue;
+      if (!atom.reads_state || atom.boolean) continue;
       if (atom.scale_kind == ScaleKind::kUnit) {
         if (!unnormalized) unnormalized = &atom;
       } else {

@@ -292,6 +292,12 @@ bool ParseNpy(const std::string& file_name, std::string_view bytes, const Model&
                         i + 1, j + 1, model.ComponentName(static_cast<std::uint32_t>(j)),
                         std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"), i, j));
       }
+      if (model.IsBoolean(static_cast<std::uint32_t>(j)) && v != 0 && v != 1) {
+        return fail(
+            fmt::format("row {}, column {} ({}) is {} (element [{}, {}]); a Boolean "
+                        "field is 0 or 1",
+                        i + 1, j + 1, model.ComponentName(static_cast<std::uint32_t>(j)), v, i, j));
+      }
       out.states[i * dim + j] = v;
     }
   }

@@ -224,7 +224,7 @@ class Parser {
     return false;
   }
 
-  // field = NAME [ "[" INTEGER "]" ] [ "in" "[" expr "," expr "]" ]
+  // field = NAME [ "[" INTEGER "]" ] [ ":" "bool" ] [ "in" "[" expr "," expr "]" ]
   FieldDecl ParseField() {
     FieldDecl field;
     if (!ExpectName(field.name, field.name_range, "state")) return field;
@@ -240,6 +240,17 @@ class Parser {
       field.size =
           size.number > 1e9 ? std::int64_t{1000000000} : static_cast<std::int64_t>(size.number);
       if (!Expect(Tok::kRBracket, " after the field's size")) return field;
+    }
+    if (Accept(Tok::kColon)) {
+      const Token& type = Peek();
+      if (type.kind != Tok::kIdent || type.text != "bool") {
+        Report(MissingAt(),
+               fmt::format("expected the field's type `bool` after `:`, found {}", Describe(type)));
+        return field;
+      }
+      Next();
+      field.boolean = true;
+      field.type_range = type.range;
     }
     if (Accept(Tok::kIn)) {
       SourceRange begin = Peek().range;

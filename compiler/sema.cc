@@ -142,6 +142,7 @@ struct Value {
     v.formula = id;
     return v;
   }
+  std::string bool_field;  // kFormula: the name of the Boolean field this value is, if any
   bool ok() const { return kind != Kind::kError; }
   bool is_scalar() const { return kind == Kind::kNumber && !is_vector; }
 };
@@ -213,6 +214,7 @@ class Analyzer {
     for (const Decl* option : options_) {
       if (!IsTimeOption(*option)) AnalyzeOption(*option);
     }
+    FinishBooleans();
     for (const Symbol& s : symbols_) {
       if (s.kind != SymbolKind::kFormula || s.value.kind != Value::Kind::kFormula) continue;
       FormulaDef def;
@@ -324,6 +326,17 @@ class Analyzer {
             field.name = f.name;
             field.range = f.name_range;
             field.is_vector = f.size.has_value();
+            field.boolean = f.boolean;
+            if (f.boolean && f.size) {
+              diags_.Error(f.size_range, fmt::format("a Boolean field is one flag; declare one "
+                                                     "field per flag instead of `{}[{}]`",
+                                                     f.name, *f.size));
+            }
+            if (f.boolean && f.lo) {
+              diags_.Error(f.bounds_range, fmt::format("Boolean field `{}` takes no bounds "
+                                                       "(its values are 0 and 1)",
+                                                       f.name));
+            }
             std::int64_t size = f.size.value_or(1);
             if (f.size && (size < 1 || size > kMaxFieldSize)) {
               diags_.Error(f.size_range, fmt::format("a state field has 1 to {} components, "
@@ -490,6 +503,10 @@ class Analyzer {
 
   void AnalyzeField(Symbol& s) {
     Field& field = model_.fields[s.field_index];
+    if (field.boolean) {
+      AnalyzeBooleanField(s, field);
+      return;
+    }
     std::vector<NodeId> comps;
     for (std::uint32_t i = 0; i < field.size; ++i) {
       comps.push_back(model_.arith.State(field.offset + i));
@@ -509,6 +526,40 @@ class Analyzer {
     field.has_bounds = true;
     field.lo = *lo;
     field.hi = *hi;
+  }
+
+  // A Boolean field is an atom of its own: `gripper_closed` is true where the value is 1.
+  // Its margin needs rho_max, which the options set after the declarations: FinishBooleans
+  // sets it; until then it is the state component.
+  void AnalyzeBooleanField(Symbol& s, const Field& field) {
+    if (field.is_vector || s.field->lo) return;  // reported
+    Atom atom;
+    atom.margin = model_.arith.State(field.offset);
+    atom.boolean = true;
+    atom.component = field.offset;
+    atom.range = field.range;
+    atom.text = field.name;
+    FormulaNode node;
+    node.op = FormulaOp::kAtom;
+    node.a = static_cast<NodeId>(model_.atoms.size());
+    model_.atoms.push_back(std::move(atom));
+    s.value = Value::Formula(model_.formulas.Add(node));
+    s.value.bool_field = field.name;
+  }
+
+  void FinishBooleans() {
+    for (Atom& atom : model_.atoms) {
+      if (!atom.boolean) continue;
+      atom.margin = model_.arith.Apply(ScalarOp::kTruth, model_.arith.State(atom.component),
+                                       model_.arith.Const(model_.rho_max));
+    }
+  }
+
+  // The error for a Boolean field used as a number, at `e`.
+  void BooleanAsNumber(const Value& v, const Expr& e, std::string_view what) {
+    diags_.Error(e.range, fmt::format("`{0}` is a Boolean field, so it cannot be {1}; use it as a "
+                                      "condition: `{0}` or `!{0}`",
+                                      v.bool_field, what));
   }
 
   // Evaluates `e`, which must be a finite constant scalar.
@@ -594,6 +645,10 @@ class Analyzer {
 
   bool ExpectNumber(const Value& v, const Expr& e, std::string_view what) {
     if (v.kind == Value::Kind::kNumber) return true;
+    if (!v.bool_field.empty()) {
+      BooleanAsNumber(v, e, fmt::format("{} (a number)", what));
+      return false;
+    }
     if (v.ok()) {
       diags_.Error(e.range, fmt::format("{} must be a number, but this is {}", what, Describe(v)));
     }
@@ -936,7 +991,10 @@ class Analyzer {
     bool ok = true;
     for (std::size_t i = 0; i < e.args.size(); ++i) {
       Value v = Eval(*e.args[i]);
-      if (v.ok() && !v.is_scalar()) {
+      if (!v.bool_field.empty()) {
+        BooleanAsNumber(v, *e.args[i], "compared with a number");
+        v = Value::Error();
+      } else if (v.ok() && !v.is_scalar()) {
         diags_.Error(
             e.args[i]->range,
             fmt::format("a comparison needs numbers on both sides, but this is {}{}", Describe(v),

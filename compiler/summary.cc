@@ -15,6 +15,8 @@ const char* ScaleKindName(ScaleKind kind) {
       return "explicit";
     case ScaleKind::kNormalized:
       return "normalized";
+    case ScaleKind::kBoolean:
+      return "Boolean field: +-rho_max";
     case ScaleKind::kUnit:
       return "unit";
   }
@@ -48,7 +50,8 @@ std::string Summarize(const Model& model) {
   out += "\nstate layout:\n";
   for (const Field& f : model.fields) {
     std::string shape = f.is_vector ? fmt::format("{}[{}]", f.name, f.size) : f.name;
-    std::string bounds = f.has_bounds
+    std::string bounds = f.boolean ? "bool (0 or 1)"
+                         : f.has_bounds
                              ? fmt::format("in [{}, {}]", FormatNumber(f.lo), FormatNumber(f.hi))
                              : "unbounded";
     out += fmt::format("  {:<6} {:<16} {}\n", fmt::format("{}", f.offset), shape, bounds);

@@ -233,6 +233,10 @@ bool ParseTrajectoryCsv(const std::string& file_name, const std::string& text, c
         return fail(
             fmt::format("{} is {}; states must be finite", column_label(j), Quote(cells[j])));
       }
+      if (model.IsBoolean(static_cast<std::uint32_t>(c)) && v != 0 && v != 1) {
+        return fail(
+            fmt::format("{} is {}; a Boolean field is 0 or 1", column_label(j), Quote(cells[j])));
+      }
       out.states.push_back(v);
     }
     ++out.rows;

@@ -24,6 +24,8 @@ const char* ScaleKindName(tltl::ScaleKind k) {
       return "explicit";
     case tltl::ScaleKind::kNormalized:
       return "normalized";
+    case tltl::ScaleKind::kBoolean:
+      return "boolean";
     case tltl::ScaleKind::kUnit:
       return "unit";
   }
@@ -78,7 +80,7 @@ PYBIND11_MODULE(_tltl, m) {
             for (const auto& f : s.model.fields) {
               py::object lo = py::none(), hi = py::none();
               if (f.has_bounds) lo = py::float_(f.lo), hi = py::float_(f.hi);
-              out.append(py::make_tuple(f.name, f.offset, f.size, f.is_vector, lo, hi));
+              out.append(py::make_tuple(f.name, f.offset, f.size, f.is_vector, lo, hi, f.boolean));
             }
             return out;
           })

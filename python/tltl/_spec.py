@@ -9,8 +9,10 @@ import numpy as np
 from . import _cache, _compile, _config, _tltl
 from ._errors import SpecError
 
-Field = collections.namedtuple("Field", "name offset size lo hi is_vector")
-Field.__doc__ = "A state field: its offset and size in a state row, and its bounds (or None)."
+Field = collections.namedtuple("Field", "name offset size lo hi is_vector boolean",
+                               defaults=(False,))
+Field.__doc__ = ("A state field: its offset and size in a state row, its bounds (or None), and "
+                 "whether it is Boolean (`: bool`, values 0 and 1).")
 Atom = collections.namedtuple("Atom", "text scale scale_kind")
 Atom.__doc__ = "A comparison: its source text, its scale and how the scale was chosen."
 Diagnostic = collections.namedtuple("Diagnostic", "file line column severity message")
@@ -63,8 +65,8 @@ class Spec:
         self.state_dim = checked.state_dim
         self.layout = checked.layout
         self.rho_max = checked.rho_max
-        self.fields = tuple(Field(n, off, size, lo, hi, vec)
-                            for n, off, size, vec, lo, hi in checked.fields)
+        self.fields = tuple(Field(n, off, size, lo, hi, vec, boolean)
+                            for n, off, size, vec, lo, hi, boolean in checked.fields)
         self.atoms = tuple(Atom(*a) for a in checked.atoms)
         self.constants = {}
         for cname, is_vector, values in checked.constants:

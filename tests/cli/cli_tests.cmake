@@ -181,3 +181,13 @@ tltl_golden_test(cli.eval_signal_episodes RC 0 STDOUT ${cli}/eval_signal_episode
                  ARGS eval ${d}/over_time.tltl ${d}/over_time_episodes.csv --signal)
 tltl_golden_test(cli.eval_explain_episodes RC 0 STDOUT ${cli}/eval_explain_episodes.stdout
                  ARGS eval ${d}/over_time.tltl ${d}/over_time_episodes.csv --explain --format json)
+
+# Boolean fields: 0/1 columns; another value is a row error naming the column.
+tltl_golden_test(cli.eval_bool RC 0 STDOUT ${cli}/eval_bool.stdout
+                 ARGS eval ${d}/gripper.tltl ${d}/gripper_ok.csv)
+tltl_golden_test(cli.eval_bool_explain RC 0 STDOUT ${cli}/eval_bool_explain.stdout
+                 ARGS eval ${d}/gripper.tltl ${d}/gripper_ok.csv --explain)
+tltl_golden_test(cli.csv_bad_bool RC 1 STDERR ${cli}/csv_bad_bool.stderr
+                 ARGS eval ${d}/gripper.tltl ${d}/bad_bool.csv)
+tltl_golden_test(cli.check_bool RC 0 STDOUT ${cli}/check_bool.stdout
+                 ARGS check ${d}/gripper.tltl)

@@ -158,7 +158,10 @@ TEST(OverTime, ExplainNamesTheDecidingAtom) {
         if (!(x.step < n) || (x.negated ? -atom : atom) != value) {
           problem = "the named atom value is not the result";
         }
-        if (trial > 0 && w.found &&
+        // (A Boolean field's atom is +-rho_max at every step: it ties even on smooth states.)
+        const bool boolean =
+            spec.model.atoms[x.atom].boolean || (w.found && spec.model.atoms[w.atom].boolean);
+        if (trial > 0 && w.found && !boolean &&
             (w.step != x.step || interp.AtomValue(w.atom, w.step) != atom)) {
           problem = "a different witness than the interpreter's on a tie-free trajectory";
         }

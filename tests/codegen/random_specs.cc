@@ -22,7 +22,8 @@
 
 namespace {
 
-// The states of every spec: x, y unbounded, z bounded (so some atoms are normalized).
+// The states of every spec: x, y unbounded or bounded (so some atoms are normalized), and in
+// two flavors a Boolean field g (its atoms are +-rho_max, infinite in one of them).
 struct Flavor {
   const char* header;
   std::vector<std::string> atoms;
@@ -30,15 +31,20 @@ struct Flavor {
 
 Flavor MakeFlavor(int k) {
   Flavor f;
-  switch (k % 3) {
+  switch (k % 4) {
     case 0:  // unnormalized, rho_max infinite
       f.header = "state x, y\noption normalize = off\n";
       f.atoms = {"x < 0",       "x > 0.5",   "y <= 0",       "y >= -0.5",
                  "x + y < 0.5", "x - y > 0", "abs(x) < 0.5", "dist([x, y], [0.5, 0]) < 1"};
       break;
     case 1:  // finite rho_max that atoms can exceed: exercises the empty-window constants
-      f.header = "state x, y\noption normalize = off\noption rho_max = 0.75\n";
-      f.atoms = {"x < 0", "x > 0.5", "y <= 0", "y >= -0.5", "2 * x + y < 0.5", "x - y > 0"};
+      f.header = "state x, y, g : bool\noption normalize = off\noption rho_max = 0.75\n";
+      f.atoms = {"x < 0",           "x > 0.5",   "y <= 0", "y >= -0.5",
+                 "2 * x + y < 0.5", "x - y > 0", "g",      "!g"};
+      break;
+    case 3:  // a Boolean field with rho_max infinite: its atoms are +-inf
+      f.header = "state x, g : bool, y\noption normalize = off\n";
+      f.atoms = {"x < 0", "g", "!g", "y >= -0.5", "x - y > 0", "g && y < 0.5"};
       break;
     default:  // normalized bounded fields and an explicit scale
       f.header = "state x in [-1, 1], y in [-1, 1]\noption rho_max = 2\n";

@@ -86,6 +86,27 @@ def test_spec_attributes(cache_dir, root):
     assert spec.layout == "task1 (q[3], dq[3], ee[2])"
 
 
+def test_boolean_field(cache_dir):
+    text = ("state z, closed : bool\noption rho_max = 2\n"
+            "formula carry = G (z > 0.5 -> closed)\nformula open_once = F !closed\n")
+    spec = tltl.compile(text, name="booleans", cache_dir=cache_dir)
+    assert [(f.name, f.boolean) for f in spec.fields] == [("z", False), ("closed", True)]
+    assert [(a.text, a.scale_kind) for a in spec.atoms if a.text == "closed"] == [
+        ("closed", "boolean")]
+    s = np.array([[0.2, 0.0], [0.7, 1.0], [0.9, 1.0]])
+    # G min over max(0.5 - z, closed): 0.3 at step 0 (low), 2 where high and closed.
+    assert close(spec.carry(s), 0.3) and spec.open_once(s) == 2.0
+    s[2, 1] = 0.0  # high and open at the last step: max(-0.4, -2)
+    assert close(spec.carry(s), -0.4)
+    value, grad = spec.carry.grad(s)
+    assert close(value, -0.4) and grad[2, 0] == -1.0
+    assert not np.any(grad[:, 1])  # no gradient through a Boolean field
+    s[:, 1] = 1.0  # never open: the flag decides the value, -rho_max
+    value, grad = spec.open_once.grad(s)
+    assert value == -2.0 and not np.any(grad)
+    assert spec.carry(s) == tltl.interpret(text, name="booleans").carry(s)
+
+
 def test_input_conversion(cache_dir, root):
     spec = tltl.compile(root / "examples/arm2d/task1.tltl", cache_dir=cache_dir)
     rng = np.random.default_rng(9)

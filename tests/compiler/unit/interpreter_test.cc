@@ -174,6 +174,31 @@ TEST(InterpreterTest, IffAndXor) {
   EXPECT_EQ(Rho(XY("abs((x - 0) - (y - 0)) > 0"), {{1, 3}}), 2);
 }
 
+TEST(InterpreterTest, BooleanFields) {
+  const std::string spec = "state x, b : bool\n";
+  EXPECT_EQ(Rho(spec + "formula f = b", {{3, 1}}), kInf);
+  EXPECT_EQ(Rho(spec + "formula f = b", {{3, 0}}), -kInf);
+  EXPECT_EQ(Rho(spec + "formula f = !b", {{3, 0}}), kInf);
+  EXPECT_EQ(Rho(spec + "formula f = b\noption rho_max = 4", {{3, 1}}), 4);
+  EXPECT_EQ(Rho(spec + "formula f = not b\noption rho_max = 4", {{3, 1}}), -4);
+  // No scale: with a normalized neighbour too.
+  EXPECT_EQ(
+      Rho("state x in [0, 4], b : bool\noption rho_max = 9\nformula f = b || x > 3", {{1, 1}}), 9);
+  // The flag decides a min or max outright, or leaves the margin.
+  EXPECT_EQ(Rho(spec + "formula f = b && x > 1", {{3, 1}}), 2);
+  EXPECT_EQ(Rho(spec + "formula f = b && x > 1", {{3, 0}}), -kInf);
+  EXPECT_EQ(Rho(spec + "formula f = G (b -> x > 1)", {{3, 1}, {0, 0}, {2, 1}}), 1);
+  EXPECT_EQ(Rho(spec + "formula f = F (b && x > 1)\noption rho_max = 5", {{3, 0}, {0, 1}}), -1);
+  EXPECT_EQ(Rho(spec + "formula f = b U x > 1\noption rho_max = 5", {{0, 1}, {0, 1}, {2, 0}}), 1);
+  EXPECT_EQ(Rho(spec + "formula f = (b <-> x > 1)\noption rho_max = 5", {{3, 0}}), -2);
+  // The kernels' reading of a value that is not 0 or 1 (a CSV rejects it): above 0.5 is true.
+  EXPECT_EQ(Rho(spec + "formula f = b", {{0, 0.75}}), kInf);
+  EXPECT_EQ(Rho(spec + "formula f = b", {{0, 0.5}}), -kInf);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(Rho(spec + "formula f = b", {{0, nan}})));
+  EXPECT_TRUE(std::isnan(Rho(spec + "formula f = F !b", {{0, 0}, {0, nan}})));
+}
+
 TEST(InterpreterTest, PaperExample) {
   // F (s < 10) over [11, 5] is max(10 - 11, 10 - 5) = 5; G is the min, -1.
   EXPECT_EQ(Rho("state s\nformula f = F (s < 10)", {{11}, {5}}), 5);

@@ -84,6 +84,34 @@ TEST(LexerTest, KeywordsInSymbolAndWordForms) {
   EXPECT_EQ(Kinds(l), expected);
 }
 
+TEST(LexerTest, Issue13Tokens) {
+  // `<->` is one token; `<-1` stays `<` and `-`; `iff`/`xor`/`WX`/`wnext` are keywords.
+  Lexed l = Lex("a<->b <-1 iff xor WX wnext : WXy");
+  std::vector<Tok> expected = {Tok::kIdent,    Tok::kIff,      Tok::kIdent, Tok::kLess,
+                               Tok::kMinus,    Tok::kNumber,   Tok::kIff,   Tok::kXor,
+                               Tok::kWeakNext, Tok::kWeakNext, Tok::kColon, Tok::kIdent,
+                               Tok::kEof};
+  EXPECT_EQ(Kinds(l), expected);
+  EXPECT_FALSE(l.diags->has_errors());
+}
+
+TEST(LexerTest, SecondsAreNumbersWithTheUnitS) {
+  Lexed l = Lex("2.5s 0s 1e-3s 3 4sec");
+  ASSERT_EQ(l.tokens.size(), 6u);
+  EXPECT_TRUE(l.tokens[0].seconds);
+  EXPECT_EQ(l.tokens[0].number, 2.5);
+  EXPECT_FALSE(l.tokens[0].is_integer);
+  EXPECT_EQ(l.tokens[0].text, "2.5s");
+  EXPECT_TRUE(l.tokens[1].seconds);
+  EXPECT_EQ(l.tokens[1].number, 0);
+  EXPECT_TRUE(l.tokens[2].seconds);
+  EXPECT_EQ(l.tokens[2].number, 1e-3);
+  EXPECT_FALSE(l.tokens[3].seconds);
+  EXPECT_TRUE(l.tokens[3].is_integer);
+  // Any other suffix is still a malformed number.
+  EXPECT_TRUE(l.diags->has_errors());
+}
+
 TEST(LexerTest, DeclarationKeywords) {
   Lexed l = Lex("spec state const let pred formula option in scale");
   std::vector<Tok> expected = {Tok::kSpec,    Tok::kState,  Tok::kConst, Tok::kLet,   Tok::kPred,

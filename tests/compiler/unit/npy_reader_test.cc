@@ -97,6 +97,21 @@ TEST(NpyReaderTest, Float64LittleEndianAllVersions) {
   }
 }
 
+TEST(NpyReaderTest, BooleanColumnsAreZeroOrOne) {
+  static const Compiled c = Compile("state x, closed : bool\nformula f = closed");
+  ASSERT_TRUE(c.ok) << c.Render();
+  Trajectory t;
+  std::string error;
+  const std::vector<double> ok = {0.5, 1, -2, 0};
+  ASSERT_TRUE(ParseNpy("t.npy", Npy(Dict("<f8", "(2, 2)"), Bytes(ok)), c.model, t, error)) << error;
+  EXPECT_EQ(t.states, ok);
+  const std::vector<double> bad = {0.5, 1, -2, 0.25};
+  EXPECT_FALSE(ParseNpy("t.npy", Npy(Dict("<f8", "(2, 2)"), Bytes(bad)), c.model, t, error));
+  EXPECT_EQ(error,
+            "t.npy: error: row 2, column 2 (closed) is 0.25 (element [1, 1]); a Boolean field "
+            "is 0 or 1");
+}
+
 TEST(NpyReaderTest, Float32AndBigEndian) {
   const std::vector<float> f = {1, 2, 3, 4, 5, 6.5f};
   Result r = Parse(Npy(Dict("<f4", "(2, 3)"), Bytes(f)));

@@ -682,6 +682,60 @@ TEST(SemaTimeUnitsTest, Errors) {
   EXPECT_FALSE(i.ok);
 }
 
+TEST(SemaBooleanTest, ABooleanFieldIsAnAtom) {
+  Compiled c = Compile(
+      "state x, closed : bool\nformula f = G (closed -> x > 0)\n"
+      "pred open = !closed\nformula g = F open");
+  ASSERT_TRUE(c.ok) << c.Render();
+  EXPECT_TRUE(c.model.fields[1].boolean);
+  EXPECT_FALSE(c.model.fields[0].boolean);
+  EXPECT_TRUE(c.model.IsBoolean(1));
+  EXPECT_FALSE(c.model.IsBoolean(0));
+  ASSERT_EQ(c.model.atoms.size(), 2u);
+  const Atom& closed = c.model.atoms[0];
+  EXPECT_TRUE(closed.boolean);
+  EXPECT_EQ(closed.text, "closed");
+  EXPECT_EQ(closed.scale, 1);
+  EXPECT_EQ(closed.scale_kind, ScaleKind::kBoolean);
+  EXPECT_EQ(c.model.arith.node(closed.margin).op, ScalarOp::kTruth);
+  // Normalization leaves it alone, and a bounded neighbour is normalized without a warning.
+  Compiled n = Compile("state x in [0, 2], closed : bool\nformula f = closed && x > 1");
+  ASSERT_TRUE(n.ok) << n.Render();
+  EXPECT_EQ(n.Count(Severity::kWarning), 1) << n.Render();  // the infinity warning only
+  EXPECT_TRUE(HasDiag(n, Severity::kWarning, "can evaluate to -inf however", 2, 9));
+  Compiled f = Compile("state x, closed : bool\noption rho_max = 2\nformula f = closed");
+  ASSERT_TRUE(f.ok) << f.Render();
+  EXPECT_EQ(f.Count(Severity::kWarning), 0) << f.Render();
+}
+
+TEST(SemaBooleanTest, Errors) {
+  Compiled a = Compile("state x, closed : bool\nformula f = closed > 0.5");
+  EXPECT_TRUE(HasError(a,
+                       "`closed` is a Boolean field, so it cannot be compared with a number; "
+                       "use it as a condition: `closed` or `!closed`",
+                       2, 13));
+  Compiled b = Compile("state x, closed : bool\nformula f = x < 1 < closed");
+  EXPECT_TRUE(HasError(b, "`closed` is a Boolean field, so it cannot be compared", 2, 21));
+  Compiled c = Compile("state x, closed : bool\nformula f = x + closed > 0");
+  EXPECT_TRUE(HasError(c,
+                       "`closed` is a Boolean field, so it cannot be the right operand of "
+                       "`+` (a number)",
+                       2, 17));
+  Compiled d = Compile("state x, closed : bool\nformula f = abs(closed) > 0");
+  EXPECT_TRUE(
+      HasError(d, "`closed` is a Boolean field, so it cannot be argument 1 of `abs`", 2, 17));
+  Compiled e = Compile("state flags[2] : bool\nformula f = flags[0]");
+  EXPECT_TRUE(HasError(e, "a Boolean field is one flag", 1, 13));
+  Compiled g = Compile("state closed : bool in [0, 1]\nformula f = closed");
+  EXPECT_TRUE(HasError(g, "Boolean field `closed` takes no bounds", 1, 24));
+  Compiled h = Compile("state closed : int\nformula f = closed");
+  EXPECT_FALSE(h.ok);
+  EXPECT_NE(h.Render().find("expected the field's type `bool` after `:`"), std::string::npos)
+      << h.Render();
+  Compiled i = Compile("state x, closed : bool\nlet l = closed\nformula f = x > 0");
+  EXPECT_TRUE(HasError(i, "must be arithmetic", 2, 9));
+}
+
 TEST(SemaErrorTest, SeveralErrorsAreAllReported) {
   Compiled c = Compile("state x\nformula f = y > 0\nformula g = F z\nconst k = x");
   EXPECT_TRUE(HasError(c, "unknown name `y`", 2, 13));

@@ -49,6 +49,22 @@ Result Parse(const std::string& text, const Model& model = Layout()) {
   return ::testing::AssertionSuccess();
 }
 
+TEST(TrajectoryCsvTest, BooleanColumnsAreZeroOrOne) {
+  static const Compiled c = Compile("state x, closed : bool\nformula f = closed");
+  ASSERT_TRUE(c.ok) << c.Render();
+  Result r = Parse("0.5, 1\n-2, 0\n3, 1.0\n4, 0e0\n", c.model);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.trajectory.states, (std::vector<double>{0.5, 1, -2, 0, 3, 1, 4, 0}));
+  Result bad = Parse("x,closed\n0, 1\n0.5, 0.5\n", c.model);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_EQ(bad.error,
+            "data.csv:3: error: column 2 (closed) is \"0.5\"; a Boolean field is 0 or 1");
+  Result two = Parse("1, 2\n", c.model);
+  EXPECT_EQ(two.error, "data.csv:1: error: column 2 (closed) is \"2\"; a Boolean field is 0 or 1");
+  // A number field beside it takes any value.
+  EXPECT_TRUE(Parse("0.25, 0\n", c.model).ok);
+}
+
 TEST(TrajectoryCsvTest, RowsWithoutHeader) {
   Result r = Parse("1,2,3\n4,5,6\n");
   ASSERT_TRUE(r.ok) << r.error;
