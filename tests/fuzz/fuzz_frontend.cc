@@ -60,8 +60,8 @@ const Field* FieldOf(const Model& model, std::uint32_t i) {
   return nullptr;
 }
 
-// rows x state_dim finite values picked by the input bytes: inside the declared bounds for
-// most components, an interesting value for the others.
+// rows x state_dim finite values picked by the input bytes: 0 or 1 for a Boolean field,
+// inside the declared bounds for most other components, an interesting value for the rest.
 std::vector<double> MakeStates(const Model& model, const std::uint8_t* data, std::size_t size,
                                std::uint64_t hash, std::size_t rows) {
   std::vector<double> states;
@@ -71,7 +71,9 @@ std::vector<double> MakeStates(const Model& model, const std::uint8_t* data, std
       std::uint8_t b = size > 0 ? data[k % size] : 0;
       const Field* f = FieldOf(model, i);
       double v;
-      if (f && f->has_bounds && b % 4 != 0) {
+      if (f && f->boolean) {
+        v = b % 2;
+      } else if (f && f->has_bounds && b % 4 != 0) {
         double w = static_cast<double>(b) / 255.0;
         v = f->lo * (1 - w) + f->hi * w;
         if (!std::isfinite(v)) v = f->lo;
