@@ -1,5 +1,6 @@
 // Writes the specs of the differential test: seeded random formulas over every operator and
-// bound (temporal operators inside U/T left operands, X chains, nested bounded operators), and
+// bound (temporal operators inside U/T left operands, X and WX chains, nested bounded
+// operators, `<->` and `xor`), and
 // an exhaustive set of every formula up to depth 2 over two atoms. For each spec it also
 // writes a registry source that lists the generated kernels for the test to call.
 //
@@ -21,7 +22,8 @@
 
 namespace {
 
-// The states of every spec: x, y unbounded, z bounded (so some atoms are normalized).
+// The states of every spec: x, y unbounded or bounded (so some atoms are normalized), and in
+// two flavors a Boolean field g (its atoms are +-rho_max, infinite in one of them).
 struct Flavor {
   const char* header;
   std::vector<std::string> atoms;
@@ -29,15 +31,20 @@ struct Flavor {
 
 Flavor MakeFlavor(int k) {
   Flavor f;
-  switch (k % 3) {
+  switch (k % 4) {
     case 0:  // unnormalized, rho_max infinite
       f.header = "state x, y\noption normalize = off\n";
       f.atoms = {"x < 0",       "x > 0.5",   "y <= 0",       "y >= -0.5",
                  "x + y < 0.5", "x - y > 0", "abs(x) < 0.5", "dist([x, y], [0.5, 0]) < 1"};
       break;
     case 1:  // finite rho_max that atoms can exceed: exercises the empty-window constants
-      f.header = "state x, y\noption normalize = off\noption rho_max = 0.75\n";
-      f.atoms = {"x < 0", "x > 0.5", "y <= 0", "y >= -0.5", "2 * x + y < 0.5", "x - y > 0"};
+      f.header = "state x, y, g : bool\noption normalize = off\noption rho_max = 0.75\n";
+      f.atoms = {"x < 0",           "x > 0.5",   "y <= 0", "y >= -0.5",
+                 "2 * x + y < 0.5", "x - y > 0", "g",      "!g"};
+      break;
+    case 3:  // a Boolean field with rho_max infinite: its atoms are +-inf
+      f.header = "state x, g : bool, y\noption normalize = off\n";
+      f.atoms = {"x < 0", "g", "!g", "y >= -0.5", "x - y > 0", "g && y < 0.5"};
       break;
     default:  // normalized bounded fields and an explicit scale
       f.header = "state x in [-1, 1], y in [-1, 1]\noption rho_max = 2\n";
@@ -54,7 +61,7 @@ class FormulaGen {
 
   std::string Formula(int depth) {
     if (depth <= 0) return Leaf();
-    int pick = Uniform(0, 15);
+    int pick = Uniform(0, 18);
     auto sub = [&] { return Formula(depth - 1 - Uniform(0, 1)); };
     switch (pick) {
       case 0:
@@ -85,15 +92,21 @@ class FormulaGen {
       case 13:
       case 14:
         return "(" + sub() + " T " + sub() + ")";
+      case 15:
+        return "(WX " + sub() + ")";
+      case 16:
+        return "(" + sub() + " <-> " + sub() + ")";
+      case 17:
+        return "(" + sub() + " xor " + sub() + ")";
       default:
-        return "(X (X " + sub() + "))";
+        return Uniform(0, 1) ? "(X (X " + sub() + "))" : "(WX (X " + sub() + "))";
     }
   }
 
   // A formula with a temporal operator in the left operand of U or T.
   std::string TemporalLeft(int depth) {
-    const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]"};
-    std::string left = std::string("(") + ops[Uniform(0, 4)] + " " + Formula(depth - 1) + ")";
+    const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]", "WX"};
+    std::string left = std::string("(") + ops[Uniform(0, 5)] + " " + Formula(depth - 1) + ")";
     std::string op = Uniform(0, 2) == 0 ? " T " : Uniform(0, 1) ? " U " : " U" + Bounds() + " ";
     return "(" + left + op + Formula(depth - 1) + ")";
   }
@@ -161,8 +174,9 @@ void WriteRegistry(const std::string& dir, const std::string& stem,
 // Every formula up to depth 2 over the atoms a and b.
 std::vector<std::string> Exhaustive() {
   std::vector<std::string> d1 = {"a", "b", "true"};
-  std::vector<std::string> unary = {"!", "X ", "F ", "G ", "F[1,2] ", "G[0,1] "};
-  std::vector<std::string> binary = {" && ", " || ", " -> ", " U ", " T ", " U[1,3] "};
+  std::vector<std::string> unary = {"!", "X ", "WX ", "F ", "G ", "F[1,2] ", "G[0,1] "};
+  std::vector<std::string> binary = {" && ",  " || ", " -> ", " <-> ",
+                                     " xor ", " U ",  " T ",  " U[1,3] "};
   std::vector<std::string> d2 = d1;
   for (const auto& u : unary) {
     for (const auto& p : d1) d2.push_back("(" + u + p + ")");

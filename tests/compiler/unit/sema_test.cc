@@ -615,6 +615,127 @@ TEST(SemaErrorTest, BadOptions) {
   EXPECT_TRUE(HasError(e, "`rho_max` must be a constant number", 2, 18));
 }
 
+// The bounds of the formula `f` of a compiled spec, as the model holds them (in steps).
+std::pair<std::int64_t, std::int64_t> BoundsOf(const Compiled& c) {
+  const FormulaNode& n = c.model.formulas.node(c.model.FindFormula("f")->root);
+  EXPECT_TRUE(n.bounded);
+  return {n.lo, n.hi};
+}
+
+TEST(SemaTimeUnitsTest, BoundsInSecondsAreSteps) {
+  auto bounds = [](const std::string& spec) {
+    Compiled c = Compile("state x\n" + spec);
+    EXPECT_TRUE(c.ok) << spec << "\n" << c.Render();
+    return c.ok ? BoundsOf(c) : std::make_pair(std::int64_t{-1}, std::int64_t{-1});
+  };
+  using B = std::pair<std::int64_t, std::int64_t>;
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = F[0s, 2.5s] x > 0"), B(0, 50));
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = G[2, 0.5s] x > 0"), B(2, 10));
+  // 0.15 / 0.05 is 2.9999999999999996: within the tolerance of 3 steps.
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = x > 0 U[0.15s, 0.3s] x < 1"), B(3, 6));
+  EXPECT_EQ(bounds("option dt = 1 / 20\nformula f = F[1e-1s, 1s] x > 0"), B(2, 20));
+  // The options may come after the formulas that use them.
+  EXPECT_EQ(bounds("formula f = F[0s, 1s] x > 0\noption dt = 0.25"), B(0, 4));
+  EXPECT_EQ(bounds("option dt = 0.05\noption round_bounds = nearest\n"
+                   "formula f = F[0.07s, 0.125s] x > 0"),
+            B(1, 3));
+  EXPECT_EQ(bounds("option dt = 0.05\noption round_bounds = exact\n"
+                   "formula f = F[0s, 0.1s] x > 0"),
+            B(0, 2));
+  // Plain numbers stay steps, with or without dt.
+  EXPECT_EQ(bounds("option dt = 0.05\nformula f = F[1, 3] x > 0"), B(1, 3));
+  // The same formula written in steps and in seconds is the same node.
+  Compiled c = Compile(
+      "state x\noption dt = 0.5\nformula f = F[0s, 1s] x > 0\n"
+      "formula g = F[0, 2] x > 0");
+  ASSERT_TRUE(c.ok) << c.Render();
+  EXPECT_EQ(c.model.FindFormula("f")->root, c.model.FindFormula("g")->root);
+}
+
+TEST(SemaTimeUnitsTest, Errors) {
+  Compiled a = Compile("state x\nformula f = F[0s, 2.5s] x > 0");
+  EXPECT_TRUE(
+      HasError(a, "time bound `2.5s` is in seconds, but the spec sets no `option dt`", 2, 19));
+  EXPECT_TRUE(HasError(a, "time bound `0s` is in seconds", 2, 15));
+  Compiled b = Compile("state x\noption dt = 0.05\nformula f = F[0s, 0.07s] x > 0");
+  EXPECT_TRUE(HasError(b,
+                       "time bound `0.07s` is 1.4000000000000001 steps at `dt = 0.05`, not a "
+                       "whole number of steps",
+                       3, 19));
+  EXPECT_FALSE(b.ok);
+  Compiled c = Compile("state x\noption dt = 0.5\nformula f = G[1s, 1] x > 0");
+  EXPECT_TRUE(
+      HasError(c, "the lower bound `1s` (2 steps) is greater than the upper bound `1`", 3, 14));
+  Compiled d = Compile("state x\noption dt = 1e-9\nformula f = F[0s, 2s] x > 0");
+  EXPECT_TRUE(HasError(d, "too large (at most 1000000000 steps)", 3, 19));
+  Compiled e = Compile("state x\noption dt = 0\nformula f = F[0, 1] x > 0");
+  EXPECT_TRUE(HasError(e, "`dt` must be greater than zero, not 0", 2, 13));
+  Compiled f = Compile("state x\nconst step = 0.1\noption dt = step\nformula f = x > 0");
+  EXPECT_TRUE(
+      HasError(f, "`dt` must be a number (seconds per step), written without names", 3, 13));
+  Compiled g = Compile("state x\noption round_bounds = up\nformula f = x > 0");
+  EXPECT_TRUE(HasError(g, "`round_bounds` is `exact` (the default) or `nearest`", 2, 23));
+  Compiled h = Compile("state x\noption dt = 0.1\nformula f = F x > 2s");
+  EXPECT_TRUE(
+      HasError(h, "`2s` is a time in seconds; times are allowed only as time bounds", 3, 19));
+  Compiled i = Compile("state x[2s]\nformula f = x[0] > 0");
+  EXPECT_FALSE(i.ok);
+}
+
+TEST(SemaBooleanTest, ABooleanFieldIsAnAtom) {
+  Compiled c = Compile(
+      "state x, closed : bool\nformula f = G (closed -> x > 0)\n"
+      "pred open = !closed\nformula g = F open");
+  ASSERT_TRUE(c.ok) << c.Render();
+  EXPECT_TRUE(c.model.fields[1].boolean);
+  EXPECT_FALSE(c.model.fields[0].boolean);
+  EXPECT_TRUE(c.model.IsBoolean(1));
+  EXPECT_FALSE(c.model.IsBoolean(0));
+  ASSERT_EQ(c.model.atoms.size(), 2u);
+  const Atom& closed = c.model.atoms[0];
+  EXPECT_TRUE(closed.boolean);
+  EXPECT_EQ(closed.text, "closed");
+  EXPECT_EQ(closed.scale, 1);
+  EXPECT_EQ(closed.scale_kind, ScaleKind::kBoolean);
+  EXPECT_EQ(c.model.arith.node(closed.margin).op, ScalarOp::kTruth);
+  // Normalization leaves it alone, and a bounded neighbour is normalized without a warning.
+  Compiled n = Compile("state x in [0, 2], closed : bool\nformula f = closed && x > 1");
+  ASSERT_TRUE(n.ok) << n.Render();
+  EXPECT_EQ(n.Count(Severity::kWarning), 1) << n.Render();  // the infinity warning only
+  EXPECT_TRUE(HasDiag(n, Severity::kWarning, "can evaluate to -inf however", 2, 9));
+  Compiled f = Compile("state x, closed : bool\noption rho_max = 2\nformula f = closed");
+  ASSERT_TRUE(f.ok) << f.Render();
+  EXPECT_EQ(f.Count(Severity::kWarning), 0) << f.Render();
+}
+
+TEST(SemaBooleanTest, Errors) {
+  Compiled a = Compile("state x, closed : bool\nformula f = closed > 0.5");
+  EXPECT_TRUE(HasError(a,
+                       "`closed` is a Boolean field, so it cannot be compared with a number; "
+                       "use it as a condition: `closed` or `!closed`",
+                       2, 13));
+  Compiled b = Compile("state x, closed : bool\nformula f = x < 1 < closed");
+  EXPECT_TRUE(HasError(b, "`closed` is a Boolean field, so it cannot be compared", 2, 21));
+  Compiled c = Compile("state x, closed : bool\nformula f = x + closed > 0");
+  EXPECT_TRUE(HasError(c,
+                       "`closed` is a Boolean field, so it cannot be the right operand of "
+                       "`+` (a number)",
+                       2, 17));
+  Compiled d = Compile("state x, closed : bool\nformula f = abs(closed) > 0");
+  EXPECT_TRUE(
+      HasError(d, "`closed` is a Boolean field, so it cannot be argument 1 of `abs`", 2, 17));
+  Compiled e = Compile("state flags[2] : bool\nformula f = flags[0]");
+  EXPECT_TRUE(HasError(e, "a Boolean field is one flag", 1, 13));
+  Compiled g = Compile("state closed : bool in [0, 1]\nformula f = closed");
+  EXPECT_TRUE(HasError(g, "Boolean field `closed` takes no bounds", 1, 24));
+  Compiled h = Compile("state closed : int\nformula f = closed");
+  EXPECT_FALSE(h.ok);
+  EXPECT_NE(h.Render().find("expected the field's type `bool` after `:`"), std::string::npos)
+      << h.Render();
+  Compiled i = Compile("state x, closed : bool\nlet l = closed\nformula f = x > 0");
+  EXPECT_TRUE(HasError(i, "must be arithmetic", 2, 9));
+}
+
 TEST(SemaErrorTest, SeveralErrorsAreAllReported) {
   Compiled c = Compile("state x\nformula f = y > 0\nformula g = F z\nconst k = x");
   EXPECT_TRUE(HasError(c, "unknown name `y`", 2, 13));
