@@ -11,6 +11,7 @@
 add_library(tltl_model STATIC
   cpp_identifiers.cc
   diagnostics.cc
+  horizon.cc
   interval.cc
   model.cc
   normalize.cc

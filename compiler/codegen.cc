@@ -185,6 +185,7 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
     code.Linef("//   {}: {}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind));
     code.Linef("//     {}", CostLine(plans[k]));
     code.Linef("//     {}", OverTimeCostLine(plans[k]));
+    code.Linef("//     horizon {}", DescribeHorizon(plans[k].horizon));
   }
 }
 

@@ -98,11 +98,16 @@ class Printer {
         work ? fmt::format(",\n/// with caller work memory of {}(n) doubles;", kn_.work_size)
              : ";");
     code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
+    if (plan_.finite_horizon()) {
+      code_.Linef("/// Reads only the rows 0..min(n-1, {}) (the formula's horizon).",
+                  plan_.horizon);
+    }
     std::vector<std::string> params = {Param("const double*", "states", plan_.kernel.reads_state),
                                        "std::size_t n"};
     if (work) params.push_back("double* work");
     code_.OpenCall("inline double " + name, params, " noexcept {");
     code_.Linef("if ({}) return {};", plan_.work_doubles.IsConstant() ? "n == 0" : TooLong(), kNaN);
+    ClampToHorizon();
     const ExactAlgebra algebra;
     Body(algebra, /*leaves=*/false);
     code_.Close();
@@ -154,6 +159,22 @@ class Printer {
     } else {
       code_.Linef("return nan_seen != 0 ? {} : {};", algebra.Const(kNaN), algebra.Result("result"));
     }
+  }
+
+  // A formula of finite horizon H reads only the rows 0..min(n-1, H) (horizon.h), so its
+  // kernels evaluate it on min(n, H + 1) rows: `n = n < H + 1 ? n : H + 1;`. Nothing for an
+  // infinite horizon.
+  void ClampToHorizon() const {
+    if (!plan_.finite_horizon()) return;
+    code_.Linef("n = n < {0}u ? n : {0}u;  // horizon {1}: rows past {1} are not read",
+                plan_.horizon + 1, plan_.horizon);
+  }
+
+  // `n`, or `(n < H + 1 ? n : H + 1)` for a finite horizon H: the rows a kernel evaluates (for
+  // sizing its work memory).
+  std::string Rows() const {
+    if (!plan_.finite_horizon()) return "n";
+    return fmt::format("(n < {0}u ? n : {0}u)", plan_.horizon + 1);
   }
 
   // `n == 0 || n > max_n`: no steps, or so many that the work sizes saturate.
@@ -237,16 +258,23 @@ class Printer {
                   kn_.value);
       code_.Linef("/// the constant-memory fragment ({}).", m.why_not);
     }
+    if (plan_.finite_horizon()) {
+      code_.Linef(
+          "/// After row {} (the horizon) it returns that row's value and reads no more rows.",
+          plan_.horizon);
+    }
     code_.Open(fmt::format("struct {} {{", kn_.monitor));
     code_.Linef("static constexpr bool constant_memory = {};", m.constant ? "true" : "false");
     if (m.constant) {
       code_.Line("std::size_t count = 0;  // rows pushed");
       for (const auto& member : m.members) code_.Linef("double {} = {};", member.name, member.init);
+      if (plan_.finite_horizon()) code_.Line("double held = 0.0;  // the value after the horizon");
       code_.Line("/// Forgets every row.");
       code_.Linef("void reset() noexcept {{ *this = {}(); }}", kn_.monitor);
       code_.Line("/// The robustness of the rows so far, with `row` the last.");
       code_.Open(fmt::format("double push({}) noexcept {{",
                              Param("const double*", "row", plan_.kernel.reads_state)));
+      HeldAfterHorizon();
       if (plan_.kernel.reads_state) code_.Line("const double* const s = row;");
       code_.Line(m.uses_step ? "const std::size_t e = count++;  // this row's step" : "++count;");
       Arithmetic(false);
@@ -258,7 +286,12 @@ class Printer {
         code_.Linef("const double value = {} ? {} : {};", m.nan, kNaN, m.value);
       }
       for (const std::string& line : m.post) code_.Line(line);
-      code_.Line("return value + 0.0;");
+      if (plan_.finite_horizon()) {
+        code_.Line("held = value + 0.0;");
+        code_.Line("return held;");
+      } else {
+        code_.Line("return value + 0.0;");
+      }
       code_.Close();
       code_.Close("};");
       return;
@@ -266,28 +299,42 @@ class Printer {
     code_.Line("std::vector<double> rows;  // every row pushed so far");
     code_.Line("std::size_t count = 0;");
     if (plan_.needs_work()) code_.Line("std::vector<double> work;");
+    if (plan_.finite_horizon()) code_.Line("double held = 0.0;  // the value after the horizon");
     code_.Line("/// Forgets every row.");
     code_.Open("void reset() noexcept {");
     code_.Line("rows.clear();");
     code_.Line("count = 0;");
+    if (plan_.finite_horizon()) code_.Line("held = 0.0;");
     code_.Close();
     code_.Line(
         "/// The robustness of the rows so far, with `row` the last (NaN if memory runs out).");
     code_.Open("double push(const double* row) noexcept {");
+    HeldAfterHorizon();
     code_.Open("try {");
     code_.Line("rows.insert(rows.end(), row, row + state_dim);");
     code_.Line("++count;");
+    const std::string ret = plan_.finite_horizon() ? "return held = " : "return ";
     if (plan_.needs_work()) {
       code_.Linef("work.resize({}(count) + 1);", names_.Qualified(kn_.work_size));
-      code_.Linef("return {}(rows.data(), count, work.data());", q);
+      code_.Linef("{}{}(rows.data(), count, work.data());", ret, q);
     } else {
-      code_.Linef("return {}(rows.data(), count);", q);
+      code_.Linef("{}{}(rows.data(), count);", ret, q);
     }
     code_.Middle("} catch (...) {");
     code_.Linef("return {};", kNaN);
     code_.Close();
     code_.Close();
     code_.Close("};");
+  }
+
+  // The monitor's push past the horizon: the value is the one after row H, read no more.
+  void HeldAfterHorizon() const {
+    if (!plan_.finite_horizon()) return;
+    code_.Open(fmt::format("if (count > {}u) {{  // horizon {}: rows past it are not read",
+                           plan_.horizon, plan_.horizon));
+    code_.Line("++count;");
+    code_.Line("return held;");
+    code_.Close();
   }
 
   // With work memory: the kernel `name` taking `work`, and the form that allocates it.
@@ -351,18 +398,22 @@ class Printer {
     const bool reads = plan_.linear || plan_.kernel.reads_state;
     const bool uses_work = !plan_.linear || !plan_.monitor.constant;
     OverTimeFrame(kn_.prefix, doc, reads, uses_work, [&] {
+      // Past the horizon H, rho(phi, 0, t) = rho(phi, 0, H): the prefixes up to H, then copies.
+      if (plan_.finite_horizon()) code_.Line("const std::size_t rows = n;");
+      ClampToHorizon();
       if (!plan_.linear) {
         const ExactAlgebra algebra;
         Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);
-        return;
-      }
-      if (plan_.monitor.constant) {
+      } else if (plan_.monitor.constant) {
         code_.Linef("{} m;", kn_.monitor);
         code_.Line("for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);");
-        return;
+      } else {
+        code_.Linef("for (std::size_t i = 0; i < n; ++i) out[i] = {}(states, i + 1{});",
+                    names_.Qualified(kn_.value), plan_.needs_work() ? ", work" : "");
       }
-      code_.Linef("for (std::size_t i = 0; i < n; ++i) out[i] = {}(states, i + 1{});",
-                  names_.Qualified(kn_.value), plan_.needs_work() ? ", work" : "");
+      if (plan_.finite_horizon()) {
+        code_.Line("for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];");
+      }
     });
   }
 
@@ -486,6 +537,7 @@ class Printer {
                    {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
                    " noexcept {");
     code_.Line("const std::size_t stride = n * state_dim;");
+    ClampToHorizon();
     // (A remainder loop that starts where the full groups end keeps GCC's
     // -Waggressive-loop-optimizations quiet when n and count are constants.)
     code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
@@ -503,7 +555,7 @@ class Printer {
     code_.Open(fmt::format("inline double {}(const double* states, std::size_t n) noexcept {{",
                            kn_.value));
     code_.Open("try {");
-    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.work_size));
+    code_.Linef("std::vector<double> work({}({}) + 1);", names_.Qualified(kn_.work_size), Rows());
     code_.Linef("return {}(states, n, work.data());", q);
     code_.Middle("} catch (...) {");
     code_.Linef("return {};", kNaN);
@@ -516,7 +568,7 @@ class Printer {
                    {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
                    " noexcept {");
     code_.Open("try {");
-    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.work_size));
+    code_.Linef("std::vector<double> work({}({}) + 1);", names_.Qualified(kn_.work_size), Rows());
     code_.Open("for (std::size_t j = 0; j < count; ++j) {");
     code_.Linef("out[j] = n == 0 ? {}", kNaN);
     code_.Linef("             : {}(states + j * n * state_dim, n, work.data());", q);
@@ -615,10 +667,11 @@ class Printer {
                    {"const double* states", "std::size_t n", "double* grad", "double* work"},
                    " noexcept {");
     code_.Linef("if ({}) return {};", TooLong(), kNaN);
+    const std::string grad_size = GradRowsAndClamp();
     code_.Line("detail::hard_ctx cx;");
     code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
     code_.Line("const double fill = r.v != r.v ? r.v : 0.0;");
-    code_.Line("for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;");
+    code_.Linef("for (std::size_t k = 0; k < {}; ++k) grad[k] = fill;", grad_size);
     if (k > 0) {
       code_.Open("if (r.c != 0.0 && r.v == r.v) {");
       code_.Line("const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;");
@@ -644,6 +697,7 @@ class Printer {
     code_.OpenCall("inline double " + kn_.smooth,
                    {"const double* states", "std::size_t n", "double beta"}, " noexcept {");
     code_.Linef("if ({}) return {};", TooLong(), kNaN);
+    ClampToHorizon();
     code_.Line("detail::soft_ctx cx{beta};");
     if (plan_.linear && !plan_.needs_work()) {
       code_.Linef("return detail::{}(states, n, cx, nullptr).v;", kn_.eval);
@@ -667,6 +721,7 @@ class Printer {
         {"const double* states", "std::size_t n", "double beta", "double* grad", "double* work"},
         " noexcept {");
     code_.Linef("if ({}) return {};", TooLong(), kNaN);
+    const std::string smooth_grad_size = GradRowsAndClamp();
     code_.Linef("double* const tape = work + {}(n);", eval_size);
     code_.Linef("double* const adj = tape + 4 * {}(n);", ops);
     code_.Linef("const std::size_t base = 1 + n * {};  // codes: 0 constant, then atoms, then ops",
@@ -674,7 +729,7 @@ class Printer {
     code_.Line("detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};");
     code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
     code_.Line("const double fill = r.v != r.v ? r.v : 0.0;");
-    code_.Line("for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;");
+    code_.Linef("for (std::size_t k = 0; k < {}; ++k) grad[k] = fill;", smooth_grad_size);
     code_.Line("if (r.v != r.v) return r.v;");
     code_.Line("for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;");
     code_.Line("adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;");
@@ -694,6 +749,15 @@ class Printer {
     code_.Close();
   }
 
+  // A gradient kernel's start past the horizon: it evaluates min(n, H + 1) rows but fills the
+  // gradient of all n (rows past H do not change the value). Returns the gradient's size.
+  std::string GradRowsAndClamp() const {
+    if (!plan_.finite_horizon()) return "n * state_dim";
+    code_.Line("const std::size_t rows = n;");
+    ClampToHorizon();
+    return "rows * state_dim";
+  }
+
   // NAME_explain: the exact generic evaluation, whose result's code names the atom value the
   // min/max recurrences selected (the one NAME_grad differentiates).
   void Explain() const {
@@ -708,6 +772,7 @@ class Printer {
                    {"const double* states", "std::size_t n", "double* work"}, " noexcept {");
     code_.Linef("Explanation x{{{}, false, 0, 0, false}};", kNaN);
     code_.Linef("if ({}) return x;", TooLong());
+    ClampToHorizon();
     code_.Line("detail::hard_ctx cx;");
     code_.Linef("const detail::gv r = detail::{}(states, n, cx, work);", kn_.eval);
     code_.Line("x.value = r.v + 0.0;");
@@ -731,7 +796,8 @@ class Printer {
     code_.OpenCall("inline Explanation " + kn_.explain, {"const double* states", "std::size_t n"},
                    " noexcept {");
     code_.Open("try {");
-    code_.Linef("std::vector<double> work({}(n) + 1);", names_.Qualified(kn_.grad_work_size));
+    code_.Linef("std::vector<double> work({}({}) + 1);", names_.Qualified(kn_.grad_work_size),
+                Rows());
     code_.Linef("return {}(states, n, work.data());", names_.Qualified(kn_.explain));
     code_.Middle("} catch (...) {");
     code_.Linef("return Explanation{{{}, false, 0, 0, false}};", kNaN);

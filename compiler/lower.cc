@@ -109,6 +109,7 @@ class Lowering {
   }
 
   FormulaPlan Run() {
+    PlanHorizon();
     for (NodeId id : plan_.kernel.nodes) PlanNode(id);
     plan_.stack_buffers = plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer;
     if (plan_.linear) {
@@ -127,6 +128,13 @@ class Lowering {
 
  private:
   const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+
+  // The horizon of the root, from those of the nodes it reaches (children first).
+  void PlanHorizon() {
+    std::vector<std::int64_t> h(model_.formulas.nodes().size(), 0);
+    for (NodeId id : plan_.kernel.nodes) h[id] = NodeHorizon(Node(id), h);
+    plan_.horizon = h[plan_.kernel.root];
+  }
 
   void PlanNode(NodeId id) {
     const FormulaNode& n = Node(id);

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "horizon.h"
 #include "kernel_plan.h"
 #include "model.h"
 #include "monitor.h"
@@ -119,9 +120,13 @@ struct FormulaPlan {
   std::uint64_t max_n = 0;
   SoftBound bound;
   MonitorPlan monitor;  // the online monitor (monitor.h)
+  // The formula's horizon (horizon.h): every kernel but the signal evaluates it on
+  // min(n, horizon + 1) rows, and the monitor holds its value after row `horizon`.
+  std::int64_t horizon = kInfiniteHorizon;
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
   bool needs_work() const { return !stack_buffers; }
+  bool finite_horizon() const { return horizon != kInfiniteHorizon; }
 };
 
 /// Bounded F/G windows at least this wide use van Herk/Gil-Werman instead of a scan: the

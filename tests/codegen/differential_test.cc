@@ -1,10 +1,15 @@
 // The correctness bar of the code generator: every generated kernel (single and batch)
 // against the reference interpreter, on seeded random trajectories with N from 1 to 60,
-// ties (values on a coarse grid) and NaN states. Any mismatch prints the formula and the
-// trajectory.
+// ties (values on a coarse grid) and NaN states; and for the formulas of finite horizon H,
+// every kernel kind on N below, at and above H + 1 with NaN rows past H, and on trajectories
+// whose rows past H lie on a page that cannot be read. Any mismatch prints the formula and
+// the trajectory.
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <random>
@@ -14,6 +19,7 @@
 #include "differential_registry.h"
 #include "frontend.h"
 #include "generated_spec.h"
+#include "horizon.h"
 #include "interpreter.h"
 #include "model.h"
 
@@ -92,6 +98,175 @@ TEST(Differential, KernelsAgreeWithTheInterpreter) {
   }
   EXPECT_EQ(failures, 0u);
   EXPECT_GE(checked, static_cast<std::size_t>(TLTL_DIFF_MIN_KERNELS) * kTrials * 11);
+}
+
+// The same bits (any NaN equals any NaN).
+bool SameBits(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// The horizon of a registered formula (kInfiniteHorizon for most).
+std::int64_t HorizonOf(const test::KernelEntry& k) {
+  const LoadedSpec& spec = Load(k.spec);
+  return FormulaHorizons(spec.model.formulas)[spec.model.FindFormula(k.formula)->root];
+}
+
+// What every kernel kind but the signal returns for one trajectory of n rows.
+struct AllKernels {
+  double single = 0, grad = 0, smooth = 0, smooth_grad = 0;
+  std::vector<double> gradient, smooth_gradient, prefix, monitor;
+  test::ExplainResult explain{};
+};
+
+AllKernels RunAll(const test::KernelEntry& k, const double* s, std::size_t n, std::size_t dim) {
+  AllKernels r;
+  r.single = k.single(s, n);
+  std::vector<double> work(k.grad_work_size(n) + 1);
+  r.gradient.assign(n * dim, 7.0);
+  r.grad = k.grad(s, n, r.gradient.data(), work.data());
+  r.smooth = k.smooth(s, n, 10.0);
+  r.smooth_gradient.assign(n * dim, 7.0);
+  r.smooth_grad = k.smooth_grad(s, n, 10.0, r.smooth_gradient.data(), work.data());
+  r.prefix.assign(n, 7.0);
+  k.prefix(s, n, r.prefix.data());
+  r.monitor.assign(n, 7.0);
+  double again = 0;
+  k.monitor(s, n, r.monitor.data(), &again);
+  r.explain = k.explain(s, n);
+  return r;
+}
+
+// `full` (n rows) is `cut` (H + 1 rows) with rows past H that do not count: the same values,
+// the same gradient on rows 0..H and zero past them, prefix and monitor held after row H.
+std::string CompareCut(const AllKernels& full, const AllKernels& cut, std::size_t dim) {
+  std::string out;
+  auto check = [&](bool ok, const std::string& what) {
+    if (!ok) out += "  " + what + "\n";
+  };
+  check(SameBits(full.single, cut.single),
+        "value " + std::to_string(full.single) + ", on rows 0..H " + std::to_string(cut.single));
+  check(SameBits(full.grad, cut.grad), "grad's value");
+  check(SameBits(full.smooth, cut.smooth), "smooth value");
+  check(SameBits(full.smooth_grad, cut.smooth_grad), "smooth_grad's value");
+  const std::size_t rows = cut.prefix.size();
+  for (std::size_t k = 0; k < full.gradient.size(); ++k) {
+    const bool past = k >= rows * dim;
+    const double want = past ? (std::isnan(cut.grad) ? cut.grad : 0.0) : cut.gradient[k];
+    const double smooth_want =
+        past ? (std::isnan(cut.smooth_grad) ? cut.smooth_grad : 0.0) : cut.smooth_gradient[k];
+    check(SameBits(full.gradient[k], want), "gradient[" + std::to_string(k) + "]");
+    check(SameBits(full.smooth_gradient[k], smooth_want),
+          "smooth gradient[" + std::to_string(k) + "]");
+  }
+  for (std::size_t t = 0; t < full.prefix.size(); ++t) {
+    const std::size_t at = std::min(t, rows - 1);
+    check(SameBits(full.prefix[t], cut.prefix[at]), "prefix[" + std::to_string(t) + "]");
+    check(SameBits(full.monitor[t], cut.monitor[at]), "monitor after row " + std::to_string(t));
+  }
+  check(SameBits(full.explain.value, cut.explain.value) &&
+            full.explain.found == cut.explain.found && full.explain.step == cut.explain.step &&
+            full.explain.atom == cut.explain.atom && full.explain.negated == cut.explain.negated,
+        "explanation");
+  return out;
+}
+
+// Every formula of finite horizon H (up to 50): N below H + 1, exactly H + 1 (the window [0, H]
+// ends at N - 1) and above, the rows past H all NaN. The interpreter reads no row past H
+// either (its value is the one on rows 0..H), and the kernels agree with it and with
+// themselves on rows 0..H, bit for bit.
+TEST(Differential, FiniteHorizonsCutOffTheTrajectory) {
+  std::mt19937_64 rng(20261217);
+  std::size_t failures = 0, finite = 0;
+  for (const test::KernelEntry& k : test::Registry()) {
+    const std::int64_t h = HorizonOf(k);
+    if (h == kInfiniteHorizon || h > 50) continue;
+    ++finite;
+    const LoadedSpec& spec = Load(k.spec);
+    const FormulaDef* def = spec.model.FindFormula(k.formula);
+    const std::size_t dim = spec.model.state_dim, cut = static_cast<std::size_t>(h) + 1;
+    const std::size_t ns[] = {1 + rng() % cut, cut, cut + 1, cut + 2 + rng() % 20};
+    for (std::size_t n : ns) {
+      if (failures >= 10) break;
+      const std::size_t count = 11;  // one batch of 8 lanes and a remainder of 3
+      std::vector<double> all;
+      for (std::size_t j = 0; j < count; ++j) {
+        std::vector<double> s = RandomStates(rng, n, dim);
+        for (std::size_t i = cut * dim; i < s.size(); ++i) s[i] = std::nan("");
+        all.insert(all.end(), s.begin(), s.end());
+      }
+      std::vector<double> batch(count, 12345.0);
+      k.batch(all.data(), n, count, batch.data());
+      std::string problems;
+      for (std::size_t j = 0; j < count; ++j) {
+        const double* s = all.data() + j * n * dim;
+        const std::size_t m = std::min(n, cut);
+        const double oracle = Interpreter(spec.model, s, n).Robustness(def->root);
+        const double oracle_cut = Interpreter(spec.model, s, m).Robustness(def->root);
+        const AllKernels full = RunAll(k, s, n, dim);
+        if (!SameBits(oracle, oracle_cut)) problems += "  the interpreter reads past H\n";
+        if (!Agree(full.single, oracle)) {
+          problems += "  kernel " + std::to_string(full.single) + ", interpreter " +
+                      std::to_string(oracle) + "\n";
+        }
+        if (!SameBits(batch[j], full.single)) problems += "  batch differs from single\n";
+        const std::vector<double> prefix = Interpreter(spec.model, s, n).Prefix(def->root);
+        for (std::size_t t = 0; t < n; ++t) {
+          if (!Agree(full.prefix[t], prefix[t])) {
+            problems += "  prefix[" + std::to_string(t) + "] against the interpreter\n";
+          }
+        }
+        if (n > cut) problems += CompareCut(full, RunAll(k, s, cut, dim), dim);
+        if (!problems.empty()) {
+          problems += "  (trajectory " + std::to_string(j) + ")\n" + Show(all, n, dim);
+          break;
+        }
+      }
+      if (problems.empty()) continue;
+      ++failures;
+      ADD_FAILURE() << k.spec << ": formula " << k.formula << " = " << def->text << ", horizon "
+                    << h << ", n = " << n << "\n"
+                    << problems;
+    }
+  }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(finite, 50u);  // the random specs have many bounded formulas
+}
+
+// Rows past the horizon are not read at all: trajectories whose row H + 1 would start on a
+// page that cannot be read (PROT_NONE), with N far past H. A kernel that read it would crash.
+TEST(Differential, FiniteHorizonKernelsReadNoRowPastIt) {
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  std::mt19937_64 rng(5);
+  std::size_t checked = 0;
+  for (const test::KernelEntry& k : test::Registry()) {
+    const std::int64_t h = HorizonOf(k);
+    if (h == kInfiniteHorizon || h > 50) continue;
+    const LoadedSpec& spec = Load(k.spec);
+    const std::size_t dim = spec.model.state_dim, cut = static_cast<std::size_t>(h) + 1;
+    const std::size_t n = cut + 100, lanes = 8;
+    // Trajectories 0..7, n rows apart; the last one's rows past H would be on the guard page.
+    const std::size_t doubles = (lanes - 1) * n * dim + cut * dim;
+    const std::size_t bytes = (doubles * sizeof(double) + page - 1) / page * page;
+    void* map =
+        mmap(nullptr, bytes + page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(map, MAP_FAILED);
+    char* const guard = static_cast<char*>(map) + bytes;
+    ASSERT_EQ(mprotect(guard, page, PROT_NONE), 0);
+    double* const base = reinterpret_cast<double*>(guard) - doubles;
+    for (std::size_t i = 0; i < doubles; ++i) base[i] = 0.25 * static_cast<int>(rng() % 11) - 1.25;
+    const double* const last = base + (lanes - 1) * n * dim;
+    const AllKernels full = RunAll(k, last, n, dim);
+    const AllKernels cut_rows = RunAll(k, last, cut, dim);
+    const std::string problems = CompareCut(full, cut_rows, dim);
+    EXPECT_TRUE(problems.empty()) << k.formula << ":\n" << problems;
+    double out[lanes];
+    k.batch(base, n, lanes, out);
+    EXPECT_TRUE(SameBits(out[lanes - 1], full.single)) << k.formula;
+    munmap(map, bytes + page);
+    ++checked;
+  }
+  EXPECT_GT(checked, 50u);
 }
 
 TEST(Differential, EmptyTrajectoryIsNaN) {
