@@ -34,12 +34,13 @@ target_link_libraries(tltl_frontend PUBLIC tltl_model PRIVATE tltl_warnings)
 # into the back end at build time.
 set(helper_files ${CMAKE_CURRENT_SOURCE_DIR}/helpers/minmax.h
                  ${CMAKE_CURRENT_SOURCE_DIR}/helpers/sqrt.h
+                 ${CMAKE_CURRENT_SOURCE_DIR}/helpers/fma.h
                  ${CMAKE_CURRENT_SOURCE_DIR}/helpers/generic.h)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_helpers.cc)
 add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} -DHELPER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/helpers
-          -DHELPER_NAMES=minmax,sqrt,generic -DOUTPUT=${embedded}
+          -DHELPER_NAMES=minmax,sqrt,fma,generic -DOUTPUT=${embedded}
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedHelpers.cmake
   DEPENDS ${helper_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedHelpers.cmake
   COMMENT "Embedding the generated headers' helpers")

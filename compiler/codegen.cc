@@ -5,6 +5,7 @@
 // types. It decides nothing: the lowering has planned every kernel.
 #include "codegen.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -273,6 +274,8 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   plans.reserve(model.outputs.size());
   for (const FormulaDef& def : model.outputs) plans.push_back(LowerFormula(model, def));
   const bool sqrt = UsesSqrt(model, plans);
+  const bool mul_add = std::any_of(plans.begin(), plans.end(),
+                                   [](const FormulaPlan& p) { return !p.mul_add.empty(); });
   const bool generic = options.kernels != KernelSet::kExact && !model.outputs.empty();
   auto kernels = [&](std::size_t k) {
     return FormulaKernels{model, plans[k], names, names.kernel(k)};
@@ -320,6 +323,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
     code.Line("inline double lane_sqrt(double x) noexcept;");
     code.Line("inline void sqrt_lanes(double* v) noexcept;");
   }
+  if (mul_add) code.Line("inline double mul_add(double x, double y, double c) noexcept;");
   PrintReductionTables(plans, code);
   code.Line("}  // namespace detail");
   for (std::size_t k = 0; k < plans.size(); ++k) {
@@ -337,6 +341,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("namespace detail {");
   Embed(code, kHelperMinmax);
   if (sqrt) Embed(code, kHelperSqrt);
+  if (mul_add) Embed(code, kHelperFma);
   if (generic) Embed(code, kHelperGeneric);
   code.Line("}  // namespace detail");
   code.Line("// ---- end of helpers ----");

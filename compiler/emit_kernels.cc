@@ -37,7 +37,7 @@ class Printer {
   void Arithmetic(bool lane_sqrt) const {
     for (NodeId id : plan_.kernel.scalars) {
       const ScalarNode& n = model_.arith.node(id);
-      if (n.op == ScalarOp::kState) continue;
+      if (n.op == ScalarOp::kState || plan_.folded[id]) continue;
       Statement(id, lane_sqrt);
     }
   }
@@ -56,6 +56,12 @@ class Printer {
     const ScalarNode& n = model_.arith.node(id);
     if (lane_sqrt && n.op == ScalarOp::kSqrt) {
       return "detail::lane_sqrt(" + ScalarOperandCpp(model_.arith, n.a) + ")";
+    }
+    if (auto f = plan_.mul_add.find(id); f != plan_.mul_add.end()) {  // x * y + c (lower.cc)
+      const MulAdd& m = f->second;
+      return fmt::format("detail::mul_add({}{}, {}, {}{})", m.neg_x ? "-" : "",
+                         ScalarOperandCpp(model_.arith, m.x), ScalarOperandCpp(model_.arith, m.y),
+                         m.neg_c ? "-" : "", ScalarOperandCpp(model_.arith, m.c));
     }
     return ScalarExprCpp(model_.arith, id);
   }
@@ -498,6 +504,7 @@ class Printer {
     }
     for (NodeId id : plan_.kernel.scalars) {
       if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
+      if (plan_.folded[id]) continue;
       Statement(id, false);
     }
     for (NodeId id : split.carried) {
@@ -519,7 +526,7 @@ class Printer {
       code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
     }
     for (NodeId id : plan_.kernel.scalars) {
-      if (!split.after[id]) continue;
+      if (!split.after[id] || plan_.folded[id]) continue;
       if (model_.arith.node(id).op == ScalarOp::kSqrt) {
         code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
       } else {

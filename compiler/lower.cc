@@ -118,6 +118,7 @@ class Lowering {
     if (plan_.linear) PlanNanFlag();
     for (NodeId id : plan_.kernel.nodes) PlanCost(id);
     PlanSweepFlags();
+    PlanMulAdd();
     PlanSqrtSplit();
     PlanStep();
     PlanMemory();
@@ -330,6 +331,106 @@ class Lowering {
     }
   }
 
+  // Products and sums. Under GCC's default -ffp-contract=fast the C++ compiler fuses a product
+  // that feeds a sum into one FMA instruction wherever it can prove every use of the product is
+  // a sum, and that proof differs between the single kernel, the batch kernel's lane loops
+  // (split around the square roots) and the monitor, so their values differed in the last bit.
+  // Every sum with a product operand is therefore emitted as detail::mul_add(x, y, c), an
+  // explicit std::fma where the target has FMA instructions (and x * y + c, which cannot be
+  // contracted, where it has none): no sum is left with a product operand to contract, and
+  // every kernel kind of the header computes the same bits. When both operands are products,
+  // the right one is fused. A product that only mul_adds use is not emitted.
+  void PlanMulAdd() {
+    const ScalarGraph& g = model_.arith;
+    const auto& snodes = g.nodes();
+    auto is = [&](NodeId operand, double v) {  // as the printer's identities (derivative.cc)
+      return g.IsConst(operand) && g.ConstValue(operand) == v &&
+             std::signbit(g.ConstValue(operand)) == std::signbit(v);
+    };
+    // x * y (not x * 1.0, which prints as x), x * x, or -(x * y).
+    struct Product {
+      bool is = false;
+      NodeId x = 0, y = 0, mul = 0;
+      bool neg = false;
+    };
+    auto product = [&](NodeId id) {
+      Product p;
+      NodeId m = id;
+      if (snodes[id].op == ScalarOp::kNeg) {
+        m = snodes[id].a;
+        p.neg = true;
+      }
+      if (plan_.loops.by_root.count(m) > 0) return p;  // a wide reduction's loop
+      const ScalarNode& n = snodes[m];
+      if (n.op == ScalarOp::kMul && !is(n.b, 1.0)) {
+        p = {true, n.a, n.b, m, p.neg};
+      } else if (n.op == ScalarOp::kSquare) {
+        p = {true, n.a, n.a, m, p.neg};
+      }
+      return p;
+    };
+    std::vector<int> uses(snodes.size(), 0), fused_uses(snodes.size(), 0);
+    for (NodeId id : plan_.kernel.scalars) {
+      if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
+        for (NodeId d : r->second.deps) ++uses[d];
+        continue;
+      }
+      const ScalarNode& n = snodes[id];
+      const int arity = Arity(n.op);
+      if (arity > 0) ++uses[n.a];
+      if (arity > 1) ++uses[n.b];
+      const bool sum = n.op == ScalarOp::kAdd || n.op == ScalarOp::kSub;
+      if (!sum || (n.op == ScalarOp::kSub && is(n.b, 0.0)) ||
+          (n.op == ScalarOp::kAdd && is(n.b, -0.0))) {
+        continue;
+      }
+      const Product right = product(n.b), left = product(n.a);
+      const Product& p = right.is ? right : left;
+      if (!p.is) continue;
+      MulAdd f;
+      f.x = p.x;
+      f.y = p.y;
+      if (right.is) {  // a + p, a - p
+        f.c = n.a;
+        f.neg_x = p.neg != (n.op == ScalarOp::kSub);
+      } else {  // p + b, p - b
+        f.c = n.b;
+        f.neg_x = p.neg;
+        f.neg_c = n.op == ScalarOp::kSub;
+      }
+      plan_.mul_add[id] = f;
+      ++fused_uses[right.is ? n.b : n.a];
+    }
+    for (NodeId j : plan_.kernel.atoms) ++uses[model_.atoms[j].margin];
+    // Products (and negated products) whose every use is fused are not emitted; a negated
+    // product that is not emitted does not use its product (parents come first here).
+    plan_.folded.assign(snodes.size(), false);
+    for (auto it = plan_.kernel.scalars.rbegin(); it != plan_.kernel.scalars.rend(); ++it) {
+      const NodeId id = *it;  // parents first
+      if (uses[id] != fused_uses[id] || !product(id).is) continue;
+      plan_.folded[id] = true;
+      if (snodes[id].op == ScalarOp::kNeg) {
+        --uses[snodes[id].a];
+      }
+    }
+  }
+
+  // The operands a scalar node's statement reads: a loop's dependences, a mul_add's x, y, c.
+  std::vector<NodeId> StatementOperands(NodeId id) const {
+    if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
+      return r->second.deps;  // a loop: what it reads besides the state row
+    }
+    if (auto f = plan_.mul_add.find(id); f != plan_.mul_add.end()) {
+      return {f->second.x, f->second.y, f->second.c};
+    }
+    const ScalarNode& n = model_.arith.node(id);
+    std::vector<NodeId> c;
+    const int arity = Arity(n.op);
+    if (arity > 0) c.push_back(n.a);
+    if (arity > 1) c.push_back(n.b);
+    return c;
+  }
+
   // The batch step in three parts, so that its square roots run on whole vectors of lanes
   // (detail::sqrt_lanes) even where std::sqrt does not vectorize: a lane loop with the
   // arithmetic before any square root, which leaves each root's argument (and every value
@@ -340,17 +441,9 @@ class Lowering {
     const auto& snodes = model_.arith.nodes();
     split.after.assign(snodes.size(), false);
     std::vector<bool> used_after(snodes.size(), false);
-    auto children = [&](NodeId id) {
-      std::vector<NodeId> c;
-      if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
-        return r->second.deps;  // a loop: what it reads besides the state row
-      }
-      const int arity = Arity(snodes[id].op);
-      if (arity > 0) c.push_back(snodes[id].a);
-      if (arity > 1) c.push_back(snodes[id].b);
-      return c;
-    };
+    auto children = [&](NodeId id) { return StatementOperands(id); };
     for (NodeId id : plan_.kernel.scalars) {  // children first
+      if (plan_.folded[id]) continue;         // not emitted
       const ScalarNode& n = snodes[id];
       bool depends = false;
       for (NodeId c : children(id)) depends = depends || split.after[c];

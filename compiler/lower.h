@@ -87,6 +87,14 @@ struct SqrtSplit {
   bool reads_state_after = false;   // the second one does
 };
 
+/// A sum or difference with a product operand, emitted as one `detail::mul_add(x, y, c)`
+/// (x * y + c, with an FMA instruction where the target has one; lower.cc, PlanMulAdd).
+struct MulAdd {
+  NodeId x = 0, y = 0, c = 0;  // scalar ids
+  bool neg_x = false;          // -x * y + c (a difference, or a negated product)
+  bool neg_c = false;          // x * y - c
+};
+
 /// The smoothing bound |smooth - exact| <= (ln2 * c_ln2 + ln N * c_lnn + N ln2 * c_nln2 +
 /// c_const) / beta (docs/gradients.md).
 struct SoftBound {
@@ -103,12 +111,14 @@ struct FormulaPlan {
   std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
   bool rho_inf = true;                // rho_max is infinite
   bool linear = true;
-  bool stack_buffers = true;        // linear, buffers small enough for the stack
-  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory (unclamped)
-  bool needs_rem = false;           // the sweep needs the steps after the current one
-  SqrtSplit split;                  // the batch kernel's square-root split
-  StepCost step;                    // one step of the sweep as emitted (the banner)
-  Poly clamped_minmax;              // min/max per step of clamped bounded U scans (not in step)
+  bool stack_buffers = true;         // linear, buffers small enough for the stack
+  std::int64_t buffer_doubles = 0;   // all sweep buffers, per trajectory (unclamped)
+  bool needs_rem = false;            // the sweep needs the steps after the current one
+  SqrtSplit split;                   // the batch kernel's square-root split
+  std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
+  std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
+  StepCost step;                     // one step of the sweep as emitted (the banner)
+  Poly clamped_minmax;               // min/max per step of clamped bounded U scans (not in step)
   // The column evaluation's work memory: arrays of n doubles and matrices of n(n+1)/2.
   std::vector<NodeId> column_arrays, column_matrices;
   Poly work_doubles;  // `NAME(states, n, work)` needs this many doubles

@@ -199,6 +199,41 @@ add_test(NAME codegen.wide_vector
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/wide_vector
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/wide_vector.cmake)
 set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
+# Batch and single kernels bit for bit under each compiler's default floating-point flags
+# (issue 16: g++ contracts products into sums with -ffp-contract=fast): the arm tasks, the
+# three-goal sequence and the random formulas over every function, at -O2, -O3 and
+# -O3 -march=native, with g++ and clang++.
+# Without -march=native (baseline x86-64, no FMA instructions) nothing can be contracted, so
+# those runs check only the small specs; the random ones take minutes to compile.
+set(batch_bits_specs ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl
+    ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl ${CMAKE_CURRENT_SOURCE_DIR}/goal_sequence.tltl)
+if(NOT TLTL_SANITIZE)
+  foreach(cxx gcc clang)
+    set(compiler ${TLTL_GXX})
+    if(cxx STREQUAL "clang")
+      set(compiler ${TLTL_CLANGXX})
+    endif()
+    if(NOT compiler)
+      continue()
+    endif()
+    foreach(flags "-O2" "-O3" "-O3;-march=native")
+      string(REPLACE ";" "_" flag_name "${flags}")
+      string(REPLACE "-" "" flag_name "${flag_name}")
+      set(name codegen.batch_bits.${cxx}.${flag_name})
+      set(specs ${batch_bits_specs})
+      if(flag_name MATCHES "native")
+        list(APPEND specs ${gen_dir}/functions.tltl)
+      endif()
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${compiler}
+                       "-DFLAGS=${flags}" "-DSPECS=${specs}"
+                       -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                       -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/batch_bits/${cxx}_${flag_name}
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_bits.cmake)
+      set_tests_properties(${name} PROPERTIES TIMEOUT 500)
+    endforeach()
+  endforeach()
+endif()
 # The spec constants of generated headers equal the model's values, bit for bit (issue 15).
 tltl_add_specs(tltl_constants_specs
   SPECS ${PROJECT_SOURCE_DIR}/tests/golden/constants.tltl

@@ -154,8 +154,9 @@ TEST(OverTime, ExplainNamesTheDecidingAtom) {
       if (!SameBits(x.value, value)) problem = "value differs from the kernel's";
       if (x.found) {
         ++found;
+        // (Agree: with FMA instructions the kernel rounds a product and a sum once.)
         const double atom = interp.AtomValue(x.atom, x.step);
-        if (!(x.step < n) || (x.negated ? -atom : atom) != value) {
+        if (!(x.step < n) || !Agree(x.negated ? -atom : atom, value)) {
           problem = "the named atom value is not the result";
         }
         if (trial > 0 && w.found &&

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "helpers/fma.h"
 #include "helpers/generic.h"
 #include "helpers/minmax.h"
 #include "helpers/sqrt.h"
@@ -34,6 +35,19 @@ TEST(Helpers, SquareRootsAreStdSqrtBitForBit) {
   double v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
   h::sqrt_lanes(v);
   for (int k = 0; k < 8; ++k) EXPECT_EQ(v[k], std::sqrt(static_cast<double>(k)));
+}
+
+// One rounding with FMA instructions, two without: (1 + 2^-30)(1 - 2^-30) - 1 is -2^-60
+// exactly, and 0 when the product is rounded first.
+TEST(Helpers, MulAddRoundsOnceWhereTheTargetHasFma) {
+  const double x = 1 + 0x1p-30, y = 1 - 0x1p-30;
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+  EXPECT_EQ(h::mul_add(x, y, -1.0), -0x1p-60);
+#else
+  EXPECT_EQ(h::mul_add(x, y, -1.0), 0.0);
+#endif
+  EXPECT_EQ(h::mul_add(2.0, 3.0, 1.0), 7.0);
+  EXPECT_TRUE(std::isnan(h::mul_add(kNaN, 1.0, 1.0)));
 }
 
 TEST(Helpers, ContextsSelectTheOperandAndItsCode) {

@@ -1,0 +1,52 @@
+# Batch and single kernels bit for bit under a compiler's default flags (issue 16): emits the
+# headers of SPECS (exact kernels only), writes batch_bits_entries.h with every formula's
+# single and batch kernel, compiles batch_bits_driver.cc with CXX and FLAGS (a ;-list, e.g.
+# -O3;-march=native) and runs it.
+#
+#   cmake -DTLTLC=<tltlc> -DCXX=<c++> -DFLAGS=<flags> -DSPECS=<a.tltl;b.tltl> -DSOURCE_DIR=<repo>
+#         -DSCRATCH=<dir> -P batch_bits.cmake
+cmake_minimum_required(VERSION 3.25)
+
+file(REMOVE_RECURSE "${SCRATCH}")
+file(MAKE_DIRECTORY "${SCRATCH}")
+set(includes "")
+set(entries "")
+foreach(spec IN LISTS SPECS)
+  get_filename_component(stem ${spec} NAME_WE)
+  execute_process(COMMAND "${TLTLC}" emit ${spec} -o ${SCRATCH}/${stem}.hpp --kernels exact
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "tltlc emit ${spec} failed: ${err}")
+  endif()
+  # The namespace is the spec's name (its `spec` line), else the stem.
+  file(STRINGS ${spec} spec_line REGEX "^spec [A-Za-z0-9_]+")
+  set(ns ${stem})
+  if(spec_line)
+    string(REGEX REPLACE "^spec ([A-Za-z0-9_]+).*" "\\1" ns "${spec_line}")
+  endif()
+  string(APPEND includes "#include \"${stem}.hpp\"\n")
+  file(STRINGS ${spec} formulas REGEX "^formula [A-Za-z0-9_]+ =")
+  foreach(line IN LISTS formulas)
+    string(REGEX REPLACE "^formula ([A-Za-z0-9_]+) =.*" "\\1" name "${line}")
+    string(APPEND entries "    {\"${ns}::${name}\", ${ns}::state_dim, &${ns}::${name}, "
+                          "&${ns}::${name}_batch},\n")
+  endforeach()
+endforeach()
+file(WRITE ${SCRATCH}/batch_bits_entries.h
+     "// Written by batch_bits.cmake.\n#pragma once\n#include <cstddef>\n${includes}\n"
+     "struct Entry {\n  const char* name;\n  std::size_t state_dim;\n"
+     "  double (*single)(const double*, std::size_t);\n"
+     "  void (*batch)(const double*, std::size_t, std::size_t, double*);\n};\n"
+     "inline const Entry kEntries[] = {\n${entries}};\n")
+execute_process(COMMAND "${CXX}" -std=c++17 -Wall -Wextra -Wshadow -Werror -pedantic ${FLAGS}
+                        -I${SCRATCH} -o ${SCRATCH}/driver
+                        ${SOURCE_DIR}/tests/codegen/batch_bits_driver.cc
+                TIMEOUT 400 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the driver does not compile (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${SCRATCH}/driver RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "batch and single kernels differ")
+endif()
