@@ -25,8 +25,9 @@
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_
-#define TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_
+#define TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -56,6 +57,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // phi1 = F G at_goal && G clear
@@ -85,22 +87,19 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double a18 = s[6] - 0.6;
     const double a19 = s[7] - 0.6;
     const double a20 = a18 * a18;
-    const double a21 = a19 * a19;
-    const double a22 = a20 + a21;
+    const double a22 = detail::mul_add(a19, a19, a20);
     const double a23 = detail::scalar_sqrt(a22);
     const double a24 = 0.2 - a23;
     const double a25 = s[6] - 0.3;
     const double a26 = s[7] - 0.95;
     const double a27 = a25 * a25;
-    const double a28 = a26 * a26;
-    const double a29 = a27 + a28;
+    const double a29 = detail::mul_add(a26, a26, a27);
     const double a30 = detail::scalar_sqrt(a29);
     const double a31 = a30 - 0.2;
     const double a32 = s[6] - 0.95;
     const double a33 = s[7] - 0.2;
     const double a34 = a32 * a32;
-    const double a35 = a33 * a33;
-    const double a36 = a34 + a35;
+    const double a36 = detail::mul_add(a33, a33, a34);
     const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
     const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
@@ -151,18 +150,15 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a18 = s[6] - 0.6;
       const double a19 = s[7] - 0.6;
       const double a20 = a18 * a18;
-      const double a21 = a19 * a19;
-      const double a22 = a20 + a21;
+      const double a22 = detail::mul_add(a19, a19, a20);
       const double a25 = s[6] - 0.3;
       const double a26 = s[7] - 0.95;
       const double a27 = a25 * a25;
-      const double a28 = a26 * a26;
-      const double a29 = a27 + a28;
+      const double a29 = detail::mul_add(a26, a26, a27);
       const double a32 = s[6] - 0.95;
       const double a33 = s[7] - 0.2;
       const double a34 = a32 * a32;
-      const double a35 = a33 * a33;
-      const double a36 = a34 + a35;
+      const double a36 = detail::mul_add(a33, a33, a34);
       lane_a23[l] = a22;  // the argument
       lane_a30[l] = a29;  // the argument
       lane_a37[l] = a36;  // the argument
@@ -223,22 +219,19 @@ struct phi1_monitor {
     const double a18 = s[6] - 0.6;
     const double a19 = s[7] - 0.6;
     const double a20 = a18 * a18;
-    const double a21 = a19 * a19;
-    const double a22 = a20 + a21;
+    const double a22 = detail::mul_add(a19, a19, a20);
     const double a23 = detail::scalar_sqrt(a22);
     const double a24 = 0.2 - a23;
     const double a25 = s[6] - 0.3;
     const double a26 = s[7] - 0.95;
     const double a27 = a25 * a25;
-    const double a28 = a26 * a26;
-    const double a29 = a27 + a28;
+    const double a29 = detail::mul_add(a26, a26, a27);
     const double a30 = detail::scalar_sqrt(a29);
     const double a31 = a30 - 0.2;
     const double a32 = s[6] - 0.95;
     const double a33 = s[7] - 0.2;
     const double a34 = a32 * a32;
-    const double a35 = a33 * a33;
-    const double a36 = a34 + a35;
+    const double a36 = detail::mul_add(a33, a33, a34);
     const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
     const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
@@ -266,22 +259,19 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
     const double a18 = s[6] - 0.6;
     const double a19 = s[7] - 0.6;
     const double a20 = a18 * a18;
-    const double a21 = a19 * a19;
-    const double a22 = a20 + a21;
+    const double a22 = detail::mul_add(a19, a19, a20);
     const double a23 = detail::scalar_sqrt(a22);
     const double a24 = 0.2 - a23;
     const double a25 = s[6] - 0.3;
     const double a26 = s[7] - 0.95;
     const double a27 = a25 * a25;
-    const double a28 = a26 * a26;
-    const double a29 = a27 + a28;
+    const double a29 = detail::mul_add(a26, a26, a27);
     const double a30 = detail::scalar_sqrt(a29);
     const double a31 = a30 - 0.2;
     const double a32 = s[6] - 0.95;
     const double a33 = s[7] - 0.2;
     const double a34 = a32 * a32;
-    const double a35 = a33 * a33;
-    const double a36 = a34 + a35;
+    const double a36 = detail::mul_add(a33, a33, a34);
     const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
     const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
@@ -478,6 +468,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -601,22 +602,19 @@ inline gv phi1_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a18 = s[6] - 0.6;
     const double a19 = s[7] - 0.6;
     const double a20 = a18 * a18;
-    const double a21 = a19 * a19;
-    const double a22 = a20 + a21;
+    const double a22 = detail::mul_add(a19, a19, a20);
     const double a23 = detail::scalar_sqrt(a22);
     const double a24 = 0.2 - a23;
     const double a25 = s[6] - 0.3;
     const double a26 = s[7] - 0.95;
     const double a27 = a25 * a25;
-    const double a28 = a26 * a26;
-    const double a29 = a27 + a28;
+    const double a29 = detail::mul_add(a26, a26, a27);
     const double a30 = detail::scalar_sqrt(a29);
     const double a31 = a30 - 0.2;
     const double a32 = s[6] - 0.95;
     const double a33 = s[7] - 0.2;
     const double a34 = a32 * a32;
-    const double a35 = a33 * a33;
-    const double a36 = a34 + a35;
+    const double a36 = detail::mul_add(a33, a33, a34);
     const double a37 = detail::scalar_sqrt(a36);
     const double a38 = a37 - 0.2;
     const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
@@ -841,4 +839,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_C9674CB4A3843758_HPP_
+#endif  // TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_

@@ -44,8 +44,9 @@
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 40 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
-#ifndef TLTL_GENERATED_TASK2_DENSE_115FDBA4C3CFAB36_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_115FDBA4C3CFAB36_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -75,6 +76,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G ((at_r && X !at...
@@ -154,41 +156,35 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -323,31 +319,25 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a27 = s[6] - 0.9;
       const double a28 = s[7] - 0.3;
       const double a29 = a27 * a27;
-      const double a30 = a28 * a28;
-      const double a31 = a29 + a30;
+      const double a31 = detail::mul_add(a28, a28, a29);
       const double a34 = s[6] - 0.3;
       const double a35 = s[7] - 0.9;
       const double a36 = a34 * a34;
-      const double a37 = a35 * a35;
-      const double a38 = a36 + a37;
+      const double a38 = detail::mul_add(a35, a35, a36);
       const double a41 = s[6] - (-0.5);
       const double a42 = s[7] - 0.7;
       const double a43 = a41 * a41;
-      const double a44 = a42 * a42;
-      const double a45 = a43 + a44;
+      const double a45 = detail::mul_add(a42, a42, a43);
       const double a48 = s[6] - 0.6;
       const double a49 = s[7] - 0.6;
       const double a50 = a48 * a48;
-      const double a51 = a49 * a49;
-      const double a52 = a50 + a51;
+      const double a52 = detail::mul_add(a49, a49, a50);
       const double a55 = s[6] - (-0.1);
       const double a56 = s[7] - 0.8;
       const double a57 = a55 * a55;
-      const double a58 = a56 * a56;
-      const double a59 = a57 + a58;
+      const double a59 = detail::mul_add(a56, a56, a57);
       const double a62 = s[7] - (-0.35);
-      const double a63 = a62 * a62;
-      const double a64 = a29 + a63;
+      const double a64 = detail::mul_add(a62, a62, a29);
       lane_a32[l] = a31;  // the argument
       lane_a39[l] = a38;  // the argument
       lane_a46[l] = a45;  // the argument
@@ -489,41 +479,35 @@ struct phi2_monitor {
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -636,41 +620,35 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -921,6 +899,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -1060,41 +1049,35 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -1434,4 +1417,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_115FDBA4C3CFAB36_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_

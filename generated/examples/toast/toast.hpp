@@ -41,6 +41,7 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
+//     horizon infinite: reads every row
 #ifndef TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
 #define TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
 

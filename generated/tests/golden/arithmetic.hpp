@@ -22,11 +22,13 @@
 //   task: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
+//     horizon infinite: reads every row
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
-#ifndef TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_
-#define TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_ARITHMETIC_424AD5AFF26FA3D7_HPP_
+#define TLTL_GENERATED_ARITHMETIC_424AD5AFF26FA3D7_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -56,6 +58,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // task = F (near && aligned) && G (inside && smooth)
@@ -88,8 +91,7 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
@@ -101,14 +103,12 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double a27 = detail::max(a25, a26);
     const double a29 = 1.5 - a27;
     const double a30 = 0.5 * s[0];
-    const double a31 = 2.0 * s[1];
-    const double a32 = a30 + a31;
+    const double a32 = detail::mul_add(2.0, s[1], a30);
     const double a34 = a32 - (-1.0);
     const double a35 = std::pow(s[0], 2.0);
     const double a36 = std::sin(s[2]);
     const double a37 = std::cos(s[2]);
-    const double a38 = a36 * a37;
-    const double a39 = a35 + a38;
+    const double a39 = detail::mul_add(a36, a37, a35);
     const double a40 = 2.0 - a39;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
     const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
@@ -162,8 +162,7 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a12 = s[0] - 1.0;
       const double a13 = s[1] - 0.5;
       const double a14 = a12 * a12;
-      const double a15 = a13 * a13;
-      const double a16 = a14 + a15;
+      const double a16 = detail::mul_add(a13, a13, a14);
       const double a20 = std::atan2(a13, a12);
       const double a21 = a20 - s[2];
       const double a22 = std::fabs(a21);
@@ -173,14 +172,12 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a27 = detail::max(a25, a26);
       const double a29 = 1.5 - a27;
       const double a30 = 0.5 * s[0];
-      const double a31 = 2.0 * s[1];
-      const double a32 = a30 + a31;
+      const double a32 = detail::mul_add(2.0, s[1], a30);
       const double a34 = a32 - (-1.0);
       const double a35 = std::pow(s[0], 2.0);
       const double a36 = std::sin(s[2]);
       const double a37 = std::cos(s[2]);
-      const double a38 = a36 * a37;
-      const double a39 = a35 + a38;
+      const double a39 = detail::mul_add(a36, a37, a35);
       const double a40 = 2.0 - a39;
       lane_a24[l] = a24;
       lane_a29[l] = a29;
@@ -247,8 +244,7 @@ struct task_monitor {
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
@@ -260,14 +256,12 @@ struct task_monitor {
     const double a27 = detail::max(a25, a26);
     const double a29 = 1.5 - a27;
     const double a30 = 0.5 * s[0];
-    const double a31 = 2.0 * s[1];
-    const double a32 = a30 + a31;
+    const double a32 = detail::mul_add(2.0, s[1], a30);
     const double a34 = a32 - (-1.0);
     const double a35 = std::pow(s[0], 2.0);
     const double a36 = std::sin(s[2]);
     const double a37 = std::cos(s[2]);
-    const double a38 = a36 * a37;
-    const double a39 = a35 + a38;
+    const double a39 = detail::mul_add(a36, a37, a35);
     const double a40 = 2.0 - a39;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
     const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
@@ -298,8 +292,7 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
@@ -311,14 +304,12 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
     const double a27 = detail::max(a25, a26);
     const double a29 = 1.5 - a27;
     const double a30 = 0.5 * s[0];
-    const double a31 = 2.0 * s[1];
-    const double a32 = a30 + a31;
+    const double a32 = detail::mul_add(2.0, s[1], a30);
     const double a34 = a32 - (-1.0);
     const double a35 = std::pow(s[0], 2.0);
     const double a36 = std::sin(s[2]);
     const double a37 = std::cos(s[2]);
-    const double a38 = a36 * a37;
-    const double a39 = a35 + a38;
+    const double a39 = detail::mul_add(a36, a37, a35);
     const double a40 = 2.0 - a39;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
     const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
@@ -390,16 +381,14 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
     const double a43 = std::exp(a42);
     const double a45 = 0.9 - a43;
-    const double a46 = s[3] * s[3];
-    const double a47 = 1.0 + a46;
+    const double a47 = detail::mul_add(s[3], s[3], 1.0);
     const double a48 = std::log(a47);
     const double a50 = a48 - 0.01;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
@@ -451,14 +440,12 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride
       const double a12 = s[0] - 1.0;
       const double a13 = s[1] - 0.5;
       const double a14 = a12 * a12;
-      const double a15 = a13 * a13;
-      const double a16 = a14 + a15;
+      const double a16 = detail::mul_add(a13, a13, a14);
       const double a41 = 0.5 - s[3];
       const double a42 = -s[3];
       const double a43 = std::exp(a42);
       const double a45 = 0.9 - a43;
-      const double a46 = s[3] * s[3];
-      const double a47 = 1.0 + a46;
+      const double a47 = detail::mul_add(s[3], s[3], 1.0);
       const double a48 = std::log(a47);
       const double a50 = a48 - 0.01;
       lane_a41[l] = a41;
@@ -522,16 +509,14 @@ struct gentle_monitor {
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
     const double a43 = std::exp(a42);
     const double a45 = 0.9 - a43;
-    const double a46 = s[3] * s[3];
-    const double a47 = 1.0 + a46;
+    const double a47 = detail::mul_add(s[3], s[3], 1.0);
     const double a48 = std::log(a47);
     const double a50 = a48 - 0.01;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
@@ -561,16 +546,14 @@ inline void gentle_signal(const double* states, std::size_t n, double* out) noex
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
     const double a43 = std::exp(a42);
     const double a45 = 0.9 - a43;
-    const double a46 = s[3] * s[3];
-    const double a47 = 1.0 + a46;
+    const double a47 = detail::mul_add(s[3], s[3], 1.0);
     const double a48 = std::log(a47);
     const double a50 = a48 - 0.01;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
@@ -770,6 +753,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -892,8 +886,7 @@ inline gv task_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a20 = std::atan2(a13, a12);
@@ -905,14 +898,12 @@ inline gv task_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a27 = detail::max(a25, a26);
     const double a29 = 1.5 - a27;
     const double a30 = 0.5 * s[0];
-    const double a31 = 2.0 * s[1];
-    const double a32 = a30 + a31;
+    const double a32 = detail::mul_add(2.0, s[1], a30);
     const double a34 = a32 - (-1.0);
     const double a35 = std::pow(s[0], 2.0);
     const double a36 = std::sin(s[2]);
     const double a37 = std::cos(s[2]);
-    const double a38 = a36 * a37;
-    const double a39 = a35 + a38;
+    const double a39 = detail::mul_add(a36, a37, a35);
     const double a40 = 2.0 - a39;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
     const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
@@ -1170,16 +1161,14 @@ inline gv gentle_eval(const double* states, std::size_t n, C& cx, double*) noexc
     const double a12 = s[0] - 1.0;
     const double a13 = s[1] - 0.5;
     const double a14 = a12 * a12;
-    const double a15 = a13 * a13;
-    const double a16 = a14 + a15;
+    const double a16 = detail::mul_add(a13, a13, a14);
     const double a17 = detail::scalar_sqrt(a16);
     const double a19 = 0.3 - a17;
     const double a41 = 0.5 - s[3];
     const double a42 = -s[3];
     const double a43 = std::exp(a42);
     const double a45 = 0.9 - a43;
-    const double a46 = s[3] * s[3];
-    const double a47 = 1.0 + a46;
+    const double a47 = detail::mul_add(s[3], s[3], 1.0);
     const double a48 = std::log(a47);
     const double a50 = a48 - 0.01;
     const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
@@ -1388,4 +1377,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_470AE103E7DC8941_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_424AD5AFF26FA3D7_HPP_

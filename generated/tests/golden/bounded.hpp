@@ -16,20 +16,25 @@
 //   soon: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 6 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon 5 steps: reads rows 0..min(n-1, 5)
 //   hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon 3 steps: reads rows 0..min(n-1, 3)
 //   until_bounded: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 12 min/max, 2 add/sub, 2 mul/div, 0 other math; 10 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 5 doubles of state
+//     horizon 4 steps: reads rows 0..min(n-1, 4)
 //   nested: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 5 min/max, 2 add/sub, 2 mul/div, 0 other math; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
+//     horizon 5 steps: reads rows 0..min(n-1, 5)
 //   chain: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_
-#define TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_
+//     horizon 3 steps: reads rows 0..min(n-1, 3)
+#ifndef TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_
+#define TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -64,8 +69,10 @@ inline double max_fast(double a, double b) noexcept;
 //   f2       F[2, 5] p0
 /// rho(soon, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 5) (the formula's horizon).
 inline double soon(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double b2[6];
   for (std::size_t k = 0; k < 6; ++k) b2[k] = (-detail::inf);
   double result = 0.0;
@@ -127,6 +134,7 @@ inline void soon_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void soon_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::soon_lanes(states + j * stride, n, stride, out + j);
@@ -137,15 +145,21 @@ inline void soon_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `soon`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(soon, 0, e) over the e + 1 rows pushed so far, equal to
 /// `soon(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 5 (the horizon) it returns that row's value and reads no more rows.
 struct soon_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = -detail::inf;
   double mon2 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = soon_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 5u) {  // horizon 5: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a5 = 0.0 - s[0];
@@ -154,7 +168,8 @@ struct soon_monitor {
     const double mon1 = e >= 2u ? mon0 : -detail::rho_max;
     mon2 = p0 != p0 && e >= 2u && e <= 5u ? 1.0 : mon2;
     const double value = mon2 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon1;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -181,8 +196,11 @@ inline void soon_signal(const double* states, std::size_t n, double* out) noexce
 /// The prefix robustness: out[t] = rho(soon, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`soon(states, t + 1)`, bit for bit).
 inline void soon_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   soon_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -211,8 +229,10 @@ inline void soon_prefix_batch(const double* states, std::size_t n, std::size_t c
 //   f3       G[0, 3] p1
 /// rho(hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 3) (the formula's horizon).
 inline double hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double b3[4];
   for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
   double result = 0.0;
@@ -272,6 +292,7 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::hold_lanes(states + j * stride, n, stride, out + j);
@@ -282,15 +303,21 @@ inline void hold_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `hold`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(hold, 0, e) over the e + 1 rows pushed so far, equal to
 /// `hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 3 (the horizon) it returns that row's value and reads no more rows.
 struct hold_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = detail::inf;
   double mon1 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = hold_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 3u) {  // horizon 3: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a7 = s[1] - 0.5;
@@ -298,7 +325,8 @@ struct hold_monitor {
     mon0 = e <= 3u ? detail::min(mon0, p1) : mon0;
     mon1 = p1 != p1 && e <= 3u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -324,8 +352,11 @@ inline void hold_signal(const double* states, std::size_t n, double* out) noexce
 /// The prefix robustness: out[t] = rho(hold, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`hold(states, t + 1)`, bit for bit).
 inline void hold_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   hold_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -356,8 +387,10 @@ inline void hold_prefix_batch(const double* states, std::size_t n, std::size_t c
 //   f4       p0 U[1, 4] p1
 /// rho(until_bounded, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 4) (the formula's horizon).
 inline double until_bounded(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   double b4[5];
   for (std::size_t k = 0; k < 5; ++k) b4[k] = detail::inf;
   double c4[5];
@@ -444,6 +477,7 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
 inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
@@ -455,6 +489,7 @@ inline void until_bounded_batch(const double* states, std::size_t n, std::size_t
 /// The online monitor of `until_bounded`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(until_bounded, 0, e) over the e + 1 rows pushed so far, equal to
 /// `until_bounded(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 4 (the horizon) it returns that row's value and reads no more rows.
 struct until_bounded_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
@@ -463,10 +498,15 @@ struct until_bounded_monitor {
   double mon5 = 0.0;
   double mon6 = 0.0;
   double mon7 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = until_bounded_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 4u) {  // horizon 4: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a5 = 0.0 - s[0];
@@ -484,7 +524,8 @@ struct until_bounded_monitor {
     const double mon9 = detail::max_fast(mon6, mon8);
     const double value = mon9 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     mon5 = p0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -523,8 +564,11 @@ inline void until_bounded_signal(const double* states, std::size_t n, double* ou
 /// The prefix robustness: out[t] = rho(until_bounded, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`until_bounded(states, t + 1)`, bit for bit).
 inline void until_bounded_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   until_bounded_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -557,8 +601,10 @@ inline void until_bounded_prefix_batch(const double* states, std::size_t n, std:
 //   f7       G[1, 2] f6
 /// rho(nested, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 5) (the formula's horizon).
 inline double nested(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double b6[4];
   for (std::size_t k = 0; k < 4; ++k) b6[k] = (-detail::inf);
   double b7[3];
@@ -640,6 +686,7 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t stride
 inline void nested_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::nested_lanes(states + j * stride, n, stride, out + j);
@@ -650,16 +697,22 @@ inline void nested_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `nested`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(nested, 0, e) over the e + 1 rows pushed so far, equal to
 /// `nested(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 5 (the horizon) it returns that row's value and reads no more rows.
 struct nested_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = -detail::inf;
   double mon5 = -detail::inf;
   double mon10 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = nested_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 5u) {  // horizon 5: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a5 = 0.0 - s[0];
@@ -679,7 +732,8 @@ struct nested_monitor {
     mon10 = (p0 != p0 && e >= 1u && e <= 4u) || (p0 != p0 && e >= 2u && e <= 5u) || (p1 != p1
         && e >= 1u && e <= 4u) || (p1 != p1 && e >= 2u && e <= 5u) ? 1.0 : mon10;
     const double value = mon10 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon9;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -716,8 +770,11 @@ inline void nested_signal(const double* states, std::size_t n, double* out) noex
 /// The prefix robustness: out[t] = rho(nested, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`nested(states, t + 1)`, bit for bit).
 inline void nested_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   nested_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -748,8 +805,10 @@ inline void nested_prefix_batch(const double* states, std::size_t n, std::size_t
 //   f10      X f9
 /// rho(chain, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 3) (the formula's horizon).
 inline double chain(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double x8 = (-detail::rho_max);
   double x9 = (-detail::rho_max);
   double x10 = (-detail::rho_max);
@@ -816,6 +875,7 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void chain_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::chain_lanes(states + j * stride, n, stride, out + j);
@@ -826,15 +886,21 @@ inline void chain_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `chain`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(chain, 0, e) over the e + 1 rows pushed so far, equal to
 /// `chain(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 3 (the horizon) it returns that row's value and reads no more rows.
 struct chain_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = 0.0;
   double mon4 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = chain_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 3u) {  // horizon 3: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a5 = 0.0 - s[0];
@@ -845,7 +911,8 @@ struct chain_monitor {
     const double mon3 = e >= 1u ? mon2 : -detail::rho_max;
     mon4 = p0 != p0 && e >= 3u && e <= 3u ? 1.0 : mon4;
     const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon3;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -873,8 +940,11 @@ inline void chain_signal(const double* states, std::size_t n, double* out) noexc
 /// The prefix robustness: out[t] = rho(chain, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`chain(states, t + 1)`, bit for bit).
 inline void chain_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   chain_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -1101,10 +1171,12 @@ inline constexpr std::size_t soon_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double soon_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::soon_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -1122,6 +1194,7 @@ inline double soon_grad(const double* states, std::size_t n, double* grad, doubl
 inline Explanation soon_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 72057594037927935u) return x;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::soon_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1139,7 +1212,7 @@ inline Explanation soon_explain(const double* states, std::size_t n, double* wor
 /// `soon_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation soon_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::bounded::soon_grad_work_size(n) + 1);
+    std::vector<double> work(::bounded::soon_grad_work_size((n < 6u ? n : 6u)) + 1);
     return ::bounded::soon_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1151,6 +1224,7 @@ inline Explanation soon_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |soon_smooth - soon| <= (1.38629) / beta.
 inline double soon_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::soft_ctx cx{beta};
   return detail::soon_eval(states, n, cx, nullptr).v;
 }
@@ -1160,13 +1234,15 @@ inline double soon_smooth(const double* states, std::size_t n, double beta) noex
 inline double soon_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double* const tape = work + detail::soon_eval_size(n);
   double* const adj = tape + 4 * detail::soon_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::soon_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1269,10 +1345,12 @@ inline constexpr std::size_t hold_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double hold_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -1290,6 +1368,7 @@ inline double hold_grad(const double* states, std::size_t n, double* grad, doubl
 inline Explanation hold_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 72057594037927935u) return x;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::hold_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1307,7 +1386,7 @@ inline Explanation hold_explain(const double* states, std::size_t n, double* wor
 /// `hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation hold_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::bounded::hold_grad_work_size(n) + 1);
+    std::vector<double> work(::bounded::hold_grad_work_size((n < 4u ? n : 4u)) + 1);
     return ::bounded::hold_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1319,6 +1398,7 @@ inline Explanation hold_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |hold_smooth - hold| <= (1.38629) / beta.
 inline double hold_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::soft_ctx cx{beta};
   return detail::hold_eval(states, n, cx, nullptr).v;
 }
@@ -1328,13 +1408,15 @@ inline double hold_smooth(const double* states, std::size_t n, double beta) noex
 inline double hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double* const tape = work + detail::hold_eval_size(n);
   double* const adj = tape + 4 * detail::hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1456,10 +1538,12 @@ inline constexpr std::size_t until_bounded_grad_work_size(std::size_t n) noexcep
 inline double until_bounded_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 2, j = code % 2;
@@ -1479,6 +1563,7 @@ inline Explanation until_bounded_explain(const double* states, std::size_t n,
     double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 17207783650848462u) return x;
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1496,7 +1581,7 @@ inline Explanation until_bounded_explain(const double* states, std::size_t n,
 /// `until_bounded_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation until_bounded_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::bounded::until_bounded_grad_work_size(n) + 1);
+    std::vector<double> work(::bounded::until_bounded_grad_work_size((n < 5u ? n : 5u)) + 1);
     return ::bounded::until_bounded_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1508,6 +1593,7 @@ inline Explanation until_bounded_explain(const double* states, std::size_t n) no
 /// state is NaN. |until_bounded_smooth - until_bounded| <= (ln 2 + 2 N ln 2) / beta.
 inline double until_bounded_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   detail::soft_ctx cx{beta};
   return detail::until_bounded_eval(states, n, cx, nullptr).v;
 }
@@ -1518,13 +1604,15 @@ inline double until_bounded_smooth(const double* states, std::size_t n, double b
 inline double until_bounded_smooth_grad(const double* states, std::size_t n, double beta,
     double* grad, double* work) noexcept {
   if (n == 0 || n > 17207783650848462u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   double* const tape = work + detail::until_bounded_eval_size(n);
   double* const adj = tape + 4 * detail::until_bounded_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::until_bounded_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1645,10 +1733,12 @@ inline constexpr std::size_t nested_grad_work_size(std::size_t n) noexcept {
 inline double nested_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::nested_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 2, j = code % 2;
@@ -1666,6 +1756,7 @@ inline double nested_grad(const double* states, std::size_t n, double* grad,
 inline Explanation nested_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 42700796466920258u) return x;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::nested_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1683,7 +1774,7 @@ inline Explanation nested_explain(const double* states, std::size_t n, double* w
 /// `nested_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation nested_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::bounded::nested_grad_work_size(n) + 1);
+    std::vector<double> work(::bounded::nested_grad_work_size((n < 6u ? n : 6u)) + 1);
     return ::bounded::nested_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1695,6 +1786,7 @@ inline Explanation nested_explain(const double* states, std::size_t n) noexcept 
 /// state is NaN. |nested_smooth - nested| <= (ln 2 + 2.07944) / beta.
 inline double nested_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::soft_ctx cx{beta};
   return detail::nested_eval(states, n, cx, nullptr).v;
 }
@@ -1704,13 +1796,15 @@ inline double nested_smooth(const double* states, std::size_t n, double beta) no
 inline double nested_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 42700796466920258u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double* const tape = work + detail::nested_eval_size(n);
   double* const adj = tape + 4 * detail::nested_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::nested_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1814,10 +1908,12 @@ inline constexpr std::size_t chain_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double chain_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::chain_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -1835,6 +1931,7 @@ inline double chain_grad(const double* states, std::size_t n, double* grad, doub
 inline Explanation chain_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 1152921504606846974u) return x;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::chain_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1852,7 +1949,7 @@ inline Explanation chain_explain(const double* states, std::size_t n, double* wo
 /// `chain_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation chain_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::bounded::chain_grad_work_size(n) + 1);
+    std::vector<double> work(::bounded::chain_grad_work_size((n < 4u ? n : 4u)) + 1);
     return ::bounded::chain_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1864,6 +1961,7 @@ inline Explanation chain_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |chain_smooth - chain| <= (0) / beta.
 inline double chain_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::soft_ctx cx{beta};
   return detail::chain_eval(states, n, cx, nullptr).v;
 }
@@ -1873,13 +1971,15 @@ inline double chain_smooth(const double* states, std::size_t n, double beta) noe
 inline double chain_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 1152921504606846974u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double* const tape = work + detail::chain_eval_size(n);
   double* const adj = tape + 4 * detail::chain_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::chain_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1935,4 +2035,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_9718D18ADCF8BF89_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_

@@ -21,8 +21,9 @@
 //   f: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 1 min/max, 4 add/sub, 3 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_4593D9AD5F0629B3_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_4593D9AD5F0629B3_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -52,6 +53,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // f = F (dist(x, centre) < derived + 6)
@@ -73,8 +75,7 @@ inline double f(const double* states, std::size_t n) noexcept {
     const double a34 = s[0] - 0.3333333333333333;
     const double a35 = s[1] - (-0.30000000000000004);
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
@@ -112,8 +113,7 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t stride, dou
       const double a34 = s[0] - 0.3333333333333333;
       const double a35 = s[1] - (-0.30000000000000004);
       const double a36 = a34 * a34;
-      const double a37 = a35 * a35;
-      const double a38 = a36 + a37;
+      const double a38 = detail::mul_add(a35, a35, a36);
       lane_a39[l] = a38;  // the argument
     }
     detail::sqrt_lanes(lane_a39);
@@ -159,8 +159,7 @@ struct f_monitor {
     const double a34 = s[0] - 0.3333333333333333;
     const double a35 = s[1] - (-0.30000000000000004);
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
@@ -182,8 +181,7 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
     const double a34 = s[0] - 0.3333333333333333;
     const double a35 = s[1] - (-0.30000000000000004);
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
@@ -373,6 +371,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -494,8 +503,7 @@ inline gv f_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
     const double a34 = s[0] - 0.3333333333333333;
     const double a35 = s[1] - (-0.30000000000000004);
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
@@ -668,4 +676,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_4593D9AD5F0629B3_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_

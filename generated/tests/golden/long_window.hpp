@@ -12,11 +12,13 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1 doubles of state, and 1 + min(n,
 //   1000) in work memory
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon 999 steps: reads rows 0..min(n-1, 999)
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_
+//     horizon 9 steps: reads rows 0..min(n-1, 9)
+#ifndef TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -58,8 +60,10 @@ inline constexpr std::size_t long_hold_work_size(std::size_t n) noexcept {
 /// with
 /// caller work memory of long_hold_work_size(n) doubles;
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 999) (the formula's horizon).
 inline double long_hold(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   const std::size_t wd1 = n < 1000 ? n : 1000;  // clamped to n
   double* const b1 = work;
   for (std::size_t k = 0; k < wd1 + 1; ++k) b1[k] = detail::inf;
@@ -85,7 +89,7 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
 /// rho(long_hold, 0, n-1), allocating the work memory (NaN if that fails).
 inline double long_hold(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::long_window::long_hold_work_size(n) + 1);
+    std::vector<double> work(::long_window::long_hold_work_size((n < 1000u ? n : 1000u)) + 1);
     return ::long_window::long_hold(states, n, work.data());
   } catch (...) {
     return std::numeric_limits<double>::quiet_NaN();
@@ -96,7 +100,7 @@ inline double long_hold(const double* states, std::size_t n) noexcept {
 inline void long_hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   try {
-    std::vector<double> work(::long_window::long_hold_work_size(n) + 1);
+    std::vector<double> work(::long_window::long_hold_work_size((n < 1000u ? n : 1000u)) + 1);
     for (std::size_t j = 0; j < count; ++j) {
       out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
                    : ::long_window::long_hold(states + j * n * state_dim, n, work.data());
@@ -109,15 +113,21 @@ inline void long_hold_batch(const double* states, std::size_t n, std::size_t cou
 /// The online monitor of `long_hold`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(long_hold, 0, e) over the e + 1 rows pushed so far, equal to
 /// `long_hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 999 (the horizon) it returns that row's value and reads no more rows.
 struct long_hold_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = detail::inf;
   double mon1 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = long_hold_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 999u) {  // horizon 999: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a2 = 1.0 - s[0];
@@ -125,7 +135,8 @@ struct long_hold_monitor {
     mon0 = e <= 999u ? detail::min(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 999u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -177,8 +188,11 @@ inline void long_hold_prefix(const double* states, std::size_t n, double* out, d
     for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
     return;
   }
+  const std::size_t rows = n;
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   long_hold_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// `long_hold_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
@@ -217,8 +231,10 @@ inline void long_hold_prefix_batch(const double* states, std::size_t n, std::siz
 //   f2       G[0, 9] p0
 /// rho(short_hold, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 9) (the formula's horizon).
 inline double short_hold(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   double b2[11];
   for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
   double run2 = detail::inf;
@@ -290,6 +306,7 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t st
 inline void short_hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::short_hold_lanes(states + j * stride, n, stride, out + j);
@@ -301,15 +318,21 @@ inline void short_hold_batch(const double* states, std::size_t n, std::size_t co
 /// The online monitor of `short_hold`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(short_hold, 0, e) over the e + 1 rows pushed so far, equal to
 /// `short_hold(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 9 (the horizon) it returns that row's value and reads no more rows.
 struct short_hold_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = detail::inf;
   double mon1 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = short_hold_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 9u) {  // horizon 9: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a2 = 1.0 - s[0];
@@ -317,7 +340,8 @@ struct short_hold_monitor {
     mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -347,8 +371,11 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
 /// The prefix robustness: out[t] = rho(short_hold, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`short_hold(states, t + 1)`, bit for bit).
 inline void short_hold_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   short_hold_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -578,10 +605,12 @@ inline constexpr std::size_t long_hold_grad_work_size(std::size_t n) noexcept {
 inline double long_hold_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::long_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -600,6 +629,7 @@ inline double long_hold_grad(const double* states, std::size_t n, double* grad,
 inline Explanation long_hold_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 72057594037927810u) return x;
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::long_hold_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -617,7 +647,7 @@ inline Explanation long_hold_explain(const double* states, std::size_t n, double
 /// `long_hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation long_hold_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::long_window::long_hold_grad_work_size(n) + 1);
+    std::vector<double> work(::long_window::long_hold_grad_work_size((n < 1000u ? n : 1000u)) + 1);
     return ::long_window::long_hold_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -629,6 +659,7 @@ inline Explanation long_hold_explain(const double* states, std::size_t n) noexce
 /// state is NaN. |long_hold_smooth - long_hold| <= (6.90776) / beta.
 inline double long_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::long_hold_eval_size(n) + 1);
@@ -643,13 +674,15 @@ inline double long_hold_smooth(const double* states, std::size_t n, double beta)
 inline double long_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927810u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 1000u ? n : 1000u;  // horizon 999: rows past 999 are not read
   double* const tape = work + detail::long_hold_eval_size(n);
   double* const adj = tape + 4 * detail::long_hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::long_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -758,10 +791,12 @@ inline constexpr std::size_t short_hold_grad_work_size(std::size_t n) noexcept {
 inline double short_hold_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::short_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -780,6 +815,7 @@ inline double short_hold_grad(const double* states, std::size_t n, double* grad,
 inline Explanation short_hold_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 72057594037927935u) return x;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::short_hold_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -797,7 +833,7 @@ inline Explanation short_hold_explain(const double* states, std::size_t n, doubl
 /// `short_hold_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation short_hold_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::long_window::short_hold_grad_work_size(n) + 1);
+    std::vector<double> work(::long_window::short_hold_grad_work_size((n < 10u ? n : 10u)) + 1);
     return ::long_window::short_hold_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -809,6 +845,7 @@ inline Explanation short_hold_explain(const double* states, std::size_t n) noexc
 /// state is NaN. |short_hold_smooth - short_hold| <= (2.30259) / beta.
 inline double short_hold_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::soft_ctx cx{beta};
   return detail::short_hold_eval(states, n, cx, nullptr).v;
 }
@@ -818,13 +855,15 @@ inline double short_hold_smooth(const double* states, std::size_t n, double beta
 inline double short_hold_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   double* const tape = work + detail::short_hold_eval_size(n);
   double* const adj = tape + 4 * detail::short_hold_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::short_hold_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -881,4 +920,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_63C0531FDF1879F2_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_

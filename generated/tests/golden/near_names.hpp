@@ -11,12 +11,15 @@
 //   f: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon infinite: reads every row
 //   f_gradient: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 1 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon infinite: reads every row
 //   g_batch2: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
+//     horizon infinite: reads every row
 #ifndef TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
 #define TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
 

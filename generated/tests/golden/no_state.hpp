@@ -11,11 +11,13 @@
 //   c: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 0 min/max, 1 add/sub, 0 mul/div, 0 other math; 0 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 1 doubles of state
+//     horizon 0 steps: reads rows 0..min(n-1, 0)
 //   t: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
-#define TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_
+#define TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -48,8 +50,10 @@ inline double max_fast(double a, double b) noexcept;
 //   f1       !false
 /// rho(c, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 0) (the formula's horizon).
 inline double c(const double*, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double f1 = -(-detail::rho_max);
@@ -89,6 +93,7 @@ inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noex
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void c_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::c_lanes(states + j * stride, n, stride, out + j);
@@ -99,19 +104,26 @@ inline void c_batch(const double* states, std::size_t n, std::size_t count, doub
 /// The online monitor of `c`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(c, 0, e) over the e + 1 rows pushed so far, equal to
 /// `c(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 0 (the horizon) it returns that row's value and reads no more rows.
 struct c_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = c_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double*) noexcept {
+    if (count > 0u) {  // horizon 0: rows past it are not read
+      ++count;
+      return held;
+    }
     const std::size_t e = count++;  // this row's step
     const double mon1 = detail::rho_max;
     mon0 = e == 0u ? mon1 : mon0;
     const double value = mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -128,8 +140,11 @@ inline void c_signal(const double*, std::size_t n, double* out) noexcept {
 /// The prefix robustness: out[t] = rho(c, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`c(states, t + 1)`, bit for bit).
 inline void c_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   c_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -467,10 +482,12 @@ inline constexpr std::size_t c_grad_work_size(std::size_t) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double c_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 4611686018427387904u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::c_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   return r.v;
 }
 
@@ -480,6 +497,7 @@ inline double c_grad(const double* states, std::size_t n, double* grad, double* 
 inline Explanation c_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 4611686018427387904u) return x;
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::c_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -489,7 +507,7 @@ inline Explanation c_explain(const double* states, std::size_t n, double* work) 
 /// `c_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation c_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::no_state::c_grad_work_size(n) + 1);
+    std::vector<double> work(::no_state::c_grad_work_size((n < 1u ? n : 1u)) + 1);
     return ::no_state::c_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -501,6 +519,7 @@ inline Explanation c_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |c_smooth - c| <= (0) / beta.
 inline double c_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 4611686018427387904u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   detail::soft_ctx cx{beta};
   return detail::c_eval(states, n, cx, nullptr).v;
 }
@@ -510,13 +529,15 @@ inline double c_smooth(const double* states, std::size_t n, double beta) noexcep
 inline double c_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 4611686018427387904u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   double* const tape = work + detail::c_eval_size(n);
   double* const adj = tape + 4 * detail::c_ops(n);
   const std::size_t base = 1 + n * 0;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::c_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -705,4 +726,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_CB007A9802388264_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_

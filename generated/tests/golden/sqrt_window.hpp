@@ -11,8 +11,9 @@
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_
+//     horizon 9 steps: reads rows 0..min(n-1, 9)
+#ifndef TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -52,8 +53,10 @@ inline void sqrt_lanes(double* v) noexcept;
 //   f1       G[0, 9] p0
 /// rho(phi, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 9) (the formula's horizon).
 inline double phi(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
@@ -132,6 +135,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void phi_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::phi_lanes(states + j * stride, n, stride, out + j);
@@ -142,15 +146,21 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `phi`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(phi, 0, e) over the e + 1 rows pushed so far, equal to
 /// `phi(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 9 (the horizon) it returns that row's value and reads no more rows.
 struct phi_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = detail::inf;
   double mon1 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = phi_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 9u) {  // horizon 9: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a1 = detail::scalar_sqrt(s[0]);
@@ -159,7 +169,8 @@ struct phi_monitor {
     mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -190,8 +201,11 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
 /// The prefix robustness: out[t] = rho(phi, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`phi(states, t + 1)`, bit for bit).
 inline void phi_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   phi_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -520,10 +534,12 @@ inline constexpr std::size_t phi_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double phi_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::phi_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -541,6 +557,7 @@ inline double phi_grad(const double* states, std::size_t n, double* grad, double
 inline Explanation phi_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 72057594037927935u) return x;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::phi_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -558,7 +575,7 @@ inline Explanation phi_explain(const double* states, std::size_t n, double* work
 /// `phi_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation phi_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::sqrt_window::phi_grad_work_size(n) + 1);
+    std::vector<double> work(::sqrt_window::phi_grad_work_size((n < 10u ? n : 10u)) + 1);
     return ::sqrt_window::phi_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -570,6 +587,7 @@ inline Explanation phi_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |phi_smooth - phi| <= (2.30259) / beta.
 inline double phi_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   detail::soft_ctx cx{beta};
   return detail::phi_eval(states, n, cx, nullptr).v;
 }
@@ -579,13 +597,15 @@ inline double phi_smooth(const double* states, std::size_t n, double beta) noexc
 inline double phi_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 72057594037927935u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   double* const tape = work + detail::phi_eval_size(n);
   double* const adj = tape + 4 * detail::phi_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::phi_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -641,4 +661,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_C16F91355E50174A_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_

@@ -21,36 +21,42 @@
 //     over time: signal and prefix in one column evaluation; monitor keeps every row and
 //   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
 //   temporal left operand)
+//     horizon infinite: reads every row
 //   both_temporal: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
 //   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 4 min/max, 2 add/sub, 0 mul/div, 0 other math; 3 doubles of state
 //     over time: signal and prefix in one column evaluation; monitor keeps every row and
 //   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
 //   temporal left operand)
+//     horizon infinite: reads every row
 //   bounded_left: cubic: a U/T has temporal operands on both sides (or bounds and a temporal left
 //   operand); O(N^3) time, O(N^2) work memory
 //     0 sqrt, 12 min/max, 2 add/sub, 0 mul/div, 0 other math; 9 doubles of state
 //     over time: signal and prefix in one column evaluation; monitor keeps every row and
 //   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
 //   temporal left operand)
+//     horizon 3 steps: reads rows 0..min(n-1, 3)
 //   then_temporal: quadratic: a U/T left operand is temporal (truncated windows); O(N^2) time, O(N)
 //   work memory
 //     0 sqrt, 5 min/max, 2 add/sub, 0 mul/div, 0 other math; 4 doubles of state
 //     over time: signal and prefix in one column evaluation; monitor keeps every row and
 //   re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with a
 //   temporal left operand)
+//     horizon infinite: reads every row
 //   shifted_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
+//     horizon infinite: reads every row
 //   short_window_left: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 5 doubles of state
 //     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
-#ifndef TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
-#define TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_TRUNCATED_F7D5A5B9949B1ACB_HPP_
+#define TLTL_GENERATED_TRUNCATED_F7D5A5B9949B1ACB_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -559,8 +565,10 @@ inline constexpr std::size_t bounded_left_work_size(std::size_t n) noexcept { re
 /// with
 /// caller work memory of bounded_left_work_size(n) doubles;
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 3) (the formula's horizon).
 inline double bounded_left(const double* states, std::size_t n, double* work) noexcept {
   if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double* const t0 = work;
   double* const t1 = work + n;
   double* const c6 = work + 2 * n;
@@ -600,7 +608,7 @@ inline double bounded_left(const double* states, std::size_t n, double* work) no
 /// rho(bounded_left, 0, n-1), allocating the work memory (NaN if that fails).
 inline double bounded_left(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    std::vector<double> work(::truncated::bounded_left_work_size((n < 4u ? n : 4u)) + 1);
     return ::truncated::bounded_left(states, n, work.data());
   } catch (...) {
     return std::numeric_limits<double>::quiet_NaN();
@@ -611,7 +619,7 @@ inline double bounded_left(const double* states, std::size_t n) noexcept {
 inline void bounded_left_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   try {
-    std::vector<double> work(::truncated::bounded_left_work_size(n) + 1);
+    std::vector<double> work(::truncated::bounded_left_work_size((n < 4u ? n : 4u)) + 1);
     for (std::size_t j = 0; j < count; ++j) {
       out[j] = n == 0 ? std::numeric_limits<double>::quiet_NaN()
                    : ::truncated::bounded_left(states + j * n * state_dim, n, work.data());
@@ -625,23 +633,30 @@ inline void bounded_left_batch(const double* states, std::size_t n, std::size_t 
 /// doubles) and returns rho(bounded_left, 0, e) over the e + 1 rows pushed so far, equal to
 /// `bounded_left(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
 /// the constant-memory fragment (`U` or `T` with a temporal left operand).
+/// After row 3 (the horizon) it returns that row's value and reads no more rows.
 struct bounded_left_monitor {
   static constexpr bool constant_memory = false;
   std::vector<double> rows;  // every row pushed so far
   std::size_t count = 0;
   std::vector<double> work;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept {
     rows.clear();
     count = 0;
+    held = 0.0;
   }
   /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
   double push(const double* row) noexcept {
+    if (count > 3u) {  // horizon 3: rows past it are not read
+      ++count;
+      return held;
+    }
     try {
       rows.insert(rows.end(), row, row + state_dim);
       ++count;
       work.resize(::truncated::bounded_left_work_size(count) + 1);
-      return ::truncated::bounded_left(rows.data(), count, work.data());
+      return held = ::truncated::bounded_left(rows.data(), count, work.data());
     } catch (...) {
       return std::numeric_limits<double>::quiet_NaN();
     }
@@ -713,6 +728,8 @@ inline void bounded_left_prefix(const double* states, std::size_t n, double* out
     for (std::size_t k = 0; k < n; ++k) out[k] = std::numeric_limits<double>::quiet_NaN();
     return;
   }
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double* const t0 = work;
   double* const t1 = work + n;
   double* const c6 = work + 2 * n;
@@ -747,6 +764,7 @@ inline void bounded_left_prefix(const double* states, std::size_t n, double* out
     }
     out[e] = c7[0] + 0.0;
   }
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// `bounded_left_prefix(states, n, out, work)`, allocating the work memory (NaN if that fails).
@@ -1977,10 +1995,12 @@ inline constexpr std::size_t bounded_left_grad_work_size(std::size_t n) noexcept
 inline double bounded_left_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 2, j = code % 2;
@@ -2000,6 +2020,7 @@ inline Explanation bounded_left_explain(const double* states, std::size_t n,
     double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 486705u) return x;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -2017,7 +2038,7 @@ inline Explanation bounded_left_explain(const double* states, std::size_t n,
 /// `bounded_left_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation bounded_left_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::truncated::bounded_left_grad_work_size(n) + 1);
+    std::vector<double> work(::truncated::bounded_left_grad_work_size((n < 4u ? n : 4u)) + 1);
     return ::truncated::bounded_left_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -2029,6 +2050,7 @@ inline Explanation bounded_left_explain(const double* states, std::size_t n) noe
 /// state is NaN. |bounded_left_smooth - bounded_left| <= (ln 2 + ln N + 2 N ln 2) / beta.
 inline double bounded_left_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   detail::soft_ctx cx{beta};
   try {
     std::vector<double> work(detail::bounded_left_eval_size(n) + 1);
@@ -2043,13 +2065,15 @@ inline double bounded_left_smooth(const double* states, std::size_t n, double be
 inline double bounded_left_smooth_grad(const double* states, std::size_t n, double beta,
     double* grad, double* work) noexcept {
   if (n == 0 || n > 486705u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   double* const tape = work + detail::bounded_left_eval_size(n);
   double* const adj = tape + 4 * detail::bounded_left_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::bounded_left_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -2669,4 +2693,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_E8653BB60C8C41B3_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_F7D5A5B9949B1ACB_HPP_
