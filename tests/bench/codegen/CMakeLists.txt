@@ -55,3 +55,12 @@ add_executable(tltl_over_time_bench over_time_bench.cc)
 target_link_libraries(tltl_over_time_bench PRIVATE tltl_codegen_bench_specs benchmark::benchmark
                                                    tltl_warnings)
 target_compile_options(tltl_over_time_bench PRIVATE ${bench_flags})
+
+# Bounded formulas read only their horizon (issue 16): G[0,w] and F[0,w] G[0,w] at N = 5000,
+# single and batch:
+#   build/bench/tests/bench/codegen/tltl_horizon_bench --benchmark_repetitions=5
+tltl_add_specs(tltl_horizon_bench_specs SPECS ${CMAKE_CURRENT_SOURCE_DIR}/horizon.tltl)
+add_executable(tltl_horizon_bench horizon_bench.cc)
+target_link_libraries(tltl_horizon_bench PRIVATE tltl_horizon_bench_specs benchmark::benchmark
+                                                 tltl_warnings)
+target_compile_options(tltl_horizon_bench PRIVATE ${bench_flags})
