@@ -34,8 +34,9 @@
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
-#ifndef TLTL_GENERATED_TASK2_LITERAL_04A6DD67D1B61569_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_04A6DD67D1B61569_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,6 +66,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // phi2 = (at_r T at_g T at_b) && (!(at_g || at_b) U at_r) && (!at_b U at_g) && G (at_r -> X G !a...
@@ -135,41 +137,35 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -289,31 +285,25 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a27 = s[6] - 0.9;
       const double a28 = s[7] - 0.3;
       const double a29 = a27 * a27;
-      const double a30 = a28 * a28;
-      const double a31 = a29 + a30;
+      const double a31 = detail::mul_add(a28, a28, a29);
       const double a34 = s[6] - 0.3;
       const double a35 = s[7] - 0.9;
       const double a36 = a34 * a34;
-      const double a37 = a35 * a35;
-      const double a38 = a36 + a37;
+      const double a38 = detail::mul_add(a35, a35, a36);
       const double a41 = s[6] - (-0.5);
       const double a42 = s[7] - 0.7;
       const double a43 = a41 * a41;
-      const double a44 = a42 * a42;
-      const double a45 = a43 + a44;
+      const double a45 = detail::mul_add(a42, a42, a43);
       const double a48 = s[6] - 0.6;
       const double a49 = s[7] - 0.6;
       const double a50 = a48 * a48;
-      const double a51 = a49 * a49;
-      const double a52 = a50 + a51;
+      const double a52 = detail::mul_add(a49, a49, a50);
       const double a55 = s[6] - (-0.1);
       const double a56 = s[7] - 0.8;
       const double a57 = a55 * a55;
-      const double a58 = a56 * a56;
-      const double a59 = a57 + a58;
+      const double a59 = detail::mul_add(a56, a56, a57);
       const double a62 = s[7] - (-0.35);
-      const double a63 = a62 * a62;
-      const double a64 = a29 + a63;
+      const double a64 = detail::mul_add(a62, a62, a29);
       lane_a32[l] = a31;  // the argument
       lane_a39[l] = a38;  // the argument
       lane_a46[l] = a45;  // the argument
@@ -446,41 +436,35 @@ struct phi2_monitor {
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -489,59 +473,59 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min_fast(p3, p4);
-    const double mon1 = detail::min_fast(mon0, p5);
-    mon2 = detail::min_fast(mon2, mon1);
+    const double mon0 = detail::min(p3, p4);
+    const double mon1 = detail::min(mon0, p5);
+    mon2 = detail::min(mon2, mon1);
     const double mon3 = -p2;
     const double mon5 = mon4;
-    mon6 = e >= 1u ? detail::min_fast(mon6, mon5) : mon6;
+    mon6 = e >= 1u ? detail::min(mon6, mon5) : mon6;
     const double mon7 = -p2;
-    const double mon8 = detail::max_fast(mon6, mon7);
-    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
-    const double mon10 = mon3;
-    const double mon11 = detail::min_fast(mon9, mon10);
+    const double mon8 = detail::max(mon6, mon7);
+    mon9 = e >= 1u ? detail::min(mon9, mon8) : mon9;
+    const double mon10 = detail::max(mon3, -detail::rho_max);
+    const double mon11 = detail::min(mon9, mon10);
     const double mon12 = -p1;
     const double mon14 = mon13;
-    mon15 = e >= 1u ? detail::min_fast(mon15, mon14) : mon15;
+    mon15 = e >= 1u ? detail::min(mon15, mon14) : mon15;
     const double mon16 = -p1;
-    const double mon17 = detail::max_fast(mon15, mon16);
-    mon18 = e >= 1u ? detail::min_fast(mon18, mon17) : mon18;
-    const double mon19 = mon12;
-    const double mon20 = detail::min_fast(mon18, mon19);
+    const double mon17 = detail::max(mon15, mon16);
+    mon18 = e >= 1u ? detail::min(mon18, mon17) : mon18;
+    const double mon19 = detail::max(mon12, -detail::rho_max);
+    const double mon20 = detail::min(mon18, mon19);
     const double mon21 = -p0;
     const double mon23 = mon22;
-    mon24 = e >= 1u ? detail::min_fast(mon24, mon23) : mon24;
+    mon24 = e >= 1u ? detail::min(mon24, mon23) : mon24;
     const double mon25 = -p0;
-    const double mon26 = detail::max_fast(mon24, mon25);
-    mon27 = e >= 1u ? detail::min_fast(mon27, mon26) : mon27;
-    const double mon28 = mon21;
-    const double mon29 = detail::min_fast(mon27, mon28);
+    const double mon26 = detail::max(mon24, mon25);
+    mon27 = e >= 1u ? detail::min(mon27, mon26) : mon27;
+    const double mon28 = detail::max(mon21, -detail::rho_max);
+    const double mon29 = detail::min(mon27, mon28);
     const double mon31 = e == 0u ? detail::rho_max : mon30;
-    const double mon33 = detail::min_fast(p1, mon31);
-    mon32 = detail::max_fast(mon32, mon33);
-    mon30 = detail::min_fast(mon30, mon7);
+    const double mon33 = detail::min(p1, mon31);
+    mon32 = detail::max(mon32, mon33);
+    mon30 = detail::min(mon30, mon7);
     const double mon35 = e == 0u ? detail::rho_max : mon34;
-    const double mon37 = detail::min_fast(p0, mon35);
-    mon36 = detail::max_fast(mon36, mon37);
-    const double mon38 = detail::max_fast(p1, p2);
+    const double mon37 = detail::min(p0, mon35);
+    mon36 = detail::max(mon36, mon37);
+    const double mon38 = detail::max(p1, p2);
     const double mon39 = -mon38;
-    mon34 = detail::min_fast(mon34, mon39);
-    mon40 = detail::max_fast(mon40, p0);
+    mon34 = detail::min(mon34, mon39);
+    mon40 = detail::max(mon40, p0);
     const double mon42 = mon41;
     const double mon43 = e == 0u ? -detail::rho_max : mon42;
     const double mon45 = mon44;
-    mon47 = detail::max_fast(mon47, mon43);
+    mon47 = detail::max(mon47, mon43);
     const double mon49 = mon48;
-    mon46 = e >= 1u ? detail::max_fast(mon46, detail::min_fast(mon49, mon45)) : mon46;
-    const double mon50 = mon46;
-    const double mon51 = detail::min_fast(mon50, p2);
-    mon52 = detail::max_fast(mon52, mon51);
-    const double mon53 = detail::min_fast(mon52, mon36);
-    const double mon54 = detail::min_fast(mon53, mon32);
-    const double mon55 = detail::min_fast(mon54, mon29);
-    const double mon56 = detail::min_fast(mon55, mon20);
-    const double mon57 = detail::min_fast(mon56, mon11);
-    const double mon58 = detail::min_fast(mon57, mon2);
+    mon46 = e >= 1u ? detail::max(mon46, detail::min(mon49, mon45)) : mon46;
+    const double mon50 = detail::max(mon46, detail::min(mon43, -detail::rho_max));
+    const double mon51 = detail::min(mon50, p2);
+    mon52 = detail::max(mon52, mon51);
+    const double mon53 = detail::min(mon52, mon36);
+    const double mon54 = detail::min(mon53, mon32);
+    const double mon55 = detail::min(mon54, mon29);
+    const double mon56 = detail::min(mon55, mon20);
+    const double mon57 = detail::min(mon56, mon11);
+    const double mon58 = detail::min(mon57, mon2);
     mon59 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
         : mon59;
     const double value = mon59 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
@@ -581,41 +565,35 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -857,6 +835,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -993,41 +982,35 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double a27 = s[6] - 0.9;
     const double a28 = s[7] - 0.3;
     const double a29 = a27 * a27;
-    const double a30 = a28 * a28;
-    const double a31 = a29 + a30;
+    const double a31 = detail::mul_add(a28, a28, a29);
     const double a32 = detail::scalar_sqrt(a31);
     const double a33 = 0.2 - a32;
     const double a34 = s[6] - 0.3;
     const double a35 = s[7] - 0.9;
     const double a36 = a34 * a34;
-    const double a37 = a35 * a35;
-    const double a38 = a36 + a37;
+    const double a38 = detail::mul_add(a35, a35, a36);
     const double a39 = detail::scalar_sqrt(a38);
     const double a40 = 0.2 - a39;
     const double a41 = s[6] - (-0.5);
     const double a42 = s[7] - 0.7;
     const double a43 = a41 * a41;
-    const double a44 = a42 * a42;
-    const double a45 = a43 + a44;
+    const double a45 = detail::mul_add(a42, a42, a43);
     const double a46 = detail::scalar_sqrt(a45);
     const double a47 = 0.2 - a46;
     const double a48 = s[6] - 0.6;
     const double a49 = s[7] - 0.6;
     const double a50 = a48 * a48;
-    const double a51 = a49 * a49;
-    const double a52 = a50 + a51;
+    const double a52 = detail::mul_add(a49, a49, a50);
     const double a53 = detail::scalar_sqrt(a52);
     const double a54 = a53 - 0.15;
     const double a55 = s[6] - (-0.1);
     const double a56 = s[7] - 0.8;
     const double a57 = a55 * a55;
-    const double a58 = a56 * a56;
-    const double a59 = a57 + a58;
+    const double a59 = detail::mul_add(a56, a56, a57);
     const double a60 = detail::scalar_sqrt(a59);
     const double a61 = a60 - 0.15;
     const double a62 = s[7] - (-0.35);
-    const double a63 = a62 * a62;
-    const double a64 = a29 + a63;
+    const double a64 = detail::mul_add(a62, a62, a29);
     const double a65 = detail::scalar_sqrt(a64);
     const double a66 = a65 - 0.15;
     const double p0 = a33 * 0.3333333333333333;  // / 3.0
@@ -1358,4 +1341,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_04A6DD67D1B61569_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
