@@ -216,7 +216,9 @@ TEST(OverTime, PerturbingTheExplainedAtomMovesTheValueByTheSameAmount) {
           if (atom == atom_before) continue;  // the atom does not read component j
           atom_moved = true;
           const double value = k.single(moved_states.data(), n);
-          if (value == sign * atom) {
+          // (Agree: with FMA instructions the kernel rounds an atom's product and sum once,
+          // the interpreter twice; the perturbation is 1e-6, far above that.)
+          if (Agree(value, sign * atom)) {
             ++sides;
           } else if (value != x.value) {
             problem = "the value moved by another amount than the atom: " +

@@ -26,8 +26,8 @@
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_
-#define TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_
+#ifndef TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_
+#define TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -237,9 +237,9 @@ struct phi1_monitor {
     const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
     const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
     const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-    const double mon0 = detail::min(p1, p2);
-    mon1 = detail::min(mon1, mon0);
-    const double mon2 = detail::min(p0, mon1);
+    const double mon0 = detail::min_fast(p1, p2);
+    mon1 = detail::min_fast(mon1, mon0);
+    const double mon2 = detail::min_fast(p0, mon1);
     mon3 = (p0 != p0) || (p1 != p1) || (p2 != p2) ? 1.0 : mon3;
     const double value = mon3 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
     return value + 0.0;
@@ -839,4 +839,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_A35DDDDFD9E102B8_HPP_
+#endif  // TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_

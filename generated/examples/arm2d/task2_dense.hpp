@@ -45,8 +45,8 @@
 //     6 sqrt, 40 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_743743BFC457941C_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_743743BFC457941C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -449,27 +449,27 @@ struct phi2_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon2 = detail::inf;
-  double mon5 = 0.0;
-  double mon10 = detail::inf;
-  double mon12 = detail::inf;
-  double mon17 = 0.0;
+  double mon4 = 0.0;
+  double mon9 = detail::inf;
+  double mon11 = detail::inf;
+  double mon15 = 0.0;
+  double mon20 = detail::inf;
   double mon22 = detail::inf;
-  double mon24 = detail::inf;
-  double mon29 = 0.0;
-  double mon34 = detail::inf;
+  double mon26 = 0.0;
+  double mon31 = detail::inf;
+  double mon33 = detail::inf;
   double mon36 = detail::inf;
-  double mon39 = detail::inf;
-  double mon41 = -detail::inf;
-  double mon43 = detail::inf;
-  double mon45 = -detail::inf;
-  double mon49 = -detail::inf;
+  double mon38 = -detail::inf;
+  double mon40 = detail::inf;
+  double mon42 = -detail::inf;
+  double mon46 = -detail::inf;
+  double mon47 = 0.0;
   double mon50 = 0.0;
-  double mon53 = 0.0;
-  double mon55 = -detail::inf;
-  double mon56 = -detail::inf;
-  double mon57 = 0.0;
-  double mon61 = -detail::inf;
-  double mon68 = 0.0;
+  double mon52 = -detail::inf;
+  double mon53 = -detail::inf;
+  double mon54 = 0.0;
+  double mon58 = -detail::inf;
+  double mon65 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
@@ -516,77 +516,74 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min(p3, p4);
-    const double mon1 = detail::min(mon0, p5);
-    mon2 = detail::min(mon2, mon1);
+    const double mon0 = detail::min_fast(p3, p4);
+    const double mon1 = detail::min_fast(mon0, p5);
+    mon2 = detail::min_fast(mon2, mon1);
     const double mon3 = -p2;
-    const double mon4 = detail::max(detail::rho_max, -detail::rho_max);
-    const double mon6 = mon5;
-    const double mon7 = -p2;
-    const double mon8 = -mon7;
-    const double mon9 = detail::max(mon6, mon8);
-    mon10 = e >= 1u ? detail::min(mon10, mon9) : mon10;
-    const double mon11 = detail::max(mon10, mon7);
-    mon12 = e >= 1u ? detail::min(mon12, mon11) : mon12;
-    const double mon13 = detail::max(mon3, mon4);
-    const double mon14 = detail::min(mon12, mon13);
-    const double mon15 = -p1;
-    const double mon16 = detail::max(detail::rho_max, -detail::rho_max);
-    const double mon18 = mon17;
-    const double mon19 = -p1;
-    const double mon20 = -mon19;
-    const double mon21 = detail::max(mon18, mon20);
-    mon22 = e >= 1u ? detail::min(mon22, mon21) : mon22;
-    const double mon23 = detail::max(mon22, mon19);
-    mon24 = e >= 1u ? detail::min(mon24, mon23) : mon24;
-    const double mon25 = detail::max(mon15, mon16);
-    const double mon26 = detail::min(mon24, mon25);
-    const double mon27 = -p0;
-    const double mon28 = detail::max(detail::rho_max, -detail::rho_max);
-    const double mon30 = mon29;
-    const double mon31 = -p0;
-    const double mon32 = -mon31;
-    const double mon33 = detail::max(mon30, mon32);
-    mon34 = e >= 1u ? detail::min(mon34, mon33) : mon34;
-    const double mon35 = detail::max(mon34, mon31);
-    mon36 = e >= 1u ? detail::min(mon36, mon35) : mon36;
-    const double mon37 = detail::max(mon27, mon28);
-    const double mon38 = detail::min(mon36, mon37);
-    const double mon40 = e == 0u ? detail::rho_max : mon39;
-    const double mon42 = detail::min(p1, mon40);
-    mon41 = detail::max(mon41, mon42);
-    mon39 = detail::min(mon39, mon7);
-    const double mon44 = e == 0u ? detail::rho_max : mon43;
-    const double mon46 = detail::min(p0, mon44);
-    mon45 = detail::max(mon45, mon46);
-    const double mon47 = detail::max(p1, p2);
-    const double mon48 = -mon47;
-    mon43 = detail::min(mon43, mon48);
-    mon49 = detail::max(mon49, p0);
+    const double mon5 = mon4;
+    const double mon6 = -p2;
+    const double mon7 = -mon6;
+    const double mon8 = detail::max_fast(mon5, mon7);
+    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
+    const double mon10 = detail::max_fast(mon9, mon6);
+    mon11 = e >= 1u ? detail::min_fast(mon11, mon10) : mon11;
+    const double mon12 = detail::max_fast(mon3, detail::rho_max);
+    const double mon13 = detail::min_fast(mon11, mon12);
+    const double mon14 = -p1;
+    const double mon16 = mon15;
+    const double mon17 = -p1;
+    const double mon18 = -mon17;
+    const double mon19 = detail::max_fast(mon16, mon18);
+    mon20 = e >= 1u ? detail::min_fast(mon20, mon19) : mon20;
+    const double mon21 = detail::max_fast(mon20, mon17);
+    mon22 = e >= 1u ? detail::min_fast(mon22, mon21) : mon22;
+    const double mon23 = detail::max_fast(mon14, detail::rho_max);
+    const double mon24 = detail::min_fast(mon22, mon23);
+    const double mon25 = -p0;
+    const double mon27 = mon26;
+    const double mon28 = -p0;
+    const double mon29 = -mon28;
+    const double mon30 = detail::max_fast(mon27, mon29);
+    mon31 = e >= 1u ? detail::min_fast(mon31, mon30) : mon31;
+    const double mon32 = detail::max_fast(mon31, mon28);
+    mon33 = e >= 1u ? detail::min_fast(mon33, mon32) : mon33;
+    const double mon34 = detail::max_fast(mon25, detail::rho_max);
+    const double mon35 = detail::min_fast(mon33, mon34);
+    const double mon37 = e == 0u ? detail::rho_max : mon36;
+    const double mon39 = detail::min_fast(p1, mon37);
+    mon38 = detail::max_fast(mon38, mon39);
+    mon36 = detail::min_fast(mon36, mon6);
+    const double mon41 = e == 0u ? detail::rho_max : mon40;
+    const double mon43 = detail::min_fast(p0, mon41);
+    mon42 = detail::max_fast(mon42, mon43);
+    const double mon44 = detail::max_fast(p1, p2);
+    const double mon45 = -mon44;
+    mon40 = detail::min_fast(mon40, mon45);
+    mon46 = detail::max_fast(mon46, p0);
+    const double mon48 = mon47;
+    const double mon49 = e == 0u ? -detail::rho_max : mon48;
     const double mon51 = mon50;
-    const double mon52 = e == 0u ? -detail::rho_max : mon51;
-    const double mon54 = mon53;
-    mon56 = detail::max(mon56, mon52);
-    const double mon58 = mon57;
-    mon55 = e >= 1u ? detail::max(mon55, detail::min(mon58, mon54)) : mon55;
-    const double mon59 = detail::max(mon55, detail::min(mon52, -detail::rho_max));
-    const double mon60 = detail::min(mon59, p2);
-    mon61 = detail::max(mon61, mon60);
-    const double mon62 = detail::min(mon61, mon45);
-    const double mon63 = detail::min(mon62, mon41);
-    const double mon64 = detail::min(mon63, mon38);
-    const double mon65 = detail::min(mon64, mon26);
-    const double mon66 = detail::min(mon65, mon14);
-    const double mon67 = detail::min(mon66, mon2);
-    mon68 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
-        : mon68;
-    const double value = mon68 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon67;
-    mon5 = mon3;
-    mon17 = mon15;
-    mon29 = mon27;
-    mon50 = mon49;
-    mon53 = p1;
-    mon57 = mon56;
+    mon53 = detail::max_fast(mon53, mon49);
+    const double mon55 = mon54;
+    mon52 = e >= 1u ? detail::max_fast(mon52, detail::min_fast(mon55, mon51)) : mon52;
+    const double mon56 = detail::max_fast(mon52, detail::min_fast(mon49, -detail::rho_max));
+    const double mon57 = detail::min_fast(mon56, p2);
+    mon58 = detail::max_fast(mon58, mon57);
+    const double mon59 = detail::min_fast(mon58, mon42);
+    const double mon60 = detail::min_fast(mon59, mon38);
+    const double mon61 = detail::min_fast(mon60, mon35);
+    const double mon62 = detail::min_fast(mon61, mon24);
+    const double mon63 = detail::min_fast(mon62, mon13);
+    const double mon64 = detail::min_fast(mon63, mon2);
+    mon65 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
+        : mon65;
+    const double value = mon65 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon64;
+    mon4 = mon3;
+    mon15 = mon14;
+    mon26 = mon25;
+    mon47 = mon46;
+    mon50 = p1;
+    mon54 = mon53;
     return value + 0.0;
   }
 };
@@ -1417,4 +1414,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_461337E9E0A85C83_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_743743BFC457941C_HPP_

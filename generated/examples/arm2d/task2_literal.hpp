@@ -35,8 +35,8 @@
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_4F8E9C95744513EA_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_4F8E9C95744513EA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -473,59 +473,59 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min(p3, p4);
-    const double mon1 = detail::min(mon0, p5);
-    mon2 = detail::min(mon2, mon1);
+    const double mon0 = detail::min_fast(p3, p4);
+    const double mon1 = detail::min_fast(mon0, p5);
+    mon2 = detail::min_fast(mon2, mon1);
     const double mon3 = -p2;
     const double mon5 = mon4;
-    mon6 = e >= 1u ? detail::min(mon6, mon5) : mon6;
+    mon6 = e >= 1u ? detail::min_fast(mon6, mon5) : mon6;
     const double mon7 = -p2;
-    const double mon8 = detail::max(mon6, mon7);
-    mon9 = e >= 1u ? detail::min(mon9, mon8) : mon9;
-    const double mon10 = detail::max(mon3, -detail::rho_max);
-    const double mon11 = detail::min(mon9, mon10);
+    const double mon8 = detail::max_fast(mon6, mon7);
+    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
+    const double mon10 = mon3;
+    const double mon11 = detail::min_fast(mon9, mon10);
     const double mon12 = -p1;
     const double mon14 = mon13;
-    mon15 = e >= 1u ? detail::min(mon15, mon14) : mon15;
+    mon15 = e >= 1u ? detail::min_fast(mon15, mon14) : mon15;
     const double mon16 = -p1;
-    const double mon17 = detail::max(mon15, mon16);
-    mon18 = e >= 1u ? detail::min(mon18, mon17) : mon18;
-    const double mon19 = detail::max(mon12, -detail::rho_max);
-    const double mon20 = detail::min(mon18, mon19);
+    const double mon17 = detail::max_fast(mon15, mon16);
+    mon18 = e >= 1u ? detail::min_fast(mon18, mon17) : mon18;
+    const double mon19 = mon12;
+    const double mon20 = detail::min_fast(mon18, mon19);
     const double mon21 = -p0;
     const double mon23 = mon22;
-    mon24 = e >= 1u ? detail::min(mon24, mon23) : mon24;
+    mon24 = e >= 1u ? detail::min_fast(mon24, mon23) : mon24;
     const double mon25 = -p0;
-    const double mon26 = detail::max(mon24, mon25);
-    mon27 = e >= 1u ? detail::min(mon27, mon26) : mon27;
-    const double mon28 = detail::max(mon21, -detail::rho_max);
-    const double mon29 = detail::min(mon27, mon28);
+    const double mon26 = detail::max_fast(mon24, mon25);
+    mon27 = e >= 1u ? detail::min_fast(mon27, mon26) : mon27;
+    const double mon28 = mon21;
+    const double mon29 = detail::min_fast(mon27, mon28);
     const double mon31 = e == 0u ? detail::rho_max : mon30;
-    const double mon33 = detail::min(p1, mon31);
-    mon32 = detail::max(mon32, mon33);
-    mon30 = detail::min(mon30, mon7);
+    const double mon33 = detail::min_fast(p1, mon31);
+    mon32 = detail::max_fast(mon32, mon33);
+    mon30 = detail::min_fast(mon30, mon7);
     const double mon35 = e == 0u ? detail::rho_max : mon34;
-    const double mon37 = detail::min(p0, mon35);
-    mon36 = detail::max(mon36, mon37);
-    const double mon38 = detail::max(p1, p2);
+    const double mon37 = detail::min_fast(p0, mon35);
+    mon36 = detail::max_fast(mon36, mon37);
+    const double mon38 = detail::max_fast(p1, p2);
     const double mon39 = -mon38;
-    mon34 = detail::min(mon34, mon39);
-    mon40 = detail::max(mon40, p0);
+    mon34 = detail::min_fast(mon34, mon39);
+    mon40 = detail::max_fast(mon40, p0);
     const double mon42 = mon41;
     const double mon43 = e == 0u ? -detail::rho_max : mon42;
     const double mon45 = mon44;
-    mon47 = detail::max(mon47, mon43);
+    mon47 = detail::max_fast(mon47, mon43);
     const double mon49 = mon48;
-    mon46 = e >= 1u ? detail::max(mon46, detail::min(mon49, mon45)) : mon46;
-    const double mon50 = detail::max(mon46, detail::min(mon43, -detail::rho_max));
-    const double mon51 = detail::min(mon50, p2);
-    mon52 = detail::max(mon52, mon51);
-    const double mon53 = detail::min(mon52, mon36);
-    const double mon54 = detail::min(mon53, mon32);
-    const double mon55 = detail::min(mon54, mon29);
-    const double mon56 = detail::min(mon55, mon20);
-    const double mon57 = detail::min(mon56, mon11);
-    const double mon58 = detail::min(mon57, mon2);
+    mon46 = e >= 1u ? detail::max_fast(mon46, detail::min_fast(mon49, mon45)) : mon46;
+    const double mon50 = mon46;
+    const double mon51 = detail::min_fast(mon50, p2);
+    mon52 = detail::max_fast(mon52, mon51);
+    const double mon53 = detail::min_fast(mon52, mon36);
+    const double mon54 = detail::min_fast(mon53, mon32);
+    const double mon55 = detail::min_fast(mon54, mon29);
+    const double mon56 = detail::min_fast(mon55, mon20);
+    const double mon57 = detail::min_fast(mon56, mon11);
+    const double mon58 = detail::min_fast(mon57, mon2);
     mon59 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
         : mon59;
     const double value = mon59 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
@@ -1341,4 +1341,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_3FDAA1E5768046C1_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_4F8E9C95744513EA_HPP_

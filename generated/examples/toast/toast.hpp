@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
-#define TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
+#ifndef TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_
+#define TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -385,48 +385,48 @@ struct phi_monitor {
     const double p16 = a67 * 0.01;  // / 100.0
     const double mon0 = -p7;
     const double mon1 = -p8;
-    const double mon2 = detail::max(mon0, mon1);
+    const double mon2 = detail::max_fast(mon0, mon1);
     const double mon3 = -p9;
-    const double mon4 = detail::max(mon2, mon3);
+    const double mon4 = detail::max_fast(mon2, mon3);
     const double mon5 = -p10;
-    const double mon6 = detail::max(mon4, mon5);
+    const double mon6 = detail::max_fast(mon4, mon5);
     const double mon7 = -p11;
-    const double mon8 = detail::max(mon6, mon7);
+    const double mon8 = detail::max_fast(mon6, mon7);
     const double mon9 = -p12;
-    const double mon10 = detail::max(mon8, mon9);
+    const double mon10 = detail::max_fast(mon8, mon9);
     const double mon11 = -p13;
-    const double mon12 = detail::max(mon10, mon11);
+    const double mon12 = detail::max_fast(mon10, mon11);
     const double mon13 = -p14;
-    const double mon14 = detail::max(mon12, mon13);
+    const double mon14 = detail::max_fast(mon12, mon13);
     const double mon16 = mon15;
-    mon17 = e >= 1u ? detail::min(mon17, mon16) : mon17;
-    const double mon18 = detail::max(mon17, p16);
-    mon19 = e >= 1u ? detail::min(mon19, mon18) : mon19;
-    const double mon20 = detail::max(mon14, -detail::rho_max);
-    const double mon21 = detail::min(mon19, mon20);
+    mon17 = e >= 1u ? detail::min_fast(mon17, mon16) : mon17;
+    const double mon18 = detail::max_fast(mon17, p16);
+    mon19 = e >= 1u ? detail::min_fast(mon19, mon18) : mon19;
+    const double mon20 = mon14;
+    const double mon21 = detail::min_fast(mon19, mon20);
     const double mon23 = e == 0u ? detail::rho_max : mon22;
-    const double mon25 = detail::min(p11, p12);
-    const double mon26 = detail::min(p9, p10);
-    const double mon27 = detail::min(p7, p8);
-    const double mon28 = detail::min(mon27, mon26);
-    const double mon29 = detail::min(mon28, mon25);
-    const double mon30 = detail::min(mon29, p13);
-    const double mon31 = detail::min(mon30, p14);
-    const double mon32 = detail::min(mon31, mon23);
-    mon24 = detail::max(mon24, mon32);
-    mon22 = detail::min(mon22, p15);
-    mon33 = detail::max(mon33, mon31);
-    const double mon34 = detail::min(p5, p6);
-    const double mon35 = detail::min(p3, p4);
-    const double mon36 = detail::min(p1, p2);
-    const double mon37 = detail::min(mon36, mon35);
-    const double mon38 = detail::min(mon37, mon34);
-    const double mon39 = detail::max(p0, mon38);
+    const double mon25 = detail::min_fast(p11, p12);
+    const double mon26 = detail::min_fast(p9, p10);
+    const double mon27 = detail::min_fast(p7, p8);
+    const double mon28 = detail::min_fast(mon27, mon26);
+    const double mon29 = detail::min_fast(mon28, mon25);
+    const double mon30 = detail::min_fast(mon29, p13);
+    const double mon31 = detail::min_fast(mon30, p14);
+    const double mon32 = detail::min_fast(mon31, mon23);
+    mon24 = detail::max_fast(mon24, mon32);
+    mon22 = detail::min_fast(mon22, p15);
+    mon33 = detail::max_fast(mon33, mon31);
+    const double mon34 = detail::min_fast(p5, p6);
+    const double mon35 = detail::min_fast(p3, p4);
+    const double mon36 = detail::min_fast(p1, p2);
+    const double mon37 = detail::min_fast(mon36, mon35);
+    const double mon38 = detail::min_fast(mon37, mon34);
+    const double mon39 = detail::max_fast(p0, mon38);
     const double mon40 = -mon39;
-    mon41 = detail::min(mon41, mon40);
-    const double mon42 = detail::min(mon41, mon33);
-    const double mon43 = detail::min(mon42, mon24);
-    const double mon44 = detail::min(mon43, mon21);
+    mon41 = detail::min_fast(mon41, mon40);
+    const double mon42 = detail::min_fast(mon41, mon33);
+    const double mon43 = detail::min_fast(mon42, mon24);
+    const double mon44 = detail::min_fast(mon43, mon21);
     mon46 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5)
         || (p6 != p6) || (p7 != p7) || (p8 != p8) || (p9 != p9) || (p10 != p10) || (p11 != p11)
         || (p12 != p12) || (p13 != p13) || (p14 != p14) || (mon45 != mon45 && e >= 1u)
@@ -1028,4 +1028,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_1E25F0636B4D87FB_HPP_
+#endif  // TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_

@@ -17,17 +17,21 @@
 //   grasp: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 6 add/sub, 3 mul/div, 1 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
+//     horizon infinite: reads every row
 //   release: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 6 add/sub, 3 mul/div, 1 other math, 1 NaN check; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 6 doubles of state
+//     horizon infinite: reads every row
 //   toggles: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 3 add/sub, 0 mul/div, 1 other math; 8 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 7 doubles of state
+//     horizon 5 steps: reads rows 0..min(n-1, 5)
 //   same: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
-#ifndef TLTL_GENERATED_BOOLEAN_4A1DCDF07F9EB6C0_HPP_
-#define TLTL_GENERATED_BOOLEAN_4A1DCDF07F9EB6C0_HPP_
+//     horizon infinite: reads every row
+#ifndef TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_
+#define TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -57,6 +61,7 @@ inline double max_fast(double a, double b) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // grasp = F (at_cup && gripper_closed) && G (z > 0.5 -> gripper_closed)
@@ -87,8 +92,7 @@ inline double grasp(const double* states, std::size_t n) noexcept {
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a17 = s[3] - 0.5;
@@ -139,8 +143,7 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a9 = s[0] - 0.5;
       const double a10 = s[1] - 0.25;
       const double a11 = a9 * a9;
-      const double a12 = a10 * a10;
-      const double a13 = a11 + a12;
+      const double a13 = detail::mul_add(a10, a10, a11);
       const double a17 = s[3] - 0.5;
       const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
       lane_a17[l] = a17;
@@ -200,8 +203,7 @@ struct grasp_monitor {
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a17 = s[3] - 0.5;
@@ -209,11 +211,11 @@ struct grasp_monitor {
     const double p0 = a18;
     const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
     const double p2 = a17;
-    const double mon0 = detail::max(-p2, p0);
-    mon1 = detail::min(mon1, mon0);
-    const double mon2 = detail::min(p1, p0);
-    mon3 = detail::max(mon3, mon2);
-    const double mon4 = detail::min(mon3, mon1);
+    const double mon0 = detail::max_fast(-p2, p0);
+    mon1 = detail::min_fast(mon1, mon0);
+    const double mon2 = detail::min_fast(p1, p0);
+    mon3 = detail::max_fast(mon3, mon2);
+    const double mon4 = detail::min_fast(mon3, mon1);
     mon5 = (p0 != p0) || (p1 != p1) || (p2 != p2) ? 1.0 : mon5;
     const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     return value + 0.0;
@@ -232,8 +234,7 @@ inline void grasp_signal(const double* states, std::size_t n, double* out) noexc
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a17 = s[3] - 0.5;
@@ -302,8 +303,7 @@ inline double release(const double* states, std::size_t n) noexcept {
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -354,8 +354,7 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t strid
       const double a9 = s[0] - 0.5;
       const double a10 = s[1] - 0.25;
       const double a11 = a9 * a9;
-      const double a12 = a10 * a10;
-      const double a13 = a11 + a12;
+      const double a13 = detail::mul_add(a10, a10, a11);
       const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
       lane_a18[l] = a18;
       lane_a14[l] = a13;  // the argument
@@ -417,24 +416,23 @@ struct release_monitor {
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
     const double p0 = a18;
     const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
     const double mon0 = -p0;
-    mon1 = detail::min(mon1, mon0);
+    mon1 = detail::min_fast(mon1, mon0);
     const double mon3 = mon2;
     const double mon4 = e == 0u ? detail::rho_max : mon3;
-    const double mon5 = detail::min(mon4, p1);
+    const double mon5 = detail::min_fast(mon4, p1);
     const double mon6 = -mon5;
     const double mon8 = mon7;
-    const double mon9 = detail::max(mon8, mon0);
-    mon10 = e >= 1u ? detail::min(mon10, mon9) : mon10;
-    const double mon11 = detail::max(mon6, -detail::rho_max);
-    const double mon12 = detail::min(mon10, mon11);
+    const double mon9 = detail::max_fast(mon8, mon0);
+    mon10 = e >= 1u ? detail::min_fast(mon10, mon9) : mon10;
+    const double mon11 = detail::max_fast(mon6, -detail::rho_max);
+    const double mon12 = detail::min_fast(mon10, mon11);
     const double mon13 = -mon12;
     mon15 = (mon14 != mon14 && e >= 1u) || (p0 != p0 && e >= 1u) || (p1 != p1) ? 1.0 : mon15;
     const double value = mon15 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon13;
@@ -457,8 +455,7 @@ inline void release_signal(const double* states, std::size_t n, double* out) noe
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -515,8 +512,10 @@ inline void release_prefix_batch(const double* states, std::size_t n, std::size_
 //   f18      G[0, 4] f17
 /// rho(toggles, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 5) (the formula's horizon).
 inline double toggles(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double x13 = (-detail::rho_max);
   double b18[6];
   for (std::size_t k = 0; k < 6; ++k) b18[k] = detail::inf;
@@ -603,6 +602,7 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
 inline void toggles_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::toggles_lanes(states + j * stride, n, stride, out + j);
@@ -613,6 +613,7 @@ inline void toggles_batch(const double* states, std::size_t n, std::size_t count
 /// The online monitor of `toggles`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(toggles, 0, e) over the e + 1 rows pushed so far, equal to
 /// `toggles(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 5 (the horizon) it returns that row's value and reads no more rows.
 struct toggles_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
@@ -623,10 +624,15 @@ struct toggles_monitor {
   double mon24 = 0.0;
   double mon32 = 0.0;
   double mon40 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = toggles_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 5u) {  // horizon 5: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -634,48 +640,49 @@ struct toggles_monitor {
     mon0 = e == 0u ? p0 : mon0;
     mon1 = e == 1u ? p0 : mon1;
     const double mon2 = e >= 1u ? mon1 : -detail::rho_max;
-    const double mon3 = detail::max(-mon2, mon0);
-    const double mon4 = detail::max(-mon0, mon2);
-    const double mon5 = detail::min(mon4, mon3);
+    const double mon3 = detail::max_fast(-mon2, mon0);
+    const double mon4 = detail::max_fast(-mon0, mon2);
+    const double mon5 = detail::min_fast(mon4, mon3);
     const double mon6 = -mon5;
-    const double mon7 = detail::min(detail::inf, mon6);
+    const double mon7 = mon6;
     mon8 = e == 2u ? p0 : mon8;
     const double mon9 = e >= 2u ? mon8 : -detail::rho_max;
-    const double mon10 = detail::max(-mon9, mon1);
-    const double mon11 = detail::max(-mon1, mon9);
-    const double mon12 = detail::min(mon11, mon10);
+    const double mon10 = detail::max_fast(-mon9, mon1);
+    const double mon11 = detail::max_fast(-mon1, mon9);
+    const double mon12 = detail::min_fast(mon11, mon10);
     const double mon13 = -mon12;
     const double mon14 = e >= 1u ? mon13 : detail::inf;
-    const double mon15 = detail::min(mon7, mon14);
+    const double mon15 = detail::min_fast(mon7, mon14);
     mon16 = e == 3u ? p0 : mon16;
     const double mon17 = e >= 3u ? mon16 : -detail::rho_max;
-    const double mon18 = detail::max(-mon17, mon8);
-    const double mon19 = detail::max(-mon8, mon17);
-    const double mon20 = detail::min(mon19, mon18);
+    const double mon18 = detail::max_fast(-mon17, mon8);
+    const double mon19 = detail::max_fast(-mon8, mon17);
+    const double mon20 = detail::min_fast(mon19, mon18);
     const double mon21 = -mon20;
     const double mon22 = e >= 2u ? mon21 : detail::inf;
-    const double mon23 = detail::min(mon15, mon22);
+    const double mon23 = detail::min_fast(mon15, mon22);
     mon24 = e == 4u ? p0 : mon24;
     const double mon25 = e >= 4u ? mon24 : -detail::rho_max;
-    const double mon26 = detail::max(-mon25, mon16);
-    const double mon27 = detail::max(-mon16, mon25);
-    const double mon28 = detail::min(mon27, mon26);
+    const double mon26 = detail::max_fast(-mon25, mon16);
+    const double mon27 = detail::max_fast(-mon16, mon25);
+    const double mon28 = detail::min_fast(mon27, mon26);
     const double mon29 = -mon28;
     const double mon30 = e >= 3u ? mon29 : detail::inf;
-    const double mon31 = detail::min(mon23, mon30);
+    const double mon31 = detail::min_fast(mon23, mon30);
     mon32 = e == 5u ? p0 : mon32;
     const double mon33 = e >= 5u ? mon32 : -detail::rho_max;
-    const double mon34 = detail::max(-mon33, mon24);
-    const double mon35 = detail::max(-mon24, mon33);
-    const double mon36 = detail::min(mon35, mon34);
+    const double mon34 = detail::max_fast(-mon33, mon24);
+    const double mon35 = detail::max_fast(-mon24, mon33);
+    const double mon36 = detail::min_fast(mon35, mon34);
     const double mon37 = -mon36;
     const double mon38 = e >= 4u ? mon37 : detail::inf;
-    const double mon39 = detail::min(mon31, mon38);
+    const double mon39 = detail::min_fast(mon31, mon38);
     mon40 = (p0 != p0 && e <= 0u) || (p0 != p0 && e >= 1u && e <= 1u) || (p0 != p0 && e >= 2u
         && e <= 2u) || (p0 != p0 && e >= 3u && e <= 3u) || (p0 != p0 && e >= 4u && e <= 4u)
         || (p0 != p0 && e >= 5u && e <= 5u) ? 1.0 : mon40;
     const double value = mon40 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon39;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -712,8 +719,11 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
 /// The prefix robustness: out[t] = rho(toggles, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`toggles(states, t + 1)`, bit for bit).
 inline void toggles_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   toggles_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -839,10 +849,10 @@ struct same_monitor {
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
     const double p0 = a18;
     const double p2 = a17;
-    const double mon0 = detail::max(-p2, p0);
-    const double mon1 = detail::max(-p0, p2);
-    const double mon2 = detail::min(mon1, mon0);
-    mon3 = detail::max(mon3, mon2);
+    const double mon0 = detail::max_fast(-p2, p0);
+    const double mon1 = detail::max_fast(-p0, p2);
+    const double mon2 = detail::min_fast(mon1, mon0);
+    mon3 = detail::max_fast(mon3, mon2);
     mon4 = (p0 != p0) || (p2 != p2) ? 1.0 : mon4;
     const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon3;
     return value + 0.0;
@@ -1046,6 +1056,17 @@ inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 inline double scalar_sqrt(double x) noexcept { return std::sqrt(x); }
 #endif
 
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
+
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
 /// the tape slot of the operation that made it.
@@ -1168,8 +1189,7 @@ inline gv grasp_eval(const double* states, std::size_t n, C& cx, double*) noexce
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a17 = s[3] - 0.5;
@@ -1372,8 +1392,7 @@ inline gv release_eval(const double* states, std::size_t n, C& cx, double*) noex
     const double a9 = s[0] - 0.5;
     const double a10 = s[1] - 0.25;
     const double a11 = a9 * a9;
-    const double a12 = a10 * a10;
-    const double a13 = a11 + a12;
+    const double a13 = detail::mul_add(a10, a10, a11);
     const double a14 = detail::scalar_sqrt(a13);
     const double a16 = 0.1 - a14;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -1614,10 +1633,12 @@ inline constexpr std::size_t toggles_grad_work_size(std::size_t n) noexcept {
 inline double toggles_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 37191016277640224u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::toggles_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 1, j = code % 1;
@@ -1635,6 +1656,7 @@ inline double toggles_grad(const double* states, std::size_t n, double* grad,
 inline Explanation toggles_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 37191016277640224u) return x;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::toggles_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1652,7 +1674,7 @@ inline Explanation toggles_explain(const double* states, std::size_t n, double* 
 /// `toggles_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation toggles_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::boolean::toggles_grad_work_size(n) + 1);
+    std::vector<double> work(::boolean::toggles_grad_work_size((n < 6u ? n : 6u)) + 1);
     return ::boolean::toggles_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1664,6 +1686,7 @@ inline Explanation toggles_explain(const double* states, std::size_t n) noexcept
 /// state is NaN. |toggles_smooth - toggles| <= (2 ln 2 + 1.60944) / beta.
 inline double toggles_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 37191016277640224u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::soft_ctx cx{beta};
   return detail::toggles_eval(states, n, cx, nullptr).v;
 }
@@ -1673,13 +1696,15 @@ inline double toggles_smooth(const double* states, std::size_t n, double beta) n
 inline double toggles_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 37191016277640224u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double* const tape = work + detail::toggles_eval_size(n);
   double* const adj = tape + 4 * detail::toggles_ops(n);
   const std::size_t base = 1 + n * 1;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::toggles_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1906,4 +1931,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_4A1DCDF07F9EB6C0_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_

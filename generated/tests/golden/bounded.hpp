@@ -33,8 +33,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
-#ifndef TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_
-#define TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_
+#define TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -164,7 +164,7 @@ struct soon_monitor {
     const std::size_t e = count++;  // this row's step
     const double a5 = 0.0 - s[0];
     const double p0 = a5 * 0.5;  // / 2.0
-    mon0 = e >= 2u && e <= 5u ? detail::max(mon0, p0) : mon0;
+    mon0 = e >= 2u && e <= 5u ? detail::max_fast(mon0, p0) : mon0;
     const double mon1 = e >= 2u ? mon0 : -detail::rho_max;
     mon2 = p0 != p0 && e >= 2u && e <= 5u ? 1.0 : mon2;
     const double value = mon2 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon1;
@@ -322,7 +322,7 @@ struct hold_monitor {
     const std::size_t e = count++;  // this row's step
     const double a7 = s[1] - 0.5;
     const double p1 = a7 * 0.5;  // / 2.0
-    mon0 = e <= 3u ? detail::min(mon0, p1) : mon0;
+    mon0 = e <= 3u ? detail::min_fast(mon0, p1) : mon0;
     mon1 = p1 != p1 && e <= 3u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     held = value + 0.0;
@@ -514,9 +514,9 @@ struct until_bounded_monitor {
     const double p0 = a5 * 0.5;  // / 2.0
     const double p1 = a7 * 0.5;  // / 2.0
     const double mon1 = e == 0u ? detail::rho_max : mon0;
-    const double mon3 = detail::min(p1, mon1);
-    mon2 = e >= 1u && e <= 4u ? detail::max(mon2, mon3) : mon2;
-    mon0 = detail::min(mon0, p0);
+    const double mon3 = detail::min_fast(p1, mon1);
+    mon2 = e >= 1u && e <= 4u ? detail::max_fast(mon2, mon3) : mon2;
+    mon0 = detail::min_fast(mon0, p0);
     const double mon4 = e >= 1u ? mon2 : -detail::rho_max;
     mon6 = p1 != p1 && e >= 1u && e <= 4u ? 1.0 : mon6;
     mon7 = mon5 != mon5 && e >= 1u && e <= 4u ? 1.0 : mon7;
@@ -719,15 +719,15 @@ struct nested_monitor {
     const double a7 = s[1] - 0.5;
     const double p0 = a5 * 0.5;  // / 2.0
     const double p1 = a7 * 0.5;  // / 2.0
-    const double mon1 = detail::max(p0, p1);
-    mon0 = e >= 1u && e <= 4u ? detail::max(mon0, mon1) : mon0;
+    const double mon1 = detail::max_fast(p0, p1);
+    mon0 = e >= 1u && e <= 4u ? detail::max_fast(mon0, mon1) : mon0;
     const double mon2 = e >= 1u ? mon0 : -detail::rho_max;
     const double mon3 = e >= 1u ? mon2 : detail::inf;
-    const double mon4 = detail::min(detail::inf, mon3);
-    mon5 = e >= 2u && e <= 5u ? detail::max(mon5, mon1) : mon5;
+    const double mon4 = mon3;
+    mon5 = e >= 2u && e <= 5u ? detail::max_fast(mon5, mon1) : mon5;
     const double mon6 = e >= 2u ? mon5 : -detail::rho_max;
     const double mon7 = e >= 2u ? mon6 : detail::inf;
-    const double mon8 = detail::min(mon4, mon7);
+    const double mon8 = detail::min_fast(mon4, mon7);
     const double mon9 = e >= 1u ? mon8 : detail::rho_max;
     mon10 = (p0 != p0 && e >= 1u && e <= 4u) || (p0 != p0 && e >= 2u && e <= 5u) || (p1 != p1
         && e >= 1u && e <= 4u) || (p1 != p1 && e >= 2u && e <= 5u) ? 1.0 : mon10;
@@ -2035,4 +2035,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_D84DC06367822968_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_

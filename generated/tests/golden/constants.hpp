@@ -22,8 +22,8 @@
 //     1 sqrt, 1 min/max, 4 add/sub, 3 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_AD0040BFCC530A18_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_AD0040BFCC530A18_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -163,7 +163,7 @@ struct f_monitor {
     const double a39 = detail::scalar_sqrt(a38);
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-    mon0 = detail::max(mon0, p0);
+    mon0 = detail::max_fast(mon0, p0);
     mon1 = p0 != p0 ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     return value + 0.0;
@@ -676,4 +676,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_855B6B02CC2009CF_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_AD0040BFCC530A18_HPP_

@@ -16,19 +16,23 @@
 //   settle: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 2 min/max, 5 add/sub, 3 mul/div, 0 other math, 1 NaN check; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
+//     horizon infinite: reads every row
 //   agree: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 4 add/sub, 2 mul/div, 0 other math; 13 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon 10 steps: reads rows 0..min(n-1, 10)
 //   differ: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 5 add/sub, 2 mul/div, 0 other math; 24 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
+//     horizon 20 steps: reads rows 0..min(n-1, 20)
 //   mixed: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 16 min/max, 8 add/sub, 5 mul/div, 0 other math; 13 doubles of state
 //     over time: signal in one sweep, prefix one evaluation per row (N^2); monitor keeps every row
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
-#ifndef TLTL_GENERATED_DERIVED_OPS_BC893AE5E7665489_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_BC893AE5E7665489_HPP_
+//     horizon 5 steps: reads rows 0..min(n-1, 5)
+#ifndef TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -53,6 +57,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
 // settle = G (WX near -> near)
@@ -77,8 +82,7 @@ inline double settle(const double* states, std::size_t n) noexcept {
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
     nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
@@ -120,8 +124,7 @@ inline void settle_lanes(const double* states, std::size_t n, std::size_t stride
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = s[0] * s[0];
-      const double a6 = s[1] * s[1];
-      const double a7 = a5 + a6;
+      const double a7 = detail::mul_add(s[1], s[1], a5);
       const double a9 = 0.25 - a7;
       const double p0 = a9 * 0.25;  // / 4.0
       nan_seen[l] = ((p0 != p0)) ? 1.0 : nan_seen[l];
@@ -167,16 +170,15 @@ struct settle_monitor {
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
     const double mon1 = mon0;
     const double mon2 = -p0;
-    const double mon3 = detail::max(mon1, mon2);
-    mon4 = e >= 1u ? detail::min(mon4, mon3) : mon4;
-    const double mon5 = detail::max(p0, -detail::rho_max);
-    const double mon6 = detail::min(mon4, mon5);
+    const double mon3 = detail::max_fast(mon1, mon2);
+    mon4 = e >= 1u ? detail::min_fast(mon4, mon3) : mon4;
+    const double mon5 = detail::max_fast(p0, -detail::rho_max);
+    const double mon6 = detail::min_fast(mon4, mon5);
     mon7 = p0 != p0 ? 1.0 : mon7;
     const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon6;
     mon0 = p0;
@@ -194,8 +196,7 @@ inline void settle_signal(const double* states, std::size_t n, double* out) noex
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
     nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
@@ -247,8 +248,10 @@ inline void settle_prefix_batch(const double* states, std::size_t n, std::size_t
 //   f11      G[0, 10] f10
 /// rho(agree, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 10) (the formula's horizon).
 inline double agree(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   double b11[12];
   for (std::size_t k = 0; k < 12; ++k) b11[k] = detail::inf;
   double run11 = detail::inf;
@@ -330,6 +333,7 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void agree_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::agree_lanes(states + j * stride, n, stride, out + j);
@@ -340,28 +344,35 @@ inline void agree_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `agree`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(agree, 0, e) over the e + 1 rows pushed so far, equal to
 /// `agree(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 10 (the horizon) it returns that row's value and reads no more rows.
 struct agree_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = detail::inf;
   double mon4 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = agree_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 10u) {  // horizon 10: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a11 = s[0];
     const double a12 = s[1];
     const double p1 = a11 * 0.5;  // / 2.0
     const double p2 = a12 * 0.5;  // / 2.0
-    const double mon1 = detail::max(-p2, p1);
-    const double mon2 = detail::max(-p1, p2);
-    const double mon3 = detail::min(mon2, mon1);
-    mon0 = e <= 10u ? detail::min(mon0, mon3) : mon0;
+    const double mon1 = detail::max_fast(-p2, p1);
+    const double mon2 = detail::max_fast(-p1, p2);
+    const double mon3 = detail::min_fast(mon2, mon1);
+    mon0 = e <= 10u ? detail::min_fast(mon0, mon3) : mon0;
     mon4 = (p1 != p1 && e <= 10u) || (p2 != p2 && e <= 10u) ? 1.0 : mon4;
     const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -396,8 +407,11 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
 /// The prefix robustness: out[t] = rho(agree, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`agree(states, t + 1)`, bit for bit).
 inline void agree_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   agree_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -432,8 +446,10 @@ inline void agree_prefix_batch(const double* states, std::size_t n, std::size_t 
 //   f18      F[2, 20] f17
 /// rho(differ, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 20) (the formula's horizon).
 inline double differ(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   double b18[20];
   for (std::size_t k = 0; k < 20; ++k) b18[k] = (-detail::inf);
   double run18 = (-detail::inf);
@@ -525,6 +541,7 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t stride
 inline void differ_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::differ_lanes(states + j * stride, n, stride, out + j);
@@ -535,30 +552,37 @@ inline void differ_batch(const double* states, std::size_t n, std::size_t count,
 /// The online monitor of `differ`: push(row) takes the next state row (state_dim
 /// doubles) and returns rho(differ, 0, e) over the e + 1 rows pushed so far, equal to
 /// `differ(rows, e + 1)` bit for bit. Constant memory and time per row.
+/// After row 20 (the horizon) it returns that row's value and reads no more rows.
 struct differ_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = -detail::inf;
   double mon6 = 0.0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept { *this = differ_monitor(); }
   /// The robustness of the rows so far, with `row` the last.
   double push(const double* row) noexcept {
+    if (count > 20u) {  // horizon 20: rows past it are not read
+      ++count;
+      return held;
+    }
     const double* const s = row;
     const std::size_t e = count++;  // this row's step
     const double a14 = s[0] - 0.5;
     const double a15 = s[1] - 0.5;
     const double p3 = a14 * 0.5;  // / 2.0
     const double p4 = a15 * 0.5;  // / 2.0
-    const double mon1 = detail::max(-p4, p3);
-    const double mon2 = detail::max(-p3, p4);
-    const double mon3 = detail::min(mon2, mon1);
+    const double mon1 = detail::max_fast(-p4, p3);
+    const double mon2 = detail::max_fast(-p3, p4);
+    const double mon3 = detail::min_fast(mon2, mon1);
     const double mon4 = -mon3;
-    mon0 = e >= 2u && e <= 20u ? detail::max(mon0, mon4) : mon0;
+    mon0 = e >= 2u && e <= 20u ? detail::max_fast(mon0, mon4) : mon0;
     const double mon5 = e >= 2u ? mon0 : -detail::rho_max;
     mon6 = (p3 != p3 && e >= 2u && e <= 20u) || (p4 != p4 && e >= 2u && e <= 20u) ? 1.0 : mon6;
     const double value = mon6 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon5;
-    return value + 0.0;
+    held = value + 0.0;
+    return held;
   }
 };
 
@@ -598,8 +622,11 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
 /// The prefix robustness: out[t] = rho(differ, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`differ(states, t + 1)`, bit for bit).
 inline void differ_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   differ_monitor m;
   for (std::size_t i = 0; i < n; ++i) out[i] = m.push(states + i * state_dim);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -637,8 +664,10 @@ inline void differ_prefix_batch(const double* states, std::size_t n, std::size_t
 //   f26      f25 U[2, 5] p0
 /// rho(mixed, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Reads only the rows 0..min(n-1, 5) (the formula's horizon).
 inline double mixed(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double x21 = (-detail::rho_max);
   double b26[6];
   for (std::size_t k = 0; k < 6; ++k) b26[k] = detail::inf;
@@ -649,8 +678,7 @@ inline double mixed(const double* states, std::size_t n) noexcept {
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double a11 = s[0];
     const double a16 = 0.0 - s[1];
@@ -711,8 +739,7 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t stride,
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = s[0] * s[0];
-      const double a6 = s[1] * s[1];
-      const double a7 = a5 + a6;
+      const double a7 = detail::mul_add(s[1], s[1], a5);
       const double a9 = 0.25 - a7;
       const double a11 = s[0];
       const double a16 = 0.0 - s[1];
@@ -752,6 +779,7 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void mixed_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
     detail::mixed_lanes(states + j * stride, n, stride, out + j);
@@ -763,21 +791,28 @@ inline void mixed_batch(const double* states, std::size_t n, std::size_t count,
 /// doubles) and returns rho(mixed, 0, e) over the e + 1 rows pushed so far, equal to
 /// `mixed(rows, e + 1)` bit for bit. It keeps every row and re-evaluates: outside
 /// the constant-memory fragment (`U` or `T` with a temporal left operand).
+/// After row 5 (the horizon) it returns that row's value and reads no more rows.
 struct mixed_monitor {
   static constexpr bool constant_memory = false;
   std::vector<double> rows;  // every row pushed so far
   std::size_t count = 0;
+  double held = 0.0;  // the value after the horizon
   /// Forgets every row.
   void reset() noexcept {
     rows.clear();
     count = 0;
+    held = 0.0;
   }
   /// The robustness of the rows so far, with `row` the last (NaN if memory runs out).
   double push(const double* row) noexcept {
+    if (count > 5u) {  // horizon 5: rows past it are not read
+      ++count;
+      return held;
+    }
     try {
       rows.insert(rows.end(), row, row + state_dim);
       ++count;
-      return ::derived_ops::mixed(rows.data(), count);
+      return held = ::derived_ops::mixed(rows.data(), count);
     } catch (...) {
       return std::numeric_limits<double>::quiet_NaN();
     }
@@ -797,8 +832,7 @@ inline void mixed_signal(const double* states, std::size_t n, double* out) noexc
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double a11 = s[0];
     const double a16 = 0.0 - s[1];
@@ -832,7 +866,10 @@ inline void mixed_signal(const double* states, std::size_t n, double* out) noexc
 /// The prefix robustness: out[t] = rho(mixed, 0, t) for t = 0..n-1, the value if
 /// the trajectory ended at step t (`mixed(states, t + 1)`, bit for bit).
 inline void mixed_prefix(const double* states, std::size_t n, double* out) noexcept {
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   for (std::size_t i = 0; i < n; ++i) out[i] = ::derived_ops::mixed(states, i + 1);
+  for (std::size_t i = n; i < rows; ++i) out[i] = out[n - 1];
 }
 
 /// The signal of `count` trajectories of n rows each, back to back:
@@ -908,6 +945,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+
+// x * y + c: rounded once (std::fma, one instruction) where the target has FMA
+// instructions; elsewhere rounded twice, in two statements that nothing can contract.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__ARM_FEATURE_FMA)
+inline double mul_add(double x, double y, double c) noexcept { return std::fma(x, y, c); }
+#else
+inline double mul_add(double x, double y, double c) noexcept {
+  const double p = x * y;
+  return p + c;
+}
+#endif
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -1029,8 +1077,7 @@ inline gv settle_eval(const double* states, std::size_t n, C& cx, double*) noexc
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
@@ -1259,10 +1306,12 @@ inline constexpr std::size_t agree_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double agree_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::agree_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 2, j = code % 2;
@@ -1280,6 +1329,7 @@ inline double agree_grad(const double* states, std::size_t n, double* grad, doub
 inline Explanation agree_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 36028797018963967u) return x;
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::agree_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1297,7 +1347,7 @@ inline Explanation agree_explain(const double* states, std::size_t n, double* wo
 /// `agree_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation agree_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::derived_ops::agree_grad_work_size(n) + 1);
+    std::vector<double> work(::derived_ops::agree_grad_work_size((n < 11u ? n : 11u)) + 1);
     return ::derived_ops::agree_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1309,6 +1359,7 @@ inline Explanation agree_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |agree_smooth - agree| <= (2 ln 2 + 2.3979) / beta.
 inline double agree_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   detail::soft_ctx cx{beta};
   return detail::agree_eval(states, n, cx, nullptr).v;
 }
@@ -1318,13 +1369,15 @@ inline double agree_smooth(const double* states, std::size_t n, double beta) noe
 inline double agree_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   double* const tape = work + detail::agree_eval_size(n);
   double* const adj = tape + 4 * detail::agree_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::agree_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1447,10 +1500,12 @@ inline constexpr std::size_t differ_grad_work_size(std::size_t n) noexcept {
 inline double differ_grad(const double* states, std::size_t n, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::differ_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 2, j = code % 2;
@@ -1468,6 +1523,7 @@ inline double differ_grad(const double* states, std::size_t n, double* grad,
 inline Explanation differ_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 36028797018963967u) return x;
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::differ_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1485,7 +1541,7 @@ inline Explanation differ_explain(const double* states, std::size_t n, double* w
 /// `differ_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation differ_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::derived_ops::differ_grad_work_size(n) + 1);
+    std::vector<double> work(::derived_ops::differ_grad_work_size((n < 21u ? n : 21u)) + 1);
     return ::derived_ops::differ_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1497,6 +1553,7 @@ inline Explanation differ_explain(const double* states, std::size_t n) noexcept 
 /// state is NaN. |differ_smooth - differ| <= (2 ln 2 + 2.94444) / beta.
 inline double differ_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   detail::soft_ctx cx{beta};
   return detail::differ_eval(states, n, cx, nullptr).v;
 }
@@ -1506,13 +1563,15 @@ inline double differ_smooth(const double* states, std::size_t n, double beta) no
 inline double differ_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 36028797018963967u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   double* const tape = work + detail::differ_eval_size(n);
   double* const adj = tape + 4 * detail::differ_ops(n);
   const std::size_t base = 1 + n * 2;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::differ_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1588,8 +1647,7 @@ inline gv mixed_eval(const double* states, std::size_t n, C& cx, double*) noexce
     const double* const s = states + i * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a5 = s[0] * s[0];
-    const double a6 = s[1] * s[1];
-    const double a7 = a5 + a6;
+    const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double a11 = s[0];
     const double a16 = 0.0 - s[1];
@@ -1660,10 +1718,12 @@ inline constexpr std::size_t mixed_grad_work_size(std::size_t n) noexcept {
 /// read state is NaN; NaN (grad untouched) when n == 0 or past the work size limit.
 inline double mixed_grad(const double* states, std::size_t n, double* grad, double* work) noexcept {
   if (n == 0 || n > 13101380734168715u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::mixed_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.c != 0.0 && r.v == r.v) {
     const std::size_t code = static_cast<std::size_t>(std::fabs(r.c)) - 1;
     const std::size_t t = code / 3, j = code % 3;
@@ -1681,6 +1741,7 @@ inline double mixed_grad(const double* states, std::size_t n, double* grad, doub
 inline Explanation mixed_explain(const double* states, std::size_t n, double* work) noexcept {
   Explanation x{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
   if (n == 0 || n > 13101380734168715u) return x;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::hard_ctx cx;
   const detail::gv r = detail::mixed_eval(states, n, cx, work);
   x.value = r.v + 0.0;
@@ -1698,7 +1759,7 @@ inline Explanation mixed_explain(const double* states, std::size_t n, double* wo
 /// `mixed_explain(states, n, work)`, allocating the work memory (value NaN if that fails).
 inline Explanation mixed_explain(const double* states, std::size_t n) noexcept {
   try {
-    std::vector<double> work(::derived_ops::mixed_grad_work_size(n) + 1);
+    std::vector<double> work(::derived_ops::mixed_grad_work_size((n < 6u ? n : 6u)) + 1);
     return ::derived_ops::mixed_explain(states, n, work.data());
   } catch (...) {
     return Explanation{std::numeric_limits<double>::quiet_NaN(), false, 0, 0, false};
@@ -1710,6 +1771,7 @@ inline Explanation mixed_explain(const double* states, std::size_t n) noexcept {
 /// state is NaN. |mixed_smooth - mixed| <= (3 ln 2 + 2 N ln 2) / beta.
 inline double mixed_smooth(const double* states, std::size_t n, double beta) noexcept {
   if (n == 0 || n > 13101380734168715u) return std::numeric_limits<double>::quiet_NaN();
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   detail::soft_ctx cx{beta};
   return detail::mixed_eval(states, n, cx, nullptr).v;
 }
@@ -1719,13 +1781,15 @@ inline double mixed_smooth(const double* states, std::size_t n, double beta) noe
 inline double mixed_smooth_grad(const double* states, std::size_t n, double beta, double* grad,
     double* work) noexcept {
   if (n == 0 || n > 13101380734168715u) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rows = n;
+  n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   double* const tape = work + detail::mixed_eval_size(n);
   double* const adj = tape + 4 * detail::mixed_ops(n);
   const std::size_t base = 1 + n * 3;  // codes: 0 constant, then atoms, then ops
   detail::tape_ctx cx{beta, tape, static_cast<double>(base), 0};
   const detail::gv r = detail::mixed_eval(states, n, cx, work);
   const double fill = r.v != r.v ? r.v : 0.0;
-  for (std::size_t k = 0; k < n * state_dim; ++k) grad[k] = fill;
+  for (std::size_t k = 0; k < rows * state_dim; ++k) grad[k] = fill;
   if (r.v != r.v) return r.v;
   for (std::size_t k = 0; k < base + cx.next; ++k) adj[k] = 0.0;
   adj[static_cast<std::size_t>(std::fabs(r.c))] = r.c < 0.0 ? -1.0 : 1.0;
@@ -1781,4 +1845,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_BC893AE5E7665489_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_

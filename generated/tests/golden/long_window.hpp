@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -132,7 +132,7 @@ struct long_hold_monitor {
     const std::size_t e = count++;  // this row's step
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    mon0 = e <= 999u ? detail::min(mon0, p0) : mon0;
+    mon0 = e <= 999u ? detail::min_fast(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 999u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     held = value + 0.0;
@@ -337,7 +337,7 @@ struct short_hold_monitor {
     const std::size_t e = count++;  // this row's step
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
+    mon0 = e <= 9u ? detail::min_fast(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     held = value + 0.0;
@@ -920,4 +920,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_08163C3D2BF42502_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_

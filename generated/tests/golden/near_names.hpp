@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -134,7 +134,7 @@ struct f_monitor {
     ++count;
     const double a4 = s[0] - 0.5;
     const double p0 = a4;
-    mon0 = detail::max(mon0, p0);
+    mon0 = detail::max_fast(mon0, p0);
     mon1 = p0 != p0 ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     return value + 0.0;
@@ -271,7 +271,7 @@ struct f_gradient_monitor {
     ++count;
     const double a6 = 0.9 - s[0];
     const double p1 = a6;
-    mon0 = detail::min(mon0, p1);
+    mon0 = detail::min_fast(mon0, p1);
     mon1 = p1 != p1 ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     return value + 0.0;
@@ -422,9 +422,9 @@ struct g_batch2_monitor {
     const double p2 = a8;
     const double p3 = a10;
     const double mon1 = e == 0u ? detail::rho_max : mon0;
-    const double mon3 = detail::min(p3, mon1);
-    mon2 = detail::max(mon2, mon3);
-    mon0 = detail::min(mon0, p2);
+    const double mon3 = detail::min_fast(p3, mon1);
+    mon2 = detail::max_fast(mon2, mon3);
+    mon0 = detail::min_fast(mon0, p2);
     mon5 = (mon4 != mon4 && e >= 1u) || (p3 != p3) ? 1.0 : mon5;
     const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon2;
     mon4 = p2;
@@ -1142,4 +1142,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_1D65C0E4C03A2EB6_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_

@@ -16,8 +16,8 @@
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_
-#define TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_
+#define TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -119,8 +119,7 @@ struct c_monitor {
       return held;
     }
     const std::size_t e = count++;  // this row's step
-    const double mon1 = detail::rho_max;
-    mon0 = e == 0u ? mon1 : mon0;
+    mon0 = e == 0u ? detail::rho_max : mon0;
     const double value = mon0;
     held = value + 0.0;
     return held;
@@ -247,11 +246,10 @@ struct t_monitor {
   double push(const double*) noexcept {
     const std::size_t e = count++;  // this row's step
     const double mon1 = mon0;
-    const double mon2 = detail::min(mon1, -detail::rho_max);
-    mon3 = e >= 1u ? detail::max(mon3, mon2) : mon3;
-    const double mon4 = detail::min(detail::rho_max, -detail::rho_max);
-    const double mon5 = detail::max(mon3, mon4);
-    const double value = mon5;
+    const double mon2 = detail::min_fast(mon1, -detail::rho_max);
+    mon3 = e >= 1u ? detail::max_fast(mon3, mon2) : mon3;
+    const double mon4 = detail::max_fast(mon3, -detail::rho_max);
+    const double value = mon4;
     mon0 = detail::rho_max;
     return value + 0.0;
   }
@@ -726,4 +724,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_9DCD70BA21825215_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -166,7 +166,7 @@ struct phi_monitor {
     const double a1 = detail::scalar_sqrt(s[0]);
     const double a3 = 1.0 - a1;
     const double p0 = a3;
-    mon0 = e <= 9u ? detail::min(mon0, p0) : mon0;
+    mon0 = e <= 9u ? detail::min_fast(mon0, p0) : mon0;
     mon1 = p0 != p0 && e <= 9u ? 1.0 : mon1;
     const double value = mon1 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
     held = value + 0.0;
@@ -661,4 +661,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_CE1EE31A682D01F3_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
