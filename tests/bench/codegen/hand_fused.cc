@@ -8,7 +8,8 @@
 //   p U q on the suffix from a:  u(a) = max(q(a), min(p(a), u(a+1))), u(N) = -inf
 //   p T q on the suffix from a:  t(a) = max(min(p(a), Fq(a+1)), t(a+1)), t(N) = -inf
 //     (the t' = a term is min(q(a), -rho_max) = -inf)
-//   G (p -> X G !p) = -max over t of min(p(t), Fp(t+1))
+//   G ((p && X !p) -> X G !p): the min over t of v(t) = max(-min(p(t), -p(t+1)), -Fp(t+1)),
+//     v(N-1) = +inf (with p(N) = +inf and Fp(N) = -inf)
 // The top-level conjunction is taken once, after the sweep. min and max are the plain
 // compare-and-select forms (one minsd / vminpd each); NaN, which they do not propagate, is
 // tracked by a per-lane flag instead: both formulas read ee at every step (G clear), so the
@@ -32,12 +33,12 @@ const double kTask1Scales[3] = {
     2.9820295102496894,  // dist(ee, o2) > r2: |(0.95, 0.2) - (-1.5, -1.5)|
 };
 const double kTask2Scales[6] = {
-    3.0,                // dist(ee, g_r) < goal_radius, g_r = (0.9, 0.3)
-    3.0,                // dist(ee, g_g) < goal_radius, g_g = (0.3, 0.9)
-    2.973213749463701,  // dist(ee, g_b) < goal_radius, g_b = (-0.5, 0.7)
-    3.181980515339464,  // dist(ee, o1) > obstacle_radius, o1 = (0.75, 0.75)
-    3.010398644698074,  // dist(ee, o2) > obstacle_radius, o2 = (-0.1, 1.05)
-    3.030264014900352,  // dist(ee, o3) > obstacle_radius, o3 = (0.9, -0.35)
+    3.0,                 // dist(ee, g_r) < goal_radius, g_r = (0.9, 0.3)
+    3.0,                 // dist(ee, g_g) < goal_radius, g_g = (0.3, 0.9)
+    2.973213749463701,   // dist(ee, g_b) < goal_radius, g_b = (-0.5, 0.7)
+    2.9698484809834995,  // dist(ee, o1) > obstacle_radius, o1 = (0.6, 0.6)
+    2.80178514522438,    // dist(ee, o2) > obstacle_radius, o2 = (-0.1, 0.8)
+    3.030264014900352,   // dist(ee, o3) > obstacle_radius, o3 = (0.9, -0.35)
 };
 
 namespace {
@@ -104,24 +105,28 @@ inline void Phi2Lanes(const double* states, std::size_t n, std::size_t stride, d
   const double w_o1 = 1 / kTask2Scales[3];
   const double w_o2 = 1 / kTask2Scales[4];
   const double w_o3 = 1 / kTask2Scales[5];
-  double f_r[kLanes];       // F at_r on the suffix after the current step
-  double f_g[kLanes];       // F at_g, likewise
-  double f_b[kLanes];       // F at_b, likewise
-  double t_gb[kLanes];      // at_g T at_b on the suffix
-  double f_t_gb[kLanes];    // F (at_g T at_b) on the suffix after the current step
-  double t_rgb[kLanes];     // at_r T (at_g T at_b)
-  double u_r[kLanes];       // !(at_g || at_b) U at_r
-  double u_g[kLanes];       // !at_b U at_g
-  double w_once_r[kLanes];  // max over t of min(at_r(t), F at_r(t+1)): G (at_r -> X G !at_r)
-  double w_once_g[kLanes];  //   is its negation; likewise for g and b
-  double w_once_b[kLanes];
+  double f_r[kLanes];     // F at_r on the suffix after the current step
+  double f_g[kLanes];     // F at_g, likewise
+  double f_b[kLanes];     // F at_b, likewise
+  double t_gb[kLanes];    // at_g T at_b on the suffix
+  double f_t_gb[kLanes];  // F (at_g T at_b) on the suffix after the current step
+  double t_rgb[kLanes];   // at_r T (at_g T at_b)
+  double u_r[kLanes];     // !(at_g || at_b) U at_r
+  double u_g[kLanes];     // !at_b U at_g
+  double next_r[kLanes];  // at_r one step later (+inf after the last step)
+  double next_g[kLanes];  // likewise
+  double next_b[kLanes];
+  double once_r[kLanes];  // G ((at_r && X !at_r) -> X G !at_r) on the suffix
+  double once_g[kLanes];  // likewise for g and b
+  double once_b[kLanes];
   double g_clear[kLanes];
   std::uint64_t bad[kLanes];
   for (std::size_t l = 0; l < kLanes; ++l) {
     f_r[l] = f_g[l] = f_b[l] = -kInf;
     t_gb[l] = f_t_gb[l] = t_rgb[l] = -kInf;
     u_r[l] = u_g[l] = -kInf;
-    w_once_r[l] = w_once_g[l] = w_once_b[l] = -kInf;
+    next_r[l] = next_g[l] = next_b[l] = kInf;
+    once_r[l] = once_g[l] = once_b[l] = kInf;
     g_clear[l] = kInf;
     bad[l] = 0;
   }
@@ -133,8 +138,8 @@ inline void Phi2Lanes(const double* states, std::size_t n, std::size_t stride, d
       const double at_r = (0.2 - Dist(x, y, 0.9, 0.3)) * w_r;
       const double at_g = (0.2 - Dist(x, y, 0.3, 0.9)) * w_g;
       const double at_b = (0.2 - Dist(x, y, -0.5, 0.7)) * w_b;
-      const double clear1 = (Dist(x, y, 0.75, 0.75) - 0.15) * w_o1;
-      const double clear2 = (Dist(x, y, -0.1, 1.05) - 0.15) * w_o2;
+      const double clear1 = (Dist(x, y, 0.6, 0.6) - 0.15) * w_o1;
+      const double clear2 = (Dist(x, y, -0.1, 0.8) - 0.15) * w_o2;
       const double clear3 = (Dist(x, y, 0.9, -0.35) - 0.15) * w_o3;
       // The goals in order: T reads F of its right operand one step later.
       t_gb[l] = Max(t_gb[l], Min(at_g, f_b[l]));
@@ -143,10 +148,13 @@ inline void Phi2Lanes(const double* states, std::size_t n, std::size_t stride, d
       // Nothing before its turn.
       u_r[l] = Max(at_r, Min(-Max(at_g, at_b), u_r[l]));
       u_g[l] = Max(at_g, Min(-at_b, u_g[l]));
-      // Each goal only once.
-      w_once_r[l] = Max(w_once_r[l], Min(at_r, f_r[l]));
-      w_once_g[l] = Max(w_once_g[l], Min(at_g, f_g[l]));
-      w_once_b[l] = Max(w_once_b[l], Min(at_b, f_b[l]));
+      // Each goal only once: once left, never re-entered.
+      once_r[l] = Min(once_r[l], Max(-Min(at_r, -next_r[l]), -f_r[l]));
+      once_g[l] = Min(once_g[l], Max(-Min(at_g, -next_g[l]), -f_g[l]));
+      once_b[l] = Min(once_b[l], Max(-Min(at_b, -next_b[l]), -f_b[l]));
+      next_r[l] = at_r;
+      next_g[l] = at_g;
+      next_b[l] = at_b;
       f_r[l] = Max(f_r[l], at_r);
       f_g[l] = Max(f_g[l], at_g);
       f_b[l] = Max(f_b[l], at_b);
@@ -157,9 +165,9 @@ inline void Phi2Lanes(const double* states, std::size_t n, std::size_t stride, d
   for (std::size_t l = 0; l < kLanes; ++l) {
     double r = Min(t_rgb[l], u_r[l]);
     r = Min(r, u_g[l]);
-    r = Min(r, -w_once_r[l]);
-    r = Min(r, -w_once_g[l]);
-    r = Min(r, -w_once_b[l]);
+    r = Min(r, once_r[l]);
+    r = Min(r, once_g[l]);
+    r = Min(r, once_b[l]);
     r = Min(r, g_clear[l]);
     out[l] = bad[l] ? kNaN : r;
   }
