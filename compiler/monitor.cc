@@ -17,7 +17,8 @@
 // position is captured when its row arrives; over [k, e] it is a running max or min.
 // Values drop operands by absorption (F G p is p_e), so NaN is tracked apart: the steps each
 // atom is read at on [0, e] are a few ranges, and a NaN there makes the value NaN, as in the
-// whole-trajectory kernel.
+// whole-trajectory kernel; so the registers use the plain min/max, constants are folded and
+// what nothing reads is dropped (Prune).
 #include "monitor.h"
 
 #include <algorithm>
