@@ -3,6 +3,7 @@
 // NAME_explain of a compiled spec, or through the reference interpreter.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
