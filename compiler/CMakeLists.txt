@@ -1,6 +1,7 @@
 # The tltlc compiler, in layers that depend only downward (the build enforces it: each
 # library links only the layers below it):
-#   tltl_model     the checked spec (state layout, DAGs, atoms), intervals, normalization
+#   tltl_model     the checked spec (state layout, DAGs, atoms), intervals, normalization,
+#                  reading a whole file
 #   tltl_frontend  lexer, parser, sema: source text to a model, with diagnostics
 #   tltl_backend   lowering, names table, recurrence emitter and printers: a model to C++
 #   tltl_tools     the reference interpreter and its cost estimate, the trajectory readers
@@ -15,6 +16,7 @@ add_library(tltl_model STATIC
   interval.cc
   model.cc
   normalize.cc
+  read_file.cc
 )
 target_include_directories(tltl_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tltl_model PUBLIC fmt::fmt PRIVATE tltl_warnings)

@@ -2,12 +2,6 @@
 #include "frontend.h"
 
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
-#include <sys/stat.h>
 
 #include "cpp_identifiers.h"
 #include "infinity_check.h"
@@ -39,32 +33,10 @@ std::string DefaultSpecName(std::string_view path) {
     name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   }
   if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name = "spec_" + name;
-  while (name.find("__") != std::string::npos) name.replace(name.find("__"), 2, "_");
+  for (std::size_t at; (at = name.find("__")) != std::string::npos;) name.erase(at, 1);
   if (name.back() == '_') name += "spec";
   if (IsCppKeyword(name) || name == "std") name += "_spec";
   return name;
-}
-
-bool ReadFile(const std::string& path, std::string& text, std::string& error) {
-  // An ifstream opens a directory and reads it as an empty file.
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    error = "is a directory";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::string("cannot open file: ") + std::strerror(errno);
-    return false;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    error = "cannot read file";
-    return false;
-  }
-  text = buffer.str();
-  return true;
 }
 
 }  // namespace tltl

@@ -6,6 +6,7 @@
 
 #include "diagnostics.h"
 #include "model.h"
+#include "read_file.h"  // ReadFile, for the callers that read a spec
 
 namespace tltl {
 
@@ -17,8 +18,5 @@ bool CompileSpec(const SourceFile& file, Diagnostics& diags, Model& model);
 /// `tests/task-1.tltl` gives `task_1`, `my.spec.tltl` gives `my_spec`; a stem that does not
 /// start with a letter gets the prefix `spec_`.
 std::string DefaultSpecName(std::string_view path);
-
-/// Reads a whole file; false (with `error` set) when it cannot be read or is a directory.
-bool ReadFile(const std::string& path, std::string& text, std::string& error);
 
 }  // namespace tltl
