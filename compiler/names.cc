@@ -272,6 +272,18 @@ void Names::AddFormula(std::size_t index, const std::string& name) {
   kernels_.push_back(std::move(k));
 }
 
+namespace {
+
+// Why a formula's or a constant's name cannot be a C++ identifier of the header ("" if it can).
+std::string NameProblem(const std::string& name) {
+  if (IsCppKeyword(name)) return "is a C++ keyword";
+  if (IsReservedIdentifier(name)) return "is a reserved identifier";
+  if (IsStandardMacro(name)) return "is a macro of the C and C++ standard libraries";
+  return "";
+}
+
+}  // namespace
+
 bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
   const int errors_before = diags.error_count();
   Names names(model, ns);
@@ -313,14 +325,7 @@ bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
   std::vector<bool> reported(model.outputs.size(), false);
   for (const Names::Entry& e : names.entries()) {
     if (e.formula < 0 || reported[static_cast<std::size_t>(e.formula)]) continue;
-    std::string problem;
-    if (IsCppKeyword(e.name)) {
-      problem = "is a C++ keyword";
-    } else if (IsReservedIdentifier(e.name)) {
-      problem = "is a reserved identifier";
-    } else if (IsStandardMacro(e.name)) {
-      problem = "is a macro of the C and C++ standard libraries";
-    }
+    const std::string problem = NameProblem(e.name);
     // A kernel may have its namespace's name (`reach::reach`): the header refers to its own
     // names fully qualified (`::reach::reach`), so that cannot go wrong.
     if (problem.empty()) continue;
@@ -335,14 +340,7 @@ bool CheckNames(const Model& model, const std::string& ns, Diagnostics& diags) {
   // other name shares that namespace, and sema has rejected duplicates).
   for (const Names::Entry& e : names.entries()) {
     if (e.constant < 0) continue;
-    std::string problem;
-    if (IsCppKeyword(e.name)) {
-      problem = "is a C++ keyword";
-    } else if (IsReservedIdentifier(e.name)) {
-      problem = "is a reserved identifier";
-    } else if (IsStandardMacro(e.name)) {
-      problem = "is a macro of the C and C++ standard libraries";
-    }
+    const std::string problem = NameProblem(e.name);
     if (problem.empty()) continue;
     diags.Error(model.constants[static_cast<std::size_t>(e.constant)].range,
                 fmt::format("constant `{}` cannot be emitted: `constants::{}`, {}, {}", e.name,
