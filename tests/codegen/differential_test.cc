@@ -27,6 +27,7 @@ namespace tltl {
 namespace {
 
 using test::Agree;
+using test::GridStates;
 using test::Load;
 using test::LoadedSpec;
 
@@ -40,14 +41,6 @@ std::string Show(const std::vector<double>& states, std::size_t n, std::size_t d
     out += "\n";
   }
   return out;
-}
-
-// Values on a grid of 0.25 in [-1.25, 1.25]: atoms tie often.
-std::vector<double> RandomStates(std::mt19937_64& rng, std::size_t n, std::size_t dim) {
-  std::uniform_int_distribution<int> grid(-5, 5);
-  std::vector<double> s(n * dim);
-  for (double& v : s) v = 0.25 * grid(rng);
-  return s;
 }
 
 // Trajectory sets per formula: N = 1, N = 2, then random N in [1, 60]; the last ones hold NaN.
@@ -75,7 +68,7 @@ TEST(Differential, KernelsAgreeWithTheInterpreter) {
       std::vector<double> expected(count);
       std::vector<std::vector<double>> trajectories;
       for (std::size_t j = 0; j < count; ++j) {
-        std::vector<double> s = RandomStates(rng, n, dim);
+        std::vector<double> s = GridStates(rng, n, dim);
         if (trial == kTrials - 1 && j % 2 == 0) s[rng() % s.size()] = std::nan("");
         Interpreter interp(spec.model, s.data(), n);
         expected[j] = interp.Robustness(def->root);
@@ -191,7 +184,7 @@ TEST(Differential, FiniteHorizonsCutOffTheTrajectory) {
       const std::size_t count = 11;  // one batch of 8 lanes and a remainder of 3
       std::vector<double> all;
       for (std::size_t j = 0; j < count; ++j) {
-        std::vector<double> s = RandomStates(rng, n, dim);
+        std::vector<double> s = GridStates(rng, n, dim);
         for (std::size_t i = cut * dim; i < s.size(); ++i) s[i] = std::nan("");
         all.insert(all.end(), s.begin(), s.end());
       }

@@ -1,6 +1,7 @@
 // The generated random specs the differential, gradient and over-time tests check their
 // kernels on, compiled by the front end once each (the model holds the interpreter's
-// meaning), and how a kernel's value is compared with the interpreter's.
+// meaning), how a kernel's value is compared with the interpreter's, and the trajectories
+// on a coarse grid (ties) they run on.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,7 +10,9 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "diagnostics.h"
 #include "frontend.h"
@@ -45,6 +48,14 @@ inline bool Agree(double kernel, double oracle) {
   if (std::isnan(kernel) || std::isnan(oracle)) return std::isnan(kernel) && std::isnan(oracle);
   if (kernel == oracle) return true;
   return std::fabs(kernel - oracle) <= 1e-12 * std::max(std::fabs(kernel), std::fabs(oracle));
+}
+
+/// n rows of `dim` values on a grid of 0.25 in [-1.25, 1.25], so that atoms tie often.
+inline std::vector<double> GridStates(std::mt19937_64& rng, std::size_t n, std::size_t dim) {
+  std::uniform_int_distribution<int> grid(-5, 5);
+  std::vector<double> s(n * dim);
+  for (double& v : s) v = 0.25 * grid(rng);
+  return s;
 }
 
 }  // namespace tltl::test

@@ -20,6 +20,7 @@ namespace tltl {
 namespace {
 
 using test::Agree;
+using test::GridStates;
 using test::Load;
 using test::LoadedSpec;
 
@@ -27,13 +28,6 @@ using test::LoadedSpec;
 bool SameBits(double a, double b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
   return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-std::vector<double> GridStates(std::mt19937_64& rng, std::size_t n, std::size_t dim) {
-  std::uniform_int_distribution<int> grid(-5, 5);
-  std::vector<double> s(n * dim);
-  for (double& v : s) v = 0.25 * grid(rng);
-  return s;
 }
 
 std::vector<double> SmoothStates(std::mt19937_64& rng, std::size_t n, std::size_t dim) {

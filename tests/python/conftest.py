@@ -10,6 +10,10 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
+# Every golden and example spec, relative to ROOT.
+GOLDEN = sorted(str(p.relative_to(ROOT)) for p in
+                list((ROOT / "tests/golden").glob("*.tltl")) + list((ROOT / "examples").rglob("*.tltl")))
+
 
 @pytest.fixture(scope="session")
 def root():

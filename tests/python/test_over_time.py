@@ -1,17 +1,14 @@
 """The robustness over time from Python: f.signal, f.prefix (single and batch), the online
 monitor and f.explain, on every golden and example spec and on random formulas, compiled
 (bit for bit against the value kernel on every suffix and prefix) and interpreted (against
-the compiled values); the reward wrapper's prefix differences through the monitor."""
+the compiled values)."""
 
 import numpy as np
 import pytest
 
 import tltl
-from conftest import ROOT, close, same_bits, trajectories
+from conftest import GOLDEN, ROOT, close, same_bits, trajectories
 from random_specs import random_spec
-
-GOLDEN = sorted(str(p.relative_to(ROOT)) for p in
-                list((ROOT / "tests/golden").glob("*.tltl")) + list((ROOT / "examples").rglob("*.tltl")))
 
 
 def check_over_time(spec, interp, seed):

@@ -6,12 +6,10 @@ import numpy as np
 import pytest
 
 import tltl
-from conftest import ROOT, close, same_bits, trajectories
+from conftest import GOLDEN, ROOT, close, same_bits, trajectories
 from oracle import Oracle
 from random_specs import random_spec
 
-GOLDEN = sorted(str(p.relative_to(ROOT)) for p in
-                list((ROOT / "tests/golden").glob("*.tltl")) + list((ROOT / "examples").rglob("*.tltl")))
 BETA = 7.5
 
 
