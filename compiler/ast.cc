@@ -93,6 +93,20 @@ std::string ToSExpr(const Expr& e) {
       return Join(e, "U" + BoundsSuffix(e));
     case ExprKind::kThen:
       return Join(e, "T");
+    case ExprKind::kPrevious:
+      return Join(e, "Y");
+    case ExprKind::kWeakPrevious:
+      return Join(e, "Z");
+    case ExprKind::kOnce:
+      return Join(e, "O" + BoundsSuffix(e));
+    case ExprKind::kHistorically:
+      return Join(e, "H" + BoundsSuffix(e));
+    case ExprKind::kSince:
+      return Join(e, "S" + BoundsSuffix(e));
+    case ExprKind::kRise:
+      return Join(e, "rise ");
+    case ExprKind::kFall:
+      return Join(e, "fall ");
     case ExprKind::kError:
       return "<error>";
   }

@@ -31,15 +31,22 @@ enum class ExprKind {
   kAnd,
   kOr,
   kImplies,
-  kIff,         // args[0] <-> args[1]
-  kXor,         // args[0] xor args[1]
-  kEventually,  // F[lo,hi] args[0]
-  kAlways,      // G[lo,hi] args[0]
-  kNext,        // X args[0]
-  kWeakNext,    // WX args[0]
-  kUntil,       // args[0] U[lo,hi] args[1]
-  kThen,        // args[0] T args[1]
-  kError,       // placeholder after a syntax error
+  kIff,           // args[0] <-> args[1]
+  kXor,           // args[0] xor args[1]
+  kEventually,    // F[lo,hi] args[0]
+  kAlways,        // G[lo,hi] args[0]
+  kNext,          // X args[0]
+  kWeakNext,      // WX args[0]
+  kUntil,         // args[0] U[lo,hi] args[1]
+  kThen,          // args[0] T args[1]
+  kPrevious,      // Y args[0]
+  kWeakPrevious,  // Z args[0]
+  kOnce,          // O[lo,hi] args[0]
+  kHistorically,  // H[lo,hi] args[0]
+  kSince,         // args[0] S[lo,hi] args[1]
+  kRise,          // rise args[0]
+  kFall,          // fall args[0]
+  kError,         // placeholder after a syntax error
 };
 
 /// Optional STL-style time bounds `[lo, hi]`, in steps; a bound written in seconds (`2.5s`)
@@ -63,7 +70,7 @@ struct Expr {
   std::vector<Tok> compare_ops;  // kCompare: args.size() == compare_ops.size() + 1
   std::optional<double> scale;   // kCompare: explicit `scale`
   SourceRange scale_range;
-  std::optional<TimeBounds> bounds;  // kEventually, kAlways, kUntil
+  std::optional<TimeBounds> bounds;  // kEventually, kAlways, kUntil, kOnce, kHistorically, kSince
   int depth = 1;                     // height of this subtree (bounded by the parser)
 };
 

@@ -74,6 +74,13 @@ bool CheckEmittable(const Model& model, const EmitOptions& options, Diagnostics&
   bool ok = CheckNames(model, options.ns.empty() ? model.name : options.ns, diags);
   for (const FormulaDef& def : model.outputs) {
     const KernelPlan kernel = PlanKernel(model, def.root);
+    if (!kernel.past_unsupported.empty()) {
+      diags.Error(def.range, fmt::format("formula `{}` cannot be emitted: {}; the kernels do not "
+                                         "evaluate this yet (`tltlc eval` does)",
+                                         def.name, kernel.past_unsupported));
+      ok = false;
+      continue;
+    }
     std::vector<NodeId> margins;
     for (NodeId j : kernel.atoms) margins.push_back(model.atoms[j].margin);
     const std::size_t statements =

@@ -42,6 +42,15 @@ class Printer {
     }
   }
 
+  // The same for one time loop: only the statements its atoms need.
+  void Arithmetic(const LoopInputs& in) const {
+    for (NodeId id : plan_.kernel.scalars) {
+      const ScalarNode& n = model_.arith.node(id);
+      if (n.op == ScalarOp::kState || plan_.folded[id] || !in.scalar[id]) continue;
+      Statement(id, false);
+    }
+  }
+
   // `const double aK = ...;`, or a wide reduction's loops (reduction.h).
   void Statement(NodeId id, bool lane_sqrt) const {
     const auto r = plan_.loops.by_root.find(id);
@@ -66,9 +75,9 @@ class Printer {
     return ScalarExprCpp(model_.arith, id);
   }
 
-  // `const double pJ = margin * (1 / scale);` per atom.
-  void AtomScaling() const {
-    for (NodeId j : plan_.kernel.atoms) {
+  // `const double pJ = margin * (1 / scale);` per atom (of `atoms`, default all).
+  void AtomScaling(const std::vector<NodeId>* atoms = nullptr) const {
+    for (NodeId j : atoms != nullptr ? *atoms : plan_.kernel.atoms) {
       const Atom& atom = model_.atoms[j];
       const std::string margin = ScalarOperandCpp(model_.arith, atom.margin);
       if (atom.scale == 1) {
@@ -80,18 +89,22 @@ class Printer {
     }
   }
 
-  // The generic evaluation's leaves: value and code (1 + step * atoms + slot).
-  void Leaves() const {
+  // The generic evaluation's leaves: value and code (1 + step * atoms + slot), for the
+  // atoms of `in` at row `row`.
+  void Leaves(const LoopInputs& in, const std::string& row) const {
     const std::size_t k = plan_.kernel.atoms.size();
     for (std::size_t slot = 0; slot < k; ++slot) {
       const NodeId j = plan_.kernel.atoms[slot];
-      code_.Linef("const gv {} = cx.leaf({}, static_cast<double>(i * {} + {}));", L(Role::kLeaf, j),
-                  L(Role::kAtom, j), k, slot + 1);
+      if (std::find(in.atoms.begin(), in.atoms.end(), j) == in.atoms.end()) continue;
+      code_.Linef("const gv {} = cx.leaf({}, static_cast<double>({} * {} + {}));",
+                  L(Role::kLeaf, j), L(Role::kAtom, j), row, k, slot + 1);
     }
   }
 
-  void RowPointer() const {
-    if (plan_.kernel.reads_state) code_.Line("const double* const s = states + i * state_dim;");
+  void RowPointer(bool reads = true, const std::string& row = "i") const {
+    if (plan_.kernel.reads_state && reads) {
+      code_.Linef("const double* const s = states + {} * state_dim;", row);
+    }
   }
 
   // ---- the exact kernel -----------------------------------------------------------------
@@ -124,6 +137,16 @@ class Printer {
   // `output`: return the value, or write the signal or the prefix robustness to `out`.
   void Body(const Algebra& algebra, bool leaves, ColumnOutput output = ColumnOutput::kValue) const {
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    // The atoms of one time loop at row `row`.
+    auto loop_atoms = [&](const LoopInputs& in, const std::string& row, bool rem) {
+      RowPointer(in.reads_state, row);
+      if (rem) {
+        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      }
+      Arithmetic(in);
+      AtomScaling(&in.atoms);
+      if (leaves) Leaves(in, row);
+    };
     auto atoms = [&] {
       RowPointer();
       if (plan_.linear && plan_.needs_rem) {
@@ -131,7 +154,7 @@ class Printer {
       }
       Arithmetic(false);
       AtomScaling();
-      if (leaves) Leaves();
+      if (leaves) Leaves(plan_.sweep_inputs, "i");
     };
     if (!plan_.linear) {
       rec.Columns(atoms, output);
@@ -140,12 +163,26 @@ class Printer {
     // The linear sweep runs backward, so its value at step i is the suffix's: the signal.
     const bool signal = output == ColumnOutput::kSignal;
     rec.SweepState();
+    if (plan_.has_forward()) {
+      // The past-time operators first: their future mirrors, swept in mirrored time.
+      RecurrenceEmitter forward(model_, plan_, algebra, code_, TimeLoop::kForward);
+      code_.Open("for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i");
+      loop_atoms(plan_.forward_inputs, "(n - 1 - i)", plan_.forward_needs_rem);
+      forward.Step();
+      forward.Store();
+      forward.BlockEnds();
+      code_.Close();
+    }
     if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
     code_.Open("for (std::size_t i = n; i-- > 0;) {");
-    atoms();
+    if (plan_.has_forward()) {
+      loop_atoms(plan_.sweep_inputs, "i", plan_.needs_rem);
+    } else {
+      atoms();
+    }
     rec.NanFlagUpdate();
     rec.Step();
     if (signal && plan_.flagged_atoms.empty()) {
@@ -388,6 +425,17 @@ class Printer {
             "/// of every suffix (`{}(states + t * state_dim, n - t)`, bit for bit), in one",
             kn_.value),
         "/// evaluation."};
+    if (plan_.has_forward()) {
+      // The sweep's value at step t reads the past before t: it is not the suffix's. One
+      // evaluation per suffix (N^2).
+      OverTimeFrame(kn_.signal, doc, true, /*uses_work=*/true, [&] {
+        code_.Linef(
+            "for (std::size_t t = 0; t < n; ++t) out[t] = {}(states + t * state_dim, "
+            "n - t, work);",
+            names_.Qualified(kn_.value));
+      });
+      return;
+    }
     OverTimeFrame(kn_.signal, doc, plan_.kernel.reads_state, /*uses_work=*/true, [&] {
       const ExactAlgebra algebra;
       Body(algebra, /*leaves=*/false, ColumnOutput::kSignal);
@@ -923,11 +971,15 @@ class Printer {
     for (NodeId id : plan_.kernel.nodes) {
       if (!IsLeaf(Node(id).op)) entry(KeyName(id), KeyText(id));
     }
+    for (NodeId id : plan_.stored) {
+      entry(L(Role::kStepValues, id), KeyName(id) + " at every row (from the forward pass)");
+    }
   }
 
-  // A node's variable in the key: its value's name (g for an unbounded F/G's running value).
+  // A node's variable in the key: its value's name (g for an unbounded F/G's running value,
+  // also for an unbounded O/H, which the forward pass runs as their mirrors F/G).
   std::string KeyName(NodeId id) const {
-    const FormulaNode& n = Node(id);
+    const FormulaNode& n = plan_.graph[id];
     switch (n.op) {
       case FormulaOp::kTrue:
         return "true";
@@ -968,6 +1020,14 @@ class Printer {
         return a + " U" + bounds + " " + b;
       case FormulaOp::kThen:
         return a + " T " + b;
+      case FormulaOp::kPrevious:
+        return "Y " + a;
+      case FormulaOp::kOnce:
+        return "O" + bounds + " " + a;
+      case FormulaOp::kHistorically:
+        return "H" + bounds + " " + a;
+      case FormulaOp::kSince:
+        return a + " S" + bounds + " " + b;
       default:
         return KeyName(id);
     }

@@ -125,6 +125,14 @@ std::string FormulaText(const Model& model, NodeId id) {
       return operand(n.a) + " U" + Bounds(n) + " " + operand(n.b);
     case FormulaOp::kThen:
       return operand(n.a) + " T " + operand(n.b);
+    case FormulaOp::kPrevious:
+      return "Y " + operand(n.a);
+    case FormulaOp::kOnce:
+      return "O" + Bounds(n) + " " + operand(n.a);
+    case FormulaOp::kHistorically:
+      return "H" + Bounds(n) + " " + operand(n.a);
+    case FormulaOp::kSince:
+      return operand(n.a) + " S" + Bounds(n) + " " + operand(n.b);
   }
   return "";
 }

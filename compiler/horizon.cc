@@ -38,6 +38,17 @@ std::int64_t NodeHorizon(const FormulaNode& n, const std::vector<std::int64_t>& 
       // t' in [a+l, min(a+h, e)]: q read on [t', e]; p on [t'', t'], which ends at t'
       // whatever e is, so it reads no row past a + h.
       return n.bounded ? Add(h[n.b], n.hi) : kInfiniteHorizon;
+    // Past operators read their operands at or before their position: Y p at t - 1,
+    // O[l,h] p and H[l,h] p at t' <= t - l, each with the operand's own horizon.
+    case FormulaOp::kPrevious:
+      return h[n.a] == kInfiniteHorizon ? h[n.a] : std::max<std::int64_t>(h[n.a] - 1, 0);
+    case FormulaOp::kOnce:
+    case FormulaOp::kHistorically:
+      if (h[n.a] == kInfiniteHorizon || !n.bounded) return h[n.a];
+      return std::max<std::int64_t>(h[n.a] - n.lo, 0);
+    case FormulaOp::kSince:
+      // q at t' <= t; p at t'' in (t', t] on windows [t', e]: neither reads past t + H.
+      return std::max(h[n.a], h[n.b]);
     default:  // T (unbounded), and any operator this analysis does not know: every row
       return kInfiniteHorizon;
   }

@@ -1,6 +1,13 @@
 // Which infinities each formula node can take, by window length: bit kPlus when +rho_max is
 // possible, kMinus when -rho_max is. min and max combine them; F, G, U and T aggregate
-// their operands over ranges of lengths, answered from prefix counts.
+// their operands over ranges of lengths, answered from prefix counts. Past operators are the
+// mirror: they are indexed by the distance from the window's start (t - a + 1) instead, and Y,
+// O, H and S aggregate over distances as X, F, G and U do over lengths. Where the two kinds
+// meet (a past operand of a future operator, or the other way round), the operand is read at
+// the index of the same position in a trajectory of K steps evaluated from step 0 (length L
+// is distance K - L + 1): exact on the window [0, K-1]. Inside the left operand of U, T or S
+// the windows are shorter, and the operand's bits at every index are taken instead (an over-
+// approximation, which can only add warnings).
 #include "infinity_check.h"
 
 #include <algorithm>
@@ -118,6 +125,23 @@ Bits UntilOrThen(const Lengths& q, const Before& before, bool until, std::int64_
   return result;
 }
 
+// How a node's bits are indexed: by window length, or by the distance from the window's
+// start. Past operators use distances, future ones lengths; a Boolean operator uses distances
+// when every temporal operand does.
+enum class Index { kLength, kDistance };
+
+// The same bits indexed the other way (index x is index k + 1 - x), or, with `any`, the bits
+// of every index at each one.
+Lengths Reflect(const Lengths& in, std::int64_t k, bool any) {
+  Bits all = 0;
+  for (std::int64_t x = 1; x <= k; ++x) all |= in.bits[x];
+  Lengths out;
+  out.bits.assign(static_cast<std::size_t>(k) + 1, 0);
+  for (std::int64_t x = 1; x <= k; ++x) out.bits[x] = any ? all : in.bits[k + 1 - x];
+  out.Count();
+  return out;
+}
+
 }  // namespace
 
 void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
@@ -133,14 +157,44 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
   const double per_node = kMaxCells / static_cast<double>(std::max<std::size_t>(nodes.size(), 1));
   const std::int64_t k =
       std::max<std::int64_t>(8, std::min<std::int64_t>(reach, static_cast<std::int64_t>(per_node)));
-  std::vector<Lengths> at(nodes.size());
+  // The nodes read on truncated windows: in the left operand of a U, T or S (parents first).
+  std::vector<bool> truncated(nodes.size(), false);
+  for (std::size_t id = nodes.size(); id-- > 0;) {
+    const FormulaNode& n = nodes[id];
+    if (IsLeaf(n.op)) continue;
+    const bool left =
+        n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen || n.op == FormulaOp::kSince;
+    if (truncated[id] || left) truncated[n.a] = true;
+    if (truncated[id] && IsBinary(n.op)) truncated[n.b] = true;
+  }
+  std::vector<Lengths> indexed(nodes.size());
+  std::vector<Index> index(nodes.size(), Index::kLength);
   for (std::size_t id = 0; id < nodes.size(); ++id) {
     const FormulaNode& n = nodes[id];
-    Lengths& out = at[id];
+    const int operands = IsLeaf(n.op) ? 0 : IsBinary(n.op) ? 2 : 1;
+    Index mine = IsPast(n.op) ? Index::kDistance : Index::kLength;
+    if (!IsTemporal(n.op) && operands > 0) {
+      bool distances = n.past;
+      for (int i = 0; i < operands; ++i) {
+        const FormulaNode& c = nodes[i == 0 ? n.a : n.b];
+        if (c.temporal && index[i == 0 ? n.a : n.b] != Index::kDistance) distances = false;
+      }
+      if (distances) mine = Index::kDistance;
+    }
+    index[id] = mine;
+    // The operands' bits as this node reads them, by its index (a state formula's bits are
+    // the same at every index).
+    std::vector<Lengths> at(2);
+    for (int i = 0; i < operands; ++i) {
+      const NodeId c = i == 0 ? n.a : n.b;
+      const bool same = !nodes[c].temporal || index[c] == mine;
+      at[i] = same ? indexed[c] : Reflect(indexed[c], k, truncated[c]);
+    }
+    Lengths& out = indexed[id];
     out.bits.assign(static_cast<std::size_t>(k) + 1, 0);
-    const bool until = n.op == FormulaOp::kUntil;
+    const bool until = n.op == FormulaOp::kUntil || n.op == FormulaOp::kSince;
     Before before{};
-    if (until || n.op == FormulaOp::kThen) before = BeforeOf(at[n.a], until, k);
+    if (until || n.op == FormulaOp::kThen) before = BeforeOf(at[0], until, k);
     for (std::int64_t len = 1; len <= k; ++len) {
       Bits b = 0;
       switch (n.op) {
@@ -154,34 +208,39 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
           if (model.atoms[n.a].boolean) b = kPlus | kMinus;
           break;
         case FormulaOp::kNot:
-          b = Swap(at[n.a].bits[len]);
+          b = Swap(at[0].bits[len]);
           break;
         case FormulaOp::kAnd:
-          b = Min(at[n.a].bits[len], at[n.b].bits[len]);
+          b = Min(at[0].bits[len], at[1].bits[len]);
           break;
         case FormulaOp::kOr:
-          b = Max(at[n.a].bits[len], at[n.b].bits[len]);
+          b = Max(at[0].bits[len], at[1].bits[len]);
           break;
         case FormulaOp::kImplies:
-          b = Max(Swap(at[n.a].bits[len]), at[n.b].bits[len]);
+          b = Max(Swap(at[0].bits[len]), at[1].bits[len]);
           break;
-        case FormulaOp::kNext:
-          b = len == 1 ? kMinus : at[n.a].bits[len - 1];
+        case FormulaOp::kNext:      // `len` is the window's length
+        case FormulaOp::kPrevious:  // the distance from the window's start
+          b = len == 1 ? kMinus : at[0].bits[len - 1];
           break;
         case FormulaOp::kEventually:
-        case FormulaOp::kAlways: {
+        case FormulaOp::kAlways:
+        case FormulaOp::kOnce:
+        case FormulaOp::kHistorically: {
           // t = a + d, d in [lo, min(hi, L-1)]: child lengths [L - min(hi, L-1), L - lo].
           std::int64_t lo = n.bounded ? n.lo : 0;
           std::int64_t hi = n.bounded ? std::min(n.hi, len - 1) : len - 1;
-          b = lo > hi ? (n.op == FormulaOp::kEventually ? kMinus : kPlus)
-                      : Aggregate(at[n.a], n.op == FormulaOp::kEventually, len - hi, len - lo);
+          // O/H: t' = t - d, the same range of child distances.
+          const bool max = n.op == FormulaOp::kEventually || n.op == FormulaOp::kOnce;
+          b = lo > hi ? (max ? kMinus : kPlus) : Aggregate(at[0], max, len - hi, len - lo);
           break;
         }
         case FormulaOp::kUntil:
+        case FormulaOp::kSince:  // t' = t - d, p at distances [2, d + 1] from t'
         case FormulaOp::kThen: {
           std::int64_t lo = until && n.bounded ? n.lo : 0;
           std::int64_t hi = until && n.bounded ? n.hi : len - 1;
-          b = UntilOrThen(at[n.b], before, until, lo, hi, len);
+          b = UntilOrThen(at[1], before, until, lo, hi, len);
           break;
         }
       }
@@ -190,7 +249,8 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
     out.Count();
   }
   for (const FormulaDef& f : model.outputs) {
-    Bits b = at[f.root].bits[k];
+    // The value is rho(root, 0, 0, N-1): length N, distance 1.
+    Bits b = indexed[f.root].bits[index[f.root] == Index::kDistance ? 1 : k];
     if (!b) continue;
     const char* which = b == (kPlus | kMinus) ? "+inf or -inf" : b == kPlus ? "+inf" : "-inf";
     diags.Warning(

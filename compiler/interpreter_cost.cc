@@ -34,7 +34,10 @@ double NodeOperations(const FormulaNode& node, Shape s, double n) {
   switch (node.op) {
     case FormulaOp::kEventually:
     case FormulaOp::kAlways:
+    case FormulaOp::kOnce:
+    case FormulaOp::kHistorically:
       return node.bounded ? std::min(SumLinear(s, n), width * SumConstant(s, n)) : SumLinear(s, n);
+    case FormulaOp::kSince:  // the mirror of U
     case FormulaOp::kUntil:
     case FormulaOp::kThen: {
       if (!node.bounded || node.op == FormulaOp::kThen) return SumQuadratic(s, n);
@@ -69,10 +72,14 @@ InterpreterCost EstimateInterpreterCost(const Model& model, const std::vector<No
       case FormulaOp::kNext:
       case FormulaOp::kEventually:
       case FormulaOp::kAlways:
+      case FormulaOp::kPrevious:
+      case FormulaOp::kOnce:
+      case FormulaOp::kHistorically:
         widen(node.a, below);
         break;
       case FormulaOp::kUntil:
       case FormulaOp::kThen:
+      case FormulaOp::kSince:
         widen(node.a, kAllWindows);  // read on every window [t'', t']
         widen(node.b, below);
         break;
@@ -87,9 +94,12 @@ InterpreterCost EstimateInterpreterCost(const Model& model, const std::vector<No
   constexpr double kBytesPerMemoEntry = 48;                       // an unordered_map node
   for (std::size_t id = 0; id < nodes.size(); ++id) {
     if (shape[id] == kNone) continue;
-    cost.operations += NodeOperations(nodes[id], shape[id], n);
+    // A node with past and future operators below it depends on its position, its window's
+    // start and its window's end: on every window, each of its n positions.
+    const double positions = nodes[id].past && nodes[id].future && shape[id] == kAllWindows ? n : 1;
+    cost.operations += positions * NodeOperations(nodes[id], shape[id], n);
     if (!IsLeaf(nodes[id].op)) {
-      cost.memo_bytes += kBytesPerMemoEntry * SumConstant(shape[id], n);
+      cost.memo_bytes += positions * kBytesPerMemoEntry * SumConstant(shape[id], n);
     }
   }
   return cost;

@@ -35,19 +35,34 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
   std::vector<bool> reach = model.Reachable(root);
   plan.window_independent.assign(fnodes.size(), false);
   plan.left_safe.assign(fnodes.size(), false);
+  plan.past_safe.assign(fnodes.size(), false);
+  plan.stepped.assign(fnodes.size(), false);
+  auto& wi = plan.window_independent;
   for (NodeId id = 0; id < fnodes.size(); ++id) {
     const FormulaNode& n = fnodes[id];
-    bool wi = IsLeaf(n.op) || (IsBoolean(n.op) && plan.window_independent[n.a] &&
-                               (!IsBinary(n.op) || plan.window_independent[n.b]));
-    plan.window_independent[id] = wi;
+    const bool operands_wi = IsLeaf(n.op) || (wi[n.a] && (!IsBinary(n.op) || wi[n.b]));
+    // The past-safe S left operands: read at t'' in (t', t] on windows that start at t', so
+    // Y p and O/H[l,h] p with h <= 1 over a state formula read nothing before t'' - 1 >= t'
+    // (the mirror of the U left operands below).
+    const bool state = !n.temporal;
+    const bool back_shifted = (n.op == FormulaOp::kPrevious ||
+                               ((n.op == FormulaOp::kOnce || n.op == FormulaOp::kHistorically) &&
+                                n.bounded && n.hi <= 1)) &&
+                              !fnodes[n.a].temporal;
+    plan.past_safe[id] =
+        state || back_shifted ||
+        (IsBoolean(n.op) && plan.past_safe[n.a] && (!IsBinary(n.op) || plan.past_safe[n.b]));
+    wi[id] = IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
+             (IsPast(n.op) && operands_wi && (n.op != FormulaOp::kSince || plan.past_safe[n.a]));
+    plan.stepped[id] = wi[id] && n.past;
     // A left operand read on windows [t'', t'] with t'' < t': X p and F/G[l,h] p with h <= 1
     // read nothing past t''+1 <= t', so they behave like state predicates there.
     bool shifted = (n.op == FormulaOp::kNext ||
                     ((n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) && n.bounded &&
                      n.hi <= 1)) &&
-                   plan.window_independent[n.a];
+                   wi[n.a];
     plan.left_safe[id] =
-        wi || shifted ||
+        wi[id] || shifted ||
         (IsBoolean(n.op) && plan.left_safe[n.a] && (!IsBinary(n.op) || plan.left_safe[n.b]));
     if (!reach[id]) continue;
     plan.nodes.push_back(id);
@@ -66,6 +81,23 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
   plan.kind = cubic       ? KernelClass::kCubic
               : quadratic ? KernelClass::kQuadratic
                           : KernelClass::kLinear;
+  for (NodeId id : plan.nodes) {
+    const FormulaNode& n = fnodes[id];
+    if (!IsPast(n.op)) continue;
+    plan.has_past = true;
+    if (!plan.past_unsupported.empty() || wi[id]) continue;
+    plan.past_unsupported = n.op == FormulaOp::kSince && wi[n.a] && wi[n.b]
+                                ? "the left operand of `S` reads before the window's start "
+                                  "(a past operator other than `Y p`, `O[l,1] p` or `H[l,1] p` "
+                                  "over a state formula in it)"
+                                : "a past-time operator has a future-time operator in its "
+                                  "operand";
+  }
+  if (plan.has_past && plan.past_unsupported.empty() && plan.kind != KernelClass::kLinear) {
+    plan.past_unsupported =
+        "past-time operators in a formula outside the linear class (a "
+        "`U`/`T` left operand is temporal)";
+  }
 
   // Scalar nodes the atoms need.
   const auto& snodes = model.arith.nodes();

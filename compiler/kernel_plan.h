@@ -32,11 +32,23 @@ struct StepCost {
 
 struct KernelPlan {
   NodeId root = 0;
-  std::vector<NodeId> nodes;             // formula nodes the root reaches, children first
-  std::vector<NodeId> atoms;             // atom indices used, ascending
-  std::vector<NodeId> scalars;           // scalar nodes the atoms need, children first
-  std::vector<bool> window_independent;  // by formula node id: no temporal operator below
-  std::vector<bool> left_safe;           // by formula node id: a U/T left operand the sweep handles
+  std::vector<NodeId> nodes;    // formula nodes the root reaches, children first
+  std::vector<NodeId> atoms;    // atom indices used, ascending
+  std::vector<NodeId> scalars;  // scalar nodes the atoms need, children first
+  // By formula node id: one value per time step, whatever the window's end: no future
+  // operator below (past operators are allowed: on the window [0, e] their value at a step
+  // does not depend on e), and every S's left operand past-safe.
+  std::vector<bool> window_independent;
+  std::vector<bool> left_safe;  // by formula node id: a U/T left operand the sweep handles
+  std::vector<bool> past_safe;  // by formula node id: an S left operand the forward pass handles
+  // By formula node id: window-independent with a past operator below: computed by the
+  // forward pass (docs/codegen.md, "Past-time operators") before the sweep reads it.
+  std::vector<bool> stepped;
+  bool has_past = false;  // a past operator is reachable
+  // Empty, or why the kernels cannot evaluate the formula's past operators (a past operator
+  // over a future one, an S whose left operand reads before the window's start, or past
+  // operators in a formula outside the linear class); `tltlc check` and `emit` report it.
+  std::string past_unsupported;
   KernelClass kind = KernelClass::kLinear;
   StepCost cost;
   bool reads_state = false;

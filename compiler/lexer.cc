@@ -19,7 +19,7 @@ struct Keyword {
   Tok kind;
 };
 
-constexpr std::array<Keyword, 29> kKeywords = {{
+constexpr std::array<Keyword, 41> kKeywords = {{
     {"spec", Tok::kSpec},
     {"state", Tok::kState},
     {"const", Tok::kConst},
@@ -49,6 +49,18 @@ constexpr std::array<Keyword, 29> kKeywords = {{
     {"until", Tok::kUntil},
     {"T", Tok::kThen},
     {"then", Tok::kThen},
+    {"Y", Tok::kPrevious},
+    {"previous", Tok::kPrevious},
+    {"Z", Tok::kWeakPrevious},
+    {"wprevious", Tok::kWeakPrevious},
+    {"O", Tok::kOnce},
+    {"once", Tok::kOnce},
+    {"H", Tok::kHistorically},
+    {"historically", Tok::kHistorically},
+    {"S", Tok::kSince},
+    {"since", Tok::kSince},
+    {"rise", Tok::kRise},
+    {"fall", Tok::kFall},
 }};
 
 Tok KeywordKind(std::string_view word) {
@@ -328,6 +340,20 @@ std::string_view TokName(Tok kind) {
       return "`U`";
     case Tok::kThen:
       return "`T`";
+    case Tok::kPrevious:
+      return "`Y`";
+    case Tok::kWeakPrevious:
+      return "`Z`";
+    case Tok::kOnce:
+      return "`O`";
+    case Tok::kHistorically:
+      return "`H`";
+    case Tok::kSince:
+      return "`S`";
+    case Tok::kRise:
+      return "`rise`";
+    case Tok::kFall:
+      return "`fall`";
     case Tok::kLParen:
       return "`(`";
     case Tok::kRParen:

@@ -26,18 +26,25 @@ enum class Tok {
   // Formula keywords (symbol and word forms share a kind).
   kTrue,
   kFalse,
-  kNot,         // ! not
-  kAnd,         // && and
-  kOr,          // || or
-  kImplies,     // -> implies
-  kIff,         // <-> iff
-  kXor,         // xor
-  kEventually,  // F eventually
-  kAlways,      // G always
-  kNext,        // X next
-  kWeakNext,    // WX wnext
-  kUntil,       // U until
-  kThen,        // T then
+  kNot,           // ! not
+  kAnd,           // && and
+  kOr,            // || or
+  kImplies,       // -> implies
+  kIff,           // <-> iff
+  kXor,           // xor
+  kEventually,    // F eventually
+  kAlways,        // G always
+  kNext,          // X next
+  kWeakNext,      // WX wnext
+  kUntil,         // U until
+  kThen,          // T then
+  kPrevious,      // Y previous
+  kWeakPrevious,  // Z wprevious
+  kOnce,          // O once
+  kHistorically,  // H historically
+  kSince,         // S since
+  kRise,          // rise
+  kFall,          // fall
   // Punctuation.
   kLParen,
   kRParen,

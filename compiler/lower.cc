@@ -92,6 +92,21 @@ std::string SoftBound::Text() const {
   return out.empty() ? "0" : out;
 }
 
+FormulaOp MirrorOp(FormulaOp op) {
+  switch (op) {
+    case FormulaOp::kPrevious:
+      return FormulaOp::kNext;
+    case FormulaOp::kOnce:
+      return FormulaOp::kEventually;
+    case FormulaOp::kHistorically:
+      return FormulaOp::kAlways;
+    case FormulaOp::kSince:
+      return FormulaOp::kUntil;
+    default:
+      return op;
+  }
+}
+
 namespace {
 
 class Lowering {
@@ -99,6 +114,8 @@ class Lowering {
   Lowering(const Model& model, const FormulaDef& def) : model_(model) {
     plan_.def = &def;
     plan_.kernel = PlanKernel(model, def.root);
+    plan_.graph = model.formulas.nodes();
+    for (FormulaNode& n : plan_.graph) n.op = MirrorOp(n.op);
     std::vector<NodeId> margins;
     for (NodeId j : plan_.kernel.atoms) margins.push_back(model.atoms[j].margin);
     plan_.loops = PlanVectorLoops(model.arith, plan_.kernel.scalars, margins);
@@ -110,8 +127,10 @@ class Lowering {
 
   FormulaPlan Run() {
     PlanHorizon();
+    PlanForward();
     for (NodeId id : plan_.kernel.nodes) PlanNode(id);
-    plan_.stack_buffers = plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer;
+    plan_.stack_buffers =
+        plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer && plan_.stored.empty();
     if (plan_.linear) {
       for (NodeId id : plan_.kernel.nodes) PlanBufferSize(id);
     }
@@ -119,6 +138,7 @@ class Lowering {
     for (NodeId id : plan_.kernel.nodes) PlanCost(id);
     PlanSweepFlags();
     PlanMulAdd();
+    PlanLoopInputs();
     PlanSqrtSplit();
     PlanStep();
     PlanMemory();
@@ -128,13 +148,91 @@ class Lowering {
   }
 
  private:
-  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+  // The back end's view of node `id` (past operators as their mirrors).
+  const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
 
   // The horizon of the root, from those of the nodes it reaches (children first).
   void PlanHorizon() {
     std::vector<std::int64_t> h(model_.formulas.nodes().size(), 0);
-    for (NodeId id : plan_.kernel.nodes) h[id] = NodeHorizon(Node(id), h);
+    for (NodeId id : plan_.kernel.nodes) h[id] = NodeHorizon(model_.formulas.node(id), h);
     plan_.horizon = h[plan_.kernel.root];
+  }
+
+  // The forward pass (docs/codegen.md, "Past-time operators"): in the linear class, the
+  // stepped nodes run in a loop before the sweep, in mirrored time (step i of that loop is
+  // row n - 1 - i), where each past operator is its future mirror; the ones the sweep reads
+  // store their value at every row.
+  void PlanForward() {
+    const auto& stepped = plan_.kernel.stepped;
+    const NodeId root = plan_.kernel.root;
+    plan_.in_sweep.assign(plan_.graph.size(), false);
+    plan_.in_forward.assign(plan_.graph.size(), false);
+    if (!plan_.linear || !plan_.kernel.past_unsupported.empty()) {
+      for (NodeId id : plan_.kernel.nodes) plan_.in_sweep[id] = true;
+      return;
+    }
+    // Parents first: the sweep's nodes are those the root reaches without entering a stepped
+    // node; the forward pass's the stepped ones and the state formulas they read.
+    std::vector<bool> read(plan_.graph.size(), false);
+    plan_.in_sweep[root] = !stepped[root];
+    plan_.in_forward[root] = stepped[root];
+    read[root] = true;
+    const auto& nodes = plan_.kernel.nodes;
+    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
+      const FormulaNode& n = Node(*it);
+      if (IsLeaf(n.op)) continue;
+      for (NodeId c : {n.a, IsBinary(n.op) ? n.b : n.a}) {
+        if (plan_.in_sweep[*it]) {
+          read[c] = true;
+          (stepped[c] ? plan_.in_forward : plan_.in_sweep)[c] = true;
+        }
+        if (plan_.in_forward[*it]) plan_.in_forward[c] = true;
+      }
+    }
+    for (NodeId id : nodes) {
+      if (stepped[id]) plan_.forward.push_back(id);
+      if (stepped[id] && read[id]) plan_.stored.push_back(id);
+    }
+  }
+
+  // The atoms and scalars each loop computes: with a forward pass, the atoms its nodes read,
+  // and those the sweep's nodes read; the scalar statements they need (through the mul_adds
+  // and the wide loops, as printed).
+  void PlanLoopInputs() {
+    const auto& snodes = model_.arith.nodes();
+    auto fill = [&](LoopInputs& in, const std::vector<bool>& atom) {
+      in.scalar.assign(snodes.size(), !plan_.has_forward());  // one loop: everything
+      in.reads_state = !plan_.has_forward() && plan_.kernel.reads_state;
+      for (NodeId j : plan_.kernel.atoms) {
+        if (!atom[j]) continue;
+        in.atoms.push_back(j);
+        in.scalar[model_.atoms[j].margin] = true;
+      }
+      if (!plan_.has_forward()) return;
+      const auto& scalars = plan_.kernel.scalars;
+      for (auto it = scalars.rbegin(); it != scalars.rend(); ++it) {  // parents first
+        if (!in.scalar[*it] || plan_.folded[*it]) continue;
+        for (NodeId c : StatementOperands(*it)) in.scalar[c] = true;
+      }
+      for (NodeId id : scalars) {
+        if (!in.scalar[id] || plan_.folded[id]) continue;
+        const auto r = plan_.loops.by_root.find(id);
+        if (snodes[id].op == ScalarOp::kState ||
+            (r != plan_.loops.by_root.end() && r->second.reads_state)) {
+          in.reads_state = true;
+        }
+      }
+    };
+    const std::size_t atoms = model_.atoms.size();
+    std::vector<bool> forward(atoms, false), sweep(atoms, false);
+    for (NodeId id : plan_.kernel.nodes) {
+      const FormulaNode& n = Node(id);
+      if (n.op != FormulaOp::kAtom) continue;
+      forward[n.a] = plan_.in_forward[id];
+      sweep[n.a] = plan_.in_sweep[id];
+    }
+    fill(plan_.forward_inputs, forward);
+    fill(plan_.sweep_inputs, sweep);
   }
 
   void PlanNode(NodeId id) {
@@ -197,6 +295,9 @@ class Lowering {
     const auto& nodes = plan_.kernel.nodes;
     at_zero[plan_.kernel.root] = true;
     for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
+      // The forward pass's nodes consume nothing into the flag: they keep the propagating
+      // min/max, so a NaN they read reaches the sweep as their value.
+      if (plan_.kernel.stepped[*it]) continue;
       const FormulaNode& n = Node(*it);
       const bool zero = at_zero[*it];
       const bool all = always[*it];
@@ -247,7 +348,8 @@ class Lowering {
           if (covered) plan_.flagged_atoms.push_back(n.a);
           break;
         default:
-          covered = plan_.nodes[n.a].covered && (!IsBinary(n.op) || plan_.nodes[n.b].covered);
+          covered = !plan_.kernel.stepped[id] && plan_.nodes[n.a].covered &&
+                    (!IsBinary(n.op) || plan_.nodes[n.b].covered);
           break;
       }
     }
@@ -326,7 +428,7 @@ class Lowering {
     for (NodeId id : plan_.kernel.nodes) {
       const FormulaNode& n = Node(id);
       if (n.bounded && (n.op == FormulaOp::kUntil || (!plan_.rho_inf && n.lo > 0))) {
-        plan_.needs_rem = true;
+        (plan_.in_forward[id] ? plan_.forward_needs_rem : plan_.needs_rem) = true;
       }
     }
   }
@@ -524,6 +626,10 @@ class Lowering {
         }
       }
       plan_.tape_ops.Add(1, per_step);
+      // The forward pass's stored values: n per stored node.
+      const auto stored = static_cast<std::int64_t>(plan_.stored.size());
+      plan_.work_doubles.Add(1, stored);
+      plan_.eval_doubles.Add(1, 2 * stored);
       return;
     }
     const auto& safe = plan_.kernel.left_safe;
@@ -627,6 +733,7 @@ class Lowering {
         break;
       case FormulaOp::kNot:
       case FormulaOp::kNext:
+      case FormulaOp::kPrevious:  // (the graph has the mirrors; the same bounds)
         b = Bound(n.a);
         break;
       case FormulaOp::kAnd:
@@ -637,6 +744,8 @@ class Lowering {
         break;
       case FormulaOp::kEventually:
       case FormulaOp::kAlways:
+      case FormulaOp::kOnce:
+      case FormulaOp::kHistorically:
         b = Bound(n.a);
         if (n.bounded) {
           b.constant += std::log(static_cast<double>(n.hi - n.lo + 1));
@@ -646,6 +755,7 @@ class Lowering {
         break;
       case FormulaOp::kUntil:
       case FormulaOp::kThen:
+      case FormulaOp::kSince:
         b = max(Bound(n.a), Bound(n.b));
         b.nln2 += 2;
         b.ln2 += 1;
@@ -669,8 +779,9 @@ FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
 }
 
 std::string OverTimeCostLine(const FormulaPlan& plan) {
-  const std::string signal =
-      plan.linear ? "signal in one sweep" : "signal and prefix in one column evaluation";
+  const std::string signal = plan.has_forward() ? "signal one evaluation per suffix (N^2)"
+                             : plan.linear      ? "signal in one sweep"
+                                                : "signal and prefix in one column evaluation";
   if (plan.monitor.constant) {
     return fmt::format("over time: {}; monitor{} O(1) per row, {} doubles of state", signal,
                        plan.linear ? " and prefix" : "", plan.monitor.members.size());

@@ -102,18 +102,43 @@ struct SoftBound {
   std::string Text() const;
 };
 
+/// The mirror image of a past-time operator: Y is X, O is F, H is G, S is U (and the others
+/// are themselves). The forward pass runs a past operator's mirror in mirrored time.
+FormulaOp MirrorOp(FormulaOp op);
+
+/// The atoms and the scalar arithmetic one time loop computes (the forward pass, or the
+/// sweep), children first; `scalar[id]`: scalar node `id` is emitted in this loop.
+struct LoopInputs {
+  std::vector<NodeId> atoms;
+  std::vector<bool> scalar;
+  bool reads_state = false;
+};
+
 /// The plan of one formula's kernels.
 struct FormulaPlan {
   const FormulaDef* def = nullptr;
-  KernelPlan kernel;                  // reachability, class, atoms, scalars (straight-line)
-  VectorLoops loops;                  // wide vector reductions, as loops (reduction.h)
-  std::vector<NodePlan> nodes;        // by formula node id (only the reachable ones filled)
-  std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
-  bool rho_inf = true;                // rho_max is infinite
+  KernelPlan kernel;  // reachability, class, atoms, scalars (straight-line)
+  // The back end's view of the formula nodes, by id: each past-time operator as its future
+  // mirror (MirrorOp), which the forward pass runs in mirrored time (docs/codegen.md,
+  // "Past-time operators"). Every recurrence, buffer, cost and bound is planned on it.
+  std::vector<FormulaNode> graph;
+  // The forward pass: the stepped nodes (KernelPlan::stepped), children first, and those the
+  // sweep reads (or the root), whose values it stores in arrays of n values (`tK`).
+  std::vector<NodeId> forward, stored;
+  // By node id: computed in the forward pass (the stepped nodes and the state formulas they
+  // read), in the sweep (the nodes the root reaches without entering a stepped node). A
+  // state formula can be in both. Without a forward pass every node is in the sweep.
+  std::vector<bool> in_forward, in_sweep;
+  LoopInputs forward_inputs, sweep_inputs;  // what each loop computes
+  VectorLoops loops;                        // wide vector reductions, as loops (reduction.h)
+  std::vector<NodePlan> nodes;              // by formula node id (only the reachable ones filled)
+  std::vector<NodeId> flagged_atoms;        // atom indices checked into the NaN flag
+  bool rho_inf = true;                      // rho_max is infinite
   bool linear = true;
   bool stack_buffers = true;         // linear, buffers small enough for the stack
   std::int64_t buffer_doubles = 0;   // all sweep buffers, per trajectory (unclamped)
   bool needs_rem = false;            // the sweep needs the steps after the current one
+  bool forward_needs_rem = false;    // the forward pass does (in mirrored time)
   SqrtSplit split;                   // the batch kernel's square-root split
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
@@ -135,6 +160,7 @@ struct FormulaPlan {
   std::int64_t horizon = kInfiniteHorizon;
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
+  bool has_forward() const { return !forward.empty(); }
   bool needs_work() const { return !stack_buffers; }
   bool finite_horizon() const { return horizon != kInfiniteHorizon; }
 };

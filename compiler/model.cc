@@ -182,7 +182,9 @@ NodeId ScalarGraph::Apply(ScalarOp op, NodeId a, NodeId b) {
   return Intern(n);
 }
 
-bool IsTemporal(FormulaOp op) {
+bool IsTemporal(FormulaOp op) { return IsFuture(op) || IsPast(op); }
+
+bool IsFuture(FormulaOp op) {
   switch (op) {
     case FormulaOp::kNext:
     case FormulaOp::kEventually:
@@ -195,9 +197,21 @@ bool IsTemporal(FormulaOp op) {
   }
 }
 
+bool IsPast(FormulaOp op) {
+  switch (op) {
+    case FormulaOp::kPrevious:
+    case FormulaOp::kOnce:
+    case FormulaOp::kHistorically:
+    case FormulaOp::kSince:
+      return true;
+    default:
+      return false;
+  }
+}
+
 bool IsBinary(FormulaOp op) {
   return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
-         op == FormulaOp::kUntil || op == FormulaOp::kThen;
+         op == FormulaOp::kUntil || op == FormulaOp::kThen || op == FormulaOp::kSince;
 }
 
 bool IsLeaf(FormulaOp op) {
@@ -211,15 +225,19 @@ NodeId FormulaGraph::Add(FormulaNode node) {
   if (node.op == FormulaOp::kTrue || node.op == FormulaOp::kFalse) node.a = 0;
   if (!node.bounded) node.lo = node.hi = 0;
   node.depth = 1;
-  node.temporal = IsTemporal(node.op);
+  node.past = IsPast(node.op);
+  node.future = IsFuture(node.op);
   if (binary || unary) {
     node.depth = 1 + nodes_[node.a].depth;
-    node.temporal = node.temporal || nodes_[node.a].temporal;
+    node.past = node.past || nodes_[node.a].past;
+    node.future = node.future || nodes_[node.a].future;
   }
   if (binary) {
     node.depth = std::max(node.depth, 1 + nodes_[node.b].depth);
-    node.temporal = node.temporal || nodes_[node.b].temporal;
+    node.past = node.past || nodes_[node.b].past;
+    node.future = node.future || nodes_[node.b].future;
   }
+  node.temporal = node.past || node.future;
   Key key{node.lo, node.hi, node.a, node.b, node.op, node.bounded};
   auto [it, inserted] = index_.try_emplace(key, static_cast<NodeId>(nodes_.size()));
   if (inserted) nodes_.push_back(node);

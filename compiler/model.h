@@ -94,11 +94,19 @@ enum class FormulaOp : std::uint8_t {
   kAlways,
   kUntil,
   kThen,
+  kPrevious,      // Y: the past mirror of X
+  kOnce,          // O: of F
+  kHistorically,  // H: of G
+  kSince,         // S: of U
 };
 
-/// True for X, F, G, U and T.
+/// True for X, F, G, U, T, Y, O, H and S.
 bool IsTemporal(FormulaOp op);
-/// True for the operators with two operands: &&, ||, ->, U and T.
+/// True for the past-time operators Y, O, H and S.
+bool IsPast(FormulaOp op);
+/// True for the future-time operators X, F, G, U and T.
+bool IsFuture(FormulaOp op);
+/// True for the operators with two operands: &&, ||, ->, U, T and S.
 bool IsBinary(FormulaOp op);
 /// True for true, false and atoms (no operands).
 bool IsLeaf(FormulaOp op);
@@ -106,10 +114,12 @@ bool IsLeaf(FormulaOp op);
 struct FormulaNode {
   FormulaOp op = FormulaOp::kTrue;
   NodeId a = 0, b = 0;   // operands; for kAtom, `a` is the atom index
-  bool bounded = false;  // F, G, U with [lo, hi]
+  bool bounded = false;  // F, G, U, O, H, S with [lo, hi]
   std::int64_t lo = 0, hi = 0;
   int depth = 1;          // longest path to a leaf, counting this node
   bool temporal = false;  // this node or one below it is temporal
+  bool past = false;      // this node or one below it is a past-time operator
+  bool future = false;    // this node or one below it is a future-time operator
 };
 
 /// A DAG of formula nodes with structural sharing.

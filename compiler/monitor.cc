@@ -60,7 +60,11 @@ class Builder {
   explicit Builder(const Model& model) : model_(model), rho_inf_(std::isinf(model.rho_max)) {}
 
   MonitorPlan Build(NodeId root) {
-    plan_.value = At(root, 0);
+    const std::vector<bool> reach = model_.Reachable(root);
+    for (NodeId id = 0; id < reach.size(); ++id) {
+      if (reach[id] && IsPast(Node(id).op)) Fail("a past-time operator");
+    }
+    plan_.value = ok_ ? At(root, 0) : "0.0";
     ReadsAt(root, 0);
     if (!ok_) {
       MonitorPlan none;

@@ -327,11 +327,12 @@ class Parser {
     return lhs;
   }
 
-  // until = prefix [ ("U" | "until") [ bounds ] until | ("T" | "then") until ]
+  // until = prefix [ ("U" | "until" | "S" | "since") [ bounds ] until
+  //                | ("T" | "then") until ]
   ExprPtr ParseUntil() {
     ExprPtr lhs = ParsePrefix();
     Tok kind = Peek().kind;
-    if (kind != Tok::kUntil && kind != Tok::kThen) return lhs;
+    if (kind != Tok::kUntil && kind != Tok::kThen && kind != Tok::kSince) return lhs;
     const Token& op = Next();
     std::optional<TimeBounds> bounds;
     if (Peek().kind == Tok::kLBracket) {
@@ -344,8 +345,10 @@ class Parser {
     DepthGuard guard(*this);  // the right operand nests one level deeper
     if (!guard.ok()) return ErrorExpr();
     ExprPtr rhs = ParseUntil();
-    ExprPtr e = Binary(kind == Tok::kUntil ? ExprKind::kUntil : ExprKind::kThen, std::move(lhs),
-                       std::move(rhs));
+    const ExprKind ek = kind == Tok::kUntil   ? ExprKind::kUntil
+                        : kind == Tok::kSince ? ExprKind::kSince
+                                              : ExprKind::kThen;
+    ExprPtr e = Binary(ek, std::move(lhs), std::move(rhs));
     e->bounds = bounds;
     return e;
   }
@@ -390,8 +393,10 @@ class Parser {
     return b;
   }
 
-  // prefix = ("!" | "not" | "X" | "next" | "WX" | "wnext") prefix
-  //        | ("F" | "eventually" | "G" | "always") [ bounds ] prefix
+  // prefix = ("!" | "not" | "X" | "next" | "WX" | "wnext" | "Y" | "previous"
+  //           | "Z" | "wprevious" | "rise" | "fall") prefix
+  //        | ("F" | "eventually" | "G" | "always" | "O" | "once" | "H" | "historically")
+  //          [ bounds ] prefix
   //        | comparison
   ExprPtr ParsePrefix() {
     Tok kind = Peek().kind;
@@ -412,6 +417,24 @@ class Parser {
       case Tok::kAlways:
         ek = ExprKind::kAlways;
         break;
+      case Tok::kPrevious:
+        ek = ExprKind::kPrevious;
+        break;
+      case Tok::kWeakPrevious:
+        ek = ExprKind::kWeakPrevious;
+        break;
+      case Tok::kOnce:
+        ek = ExprKind::kOnce;
+        break;
+      case Tok::kHistorically:
+        ek = ExprKind::kHistorically;
+        break;
+      case Tok::kRise:
+        ek = ExprKind::kRise;
+        break;
+      case Tok::kFall:
+        ek = ExprKind::kFall;
+        break;
       default:
         return ParseComparison();
     }
@@ -419,18 +442,18 @@ class Parser {
     if (!guard.ok()) return ErrorExpr();
     const Token& op = Next();
     std::optional<TimeBounds> bounds;
-    if ((ek == ExprKind::kEventually || ek == ExprKind::kAlways) && Peek().kind == Tok::kLBracket) {
+    const bool takes_bounds = ek == ExprKind::kEventually || ek == ExprKind::kAlways ||
+                              ek == ExprKind::kOnce || ek == ExprKind::kHistorically;
+    if (takes_bounds && Peek().kind == Tok::kLBracket) {
       bounds = ParseBounds(op);
-    } else if ((ek == ExprKind::kNext || ek == ExprKind::kWeakNext) &&
+    } else if ((ek == ExprKind::kNext || ek == ExprKind::kWeakNext || ek == ExprKind::kPrevious ||
+                ek == ExprKind::kWeakPrevious) &&
                Peek().kind == Tok::kLBracket && Peek(1).kind == Tok::kNumber &&
                Peek(2).kind == Tok::kComma && Peek(3).kind == Tok::kNumber &&
                Peek(4).kind == Tok::kRBracket && Peek(5).kind != Tok::kLBracket) {
       // `X[1,2] p` looks like time bounds (a vector literal would be indexed: `X [1,2][0]`).
       ParseBounds(op);
-      diags_.Error(PrevRange(),
-                   ek == ExprKind::kNext
-                       ? "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`"
-                       : "`WX` (weak next) takes no time bounds; write `WX WX p` or `G[k,k] p`");
+      diags_.Error(PrevRange(), NoBoundsMessage(ek));
     }
     ExprPtr operand = ParsePrefix();
     ExprPtr e = Make(ek, Span(op.range, operand->range));
@@ -438,6 +461,20 @@ class Parser {
     e->depth = 1 + operand->depth;
     e->args.push_back(std::move(operand));
     return e;
+  }
+
+  // The error for time bounds after `X`, `WX`, `Y` or `Z`.
+  static const char* NoBoundsMessage(ExprKind ek) {
+    switch (ek) {
+      case ExprKind::kNext:
+        return "`X` (next) takes no time bounds; write `X X p` or `F[k,k] p`";
+      case ExprKind::kWeakNext:
+        return "`WX` (weak next) takes no time bounds; write `WX WX p` or `G[k,k] p`";
+      case ExprKind::kPrevious:
+        return "`Y` (previous) takes no time bounds; write `Y Y p` or `O[k,k] p`";
+      default:
+        return "`Z` (weak previous) takes no time bounds; write `Z Z p` or `H[k,k] p`";
+    }
   }
 
   static bool IsCompareOp(Tok kind) {

@@ -22,6 +22,10 @@ constexpr const char* kNegInf = "-detail::inf";
 
 std::string RecurrenceEmitter::Val(NodeId id) const {
   const FormulaNode& n = Node(id);
+  // The sweep reads the forward pass's values from their arrays.
+  if (loop_ == TimeLoop::kSweep && plan_.has_forward() && plan_.kernel.stepped[id]) {
+    return al_.Get(L(Role::kStepValues, id), "i");
+  }
   switch (n.op) {
     case FormulaOp::kTrue:
       return al_.Const(kRho);
@@ -117,6 +121,15 @@ void RecurrenceEmitter::SweepState() const {
         break;
     }
   }
+  // The forward pass's values the sweep reads: n each, after the buffers (never on the
+  // stack: a formula with a forward pass keeps its buffers in work memory).
+  for (NodeId id : plan_.stored) buffer(Role::kStepValues, id, Extent{0, "n"}, "0.0");
+}
+
+void RecurrenceEmitter::Store() const {
+  for (NodeId id : plan_.stored) {
+    code_.Line(al_.Set(L(Role::kStepValues, id), "n - 1 - i", Val(id)));
+  }
 }
 
 void RecurrenceEmitter::NanFlagUpdate() const {
@@ -142,11 +155,15 @@ void RecurrenceEmitter::NanFlagUpdate() const {
 }
 
 void RecurrenceEmitter::Step() const {
-  for (NodeId id : plan_.kernel.nodes) StepNode(id);
+  for (NodeId id : plan_.kernel.nodes) {
+    if (InLoop(id)) StepNode(id);
+  }
   // X nodes remember their operand for the step before.
   for (NodeId id : plan_.kernel.nodes) {
     const FormulaNode& n = Node(id);
-    if (n.op == FormulaOp::kNext) code_.Linef("{} = {};", al_.State(L(Role::kNext, id)), Val(n.a));
+    if (n.op == FormulaOp::kNext && InLoop(id)) {
+      code_.Linef("{} = {};", al_.State(L(Role::kNext, id)), Val(n.a));
+    }
   }
 }
 
@@ -315,7 +332,7 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
 void RecurrenceEmitter::BlockEnds() const {
   for (NodeId id : plan_.kernel.nodes) {
     const NodePlan& p = plan_.node(id);
-    if (p.window != WindowAlgo::kVanHerk) continue;
+    if (p.window != WindowAlgo::kVanHerk || !InLoop(id)) continue;
     const bool ev = Node(id).op == FormulaOp::kEventually;
     const std::string buf = L(Role::kShift, id);
     const std::string last = p.clamped ? Width(id) + " - 1" : std::to_string(p.width - 1);

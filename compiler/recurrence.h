@@ -141,16 +141,24 @@ class GenericAlgebra : public Algebra {
 /// for every e (the prefix robustness).
 enum class ColumnOutput { kValue, kSignal, kPrefix };
 
+/// Which time loop a RecurrenceEmitter prints: the backward sweep, or the forward pass of the
+/// past-time operators (lower.h, FormulaPlan::forward), which runs their future mirrors in
+/// mirrored time: its step `i` is row `n - 1 - i`.
+enum class TimeLoop { kSweep, kForward };
+
 /// Prints a formula's recurrences with one algebra. Holds no state that changes while it
 /// prints: every decision is the plan's.
 class RecurrenceEmitter {
  public:
   RecurrenceEmitter(const Model& model, const FormulaPlan& plan, const Algebra& algebra,
-                    CodeWriter& code)
-      : model_(model), plan_(plan), al_(algebra), code_(code) {}
+                    CodeWriter& code, TimeLoop loop = TimeLoop::kSweep)
+      : model_(model), plan_(plan), al_(algebra), code_(code), loop_(loop) {}
 
-  /// The sweep's persistent state: declarations and initial values.
+  /// The persistent state of both loops (declarations and initial values), and the forward
+  /// pass's arrays of stored values after the buffers.
   void SweepState() const;
+  /// The forward pass's stores of the current row's values (`tK[n - 1 - i] = ...`).
+  void Store() const;
   /// The NaN flag's update from the current step's atoms (when the plan flags atoms).
   void NanFlagUpdate() const;
   /// One step of the backward sweep at time index `i` (atoms already computed): every
@@ -168,7 +176,12 @@ class RecurrenceEmitter {
                ColumnOutput output = ColumnOutput::kValue) const;
 
  private:
-  const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
+  // The back end's view: past operators as their mirrors (lower.h, FormulaPlan::graph).
+  const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
+  // Node `id` is computed in this emitter's loop.
+  bool InLoop(NodeId id) const {
+    return loop_ == TimeLoop::kSweep ? plan_.in_sweep[id] : plan_.in_forward[id];
+  }
   std::string Val(NodeId id) const;
   std::string Op(bool max, const std::string& a, const std::string& b, bool fast) const {
     return max ? al_.Max(a, b, fast) : al_.Min(a, b, fast);
@@ -189,6 +202,7 @@ class RecurrenceEmitter {
   const FormulaPlan& plan_;
   const Algebra& al_;
   CodeWriter& code_;
+  TimeLoop loop_;
 };
 
 }  // namespace tltl

@@ -771,6 +771,12 @@ class Analyzer {
       case ExprKind::kWeakNext:
       case ExprKind::kEventually:
       case ExprKind::kAlways:
+      case ExprKind::kPrevious:
+      case ExprKind::kWeakPrevious:
+      case ExprKind::kOnce:
+      case ExprKind::kHistorically:
+      case ExprKind::kRise:
+      case ExprKind::kFall:
         return EvalUnaryFormula(e);
       case ExprKind::kAnd:
       case ExprKind::kOr:
@@ -779,6 +785,7 @@ class Analyzer {
       case ExprKind::kXor:
       case ExprKind::kUntil:
       case ExprKind::kThen:
+      case ExprKind::kSince:
         return EvalBinaryFormula(e);
     }
     return Value::Error();
@@ -1059,6 +1066,20 @@ class Analyzer {
         return "`U`";
       case ExprKind::kThen:
         return "`T`";
+      case ExprKind::kPrevious:
+        return "`Y`";
+      case ExprKind::kWeakPrevious:
+        return "`Z`";
+      case ExprKind::kOnce:
+        return "`O`";
+      case ExprKind::kHistorically:
+        return "`H`";
+      case ExprKind::kSince:
+        return "`S`";
+      case ExprKind::kRise:
+        return "`rise`";
+      case ExprKind::kFall:
+        return "`fall`";
       default:
         return "the operator";
     }
@@ -1126,12 +1147,19 @@ class Analyzer {
                        fmt::format("the operand of {}", FormulaOpSpelling(e.kind)))) {
       return Value::Error();
     }
-    if (e.kind == ExprKind::kWeakNext) return WeakNext(a.formula, e);
+    if (e.kind == ExprKind::kWeakNext) return Weak(FormulaOp::kNext, a.formula, e);
+    if (e.kind == ExprKind::kWeakPrevious) return Weak(FormulaOp::kPrevious, a.formula, e);
+    if (e.kind == ExprKind::kRise || e.kind == ExprKind::kFall) {
+      return Edge(a.formula, e.kind == ExprKind::kRise, e);
+    }
     FormulaNode node;
     node.op = e.kind == ExprKind::kNot          ? FormulaOp::kNot
               : e.kind == ExprKind::kNext       ? FormulaOp::kNext
               : e.kind == ExprKind::kEventually ? FormulaOp::kEventually
-                                                : FormulaOp::kAlways;
+              : e.kind == ExprKind::kAlways     ? FormulaOp::kAlways
+              : e.kind == ExprKind::kPrevious   ? FormulaOp::kPrevious
+              : e.kind == ExprKind::kOnce       ? FormulaOp::kOnce
+                                                : FormulaOp::kHistorically;
     node.a = a.formula;
     if (!SetBounds(node, e)) return Value::Error();
     return Formula(node, e);
@@ -1152,6 +1180,7 @@ class Analyzer {
               : e.kind == ExprKind::kOr      ? FormulaOp::kOr
               : e.kind == ExprKind::kImplies ? FormulaOp::kImplies
               : e.kind == ExprKind::kUntil   ? FormulaOp::kUntil
+              : e.kind == ExprKind::kSince   ? FormulaOp::kSince
                                              : FormulaOp::kThen;
     node.a = a.formula;
     node.b = b.formula;
@@ -1161,7 +1190,8 @@ class Analyzer {
 
   // The derived operators are defined by the core ones (docs/language.md), and built from
   // them here, so that every kernel kind and the interpreter share one definition:
-  // `WX p` is `!X !p`, `p <-> q` is `(p -> q) && (q -> p)` and `p xor q` is `!(p <-> q)`.
+  // `WX p` is `!X !p`, `Z p` is `!Y !p`, `p <-> q` is `(p -> q) && (q -> p)`, `p xor q` is
+  // `!(p <-> q)`, `rise p` is `p && !Y p` and `fall p` is `!p && !Y !p` (`!p && Z p`).
   Value Unary(FormulaOp op, NodeId a, const Expr& e) {
     FormulaNode node;
     node.op = op;
@@ -1177,12 +1207,29 @@ class Analyzer {
     return Formula(node, e);
   }
 
-  Value WeakNext(NodeId a, const Expr& e) {
+  // `!X !p` or `!Y !p`: the weak form of the strong `op`.
+  Value Weak(FormulaOp op, NodeId a, const Expr& e) {
     Value not_a = Unary(FormulaOp::kNot, a, e);
     if (!not_a.ok()) return not_a;
-    Value next = Unary(FormulaOp::kNext, not_a.formula, e);
-    if (!next.ok()) return next;
-    return Unary(FormulaOp::kNot, next.formula, e);
+    Value strong = Unary(op, not_a.formula, e);
+    if (!strong.ok()) return strong;
+    return Unary(FormulaOp::kNot, strong.formula, e);
+  }
+
+  // `rise p` is `p && !Y p`; `fall p` is `!p && Z p`.
+  Value Edge(NodeId a, bool rise, const Expr& e) {
+    Value now = rise ? Value::Formula(a) : Unary(FormulaOp::kNot, a, e);
+    if (!now.ok()) return now;
+    Value before = Value::Error();
+    if (rise) {
+      Value previous = Unary(FormulaOp::kPrevious, a, e);
+      if (!previous.ok()) return previous;
+      before = Unary(FormulaOp::kNot, previous.formula, e);
+    } else {
+      before = Weak(FormulaOp::kPrevious, a, e);
+    }
+    if (!before.ok()) return before;
+    return Binary(FormulaOp::kAnd, now.formula, before.formula, e);
   }
 
   Value Iff(NodeId a, NodeId b, bool exclusive, const Expr& e) {

@@ -1,6 +1,6 @@
 // Writes the specs of the differential test: seeded random formulas over every operator and
 // bound (temporal operators inside U/T left operands, X and WX chains, nested bounded
-// operators, `<->` and `xor`), and
+// operators, `<->` and `xor`, past-time formulas under future operators), and
 // an exhaustive set of every formula up to depth 2 over two atoms. For each spec it also
 // writes a registry source that lists the generated kernels for the test to call.
 //
@@ -103,6 +103,73 @@ class FormulaGen {
     }
   }
 
+  // A past-time formula (no future operator in it): Y, Z, O, H (bounded or not), rise, fall
+  // and S, whose left operand is past-safe (a state formula, or Y or O/H[l,1] of one), so
+  // that the kernels' forward pass evaluates it (docs/codegen.md, "Past-time operators").
+  std::string Past(int depth) {
+    if (depth <= 0) return Leaf();
+    auto sub = [&] { return Past(depth - 1 - Uniform(0, 1)); };
+    switch (Uniform(0, 12)) {
+      case 0:
+        return "(Y " + sub() + ")";
+      case 1:
+        return "(Z " + sub() + ")";
+      case 2:
+        return "(O " + sub() + ")";
+      case 3:
+        return "(H " + sub() + ")";
+      case 4:
+        return "(O" + Bounds() + " " + sub() + ")";
+      case 5:
+        return "(H" + Bounds() + " " + sub() + ")";
+      case 6:
+        return "(rise " + sub() + ")";
+      case 7:
+        return "(fall " + sub() + ")";
+      case 8:
+      case 9:
+        return "(" + PastSafe() + " S " + sub() + ")";
+      case 10:
+        return "(" + PastSafe() + " S" + Bounds() + " " + sub() + ")";
+      case 11:
+        return "(" + sub() + (Uniform(0, 1) ? " && " : " || ") + sub() + ")";
+      default:
+        return "(!" + sub() + ")";
+    }
+  }
+
+  // A formula of the linear class with past-time formulas in it: future operators over
+  // past ones (never the other way round), U/T left operands state or past formulas.
+  std::string Mixed(int depth) {
+    if (depth <= 0) return Uniform(0, 1) ? Leaf() : Past(Uniform(1, 2));
+    auto sub = [&] { return Mixed(depth - 1 - Uniform(0, 1)); };
+    switch (Uniform(0, 11)) {
+      case 0:
+      case 1:
+        return Past(depth);
+      case 2:
+        return "(X " + sub() + ")";
+      case 3:
+        return "(F " + sub() + ")";
+      case 4:
+        return "(G " + sub() + ")";
+      case 5:
+        return "(F" + Bounds() + " " + sub() + ")";
+      case 6:
+        return "(G" + Bounds() + " " + sub() + ")";
+      case 7:
+        return "(" + Past(depth - 1) + " U " + sub() + ")";
+      case 8:
+        return "(" + Past(depth - 1) + " T " + sub() + ")";
+      case 9:
+        return "(" + Past(depth - 1) + " U" + Bounds() + " " + sub() + ")";
+      case 10:
+        return "(" + sub() + " && " + sub() + ")";
+      default:
+        return "(" + sub() + " -> " + sub() + ")";
+    }
+  }
+
   // A formula with a temporal operator in the left operand of U or T.
   std::string TemporalLeft(int depth) {
     const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]", "WX"};
@@ -119,6 +186,20 @@ class FormulaGen {
     if (k == static_cast<int>(flavor_.atoms.size())) return "true";
     if (k == static_cast<int>(flavor_.atoms.size()) + 1) return "false";
     return "(" + flavor_.atoms[static_cast<std::size_t>(k)] + ")";
+  }
+
+  // A left operand of S that the forward pass evaluates.
+  std::string PastSafe() {
+    switch (Uniform(0, 3)) {
+      case 0:
+        return "(Y " + Leaf() + ")";
+      case 1:
+        return "(O[" + std::to_string(Uniform(0, 1)) + ",1] " + Leaf() + ")";
+      case 2:
+        return "(" + Leaf() + " && " + Leaf() + ")";
+      default:
+        return Leaf();
+    }
   }
 
   std::string Bounds() {
@@ -174,9 +255,11 @@ void WriteRegistry(const std::string& dir, const std::string& stem,
 // Every formula up to depth 2 over the atoms a and b.
 std::vector<std::string> Exhaustive() {
   std::vector<std::string> d1 = {"a", "b", "true"};
-  std::vector<std::string> unary = {"!", "X ", "WX ", "F ", "G ", "F[1,2] ", "G[0,1] "};
-  std::vector<std::string> binary = {" && ",  " || ", " -> ", " <-> ",
-                                     " xor ", " U ",  " T ",  " U[1,3] "};
+  // (Z and fall are Y and rise with negations, and S[l,h] is in the random formulas.)
+  std::vector<std::string> unary = {"!",  "X ", "WX ", "F ",      "G ",      "F[1,2] ", "G[0,1] ",
+                                    "Y ", "O ", "H ",  "O[1,2] ", "H[0,1] ", "rise "};
+  std::vector<std::string> binary = {" && ", " || ", " -> ",     " <-> ", " xor ",
+                                     " U ",  " T ",  " U[1,3] ", " S "};
   std::vector<std::string> d2 = d1;
   for (const auto& u : unary) {
     for (const auto& p : d1) d2.push_back("(" + u + p + ")");
@@ -219,7 +302,9 @@ int main(int argc, char** argv) {
     for (int f = 0; f < per_file; ++f) {
       std::string name = "f" + std::to_string(f);
       int depth = gen.Uniform(1, 5);
-      std::string text = f % 4 == 0 ? gen.TemporalLeft(depth + 1) : gen.Formula(depth);
+      std::string text = f % 4 == 0   ? gen.TemporalLeft(depth + 1)
+                         : f % 4 == 2 ? gen.Mixed(depth)
+                                      : gen.Formula(depth);
       spec << "formula " << name << " = " << text << "\n";
       names.push_back(name);
     }

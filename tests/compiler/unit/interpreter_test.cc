@@ -350,8 +350,20 @@ enum class Op {
   kF,
   kG,
   kU,
-  kT
+  kT,
+  kY,  // previous
+  kZ,  // weak previous
+  kO,  // once
+  kH,  // historically
+  kS,  // since
+  kRise,
+  kFall
 };
+
+bool IsPastOp(Op op) {
+  return op == Op::kY || op == Op::kZ || op == Op::kO || op == Op::kH || op == Op::kS ||
+         op == Op::kRise || op == Op::kFall;
+}
 
 // The oracle's own formula tree. An atom is a chain `s[0] c[0] s[1] ... c[k-1] s[k]`, k = 1
 // or 2, each comparison one of "<", "<=", ">", ">=", with an optional explicit scale.
@@ -394,31 +406,42 @@ class Oracle {
     return margin / w;
   }
 
-  double Rho(const Node& n, int a, int e) {
-    auto key = std::make_tuple(&n, a, e);
+  // rho(n, a, e) = rho(n, a, a, e): the window's first position.
+  double Rho(const Node& n, int a, int e) { return Rho(n, a, a, e); }
+  bool Sat(const Node& n, int a, int e) { return Sat(n, a, a, e); }
+
+  // rho(n, t, a, e): position t of the window [a, e] (docs/language.md).
+  double Rho(const Node& n, int t, int a, int e) {
+    auto key = std::make_tuple(&n, t, a, e);
     auto it = rho_memo_.find(key);
     if (it != rho_memo_.end()) return it->second;
-    double v = ComputeRho(n, a, e);
+    double v = ComputeRho(n, t, a, e);
     rho_memo_[key] = v;
     return v;
   }
 
-  bool Sat(const Node& n, int a, int e) {
-    auto key = std::make_tuple(&n, a, e);
+  bool Sat(const Node& n, int t, int a, int e) {
+    auto key = std::make_tuple(&n, t, a, e);
     auto it = sat_memo_.find(key);
     if (it != sat_memo_.end()) return it->second;
-    bool v = ComputeSat(n, a, e);
+    bool v = ComputeSat(n, t, a, e);
     sat_memo_[key] = v;
     return v;
   }
 
  private:
-  // The times t' an operator ranges over in the window [a, e].
-  std::vector<int> Times(const Node& n, int a, int e) const {
+  // The times t' an operator ranges over at position t of the window [a, e]: future ones
+  // [t + lo, min(t + hi, e)] (unbounded [t, e]), past ones [max(t - hi, a), t - lo] (unbounded
+  // [a, t]).
+  std::vector<int> Times(const Node& n, int t, int a, int e) const {
     std::vector<int> times;
-    int from = n.bounded ? a + n.lo : a;
-    int to = n.bounded ? std::min(a + n.hi, e) : e;
-    for (int t = from; t <= to; ++t) times.push_back(t);
+    int from = n.bounded ? t + n.lo : t;
+    int to = n.bounded ? std::min(t + n.hi, e) : e;
+    if (IsPastOp(n.op)) {
+      from = n.bounded ? std::max(t - n.hi, a) : a;
+      to = n.bounded ? t - n.lo : t;
+    }
+    for (int x = from; x <= to; ++x) times.push_back(x);
     return times;
   }
 
@@ -430,58 +453,78 @@ class Oracle {
     return v.empty() ? -rho_max_ : *std::max_element(v.begin(), v.end());
   }
 
-  double ComputeRho(const Node& n, int a, int e) {
+  double ComputeRho(const Node& n, int t, int a, int e) {
     std::vector<double> vals;
+    auto rho = [&](const std::unique_ptr<Node>& c, int x) { return Rho(*c, x, a, e); };
     switch (n.op) {
       case Op::kTrue:
         return rho_max_;
       case Op::kFalse:
         return -rho_max_;
       case Op::kAtom:
-        for (std::size_t i = 0; i + 1 < n.sides.size(); ++i) vals.push_back(Margin(n, i, a));
+        for (std::size_t i = 0; i + 1 < n.sides.size(); ++i) vals.push_back(Margin(n, i, t));
         return MinOf(vals);
       case Op::kNot:
-        return -Rho(*n.a, a, e);
+        return -rho(n.a, t);
       case Op::kAnd:
-        return MinOf({Rho(*n.a, a, e), Rho(*n.b, a, e)});
+        return MinOf({rho(n.a, t), rho(n.b, t)});
       case Op::kOr:
-        return MaxOf({Rho(*n.a, a, e), Rho(*n.b, a, e)});
+        return MaxOf({rho(n.a, t), rho(n.b, t)});
       case Op::kImplies:
-        return MaxOf({-Rho(*n.a, a, e), Rho(*n.b, a, e)});
+        return MaxOf({-rho(n.a, t), rho(n.b, t)});
       case Op::kIff: {  // both implications
-        double p = Rho(*n.a, a, e), q = Rho(*n.b, a, e);
+        double p = rho(n.a, t), q = rho(n.b, t);
         return MinOf({MaxOf({-p, q}), MaxOf({-q, p})});
       }
       case Op::kXor: {  // one but not the other
-        double p = Rho(*n.a, a, e), q = Rho(*n.b, a, e);
+        double p = rho(n.a, t), q = rho(n.b, t);
         return MaxOf({MinOf({p, -q}), MinOf({q, -p})});
       }
       case Op::kNext:
-        return a < e ? Rho(*n.a, a + 1, e) : -rho_max_;
+        return t < e ? rho(n.a, t + 1) : -rho_max_;
       case Op::kWeakNext:
-        return a < e ? Rho(*n.a, a + 1, e) : rho_max_;
+        return t < e ? rho(n.a, t + 1) : rho_max_;
+      case Op::kY:
+        return t > a ? rho(n.a, t - 1) : -rho_max_;
+      case Op::kZ:
+        return t > a ? rho(n.a, t - 1) : rho_max_;
+      case Op::kRise:  // RTAMT's min(p_t, -p_{t-1}); at the window's start p_t, clipped to rho_max
+        return MinOf({rho(n.a, t), t > a ? -rho(n.a, t - 1) : rho_max_});
+      case Op::kFall:
+        return MinOf({-rho(n.a, t), t > a ? rho(n.a, t - 1) : rho_max_});
       case Op::kF:
-        for (int t : Times(n, a, e)) vals.push_back(Rho(*n.a, t, e));
+      case Op::kO:
+        for (int x : Times(n, t, a, e)) vals.push_back(rho(n.a, x));
         return MaxOf(vals);
       case Op::kG:
-        for (int t : Times(n, a, e)) vals.push_back(Rho(*n.a, t, e));
+      case Op::kH:
+        for (int x : Times(n, t, a, e)) vals.push_back(rho(n.a, x));
         return MinOf(vals);
       case Op::kU:
       case Op::kT: {
-        std::vector<int> times = n.op == Op::kU ? Times(n, a, e) : Times(Node{}, a, e);
+        std::vector<int> times = n.op == Op::kU ? Times(n, t, a, e) : Times(Node{}, t, a, e);
         for (int t1 : times) {
           std::vector<double> before;
-          for (int t2 = a; t2 < t1; ++t2) before.push_back(Rho(*n.a, t2, t1));
+          for (int t2 = t; t2 < t1; ++t2) before.push_back(Rho(*n.a, t2, a, t1));
           double left = n.op == Op::kU ? MinOf(before) : MaxOf(before);
-          vals.push_back(MinOf({Rho(*n.b, t1, e), left}));
+          vals.push_back(MinOf({Rho(*n.b, t1, a, e), left}));
         }
         return MaxOf(vals);
       }
+      case Op::kS:
+        // The left operand on the window that starts at t'.
+        for (int t1 : Times(n, t, a, e)) {
+          std::vector<double> after;
+          for (int t2 = t1 + 1; t2 <= t; ++t2) after.push_back(Rho(*n.a, t2, t1, e));
+          vals.push_back(MinOf({Rho(*n.b, t1, a, e), MinOf(after)}));
+        }
+        return MaxOf(vals);
     }
     return std::nan("");
   }
 
-  bool ComputeSat(const Node& n, int a, int e) {
+  bool ComputeSat(const Node& n, int t, int a, int e) {
+    auto sat = [&](const std::unique_ptr<Node>& c, int x) { return Sat(*c, x, a, e); };
     switch (n.op) {
       case Op::kTrue:
         return true;
@@ -489,43 +532,53 @@ class Oracle {
         return false;
       case Op::kAtom:
         for (std::size_t i = 0; i + 1 < n.sides.size(); ++i) {
-          if (!(Margin(n, i, a) > 0)) return false;
+          if (!(Margin(n, i, t) > 0)) return false;
         }
         return true;
       case Op::kNot:
-        return !Sat(*n.a, a, e);
+        return !sat(n.a, t);
       case Op::kAnd:
-        return Sat(*n.a, a, e) && Sat(*n.b, a, e);
+        return sat(n.a, t) && sat(n.b, t);
       case Op::kOr:
-        return Sat(*n.a, a, e) || Sat(*n.b, a, e);
+        return sat(n.a, t) || sat(n.b, t);
       case Op::kImplies:
-        return !Sat(*n.a, a, e) || Sat(*n.b, a, e);
+        return !sat(n.a, t) || sat(n.b, t);
       case Op::kIff:
-        return Sat(*n.a, a, e) == Sat(*n.b, a, e);
+        return sat(n.a, t) == sat(n.b, t);
       case Op::kXor:
-        return Sat(*n.a, a, e) != Sat(*n.b, a, e);
+        return sat(n.a, t) != sat(n.b, t);
       case Op::kNext:
-        return a < e && Sat(*n.a, a + 1, e);
+        return t < e && sat(n.a, t + 1);
       case Op::kWeakNext:
-        return a >= e || Sat(*n.a, a + 1, e);
+        return t >= e || sat(n.a, t + 1);
+      case Op::kY:
+        return t > a && sat(n.a, t - 1);
+      case Op::kZ:
+        return t <= a || sat(n.a, t - 1);
+      case Op::kRise:
+        return sat(n.a, t) && (t == a || !sat(n.a, t - 1));
+      case Op::kFall:
+        return !sat(n.a, t) && (t == a || sat(n.a, t - 1));
       case Op::kF:
-        for (int t : Times(n, a, e)) {
-          if (Sat(*n.a, t, e)) return true;
+      case Op::kO:
+        for (int x : Times(n, t, a, e)) {
+          if (sat(n.a, x)) return true;
         }
         return false;
       case Op::kG:
-        for (int t : Times(n, a, e)) {
-          if (!Sat(*n.a, t, e)) return false;
+      case Op::kH:
+        for (int x : Times(n, t, a, e)) {
+          if (!sat(n.a, x)) return false;
         }
         return true;
       case Op::kU:
       case Op::kT: {
-        std::vector<int> times = n.op == Op::kU ? Times(n, a, e) : Times(Node{}, a, e);
+        std::vector<int> times = n.op == Op::kU ? Times(n, t, a, e) : Times(Node{}, t, a, e);
         for (int t1 : times) {
-          if (!Sat(*n.b, t1, e)) continue;
+          if (!Sat(*n.b, t1, a, e)) continue;
           bool all = true, any = false;
-          for (int t2 = a; t2 < t1; ++t2) {
-            bool s = Sat(*n.a, t2, t1);
+          for (int t2 = t; t2 < t1; ++t2) {
+            bool s = Sat(*n.a, t2, a, t1);
             all = all && s;
             any = any || s;
           }
@@ -533,6 +586,14 @@ class Oracle {
         }
         return false;
       }
+      case Op::kS:
+        for (int t1 : Times(n, t, a, e)) {
+          if (!Sat(*n.b, t1, a, e)) continue;
+          bool all = true;
+          for (int t2 = t1 + 1; t2 <= t; ++t2) all = all && Sat(*n.a, t2, t1, e);
+          if (all) return true;
+        }
+        return false;
     }
     return false;
   }
@@ -540,8 +601,8 @@ class Oracle {
   const std::vector<std::vector<double>>& rows_;
   double rho_max_;
   Mode mode_;
-  std::map<std::tuple<const Node*, int, int>, double> rho_memo_;
-  std::map<std::tuple<const Node*, int, int>, bool> sat_memo_;
+  std::map<std::tuple<const Node*, int, int, int>, double> rho_memo_;
+  std::map<std::tuple<const Node*, int, int, int>, bool> sat_memo_;
 };
 
 // Random formulas and their spec text. Every construct generated is counted in `coverage`.
@@ -621,20 +682,31 @@ class Generator {
   std::unique_ptr<Node> Formula(int depth, bool temporal = false) {
     if (depth <= 0 && !temporal) return Leaf();
     if (!temporal && Coin(0.15)) return Leaf();
-    static const Op kAll[] = {Op::kNot,  Op::kAnd,      Op::kOr, Op::kImplies, Op::kIff, Op::kXor,
-                              Op::kNext, Op::kWeakNext, Op::kF,  Op::kG,       Op::kU,   Op::kT};
-    static const Op kTemporal[] = {Op::kNext, Op::kWeakNext, Op::kF, Op::kG, Op::kU, Op::kT};
+    static const Op kAll[] = {Op::kNot, Op::kAnd,  Op::kOr,       Op::kImplies, Op::kIff,
+                              Op::kXor, Op::kNext, Op::kWeakNext, Op::kF,       Op::kG,
+                              Op::kU,   Op::kT,    Op::kY,        Op::kZ,       Op::kO,
+                              Op::kH,   Op::kS,    Op::kRise,     Op::kFall};
+    static const Op kTemporal[] = {Op::kNext, Op::kWeakNext, Op::kF, Op::kG, Op::kU, Op::kT,
+                                   Op::kY,    Op::kZ,        Op::kO, Op::kH, Op::kS};
     auto n = std::make_unique<Node>();
-    n->op = temporal ? kTemporal[Int(0, 5)] : kAll[Int(0, 11)];
+    do {
+      n->op = temporal ? kTemporal[Int(0, 10)] : kAll[Int(0, 18)];
+    } while (n->op == Op::kT && !then_);
     int sub = std::max(depth - 1, 0);
     switch (n->op) {
       case Op::kNot:
       case Op::kNext:
       case Op::kWeakNext:
+      case Op::kY:
+      case Op::kZ:
+      case Op::kRise:
+      case Op::kFall:
         n->a = Formula(sub);
         break;
       case Op::kF:
       case Op::kG:
+      case Op::kO:
+      case Op::kH:
         MaybeBound(*n);
         n->a = Formula(sub);
         break;
@@ -647,14 +719,14 @@ class Generator {
         n->b = Formula(sub);
         break;
       case Op::kU:
-      case Op::kT: {
-        if (n->op == Op::kU) MaybeBound(*n);
+      case Op::kT:
+      case Op::kS: {
+        if (n->op != Op::kT) MaybeBound(*n);
         // Often a temporal operator in the left operand, which reads truncated windows.
         bool temporal_left = Coin(0.5);
         n->a = Formula(sub, temporal_left);
         n->b = Formula(sub);
-        if (temporal_left)
-          coverage_[n->op == Op::kU ? "U with temporal left" : "T with temporal left"]++;
+        if (temporal_left) coverage_[OpName(*n).substr(0, 1) + " with temporal left"]++;
         break;
       }
       default:
@@ -694,6 +766,20 @@ class Generator {
         return n.bounded ? "U[]" : "U";
       case Op::kT:
         return "T";
+      case Op::kY:
+        return "Y";
+      case Op::kZ:
+        return "Z";
+      case Op::kO:
+        return n.bounded ? "O[]" : "O";
+      case Op::kH:
+        return n.bounded ? "H[]" : "H";
+      case Op::kS:
+        return n.bounded ? "S[]" : "S";
+      case Op::kRise:
+        return "rise";
+      case Op::kFall:
+        return "fall";
       default:
         return "leaf";
     }
@@ -715,12 +801,19 @@ class Generator {
         return 3;
       case Op::kU:
       case Op::kT:
+      case Op::kS:
         return 4;
       case Op::kNot:
       case Op::kNext:
       case Op::kWeakNext:
       case Op::kF:
       case Op::kG:
+      case Op::kY:
+      case Op::kZ:
+      case Op::kO:
+      case Op::kH:
+      case Op::kRise:
+      case Op::kFall:
         return 5;
       default:
         return 6;
@@ -795,18 +888,37 @@ class Generator {
         return Print(*n.a, 5) + (words ? " until" : " U") + Bounds(n) + " " + Print(*n.b, 4);
       case Op::kT:
         return Print(*n.a, 5) + (words ? " then " : " T ") + Print(*n.b, 4);
+      case Op::kY:
+        return (words ? "previous " : "Y ") + Print(*n.a, 5);
+      case Op::kZ:
+        return (words ? "wprevious " : "Z ") + Print(*n.a, 5);
+      case Op::kO:
+        return (words ? "once" : "O") + Bounds(n) + " " + Print(*n.a, 5);
+      case Op::kH:
+        return (words ? "historically" : "H") + Bounds(n) + " " + Print(*n.a, 5);
+      case Op::kS:
+        return Print(*n.a, 5) + (words ? " since" : " S") + Bounds(n) + " " + Print(*n.b, 4);
+      case Op::kRise:
+        return "rise " + Print(*n.a, 5);
+      case Op::kFall:
+        return "fall " + Print(*n.a, 5);
     }
     return "";
   }
 
-  // The whole spec for formula `root`, named `phi`.
-  std::string Spec(const Node& root, Mode mode, double rho_max) {
+  // Whether formulas may have T (which has no past mirror).
+  void AllowThen(bool allow) { then_ = allow; }
+
+  // The whole spec for formula `root`, named `phi` (and `also`, named `psi`).
+  std::string Spec(const Node& root, Mode mode, double rho_max, const Node* also = nullptr) {
     definitions_.clear();
     std::string phi = Print(root, 0);
+    std::string psi = also != nullptr ? Print(*also, 0) : "";
     std::string spec =
         mode == Mode::kUnbounded ? "state x, y\n" : "state x in [-2, 2], y in [-2, 2]\n";
     spec += definitions_;
     spec += "formula phi = " + phi + "\n";
+    if (also != nullptr) spec += "formula psi = " + psi + "\n";
     if (mode == Mode::kNormalizeOff) spec += "option normalize = off\n";
     if (!std::isinf(rho_max)) spec += "option rho_max = " + Number(rho_max) + "\n";
     return spec;
@@ -817,6 +929,7 @@ class Generator {
   std::map<std::string, int>& coverage_;
   int names_ = 0;
   std::string definitions_;
+  bool then_ = true;
 };
 
 std::string TrajectoryText(const std::vector<std::vector<double>>& rows) {
@@ -859,16 +972,20 @@ TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
     bool ok = true;
     for (int a = 0; a < n && ok; ++a) {
       for (int e = a; e < n && ok; ++e) {
-        double got =
-            interp.Robustness(phi, static_cast<std::size_t>(a), static_cast<std::size_t>(e));
-        double want = oracle.Rho(*root, a, e);
-        bool sat = oracle.Sat(*root, a, e);
-        if (got != want || (got > 0 && !sat) || (got < 0 && sat)) {
-          ADD_FAILURE() << "seed " << seed << ", window [" << a << ", " << e << "]: interpreter "
-                        << got << ", oracle " << want << ", Boolean " << sat << "\nspec:\n"
-                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
-          ok = false;
-          ++failures;
+        for (int t = a; t <= e && ok; ++t) {  // every position of the window
+          double got =
+              interp.RobustnessAt(phi, static_cast<std::size_t>(t), static_cast<std::size_t>(a),
+                                  static_cast<std::size_t>(e));
+          double want = oracle.Rho(*root, t, a, e);
+          bool sat = oracle.Sat(*root, t, a, e);
+          if (got != want || (got > 0 && !sat) || (got < 0 && sat)) {
+            ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
+                          << "]: interpreter " << got << ", oracle " << want << ", Boolean " << sat
+                          << "\nspec:\n"
+                          << spec << "trajectory (x, y): " << TrajectoryText(rows);
+            ok = false;
+            ++failures;
+          }
         }
       }
     }
@@ -900,6 +1017,17 @@ TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
                            "T",
                            "U with temporal left",
                            "T with temporal left",
+                           "S with temporal left",
+                           "Y",
+                           "Z",
+                           "O",
+                           "O[]",
+                           "H",
+                           "H[]",
+                           "S",
+                           "S[]",
+                           "rise",
+                           "fall",
                            "named formula",
                            "word form",
                            "N=1",
@@ -910,6 +1038,127 @@ TEST(InterpreterOracleTest, RandomFormulasAgreeWithANaiveEvaluator) {
                            "N=6",
                            "N=7",
                            "N=8"}) {
+    EXPECT_GT(coverage[what], 0) << what;
+  }
+}
+
+// The time mirror (docs/language.md, "Time reversal"): X and Y, WX and Z, F and O, G and H,
+// U and S swapped (bounds kept); rise p, which is p && !Y p, becomes p && !X p, and fall p
+// (!p && Z p) becomes !p && WX p. Names are dropped (the mirror defines none).
+std::unique_ptr<Node> Mirror(const Node& n) {
+  auto m = std::make_unique<Node>();
+  m->op = n.op;
+  m->sides = n.sides;
+  m->cmps = n.cmps;
+  m->scale = n.scale;
+  m->bounded = n.bounded;
+  m->lo = n.lo;
+  m->hi = n.hi;
+  if (n.a) m->a = Mirror(*n.a);
+  if (n.b) m->b = Mirror(*n.b);
+  auto unary = [](Op op, std::unique_ptr<Node> a) {
+    auto u = std::make_unique<Node>();
+    u->op = op;
+    u->a = std::move(a);
+    return u;
+  };
+  switch (n.op) {
+    case Op::kNext:
+      m->op = Op::kY;
+      break;
+    case Op::kY:
+      m->op = Op::kNext;
+      break;
+    case Op::kWeakNext:
+      m->op = Op::kZ;
+      break;
+    case Op::kZ:
+      m->op = Op::kWeakNext;
+      break;
+    case Op::kF:
+      m->op = Op::kO;
+      break;
+    case Op::kO:
+      m->op = Op::kF;
+      break;
+    case Op::kG:
+      m->op = Op::kH;
+      break;
+    case Op::kH:
+      m->op = Op::kG;
+      break;
+    case Op::kU:
+      m->op = Op::kS;
+      break;
+    case Op::kS:
+      m->op = Op::kU;
+      break;
+    case Op::kRise:
+    case Op::kFall: {
+      const bool rise = n.op == Op::kRise;
+      std::unique_ptr<Node> p = std::move(m->a);
+      std::unique_ptr<Node> q = Mirror(*n.a);
+      m->op = Op::kAnd;
+      m->a = rise ? std::move(p) : unary(Op::kNot, std::move(p));
+      m->b = rise ? unary(Op::kNot, unary(Op::kNext, std::move(q)))
+                  : unary(Op::kWeakNext, std::move(q));
+      break;
+    }
+    default:
+      break;
+  }
+  return m;
+}
+
+TEST(InterpreterOracleTest, PastFormulasAreTheTimeMirrorsOfFutureOnes) {
+  // rho(phi, t, a, e; s) = rho(mirror(phi), N-1-t, N-1-e, N-1-a; s') with s'_x = s_{N-1-x},
+  // for every position and window, temporal operands (and truncated windows) included.
+  std::map<std::string, int> coverage;
+  int failures = 0;
+  int past_at_end = 0;  // cases with a past operator at the root, read at the last step
+  for (int seed = 0; seed < 400 && failures < 5; ++seed) {
+    Generator gen(static_cast<std::uint32_t>(seed) * 104729u + 7u, coverage);
+    gen.AllowThen(false);
+    const Mode mode = static_cast<Mode>(seed % 3);
+    const double rho_max =
+        std::array<double, 3>{kInf, 3, 0.25}[static_cast<std::size_t>(seed / 3 % 3)];
+    std::unique_ptr<Node> root = gen.Formula(gen.Int(1, 4), seed % 2 == 0);
+    std::unique_ptr<Node> mirror = Mirror(*root);
+    std::string spec = gen.Spec(*root, mode, rho_max, mirror.get());
+    const int n = 1 + seed % 7;
+    std::vector<std::vector<double>> rows(static_cast<std::size_t>(n));
+    for (auto& r : rows) r = {gen.GridValue(), gen.GridValue()};
+    Compiled c = Compile(spec);
+    ASSERT_TRUE(c.ok) << spec << c.Render();
+    std::vector<double> flat, reversed;
+    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+      reversed.insert(reversed.end(), it->begin(), it->end());
+    }
+    Interpreter forward(c.model, flat.data(), rows.size());
+    Interpreter backward(c.model, reversed.data(), rows.size());
+    const NodeId phi = c.model.FindFormula("phi")->root, psi = c.model.FindFormula("psi")->root;
+    past_at_end += IsPastOp(root->op);
+    const auto last = static_cast<std::size_t>(n - 1);
+    for (std::size_t a = 0; a <= last; ++a) {
+      for (std::size_t e = a; e <= last; ++e) {
+        for (std::size_t t = a; t <= e; ++t) {
+          const double x = forward.RobustnessAt(phi, t, a, e);
+          const double y = backward.RobustnessAt(psi, last - t, last - e, last - a);
+          if (x == y || (std::isnan(x) && std::isnan(y))) continue;
+          ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
+                        << "]: " << x << ", mirrored " << y << "\nspec:\n"
+                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
+          ++failures;
+          t = e = a = last + 1;  // one report per case
+        }
+      }
+    }
+  }
+  EXPECT_GT(past_at_end, 20);
+  for (const char* what :
+       {"Y", "Z", "O", "O[]", "H", "H[]", "S", "S[]", "rise", "fall", "X", "WX", "F[]", "G[]", "U",
+        "U[]", "S with temporal left", "U with temporal left"}) {
     EXPECT_GT(coverage[what], 0) << what;
   }
 }
