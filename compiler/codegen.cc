@@ -190,7 +190,8 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
   code.Line("//");
   code.Line("// Kernels: for each formula, per time step of the linear sweep:");
   for (std::size_t k = 0; k < plans.size(); ++k) {
-    code.Linef("//   {}: {}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind));
+    code.Linef("//   {}: {}{}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind),
+               plans[k].has_forward() ? ", after a forward pass (past-time operators)" : "");
     code.Linef("//     {}", CostLine(plans[k]));
     code.Linef("//     {}", OverTimeCostLine(plans[k]));
     code.Linef("//     horizon {}", DescribeHorizon(plans[k].horizon));

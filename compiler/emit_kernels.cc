@@ -424,7 +424,9 @@ class Printer {
         fmt::format(
             "/// of every suffix (`{}(states + t * state_dim, n - t)`, bit for bit), in one",
             kn_.value),
-        "/// evaluation."};
+        plan_.has_forward()
+            ? "/// evaluation per suffix (N^2: the past before a suffix is not its own)."
+            : "/// evaluation."};
     if (plan_.has_forward()) {
       // The sweep's value at step t reads the past before t: it is not the suffix's. One
       // evaluation per suffix (N^2).
@@ -943,7 +945,8 @@ class Printer {
     };
     code_.Linef("// {} = {}", kn_.value,
                 Clip(CppCommentText(plan_.def->text), CodeWriter::kColumns - 6 - kn_.value.size()));
-    code_.Linef("// Kernel class: {}.", DescribeClass(plan_.kernel.kind));
+    code_.Linef("// Kernel class: {}{}.", DescribeClass(plan_.kernel.kind),
+                plan_.has_forward() ? ", after a forward pass (past-time operators)" : "");
     code_.Line("// Key (variables of the kernels and what they stand for):");
     std::vector<std::uint32_t> components;
     for (NodeId id : plan_.kernel.scalars) {

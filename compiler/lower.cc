@@ -589,11 +589,13 @@ class Lowering {
     StepCost c = plan_.kernel.cost;
     for (NodeId id : plan_.kernel.nodes) {
       const StepCost& n = plan_.nodes[id].cost;
-      c.sqrt += n.sqrt;
-      c.minmax += n.minmax;
-      c.addsub += n.addsub;
-      c.muldiv += n.muldiv;
-      c.transcendental += n.transcendental;
+      // A state formula both time loops read is computed in each.
+      const int times = (plan_.in_forward[id] ? 1 : 0) + (plan_.in_sweep[id] ? 1 : 0);
+      c.sqrt += times * n.sqrt;
+      c.minmax += times * n.minmax;
+      c.addsub += times * n.addsub;
+      c.muldiv += times * n.muldiv;
+      c.transcendental += times * n.transcendental;
       c.state_doubles += n.state_doubles;
     }
     if (!plan_.flagged_atoms.empty()) ++c.state_doubles;  // nan_seen
@@ -612,7 +614,9 @@ class Lowering {
       std::int64_t per_step = 0;
       for (NodeId id : plan_.kernel.nodes) {
         const NodePlan& p = plan_.nodes[id];
-        per_step += p.tape_per_step;
+        // A state formula both time loops read is computed (and taped) in each.
+        per_step +=
+            p.tape_per_step * ((plan_.in_forward[id] ? 1 : 0) + (plan_.in_sweep[id] ? 1 : 0));
         if (!plan_.stack_buffers) {
           plan_.work_doubles.AddScaled(p.buffer_size, 1);
           plan_.eval_doubles.AddScaled(p.buffer_size, 2);

@@ -31,6 +31,7 @@
 
 #include <fmt/format.h>
 
+#include "kernel_plan.h"
 #include "names.h"
 
 namespace tltl {
@@ -45,13 +46,17 @@ constexpr std::int64_t kEndless = std::numeric_limits<std::int64_t>::max();
 
 std::string Neg(const std::string& a) { return a[0] == '-' ? a.substr(1) : "-" + a; }
 
-// A read of atom `atom` at the steps s in [lo, hi] (hi kEndless: up to e), each once row
-// s + delay has arrived and not before row `start`.
+// A read of the value `var` (an atom `pJ`, or a past formula's value at its row) at the steps
+// s in [lo, hi] (hi kEndless: up to e), each once row s + delay has arrived and not before
+// row `start`.
 struct Read {
-  NodeId atom;
+  NodeId atom;      // the atom's index (the order of the checks), kNoAtom for a past formula
+  std::string var;  // the value read
   std::int64_t lo, hi, delay, start;
+  static constexpr NodeId kNoAtom = ~NodeId{0};
   bool operator<(const Read& o) const {
-    return std::tie(atom, lo, hi, delay, start) < std::tie(o.atom, o.lo, o.hi, o.delay, o.start);
+    return std::tie(atom, var, lo, hi, delay, start) <
+           std::tie(o.atom, o.var, o.lo, o.hi, o.delay, o.start);
   }
 };
 
@@ -60,10 +65,8 @@ class Builder {
   explicit Builder(const Model& model) : model_(model), rho_inf_(std::isinf(model.rho_max)) {}
 
   MonitorPlan Build(NodeId root) {
-    const std::vector<bool> reach = model_.Reachable(root);
-    for (NodeId id = 0; id < reach.size(); ++id) {
-      if (reach[id] && IsPast(Node(id).op)) Fail("a past-time operator");
-    }
+    kernel_ = PlanKernel(model_, root);
+    if (!kernel_.past_unsupported.empty()) Fail(kernel_.past_unsupported);
     plan_.value = ok_ ? At(root, 0) : "0.0";
     ReadsAt(root, 0);
     if (!ok_) {
@@ -79,7 +82,9 @@ class Builder {
 
  private:
   const FormulaNode& Node(NodeId id) const { return model_.formulas.node(id); }
-  bool State(NodeId id) const { return !Node(id).temporal; }
+  // A state formula: its value at a position is known once that row has arrived. Past
+  // formulas (KernelPlan::stepped) are, on the window [0, e]: their recurrences run forward.
+  bool State(NodeId id) const { return !Node(id).temporal || kernel_.stepped[id]; }
 
   std::string Fail(const std::string& why) {
     if (ok_) plan_.why_not = why;
@@ -146,6 +151,7 @@ class Builder {
   std::string Cur(NodeId id) {
     auto it = cur_.find(id);
     if (it != cur_.end()) return it->second;
+    if (kernel_.stepped[id]) return cur_[id] = Past(id);
     const FormulaNode& n = Node(id);
     std::string v;
     switch (n.op) {
@@ -173,6 +179,129 @@ class Builder {
         break;
     }
     return cur_[id] = v;
+  }
+
+  // ---- past formulas ----------------------------------------------------------------------
+
+  // The NaN-propagating min/max (detail::min/max) of a past formula's recurrences, folding
+  // only identities: a past formula's value must be NaN when it read a NaN (see AddReads),
+  // which absorption (max(x, +inf) = +inf) would lose.
+  std::string Prop(bool max, const std::string& a, const std::string& b) const {
+    const int identity = max ? 1 : 4;
+    if (Rank(a) == identity) return b;
+    if (Rank(b) == identity) return a;
+    return fmt::format("detail::{}({}, {})", max ? "max" : "min", a, b);
+  }
+
+  // A register holding `value` from k rows ago (0: `value` itself; 0.0 before row k, which
+  // the callers never read). The delay line shifts after the row, oldest first: each line
+  // goes before those of the younger registers.
+  std::string RowsAgo(const std::string& value, std::int64_t k,
+                      std::map<std::int64_t, std::string>& line) {
+    if (k == 0) return value;
+    auto it = line.find(k);
+    if (it != line.end()) return it->second;
+    const std::string younger = RowsAgo(value, k - 1, line);
+    const std::string r = Member("0.0");
+    plan_.post.insert(plan_.post.begin(), fmt::format("{} = {};", r, younger));
+    return line[k] = r;
+  }
+
+  // The value at the current row e of past formula `id` (KernelPlan::stepped) on [0, e], by
+  // its forward recurrence (the mirror of the sweep's, docs/codegen.md "Past-time
+  // operators"), with every min/max NaN-propagating, its state formulas included.
+  std::string Past(NodeId id) {
+    auto it = past_.find(id);
+    if (it != past_.end()) return it->second;
+    const FormulaNode& n = Node(id);
+    std::string v;
+    auto bounded_window = [&](bool max, NodeId operand) {
+      // O[l,h] / H[l,h]: rows [max(e - h, 0), e - l]; empty while e < l.
+      if (n.hi > kMaxMonitorWindow) {
+        return Fail(fmt::format("a bounded past window longer than {} steps", kMaxMonitorWindow));
+      }
+      std::map<std::int64_t, std::string> line;
+      const std::string p = Past(operand);
+      std::string r = max ? kNegInf : kInf;
+      for (std::int64_t j = n.lo; j <= n.hi; ++j) {
+        r = Local(Prop(max, r, Sel(Ge(j), RowsAgo(p, j, line), max ? kNegInf : kInf)));
+      }
+      return Sel(Ge(n.lo), r, max ? kNegRho : kRho);
+    };
+    switch (n.op) {
+      case FormulaOp::kTrue:
+        v = kRho;
+        break;
+      case FormulaOp::kFalse:
+        v = kNegRho;
+        break;
+      case FormulaOp::kAtom:
+        v = LocalName(Role::kAtom, n.a);
+        break;
+      case FormulaOp::kNot:
+        v = Local(Neg(Past(n.a)));
+        break;
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+        v = Local(Prop(n.op == FormulaOp::kOr, Past(n.a), Past(n.b)));
+        break;
+      case FormulaOp::kImplies:
+        v = Local(Prop(true, Neg(Past(n.a)), Past(n.b)));
+        break;
+      case FormulaOp::kPrevious: {
+        // The operand one row ago; -rho_max at row 0 (the register's first value).
+        const std::string r = Member(kNegRho);
+        v = Local(r);
+        plan_.post.push_back(fmt::format("{} = {};", r, Past(n.a)));
+        break;
+      }
+      case FormulaOp::kOnce:
+      case FormulaOp::kHistorically: {
+        const bool max = n.op == FormulaOp::kOnce;
+        if (n.bounded) {
+          v = bounded_window(max, n.a);
+          break;
+        }
+        const std::string r = Member(max ? kNegInf : kInf);
+        Update(r, "", Prop(max, r, Past(n.a)));
+        v = r;
+        break;
+      }
+      case FormulaOp::kSince: {
+        const std::string p = Past(n.a), q = Past(n.b);
+        if (!n.bounded) {
+          // w: the best term with t' < e so far, extended by p_e; the term t' = e is
+          // min(q_e, rho_max). At row 0 there is no t' < e (p is not read).
+          const std::string w = Member(kNegInf);
+          plan_.uses_step = true;
+          const std::string later =
+              Local(fmt::format("e == 0u ? {} : {}", kNegInf, Prop(false, p, w)));
+          Update(w, "", Prop(true, q, later));
+          v = Local(Prop(true, Prop(false, q, kRho), later));
+          break;
+        }
+        if (n.hi > kMaxMonitorWindow) {
+          v = Fail(fmt::format("a bounded past window longer than {} steps", kMaxMonitorWindow));
+          break;
+        }
+        // max over j in [l, min(h, e)] of min(q_{e-j}, p_e .. p_{e-j+1}).
+        std::map<std::int64_t, std::string> pl, ql;
+        std::string run = kRho, r = kNegInf;
+        for (std::int64_t j = 0; j <= n.hi; ++j) {
+          if (j >= n.lo) {
+            const std::string term = Prop(false, RowsAgo(q, j, ql), run);
+            r = Local(Prop(true, r, Sel(Ge(j), Local(term), kNegInf)));
+          }
+          if (j < n.hi) run = Local(Prop(false, run, RowsAgo(p, j, pl)));
+        }
+        v = Sel(Ge(n.lo), r, kNegRho);
+        break;
+      }
+      default:
+        v = Fail("a future-time operator under a past-time one");
+        break;
+    }
+    return past_[id] = v;
   }
 
   std::string At(NodeId id, std::int64_t k) {
@@ -560,7 +689,15 @@ class Builder {
 
   void AddReads(NodeId id, std::int64_t lo, std::int64_t hi, std::int64_t delay,
                 std::int64_t start) {
-    for (NodeId atom : model_.AtomsOf(id)) reads_.insert({atom, lo, hi, delay, start});
+    if (kernel_.stepped[id]) {
+      // A past formula's value at its row is NaN exactly when a value it read is (its
+      // recurrences propagate NaN, see Past): one read of that value.
+      reads_.insert({Read::kNoAtom, Cur(id), lo, hi, delay, start});
+      return;
+    }
+    for (NodeId atom : model_.AtomsOf(id)) {
+      reads_.insert({atom, LocalName(Role::kAtom, atom), lo, hi, delay, start});
+    }
   }
 
   // The atoms node `id` reads at position k (ReadsFrom: at every position in [k, e]).
@@ -610,7 +747,7 @@ class Builder {
   // True when read `a` reports every NaN read `b` does, no later: the same atom, read at every
   // step of b's range as soon as its row arrives.
   static bool Covers(const Read& a, const Read& b) {
-    return a.atom == b.atom && a.delay == 0 && a.start == 0 && a.lo <= b.lo && a.hi >= b.hi;
+    return a.var == b.var && a.delay == 0 && a.start == 0 && a.lo <= b.lo && a.hi >= b.hi;
   }
 
   // One sticky flag per first row `start` (0 for most reads): set when a read step is NaN.
@@ -621,16 +758,16 @@ class Builder {
       for (const Read& o : reads_) covered = covered || ((o < r || r < o) && Covers(o, r));
       if (!covered) reads.push_back(r);
     }
-    std::map<NodeId, std::string> late;                   // atoms one row late
+    std::map<std::string, std::string> late;              // values one row late
     std::map<std::int64_t, std::vector<std::string>> by;  // start -> conditions
     for (const Read& r : reads) {
-      std::string v = LocalName(Role::kAtom, r.atom);
+      std::string v = r.var;
       if (r.delay > 0) {
-        auto it = late.find(r.atom);
+        auto it = late.find(r.var);
         if (it == late.end()) {
           const std::string reg = Member("0.0");
           plan_.post.push_back(fmt::format("{} = {};", reg, v));
-          it = late.emplace(r.atom, reg).first;
+          it = late.emplace(r.var, reg).first;
         }
         v = it->second;
       }
@@ -720,7 +857,8 @@ class Builder {
   MonitorPlan plan_;
   bool ok_ = true;
   NodeId next_ = 0;
-  std::map<NodeId, std::string> cur_, last_;
+  std::map<NodeId, std::string> cur_, last_, past_;
+  KernelPlan kernel_;
   std::map<std::pair<NodeId, std::int64_t>, std::string> at_;
   std::map<std::tuple<NodeId, std::int64_t, bool>, std::string> agg_;
   std::set<Read> reads_;

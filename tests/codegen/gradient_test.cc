@@ -46,6 +46,7 @@ double SoftBound(const Model& m, NodeId id, std::size_t n) {
       return 0;
     case FormulaOp::kNot:
     case FormulaOp::kNext:
+    case FormulaOp::kPrevious:
       return SoftBound(m, f.a, n);
     case FormulaOp::kAnd:
     case FormulaOp::kOr:
@@ -53,10 +54,13 @@ double SoftBound(const Model& m, NodeId id, std::size_t n) {
       return std::max(SoftBound(m, f.a, n), SoftBound(m, f.b, n)) + ln2;
     case FormulaOp::kEventually:
     case FormulaOp::kAlways:
+    case FormulaOp::kOnce:  // the past operators: the bounds of their mirrors
+    case FormulaOp::kHistorically:
       return SoftBound(m, f.a, n) +
              std::log(f.bounded ? static_cast<double>(f.hi - f.lo + 1) : static_cast<double>(n));
     case FormulaOp::kUntil:
     case FormulaOp::kThen:
+    case FormulaOp::kSince:
       return std::max(SoftBound(m, f.a, n), SoftBound(m, f.b, n)) +
              (2.0 * static_cast<double>(n) + 1) * ln2;
   }
