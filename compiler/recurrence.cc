@@ -68,6 +68,10 @@ void RecurrenceEmitter::SweepState() const {
   };
   // Huge time bounds: the clamped bounds, min(bound, n), first (see PlanBufferSize).
   auto clamp = [&](Role role, NodeId id, std::int64_t bound) {
+    if (bound == 0) {  // (n < 0 would draw -Wtype-limits)
+      code_.Linef("const std::size_t {} = 0;  // clamped to n", L(role, id));
+      return;
+    }
     code_.Linef("const std::size_t {0} = n < {1} ? n : {1};  // clamped to n", L(role, id), bound);
   };
   for (NodeId id : plan_.kernel.nodes) {

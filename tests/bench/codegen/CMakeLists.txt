@@ -64,3 +64,12 @@ add_executable(tltl_horizon_bench horizon_bench.cc)
 target_link_libraries(tltl_horizon_bench PRIVATE tltl_horizon_bench_specs benchmark::benchmark
                                                  tltl_warnings)
 target_compile_options(tltl_horizon_bench PRIVATE ${bench_flags})
+
+# Past-time operators against the future formulas of the same shape (issue 13), value kernel
+# at N = 500, 5000, 50000 and monitor push:
+#   build/bench/tests/bench/codegen/tltl_past_bench --benchmark_repetitions=3
+tltl_add_specs(tltl_past_bench_specs SPECS ${CMAKE_CURRENT_SOURCE_DIR}/past.tltl)
+add_executable(tltl_past_bench past_bench.cc)
+target_link_libraries(tltl_past_bench PRIVATE tltl_past_bench_specs benchmark::benchmark
+                                              tltl_warnings)
+target_compile_options(tltl_past_bench PRIVATE ${bench_flags})

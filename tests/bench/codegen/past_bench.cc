@@ -1,0 +1,72 @@
+// Past-time operators (issue 13): the value kernel of three past formulas against the future
+// formula of the same shape, at N = 500, 5000 and 50000 (one trajectory per call, work memory
+// allocated once), and the online monitor's push per row.
+//   build/bench/tests/bench/codegen/tltl_past_bench --benchmark_repetitions=3
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "past.hpp"
+
+namespace {
+
+std::vector<double> Trajectory(std::size_t n) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> s(n * past::state_dim);
+  for (double& v : s) v = u(rng);
+  return s;
+}
+
+using Kernel = double (*)(const double*, std::size_t, double*);
+using WorkSize = std::size_t (*)(std::size_t);
+
+void BM_Value(benchmark::State& state, Kernel kernel, WorkSize work_size) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<double> s = Trajectory(n);
+  std::vector<double> work(work_size(n) + 1);
+  for (auto _ : state) benchmark::DoNotOptimize(kernel(s.data(), n, work.data()));
+  state.counters["ns_per_row"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+template <typename Monitor>
+void BM_Monitor(benchmark::State& state) {
+  constexpr std::size_t kRows = 5000;
+  const std::vector<double> s = Trajectory(kRows);
+  Monitor m;
+  std::size_t t = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m.push(s.data() + t * past::state_dim));
+    if (++t == kRows) {
+      t = 0;
+      m.reset();
+    }
+  }
+}
+
+#define TLTL_PAST_BENCH(name)                                             \
+  BENCHMARK_CAPTURE(BM_Value, name, &past::name, &past::name##_work_size) \
+      ->Arg(500)                                                          \
+      ->Arg(5000)                                                         \
+      ->Arg(50000)
+
+TLTL_PAST_BENCH(once);
+TLTL_PAST_BENCH(eventually);
+TLTL_PAST_BENCH(since);
+TLTL_PAST_BENCH(until);
+TLTL_PAST_BENCH(hist);
+TLTL_PAST_BENCH(glob);
+BENCHMARK_TEMPLATE(BM_Monitor, past::once_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::eventually_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::since_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::until_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::hist_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::glob_monitor);
+
+}  // namespace
+
+BENCHMARK_MAIN();
