@@ -54,18 +54,18 @@ void BM_Monitor(benchmark::State& state) {
       ->Arg(5000)                                                         \
       ->Arg(50000)
 
-TLTL_PAST_BENCH(once);
-TLTL_PAST_BENCH(eventually);
-TLTL_PAST_BENCH(since);
-TLTL_PAST_BENCH(until);
-TLTL_PAST_BENCH(hist);
-TLTL_PAST_BENCH(glob);
-BENCHMARK_TEMPLATE(BM_Monitor, past::once_monitor);
-BENCHMARK_TEMPLATE(BM_Monitor, past::eventually_monitor);
-BENCHMARK_TEMPLATE(BM_Monitor, past::since_monitor);
-BENCHMARK_TEMPLATE(BM_Monitor, past::until_monitor);
-BENCHMARK_TEMPLATE(BM_Monitor, past::hist_monitor);
-BENCHMARK_TEMPLATE(BM_Monitor, past::glob_monitor);
+TLTL_PAST_BENCH(p_once);
+TLTL_PAST_BENCH(f_eventually);
+TLTL_PAST_BENCH(p_since);
+TLTL_PAST_BENCH(f_until);
+TLTL_PAST_BENCH(p_hist);
+TLTL_PAST_BENCH(f_glob);
+BENCHMARK_TEMPLATE(BM_Monitor, past::p_once_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::f_eventually_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::p_since_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::f_until_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::p_hist_monitor);
+BENCHMARK_TEMPLATE(BM_Monitor, past::f_glob_monitor);
 
 }  // namespace
 
