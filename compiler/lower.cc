@@ -190,65 +190,101 @@ class Lowering {
   // instead, and every node built only from such atoms ("NaN-covered") can then use the plain
   // one-instruction min/max: while the flag is clear its values are never NaN, and when it is
   // set the result is NaN anyway. Uncovered nodes keep the propagating min/max.
+  //
+  // A second class: atoms consumed at every step but the last (the left operand of an
+  // unbounded U/T consumed at step 0 or at every step, which the semantics never reads at
+  // t' = n-1), checked only while `i + 1 < n`. Their value at the last step is not checked,
+  // so it may be a NaN the flag does not see; they are flagged only when that value cannot
+  // reach the result: `last_read` (the sweep's value of a node at step n-1 may reach the
+  // result, for some n) must be false. Only Boolean operators pass it on, and only the left
+  // operand of an unbounded U/T cuts it: its recurrence selects -inf at the last step (kept
+  // for such a left operand even when the U/T is covered, NodePlan::nan_at_last).
   void PlanNanFlag() {
     const std::size_t size = model_.formulas.nodes().size();
-    std::vector<bool> at_zero(size, false);  // consumed at step 0 of the window [0, n-1]
-    std::vector<bool> always(size, false);   // consumed at every step 0 .. n-1
+    std::vector<bool> at_zero(size, false);    // consumed at step 0 of the window [0, n-1]
+    std::vector<bool> always(size, false);     // consumed at every step 0 .. n-1
+    std::vector<bool> but_last(size, false);   // consumed at every step 0 .. n-2
+    std::vector<bool> last_read(size, false);  // its value at step n-1 may reach the result
     const auto& nodes = plan_.kernel.nodes;
     at_zero[plan_.kernel.root] = true;
+    last_read[plan_.kernel.root] = true;                        // n = 1: step 0 is the last step
     for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
       const FormulaNode& n = Node(*it);
       const bool zero = at_zero[*it];
       const bool all = always[*it];
-      auto pass = [&](NodeId child, bool z, bool a) {
+      const bool most = but_last[*it];
+      const bool last = last_read[*it];
+      auto pass = [&](NodeId child, bool z, bool a, bool b, bool l) {
         if (z) at_zero[child] = true;
         if (a) always[child] = true;
+        if (a || b) but_last[child] = true;
+        if (l) last_read[child] = true;
       };
       switch (n.op) {
         case FormulaOp::kNot:
         case FormulaOp::kAnd:
         case FormulaOp::kOr:
         case FormulaOp::kImplies:
-          pass(n.a, zero, all);
-          if (IsBinary(n.op)) pass(n.b, zero, all);
+          pass(n.a, zero, all, most, last);
+          if (IsBinary(n.op)) pass(n.b, zero, all, most, last);
           break;
         case FormulaOp::kEventually:
         case FormulaOp::kAlways:
           // Unbounded at step t: the operand at t .. n-1. Bounded [l, h]: at t+l .. t+h.
           if (!n.bounded) {
-            pass(n.a, zero || all, zero || all);
-          } else if (n.lo == 0) {
-            pass(n.a, zero, all);
+            pass(n.a, zero || all, zero || all, false, true);
+          } else {
+            pass(n.a, n.lo == 0 && zero, n.lo == 0 && all, false, true);
           }
           break;
         case FormulaOp::kUntil:
         case FormulaOp::kThen:
-          // The right operand at t' in the window; the left one never at the last step.
+          // The right operand at t' in the window; the left one at t'' in [t, t'), never at the
+          // last step. Unbounded and consumed at step 0 (or at every step, or at every step but
+          // the last, which for n >= 2 includes step 0): the left operand at 0 .. n-2.
           if (!n.bounded) {
-            pass(n.b, zero || all, zero || all);
-          } else if (n.lo == 0) {
-            pass(n.b, zero, all);
+            pass(n.b, zero || all, zero || all, most, true);
+            pass(n.a, false, false, zero || all || most, false);
+          } else {
+            pass(n.b, n.lo == 0 && zero, n.lo == 0 && all, false, true);
+            pass(n.a, false, false, false, true);
           }
           break;
-        default:  // X: the operand one step later, never at step 0
+        case FormulaOp::kNext:  // the operand one step later, never at step 0
+          pass(n.a, false, false, false, true);
+          break;
+        default:
           break;
       }
     }
     for (NodeId id : nodes) {  // children first
       const FormulaNode& n = Node(id);
-      bool& covered = plan_.nodes[id].covered;
+      NodePlan& p = plan_.nodes[id];
       switch (n.op) {
         case FormulaOp::kTrue:
         case FormulaOp::kFalse:
-          covered = true;
+          p.covered = true;
           break;
         case FormulaOp::kAtom:
-          covered = always[id];
-          if (covered) plan_.flagged_atoms.push_back(n.a);
+          if (always[id]) {
+            p.covered = true;
+            plan_.flagged_atoms.push_back(n.a);
+          } else if (but_last[id] && !last_read[id]) {
+            p.covered = true;
+            p.nan_at_last = true;
+            plan_.flagged_atoms.push_back(n.a);
+            plan_.flagged_but_last.push_back(n.a);
+          }
           break;
-        default:
-          covered = plan_.nodes[n.a].covered && (!IsBinary(n.op) || plan_.nodes[n.b].covered);
+        default: {
+          const NodePlan& a = plan_.nodes[n.a];
+          const NodePlan* b = IsBinary(n.op) ? &plan_.nodes[n.b] : nullptr;
+          p.covered = a.covered && (b == nullptr || b->covered);
+          // An unbounded U/T selects -inf at the last step instead of reading its left operand.
+          const bool cut = !n.bounded && (n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen);
+          p.nan_at_last = (!cut && a.nan_at_last) || (b != nullptr && b->nan_at_last);
           break;
+        }
       }
     }
   }

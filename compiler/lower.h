@@ -66,6 +66,9 @@ struct NodePlan {
   WindowAlgo window = WindowAlgo::kNone;
   bool covered = false;       // NaN-covered: plain min/max (see PlanNanFlag)
   bool needs_matrix = false;  // column evaluation: U/T with a matrix of left values
+  // Covered through an atom checked at every step but the last: its value at the last step may
+  // be NaN while the flag is clear (it never reaches the result; see PlanNanFlag).
+  bool nan_at_last = false;
   // Bounds clamped to the trajectory's length at run time (a kernel with buffers in work
   // memory): the buffers hold min(bound, n) + 1 values, and the work per step is bounded by
   // min(bound, n) (docs/codegen.md, "Huge time bounds").
@@ -109,7 +112,9 @@ struct FormulaPlan {
   VectorLoops loops;                  // wide vector reductions, as loops (reduction.h)
   std::vector<NodePlan> nodes;        // by formula node id (only the reachable ones filled)
   std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
-  bool rho_inf = true;                // rho_max is infinite
+  // Those of flagged_atoms checked only while i + 1 < n (every step but the last).
+  std::vector<NodeId> flagged_but_last;
+  bool rho_inf = true;  // rho_max is infinite
   bool linear = true;
   bool stack_buffers = true;         // linear, buffers small enough for the stack
   std::int64_t buffer_doubles = 0;   // all sweep buffers, per trajectory (unclamped)

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace tltl {
 
 namespace {
@@ -124,17 +126,25 @@ void RecurrenceEmitter::NanFlagUpdate() const {
   if (flagged.empty()) return;
   // `|`, not `||`: no branches. std::isunordered tests two values with one compare
   // instruction (vcmpunordpd), where `p != p` needs one per value. The first term is an int
-  // so that clang's -Wbitwise-instead-of-logical does not object to bool | bool.
+  // so that clang's -Wbitwise-instead-of-logical does not object to bool | bool. An atom
+  // checked at every step but the last (see PlanNanFlag) enters as `(i + 1 < n ? p : 0.0)`:
+  // a select on the step index, which both compilers keep branch-free (a separate
+  // `static_cast<int>(i + 1 < n) & ...` term made g++ 12 branch and not vectorize the lanes).
+  const auto& last = plan_.flagged_but_last;
+  std::vector<std::string> terms;
+  for (NodeId j : flagged) {
+    const std::string p = L(Role::kAtom, j);
+    const bool but_last = std::find(last.begin(), last.end(), j) != last.end();
+    terms.push_back(but_last ? fmt::format("(i + 1 < n ? {} : 0.0)", p) : p);
+  }
   std::string any;
-  for (std::size_t k = 0; k < flagged.size(); k += 2) {
+  for (std::size_t k = 0; k < terms.size(); k += 2) {
     if (!any.empty()) any += " | ";
-    const std::string p = L(Role::kAtom, flagged[k]);
-    if (k + 1 < flagged.size()) {
-      const std::string pair =
-          fmt::format("std::isunordered({}, {})", p, L(Role::kAtom, flagged[k + 1]));
+    if (k + 1 < terms.size()) {
+      const std::string pair = fmt::format("std::isunordered({}, {})", terms[k], terms[k + 1]);
       any += k == 0 ? "static_cast<int>(" + pair + ")" : pair;
     } else {
-      any += fmt::format("({0} != {0})", p);
+      any += fmt::format("({0} != {0})", terms[k]);
     }
   }
   const std::string flag = al_.State("nan_seen");
@@ -208,8 +218,16 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
         // v = max over t' > i of min(q_t', p_i .. p_{t'-1});  u = max(q_i, v). At the last
         // step u is still its initial -inf, so min(p, u) is -inf already unless p is NaN,
         // which only matters when p is not NaN-covered.
+        // A covered left operand whose last value is not in the flag (nan_at_last): the exact
+        // kernels put the state first, min_fast(u, p) = (p < u ? p : u), which is u = -inf at
+        // the last step even when p is NaN (their results add 0.0, so the operand order of a
+        // min cannot change a zero's sign in what they return); the generic evaluation,
+        // whose ties pick the first operand's code, keeps the select.
         const std::string u = al_.State(L(Role::kUntil, id)), v = L(Role::kUntilStep, id);
-        if (fast) {
+        const bool last_nan = plan_.node(n.a).nan_at_last;
+        if (fast && last_nan && al_.Exact()) {
+          code_.Linef("const {} {} = {};", T, v, al_.Min(u, a, fast));
+        } else if (fast && !last_nan) {
           code_.Linef("const {} {} = {};", T, v, al_.Min(a, u, fast));
         } else {
           code_.Linef("const {} {} = i + 1 == n ? {} : {};", T, v, al_.Const(kNegInf),
@@ -253,11 +271,14 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
       // v = max over t' > i of min(q_t', max of p over [i, t'));  m = max of q over [i, n).
       const std::string m = al_.State(L(Role::kThenMax, id));
       const std::string v = al_.State(L(Role::kThenValue, id));
-      const std::string next = al_.Max(al_.Min(a, m, fast), v, fast);
-      if (fast) {  // m and v are still -inf at the last step (see U)
-        code_.Linef("{} = {};", v, next);
+      const bool last_nan = plan_.node(n.a).nan_at_last;
+      if (fast && last_nan && al_.Exact()) {  // m is -inf at the last step (see U)
+        code_.Linef("{} = {};", v, al_.Max(al_.Min(m, a, fast), v, fast));
+      } else if (fast && !last_nan) {  // m and v are still -inf at the last step (see U)
+        code_.Linef("{} = {};", v, al_.Max(al_.Min(a, m, fast), v, fast));
       } else {
-        code_.Linef("{} = i + 1 == n ? {} : {};", v, al_.Const(kNegInf), next);
+        code_.Linef("{} = i + 1 == n ? {} : {};", v, al_.Const(kNegInf),
+                    al_.Max(al_.Min(a, m, fast), v, fast));
       }
       code_.Linef("{} = {};", m, al_.Max(b, m, fast));
       // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN. With
@@ -293,7 +314,16 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
   const std::string run = al_.State(L(Role::kRun, id)), w = L(Role::kWindow, id);
   code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos, Width(id));
   code_.Line(al_.Set(buf, pos, a));
-  code_.Linef("{} = {} == 0 ? {} : {};", run, pos, a, Op(ev, a, run, fast));
+  if (al_.Exact()) {
+    // The block's first value restarts the run: op(a, identity) is a. Selecting the operand
+    // (an integer condition) keeps the min/max one instruction; `pos == 0 ? a : op(a, run)`
+    // became a branch on the data under g++ 12 (docs/benchmarks.md, "No cliffs").
+    const std::string identity = al_.Const(ev ? kNegInf : kInf);
+    code_.Linef("{} = {};", run,
+                Op(ev, a, fmt::format("{} == 0 ? {} : {}", pos, identity, run), fast));
+  } else {
+    code_.Linef("{} = {} == 0 ? {} : {};", run, pos, a, Op(ev, a, run, fast));
+  }
   code_.Linef("const {} {} = {};", T, w, Op(ev, run, al_.Get(buf, pos + " + 1"), fast));
   std::string value = w;
   if (n.lo > 0) {

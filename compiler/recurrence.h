@@ -66,6 +66,9 @@ class Algebra {
                        const std::string& offset) const = 0;
   /// True for the batch kernel: block ends run in a loop over the lanes.
   virtual bool Lanes() const { return false; }
+  /// True for the exact kernels (single and batch): min/max return one of their operands'
+  /// values, so op(a, identity) is `a`, bit for bit (not so the soft min/max).
+  virtual bool Exact() const { return false; }
   /// A result as the kernel returns it: exact kernels add 0.0, so that a zero is +0.0
   /// whichever operand a min/max selected (every exact kernel kind then returns the same bits).
   virtual std::string Result(const std::string& v) const { return v; }
@@ -76,6 +79,7 @@ class ExactAlgebra : public Algebra {
  public:
   std::string Type() const override { return "double"; }
   std::string Result(const std::string& v) const override { return v + " + 0.0"; }
+  bool Exact() const override { return true; }
   std::string Const(const std::string& c) const override;
   std::string Min(const std::string& a, const std::string& b, bool fast) const override;
   std::string Max(const std::string& a, const std::string& b, bool fast) const override;

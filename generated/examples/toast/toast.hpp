@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_
-#define TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_
+#ifndef TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_
+#define TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -172,7 +172,8 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double p16 = a67 * 0.01;  // / 100.0
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
         | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
+        ? p15 : 0.0))) ? 1.0 : nan_seen;
     const double f3 = detail::min_fast(p1, p2);
     const double f6 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f3, f6);
@@ -190,10 +191,10 @@ inline double phi(const double* states, std::size_t n) noexcept {
     g31 = detail::min_fast(f30, g31);
     g32 = detail::max_fast(f26, g32);
     const double f33 = detail::min_fast(g31, g32);
-    const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34);
-    u34 = detail::max(f26, v34);
+    const double v34 = detail::min_fast(u34, p15);
+    u34 = detail::max_fast(f26, v34);
     const double f34 = u34;
-    const double f35 = detail::min(f33, f34);
+    const double f35 = detail::min_fast(f33, f34);
     g36 = detail::min(p16, g36);
     const double f37 = x37;  // the operand one step later
     const double f38 = detail::max(-f26, f37);
@@ -277,8 +278,8 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       const double p16 = a67 * 0.01;  // / 100.0
       nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
           | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-          | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0
-          : nan_seen[l];
+          | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14,
+          (i + 1 < n ? p15 : 0.0))) ? 1.0 : nan_seen[l];
       const double f3 = detail::min_fast(p1, p2);
       const double f6 = detail::min_fast(p3, p4);
       const double f7 = detail::min_fast(f3, f6);
@@ -296,10 +297,10 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       g31[l] = detail::min_fast(f30, g31[l]);
       g32[l] = detail::max_fast(f26, g32[l]);
       const double f33 = detail::min_fast(g31[l], g32[l]);
-      const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34[l]);
-      u34[l] = detail::max(f26, v34);
+      const double v34 = detail::min_fast(u34[l], p15);
+      u34[l] = detail::max_fast(f26, v34);
       const double f34 = u34[l];
-      const double f35 = detail::min(f33, f34);
+      const double f35 = detail::min_fast(f33, f34);
       g36[l] = detail::min(p16, g36[l]);
       const double f37 = x37[l];  // the operand one step later
       const double f38 = detail::max(-f26, f37);
@@ -489,7 +490,8 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     const double p16 = a67 * 0.01;  // / 100.0
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
         | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
+        ? p15 : 0.0))) ? 1.0 : nan_seen;
     const double f3 = detail::min_fast(p1, p2);
     const double f6 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f3, f6);
@@ -507,10 +509,10 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     g31 = detail::min_fast(f30, g31);
     g32 = detail::max_fast(f26, g32);
     const double f33 = detail::min_fast(g31, g32);
-    const double v34 = i + 1 == n ? (-detail::inf) : detail::min(p15, u34);
-    u34 = detail::max(f26, v34);
+    const double v34 = detail::min_fast(u34, p15);
+    u34 = detail::max_fast(f26, v34);
     const double f34 = u34;
-    const double f35 = detail::min(f33, f34);
+    const double f35 = detail::min_fast(f33, f34);
     g36 = detail::min(p16, g36);
     const double f37 = x37;  // the operand one step later
     const double f38 = detail::max(-f26, f37);
@@ -799,7 +801,8 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const gv l16 = cx.leaf(p16, static_cast<double>(i * 17 + 17));
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
         | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | (p14 != p14)) ? 1.0 : nan_seen;
+        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
+        ? p15 : 0.0))) ? 1.0 : nan_seen;
     const gv f3 = cx.min_fast(l1, l2);
     const gv f6 = cx.min_fast(l3, l4);
     const gv f7 = cx.min_fast(f3, f6);
@@ -817,10 +820,10 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     g31 = cx.min_fast(f30, g31);
     g32 = cx.max_fast(f26, g32);
     const gv f33 = cx.min_fast(g31, g32);
-    const gv v34 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(l15, u34);
-    u34 = cx.max(f26, v34);
+    const gv v34 = i + 1 == n ? cx.cst(-detail::inf) : cx.min_fast(l15, u34);
+    u34 = cx.max_fast(f26, v34);
     const gv f34 = u34;
-    const gv f35 = cx.min(f33, f34);
+    const gv f35 = cx.min_fast(f33, f34);
     g36 = cx.min(l16, g36);
     const gv f37 = x37;  // the operand one step later
     const gv f38 = cx.max(cx.neg(f26), f37);
@@ -1028,4 +1031,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_E25D83B2BAB31081_HPP_
+#endif  // TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_

@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_
-#define TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_D60C563C2D01D1A0_HPP_
+#define TLTL_GENERATED_BOOLEAN_D60C563C2D01D1A0_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -532,7 +532,7 @@ inline double toggles(const double* states, std::size_t n) noexcept {
     const double f17 = -f16;
     const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
+    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
@@ -580,7 +580,7 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
       const double f17 = -f16;
       const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
       b18[pos18 * 8 + l] = f17;
-      run18[l] = pos18 == 0 ? f17 : detail::min(f17, run18[l]);
+      run18[l] = detail::min(f17, pos18 == 0 ? detail::inf : run18[l]);
       const double w18 = detail::min(run18[l], b18[(pos18 + 1) * 8 + l]);
       const double f18 = w18;
       x13[l] = p0;
@@ -705,7 +705,7 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
     const double f17 = -f16;
     const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
+    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
@@ -1931,4 +1931,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_05A96DF597DE5230_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_D60C563C2D01D1A0_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -267,7 +267,7 @@ inline double agree(const double* states, std::size_t n) noexcept {
     const double f10 = detail::min(f8, f9);
     const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
     b11[pos11] = f10;
-    run11 = pos11 == 0 ? f10 : detail::min(f10, run11);
+    run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     result = f11;
@@ -312,7 +312,7 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t stride,
       const double f10 = detail::min(f8, f9);
       const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
       b11[pos11 * 8 + l] = f10;
-      run11[l] = pos11 == 0 ? f10 : detail::min(f10, run11[l]);
+      run11[l] = detail::min(f10, pos11 == 0 ? detail::inf : run11[l]);
       const double w11 = detail::min(run11[l], b11[(pos11 + 1) * 8 + l]);
       const double f11 = w11;
       result[l] = f11 + 0.0;
@@ -394,7 +394,7 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
     const double f10 = detail::min(f8, f9);
     const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
     b11[pos11] = f10;
-    run11 = pos11 == 0 ? f10 : detail::min(f10, run11);
+    run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     out[i] = f11 + 0.0;
@@ -469,7 +469,7 @@ inline double differ(const double* states, std::size_t n) noexcept {
     const double f17 = -f16;
     const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::max(f17, run18);
+    run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
@@ -519,7 +519,7 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t stride
       const double f17 = -f16;
       const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
       b18[pos18 * 8 + l] = f17;
-      run18[l] = pos18 == 0 ? f17 : detail::max(f17, run18[l]);
+      run18[l] = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18[l]);
       const double w18 = detail::max(run18[l], b18[(pos18 + 1) * 8 + l]);
       d18[((n - 1 - i) % 3) * 8 + l] = w18;
       const double f18 = rem < 2 ? (-detail::rho_max) : d18[((n - i) % 3) * 8 + l];  // empty window
@@ -608,7 +608,7 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
     const double f17 = -f16;
     const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::max(f17, run18);
+    run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
@@ -1845,4 +1845,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_503EEC07CFBA0763_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_

@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -75,7 +75,7 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
     const double p0 = a2;
     const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
@@ -160,7 +160,7 @@ inline void long_hold_signal(const double* states, std::size_t n, double* out,
     const double p0 = a2;
     const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
@@ -245,7 +245,7 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
     const double p0 = a2;
     const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
     b2[pos2] = p0;
-    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
+    run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     result = f2;
@@ -285,7 +285,7 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t st
       const double p0 = a2;
       const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
       b2[pos2 * 8 + l] = p0;
-      run2[l] = pos2 == 0 ? p0 : detail::min(p0, run2[l]);
+      run2[l] = detail::min(p0, pos2 == 0 ? detail::inf : run2[l]);
       const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
       const double f2 = w2;
       result[l] = f2 + 0.0;
@@ -358,7 +358,7 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
     const double p0 = a2;
     const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
     b2[pos2] = p0;
-    run2 = pos2 == 0 ? p0 : detail::min(p0, run2);
+    run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     out[i] = f2 + 0.0;
@@ -920,4 +920,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_F76B9B1A4E9D2A2A_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_

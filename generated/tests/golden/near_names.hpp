@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -339,9 +339,9 @@ inline double g_batch2(const double* states, std::size_t n) noexcept {
     const double a10 = s[0] - 0.7;
     const double p2 = a8;
     const double p3 = a10;
-    nan_seen = ((p3 != p3)) ? 1.0 : nan_seen;
-    const double v6 = i + 1 == n ? (-detail::inf) : detail::min(p2, u6);
-    u6 = detail::max(p3, v6);
+    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    const double v6 = detail::min_fast(u6, p2);
+    u6 = detail::max_fast(p3, v6);
     const double f6 = u6;
     result = f6;
   }
@@ -376,9 +376,10 @@ inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t stri
       const double a10 = s[0] - 0.7;
       const double p2 = a8;
       const double p3 = a10;
-      nan_seen[l] = ((p3 != p3)) ? 1.0 : nan_seen[l];
-      const double v6 = i + 1 == n ? (-detail::inf) : detail::min(p2, u6[l]);
-      u6[l] = detail::max(p3, v6);
+      nan_seen[l] = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0
+          : nan_seen[l];
+      const double v6 = detail::min_fast(u6[l], p2);
+      u6[l] = detail::max_fast(p3, v6);
       const double f6 = u6[l];
       result[l] = f6 + 0.0;
     }
@@ -444,9 +445,9 @@ inline void g_batch2_signal(const double* states, std::size_t n, double* out) no
     const double a10 = s[0] - 0.7;
     const double p2 = a8;
     const double p3 = a10;
-    nan_seen = ((p3 != p3)) ? 1.0 : nan_seen;
-    const double v6 = i + 1 == n ? (-detail::inf) : detail::min(p2, u6);
-    u6 = detail::max(p3, v6);
+    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    const double v6 = detail::min_fast(u6, p2);
+    u6 = detail::max_fast(p3, v6);
     const double f6 = u6;
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f6) + 0.0;
   }
@@ -985,9 +986,9 @@ inline gv g_batch2_eval(const double* states, std::size_t n, C& cx, double*) noe
     const double p3 = a10;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 2 + 1));
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 2 + 2));
-    nan_seen = ((p3 != p3)) ? 1.0 : nan_seen;
-    const gv v6 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(l2, u6);
-    u6 = cx.max(l3, v6);
+    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    const gv v6 = i + 1 == n ? cx.cst(-detail::inf) : cx.min_fast(l2, u6);
+    u6 = cx.max_fast(l3, v6);
     const gv f6 = u6;
     result = f6;
   }
@@ -1142,4 +1143,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_E9655377B6D48D29_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -68,7 +68,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double p0 = a3;
     const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
@@ -114,7 +114,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       const double p0 = a3;
       const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
       b1[pos1 * 8 + l] = p0;
-      run1[l] = pos1 == 0 ? p0 : detail::min(p0, run1[l]);
+      run1[l] = detail::min(p0, pos1 == 0 ? detail::inf : run1[l]);
       const double w1 = detail::min(run1[l], b1[(pos1 + 1) * 8 + l]);
       const double f1 = w1;
       result[l] = f1 + 0.0;
@@ -188,7 +188,7 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     const double p0 = a3;
     const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
@@ -661,4 +661,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
