@@ -262,6 +262,70 @@ TEST(Differential, FiniteHorizonKernelsReadNoRowPastIt) {
   EXPECT_GT(checked, 50u);
 }
 
+// One NaN at every position of short trajectories: every row (the last one included, which
+// the left operand of U/T never reads, docs/codegen.md "The NaN flag") and every column. The
+// single, batch, signal and prefix kernels agree with the interpreter, NaN or not.
+TEST(Differential, OneNanAtEveryPosition) {
+  std::mt19937_64 rng(20261218);
+  std::size_t failures = 0, checked = 0, nan_values = 0;
+  for (const test::KernelEntry& k : test::Registry()) {
+    const LoadedSpec& spec = Load(k.spec);
+    const FormulaDef* def = spec.model.FindFormula(k.formula);
+    const std::size_t dim = spec.model.state_dim;
+    for (std::size_t n : {1, 2, 3, 5, 9}) {
+      if (failures >= 10) break;
+      // One trajectory per (row, column) with the NaN there, one batch call for all.
+      const std::vector<double> base = GridStates(rng, n, dim);
+      const std::size_t count = n * dim;
+      std::vector<double> all;
+      for (std::size_t at = 0; at < count; ++at) {
+        std::vector<double> s = base;
+        s[at] = std::nan("");
+        all.insert(all.end(), s.begin(), s.end());
+      }
+      std::vector<double> batch(count, 12345.0);
+      k.batch(all.data(), n, count, batch.data());
+      std::vector<double> signal(n), prefix(n);
+      for (std::size_t at = 0; at < count && failures < 10; ++at) {
+        const double* s = all.data() + at * n * dim;
+        Interpreter interp(spec.model, s, n);
+        const double expected = interp.Robustness(def->root);
+        const std::vector<double> want_signal = interp.Signal(def->root);
+        const std::vector<double> want_prefix = interp.Prefix(def->root);
+        k.signal(s, n, signal.data());
+        k.prefix(s, n, prefix.data());
+        const double single = k.single(s, n);
+        ++checked;
+        if (std::isnan(expected)) ++nan_values;
+        std::string problems;
+        if (!Agree(single, expected)) problems += "  kernel " + std::to_string(single) + "\n";
+        if (!Agree(batch[at], expected)) problems += "  batch " + std::to_string(batch[at]) + "\n";
+        for (std::size_t t = 0; t < n; ++t) {
+          if (!Agree(signal[t], want_signal[t])) {
+            problems += "  signal[" + std::to_string(t) + "] " + std::to_string(signal[t]) +
+                        ", interpreter " + std::to_string(want_signal[t]) + "\n";
+          }
+          if (!Agree(prefix[t], want_prefix[t])) {
+            problems += "  prefix[" + std::to_string(t) + "] " + std::to_string(prefix[t]) +
+                        ", interpreter " + std::to_string(want_prefix[t]) + "\n";
+          }
+        }
+        if (problems.empty()) continue;
+        ++failures;
+        ADD_FAILURE() << k.spec << ": formula " << k.formula << " = " << def->text
+                      << "\n  interpreter " << expected << ", n = " << n << ", NaN at row "
+                      << at / dim << ", column " << at % dim << "\n"
+                      << problems << "trajectory:\n"
+                      << Show(std::vector<double>(s, s + n * dim), n, dim);
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(checked, 10000u);
+  EXPECT_GT(nan_values, 1000u);  // and many of them are not NaN (a row the value does not read)
+  EXPECT_LT(nan_values, checked);
+}
+
 TEST(Differential, EmptyTrajectoryIsNaN) {
   for (const test::KernelEntry& k : test::Registry()) {
     EXPECT_TRUE(std::isnan(k.single(nullptr, 0))) << k.formula;

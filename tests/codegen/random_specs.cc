@@ -309,6 +309,30 @@ int main(int argc, char** argv) {
       spec << "formula " << f[0] << " = " << f[1] << "\n";
       names.push_back(f[0]);
     }
+    // The NaN flag's second class (issue 16: 3): left operands of U/T, checked at every step
+    // but the last, and the same atoms also read at the last step some other way (then they
+    // must not be in that class), shared, under X, WX, bounded and temporal operators.
+    const char* nan_left[][2] = {
+        {"nan_u", "(x < 0.25) U (y > 0)"},
+        {"nan_t", "(x < 0.25) T (y > 0)"},
+        {"nan_u_and", "((x < 0.25) && !(y > 0.5)) U (y > 0)"},
+        {"nan_g_u", "G ((x < 0.25) U (y > 0))"},
+        {"nan_u_xx", "((x < 0.25) U (y > 0)) && X X (x < 0.25)"},
+        {"nan_u_wx", "((x < 0.25) T (y > 0)) || WX (x < 0.25)"},
+        {"nan_u_also", "((x < 0.25) U (y > 0)) || (x < 0.25)"},
+        {"nan_u_f", "((x < 0.25) U (y > 0)) && F (x < 0.25 && y < 0.5)"},
+        {"nan_u_in_u", "(x < 0.25) U ((y < 0.5) U (y > 0))"},
+        {"nan_u_right", "(y > 0) U ((x < 0.25) T (y > 0))"},
+        {"nan_u_next", "(X (x < 0.25)) U (y > 0)"},
+        {"nan_u_window", "(F[0, 1] (x < 0.25)) U (y > 0)"},
+        {"nan_u_bounded", "(x < 0.25) U[0, 3] (y > 0) && (y < 0.5) U (x > 0.25)"},
+        {"nan_u_then", "((x < 0.25) U (y > 0)) T (y < 0.5)"},
+        {"nan_u_sqrt", "(sqrt(x * x + 1) < 1.2 && x < 0.25) U (sqrt(abs(y)) > 0.4)"},
+    };
+    for (const auto& f : nan_left) {
+      spec << "formula " << f[0] << " = " << f[1] << "\n";
+      names.push_back(f[0]);
+    }
     WriteRegistry(dir, "edges", names);
   }
   std::ofstream spec(dir + "/exhaustive.tltl");
