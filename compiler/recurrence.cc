@@ -97,6 +97,12 @@ void RecurrenceEmitter::SweepState() const {
           // l + 1 window values.
           buffer(Role::kShift, id, plus_one(id, Width(id), p.width), identity);
           al_.DeclareState(code_, L(Role::kRun, id), al_.Const(identity));
+          // The single-trajectory kernels count the step's position in its block, (n - 1 - i)
+          // % W, instead of dividing (BlockEnds advances it); the batch kernel keeps the
+          // division, with which clang 14 vectorizes its lane loop (VanHerkStep).
+          if (!al_.Lanes()) {
+            code_.Linef("std::size_t {} = 0;  // position in the block", L(Role::kPos, id));
+          }
           if (n.lo > 0) buffer(Role::kRing, id, plus_one(id, Lo(id), n.lo), identity);
         } else {
           buffer(Role::kShift, id, plus_one(id, Hi(id), n.hi), identity);
@@ -312,7 +318,10 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
   const std::string a = Val(n.a);
   const std::string buf = L(Role::kShift, id), pos = L(Role::kPos, id);
   const std::string run = al_.State(L(Role::kRun, id)), w = L(Role::kWindow, id);
-  code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos, Width(id));
+  if (al_.Lanes()) {
+    code_.Linef("const std::size_t {} = (n - 1 - i) % {};  // position in the block", pos,
+                Width(id));
+  }
   code_.Line(al_.Set(buf, pos, a));
   if (al_.Exact()) {
     // The block's first value restarts the run: op(a, identity) is a. Selecting the operand
@@ -347,10 +356,10 @@ void RecurrenceEmitter::BlockEnds() const {
     const NodePlan& p = plan_.node(id);
     if (p.window != WindowAlgo::kVanHerk) continue;
     const bool ev = Node(id).op == FormulaOp::kEventually;
-    const std::string buf = L(Role::kShift, id);
+    const std::string buf = L(Role::kShift, id), pos = L(Role::kPos, id);
     const std::string last = p.clamped ? Width(id) + " - 1" : std::to_string(p.width - 1);
-    code_.Open(
-        fmt::format("if ((n - 1 - i) % {} == {}) {{  // the block is complete", Width(id), last));
+    const std::string at = al_.Lanes() ? fmt::format("(n - 1 - i) % {}", Width(id)) : pos;
+    code_.Open(fmt::format("if ({} == {}) {{  // the block is complete", at, last));
     const std::string update =
         al_.Set(buf, "k", Op(ev, al_.Get(buf, "k + 1"), al_.Get(buf, "k"), p.covered));
     if (al_.Lanes()) {
@@ -361,6 +370,7 @@ void RecurrenceEmitter::BlockEnds() const {
       code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", last, update);
     }
     code_.Close();
+    if (!al_.Lanes()) code_.Linef("{0} = {0} == {1} ? 0 : {0} + 1;", pos, last);
   }
 }
 

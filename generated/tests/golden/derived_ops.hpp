@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -255,6 +255,7 @@ inline double agree(const double* states, std::size_t n) noexcept {
   double b11[12];
   for (std::size_t k = 0; k < 12; ++k) b11[k] = detail::inf;
   double run11 = detail::inf;
+  std::size_t pos11 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -265,15 +266,15 @@ inline double agree(const double* states, std::size_t n) noexcept {
     const double f8 = detail::max(-p1, p2);
     const double f9 = detail::max(-p2, p1);
     const double f10 = detail::min(f8, f9);
-    const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
     b11[pos11] = f10;
     run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     result = f11;
-    if ((n - 1 - i) % 11 == 10) {  // the block is complete
+    if (pos11 == 10) {  // the block is complete
       for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
     }
+    pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
   return result + 0.0;
 }
@@ -383,6 +384,7 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
   double b11[12];
   for (std::size_t k = 0; k < 12; ++k) b11[k] = detail::inf;
   double run11 = detail::inf;
+  std::size_t pos11 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a11 = s[0];
@@ -392,15 +394,15 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
     const double f8 = detail::max(-p1, p2);
     const double f9 = detail::max(-p2, p1);
     const double f10 = detail::min(f8, f9);
-    const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
     b11[pos11] = f10;
     run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     out[i] = f11 + 0.0;
-    if ((n - 1 - i) % 11 == 10) {  // the block is complete
+    if (pos11 == 10) {  // the block is complete
       for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
     }
+    pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
 }
 
@@ -453,6 +455,7 @@ inline double differ(const double* states, std::size_t n) noexcept {
   double b18[20];
   for (std::size_t k = 0; k < 20; ++k) b18[k] = (-detail::inf);
   double run18 = (-detail::inf);
+  std::size_t pos18 = 0;  // position in the block
   double d18[3];
   for (std::size_t k = 0; k < 3; ++k) d18[k] = (-detail::inf);
   double result = 0.0;
@@ -467,16 +470,16 @@ inline double differ(const double* states, std::size_t n) noexcept {
     const double f15 = detail::max(-p4, p3);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
-    const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
     b18[pos18] = f17;
     run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     result = f18;
-    if ((n - 1 - i) % 19 == 18) {  // the block is complete
+    if (pos18 == 18) {  // the block is complete
       for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
     }
+    pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
   return result + 0.0;
 }
@@ -593,6 +596,7 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
   double b18[20];
   for (std::size_t k = 0; k < 20; ++k) b18[k] = (-detail::inf);
   double run18 = (-detail::inf);
+  std::size_t pos18 = 0;  // position in the block
   double d18[3];
   for (std::size_t k = 0; k < 3; ++k) d18[k] = (-detail::inf);
   for (std::size_t i = n; i-- > 0;) {
@@ -606,16 +610,16 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
     const double f15 = detail::max(-p4, p3);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
-    const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
     b18[pos18] = f17;
     run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     out[i] = f18 + 0.0;
-    if ((n - 1 - i) % 19 == 18) {  // the block is complete
+    if (pos18 == 18) {  // the block is complete
       for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
     }
+    pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
 }
 
@@ -1257,6 +1261,7 @@ inline gv agree_eval(const double* states, std::size_t n, C& cx, double*) noexce
   const gbuf b11{b11_, b11_ + 12};
   for (std::size_t k = 0; k < 12; ++k) b11.set(k, cx.cst(detail::inf));
   gv run11 = cx.cst(detail::inf);
+  std::size_t pos11 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -1269,15 +1274,15 @@ inline gv agree_eval(const double* states, std::size_t n, C& cx, double*) noexce
     const gv f8 = cx.max(cx.neg(l1), l2);
     const gv f9 = cx.max(cx.neg(l2), l1);
     const gv f10 = cx.min(f8, f9);
-    const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
     b11.set(pos11, f10);
     run11 = pos11 == 0 ? f10 : cx.min(f10, run11);
     const gv w11 = cx.min(run11, b11.get(pos11 + 1));
     const gv f11 = w11;
     result = f11;
-    if ((n - 1 - i) % 11 == 10) {  // the block is complete
+    if (pos11 == 10) {  // the block is complete
       for (std::size_t k = 10; k-- > 0;) b11.set(k, cx.min(b11.get(k + 1), b11.get(k)));
     }
+    pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
   return result;
 }
@@ -1444,6 +1449,7 @@ inline gv differ_eval(const double* states, std::size_t n, C& cx, double*) noexc
   const gbuf b18{b18_, b18_ + 20};
   for (std::size_t k = 0; k < 20; ++k) b18.set(k, cx.cst(-detail::inf));
   gv run18 = cx.cst(-detail::inf);
+  std::size_t pos18 = 0;  // position in the block
   double d18_[6];
   const gbuf d18{d18_, d18_ + 3};
   for (std::size_t k = 0; k < 3; ++k) d18.set(k, cx.cst(-detail::inf));
@@ -1461,16 +1467,16 @@ inline gv differ_eval(const double* states, std::size_t n, C& cx, double*) noexc
     const gv f15 = cx.max(cx.neg(l4), l3);
     const gv f16 = cx.min(f14, f15);
     const gv f17 = cx.neg(f16);
-    const std::size_t pos18 = (n - 1 - i) % 19;  // position in the block
     b18.set(pos18, f17);
     run18 = pos18 == 0 ? f17 : cx.max(f17, run18);
     const gv w18 = cx.max(run18, b18.get(pos18 + 1));
     d18.set((n - 1 - i) % 3, w18);
     const gv f18 = rem < 2 ? cx.cst(-detail::rho_max) : d18.get((n - i) % 3);  // empty window
     result = f18;
-    if ((n - 1 - i) % 19 == 18) {  // the block is complete
+    if (pos18 == 18) {  // the block is complete
       for (std::size_t k = 18; k-- > 0;) b18.set(k, cx.max(b18.get(k + 1), b18.get(k)));
     }
+    pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
   return result;
 }
@@ -1845,4 +1851,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_49AFD80611C73A5A_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_

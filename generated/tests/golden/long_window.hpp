@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_91586E71AC34472B_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_91586E71AC34472B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -68,20 +68,21 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
   double* const b1 = work;
   for (std::size_t k = 0; k < wd1 + 1; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
-    if ((n - 1 - i) % wd1 == wd1 - 1) {  // the block is complete
+    if (pos1 == wd1 - 1) {  // the block is complete
       for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
   return result + 0.0;
 }
@@ -154,19 +155,20 @@ inline void long_hold_signal(const double* states, std::size_t n, double* out,
   double* const b1 = work;
   for (std::size_t k = 0; k < wd1 + 1; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
-    if ((n - 1 - i) % wd1 == wd1 - 1) {  // the block is complete
+    if (pos1 == wd1 - 1) {  // the block is complete
       for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
 }
 
@@ -238,20 +240,21 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
   double b2[11];
   for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
   double run2 = detail::inf;
+  std::size_t pos2 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
     b2[pos2] = p0;
     run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     result = f2;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos2 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
     }
+    pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
   return result + 0.0;
 }
@@ -352,19 +355,20 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
   double b2[11];
   for (std::size_t k = 0; k < 11; ++k) b2[k] = detail::inf;
   double run2 = detail::inf;
+  std::size_t pos2 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
-    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
     b2[pos2] = p0;
     run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     out[i] = f2 + 0.0;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos2 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
     }
+    pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
 }
 
@@ -564,21 +568,22 @@ inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* wor
   const gbuf b1{work, work + wd1 + 1};
   for (std::size_t k = 0; k < wd1 + 1; ++k) b1.set(k, cx.cst(detail::inf));
   gv run1 = cx.cst(detail::inf);
+  std::size_t pos1 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const std::size_t pos1 = (n - 1 - i) % wd1;  // position in the block
     b1.set(pos1, l0);
     run1 = pos1 == 0 ? l0 : cx.min(l0, run1);
     const gv w1 = cx.min(run1, b1.get(pos1 + 1));
     const gv f1 = w1;
     result = f1;
-    if ((n - 1 - i) % wd1 == wd1 - 1) {  // the block is complete
+    if (pos1 == wd1 - 1) {  // the block is complete
       for (std::size_t k = wd1 - 1; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
     }
+    pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
   return result;
 }
@@ -750,21 +755,22 @@ inline gv short_hold_eval(const double* states, std::size_t n, C& cx, double*) n
   const gbuf b2{b2_, b2_ + 11};
   for (std::size_t k = 0; k < 11; ++k) b2.set(k, cx.cst(detail::inf));
   gv run2 = cx.cst(detail::inf);
+  std::size_t pos2 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
     b2.set(pos2, l0);
     run2 = pos2 == 0 ? l0 : cx.min(l0, run2);
     const gv w2 = cx.min(run2, b2.get(pos2 + 1));
     const gv f2 = w2;
     result = f2;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos2 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b2.set(k, cx.min(b2.get(k + 1), b2.get(k)));
     }
+    pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
   return result;
 }
@@ -920,4 +926,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_FD7CD479CFC9B6AA_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_91586E71AC34472B_HPP_

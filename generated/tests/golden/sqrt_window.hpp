@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_0BEEB14B4F66883D_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_0BEEB14B4F66883D_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -60,21 +60,22 @@ inline double phi(const double* states, std::size_t n) noexcept {
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a1 = detail::scalar_sqrt(s[0]);
     const double a3 = 1.0 - a1;
     const double p0 = a3;
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
   return result + 0.0;
 }
@@ -181,20 +182,21 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a1 = detail::scalar_sqrt(s[0]);
     const double a3 = 1.0 - a1;
     const double p0 = a3;
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
 }
 
@@ -490,6 +492,7 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
   const gbuf b1{b1_, b1_ + 11};
   for (std::size_t k = 0; k < 11; ++k) b1.set(k, cx.cst(detail::inf));
   gv run1 = cx.cst(detail::inf);
+  std::size_t pos1 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -497,15 +500,15 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const double a3 = 1.0 - a1;
     const double p0 = a3;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1.set(pos1, l0);
     run1 = pos1 == 0 ? l0 : cx.min(l0, run1);
     const gv w1 = cx.min(run1, b1.get(pos1 + 1));
     const gv f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
   return result;
 }
@@ -661,4 +664,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_619F2F8D8924241A_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_0BEEB14B4F66883D_HPP_
