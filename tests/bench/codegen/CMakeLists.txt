@@ -64,3 +64,24 @@ add_executable(tltl_horizon_bench horizon_bench.cc)
 target_link_libraries(tltl_horizon_bench PRIVATE tltl_horizon_bench_specs benchmark::benchmark
                                                  tltl_warnings)
 target_compile_options(tltl_horizon_bench PRIVATE ${bench_flags})
+
+# The single kernel against the same sweep on precomputed margins, and batch against single
+# (issue 16): task 1, task 2 and the three-goal sequence at N = 500, 5000 and 50000:
+#   build/bench/tests/bench/codegen/tltl_margins_bench --benchmark_repetitions=3
+tltl_add_specs(tltl_margins_bench_specs
+               SPECS ${PROJECT_SOURCE_DIR}/tests/codegen/goal_sequence.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins/task1_margins.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins/task2_margins.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins/goals_margins.tltl)
+add_executable(tltl_margins_bench margins_bench.cc)
+target_link_libraries(tltl_margins_bench PRIVATE tltl_codegen_bench_specs tltl_margins_bench_specs
+                                                 benchmark::benchmark tltl_warnings)
+target_compile_options(tltl_margins_bench PRIVATE ${bench_flags})
+
+# Formulas of infinite horizon where one compiler's kernels were far behind (issue 16, item 3):
+#   build/bench/tests/bench/codegen/tltl_cliffs_bench --benchmark_repetitions=3
+tltl_add_specs(tltl_cliffs_bench_specs SPECS ${CMAKE_CURRENT_SOURCE_DIR}/cliffs.tltl)
+add_executable(tltl_cliffs_bench cliffs_bench.cc)
+target_link_libraries(tltl_cliffs_bench PRIVATE tltl_cliffs_bench_specs benchmark::benchmark
+                                                tltl_warnings)
+target_compile_options(tltl_cliffs_bench PRIVATE ${bench_flags})
