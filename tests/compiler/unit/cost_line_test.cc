@@ -123,7 +123,8 @@ TEST(CostLine, BoundedOperatorsCountTheirLoops) {
       {"(x < 0) U[1,3] (y > 0)", 9, 8},          // 3 per k in [1, 3]; buffers of p and q, 4 each
       {"(x < 0) U[0,2] (y > 0)", 8, 6},          // the run's first value is a copy
       {"G (x < 0) && F (y > 0)", 3, 3},          // 1 + 1 + the &&; g, g and the NaN flag
-      {"(x < 0) T (y > 0)", 5, 3},               // x < 0 is not read at the last step: not covered
+      {"(x < 0) T (y > 0)", 3, 3},               // covered (x < 0 all steps but the last)
+      {"(x < 0) U (y > 0)", 2, 2},               // the same: u and the NaN flag
       {"G (x < 0) && (x < 0) T (y > 0)", 5, 4},  // covered T, rho_max infinite: no split term
       {"X (x < 0) U G (y > 0)", 3, 4},           // u, x, g and the NaN flag
   };
