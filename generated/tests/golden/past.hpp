@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_9ED10199A7818972_HPP_
-#define TLTL_GENERATED_PAST_9ED10199A7818972_HPP_
+#ifndef TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
+#define TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -258,6 +258,7 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
   double* const b10 = work;
   for (std::size_t k = 0; k < wd10 + 1; ++k) b10[k] = detail::inf;
   double run10 = detail::inf;
+  std::size_t pos10 = 0;  // position in the block
   double* const d10 = work + wd10 + 1;
   for (std::size_t k = 0; k < lo10 + 1; ++k) d10[k] = detail::inf;
   double g12 = (-detail::inf);
@@ -273,18 +274,18 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     const double f6 = x6;  // the operand one step later
     const double f7 = -f6;
     const double f8 = detail::min(p2, f7);
-    const std::size_t pos10 = (n - 1 - i) % wd10;  // position in the block
     b10[pos10] = p3;
-    run10 = pos10 == 0 ? p3 : detail::min(p3, run10);
+    run10 = detail::min(p3, pos10 == 0 ? detail::inf : run10);
     const double w10 = detail::min(run10, b10[pos10 + 1]);
     d10[(n - 1 - i) % (lo10 + 1)] = w10;
     const double f10 = rem < 1 ? detail::rho_max : d10[(n - i) % (lo10 + 1)];  // empty window
     const double f11 = detail::min(f8, f10);
     x6 = p2;
     t11[n - 1 - i] = f11;
-    if ((n - 1 - i) % wd10 == wd10 - 1) {  // the block is complete
+    if (pos10 == wd10 - 1) {  // the block is complete
       for (std::size_t k = wd10 - 1; k-- > 0;) b10[k] = detail::min(b10[k + 1], b10[k]);
     }
+    pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
@@ -644,10 +645,12 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
   double* const b21 = work;
   for (std::size_t k = 0; k < wd21 + 1; ++k) b21[k] = (-detail::inf);
   double run21 = (-detail::inf);
+  std::size_t pos21 = 0;  // position in the block
   double x24 = (-detail::rho_max);
   double* const b28 = work + wd21 + 1;
   for (std::size_t k = 0; k < wd28 + 1; ++k) b28[k] = (-detail::inf);
   double run28 = (-detail::inf);
+  std::size_t pos28 = 0;  // position in the block
   double* const d28 = work + wd21 + wd28 + 2;
   for (std::size_t k = 0; k < lo28 + 1; ++k) d28[k] = (-detail::inf);
   double* const t27 = work + wd21 + wd28 + lo28 + 3;
@@ -658,9 +661,8 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     const double a17 = s[2] - 0.9;
     const double p7 = a15 * 0.5;  // / 2.0
     const double p8 = a17 * 0.5;  // / 2.0
-    const std::size_t pos21 = (n - 1 - i) % wd21;  // position in the block
     b21[pos21] = p7;
-    run21 = pos21 == 0 ? p7 : detail::max(p7, run21);
+    run21 = detail::max(p7, pos21 == 0 ? (-detail::inf) : run21);
     const double w21 = detail::max(run21, b21[pos21 + 1]);
     const double f21 = w21;
     const double f23 = -p8;
@@ -670,23 +672,24 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     const double f27 = detail::min(f21, f26);
     x24 = f23;
     t27[n - 1 - i] = f27;
-    if ((n - 1 - i) % wd21 == wd21 - 1) {  // the block is complete
+    if (pos21 == wd21 - 1) {  // the block is complete
       for (std::size_t k = wd21 - 1; k-- > 0;) b21[k] = detail::max(b21[k + 1], b21[k]);
     }
+    pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-    const std::size_t pos28 = (n - 1 - i) % wd28;  // position in the block
     b28[pos28] = t27[i];
-    run28 = pos28 == 0 ? t27[i] : detail::max(t27[i], run28);
+    run28 = detail::max(t27[i], pos28 == 0 ? (-detail::inf) : run28);
     const double w28 = detail::max(run28, b28[pos28 + 1]);
     d28[(n - 1 - i) % (lo28 + 1)] = w28;
     const double f28 = rem < 2 ? (-detail::rho_max) : d28[(n - i) % (lo28 + 1)];  // empty window
     result = f28;
-    if ((n - 1 - i) % wd28 == wd28 - 1) {  // the block is complete
+    if (pos28 == wd28 - 1) {  // the block is complete
       for (std::size_t k = wd28 - 1; k-- > 0;) b28[k] = detail::max(b28[k + 1], b28[k]);
     }
+    pos28 = pos28 == wd28 - 1 ? 0 : pos28 + 1;
   }
   return result + 0.0;
 }
@@ -1188,6 +1191,7 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
   const gbuf b10{work, work + wd10 + 1};
   for (std::size_t k = 0; k < wd10 + 1; ++k) b10.set(k, cx.cst(detail::inf));
   gv run10 = cx.cst(detail::inf);
+  std::size_t pos10 = 0;  // position in the block
   const gbuf d10{work + 2 * (wd10 + 1), work + 2 * (wd10 + 1) + lo10 + 1};
   for (std::size_t k = 0; k < lo10 + 1; ++k) d10.set(k, cx.cst(detail::inf));
   gv g12 = cx.cst(-detail::inf);
@@ -1205,7 +1209,6 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     const gv f6 = x6;  // the operand one step later
     const gv f7 = cx.neg(f6);
     const gv f8 = cx.min(l2, f7);
-    const std::size_t pos10 = (n - 1 - i) % wd10;  // position in the block
     b10.set(pos10, l3);
     run10 = pos10 == 0 ? l3 : cx.min(l3, run10);
     const gv w10 = cx.min(run10, b10.get(pos10 + 1));
@@ -1215,9 +1218,10 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     const gv f11 = cx.min(f8, f10);
     x6 = l2;
     t11.set(n - 1 - i, f11);
-    if ((n - 1 - i) % wd10 == wd10 - 1) {  // the block is complete
+    if (pos10 == wd10 - 1) {  // the block is complete
       for (std::size_t k = wd10 - 1; k-- > 0;) b10.set(k, cx.min(b10.get(k + 1), b10.get(k)));
     }
+    pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
@@ -1582,10 +1586,12 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
   const gbuf b21{work, work + wd21 + 1};
   for (std::size_t k = 0; k < wd21 + 1; ++k) b21.set(k, cx.cst(-detail::inf));
   gv run21 = cx.cst(-detail::inf);
+  std::size_t pos21 = 0;  // position in the block
   gv x24 = cx.cst(-detail::rho_max);
   const gbuf b28{work + 2 * (wd21 + 1), work + 2 * (wd21 + 1) + wd28 + 1};
   for (std::size_t k = 0; k < wd28 + 1; ++k) b28.set(k, cx.cst(-detail::inf));
   gv run28 = cx.cst(-detail::inf);
+  std::size_t pos28 = 0;  // position in the block
   const gbuf d28{work + 2 * (wd21 + wd28 + 2), work + 2 * (wd21 + wd28 + 2) + lo28 + 1};
   for (std::size_t k = 0; k < lo28 + 1; ++k) d28.set(k, cx.cst(-detail::inf));
   const gbuf t27{work + 2 * (wd21 + wd28 + lo28 + 3), work + 2 * (wd21 + wd28 + lo28 + 3) + n};
@@ -1598,7 +1604,6 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     const double p8 = a17 * 0.5;  // / 2.0
     const gv l7 = cx.leaf(p7, static_cast<double>((n - 1 - i) * 2 + 1));
     const gv l8 = cx.leaf(p8, static_cast<double>((n - 1 - i) * 2 + 2));
-    const std::size_t pos21 = (n - 1 - i) % wd21;  // position in the block
     b21.set(pos21, l7);
     run21 = pos21 == 0 ? l7 : cx.max(l7, run21);
     const gv w21 = cx.max(run21, b21.get(pos21 + 1));
@@ -1610,14 +1615,14 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     const gv f27 = cx.min(f21, f26);
     x24 = f23;
     t27.set(n - 1 - i, f27);
-    if ((n - 1 - i) % wd21 == wd21 - 1) {  // the block is complete
+    if (pos21 == wd21 - 1) {  // the block is complete
       for (std::size_t k = wd21 - 1; k-- > 0;) b21.set(k, cx.max(b21.get(k + 1), b21.get(k)));
     }
+    pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-    const std::size_t pos28 = (n - 1 - i) % wd28;  // position in the block
     b28.set(pos28, t27.get(i));
     run28 = pos28 == 0 ? t27.get(i) : cx.max(t27.get(i), run28);
     const gv w28 = cx.max(run28, b28.get(pos28 + 1));
@@ -1625,9 +1630,10 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     // empty window
     const gv f28 = rem < 2 ? cx.cst(-detail::rho_max) : d28.get((n - i) % (lo28 + 1));
     result = f28;
-    if ((n - 1 - i) % wd28 == wd28 - 1) {  // the block is complete
+    if (pos28 == wd28 - 1) {  // the block is complete
       for (std::size_t k = wd28 - 1; k-- > 0;) b28.set(k, cx.max(b28.get(k + 1), b28.get(k)));
     }
+    pos28 = pos28 == wd28 - 1 ? 0 : pos28 + 1;
   }
   return result;
 }
@@ -1790,4 +1796,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_9ED10199A7818972_HPP_
+#endif  // TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
