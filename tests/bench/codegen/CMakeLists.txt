@@ -64,3 +64,17 @@ add_executable(tltl_horizon_bench horizon_bench.cc)
 target_link_libraries(tltl_horizon_bench PRIVATE tltl_horizon_bench_specs benchmark::benchmark
                                                  tltl_warnings)
 target_compile_options(tltl_horizon_bench PRIVATE ${bench_flags})
+
+# Atoms over time (issue 16, item 2): the single kernels of task 1, task 2 and the goal
+# sequence against the same sweep on precomputed margins (margins_*.tltl):
+#   build/bench/tests/bench/codegen/tltl_blocks_bench --benchmark_repetitions=3
+tltl_add_specs(tltl_blocks_bench_specs
+               SPECS ${arm2d}/task1.tltl ${arm2d}/task2.tltl
+                     ${PROJECT_SOURCE_DIR}/tests/codegen/goal_sequence.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins_task1.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins_task2.tltl
+                     ${CMAKE_CURRENT_SOURCE_DIR}/margins_goals.tltl)
+add_executable(tltl_blocks_bench blocks_bench.cc)
+target_link_libraries(tltl_blocks_bench PRIVATE tltl_blocks_bench_specs benchmark::benchmark
+                                                tltl_warnings)
+target_compile_options(tltl_blocks_bench PRIVATE ${bench_flags})
