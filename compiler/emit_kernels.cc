@@ -139,13 +139,29 @@ class Printer {
     }
     // The linear sweep runs backward, so its value at step i is the suffix's: the signal.
     const bool signal = output == ColumnOutput::kSignal;
+    // The exact kernels take their atoms from block buffers (lower.cc, PlanBlocks).
+    const bool blocks = plan_.block_steps > 0 && !leaves;
     rec.SweepState();
     if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
-    code_.Open("for (std::size_t i = n; i-- > 0;) {");
-    atoms();
+    if (blocks) {
+      BlockBuffers();
+      code_.Open("for (std::size_t end = n; end > 0;) {");
+      code_.Linef("const std::size_t start = end > {0}u ? end - {0}u : 0;  // steps [start, end)",
+                  plan_.block_steps);
+      BlockAtoms();
+      code_.Open("for (std::size_t i = end; i-- > start;) {");
+      if (plan_.needs_rem)
+        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      for (NodeId j : plan_.kernel.atoms) {
+        code_.Linef("const double {} = {}[i - start];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
+      }
+    } else {
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      atoms();
+    }
     rec.NanFlagUpdate();
     rec.Step();
     if (signal && plan_.flagged_atoms.empty()) {
@@ -159,12 +175,85 @@ class Printer {
     }
     rec.BlockEnds();
     code_.Close();
+    if (blocks) {
+      code_.Line("end = start;");
+      code_.Close();
+    }
     if (signal) return;
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
     } else {
       code_.Linef("return nan_seen != 0 ? {} : {};", algebra.Const(kNaN), algebra.Result("result"));
     }
+  }
+
+  // ---- atoms in blocks (docs/codegen.md, "Atoms in blocks") -------------------------------
+
+  // The block buffers: each atom's values at the steps [start, end) of the block, each root's
+  // argument (then its value) and each value carried past the roots. The roots' buffers start
+  // zeroed: sqrt_lanes reads all of them, also past a short block's end.
+  void BlockBuffers() const {
+    const int b = plan_.block_steps;
+    code_.Linef("// The atoms are computed {} steps at a time into these block buffers, in loops",
+                b);
+    code_.Line("// without a dependence between steps (so they vectorize), then swept over.");
+    for (NodeId id : plan_.split.carried)
+      code_.Linef("double {}[{}];", L(Role::kBlockArith, id), b);
+    for (NodeId id : plan_.split.roots) {
+      code_.Linef("double {}[{}] = {{}};", L(Role::kBlockArith, id), b);
+    }
+    for (NodeId j : plan_.kernel.atoms) code_.Linef("double {}[{}];", L(Role::kBlockAtom, j), b);
+  }
+
+  // The block's atoms: the steps start + j for j in [0, end - start), with the batch kernel's
+  // square-root split over steps instead of lanes: the arithmetic before the roots, the roots
+  // on whole blocks (detail::sqrt_lanes, 8 steps per call), the rest and the atoms.
+  void BlockAtoms() const {
+    const SqrtSplit& split = plan_.split;
+    const std::string loop = "for (std::size_t j = 0; j < end - start; ++j) {";
+    const std::string row = "const double* const s = states + (start + j) * state_dim;";
+    auto store_atoms = [&] {
+      AtomScaling();
+      for (NodeId j : plan_.kernel.atoms) {
+        code_.Linef("{}[j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
+      }
+    };
+    code_.Open(loop);
+    if (split.reads_state_before) code_.Line(row);
+    for (NodeId id : plan_.kernel.scalars) {
+      if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
+      if (plan_.folded[id]) continue;
+      Statement(id, false);
+    }
+    for (NodeId id : split.carried) {
+      code_.Linef("{}[j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
+    }
+    for (NodeId id : split.roots) {
+      code_.Linef("{}[j] = {};  // the argument", L(Role::kBlockArith, id),
+                  ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
+    }
+    code_.Close();
+    for (NodeId id : split.roots) {
+      for (int k = 0; k < plan_.block_steps; k += kLanes) {
+        code_.Linef("detail::sqrt_lanes({}{});", L(Role::kBlockArith, id),
+                    k == 0 ? std::string() : fmt::format(" + {}", k));
+      }
+    }
+    code_.Open(loop);
+    if (split.reads_state_after) code_.Line(row);
+    for (NodeId id : split.carried) {
+      code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
+    }
+    for (NodeId id : plan_.kernel.scalars) {
+      if (!split.after[id] || plan_.folded[id]) continue;
+      if (model_.arith.node(id).op == ScalarOp::kSqrt) {
+        code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
+      } else {
+        Statement(id, false);
+      }
+    }
+    store_atoms();
+    code_.Close();
   }
 
   // A formula of finite horizon H reads only the rows 0..min(n-1, H) (horizon.h), so its

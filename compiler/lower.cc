@@ -120,6 +120,7 @@ class Lowering {
     PlanSweepFlags();
     PlanMulAdd();
     PlanSqrtSplit();
+    PlanBlocks();
     PlanStep();
     PlanMemory();
     PlanGradMemory();
@@ -481,6 +482,20 @@ class Lowering {
       }
     }
     split.used = true;
+  }
+
+  // The single sweep's atoms in blocks of kBlockSteps steps (docs/codegen.md, "Atoms in
+  // blocks"). The atoms do not depend on the sweep's state, so for a linear formula whose
+  // atoms take square roots (none of another root: the batch kernel's split) a block of them
+  // is computed first, in loops without a loop-carried dependence that vectorize (the split
+  // over steps instead of lanes), and the sweep reads them from the block buffers. Not past
+  // kMaxBlockDoubles of buffers.
+  void PlanBlocks() {
+    if (!plan_.linear || !plan_.split.used) return;
+    const std::int64_t arrays = static_cast<std::int64_t>(
+        plan_.kernel.atoms.size() + plan_.split.roots.size() + plan_.split.carried.size());
+    if (arrays * kBlockSteps > kMaxBlockDoubles) return;
+    plan_.block_steps = kBlockSteps;
   }
 
   void PlanStep() {

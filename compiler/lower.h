@@ -111,10 +111,13 @@ struct FormulaPlan {
   std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
   bool rho_inf = true;                // rho_max is infinite
   bool linear = true;
-  bool stack_buffers = true;         // linear, buffers small enough for the stack
-  std::int64_t buffer_doubles = 0;   // all sweep buffers, per trajectory (unclamped)
-  bool needs_rem = false;            // the sweep needs the steps after the current one
-  SqrtSplit split;                   // the batch kernel's square-root split
+  bool stack_buffers = true;        // linear, buffers small enough for the stack
+  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory (unclamped)
+  bool needs_rem = false;           // the sweep needs the steps after the current one
+  SqrtSplit split;                  // the batch kernel's square-root split
+  // The single sweep (NAME, NAME_signal) computes its atoms this many steps at a time into
+  // block buffers, then sweeps over the block; 0: one step at a time (lower.cc, PlanBlocks).
+  int block_steps = 0;
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
   StepCost step;                     // one step of the sweep as emitted (the banner)
@@ -143,6 +146,13 @@ struct FormulaPlan {
 /// window benchmark (docs/window-benchmark.md) measured the scan best for 2 values, a tie at
 /// 4 and van Herk 3.4x faster at 8 (its cost per step does not grow with the width).
 inline constexpr std::int64_t kVanHerkMinWidth = 5;
+
+/// Steps per block of the single sweep's atoms (docs/codegen.md, "Atoms in blocks"): a
+/// multiple of the 8 lanes of detail::sqrt_lanes.
+inline constexpr int kBlockSteps = 16;
+/// The most doubles of block buffers a single sweep keeps on the stack; past it, one step at a
+/// time.
+inline constexpr std::int64_t kMaxBlockDoubles = 2048;
 
 /// Most arithmetic statements one step of a kernel may have (docs/codegen.md, "Limits"): past
 /// it a header would take the C++ compiler minutes, and `tltlc` reports an error instead.

@@ -45,6 +45,8 @@ enum class Role {
   kHighBound,   // hi7: a clamped upper time bound, min(h, n)
   kWidthBound,  // wd7: a clamped van Herk block width, min(h - l + 1, n)
   kMonitor,     // mon7: a quantity of the online monitor (a member)
+  kBlockAtom,   // blk_p3: an atom's values over a block of steps (the single sweep)
+  kBlockArith,  // blk_a12: a scalar node's values over a block (square roots and carried)
 };
 
 /// `prefix + id` for a local of role `role`.

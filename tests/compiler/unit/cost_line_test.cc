@@ -42,22 +42,27 @@ int Count(const std::string& text, const std::regex& pattern) {
 }
 
 // What the text of the single kernel `name` shows: min/max and sqrt calls in the loop, and
-// the doubles declared before it (arrays by their size), `result` not included.
+// the doubles declared before it (arrays by their size), `result` and the block buffers (not
+// kept from step to step) not included.
 Cost TextCost(const std::string& header, const std::string& name) {
   Cost c;
   const std::string start =
       "inline double " + name + "(const double* states, std::size_t n) noexcept {";
   const std::size_t a = header.find(start);
   if (a == std::string::npos) return c;
-  const std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
+  // The sweep, or with atoms in blocks the loop over the blocks (docs/codegen.md).
+  std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
+  const std::size_t blocks = header.find("for (std::size_t end = n; end > 0;)", a);
+  if (blocks < loop) loop = blocks;
   const std::size_t end = header.find("\n}\n", a);
   if (loop == std::string::npos || end == std::string::npos || loop > end) return c;
   const std::string before = header.substr(a, loop - a);
   const std::string body = header.substr(loop, end - loop);
   c.minmax = Count(body, std::regex(R"(detail::(min|max)(_fast)?\()"));
-  c.sqrt = Count(body, std::regex(R"(sqrt\()"));
+  // A block's roots: one sqrt_lanes per 8 steps, the first without an offset.
+  c.sqrt = Count(body, std::regex(R"(sqrt\(|sqrt_lanes\(\w+\))"));
   c.state = 0;
-  const std::regex scalar(R"(\n  double (\w+) = )"), array(R"(\n  double \w+\[(\d+)\])");
+  const std::regex scalar(R"(\n  double (\w+) = )"), array(R"(\n  double (?!blk_)\w+\[(\d+)\])");
   for (auto it = std::sregex_iterator(before.begin(), before.end(), scalar);
        it != std::sregex_iterator(); ++it) {
     if ((*it)[1] != "result") ++c.state;

@@ -110,7 +110,7 @@ TEST(HeaderLayout, KernelSetsShortenTheHeader) {
 TEST(Names, RolePrefixesAreDistinctAndDigitFree) {
   std::set<std::string> seen;
   std::set<std::string_view> shared = {"c"};  // kShiftRight and kColumn: never in one kernel
-  for (int r = static_cast<int>(Role::kArith); r <= static_cast<int>(Role::kWidthBound); ++r) {
+  for (int r = static_cast<int>(Role::kArith); r <= static_cast<int>(Role::kBlockArith); ++r) {
     const std::string prefix(RolePrefix(static_cast<Role>(r)));
     EXPECT_NE(prefix, "unknown_role");
     EXPECT_EQ(prefix.find_first_of("0123456789"), std::string::npos) << prefix;
