@@ -26,8 +26,8 @@
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_
-#define TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_
+#ifndef TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_
+#define TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -82,36 +82,67 @@ inline double phi1(const double* states, std::size_t n) noexcept {
   double g6 = detail::inf;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a18 = s[6] - 0.6;
-    const double a19 = s[7] - 0.6;
-    const double a20 = a18 * a18;
-    const double a22 = detail::mul_add(a19, a19, a20);
-    const double a23 = detail::scalar_sqrt(a22);
-    const double a24 = 0.2 - a23;
-    const double a25 = s[6] - 0.3;
-    const double a26 = s[7] - 0.95;
-    const double a27 = a25 * a25;
-    const double a29 = detail::mul_add(a26, a26, a27);
-    const double a30 = detail::scalar_sqrt(a29);
-    const double a31 = a30 - 0.2;
-    const double a32 = s[6] - 0.95;
-    const double a33 = s[7] - 0.2;
-    const double a34 = a32 * a32;
-    const double a36 = detail::mul_add(a33, a33, a34);
-    const double a37 = detail::scalar_sqrt(a36);
-    const double a38 = a37 - 0.2;
-    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-    const double f3 = detail::min_fast(p1, p2);
-    g4 = detail::min_fast(p0, g4);
-    g5 = detail::max_fast(g4, g5);
-    g6 = detail::min_fast(f3, g6);
-    const double f7 = detail::min_fast(g5, g6);
-    result = f7;
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a23[16] = {};
+  double blk_a30[16] = {};
+  double blk_a37[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  double blk_p2[16];
+  for (std::size_t end = n; end > 0;) {
+    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double* const s = states + (start + j) * state_dim;
+      const double a18 = s[6] - 0.6;
+      const double a19 = s[7] - 0.6;
+      const double a20 = a18 * a18;
+      const double a22 = detail::mul_add(a19, a19, a20);
+      const double a25 = s[6] - 0.3;
+      const double a26 = s[7] - 0.95;
+      const double a27 = a25 * a25;
+      const double a29 = detail::mul_add(a26, a26, a27);
+      const double a32 = s[6] - 0.95;
+      const double a33 = s[7] - 0.2;
+      const double a34 = a32 * a32;
+      const double a36 = detail::mul_add(a33, a33, a34);
+      blk_a23[j] = a22;  // the argument
+      blk_a30[j] = a29;  // the argument
+      blk_a37[j] = a36;  // the argument
+    }
+    detail::sqrt_lanes(blk_a23);
+    detail::sqrt_lanes(blk_a23 + 8);
+    detail::sqrt_lanes(blk_a30);
+    detail::sqrt_lanes(blk_a30 + 8);
+    detail::sqrt_lanes(blk_a37);
+    detail::sqrt_lanes(blk_a37 + 8);
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double a23 = blk_a23[j];
+      const double a24 = 0.2 - a23;
+      const double a30 = blk_a30[j];
+      const double a31 = a30 - 0.2;
+      const double a37 = blk_a37[j];
+      const double a38 = a37 - 0.2;
+      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+      blk_p0[j] = p0;
+      blk_p1[j] = p1;
+      blk_p2[j] = p2;
+    }
+    for (std::size_t i = end; i-- > start;) {
+      const double p0 = blk_p0[i - start];
+      const double p1 = blk_p1[i - start];
+      const double p2 = blk_p2[i - start];
+      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+      const double f3 = detail::min_fast(p1, p2);
+      g4 = detail::min_fast(p0, g4);
+      g5 = detail::max_fast(g4, g5);
+      g6 = detail::min_fast(f3, g6);
+      const double f7 = detail::min_fast(g5, g6);
+      result = f7;
+    }
+    end = start;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -254,36 +285,67 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
   double g5 = (-detail::inf);
   double g6 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a18 = s[6] - 0.6;
-    const double a19 = s[7] - 0.6;
-    const double a20 = a18 * a18;
-    const double a22 = detail::mul_add(a19, a19, a20);
-    const double a23 = detail::scalar_sqrt(a22);
-    const double a24 = 0.2 - a23;
-    const double a25 = s[6] - 0.3;
-    const double a26 = s[7] - 0.95;
-    const double a27 = a25 * a25;
-    const double a29 = detail::mul_add(a26, a26, a27);
-    const double a30 = detail::scalar_sqrt(a29);
-    const double a31 = a30 - 0.2;
-    const double a32 = s[6] - 0.95;
-    const double a33 = s[7] - 0.2;
-    const double a34 = a32 * a32;
-    const double a36 = detail::mul_add(a33, a33, a34);
-    const double a37 = detail::scalar_sqrt(a36);
-    const double a38 = a37 - 0.2;
-    const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-    const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-    const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-    const double f3 = detail::min_fast(p1, p2);
-    g4 = detail::min_fast(p0, g4);
-    g5 = detail::max_fast(g4, g5);
-    g6 = detail::min_fast(f3, g6);
-    const double f7 = detail::min_fast(g5, g6);
-    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a23[16] = {};
+  double blk_a30[16] = {};
+  double blk_a37[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  double blk_p2[16];
+  for (std::size_t end = n; end > 0;) {
+    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double* const s = states + (start + j) * state_dim;
+      const double a18 = s[6] - 0.6;
+      const double a19 = s[7] - 0.6;
+      const double a20 = a18 * a18;
+      const double a22 = detail::mul_add(a19, a19, a20);
+      const double a25 = s[6] - 0.3;
+      const double a26 = s[7] - 0.95;
+      const double a27 = a25 * a25;
+      const double a29 = detail::mul_add(a26, a26, a27);
+      const double a32 = s[6] - 0.95;
+      const double a33 = s[7] - 0.2;
+      const double a34 = a32 * a32;
+      const double a36 = detail::mul_add(a33, a33, a34);
+      blk_a23[j] = a22;  // the argument
+      blk_a30[j] = a29;  // the argument
+      blk_a37[j] = a36;  // the argument
+    }
+    detail::sqrt_lanes(blk_a23);
+    detail::sqrt_lanes(blk_a23 + 8);
+    detail::sqrt_lanes(blk_a30);
+    detail::sqrt_lanes(blk_a30 + 8);
+    detail::sqrt_lanes(blk_a37);
+    detail::sqrt_lanes(blk_a37 + 8);
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double a23 = blk_a23[j];
+      const double a24 = 0.2 - a23;
+      const double a30 = blk_a30[j];
+      const double a31 = a30 - 0.2;
+      const double a37 = blk_a37[j];
+      const double a38 = a37 - 0.2;
+      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+      blk_p0[j] = p0;
+      blk_p1[j] = p1;
+      blk_p2[j] = p2;
+    }
+    for (std::size_t i = end; i-- > start;) {
+      const double p0 = blk_p0[i - start];
+      const double p1 = blk_p1[i - start];
+      const double p2 = blk_p2[i - start];
+      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+      const double f3 = detail::min_fast(p1, p2);
+      g4 = detail::min_fast(p0, g4);
+      g5 = detail::max_fast(g4, g5);
+      g6 = detail::min_fast(f3, g6);
+      const double f7 = detail::min_fast(g5, g6);
+      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
+    }
+    end = start;
   }
 }
 
@@ -839,4 +901,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_CDE20B7491E9574B_HPP_
+#endif  // TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -61,20 +61,37 @@ inline double phi(const double* states, std::size_t n) noexcept {
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
   double result = 0.0;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a1 = detail::scalar_sqrt(s[0]);
-    const double a3 = 1.0 - a1;
-    const double p0 = a3;
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
-    b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
-    const double w1 = detail::min(run1, b1[pos1 + 1]);
-    const double f1 = w1;
-    result = f1;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a1[16] = {};
+  double blk_p0[16];
+  for (std::size_t end = n; end > 0;) {
+    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double* const s = states + (start + j) * state_dim;
+      blk_a1[j] = s[0];  // the argument
     }
+    detail::sqrt_lanes(blk_a1);
+    detail::sqrt_lanes(blk_a1 + 8);
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double a1 = blk_a1[j];
+      const double a3 = 1.0 - a1;
+      const double p0 = a3;
+      blk_p0[j] = p0;
+    }
+    for (std::size_t i = end; i-- > start;) {
+      const double p0 = blk_p0[i - start];
+      const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
+      b1[pos1] = p0;
+      run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+      const double w1 = detail::min(run1, b1[pos1 + 1]);
+      const double f1 = w1;
+      result = f1;
+      if ((n - 1 - i) % 10 == 9) {  // the block is complete
+        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
+    }
+    end = start;
   }
   return result + 0.0;
 }
@@ -181,20 +198,37 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
-  for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a1 = detail::scalar_sqrt(s[0]);
-    const double a3 = 1.0 - a1;
-    const double p0 = a3;
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
-    b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
-    const double w1 = detail::min(run1, b1[pos1 + 1]);
-    const double f1 = w1;
-    out[i] = f1 + 0.0;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a1[16] = {};
+  double blk_p0[16];
+  for (std::size_t end = n; end > 0;) {
+    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double* const s = states + (start + j) * state_dim;
+      blk_a1[j] = s[0];  // the argument
     }
+    detail::sqrt_lanes(blk_a1);
+    detail::sqrt_lanes(blk_a1 + 8);
+    for (std::size_t j = 0; j < end - start; ++j) {
+      const double a1 = blk_a1[j];
+      const double a3 = 1.0 - a1;
+      const double p0 = a3;
+      blk_p0[j] = p0;
+    }
+    for (std::size_t i = end; i-- > start;) {
+      const double p0 = blk_p0[i - start];
+      const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
+      b1[pos1] = p0;
+      run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+      const double w1 = detail::min(run1, b1[pos1 + 1]);
+      const double f1 = w1;
+      out[i] = f1 + 0.0;
+      if ((n - 1 - i) % 10 == 9) {  // the block is complete
+        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
+    }
+    end = start;
   }
 }
 
@@ -661,4 +695,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_B2D3CAD66584C31C_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
