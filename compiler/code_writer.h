@@ -24,8 +24,12 @@ class CodeWriter {
       out_ += '\n';
       return;
     }
+    if (text[0] == '#') {  // a preprocessor line: in the first column, never broken
+      Put(0, text);
+      return;
+    }
     const std::size_t margin = static_cast<std::size_t>(indent_) * 2;
-    if (margin + text.size() <= kColumns || text[0] == '#') {
+    if (margin + text.size() <= kColumns) {
       Put(margin, text);
       return;
     }

@@ -147,14 +147,21 @@ class Printer {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
     if (blocks) {
+      // One loop over the steps, as without blocks; when it reaches a step before the current
+      // block, the next block's atoms (a condition on the time index only). So the sweep's
+      // state stays in registers and the step's code is not unrolled apart from the blocks.
       BlockBuffers();
-      code_.Open("for (std::size_t end = n; end > 0;) {");
-      code_.Linef("const std::size_t start = end > {0}u ? end - {0}u : 0;  // steps [start, end)",
-                  plan_.block_steps);
+      code_.Line("std::size_t start = n;  // the current block's first step (none yet)");
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      code_.Open("if (i < start) {  // the next block: the steps [start, end)");
+      code_.Line("const std::size_t end = i + 1;");
+      code_.Linef("start = end > {0}u ? end - {0}u : 0;", plan_.block_steps);
+      BlockPrefetch();
       BlockAtoms();
-      code_.Open("for (std::size_t i = end; i-- > start;) {");
-      if (plan_.needs_rem)
+      code_.Close();
+      if (plan_.needs_rem) {
         code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+      }
       for (NodeId j : plan_.kernel.atoms) {
         code_.Linef("const double {} = {}[i - start];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
       }
@@ -175,10 +182,6 @@ class Printer {
     }
     rec.BlockEnds();
     code_.Close();
-    if (blocks) {
-      code_.Line("end = start;");
-      code_.Close();
-    }
     if (signal) return;
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
@@ -197,12 +200,28 @@ class Printer {
     code_.Linef("// The atoms are computed {} steps at a time into these block buffers, in loops",
                 b);
     code_.Line("// without a dependence between steps (so they vectorize), then swept over.");
-    for (NodeId id : plan_.split.carried)
+    for (NodeId id : plan_.split.carried) {
       code_.Linef("double {}[{}];", L(Role::kBlockArith, id), b);
+    }
     for (NodeId id : plan_.split.roots) {
       code_.Linef("double {}[{}] = {{}};", L(Role::kBlockArith, id), b);
     }
     for (NodeId j : plan_.kernel.atoms) code_.Linef("double {}[{}];", L(Role::kBlockAtom, j), b);
+  }
+
+  // Each block reads its rows forward (so that its loops vectorize) while the blocks go
+  // backward, which the hardware prefetchers do not follow: the rows two blocks ahead are
+  // prefetched, one cache line (8 doubles) at a time (GCC and clang; a hint, never a fault).
+  void BlockPrefetch() const {
+    if (!plan_.kernel.reads_state) return;
+    const int b = plan_.block_steps;
+    code_.Line("#if defined(__GNUC__)");
+    code_.Open(fmt::format("if (start >= {}u) {{  // the rows two blocks ahead", 2 * b));
+    code_.Open(fmt::format("for (std::size_t j = 0; j < {} * state_dim; j += 8) {{", b));
+    code_.Linef("__builtin_prefetch(states + (start - {}u) * state_dim + j);", 2 * b);
+    code_.Close();
+    code_.Close();
+    code_.Line("#endif");
   }
 
   // The block's atoms: the steps start + j for j in [0, end - start), with the batch kernel's
@@ -212,12 +231,6 @@ class Printer {
     const SqrtSplit& split = plan_.split;
     const std::string loop = "for (std::size_t j = 0; j < end - start; ++j) {";
     const std::string row = "const double* const s = states + (start + j) * state_dim;";
-    auto store_atoms = [&] {
-      AtomScaling();
-      for (NodeId j : plan_.kernel.atoms) {
-        code_.Linef("{}[j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
-      }
-    };
     code_.Open(loop);
     if (split.reads_state_before) code_.Line(row);
     for (NodeId id : plan_.kernel.scalars) {
@@ -252,7 +265,10 @@ class Printer {
         Statement(id, false);
       }
     }
-    store_atoms();
+    AtomScaling();
+    for (NodeId j : plan_.kernel.atoms) {
+      code_.Linef("{}[j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
+    }
     code_.Close();
   }
 

@@ -50,10 +50,7 @@ Cost TextCost(const std::string& header, const std::string& name) {
       "inline double " + name + "(const double* states, std::size_t n) noexcept {";
   const std::size_t a = header.find(start);
   if (a == std::string::npos) return c;
-  // The sweep, or with atoms in blocks the loop over the blocks (docs/codegen.md).
-  std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
-  const std::size_t blocks = header.find("for (std::size_t end = n; end > 0;)", a);
-  if (blocks < loop) loop = blocks;
+  const std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
   const std::size_t end = header.find("\n}\n", a);
   if (loop == std::string::npos || end == std::string::npos || loop > end) return c;
   const std::string before = header.substr(a, loop - a);
