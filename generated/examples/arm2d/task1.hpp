@@ -26,8 +26,8 @@
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_
-#define TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_
+#ifndef TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_
+#define TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -90,59 +90,67 @@ inline double phi1(const double* states, std::size_t n) noexcept {
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a18 = s[6] - 0.6;
-      const double a19 = s[7] - 0.6;
-      const double a20 = a18 * a18;
-      const double a22 = detail::mul_add(a19, a19, a20);
-      const double a25 = s[6] - 0.3;
-      const double a26 = s[7] - 0.95;
-      const double a27 = a25 * a25;
-      const double a29 = detail::mul_add(a26, a26, a27);
-      const double a32 = s[6] - 0.95;
-      const double a33 = s[7] - 0.2;
-      const double a34 = a32 * a32;
-      const double a36 = detail::mul_add(a33, a33, a34);
-      blk_a23[j] = a22;  // the argument
-      blk_a30[j] = a29;  // the argument
-      blk_a37[j] = a36;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a18 = s[6] - 0.6;
+        const double a19 = s[7] - 0.6;
+        const double a20 = a18 * a18;
+        const double a22 = detail::mul_add(a19, a19, a20);
+        const double a25 = s[6] - 0.3;
+        const double a26 = s[7] - 0.95;
+        const double a27 = a25 * a25;
+        const double a29 = detail::mul_add(a26, a26, a27);
+        const double a32 = s[6] - 0.95;
+        const double a33 = s[7] - 0.2;
+        const double a34 = a32 * a32;
+        const double a36 = detail::mul_add(a33, a33, a34);
+        blk_a23[j] = a22;  // the argument
+        blk_a30[j] = a29;  // the argument
+        blk_a37[j] = a36;  // the argument
+      }
+      detail::sqrt_lanes(blk_a23);
+      detail::sqrt_lanes(blk_a23 + 8);
+      detail::sqrt_lanes(blk_a30);
+      detail::sqrt_lanes(blk_a30 + 8);
+      detail::sqrt_lanes(blk_a37);
+      detail::sqrt_lanes(blk_a37 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a23 = blk_a23[j];
+        const double a24 = 0.2 - a23;
+        const double a30 = blk_a30[j];
+        const double a31 = a30 - 0.2;
+        const double a37 = blk_a37[j];
+        const double a38 = a37 - 0.2;
+        const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+        const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+        const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
     }
-    detail::sqrt_lanes(blk_a23);
-    detail::sqrt_lanes(blk_a23 + 8);
-    detail::sqrt_lanes(blk_a30);
-    detail::sqrt_lanes(blk_a30 + 8);
-    detail::sqrt_lanes(blk_a37);
-    detail::sqrt_lanes(blk_a37 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a23 = blk_a23[j];
-      const double a24 = 0.2 - a23;
-      const double a30 = blk_a30[j];
-      const double a31 = a30 - 0.2;
-      const double a37 = blk_a37[j];
-      const double a38 = a37 - 0.2;
-      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-      const double f3 = detail::min_fast(p1, p2);
-      g4 = detail::min_fast(p0, g4);
-      g5 = detail::max_fast(g4, g5);
-      g6 = detail::min_fast(f3, g6);
-      const double f7 = detail::min_fast(g5, g6);
-      result = f7;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    g4 = detail::min_fast(p0, g4);
+    g5 = detail::max_fast(g4, g5);
+    g6 = detail::min_fast(f3, g6);
+    const double f7 = detail::min_fast(g5, g6);
+    result = f7;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -293,59 +301,67 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a18 = s[6] - 0.6;
-      const double a19 = s[7] - 0.6;
-      const double a20 = a18 * a18;
-      const double a22 = detail::mul_add(a19, a19, a20);
-      const double a25 = s[6] - 0.3;
-      const double a26 = s[7] - 0.95;
-      const double a27 = a25 * a25;
-      const double a29 = detail::mul_add(a26, a26, a27);
-      const double a32 = s[6] - 0.95;
-      const double a33 = s[7] - 0.2;
-      const double a34 = a32 * a32;
-      const double a36 = detail::mul_add(a33, a33, a34);
-      blk_a23[j] = a22;  // the argument
-      blk_a30[j] = a29;  // the argument
-      blk_a37[j] = a36;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a18 = s[6] - 0.6;
+        const double a19 = s[7] - 0.6;
+        const double a20 = a18 * a18;
+        const double a22 = detail::mul_add(a19, a19, a20);
+        const double a25 = s[6] - 0.3;
+        const double a26 = s[7] - 0.95;
+        const double a27 = a25 * a25;
+        const double a29 = detail::mul_add(a26, a26, a27);
+        const double a32 = s[6] - 0.95;
+        const double a33 = s[7] - 0.2;
+        const double a34 = a32 * a32;
+        const double a36 = detail::mul_add(a33, a33, a34);
+        blk_a23[j] = a22;  // the argument
+        blk_a30[j] = a29;  // the argument
+        blk_a37[j] = a36;  // the argument
+      }
+      detail::sqrt_lanes(blk_a23);
+      detail::sqrt_lanes(blk_a23 + 8);
+      detail::sqrt_lanes(blk_a30);
+      detail::sqrt_lanes(blk_a30 + 8);
+      detail::sqrt_lanes(blk_a37);
+      detail::sqrt_lanes(blk_a37 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a23 = blk_a23[j];
+        const double a24 = 0.2 - a23;
+        const double a30 = blk_a30[j];
+        const double a31 = a30 - 0.2;
+        const double a37 = blk_a37[j];
+        const double a38 = a37 - 0.2;
+        const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+        const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+        const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
     }
-    detail::sqrt_lanes(blk_a23);
-    detail::sqrt_lanes(blk_a23 + 8);
-    detail::sqrt_lanes(blk_a30);
-    detail::sqrt_lanes(blk_a30 + 8);
-    detail::sqrt_lanes(blk_a37);
-    detail::sqrt_lanes(blk_a37 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a23 = blk_a23[j];
-      const double a24 = 0.2 - a23;
-      const double a30 = blk_a30[j];
-      const double a31 = a30 - 0.2;
-      const double a37 = blk_a37[j];
-      const double a38 = a37 - 0.2;
-      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-      const double f3 = detail::min_fast(p1, p2);
-      g4 = detail::min_fast(p0, g4);
-      g5 = detail::max_fast(g4, g5);
-      g6 = detail::min_fast(f3, g6);
-      const double f7 = detail::min_fast(g5, g6);
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f3 = detail::min_fast(p1, p2);
+    g4 = detail::min_fast(p0, g4);
+    g5 = detail::max_fast(g4, g5);
+    g6 = detail::min_fast(f3, g6);
+    const double f7 = detail::min_fast(g5, g6);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
   }
 }
 
@@ -901,4 +917,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_127AFFA4AD0EB9AB_HPP_
+#endif  // TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_

@@ -35,8 +35,8 @@
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_AD55CDCCB91958C2_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_AD55CDCCB91958C2_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -146,130 +146,138 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double blk_p3[16];
   double blk_p4[16];
   double blk_p5[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a27 = s[6] - 0.9;
-      const double a28 = s[7] - 0.3;
-      const double a29 = a27 * a27;
-      const double a31 = detail::mul_add(a28, a28, a29);
-      const double a34 = s[6] - 0.3;
-      const double a35 = s[7] - 0.9;
-      const double a36 = a34 * a34;
-      const double a38 = detail::mul_add(a35, a35, a36);
-      const double a41 = s[6] - (-0.5);
-      const double a42 = s[7] - 0.7;
-      const double a43 = a41 * a41;
-      const double a45 = detail::mul_add(a42, a42, a43);
-      const double a48 = s[6] - 0.6;
-      const double a49 = s[7] - 0.6;
-      const double a50 = a48 * a48;
-      const double a52 = detail::mul_add(a49, a49, a50);
-      const double a55 = s[6] - (-0.1);
-      const double a56 = s[7] - 0.8;
-      const double a57 = a55 * a55;
-      const double a59 = detail::mul_add(a56, a56, a57);
-      const double a62 = s[7] - (-0.35);
-      const double a64 = detail::mul_add(a62, a62, a29);
-      blk_a32[j] = a31;  // the argument
-      blk_a39[j] = a38;  // the argument
-      blk_a46[j] = a45;  // the argument
-      blk_a53[j] = a52;  // the argument
-      blk_a60[j] = a59;  // the argument
-      blk_a65[j] = a64;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a27 = s[6] - 0.9;
+        const double a28 = s[7] - 0.3;
+        const double a29 = a27 * a27;
+        const double a31 = detail::mul_add(a28, a28, a29);
+        const double a34 = s[6] - 0.3;
+        const double a35 = s[7] - 0.9;
+        const double a36 = a34 * a34;
+        const double a38 = detail::mul_add(a35, a35, a36);
+        const double a41 = s[6] - (-0.5);
+        const double a42 = s[7] - 0.7;
+        const double a43 = a41 * a41;
+        const double a45 = detail::mul_add(a42, a42, a43);
+        const double a48 = s[6] - 0.6;
+        const double a49 = s[7] - 0.6;
+        const double a50 = a48 * a48;
+        const double a52 = detail::mul_add(a49, a49, a50);
+        const double a55 = s[6] - (-0.1);
+        const double a56 = s[7] - 0.8;
+        const double a57 = a55 * a55;
+        const double a59 = detail::mul_add(a56, a56, a57);
+        const double a62 = s[7] - (-0.35);
+        const double a64 = detail::mul_add(a62, a62, a29);
+        blk_a32[j] = a31;  // the argument
+        blk_a39[j] = a38;  // the argument
+        blk_a46[j] = a45;  // the argument
+        blk_a53[j] = a52;  // the argument
+        blk_a60[j] = a59;  // the argument
+        blk_a65[j] = a64;  // the argument
+      }
+      detail::sqrt_lanes(blk_a32);
+      detail::sqrt_lanes(blk_a32 + 8);
+      detail::sqrt_lanes(blk_a39);
+      detail::sqrt_lanes(blk_a39 + 8);
+      detail::sqrt_lanes(blk_a46);
+      detail::sqrt_lanes(blk_a46 + 8);
+      detail::sqrt_lanes(blk_a53);
+      detail::sqrt_lanes(blk_a53 + 8);
+      detail::sqrt_lanes(blk_a60);
+      detail::sqrt_lanes(blk_a60 + 8);
+      detail::sqrt_lanes(blk_a65);
+      detail::sqrt_lanes(blk_a65 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a32 = blk_a32[j];
+        const double a33 = 0.2 - a32;
+        const double a39 = blk_a39[j];
+        const double a40 = 0.2 - a39;
+        const double a46 = blk_a46[j];
+        const double a47 = 0.2 - a46;
+        const double a53 = blk_a53[j];
+        const double a54 = a53 - 0.15;
+        const double a60 = blk_a60[j];
+        const double a61 = a60 - 0.15;
+        const double a65 = blk_a65[j];
+        const double a66 = a65 - 0.15;
+        const double p0 = a33 * 0.3333333333333333;  // / 3.0
+        const double p1 = a40 * 0.3333333333333333;  // / 3.0
+        const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+        const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+        const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
+        const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+        blk_p3[j] = p3;
+        blk_p4[j] = p4;
+        blk_p5[j] = p5;
+      }
     }
-    detail::sqrt_lanes(blk_a32);
-    detail::sqrt_lanes(blk_a32 + 8);
-    detail::sqrt_lanes(blk_a39);
-    detail::sqrt_lanes(blk_a39 + 8);
-    detail::sqrt_lanes(blk_a46);
-    detail::sqrt_lanes(blk_a46 + 8);
-    detail::sqrt_lanes(blk_a53);
-    detail::sqrt_lanes(blk_a53 + 8);
-    detail::sqrt_lanes(blk_a60);
-    detail::sqrt_lanes(blk_a60 + 8);
-    detail::sqrt_lanes(blk_a65);
-    detail::sqrt_lanes(blk_a65 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a32 = blk_a32[j];
-      const double a33 = 0.2 - a32;
-      const double a39 = blk_a39[j];
-      const double a40 = 0.2 - a39;
-      const double a46 = blk_a46[j];
-      const double a47 = 0.2 - a46;
-      const double a53 = blk_a53[j];
-      const double a54 = a53 - 0.15;
-      const double a60 = blk_a60[j];
-      const double a61 = a60 - 0.15;
-      const double a65 = blk_a65[j];
-      const double a66 = a65 - 0.15;
-      const double p0 = a33 * 0.3333333333333333;  // / 3.0
-      const double p1 = a40 * 0.3333333333333333;  // / 3.0
-      const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-      blk_p3[j] = p3;
-      blk_p4[j] = p4;
-      blk_p5[j] = p5;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      const double p3 = blk_p3[i - start];
-      const double p4 = blk_p4[i - start];
-      const double p5 = blk_p5[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
-      const double f5 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f5, p5);
-      tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
-      tm8 = detail::max_fast(p2, tm8);
-      const double f8 = tv8;
-      tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-      tm9 = detail::max_fast(f8, tm9);
-      const double f9 = tv9;
-      const double f10 = detail::max_fast(p1, p2);
-      const double f11 = -f10;
-      const double v12 = detail::min_fast(f11, u12);
-      u12 = detail::max_fast(p0, v12);
-      const double f12 = u12;
-      const double f13 = detail::min_fast(f9, f12);
-      const double f14 = -p2;
-      const double v15 = detail::min_fast(f14, u15);
-      u15 = detail::max_fast(p1, v15);
-      const double f15 = u15;
-      const double f16 = detail::min_fast(f13, f15);
-      const double f17 = -p0;
-      g18 = detail::min_fast(f17, g18);
-      const double f19 = x19;  // the operand one step later
-      const double f20 = detail::max_fast(-p0, f19);
-      g21 = detail::min_fast(f20, g21);
-      const double f22 = detail::min_fast(f16, g21);
-      const double f23 = -p1;
-      g24 = detail::min_fast(f23, g24);
-      const double f25 = x25;  // the operand one step later
-      const double f26 = detail::max_fast(-p1, f25);
-      g27 = detail::min_fast(f26, g27);
-      const double f28 = detail::min_fast(f22, g27);
-      g29 = detail::min_fast(f14, g29);
-      const double f30 = x30;  // the operand one step later
-      const double f31 = detail::max_fast(-p2, f30);
-      g32 = detail::min_fast(f31, g32);
-      const double f33 = detail::min_fast(f28, g32);
-      g34 = detail::min_fast(f7, g34);
-      const double f35 = detail::min_fast(f33, g34);
-      x19 = g18;
-      x25 = g24;
-      x30 = g29;
-      result = f35;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    const double p3 = blk_p3[i - start];
+    const double p4 = blk_p4[i - start];
+    const double p5 = blk_p5[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    const double f5 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f5, p5);
+    tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
+    tm8 = detail::max_fast(p2, tm8);
+    const double f8 = tv8;
+    tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
+    tm9 = detail::max_fast(f8, tm9);
+    const double f9 = tv9;
+    const double f10 = detail::max_fast(p1, p2);
+    const double f11 = -f10;
+    const double v12 = detail::min_fast(f11, u12);
+    u12 = detail::max_fast(p0, v12);
+    const double f12 = u12;
+    const double f13 = detail::min_fast(f9, f12);
+    const double f14 = -p2;
+    const double v15 = detail::min_fast(f14, u15);
+    u15 = detail::max_fast(p1, v15);
+    const double f15 = u15;
+    const double f16 = detail::min_fast(f13, f15);
+    const double f17 = -p0;
+    g18 = detail::min_fast(f17, g18);
+    const double f19 = x19;  // the operand one step later
+    const double f20 = detail::max_fast(-p0, f19);
+    g21 = detail::min_fast(f20, g21);
+    const double f22 = detail::min_fast(f16, g21);
+    const double f23 = -p1;
+    g24 = detail::min_fast(f23, g24);
+    const double f25 = x25;  // the operand one step later
+    const double f26 = detail::max_fast(-p1, f25);
+    g27 = detail::min_fast(f26, g27);
+    const double f28 = detail::min_fast(f22, g27);
+    g29 = detail::min_fast(f14, g29);
+    const double f30 = x30;  // the operand one step later
+    const double f31 = detail::max_fast(-p2, f30);
+    g32 = detail::min_fast(f31, g32);
+    const double f33 = detail::min_fast(f28, g32);
+    g34 = detail::min_fast(f7, g34);
+    const double f35 = detail::min_fast(f33, g34);
+    x19 = g18;
+    x25 = g24;
+    x30 = g29;
+    result = f35;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -626,130 +634,138 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
   double blk_p3[16];
   double blk_p4[16];
   double blk_p5[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a27 = s[6] - 0.9;
-      const double a28 = s[7] - 0.3;
-      const double a29 = a27 * a27;
-      const double a31 = detail::mul_add(a28, a28, a29);
-      const double a34 = s[6] - 0.3;
-      const double a35 = s[7] - 0.9;
-      const double a36 = a34 * a34;
-      const double a38 = detail::mul_add(a35, a35, a36);
-      const double a41 = s[6] - (-0.5);
-      const double a42 = s[7] - 0.7;
-      const double a43 = a41 * a41;
-      const double a45 = detail::mul_add(a42, a42, a43);
-      const double a48 = s[6] - 0.6;
-      const double a49 = s[7] - 0.6;
-      const double a50 = a48 * a48;
-      const double a52 = detail::mul_add(a49, a49, a50);
-      const double a55 = s[6] - (-0.1);
-      const double a56 = s[7] - 0.8;
-      const double a57 = a55 * a55;
-      const double a59 = detail::mul_add(a56, a56, a57);
-      const double a62 = s[7] - (-0.35);
-      const double a64 = detail::mul_add(a62, a62, a29);
-      blk_a32[j] = a31;  // the argument
-      blk_a39[j] = a38;  // the argument
-      blk_a46[j] = a45;  // the argument
-      blk_a53[j] = a52;  // the argument
-      blk_a60[j] = a59;  // the argument
-      blk_a65[j] = a64;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a27 = s[6] - 0.9;
+        const double a28 = s[7] - 0.3;
+        const double a29 = a27 * a27;
+        const double a31 = detail::mul_add(a28, a28, a29);
+        const double a34 = s[6] - 0.3;
+        const double a35 = s[7] - 0.9;
+        const double a36 = a34 * a34;
+        const double a38 = detail::mul_add(a35, a35, a36);
+        const double a41 = s[6] - (-0.5);
+        const double a42 = s[7] - 0.7;
+        const double a43 = a41 * a41;
+        const double a45 = detail::mul_add(a42, a42, a43);
+        const double a48 = s[6] - 0.6;
+        const double a49 = s[7] - 0.6;
+        const double a50 = a48 * a48;
+        const double a52 = detail::mul_add(a49, a49, a50);
+        const double a55 = s[6] - (-0.1);
+        const double a56 = s[7] - 0.8;
+        const double a57 = a55 * a55;
+        const double a59 = detail::mul_add(a56, a56, a57);
+        const double a62 = s[7] - (-0.35);
+        const double a64 = detail::mul_add(a62, a62, a29);
+        blk_a32[j] = a31;  // the argument
+        blk_a39[j] = a38;  // the argument
+        blk_a46[j] = a45;  // the argument
+        blk_a53[j] = a52;  // the argument
+        blk_a60[j] = a59;  // the argument
+        blk_a65[j] = a64;  // the argument
+      }
+      detail::sqrt_lanes(blk_a32);
+      detail::sqrt_lanes(blk_a32 + 8);
+      detail::sqrt_lanes(blk_a39);
+      detail::sqrt_lanes(blk_a39 + 8);
+      detail::sqrt_lanes(blk_a46);
+      detail::sqrt_lanes(blk_a46 + 8);
+      detail::sqrt_lanes(blk_a53);
+      detail::sqrt_lanes(blk_a53 + 8);
+      detail::sqrt_lanes(blk_a60);
+      detail::sqrt_lanes(blk_a60 + 8);
+      detail::sqrt_lanes(blk_a65);
+      detail::sqrt_lanes(blk_a65 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a32 = blk_a32[j];
+        const double a33 = 0.2 - a32;
+        const double a39 = blk_a39[j];
+        const double a40 = 0.2 - a39;
+        const double a46 = blk_a46[j];
+        const double a47 = 0.2 - a46;
+        const double a53 = blk_a53[j];
+        const double a54 = a53 - 0.15;
+        const double a60 = blk_a60[j];
+        const double a61 = a60 - 0.15;
+        const double a65 = blk_a65[j];
+        const double a66 = a65 - 0.15;
+        const double p0 = a33 * 0.3333333333333333;  // / 3.0
+        const double p1 = a40 * 0.3333333333333333;  // / 3.0
+        const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+        const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+        const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
+        const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+        blk_p3[j] = p3;
+        blk_p4[j] = p4;
+        blk_p5[j] = p5;
+      }
     }
-    detail::sqrt_lanes(blk_a32);
-    detail::sqrt_lanes(blk_a32 + 8);
-    detail::sqrt_lanes(blk_a39);
-    detail::sqrt_lanes(blk_a39 + 8);
-    detail::sqrt_lanes(blk_a46);
-    detail::sqrt_lanes(blk_a46 + 8);
-    detail::sqrt_lanes(blk_a53);
-    detail::sqrt_lanes(blk_a53 + 8);
-    detail::sqrt_lanes(blk_a60);
-    detail::sqrt_lanes(blk_a60 + 8);
-    detail::sqrt_lanes(blk_a65);
-    detail::sqrt_lanes(blk_a65 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a32 = blk_a32[j];
-      const double a33 = 0.2 - a32;
-      const double a39 = blk_a39[j];
-      const double a40 = 0.2 - a39;
-      const double a46 = blk_a46[j];
-      const double a47 = 0.2 - a46;
-      const double a53 = blk_a53[j];
-      const double a54 = a53 - 0.15;
-      const double a60 = blk_a60[j];
-      const double a61 = a60 - 0.15;
-      const double a65 = blk_a65[j];
-      const double a66 = a65 - 0.15;
-      const double p0 = a33 * 0.3333333333333333;  // / 3.0
-      const double p1 = a40 * 0.3333333333333333;  // / 3.0
-      const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-      blk_p3[j] = p3;
-      blk_p4[j] = p4;
-      blk_p5[j] = p5;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      const double p3 = blk_p3[i - start];
-      const double p4 = blk_p4[i - start];
-      const double p5 = blk_p5[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
-      const double f5 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f5, p5);
-      tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
-      tm8 = detail::max_fast(p2, tm8);
-      const double f8 = tv8;
-      tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-      tm9 = detail::max_fast(f8, tm9);
-      const double f9 = tv9;
-      const double f10 = detail::max_fast(p1, p2);
-      const double f11 = -f10;
-      const double v12 = detail::min_fast(f11, u12);
-      u12 = detail::max_fast(p0, v12);
-      const double f12 = u12;
-      const double f13 = detail::min_fast(f9, f12);
-      const double f14 = -p2;
-      const double v15 = detail::min_fast(f14, u15);
-      u15 = detail::max_fast(p1, v15);
-      const double f15 = u15;
-      const double f16 = detail::min_fast(f13, f15);
-      const double f17 = -p0;
-      g18 = detail::min_fast(f17, g18);
-      const double f19 = x19;  // the operand one step later
-      const double f20 = detail::max_fast(-p0, f19);
-      g21 = detail::min_fast(f20, g21);
-      const double f22 = detail::min_fast(f16, g21);
-      const double f23 = -p1;
-      g24 = detail::min_fast(f23, g24);
-      const double f25 = x25;  // the operand one step later
-      const double f26 = detail::max_fast(-p1, f25);
-      g27 = detail::min_fast(f26, g27);
-      const double f28 = detail::min_fast(f22, g27);
-      g29 = detail::min_fast(f14, g29);
-      const double f30 = x30;  // the operand one step later
-      const double f31 = detail::max_fast(-p2, f30);
-      g32 = detail::min_fast(f31, g32);
-      const double f33 = detail::min_fast(f28, g32);
-      g34 = detail::min_fast(f7, g34);
-      const double f35 = detail::min_fast(f33, g34);
-      x19 = g18;
-      x25 = g24;
-      x30 = g29;
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f35) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    const double p3 = blk_p3[i - start];
+    const double p4 = blk_p4[i - start];
+    const double p5 = blk_p5[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
+        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    const double f5 = detail::min_fast(p3, p4);
+    const double f7 = detail::min_fast(f5, p5);
+    tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
+    tm8 = detail::max_fast(p2, tm8);
+    const double f8 = tv8;
+    tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
+    tm9 = detail::max_fast(f8, tm9);
+    const double f9 = tv9;
+    const double f10 = detail::max_fast(p1, p2);
+    const double f11 = -f10;
+    const double v12 = detail::min_fast(f11, u12);
+    u12 = detail::max_fast(p0, v12);
+    const double f12 = u12;
+    const double f13 = detail::min_fast(f9, f12);
+    const double f14 = -p2;
+    const double v15 = detail::min_fast(f14, u15);
+    u15 = detail::max_fast(p1, v15);
+    const double f15 = u15;
+    const double f16 = detail::min_fast(f13, f15);
+    const double f17 = -p0;
+    g18 = detail::min_fast(f17, g18);
+    const double f19 = x19;  // the operand one step later
+    const double f20 = detail::max_fast(-p0, f19);
+    g21 = detail::min_fast(f20, g21);
+    const double f22 = detail::min_fast(f16, g21);
+    const double f23 = -p1;
+    g24 = detail::min_fast(f23, g24);
+    const double f25 = x25;  // the operand one step later
+    const double f26 = detail::max_fast(-p1, f25);
+    g27 = detail::min_fast(f26, g27);
+    const double f28 = detail::min_fast(f22, g27);
+    g29 = detail::min_fast(f14, g29);
+    const double f30 = x30;  // the operand one step later
+    const double f31 = detail::max_fast(-p2, f30);
+    g32 = detail::min_fast(f31, g32);
+    const double f33 = detail::min_fast(f28, g32);
+    g34 = detail::min_fast(f7, g34);
+    const double f35 = detail::min_fast(f33, g34);
+    x19 = g18;
+    x25 = g24;
+    x30 = g29;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f35) + 0.0;
   }
 }
 
@@ -1445,4 +1461,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_AD55CDCCB91958C2_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_

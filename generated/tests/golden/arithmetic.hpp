@@ -27,8 +27,8 @@
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_B185400763E7B6A4_HPP_
-#define TLTL_GENERATED_ARITHMETIC_B185400763E7B6A4_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_
+#define TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -98,73 +98,81 @@ inline double task(const double* states, std::size_t n) noexcept {
   double blk_p2[16];
   double blk_p3[16];
   double blk_p4[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a16 = detail::mul_add(a13, a13, a14);
-      const double a20 = std::atan2(a13, a12);
-      const double a21 = a20 - s[2];
-      const double a22 = std::fabs(a21);
-      const double a24 = 0.2 - a22;
-      const double a25 = std::fabs(s[0]);
-      const double a26 = std::fabs(s[1]);
-      const double a27 = detail::max(a25, a26);
-      const double a29 = 1.5 - a27;
-      const double a30 = 0.5 * s[0];
-      const double a32 = detail::mul_add(2.0, s[1], a30);
-      const double a34 = a32 - (-1.0);
-      const double a35 = std::pow(s[0], 2.0);
-      const double a36 = std::sin(s[2]);
-      const double a37 = std::cos(s[2]);
-      const double a39 = detail::mul_add(a36, a37, a35);
-      const double a40 = 2.0 - a39;
-      blk_a24[j] = a24;
-      blk_a29[j] = a29;
-      blk_a34[j] = a34;
-      blk_a40[j] = a40;
-      blk_a17[j] = a16;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a12 = s[0] - 1.0;
+        const double a13 = s[1] - 0.5;
+        const double a14 = a12 * a12;
+        const double a16 = detail::mul_add(a13, a13, a14);
+        const double a20 = std::atan2(a13, a12);
+        const double a21 = a20 - s[2];
+        const double a22 = std::fabs(a21);
+        const double a24 = 0.2 - a22;
+        const double a25 = std::fabs(s[0]);
+        const double a26 = std::fabs(s[1]);
+        const double a27 = detail::max(a25, a26);
+        const double a29 = 1.5 - a27;
+        const double a30 = 0.5 * s[0];
+        const double a32 = detail::mul_add(2.0, s[1], a30);
+        const double a34 = a32 - (-1.0);
+        const double a35 = std::pow(s[0], 2.0);
+        const double a36 = std::sin(s[2]);
+        const double a37 = std::cos(s[2]);
+        const double a39 = detail::mul_add(a36, a37, a35);
+        const double a40 = 2.0 - a39;
+        blk_a24[j] = a24;
+        blk_a29[j] = a29;
+        blk_a34[j] = a34;
+        blk_a40[j] = a40;
+        blk_a17[j] = a16;  // the argument
+      }
+      detail::sqrt_lanes(blk_a17);
+      detail::sqrt_lanes(blk_a17 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a24 = blk_a24[j];
+        const double a29 = blk_a29[j];
+        const double a34 = blk_a34[j];
+        const double a40 = blk_a40[j];
+        const double a17 = blk_a17[j];
+        const double a19 = 0.3 - a17;
+        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+        const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+        const double p2 = a29 * 0.5;  // / 2.0
+        const double p3 = a34 * 0.1;  // / 10.0
+        const double p4 = a40 * 0.16666666666666666;  // / 6.0
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+        blk_p3[j] = p3;
+        blk_p4[j] = p4;
+      }
     }
-    detail::sqrt_lanes(blk_a17);
-    detail::sqrt_lanes(blk_a17 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a24 = blk_a24[j];
-      const double a29 = blk_a29[j];
-      const double a34 = blk_a34[j];
-      const double a40 = blk_a40[j];
-      const double a17 = blk_a17[j];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-      const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
-      const double p2 = a29 * 0.5;  // / 2.0
-      const double p3 = a34 * 0.1;  // / 10.0
-      const double p4 = a40 * 0.16666666666666666;  // / 6.0
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-      blk_p3[j] = p3;
-      blk_p4[j] = p4;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      const double p3 = blk_p3[i - start];
-      const double p4 = blk_p4[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | (p4 != p4)) ? 1.0 : nan_seen;
-      const double f4 = detail::min_fast(p2, p3);
-      const double f10 = detail::min_fast(p0, p1);
-      g11 = detail::max_fast(f10, g11);
-      const double f12 = detail::min_fast(f4, p4);
-      g13 = detail::min_fast(f12, g13);
-      const double f14 = detail::min_fast(g11, g13);
-      result = f14;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    const double p3 = blk_p3[i - start];
+    const double p4 = blk_p4[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
+        ? 1.0 : nan_seen;
+    const double f4 = detail::min_fast(p2, p3);
+    const double f10 = detail::min_fast(p0, p1);
+    g11 = detail::max_fast(f10, g11);
+    const double f12 = detail::min_fast(f4, p4);
+    g13 = detail::min_fast(f12, g13);
+    const double f14 = detail::min_fast(g11, g13);
+    result = f14;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -340,73 +348,81 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
   double blk_p2[16];
   double blk_p3[16];
   double blk_p4[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a16 = detail::mul_add(a13, a13, a14);
-      const double a20 = std::atan2(a13, a12);
-      const double a21 = a20 - s[2];
-      const double a22 = std::fabs(a21);
-      const double a24 = 0.2 - a22;
-      const double a25 = std::fabs(s[0]);
-      const double a26 = std::fabs(s[1]);
-      const double a27 = detail::max(a25, a26);
-      const double a29 = 1.5 - a27;
-      const double a30 = 0.5 * s[0];
-      const double a32 = detail::mul_add(2.0, s[1], a30);
-      const double a34 = a32 - (-1.0);
-      const double a35 = std::pow(s[0], 2.0);
-      const double a36 = std::sin(s[2]);
-      const double a37 = std::cos(s[2]);
-      const double a39 = detail::mul_add(a36, a37, a35);
-      const double a40 = 2.0 - a39;
-      blk_a24[j] = a24;
-      blk_a29[j] = a29;
-      blk_a34[j] = a34;
-      blk_a40[j] = a40;
-      blk_a17[j] = a16;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a12 = s[0] - 1.0;
+        const double a13 = s[1] - 0.5;
+        const double a14 = a12 * a12;
+        const double a16 = detail::mul_add(a13, a13, a14);
+        const double a20 = std::atan2(a13, a12);
+        const double a21 = a20 - s[2];
+        const double a22 = std::fabs(a21);
+        const double a24 = 0.2 - a22;
+        const double a25 = std::fabs(s[0]);
+        const double a26 = std::fabs(s[1]);
+        const double a27 = detail::max(a25, a26);
+        const double a29 = 1.5 - a27;
+        const double a30 = 0.5 * s[0];
+        const double a32 = detail::mul_add(2.0, s[1], a30);
+        const double a34 = a32 - (-1.0);
+        const double a35 = std::pow(s[0], 2.0);
+        const double a36 = std::sin(s[2]);
+        const double a37 = std::cos(s[2]);
+        const double a39 = detail::mul_add(a36, a37, a35);
+        const double a40 = 2.0 - a39;
+        blk_a24[j] = a24;
+        blk_a29[j] = a29;
+        blk_a34[j] = a34;
+        blk_a40[j] = a40;
+        blk_a17[j] = a16;  // the argument
+      }
+      detail::sqrt_lanes(blk_a17);
+      detail::sqrt_lanes(blk_a17 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a24 = blk_a24[j];
+        const double a29 = blk_a29[j];
+        const double a34 = blk_a34[j];
+        const double a40 = blk_a40[j];
+        const double a17 = blk_a17[j];
+        const double a19 = 0.3 - a17;
+        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+        const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+        const double p2 = a29 * 0.5;  // / 2.0
+        const double p3 = a34 * 0.1;  // / 10.0
+        const double p4 = a40 * 0.16666666666666666;  // / 6.0
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+        blk_p3[j] = p3;
+        blk_p4[j] = p4;
+      }
     }
-    detail::sqrt_lanes(blk_a17);
-    detail::sqrt_lanes(blk_a17 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a24 = blk_a24[j];
-      const double a29 = blk_a29[j];
-      const double a34 = blk_a34[j];
-      const double a40 = blk_a40[j];
-      const double a17 = blk_a17[j];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-      const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
-      const double p2 = a29 * 0.5;  // / 2.0
-      const double p3 = a34 * 0.1;  // / 10.0
-      const double p4 = a40 * 0.16666666666666666;  // / 6.0
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-      blk_p3[j] = p3;
-      blk_p4[j] = p4;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      const double p3 = blk_p3[i - start];
-      const double p4 = blk_p4[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | (p4 != p4)) ? 1.0 : nan_seen;
-      const double f4 = detail::min_fast(p2, p3);
-      const double f10 = detail::min_fast(p0, p1);
-      g11 = detail::max_fast(f10, g11);
-      const double f12 = detail::min_fast(f4, p4);
-      g13 = detail::min_fast(f12, g13);
-      const double f14 = detail::min_fast(g11, g13);
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f14) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    const double p3 = blk_p3[i - start];
+    const double p4 = blk_p4[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
+        ? 1.0 : nan_seen;
+    const double f4 = detail::min_fast(p2, p3);
+    const double f10 = detail::min_fast(p0, p1);
+    g11 = detail::max_fast(f10, g11);
+    const double f12 = detail::min_fast(f4, p4);
+    g13 = detail::min_fast(f12, g13);
+    const double f14 = detail::min_fast(g11, g13);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f14) + 0.0;
   }
 }
 
@@ -468,58 +484,66 @@ inline double gentle(const double* states, std::size_t n) noexcept {
   double blk_p5[16];
   double blk_p6[16];
   double blk_p7[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a16 = detail::mul_add(a13, a13, a14);
-      const double a41 = 0.5 - s[3];
-      const double a42 = -s[3];
-      const double a43 = std::exp(a42);
-      const double a45 = 0.9 - a43;
-      const double a47 = detail::mul_add(s[3], s[3], 1.0);
-      const double a48 = std::log(a47);
-      const double a50 = a48 - 0.01;
-      blk_a41[j] = a41;
-      blk_a45[j] = a45;
-      blk_a50[j] = a50;
-      blk_a17[j] = a16;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a12 = s[0] - 1.0;
+        const double a13 = s[1] - 0.5;
+        const double a14 = a12 * a12;
+        const double a16 = detail::mul_add(a13, a13, a14);
+        const double a41 = 0.5 - s[3];
+        const double a42 = -s[3];
+        const double a43 = std::exp(a42);
+        const double a45 = 0.9 - a43;
+        const double a47 = detail::mul_add(s[3], s[3], 1.0);
+        const double a48 = std::log(a47);
+        const double a50 = a48 - 0.01;
+        blk_a41[j] = a41;
+        blk_a45[j] = a45;
+        blk_a50[j] = a50;
+        blk_a17[j] = a16;  // the argument
+      }
+      detail::sqrt_lanes(blk_a17);
+      detail::sqrt_lanes(blk_a17 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a41 = blk_a41[j];
+        const double a45 = blk_a45[j];
+        const double a50 = blk_a50[j];
+        const double a17 = blk_a17[j];
+        const double a19 = 0.3 - a17;
+        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+        const double p5 = a41 * 0.5;  // / 2.0
+        const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+        const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+        blk_p0[j] = p0;
+        blk_p5[j] = p5;
+        blk_p6[j] = p6;
+        blk_p7[j] = p7;
+      }
     }
-    detail::sqrt_lanes(blk_a17);
-    detail::sqrt_lanes(blk_a17 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a41 = blk_a41[j];
-      const double a45 = blk_a45[j];
-      const double a50 = blk_a50[j];
-      const double a17 = blk_a17[j];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-      const double p5 = a41 * 0.5;  // / 2.0
-      const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
-      const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-      blk_p0[j] = p0;
-      blk_p5[j] = p5;
-      blk_p6[j] = p6;
-      blk_p7[j] = p7;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p5 = blk_p5[i - start];
-      const double p6 = blk_p6[i - start];
-      const double p7 = blk_p7[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-          : nan_seen;
-      const double f9 = detail::min_fast(p6, p7);
-      const double f15 = detail::max_fast(-p0, p5);
-      g16 = detail::min_fast(f15, g16);
-      g17 = detail::max_fast(f9, g17);
-      const double f18 = detail::min_fast(g16, g17);
-      result = f18;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p5 = blk_p5[i - start];
+    const double p6 = blk_p6[i - start];
+    const double p7 = blk_p7[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+        : nan_seen;
+    const double f9 = detail::min_fast(p6, p7);
+    const double f15 = detail::max_fast(-p0, p5);
+    g16 = detail::min_fast(f15, g16);
+    g17 = detail::max_fast(f9, g17);
+    const double f18 = detail::min_fast(g16, g17);
+    result = f18;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -668,58 +692,66 @@ inline void gentle_signal(const double* states, std::size_t n, double* out) noex
   double blk_p5[16];
   double blk_p6[16];
   double blk_p7[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a12 = s[0] - 1.0;
-      const double a13 = s[1] - 0.5;
-      const double a14 = a12 * a12;
-      const double a16 = detail::mul_add(a13, a13, a14);
-      const double a41 = 0.5 - s[3];
-      const double a42 = -s[3];
-      const double a43 = std::exp(a42);
-      const double a45 = 0.9 - a43;
-      const double a47 = detail::mul_add(s[3], s[3], 1.0);
-      const double a48 = std::log(a47);
-      const double a50 = a48 - 0.01;
-      blk_a41[j] = a41;
-      blk_a45[j] = a45;
-      blk_a50[j] = a50;
-      blk_a17[j] = a16;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a12 = s[0] - 1.0;
+        const double a13 = s[1] - 0.5;
+        const double a14 = a12 * a12;
+        const double a16 = detail::mul_add(a13, a13, a14);
+        const double a41 = 0.5 - s[3];
+        const double a42 = -s[3];
+        const double a43 = std::exp(a42);
+        const double a45 = 0.9 - a43;
+        const double a47 = detail::mul_add(s[3], s[3], 1.0);
+        const double a48 = std::log(a47);
+        const double a50 = a48 - 0.01;
+        blk_a41[j] = a41;
+        blk_a45[j] = a45;
+        blk_a50[j] = a50;
+        blk_a17[j] = a16;  // the argument
+      }
+      detail::sqrt_lanes(blk_a17);
+      detail::sqrt_lanes(blk_a17 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a41 = blk_a41[j];
+        const double a45 = blk_a45[j];
+        const double a50 = blk_a50[j];
+        const double a17 = blk_a17[j];
+        const double a19 = 0.3 - a17;
+        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+        const double p5 = a41 * 0.5;  // / 2.0
+        const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+        const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+        blk_p0[j] = p0;
+        blk_p5[j] = p5;
+        blk_p6[j] = p6;
+        blk_p7[j] = p7;
+      }
     }
-    detail::sqrt_lanes(blk_a17);
-    detail::sqrt_lanes(blk_a17 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a41 = blk_a41[j];
-      const double a45 = blk_a45[j];
-      const double a50 = blk_a50[j];
-      const double a17 = blk_a17[j];
-      const double a19 = 0.3 - a17;
-      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-      const double p5 = a41 * 0.5;  // / 2.0
-      const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
-      const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-      blk_p0[j] = p0;
-      blk_p5[j] = p5;
-      blk_p6[j] = p6;
-      blk_p7[j] = p7;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p5 = blk_p5[i - start];
-      const double p6 = blk_p6[i - start];
-      const double p7 = blk_p7[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-          : nan_seen;
-      const double f9 = detail::min_fast(p6, p7);
-      const double f15 = detail::max_fast(-p0, p5);
-      g16 = detail::min_fast(f15, g16);
-      g17 = detail::max_fast(f9, g17);
-      const double f18 = detail::min_fast(g16, g17);
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f18) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p5 = blk_p5[i - start];
+    const double p6 = blk_p6[i - start];
+    const double p7 = blk_p7[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
+        : nan_seen;
+    const double f9 = detail::min_fast(p6, p7);
+    const double f15 = detail::max_fast(-p0, p5);
+    g16 = detail::min_fast(f15, g16);
+    g17 = detail::max_fast(f9, g17);
+    const double f18 = detail::min_fast(g16, g17);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f18) + 0.0;
   }
 }
 
@@ -1529,4 +1561,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_B185400763E7B6A4_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_

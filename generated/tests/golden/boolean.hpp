@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_DD0783325B0A1C24_HPP_
-#define TLTL_GENERATED_BOOLEAN_DD0783325B0A1C24_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
+#define TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -95,47 +95,55 @@ inline double grasp(const double* states, std::size_t n) noexcept {
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a9 = s[0] - 0.5;
-      const double a10 = s[1] - 0.25;
-      const double a11 = a9 * a9;
-      const double a13 = detail::mul_add(a10, a10, a11);
-      const double a17 = s[3] - 0.5;
-      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-      blk_a17[j] = a17;
-      blk_a18[j] = a18;
-      blk_a14[j] = a13;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a17 = s[3] - 0.5;
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a17[j] = a17;
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a17 = blk_a17[j];
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        const double p2 = a17;
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
     }
-    detail::sqrt_lanes(blk_a14);
-    detail::sqrt_lanes(blk_a14 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a17 = blk_a17[j];
-      const double a18 = blk_a18[j];
-      const double a14 = blk_a14[j];
-      const double a16 = 0.1 - a14;
-      const double p0 = a18;
-      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-      const double p2 = a17;
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-      const double f2 = detail::min_fast(p1, p0);
-      g3 = detail::max_fast(f2, g3);
-      const double f5 = detail::max_fast(-p2, p0);
-      g6 = detail::min_fast(f5, g6);
-      const double f7 = detail::min_fast(g3, g6);
-      result = f7;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f2 = detail::min_fast(p1, p0);
+    g3 = detail::max_fast(f2, g3);
+    const double f5 = detail::max_fast(-p2, p0);
+    g6 = detail::min_fast(f5, g6);
+    const double f7 = detail::min_fast(g3, g6);
+    result = f7;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -266,47 +274,55 @@ inline void grasp_signal(const double* states, std::size_t n, double* out) noexc
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a9 = s[0] - 0.5;
-      const double a10 = s[1] - 0.25;
-      const double a11 = a9 * a9;
-      const double a13 = detail::mul_add(a10, a10, a11);
-      const double a17 = s[3] - 0.5;
-      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-      blk_a17[j] = a17;
-      blk_a18[j] = a18;
-      blk_a14[j] = a13;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a17 = s[3] - 0.5;
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a17[j] = a17;
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a17 = blk_a17[j];
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        const double p2 = a17;
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
     }
-    detail::sqrt_lanes(blk_a14);
-    detail::sqrt_lanes(blk_a14 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a17 = blk_a17[j];
-      const double a18 = blk_a18[j];
-      const double a14 = blk_a14[j];
-      const double a16 = 0.1 - a14;
-      const double p0 = a18;
-      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-      const double p2 = a17;
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-      blk_p2[j] = p2;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      const double p2 = blk_p2[i - start];
-      nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-      const double f2 = detail::min_fast(p1, p0);
-      g3 = detail::max_fast(f2, g3);
-      const double f5 = detail::max_fast(-p2, p0);
-      g6 = detail::min_fast(f5, g6);
-      const double f7 = detail::min_fast(g3, g6);
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    const double f2 = detail::min_fast(p1, p0);
+    g3 = detail::max_fast(f2, g3);
+    const double f5 = detail::max_fast(-p2, p0);
+    g6 = detail::min_fast(f5, g6);
+    const double f7 = detail::min_fast(g3, g6);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f7) + 0.0;
   }
 }
 
@@ -362,44 +378,52 @@ inline double release(const double* states, std::size_t n) noexcept {
   double blk_a14[16] = {};
   double blk_p0[16];
   double blk_p1[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a9 = s[0] - 0.5;
-      const double a10 = s[1] - 0.25;
-      const double a11 = a9 * a9;
-      const double a13 = detail::mul_add(a10, a10, a11);
-      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-      blk_a18[j] = a18;
-      blk_a14[j] = a13;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+      }
     }
-    detail::sqrt_lanes(blk_a14);
-    detail::sqrt_lanes(blk_a14 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a18 = blk_a18[j];
-      const double a14 = blk_a14[j];
-      const double a16 = 0.1 - a14;
-      const double p0 = a18;
-      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
-      const double f8 = -p0;
-      const double f9 = x9;  // the operand one step later
-      const double f10 = -f9;
-      const double f11 = detail::min(p1, f10);
-      const double v12 = i + 1 == n ? (-detail::inf) : detail::min(f8, u12);
-      u12 = detail::max(f11, v12);
-      const double f12 = detail::max(detail::min(f11, detail::rho_max), v12);
-      x9 = f8;
-      result = f12;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    const double f8 = -p0;
+    const double f9 = x9;  // the operand one step later
+    const double f10 = -f9;
+    const double f11 = detail::min(p1, f10);
+    const double v12 = i + 1 == n ? (-detail::inf) : detail::min(f8, u12);
+    u12 = detail::max(f11, v12);
+    const double f12 = detail::max(detail::min(f11, detail::rho_max), v12);
+    x9 = f8;
+    result = f12;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -537,44 +561,52 @@ inline void release_signal(const double* states, std::size_t n, double* out) noe
   double blk_a14[16] = {};
   double blk_p0[16];
   double blk_p1[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a9 = s[0] - 0.5;
-      const double a10 = s[1] - 0.25;
-      const double a11 = a9 * a9;
-      const double a13 = detail::mul_add(a10, a10, a11);
-      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-      blk_a18[j] = a18;
-      blk_a14[j] = a13;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+      }
     }
-    detail::sqrt_lanes(blk_a14);
-    detail::sqrt_lanes(blk_a14 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a18 = blk_a18[j];
-      const double a14 = blk_a14[j];
-      const double a16 = 0.1 - a14;
-      const double p0 = a18;
-      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-      blk_p0[j] = p0;
-      blk_p1[j] = p1;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const double p1 = blk_p1[i - start];
-      nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
-      const double f8 = -p0;
-      const double f9 = x9;  // the operand one step later
-      const double f10 = -f9;
-      const double f11 = detail::min(p1, f10);
-      const double v12 = i + 1 == n ? (-detail::inf) : detail::min(f8, u12);
-      u12 = detail::max(f11, v12);
-      const double f12 = detail::max(detail::min(f11, detail::rho_max), v12);
-      x9 = f8;
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f12) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    const double f8 = -p0;
+    const double f9 = x9;  // the operand one step later
+    const double f10 = -f9;
+    const double f11 = detail::min(p1, f10);
+    const double v12 = i + 1 == n ? (-detail::inf) : detail::min(f8, u12);
+    u12 = detail::max(f11, v12);
+    const double f12 = detail::max(detail::min(f11, detail::rho_max), v12);
+    x9 = f8;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f12) + 0.0;
   }
 }
 
@@ -2035,4 +2067,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_DD0783325B0A1C24_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_

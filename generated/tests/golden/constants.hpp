@@ -22,8 +22,8 @@
 //     1 sqrt, 1 min/max, 4 add/sub, 3 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_6BF91CCF2891357E_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_6BF91CCF2891357E_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -74,31 +74,39 @@ inline double f(const double* states, std::size_t n) noexcept {
   // without a dependence between steps (so they vectorize), then swept over.
   double blk_a39[16] = {};
   double blk_p0[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a34 = s[0] - 0.3333333333333333;
-      const double a35 = s[1] - (-0.30000000000000004);
-      const double a36 = a34 * a34;
-      const double a38 = detail::mul_add(a35, a35, a36);
-      blk_a39[j] = a38;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a34 = s[0] - 0.3333333333333333;
+        const double a35 = s[1] - (-0.30000000000000004);
+        const double a36 = a34 * a34;
+        const double a38 = detail::mul_add(a35, a35, a36);
+        blk_a39[j] = a38;  // the argument
+      }
+      detail::sqrt_lanes(blk_a39);
+      detail::sqrt_lanes(blk_a39 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a39 = blk_a39[j];
+        const double a42 = 2.414213562373095 - a39;
+        const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
+        blk_p0[j] = p0;
+      }
     }
-    detail::sqrt_lanes(blk_a39);
-    detail::sqrt_lanes(blk_a39 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a39 = blk_a39[j];
-      const double a42 = 2.414213562373095 - a39;
-      const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-      blk_p0[j] = p0;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
-      g1 = detail::max_fast(p0, g1);
-      result = g1;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    g1 = detail::max_fast(p0, g1);
+    result = g1;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -197,31 +205,39 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
   // without a dependence between steps (so they vectorize), then swept over.
   double blk_a39[16] = {};
   double blk_p0[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      const double a34 = s[0] - 0.3333333333333333;
-      const double a35 = s[1] - (-0.30000000000000004);
-      const double a36 = a34 * a34;
-      const double a38 = detail::mul_add(a35, a35, a36);
-      blk_a39[j] = a38;  // the argument
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a34 = s[0] - 0.3333333333333333;
+        const double a35 = s[1] - (-0.30000000000000004);
+        const double a36 = a34 * a34;
+        const double a38 = detail::mul_add(a35, a35, a36);
+        blk_a39[j] = a38;  // the argument
+      }
+      detail::sqrt_lanes(blk_a39);
+      detail::sqrt_lanes(blk_a39 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a39 = blk_a39[j];
+        const double a42 = 2.414213562373095 - a39;
+        const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
+        blk_p0[j] = p0;
+      }
     }
-    detail::sqrt_lanes(blk_a39);
-    detail::sqrt_lanes(blk_a39 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a39 = blk_a39[j];
-      const double a42 = 2.414213562373095 - a39;
-      const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-      blk_p0[j] = p0;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
-      g1 = detail::max_fast(p0, g1);
-      out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
-    }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    g1 = detail::max_fast(p0, g1);
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
   }
 }
 
@@ -710,4 +726,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_6BF91CCF2891357E_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_

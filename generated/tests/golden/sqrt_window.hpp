@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,33 +65,41 @@ inline double phi(const double* states, std::size_t n) noexcept {
   // without a dependence between steps (so they vectorize), then swept over.
   double blk_a1[16] = {};
   double blk_p0[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      blk_a1[j] = s[0];  // the argument
-    }
-    detail::sqrt_lanes(blk_a1);
-    detail::sqrt_lanes(blk_a1 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a1 = blk_a1[j];
-      const double a3 = 1.0 - a1;
-      const double p0 = a3;
-      blk_p0[j] = p0;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
-      b1[pos1] = p0;
-      run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
-      const double w1 = detail::min(run1, b1[pos1 + 1]);
-      const double f1 = w1;
-      result = f1;
-      if ((n - 1 - i) % 10 == 9) {  // the block is complete
-        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        blk_a1[j] = s[0];  // the argument
+      }
+      detail::sqrt_lanes(blk_a1);
+      detail::sqrt_lanes(blk_a1 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a1 = blk_a1[j];
+        const double a3 = 1.0 - a1;
+        const double p0 = a3;
+        blk_p0[j] = p0;
       }
     }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
+    b1[pos1] = p0;
+    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    const double f1 = w1;
+    result = f1;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    }
   }
   return result + 0.0;
 }
@@ -202,33 +210,41 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   // without a dependence between steps (so they vectorize), then swept over.
   double blk_a1[16] = {};
   double blk_p0[16];
-  for (std::size_t end = n; end > 0;) {
-    const std::size_t start = end > 16u ? end - 16u : 0;  // steps [start, end)
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double* const s = states + (start + j) * state_dim;
-      blk_a1[j] = s[0];  // the argument
-    }
-    detail::sqrt_lanes(blk_a1);
-    detail::sqrt_lanes(blk_a1 + 8);
-    for (std::size_t j = 0; j < end - start; ++j) {
-      const double a1 = blk_a1[j];
-      const double a3 = 1.0 - a1;
-      const double p0 = a3;
-      blk_p0[j] = p0;
-    }
-    for (std::size_t i = end; i-- > start;) {
-      const double p0 = blk_p0[i - start];
-      const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
-      b1[pos1] = p0;
-      run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
-      const double w1 = detail::min(run1, b1[pos1 + 1]);
-      const double f1 = w1;
-      out[i] = f1 + 0.0;
-      if ((n - 1 - i) % 10 == 9) {  // the block is complete
-        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+  std::size_t start = n;  // the current block's first step (none yet)
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        blk_a1[j] = s[0];  // the argument
+      }
+      detail::sqrt_lanes(blk_a1);
+      detail::sqrt_lanes(blk_a1 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a1 = blk_a1[j];
+        const double a3 = 1.0 - a1;
+        const double p0 = a3;
+        blk_p0[j] = p0;
       }
     }
-    end = start;
+    const double p0 = blk_p0[i - start];
+    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
+    b1[pos1] = p0;
+    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    const double f1 = w1;
+    out[i] = f1 + 0.0;
+    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+    }
   }
 }
 
@@ -695,4 +711,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_78AFA7B0021BA898_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
