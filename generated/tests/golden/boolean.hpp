@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_491B1A547184A248_HPP_
-#define TLTL_GENERATED_BOOLEAN_491B1A547184A248_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
+#define TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -87,19 +87,56 @@ inline double grasp(const double* states, std::size_t n) noexcept {
   double g6 = detail::inf;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a17[16];
+  double blk_a18[16];
+  double blk_a14[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  double blk_p2[16];
+  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a9 = s[0] - 0.5;
-    const double a10 = s[1] - 0.25;
-    const double a11 = a9 * a9;
-    const double a13 = detail::mul_add(a10, a10, a11);
-    const double a14 = detail::scalar_sqrt(a13);
-    const double a16 = 0.1 - a14;
-    const double a17 = s[3] - 0.5;
-    const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-    const double p0 = a18;
-    const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-    const double p2 = a17;
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a17 = s[3] - 0.5;
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a17[j] = a17;
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a17 = blk_a17[j];
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        const double p2 = a17;
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
+    }
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
@@ -229,19 +266,56 @@ inline void grasp_signal(const double* states, std::size_t n, double* out) noexc
   double g3 = (-detail::inf);
   double g6 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a17[16];
+  double blk_a18[16];
+  double blk_a14[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  double blk_p2[16];
+  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a9 = s[0] - 0.5;
-    const double a10 = s[1] - 0.25;
-    const double a11 = a9 * a9;
-    const double a13 = detail::mul_add(a10, a10, a11);
-    const double a14 = detail::scalar_sqrt(a13);
-    const double a16 = 0.1 - a14;
-    const double a17 = s[3] - 0.5;
-    const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-    const double p0 = a18;
-    const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-    const double p2 = a17;
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a17 = s[3] - 0.5;
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a17[j] = a17;
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a17 = blk_a17[j];
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        const double p2 = a17;
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+        blk_p2[j] = p2;
+      }
+    }
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
+    const double p2 = blk_p2[i - start];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
@@ -298,17 +372,48 @@ inline double release(const double* states, std::size_t n) noexcept {
   double u12 = (-detail::inf);
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a18[16];
+  double blk_a14[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a9 = s[0] - 0.5;
-    const double a10 = s[1] - 0.25;
-    const double a11 = a9 * a9;
-    const double a13 = detail::mul_add(a10, a10, a11);
-    const double a14 = detail::scalar_sqrt(a13);
-    const double a16 = 0.1 - a14;
-    const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-    const double p0 = a18;
-    const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+      }
+    }
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
     nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
@@ -450,17 +555,48 @@ inline void release_signal(const double* states, std::size_t n, double* out) noe
   double x9 = (-detail::rho_max);
   double u12 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
+  // The atoms are computed 16 steps at a time into these block buffers, in loops
+  // without a dependence between steps (so they vectorize), then swept over.
+  double blk_a18[16];
+  double blk_a14[16] = {};
+  double blk_p0[16];
+  double blk_p1[16];
+  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    const double* const s = states + i * state_dim;
-    const double a9 = s[0] - 0.5;
-    const double a10 = s[1] - 0.25;
-    const double a11 = a9 * a9;
-    const double a13 = detail::mul_add(a10, a10, a11);
-    const double a14 = detail::scalar_sqrt(a13);
-    const double a16 = 0.1 - a14;
-    const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-    const double p0 = a18;
-    const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+    if (i < start) {  // the next block: the steps [start, end)
+      const std::size_t end = i + 1;
+      start = end > 16u ? end - 16u : 0;
+#if defined(__GNUC__)
+      if (start >= 32u) {  // the rows two blocks ahead
+        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+          __builtin_prefetch(states + (start - 32u) * state_dim + j);
+        }
+      }
+#endif
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double* const s = states + (start + j) * state_dim;
+        const double a9 = s[0] - 0.5;
+        const double a10 = s[1] - 0.25;
+        const double a11 = a9 * a9;
+        const double a13 = detail::mul_add(a10, a10, a11);
+        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+        blk_a18[j] = a18;
+        blk_a14[j] = a13;  // the argument
+      }
+      detail::sqrt_lanes(blk_a14);
+      detail::sqrt_lanes(blk_a14 + 8);
+      for (std::size_t j = 0; j < end - start; ++j) {
+        const double a18 = blk_a18[j];
+        const double a14 = blk_a14[j];
+        const double a16 = 0.1 - a14;
+        const double p0 = a18;
+        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+        blk_p0[j] = p0;
+        blk_p1[j] = p1;
+      }
+    }
+    const double p0 = blk_p0[i - start];
+    const double p1 = blk_p1[i - start];
     nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
@@ -520,7 +656,6 @@ inline double toggles(const double* states, std::size_t n) noexcept {
   double b18[6];
   for (std::size_t k = 0; k < 6; ++k) b18[k] = detail::inf;
   double run18 = detail::inf;
-  std::size_t pos18 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -531,16 +666,16 @@ inline double toggles(const double* states, std::size_t n) noexcept {
     const double f15 = detail::max(-f13, p0);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
+    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
+    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     result = f18;
-    if (pos18 == 4) {  // the block is complete
+    if ((n - 1 - i) % 5 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
     }
-    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
   return result + 0.0;
 }
@@ -581,7 +716,7 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
       const double f17 = -f16;
       const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
       b18[pos18 * 8 + l] = f17;
-      run18[l] = detail::min(f17, pos18 == 0 ? detail::inf : run18[l]);
+      run18[l] = pos18 == 0 ? f17 : detail::min(f17, run18[l]);
       const double w18 = detail::min(run18[l], b18[(pos18 + 1) * 8 + l]);
       const double f18 = w18;
       x13[l] = p0;
@@ -695,7 +830,6 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
   double b18[6];
   for (std::size_t k = 0; k < 6; ++k) b18[k] = detail::inf;
   double run18 = detail::inf;
-  std::size_t pos18 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -705,16 +839,16 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
     const double f15 = detail::max(-f13, p0);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
+    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
+    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     out[i] = f18 + 0.0;
-    if (pos18 == 4) {  // the block is complete
+    if ((n - 1 - i) % 5 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
     }
-    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
 }
 
@@ -1591,7 +1725,6 @@ inline gv toggles_eval(const double* states, std::size_t n, C& cx, double*) noex
   const gbuf b18{b18_, b18_ + 6};
   for (std::size_t k = 0; k < 6; ++k) b18.set(k, cx.cst(detail::inf));
   gv run18 = cx.cst(detail::inf);
-  std::size_t pos18 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -1603,16 +1736,16 @@ inline gv toggles_eval(const double* states, std::size_t n, C& cx, double*) noex
     const gv f15 = cx.max(cx.neg(f13), l0);
     const gv f16 = cx.min(f14, f15);
     const gv f17 = cx.neg(f16);
+    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18.set(pos18, f17);
     run18 = pos18 == 0 ? f17 : cx.min(f17, run18);
     const gv w18 = cx.min(run18, b18.get(pos18 + 1));
     const gv f18 = w18;
     x13 = l0;
     result = f18;
-    if (pos18 == 4) {  // the block is complete
+    if ((n - 1 - i) % 5 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18.set(k, cx.min(b18.get(k + 1), b18.get(k)));
     }
-    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
   return result;
 }
@@ -1934,4 +2067,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_491B1A547184A248_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_

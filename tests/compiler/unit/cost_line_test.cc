@@ -42,7 +42,8 @@ int Count(const std::string& text, const std::regex& pattern) {
 }
 
 // What the text of the single kernel `name` shows: min/max and sqrt calls in the loop, and
-// the doubles declared before it (arrays by their size), `result` not included.
+// the doubles declared before it (arrays by their size), `result` and the block buffers (not
+// kept from step to step) not included.
 Cost TextCost(const std::string& header, const std::string& name) {
   Cost c;
   const std::string start =
@@ -55,9 +56,10 @@ Cost TextCost(const std::string& header, const std::string& name) {
   const std::string before = header.substr(a, loop - a);
   const std::string body = header.substr(loop, end - loop);
   c.minmax = Count(body, std::regex(R"(detail::(min|max)(_fast)?\()"));
-  c.sqrt = Count(body, std::regex(R"(sqrt\()"));
+  // A block's roots: one sqrt_lanes per 8 steps, the first without an offset.
+  c.sqrt = Count(body, std::regex(R"(sqrt\(|sqrt_lanes\(\w+\))"));
   c.state = 0;
-  const std::regex scalar(R"(\n  double (\w+) = )"), array(R"(\n  double \w+\[(\d+)\])");
+  const std::regex scalar(R"(\n  double (\w+) = )"), array(R"(\n  double (?!blk_)\w+\[(\d+)\])");
   for (auto it = std::sregex_iterator(before.begin(), before.end(), scalar);
        it != std::sregex_iterator(); ++it) {
     if ((*it)[1] != "result") ++c.state;
