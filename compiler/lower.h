@@ -140,11 +140,11 @@ struct FormulaPlan {
   std::vector<NodeId> flagged_but_last;
   bool rho_inf = true;  // rho_max is infinite
   bool linear = true;
-  bool stack_buffers = true;         // linear, buffers small enough for the stack
-  std::int64_t buffer_doubles = 0;   // all sweep buffers, per trajectory (unclamped)
-  bool needs_rem = false;            // the sweep needs the steps after the current one
-  bool forward_needs_rem = false;    // the forward pass does (in mirrored time)
-  SqrtSplit split;                   // the batch kernel's square-root split
+  bool stack_buffers = true;        // linear, buffers small enough for the stack
+  std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory (unclamped)
+  bool needs_rem = false;           // the sweep needs the steps after the current one
+  bool forward_needs_rem = false;   // the forward pass does (in mirrored time)
+  SqrtSplit split;                  // the batch kernel's square-root split
   // The single sweep (NAME, NAME_signal) computes its atoms this many steps at a time into
   // block buffers, then sweeps over the block; 0: one step at a time (lower.cc, PlanBlocks).
   int block_steps = 0;
