@@ -165,19 +165,20 @@ class Printer {
     // The exact kernels take their atoms from block buffers (lower.cc, PlanBlocks).
     const bool blocks = plan_.block_steps > 0 && !leaves;
     rec.SweepState();
+    if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
+    if (!plan_.flagged_atoms.empty()) {
+      code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
+    }
     if (plan_.has_forward()) {
       // The past-time operators first: their future mirrors, swept in mirrored time.
       RecurrenceEmitter forward(model_, plan_, algebra, code_, TimeLoop::kForward);
       code_.Open("for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i");
       loop_atoms(plan_.forward_inputs, "(n - 1 - i)", plan_.forward_needs_rem);
+      forward.NanFlagUpdate();
       forward.Step();
       forward.Store();
       forward.BlockEnds();
       code_.Close();
-    }
-    if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
-    if (!plan_.flagged_atoms.empty()) {
-      code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
     if (blocks) {
       // One loop over the steps, as without blocks; when it reaches a step before the current

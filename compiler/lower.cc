@@ -319,12 +319,32 @@ class Lowering {
         if (a || b) but_last[child] = true;
         if (l) last_read[child] = true;
       };
-      // The forward pass's nodes consume nothing into the flag: they keep the propagating
-      // min/max, so a NaN they read reaches the sweep as their value. Their operands may be
-      // read at the last step (so no atom below them is checked only before it).
+      // The forward pass's nodes (their future mirrors, in mirrored time): only "at every
+      // step" carries over, as for the sweep's operators (an O consumed at every step
+      // consumes its operand at every step, ...). Their operands may be read at the last
+      // step (so no atom below them is checked only before it).
       if (plan_.kernel.stepped[*it]) {
-        pass(n.a, false, false, false, true);
-        if (IsBinary(n.op)) pass(n.b, false, false, false, true);
+        const bool unbounded = !n.bounded;
+        switch (n.op) {
+          case FormulaOp::kNot:
+          case FormulaOp::kAnd:
+          case FormulaOp::kOr:
+          case FormulaOp::kImplies:
+            pass(n.a, false, all, false, true);
+            if (IsBinary(n.op)) pass(n.b, false, all, false, true);
+            break;
+          case FormulaOp::kEventually:  // O, H
+          case FormulaOp::kAlways:
+            pass(n.a, false, all && (unbounded || n.lo == 0), false, true);
+            break;
+          case FormulaOp::kUntil:  // S: the right operand as O's; the left one not at row 0
+            pass(n.b, false, all && (unbounded || n.lo == 0), false, true);
+            pass(n.a, false, false, false, true);
+            break;
+          default:  // Y: the operand one row earlier, never at row n-1
+            pass(n.a, false, false, false, true);
+            break;
+        }
         continue;
       }
       switch (n.op) {
@@ -386,7 +406,7 @@ class Lowering {
         default: {
           const NodePlan& a = plan_.nodes[n.a];
           const NodePlan* b = IsBinary(n.op) ? &plan_.nodes[n.b] : nullptr;
-          p.covered = !plan_.kernel.stepped[id] && a.covered && (b == nullptr || b->covered);
+          p.covered = a.covered && (b == nullptr || b->covered);
           // An unbounded U/T selects -inf at the last step instead of reading its left operand.
           const bool cut = !n.bounded && (n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen);
           p.nan_at_last = (!cut && a.nan_at_last) || (b != nullptr && b->nan_at_last);

@@ -5,9 +5,9 @@
 // access is spelled by the algebra, so the exact, batch and generic kernels share this text.
 #include "recurrence.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
+
+#include <fmt/format.h>
 
 namespace tltl {
 
@@ -145,7 +145,16 @@ void RecurrenceEmitter::Store() const {
 }
 
 void RecurrenceEmitter::NanFlagUpdate() const {
-  const auto& flagged = plan_.flagged_atoms;
+  // The forward pass checks the flagged atoms it computes (except those checked only before
+  // the sweep's last step, a condition of the sweep's time); the sweep checks the others.
+  const auto& last = plan_.flagged_but_last;
+  const auto& ahead = plan_.forward_inputs.atoms;
+  std::vector<NodeId> flagged;
+  for (NodeId j : plan_.flagged_atoms) {
+    const bool forward = std::find(ahead.begin(), ahead.end(), j) != ahead.end() &&
+                         std::find(last.begin(), last.end(), j) == last.end();
+    if (forward == (loop_ == TimeLoop::kForward)) flagged.push_back(j);
+  }
   if (flagged.empty()) return;
   // `|`, not `||`: no branches. std::isunordered tests two values with one compare
   // instruction (vcmpunordpd), where `p != p` needs one per value. The first term is an int
@@ -153,7 +162,6 @@ void RecurrenceEmitter::NanFlagUpdate() const {
   // checked at every step but the last (see PlanNanFlag) enters as `(i + 1 < n ? p : 0.0)`:
   // a select on the step index, which both compilers keep branch-free (a separate
   // `static_cast<int>(i + 1 < n) & ...` term made g++ 12 branch and not vectorize the lanes).
-  const auto& last = plan_.flagged_but_last;
   std::vector<std::string> terms;
   for (NodeId j : flagged) {
     const std::string p = L(Role::kAtom, j);

@@ -327,80 +327,81 @@ TEST(Differential, OneNanAtEveryPosition) {
   EXPECT_GT(checked, 10000u);
   EXPECT_GT(nan_values, 1000u);  // and many of them are not NaN (a row the value does not read)
   EXPECT_LT(nan_values, checked);
+}
 
-  // The linear sweep computes its atoms kBlockSteps (16) steps at a time (docs/codegen.md, "Atoms
-  // in blocks"): every linear formula on every n from 1 to 40 and around multiples of the block
-  // (47..49, 63..65, 79..81), with a NaN at a random step of the last trajectory for every third
-  // n. The single kernel against the interpreter; the batch's 8 lanes and its remainder, and every
-  // suffix of the signal, against the single kernel bit for bit.
-  TEST(Differential, BlockBoundariesOfTheLinearSweep) {
-    static_assert(kBlockSteps == 16, "the lengths below are around multiples of 16");
-    std::vector<std::size_t> ns;
-    for (std::size_t n = 1; n <= 40; ++n) ns.push_back(n);
-    for (std::size_t m : {3, 4, 5}) {
-      for (std::size_t n : {m * 16 - 1, m * 16, m * 16 + 1}) ns.push_back(n);
-    }
-    std::mt19937_64 rng(20261218);
-    std::size_t failures = 0, linear = 0, blocked = 0;
-    for (const test::KernelEntry& k : test::Registry()) {
-      const LoadedSpec& spec = Load(k.spec);
-      const FormulaDef* def = spec.model.FindFormula(k.formula);
-      if (PlanKernel(spec.model, def->root).kind != KernelClass::kLinear) continue;
-      ++linear;
-      if (LowerFormula(spec.model, *def).block_steps > 0) ++blocked;
-      const std::size_t dim = spec.model.state_dim;
-      for (std::size_t n : ns) {
-        if (failures >= 10) break;
-        const std::size_t count = 9;  // one batch of 8 lanes and a remainder of 1
-        std::vector<double> all;
-        for (std::size_t j = 0; j < count; ++j) {
-          const std::vector<double> s = GridStates(rng, n, dim);
-          all.insert(all.end(), s.begin(), s.end());
-        }
-        if (n % 3 == 0) all[(count - 1) * n * dim + rng() % (n * dim)] = std::nan("");
-        std::vector<double> batch(count, 12345.0), signal(n, 12345.0);
-        k.batch(all.data(), n, count, batch.data());
-        std::string problems;
-        for (std::size_t j = 0; j < count && problems.empty(); ++j) {
-          const double* s = all.data() + j * n * dim;
-          const double single = k.single(s, n);
-          if (j == 0 || j == count - 1) {
-            const double oracle = Interpreter(spec.model, s, n).Robustness(def->root);
-            if (!Agree(single, oracle)) {
-              problems += "  kernel " + std::to_string(single) + ", interpreter " +
-                          std::to_string(oracle) + "\n";
-            }
-          }
-          if (!SameBits(batch[j], single)) problems += "  batch differs from single\n";
-          k.signal(s, n, signal.data());
-          for (std::size_t t = 0; t < n; ++t) {
-            if (!SameBits(signal[t], k.single(s + t * dim, n - t))) {
-              problems += "  signal[" + std::to_string(t) + "] differs from the suffix's value\n";
-              break;
-            }
-          }
-          if (!problems.empty()) problems += "  (trajectory " + std::to_string(j) + ")\n";
-        }
-        if (problems.empty()) continue;
-        ++failures;
-        ADD_FAILURE() << k.spec << ": formula " << k.formula << " = " << def->text << ", n = " << n
-                      << "\n"
-                      << problems;
+// The linear sweep computes its atoms kBlockSteps (16) steps at a time (docs/codegen.md, "Atoms
+// in blocks"): every linear formula on every n from 1 to 40 and around multiples of the block
+// (47..49, 63..65, 79..81), with a NaN at a random step of the last trajectory for every third
+// n. The single kernel against the interpreter; the batch's 8 lanes and its remainder, and every
+// suffix of the signal, against the single kernel bit for bit.
+TEST(Differential, BlockBoundariesOfTheLinearSweep) {
+  static_assert(kBlockSteps == 16, "the lengths below are around multiples of 16");
+  std::vector<std::size_t> ns;
+  for (std::size_t n = 1; n <= 40; ++n) ns.push_back(n);
+  for (std::size_t m : {3, 4, 5}) {
+    for (std::size_t n : {m * 16 - 1, m * 16, m * 16 + 1}) ns.push_back(n);
+  }
+  std::mt19937_64 rng(20261218);
+  std::size_t failures = 0, linear = 0, blocked = 0;
+  for (const test::KernelEntry& k : test::Registry()) {
+    const LoadedSpec& spec = Load(k.spec);
+    const FormulaDef* def = spec.model.FindFormula(k.formula);
+    if (PlanKernel(spec.model, def->root).kind != KernelClass::kLinear) continue;
+    ++linear;
+    if (LowerFormula(spec.model, *def).block_steps > 0) ++blocked;
+    const std::size_t dim = spec.model.state_dim;
+    for (std::size_t n : ns) {
+      if (failures >= 10) break;
+      const std::size_t count = 9;  // one batch of 8 lanes and a remainder of 1
+      std::vector<double> all;
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::vector<double> s = GridStates(rng, n, dim);
+        all.insert(all.end(), s.begin(), s.end());
       }
+      if (n % 3 == 0) all[(count - 1) * n * dim + rng() % (n * dim)] = std::nan("");
+      std::vector<double> batch(count, 12345.0), signal(n, 12345.0);
+      k.batch(all.data(), n, count, batch.data());
+      std::string problems;
+      for (std::size_t j = 0; j < count && problems.empty(); ++j) {
+        const double* s = all.data() + j * n * dim;
+        const double single = k.single(s, n);
+        if (j == 0 || j == count - 1) {
+          const double oracle = Interpreter(spec.model, s, n).Robustness(def->root);
+          if (!Agree(single, oracle)) {
+            problems += "  kernel " + std::to_string(single) + ", interpreter " +
+                        std::to_string(oracle) + "\n";
+          }
+        }
+        if (!SameBits(batch[j], single)) problems += "  batch differs from single\n";
+        k.signal(s, n, signal.data());
+        for (std::size_t t = 0; t < n; ++t) {
+          if (!SameBits(signal[t], k.single(s + t * dim, n - t))) {
+            problems += "  signal[" + std::to_string(t) + "] differs from the suffix's value\n";
+            break;
+          }
+        }
+        if (!problems.empty()) problems += "  (trajectory " + std::to_string(j) + ")\n";
+      }
+      if (problems.empty()) continue;
+      ++failures;
+      ADD_FAILURE() << k.spec << ": formula " << k.formula << " = " << def->text << ", n = " << n
+                    << "\n"
+                    << problems;
     }
-    EXPECT_EQ(failures, 0u);
-    EXPECT_GT(blocked, 50u);  // the atoms of edges.tltl, functions.tltl and some random specs
-    EXPECT_GT(linear, blocked);
   }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(blocked, 50u);  // the atoms of edges.tltl, functions.tltl and some random specs
+  EXPECT_GT(linear, blocked);
+}
 
-  TEST(Differential, EmptyTrajectoryIsNaN) {
-    for (const test::KernelEntry& k : test::Registry()) {
-      EXPECT_TRUE(std::isnan(k.single(nullptr, 0))) << k.formula;
-      double out[3] = {0, 0, 0};
-      k.batch(nullptr, 0, 3, out);
-      for (double v : out) EXPECT_TRUE(std::isnan(v)) << k.formula;
-    }
+TEST(Differential, EmptyTrajectoryIsNaN) {
+  for (const test::KernelEntry& k : test::Registry()) {
+    EXPECT_TRUE(std::isnan(k.single(nullptr, 0))) << k.formula;
+    double out[3] = {0, 0, 0};
+    k.batch(nullptr, 0, 3, out);
+    for (double v : out) EXPECT_TRUE(std::isnan(v)) << k.formula;
   }
+}
 
 }  // namespace
 }  // namespace tltl

@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
-#define TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_
+#define TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -656,6 +656,7 @@ inline double toggles(const double* states, std::size_t n) noexcept {
   double b18[6];
   for (std::size_t k = 0; k < 6; ++k) b18[k] = detail::inf;
   double run18 = detail::inf;
+  std::size_t pos18 = 0;  // position in the block
   double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -666,16 +667,16 @@ inline double toggles(const double* states, std::size_t n) noexcept {
     const double f15 = detail::max(-f13, p0);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
-    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
+    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     result = f18;
-    if ((n - 1 - i) % 5 == 4) {  // the block is complete
+    if (pos18 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
     }
+    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
   return result + 0.0;
 }
@@ -716,7 +717,7 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
       const double f17 = -f16;
       const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
       b18[pos18 * 8 + l] = f17;
-      run18[l] = pos18 == 0 ? f17 : detail::min(f17, run18[l]);
+      run18[l] = detail::min(f17, pos18 == 0 ? detail::inf : run18[l]);
       const double w18 = detail::min(run18[l], b18[(pos18 + 1) * 8 + l]);
       const double f18 = w18;
       x13[l] = p0;
@@ -830,6 +831,7 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
   double b18[6];
   for (std::size_t k = 0; k < 6; ++k) b18[k] = detail::inf;
   double run18 = detail::inf;
+  std::size_t pos18 = 0;  // position in the block
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -839,16 +841,16 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
     const double f15 = detail::max(-f13, p0);
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
-    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18[pos18] = f17;
-    run18 = pos18 == 0 ? f17 : detail::min(f17, run18);
+    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     out[i] = f18 + 0.0;
-    if ((n - 1 - i) % 5 == 4) {  // the block is complete
+    if (pos18 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
     }
+    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
 }
 
@@ -1725,6 +1727,7 @@ inline gv toggles_eval(const double* states, std::size_t n, C& cx, double*) noex
   const gbuf b18{b18_, b18_ + 6};
   for (std::size_t k = 0; k < 6; ++k) b18.set(k, cx.cst(detail::inf));
   gv run18 = cx.cst(detail::inf);
+  std::size_t pos18 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -1736,16 +1739,16 @@ inline gv toggles_eval(const double* states, std::size_t n, C& cx, double*) noex
     const gv f15 = cx.max(cx.neg(f13), l0);
     const gv f16 = cx.min(f14, f15);
     const gv f17 = cx.neg(f16);
-    const std::size_t pos18 = (n - 1 - i) % 5;  // position in the block
     b18.set(pos18, f17);
     run18 = pos18 == 0 ? f17 : cx.min(f17, run18);
     const gv w18 = cx.min(run18, b18.get(pos18 + 1));
     const gv f18 = w18;
     x13 = l0;
     result = f18;
-    if ((n - 1 - i) % 5 == 4) {  // the block is complete
+    if (pos18 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18.set(k, cx.min(b18.get(k + 1), b18.get(k)));
     }
+    pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
   return result;
 }
@@ -2067,4 +2070,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_81712352A6AD9CCA_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_

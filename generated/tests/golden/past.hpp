@@ -13,22 +13,22 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   granted: linear: one backward sweep, O(N) time, state independent of N, after a forward pass
 //   (past-time operators)
-//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 2 other math; 2 doubles of state, and n in work
-//   memory
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 2 other math, 1 NaN check; 3 doubles of state, and n
+//   in work memory
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 3 doubles
 //   of state
 //     horizon infinite: reads every row
 //   edge: linear: one backward sweep, O(N) time, state independent of N, after a forward pass
 //   (past-time operators)
-//     0 sqrt, 6 min/max, 3 add/sub, 2 mul/div, 0 other math; 3 doubles of state, and n + 9 in work
-//   memory
+//     0 sqrt, 6 min/max, 3 add/sub, 2 mul/div, 0 other math, 1 NaN check; 4 doubles of state, and n
+//   + 9 in work memory
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 9 doubles
 //   of state
 //     horizon infinite: reads every row
 //   held: linear: one backward sweep, O(N) time, state independent of N, after a forward pass
 //   (past-time operators)
-//     0 sqrt, 6 min/max, 4 add/sub, 3 mul/div, 0 other math; 3 doubles of state, and n in work
-//   memory
+//     0 sqrt, 6 min/max, 4 add/sub, 3 mul/div, 0 other math, 1 NaN check; 4 doubles of state, and n
+//   in work memory
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 4 doubles
 //   of state
 //     horizon infinite: reads every row
@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
-#define TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
+#ifndef TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_
+#define TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -94,22 +94,24 @@ inline double granted(const double* states, std::size_t n, double* work) noexcep
   double g4 = detail::inf;
   double* const t3 = work;
   for (std::size_t k = 0; k < n; ++k) t3[k] = 0.0;
+  double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a18 = (s[0] > 0.5 ? 1.0 : (s[0] <= 0.5 ? -1.0 : s[0]));
     const double a19 = (s[1] > 0.5 ? 1.0 : (s[1] <= 0.5 ? -1.0 : s[1]));
     const double p0 = a18;
     const double p1 = a19;
-    g2 = detail::max(p0, g2);
-    const double f3 = detail::max(-p1, g2);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1))) ? 1.0 : nan_seen;
+    g2 = detail::max_fast(p0, g2);
+    const double f3 = detail::max_fast(-p1, g2);
     t3[n - 1 - i] = f3;
   }
-  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
-    g4 = detail::min(t3[i], g4);
+    g4 = detail::min_fast(t3[i], g4);
     result = g4;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// rho(granted, 0, n-1), allocating the work memory (NaN if that fails).
@@ -264,6 +266,8 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
   double g12 = (-detail::inf);
   double* const t11 = work + wd10 + lo10 + 2;
   for (std::size_t k = 0; k < n; ++k) t11[k] = 0.0;
+  double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
@@ -271,9 +275,10 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     const double a7 = 0.5 - s[2];
     const double p2 = a6 * 0.5;  // / 2.0
     const double p3 = a7 * 0.5;  // / 2.0
+    nan_seen = ((p2 != p2)) ? 1.0 : nan_seen;
     const double f6 = x6;  // the operand one step later
     const double f7 = -f6;
-    const double f8 = detail::min(p2, f7);
+    const double f8 = detail::min_fast(p2, f7);
     b10[pos10] = p3;
     run10 = detail::min(p3, pos10 == 0 ? detail::inf : run10);
     const double w10 = detail::min(run10, b10[pos10 + 1]);
@@ -287,12 +292,11 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     }
     pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
-  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     g12 = detail::max(t11[i], g12);
     result = g12;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// rho(edge, 0, n-1), allocating the work memory (NaN if that fails).
@@ -466,6 +470,8 @@ inline double held(const double* states, std::size_t n, double* work) noexcept {
   double g19 = detail::inf;
   double* const t18 = work;
   for (std::size_t k = 0; k < n; ++k) t18[k] = 0.0;
+  double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a9 = s[2];
@@ -474,6 +480,7 @@ inline double held(const double* states, std::size_t n, double* work) noexcept {
     const double p4 = a9 * 0.5;  // / 2.0
     const double p5 = a11 * 0.5;  // / 2.0
     const double p6 = a13 * 0.5;  // / 2.0
+    nan_seen = ((p5 != p5)) ? 1.0 : nan_seen;
     const double v15 = i + 1 == n ? (-detail::inf) : detail::min(p4, u15);
     u15 = detail::max(p5, v15);
     const double f15 = detail::max(detail::min(p5, detail::rho_max), v15);
@@ -482,12 +489,11 @@ inline double held(const double* states, std::size_t n, double* work) noexcept {
     x17 = p6;
     t18[n - 1 - i] = f18;
   }
-  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     g19 = detail::min(t18[i], g19);
     result = g19;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// rho(held, 0, n-1), allocating the work memory (NaN if that fails).
@@ -655,6 +661,7 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
   for (std::size_t k = 0; k < lo28 + 1; ++k) d28[k] = (-detail::inf);
   double* const t27 = work + wd21 + wd28 + lo28 + 3;
   for (std::size_t k = 0; k < n; ++k) t27[k] = 0.0;
+  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a15 = s[2] - 0.25;
@@ -677,7 +684,6 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     }
     pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
-  double result = 0.0;
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
     b28[pos28] = t27[i];
@@ -1013,6 +1019,8 @@ inline gv granted_eval(const double* states, std::size_t n, C& cx, double* work)
   gv g4 = cx.cst(detail::inf);
   const gbuf t3{work, work + n};
   for (std::size_t k = 0; k < n; ++k) t3.set(k, cx.cst(0.0));
+  gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a18 = (s[0] > 0.5 ? 1.0 : (s[0] <= 0.5 ? -1.0 : s[0]));
@@ -1021,16 +1029,16 @@ inline gv granted_eval(const double* states, std::size_t n, C& cx, double* work)
     const double p1 = a19;
     const gv l0 = cx.leaf(p0, static_cast<double>((n - 1 - i) * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>((n - 1 - i) * 2 + 2));
-    g2 = cx.max(l0, g2);
-    const gv f3 = cx.max(cx.neg(l1), g2);
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1))) ? 1.0 : nan_seen;
+    g2 = cx.max_fast(l0, g2);
+    const gv f3 = cx.max_fast(cx.neg(l1), g2);
     t3.set(n - 1 - i, f3);
   }
-  gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
-    g4 = cx.min(t3.get(i), g4);
+    g4 = cx.min_fast(t3.get(i), g4);
     result = g4;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of granted) / d(state row s) to g.
@@ -1197,6 +1205,8 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
   gv g12 = cx.cst(-detail::inf);
   const gbuf t11{work + 2 * (wd10 + lo10 + 2), work + 2 * (wd10 + lo10 + 2) + n};
   for (std::size_t k = 0; k < n; ++k) t11.set(k, cx.cst(0.0));
+  gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
@@ -1206,9 +1216,10 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     const double p3 = a7 * 0.5;  // / 2.0
     const gv l2 = cx.leaf(p2, static_cast<double>((n - 1 - i) * 2 + 1));
     const gv l3 = cx.leaf(p3, static_cast<double>((n - 1 - i) * 2 + 2));
+    nan_seen = ((p2 != p2)) ? 1.0 : nan_seen;
     const gv f6 = x6;  // the operand one step later
     const gv f7 = cx.neg(f6);
-    const gv f8 = cx.min(l2, f7);
+    const gv f8 = cx.min_fast(l2, f7);
     b10.set(pos10, l3);
     run10 = pos10 == 0 ? l3 : cx.min(l3, run10);
     const gv w10 = cx.min(run10, b10.get(pos10 + 1));
@@ -1223,12 +1234,11 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     }
     pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
-  gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     g12 = cx.max(t11.get(i), g12);
     result = g12;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of edge) / d(state row s) to g.
@@ -1393,6 +1403,8 @@ inline gv held_eval(const double* states, std::size_t n, C& cx, double* work) no
   gv g19 = cx.cst(detail::inf);
   const gbuf t18{work, work + n};
   for (std::size_t k = 0; k < n; ++k) t18.set(k, cx.cst(0.0));
+  gv result = cx.cst(0.0);
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a9 = s[2];
@@ -1404,6 +1416,7 @@ inline gv held_eval(const double* states, std::size_t n, C& cx, double* work) no
     const gv l4 = cx.leaf(p4, static_cast<double>((n - 1 - i) * 3 + 1));
     const gv l5 = cx.leaf(p5, static_cast<double>((n - 1 - i) * 3 + 2));
     const gv l6 = cx.leaf(p6, static_cast<double>((n - 1 - i) * 3 + 3));
+    nan_seen = ((p5 != p5)) ? 1.0 : nan_seen;
     const gv v15 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(l4, u15);
     u15 = cx.max(l5, v15);
     const gv f15 = cx.max(cx.min(l5, cx.cst(detail::rho_max)), v15);
@@ -1412,12 +1425,11 @@ inline gv held_eval(const double* states, std::size_t n, C& cx, double* work) no
     x17 = l6;
     t18.set(n - 1 - i, f18);
   }
-  gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     g19 = cx.min(t18.get(i), g19);
     result = g19;
   }
-  return result;
+  return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
 
 /// Adds sum over j of w[j] * d(atom j of held) / d(state row s) to g.
@@ -1596,6 +1608,7 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
   for (std::size_t k = 0; k < lo28 + 1; ++k) d28.set(k, cx.cst(-detail::inf));
   const gbuf t27{work + 2 * (wd21 + wd28 + lo28 + 3), work + 2 * (wd21 + wd28 + lo28 + 3) + n};
   for (std::size_t k = 0; k < n; ++k) t27.set(k, cx.cst(0.0));
+  gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a15 = s[2] - 0.25;
@@ -1620,7 +1633,6 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     }
     pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
-  gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
     b28.set(pos28, t27.get(i));
@@ -1796,4 +1808,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_C79F073D37FC4612_HPP_
+#endif  // TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -60,6 +60,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
   // The atoms are computed 16 steps at a time into these block buffers, in loops
   // without a dependence between steps (so they vectorize), then swept over.
@@ -91,15 +92,15 @@ inline double phi(const double* states, std::size_t n) noexcept {
       }
     }
     const double p0 = blk_p0[i - start];
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
   return result + 0.0;
 }
@@ -139,7 +140,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
       const double p0 = a3;
       const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
       b1[pos1 * 8 + l] = p0;
-      run1[l] = pos1 == 0 ? p0 : detail::min(p0, run1[l]);
+      run1[l] = detail::min(p0, pos1 == 0 ? detail::inf : run1[l]);
       const double w1 = detail::min(run1[l], b1[(pos1 + 1) * 8 + l]);
       const double f1 = w1;
       result[l] = f1 + 0.0;
@@ -206,6 +207,7 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   double b1[11];
   for (std::size_t k = 0; k < 11; ++k) b1[k] = detail::inf;
   double run1 = detail::inf;
+  std::size_t pos1 = 0;  // position in the block
   // The atoms are computed 16 steps at a time into these block buffers, in loops
   // without a dependence between steps (so they vectorize), then swept over.
   double blk_a1[16] = {};
@@ -236,15 +238,15 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
       }
     }
     const double p0 = blk_p0[i - start];
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1[pos1] = p0;
-    run1 = pos1 == 0 ? p0 : detail::min(p0, run1);
+    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
 }
 
@@ -540,6 +542,7 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
   const gbuf b1{b1_, b1_ + 11};
   for (std::size_t k = 0; k < 11; ++k) b1.set(k, cx.cst(detail::inf));
   gv run1 = cx.cst(detail::inf);
+  std::size_t pos1 = 0;  // position in the block
   gv result = cx.cst(0.0);
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
@@ -547,15 +550,15 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const double a3 = 1.0 - a1;
     const double p0 = a3;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
     b1.set(pos1, l0);
     run1 = pos1 == 0 ? l0 : cx.min(l0, run1);
     const gv w1 = cx.min(run1, b1.get(pos1 + 1));
     const gv f1 = w1;
     result = f1;
-    if ((n - 1 - i) % 10 == 9) {  // the block is complete
+    if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
     }
+    pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
   return result;
 }
@@ -711,4 +714,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_5436EEBCABD7E96A_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
