@@ -147,15 +147,7 @@ class Printer {
       AtomScaling(&in.atoms);
       if (leaves) Leaves(in, row);
     };
-    auto atoms = [&] {
-      RowPointer();
-      if (plan_.linear && plan_.needs_rem) {
-        code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
-      }
-      Arithmetic(false);
-      AtomScaling();
-      if (leaves) Leaves(plan_.sweep_inputs, "i");
-    };
+    auto atoms = [&] { loop_atoms(plan_.sweep_inputs, "i", plan_.linear && plan_.needs_rem); };
     if (!plan_.linear) {
       rec.Columns(atoms, output);
       return;
@@ -201,11 +193,7 @@ class Printer {
       }
     } else {
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
-      if (plan_.has_forward()) {
-        loop_atoms(plan_.sweep_inputs, "i", plan_.needs_rem);
-      } else {
-        atoms();
-      }
+      atoms();
     }
     rec.NanFlagUpdate();
     rec.Step();

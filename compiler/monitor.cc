@@ -147,37 +147,41 @@ class Builder {
 
   // ---- the four quantities ---------------------------------------------------------------
 
+  // The value of a constant, an atom or a connective (`!`, `&&`, `||`, `->`) over its
+  // operands' values `value(child)`, with the plain min/max (Op) or, for past formulas, the
+  // propagating ones (Prop); "" for any other node.
+  template <typename Value>
+  std::string Connective(const FormulaNode& n, bool propagate, Value&& value) {
+    auto op = [&](bool max, const std::string& a, const std::string& b) {
+      return propagate ? Prop(max, a, b) : Op(max, a, b);
+    };
+    switch (n.op) {
+      case FormulaOp::kTrue:
+        return kRho;
+      case FormulaOp::kFalse:
+        return kNegRho;
+      case FormulaOp::kAtom:
+        return LocalName(Role::kAtom, n.a);
+      case FormulaOp::kNot:
+        return Local(Neg(value(n.a)));
+      case FormulaOp::kAnd:
+      case FormulaOp::kOr:
+        return Local(op(n.op == FormulaOp::kOr, value(n.a), value(n.b)));
+      case FormulaOp::kImplies:
+        return Local(op(true, Neg(value(n.a)), value(n.b)));
+      default:
+        return "";
+    }
+  }
+
   // A state formula's value at the current row.
   std::string Cur(NodeId id) {
     auto it = cur_.find(id);
     if (it != cur_.end()) return it->second;
     if (kernel_.stepped[id]) return cur_[id] = Past(id);
     const FormulaNode& n = Node(id);
-    std::string v;
-    switch (n.op) {
-      case FormulaOp::kTrue:
-        v = kRho;
-        break;
-      case FormulaOp::kFalse:
-        v = kNegRho;
-        break;
-      case FormulaOp::kAtom:
-        v = LocalName(Role::kAtom, n.a);
-        break;
-      case FormulaOp::kNot:
-        v = Local(Neg(Cur(n.a)));
-        break;
-      case FormulaOp::kAnd:
-      case FormulaOp::kOr:
-        v = Local(Op(n.op == FormulaOp::kOr, Cur(n.a), Cur(n.b)));
-        break;
-      case FormulaOp::kImplies:
-        v = Local(Op(true, Neg(Cur(n.a)), Cur(n.b)));
-        break;
-      default:
-        v = Fail("a temporal operator inside a state formula");
-        break;
-    }
+    std::string v = Connective(n, false, [&](NodeId c) { return Cur(c); });
+    if (v.empty()) v = Fail("a temporal operator inside a state formula");
     return cur_[id] = v;
   }
 
@@ -228,26 +232,9 @@ class Builder {
       }
       return Sel(Ge(n.lo), r, max ? kNegRho : kRho);
     };
+    v = Connective(n, true, [&](NodeId c) { return Past(c); });
+    if (!v.empty()) return past_[id] = v;
     switch (n.op) {
-      case FormulaOp::kTrue:
-        v = kRho;
-        break;
-      case FormulaOp::kFalse:
-        v = kNegRho;
-        break;
-      case FormulaOp::kAtom:
-        v = LocalName(Role::kAtom, n.a);
-        break;
-      case FormulaOp::kNot:
-        v = Local(Neg(Past(n.a)));
-        break;
-      case FormulaOp::kAnd:
-      case FormulaOp::kOr:
-        v = Local(Prop(n.op == FormulaOp::kOr, Past(n.a), Past(n.b)));
-        break;
-      case FormulaOp::kImplies:
-        v = Local(Prop(true, Neg(Past(n.a)), Past(n.b)));
-        break;
       case FormulaOp::kPrevious: {
         // The operand one row ago; -rho_max at row 0 (the register's first value).
         const std::string r = Member(kNegRho);
