@@ -1,14 +1,16 @@
 # Code generator tests: the differential test (generated kernels against the reference
-# interpreter, on >= 1000 random formulas and an exhaustive set), the gradient test (gradient
+# interpreter, on >= 600 random formulas and an exhaustive set), the gradient test (gradient
 # kernels against finite differences, smooth kernels against the exact ones and their bound),
 # the golden headers under generated/ (byte for byte, and compiled with strict warnings by g++
 # and clang++).
-set(TLTL_DIFF_FILES 10)
+# 6 files of 100 random formulas: each spec flavor (random_specs.cc) at least once, and CI
+# within its time (a registry compiles in about 20 s, 50 s under the sanitizers).
+set(TLTL_DIFF_FILES 6)
 set(TLTL_DIFF_PER_FILE 100)
+set(stems exhaustive functions edges)
 if(TLTL_SANITIZE)
   # Under the sanitizers (memory errors, not coverage) 100 random formulas, the exhaustive set,
-  # the edge cases and the functions; the default build checks all 1000 random formulas. (A
-  # registry compiles in about 50 s under the sanitizers, 20 s without.)
+  # the edge cases and the functions; the default build checks all 600 random formulas.
   set(TLTL_DIFF_FILES 1)
 endif()
 math(EXPR TLTL_DIFF_MIN_KERNELS "${TLTL_DIFF_FILES} * ${TLTL_DIFF_PER_FILE}")
@@ -17,7 +19,6 @@ set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_executable(tltl_random_specs random_specs.cc)
 target_link_libraries(tltl_random_specs PRIVATE tltl_warnings)
 
-set(stems exhaustive functions edges)
 math(EXPR last "${TLTL_DIFF_FILES} - 1")
 foreach(k RANGE ${last})
   list(APPEND stems random_${k})

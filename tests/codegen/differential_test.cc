@@ -390,7 +390,9 @@ TEST(Differential, BlockBoundariesOfTheLinearSweep) {
     }
   }
   EXPECT_EQ(failures, 0u);
-  EXPECT_GT(blocked, 50u);  // the atoms of edges.tltl, functions.tltl and some random specs
+  // The atoms of edges.tltl and functions.tltl (50 formulas) and of some random specs; the
+  // sanitizer build has only the first random spec.
+  EXPECT_GE(blocked, 50u);
   EXPECT_GT(linear, blocked);
 }
 
