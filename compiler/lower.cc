@@ -191,7 +191,6 @@ class Lowering {
       }
     }
     for (NodeId id : nodes) {
-      if (stepped[id]) plan_.forward.push_back(id);
       if (stepped[id] && read[id]) plan_.stored.push_back(id);
     }
   }

@@ -125,9 +125,10 @@ struct FormulaPlan {
   // mirror (MirrorOp), which the forward pass runs in mirrored time (docs/codegen.md,
   // "Past-time operators"). Every recurrence, buffer, cost and bound is planned on it.
   std::vector<FormulaNode> graph;
-  // The forward pass: the stepped nodes (KernelPlan::stepped), children first, and those the
-  // sweep reads (or the root), whose values it stores in arrays of n values (`tK`).
-  std::vector<NodeId> forward, stored;
+  // The forward pass's stepped nodes (KernelPlan::stepped) that the sweep reads (or the
+  // root), children first, whose values it stores in arrays of n values (`tK`). Every other
+  // stepped node is below one of them, so the pass exists exactly when this is not empty.
+  std::vector<NodeId> stored;
   // By node id: computed in the forward pass (the stepped nodes and the state formulas they
   // read), in the sweep (the nodes the root reaches without entering a stepped node). A
   // state formula can be in both. Without a forward pass every node is in the sweep.
@@ -168,7 +169,7 @@ struct FormulaPlan {
   std::int64_t horizon = kInfiniteHorizon;
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
-  bool has_forward() const { return !forward.empty(); }
+  bool has_forward() const { return !stored.empty(); }
   bool needs_work() const { return !stack_buffers; }
   bool finite_horizon() const { return horizon != kInfiniteHorizon; }
 };

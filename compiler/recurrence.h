@@ -146,7 +146,7 @@ class GenericAlgebra : public Algebra {
 enum class ColumnOutput { kValue, kSignal, kPrefix };
 
 /// Which time loop a RecurrenceEmitter prints: the backward sweep, or the forward pass of the
-/// past-time operators (lower.h, FormulaPlan::forward), which runs their future mirrors in
+/// past-time operators (lower.h, FormulaPlan::stored), which runs their future mirrors in
 /// mirrored time: its step `i` is row `n - 1 - i`.
 enum class TimeLoop { kSweep, kForward };
 
