@@ -716,6 +716,12 @@ class Builder {
       case FormulaOp::kThen: {
         // q at t' in [k+lo, k+hi]; p at t'' in [k, t'), so only after row t'' + 1, and only
         // once the first t' (row k + lo) has arrived.
+        // A temporal left operand reads ahead to t' <= e, which these reads do not describe
+        // (its NaN would count a row late); only F G / G F of such a U reach here (Last).
+        if (!State(n.a)) {
+          Fail("`U` or `T` with a temporal left operand");
+          return;
+        }
         const std::int64_t lo = n.op == FormulaOp::kUntil && n.bounded ? n.lo : 0;
         const bool open = ray || n.op == FormulaOp::kThen || !n.bounded;
         if (open) {
