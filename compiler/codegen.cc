@@ -74,10 +74,10 @@ bool CheckEmittable(const Model& model, const EmitOptions& options, Diagnostics&
   bool ok = CheckNames(model, options.ns.empty() ? model.name : options.ns, diags);
   for (const FormulaDef& def : model.outputs) {
     const KernelPlan kernel = PlanKernel(model, def.root);
-    if (!kernel.past_unsupported.empty()) {
+    if (const std::string why = UnsupportedPast(model, def.root); !why.empty()) {
       diags.Error(def.range, fmt::format("formula `{}` cannot be emitted: {}; the kernels do not "
                                          "evaluate this yet (`tltlc eval` does)",
-                                         def.name, kernel.past_unsupported));
+                                         def.name, why));
       ok = false;
       continue;
     }
@@ -191,7 +191,7 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
   code.Line("// Kernels: for each formula, per time step of the linear sweep:");
   for (std::size_t k = 0; k < plans.size(); ++k) {
     code.Linef("//   {}: {}{}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind),
-               plans[k].has_forward() ? ", after a forward pass (past-time operators)" : "");
+               DescribePasses(plans[k]));
     code.Linef("//     {}", CostLine(plans[k]));
     code.Linef("//     {}", OverTimeCostLine(plans[k]));
     code.Linef("//     horizon {}", DescribeHorizon(plans[k].horizon));
@@ -286,7 +286,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
                                    [](const FormulaPlan& p) { return !p.mul_add.empty(); });
   const bool generic = options.kernels != KernelSet::kExact && !model.outputs.empty();
   auto kernels = [&](std::size_t k) {
-    return FormulaKernels{model, plans[k], names, names.kernel(k)};
+    return FormulaKernels{PlannedModel(model, plans[k]), plans[k], names, names.kernel(k)};
   };
 
   CodeWriter code;  // between the guard lines

@@ -147,7 +147,11 @@ class Printer {
       AtomScaling(&in.atoms);
       if (leaves) Leaves(in, row);
     };
-    auto atoms = [&] { loop_atoms(plan_.sweep_inputs, "i", plan_.linear && plan_.needs_rem); };
+    // (A time mirror reads the rows from the last, lower.h, FormulaPlan::reversed.)
+    auto atoms = [&] {
+      loop_atoms(plan_.sweep().inputs, plan_.reversed ? "(n - 1 - i)" : "i",
+                 plan_.linear && plan_.sweep().needs_rem);
+    };
     if (!plan_.linear) {
       rec.Columns(atoms, output);
       return;
@@ -161,15 +165,19 @@ class Printer {
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
     }
-    if (plan_.has_forward()) {
-      // The past-time operators first: their future mirrors, swept in mirrored time.
-      RecurrenceEmitter forward(model_, plan_, algebra, code_, TimeLoop::kForward);
-      code_.Open("for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i");
-      loop_atoms(plan_.forward_inputs, "(n - 1 - i)", plan_.forward_needs_rem);
-      forward.NanFlagUpdate();
-      forward.Step();
-      forward.Store();
-      forward.BlockEnds();
+    for (std::size_t k = 0; k + 1 < plan_.passes.size(); ++k) {
+      // The loops before the sweep (past-time operators): a forward one runs their future
+      // mirrors in mirrored time.
+      const TimePass& pass = plan_.passes[k];
+      RecurrenceEmitter loop(model_, plan_, algebra, code_, k);
+      code_.Open(pass.forward
+                     ? "for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i"
+                     : "for (std::size_t i = n; i-- > 0;) {  // a backward pass");
+      loop_atoms(pass.inputs, pass.Row(), pass.needs_rem);
+      loop.NanFlagUpdate();
+      loop.Step();
+      loop.Store();
+      loop.BlockEnds();
       code_.Close();
     }
     if (blocks) {
@@ -185,7 +193,7 @@ class Printer {
       BlockPrefetch();
       BlockAtoms();
       code_.Close();
-      if (plan_.needs_rem) {
+      if (plan_.sweep().needs_rem) {
         code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
       }
       for (NodeId j : plan_.kernel.atoms) {
@@ -518,10 +526,10 @@ class Printer {
         fmt::format(
             "/// of every suffix (`{}(states + t * state_dim, n - t)`, bit for bit), in one",
             kn_.value),
-        plan_.has_forward()
-            ? "/// evaluation per suffix (N^2: the past before a suffix is not its own)."
+        plan_.kernel.has_past || plan_.reversed
+            ? "/// evaluation per suffix (the past before a suffix is not its own)."
             : "/// evaluation."};
-    if (plan_.has_forward()) {
+    if (plan_.kernel.has_past || plan_.reversed) {
       // The sweep's value at step t reads the past before t: it is not the suffix's. One
       // evaluation per suffix (N^2).
       OverTimeFrame(kn_.signal, doc, true, /*uses_work=*/true, [&] {
@@ -545,13 +553,14 @@ class Printer {
             kn_.value),
         fmt::format("/// the trajectory ended at step t (`{}(states, t + 1)`, bit for bit).",
                     kn_.value)};
-    const bool reads = plan_.linear || plan_.kernel.reads_state;
+    // (The per-prefix evaluation passes `states` on, whether the formula reads them or not.)
+    const bool reads = plan_.linear || plan_.reversed || plan_.kernel.reads_state;
     const bool uses_work = !plan_.linear || !plan_.monitor.constant;
     OverTimeFrame(kn_.prefix, doc, reads, uses_work, [&] {
       // Past the horizon H, rho(phi, 0, t) = rho(phi, 0, H): the prefixes up to H, then copies.
       if (plan_.finite_horizon()) code_.Line("const std::size_t rows = n;");
       ClampToHorizon();
-      if (!plan_.linear) {
+      if (!plan_.linear && !plan_.reversed) {
         const ExactAlgebra algebra;
         Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);
       } else if (plan_.monitor.constant) {
@@ -611,7 +620,9 @@ class Printer {
                   kLanes);
     }
     code_.Open("for (std::size_t i = n; i-- > 0;) {");
-    if (plan_.needs_rem) code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+    if (plan_.sweep().needs_rem) {
+      code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+    }
     if (split.used) BeforeRoots();
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
     if (reads_in_lanes) code_.Line("const double* const s = states + l * stride + i * state_dim;");
@@ -1039,8 +1050,10 @@ class Printer {
     };
     code_.Linef("// {} = {}", kn_.value,
                 Clip(CppCommentText(plan_.def->text), CodeWriter::kColumns - 6 - kn_.value.size()));
-    code_.Linef("// Kernel class: {}{}.", DescribeClass(plan_.kernel.kind),
-                plan_.has_forward() ? ", after a forward pass (past-time operators)" : "");
+    code_.Linef("// Kernel class: {}{}.", DescribeClass(plan_.kernel.kind), DescribePasses(plan_));
+    if (plan_.reversed) {
+      code_.Line("// (Its nodes are the mirror's: X and Y, F and O, G and H, U and S swapped.)");
+    }
     code_.Line("// Key (variables of the kernels and what they stand for):");
     std::vector<std::uint32_t> components;
     for (NodeId id : plan_.kernel.scalars) {
@@ -1068,8 +1081,12 @@ class Printer {
     for (NodeId id : plan_.kernel.nodes) {
       if (!IsLeaf(Node(id).op)) entry(KeyName(id), KeyText(id));
     }
-    for (NodeId id : plan_.stored) {
-      entry(L(Role::kStepValues, id), KeyName(id) + " at every row (from the forward pass)");
+    for (const TimePass& pass : plan_.passes) {
+      for (NodeId id : pass.stored) {
+        entry(L(Role::kStepValues, id),
+              KeyName(id) + (pass.forward ? " at every row (from a forward pass)"
+                                          : " at every row (from a backward pass)"));
+      }
     }
   }
 

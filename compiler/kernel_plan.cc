@@ -43,15 +43,15 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     const bool operands_wi = IsLeaf(n.op) || (wi[n.a] && (!IsBinary(n.op) || wi[n.b]));
     // The past-safe S left operands: read at t'' in (t', t] on windows that start at t', so
     // Y p and O/H[l,h] p with h <= 1 over a state formula read nothing before t'' - 1 >= t'
-    // (the mirror of the U left operands below).
+    // (the mirror of the U left operands below), nor do future operators over such operands.
     const bool state = !n.temporal;
     const bool back_shifted = (n.op == FormulaOp::kPrevious ||
                                ((n.op == FormulaOp::kOnce || n.op == FormulaOp::kHistorically) &&
                                 n.bounded && n.hi <= 1)) &&
                               !fnodes[n.a].temporal;
-    plan.past_safe[id] =
-        state || back_shifted ||
-        (IsBoolean(n.op) && plan.past_safe[n.a] && (!IsBinary(n.op) || plan.past_safe[n.b]));
+    plan.past_safe[id] = state || back_shifted ||
+                         ((IsBoolean(n.op) || IsFuture(n.op)) && plan.past_safe[n.a] &&
+                          (!IsBinary(n.op) || plan.past_safe[n.b]));
     wi[id] = IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
              (IsPast(n.op) && operands_wi && (n.op != FormulaOp::kSince || plan.past_safe[n.a]));
     plan.stepped[id] = wi[id] && n.past;
@@ -81,24 +81,20 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
   plan.kind = cubic       ? KernelClass::kCubic
               : quadratic ? KernelClass::kQuadratic
                           : KernelClass::kLinear;
+  // Every window the kernels evaluate starts at step 0 (docs/codegen.md, "Past-time
+  // operators"), except the windows of an S's left operand: one that reads before its
+  // window's start needs values that depend on the start, which no kernel keeps.
   for (NodeId id : plan.nodes) {
     const FormulaNode& n = fnodes[id];
     if (!IsPast(n.op)) continue;
     plan.has_past = true;
-    if (!plan.past_unsupported.empty() || wi[id]) continue;
-    plan.past_unsupported = n.op == FormulaOp::kSince && wi[n.a] && wi[n.b]
-                                ? "the left operand of `S` reads before the window's start "
-                                  "(a past operator other than `Y p`, `O[l,1] p` or `H[l,1] p` "
-                                  "over a state formula in it)"
-                                : "a past-time operator has a future-time operator in its "
-                                  "operand";
+    if (!plan.past_unsupported.empty()) continue;
+    if (n.op == FormulaOp::kSince && !plan.past_safe[n.a]) {
+      plan.past_unsupported =
+          "the left operand of `S` reads before the window's start (a past operator other "
+          "than `Y p`, `O[l,1] p` or `H[l,1] p` over a state formula in it)";
+    }
   }
-  if (plan.has_past && plan.past_unsupported.empty() && plan.kind != KernelClass::kLinear) {
-    plan.past_unsupported =
-        "past-time operators in a formula outside the linear class (a "
-        "`U`/`T` left operand is temporal)";
-  }
-
   // Scalar nodes the atoms need.
   const auto& snodes = model.arith.nodes();
   std::vector<bool> need(snodes.size(), false);

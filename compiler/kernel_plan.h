@@ -45,9 +45,8 @@ struct KernelPlan {
   // forward pass (docs/codegen.md, "Past-time operators") before the sweep reads it.
   std::vector<bool> stepped;
   bool has_past = false;  // a past operator is reachable
-  // Empty, or why the kernels cannot evaluate the formula's past operators (a past operator
-  // over a future one, an S whose left operand reads before the window's start, or past
-  // operators in a formula outside the linear class); `tltlc check` and `emit` report it.
+  // Empty, or why the kernels cannot evaluate the formula's past operators (an S whose left
+  // operand reads before the window's start); `tltlc check` and `emit` report it.
   std::string past_unsupported;
   KernelClass kind = KernelClass::kLinear;
   StepCost cost;

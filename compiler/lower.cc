@@ -125,12 +125,18 @@ class Lowering {
     plan_.linear = plan_.kernel.kind == KernelClass::kLinear;
   }
 
+  // The formula's horizon alone.
+  std::int64_t Horizon() {
+    PlanHorizon();
+    return plan_.horizon;
+  }
+
   FormulaPlan Run() {
     PlanHorizon();
-    PlanForward();
+    PlanPasses();
     for (NodeId id : plan_.kernel.nodes) PlanNode(id);
     plan_.stack_buffers =
-        plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer && plan_.stored.empty();
+        plan_.linear && plan_.buffer_doubles <= kMaxStackBuffer && !plan_.has_forward();
     if (plan_.linear) {
       for (NodeId id : plan_.kernel.nodes) PlanBufferSize(id);
     }
@@ -151,6 +157,12 @@ class Lowering {
  private:
   // The back end's view of node `id` (past operators as their mirrors).
   const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
+  // The number of time loops that compute node `id`.
+  int Loops(NodeId id) const {
+    int count = 0;
+    for (const TimePass& pass : plan_.passes) count += pass.in[id] ? 1 : 0;
+    return count;
+  }
 
   // The horizon of the root, from those of the nodes it reaches (children first).
   void PlanHorizon() {
@@ -159,44 +171,91 @@ class Lowering {
     plan_.horizon = h[plan_.kernel.root];
   }
 
-  // The forward pass (docs/codegen.md, "Past-time operators"): in the linear class, the
-  // stepped nodes run in a loop before the sweep, in mirrored time (step i of that loop is
-  // row n - 1 - i), where each past operator is its future mirror; the ones the sweep reads
-  // store their value at every row.
-  void PlanForward() {
-    const auto& stepped = plan_.kernel.stepped;
+  // The time loops (docs/codegen.md, "Past-time operators"). In the linear class every node
+  // has one value per time step, so the operators run in loops over the steps: the future ones
+  // in backward loops, the past ones in forward loops (their mirrors, in mirrored time). A
+  // node's depth counts the loops after its own: the root's operators are at depth 0 (the
+  // sweep), a past operator at the first odd depth at or below its parents', a future one at
+  // the first even one; a connective takes the depth of its deepest-running (least deep)
+  // operand, so that it runs as early as it can. State formulas run in every loop that reads
+  // them. The loops run deepest first; a node read by a loop other than its own is stored.
+  void PlanPasses() {
+    const std::size_t size = plan_.graph.size();
     const NodeId root = plan_.kernel.root;
-    plan_.in_sweep.assign(plan_.graph.size(), false);
-    plan_.in_forward.assign(plan_.graph.size(), false);
+    const auto& nodes = plan_.kernel.nodes;
+    plan_.pass_of.assign(size, -1);
     if (!plan_.linear || !plan_.kernel.past_unsupported.empty()) {
-      for (NodeId id : plan_.kernel.nodes) plan_.in_sweep[id] = true;
+      TimePass sweep;
+      sweep.in.assign(size, false);
+      for (NodeId id : nodes) sweep.in[id] = true;
+      plan_.passes.push_back(std::move(sweep));
+      for (NodeId id : nodes) plan_.pass_of[id] = 0;
       return;
     }
-    // Parents first: the sweep's nodes are those the root reaches without entering a stepped
-    // node; the forward pass's the stepped ones and the state formulas they read.
-    std::vector<bool> read(plan_.graph.size(), false);
-    plan_.in_sweep[root] = !stepped[root];
-    plan_.in_forward[root] = stepped[root];
-    read[root] = true;
-    const auto& nodes = plan_.kernel.nodes;
-    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
-      const FormulaNode& n = Node(*it);
-      if (IsLeaf(n.op)) continue;
-      for (NodeId c : {n.a, IsBinary(n.op) ? n.b : n.a}) {
-        if (plan_.in_sweep[*it]) {
-          read[c] = true;
-          (stepped[c] ? plan_.in_forward : plan_.in_sweep)[c] = true;
+    const auto& fnodes = model_.formulas.nodes();
+    auto operands = [&](const FormulaNode& n) {
+      std::vector<NodeId> out;
+      if (!IsLeaf(n.op)) out.push_back(n.a);
+      if (IsBinary(n.op)) out.push_back(n.b);
+      return out;
+    };
+    std::vector<int> depth(size, -1), need(size, -1);
+    need[root] = 0;
+    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
+      const FormulaNode& n = fnodes[*it];
+      if (!n.temporal) continue;
+      int d = need[*it];
+      if (IsPast(n.op) && d % 2 == 0) ++d;
+      if (IsFuture(n.op) && d % 2 == 1) ++d;
+      depth[*it] = d;
+      for (NodeId c : operands(n)) need[c] = std::max(need[c], d);
+    }
+    for (NodeId id : nodes) {  // children first: connectives as early as their operands allow
+      const FormulaNode& n = fnodes[id];
+      if (!n.temporal || IsPast(n.op) || IsFuture(n.op)) continue;
+      int d = -1;
+      for (NodeId c : operands(n)) {
+        if (depth[c] >= 0) d = d < 0 ? depth[c] : std::min(d, depth[c]);
+      }
+      depth[id] = d;
+    }
+    const int deepest = *std::max_element(depth.begin(), depth.end());
+    const int count = std::max(deepest, 0) + 1;
+    plan_.passes.resize(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      TimePass& pass = plan_.passes[static_cast<std::size_t>(k)];
+      pass.forward = (count - 1 - k) % 2 == 1;
+      pass.in.assign(size, false);
+    }
+    // Loop k runs the nodes of depth count - 1 - k, and the state formulas they read.
+    std::vector<bool> read(size, false);  // by a loop other than its own, or the root
+    read[root] = depth[root] > 0;
+    if (depth[root] < 0) plan_.passes.back().in[root] = true;   // a state formula
+    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
+      const NodeId id = *it;
+      if (depth[id] >= 0) {
+        plan_.pass_of[id] = count - 1 - depth[id];
+        plan_.passes[static_cast<std::size_t>(plan_.pass_of[id])].in[id] = true;
+      }
+      for (NodeId c : operands(fnodes[id])) {
+        for (TimePass& pass : plan_.passes) {
+          if (pass.in[id] && depth[c] < 0) pass.in[c] = true;
         }
-        if (plan_.in_forward[*it]) plan_.in_forward[c] = true;
+        if (depth[c] >= 0 && depth[c] != depth[id]) read[c] = true;
       }
     }
-    for (NodeId id : nodes) {
-      if (stepped[id] && read[id]) plan_.stored.push_back(id);
+    for (int k = 0; k < count; ++k) {
+      for (NodeId id : nodes) {
+        if (plan_.pass_of[id] == k && read[id]) {
+          plan_.passes[static_cast<std::size_t>(k)].stored.push_back(id);
+          plan_.stored.push_back(id);
+        }
+      }
     }
   }
 
-  // The atoms and scalars each loop computes: with a forward pass, the atoms its nodes read,
-  // and those the sweep's nodes read; the scalar statements they need (through the mul_adds
+  // The atoms and scalars each loop computes: with several loops, the atoms its nodes read
+  // and the scalar statements they need (through the mul_adds
   // and the wide loops, as printed).
   void PlanLoopInputs() {
     const auto& snodes = model_.arith.nodes();
@@ -223,16 +282,29 @@ class Lowering {
         }
       }
     };
-    const std::size_t atoms = model_.atoms.size();
-    std::vector<bool> forward(atoms, false), sweep(atoms, false);
-    for (NodeId id : plan_.kernel.nodes) {
-      const FormulaNode& n = Node(id);
-      if (n.op != FormulaOp::kAtom) continue;
-      forward[n.a] = plan_.in_forward[id];
-      sweep[n.a] = plan_.in_sweep[id];
+    for (TimePass& pass : plan_.passes) {
+      std::vector<bool> atom(model_.atoms.size(), false);
+      for (NodeId id : plan_.kernel.nodes) {
+        const FormulaNode& n = Node(id);
+        if (n.op == FormulaOp::kAtom && pass.in[id]) atom[n.a] = true;
+      }
+      fill(pass.inputs, atom);
     }
-    fill(plan_.forward_inputs, forward);
-    fill(plan_.sweep_inputs, sweep);
+    // Each flagged atom is checked in the first loop that computes it; one checked at every
+    // step but the last in the first backward one (its `i + 1 < n` is the sweep's time: such an
+    // atom is read by a U/T of a backward loop, through Boolean operators only).
+    for (NodeId j : plan_.flagged_atoms) {
+      const bool but_last = std::find(plan_.flagged_but_last.begin(), plan_.flagged_but_last.end(),
+                                      j) != plan_.flagged_but_last.end();
+      for (TimePass& pass : plan_.passes) {
+        const auto& atoms = pass.inputs.atoms;
+        if ((but_last && pass.forward) || std::find(atoms.begin(), atoms.end(), j) == atoms.end()) {
+          continue;
+        }
+        pass.flagged.push_back(j);
+        break;
+      }
+    }
   }
 
   void PlanNode(NodeId id) {
@@ -318,11 +390,12 @@ class Lowering {
         if (a || b) but_last[child] = true;
         if (l) last_read[child] = true;
       };
-      // The forward pass's nodes (their future mirrors, in mirrored time): only "at every
+      // The forward loops' nodes (their future mirrors, in mirrored time): only "at every
       // step" carries over, as for the sweep's operators (an O consumed at every step
       // consumes its operand at every step, ...). Their operands may be read at the last
       // step (so no atom below them is checked only before it).
-      if (plan_.kernel.stepped[*it]) {
+      if (plan_.pass_of[*it] >= 0 &&
+          plan_.passes[static_cast<std::size_t>(plan_.pass_of[*it])].forward) {
         const bool unbounded = !n.bounded;
         switch (n.op) {
           case FormulaOp::kNot:
@@ -488,7 +561,7 @@ class Lowering {
     for (NodeId id : plan_.kernel.nodes) {
       const FormulaNode& n = Node(id);
       if (n.bounded && (n.op == FormulaOp::kUntil || (!plan_.rho_inf && n.lo > 0))) {
-        (plan_.in_forward[id] ? plan_.forward_needs_rem : plan_.needs_rem) = true;
+        plan_.passes[static_cast<std::size_t>(plan_.pass_of[id])].needs_rem = true;
       }
     }
   }
@@ -664,8 +737,8 @@ class Lowering {
     StepCost c = plan_.kernel.cost;
     for (NodeId id : plan_.kernel.nodes) {
       const StepCost& n = plan_.nodes[id].cost;
-      // A state formula both time loops read is computed in each.
-      const int times = (plan_.in_forward[id] ? 1 : 0) + (plan_.in_sweep[id] ? 1 : 0);
+      // A state formula several time loops read is computed in each.
+      const int times = Loops(id);
       c.sqrt += times * n.sqrt;
       c.minmax += times * n.minmax;
       c.addsub += times * n.addsub;
@@ -677,8 +750,10 @@ class Lowering {
     plan_.step = c;
   }
 
-  bool NeedsMatrix(const FormulaNode& n) const {
+  bool NeedsMatrix(NodeId id) const {
+    const FormulaNode& n = Node(id);
     if (n.op != FormulaOp::kUntil && n.op != FormulaOp::kThen) return false;
+    if (IsPast(model_.formulas.node(id).op)) return false;  // S: RecurrenceEmitter::PastStep
     if (plan_.kernel.left_safe[n.a]) return false;
     return n.bounded || !plan_.kernel.window_independent[n.b];
   }
@@ -689,9 +764,8 @@ class Lowering {
       std::int64_t per_step = 0;
       for (NodeId id : plan_.kernel.nodes) {
         const NodePlan& p = plan_.nodes[id];
-        // A state formula both time loops read is computed (and taped) in each.
-        per_step +=
-            p.tape_per_step * ((plan_.in_forward[id] ? 1 : 0) + (plan_.in_sweep[id] ? 1 : 0));
+        // A state formula several time loops read is computed (and taped) in each.
+        per_step += p.tape_per_step * Loops(id);
         if (!plan_.stack_buffers) {
           plan_.work_doubles.AddScaled(p.buffer_size, 1);
           plan_.eval_doubles.AddScaled(p.buffer_size, 2);
@@ -705,7 +779,7 @@ class Lowering {
         }
       }
       plan_.tape_ops.Add(1, per_step);
-      // The forward pass's stored values: n per stored node.
+      // The stored values of the loops before the sweep: n per stored node.
       const auto stored = static_cast<std::int64_t>(plan_.stored.size());
       plan_.work_doubles.Add(1, stored);
       plan_.eval_doubles.Add(1, 2 * stored);
@@ -717,13 +791,40 @@ class Lowering {
       const FormulaNode& n = Node(id);
       if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
       plan_.column_arrays.push_back(id);
-      plan_.nodes[id].needs_matrix = NeedsMatrix(n);
+      plan_.nodes[id].needs_matrix = NeedsMatrix(id);
       if (plan_.nodes[id].needs_matrix) plan_.column_matrices.push_back(id);
       Poly& ops = plan_.tape_ops;
       const bool binary_bool =
           n.op == FormulaOp::kAnd || n.op == FormulaOp::kOr || n.op == FormulaOp::kImplies;
+      // A past operator's value at a step (RecurrenceEmitter::PastStep; S is its mirror U
+      // here, O F, H G), once per step (window-independent) or per column and step.
+      auto past_ops = [&](int power) {
+        const bool huge = n.bounded && n.hi > kMaxStackBuffer;  // loops clamped to the step
+        if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
+          if (!n.bounded) {
+            ops.Add(power, 1);
+          } else if (huge) {
+            ops.AddClamped(power, n.hi - n.lo, 1);
+          } else {
+            ops.Add(power, n.hi - n.lo);
+          }
+        } else if (n.op == FormulaOp::kUntil && !n.bounded) {
+          ops.Add(power, plan_.rho_inf ? 2 : 4);
+        } else if (n.op == FormulaOp::kUntil && huge) {
+          ops.AddClamped(power, n.lo, 1);
+          ops.AddClamped(power, n.hi - n.lo + 1, 3);
+        } else if (n.op == FormulaOp::kUntil) {
+          ops.Add(power, n.lo + 3 * (n.hi - n.lo + 1));
+        }
+      };
+      const bool past = IsPast(model_.formulas.node(id).op);
       if (independent[id]) {
-        if (binary_bool) ops.Add(1, 1);  // one value per step
+        if (binary_bool) ops.Add(1, 1);
+        if (past) past_ops(1);
+        continue;
+      }
+      if (past) {
+        past_ops(2);
         continue;
       }
       switch (n.op) {  // per window end e and start a (n^2), and inner loops
@@ -851,16 +952,81 @@ class Lowering {
 
 }  // namespace
 
+namespace {
+
+// The spec with formula `root`'s time mirror, when its kernels evaluate that instead: an S
+// left operand reads before its window's start, no T is reachable (it has no mirror), and the
+// kernels evaluate the mirror. Else null, and `why` says why not.
+std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root, std::string* why) {
+  const std::string direct = PlanKernel(model, root).past_unsupported;
+  if (direct.empty()) return nullptr;
+  const std::vector<bool> reach = model.Reachable(root);
+  for (NodeId id = 0; id < reach.size(); ++id) {
+    if (reach[id] && model.formulas.node(id).op == FormulaOp::kThen) {
+      *why = direct + ", and the formula has `T`, which has no time mirror";
+      return nullptr;
+    }
+  }
+  auto mirror = std::make_shared<Model>(model);
+  mirror->formulas = model.formulas.TimeMirror();
+  // The mirror's value at the last position: the column evaluation's (the linear sweep gives
+  // position 0 only).
+  const KernelPlan plan = PlanKernel(*mirror, root);
+  if (!plan.past_unsupported.empty() || plan.kind == KernelClass::kLinear) {
+    *why = direct +
+           ", and a `U` left operand reads past its window's end (so the formula's time mirror "
+           "has the same problem)";
+    return nullptr;
+  }
+  return mirror;
+}
+
+}  // namespace
+
+std::string UnsupportedPast(const Model& model, NodeId root) {
+  std::string why;
+  MirrorFor(model, root, &why);
+  return why;
+}
+
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
+  std::string why;
+  if (std::shared_ptr<const Model> mirror = MirrorFor(model, def.root, &why)) {
+    // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
+    // rows read from the last; the horizon is the formula's own, and so is the monitor (which
+    // re-evaluates the prefix: the formula is outside its fragment).
+    FormulaPlan plan = Lowering(*mirror, def).Run();
+    plan.reversed = true;
+    plan.mirror = mirror;
+    plan.horizon = Lowering(model, def).Horizon();
+    plan.monitor = PlanMonitor(model, def.root);
+    return plan;
+  }
   FormulaPlan plan = Lowering(model, def).Run();
   plan.monitor = PlanMonitor(model, def.root);
   return plan;
 }
 
+std::string DescribePasses(const FormulaPlan& plan) {
+  if (plan.reversed) {
+    return ", of the formula's time mirror over the reversed rows (an `S` left operand reads "
+           "before its window's start)";
+  }
+  if (!plan.has_forward()) return "";
+  if (plan.passes.size() == 2) return ", after a forward pass (past-time operators)";
+  return fmt::format(
+      ", after {} passes over the steps, forward and backward in turn (past-time operators over "
+      "future ones)",
+      plan.passes.size() - 1);
+}
+
 std::string OverTimeCostLine(const FormulaPlan& plan) {
-  const std::string signal = plan.has_forward() ? "signal one evaluation per suffix (N^2)"
-                             : plan.linear      ? "signal in one sweep"
-                                                : "signal and prefix in one column evaluation";
+  const std::string signal =
+      plan.kernel.has_past
+          ? (plan.linear ? "signal one evaluation per suffix (N^2)"
+                         : "signal one column evaluation per suffix, prefix in one")
+      : plan.linear ? "signal in one sweep"
+                    : "signal and prefix in one column evaluation";
   if (plan.monitor.constant) {
     return fmt::format("over time: {}; monitor{} O(1) per row, {} doubles of state", signal,
                        plan.linear ? " and prefix" : "", plan.monitor.members.size());

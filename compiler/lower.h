@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,12 +110,28 @@ struct SoftBound {
 /// are themselves). The forward pass runs a past operator's mirror in mirrored time.
 FormulaOp MirrorOp(FormulaOp op);
 
-/// The atoms and the scalar arithmetic one time loop computes (the forward pass, or the
-/// sweep), children first; `scalar[id]`: scalar node `id` is emitted in this loop.
+/// The atoms and the scalar arithmetic one time loop computes, children first;
+/// `scalar[id]`: scalar node `id` is emitted in this loop.
 struct LoopInputs {
   std::vector<NodeId> atoms;
   std::vector<bool> scalar;
   bool reads_state = false;
+};
+
+/// One time loop of a kernel (docs/codegen.md, "Past-time operators"). The last is the
+/// backward sweep, which computes the root's value; before it, alternately, a forward pass
+/// (past-time operators, each run as its future mirror in mirrored time: step i of the loop is
+/// row n - 1 - i) and a backward pass (future operators under past ones), each storing the
+/// values later passes read in arrays of n values (`tK`, by row).
+struct TimePass {
+  bool forward = false;
+  std::vector<bool> in;         // by node id: computed in this pass
+  std::vector<NodeId> stored;   // its nodes a later pass reads (or the root), children first
+  std::vector<NodeId> flagged;  // the flagged atoms (FormulaPlan::flagged_atoms) it checks
+  LoopInputs inputs;            // what it computes
+  bool needs_rem = false;       // it needs the steps after the current one (`rem`)
+  /// The row of the loop's step `i`, as the kernels spell it.
+  const char* Row() const { return forward ? "(n - 1 - i)" : "i"; }
 };
 
 /// The plan of one formula's kernels.
@@ -125,26 +142,21 @@ struct FormulaPlan {
   // mirror (MirrorOp), which the forward pass runs in mirrored time (docs/codegen.md,
   // "Past-time operators"). Every recurrence, buffer, cost and bound is planned on it.
   std::vector<FormulaNode> graph;
-  // The forward pass's stepped nodes (KernelPlan::stepped) that the sweep reads (or the
-  // root), children first, whose values it stores in arrays of n values (`tK`). Every other
-  // stepped node is below one of them, so the pass exists exactly when this is not empty.
-  std::vector<NodeId> stored;
-  // By node id: computed in the forward pass (the stepped nodes and the state formulas they
-  // read), in the sweep (the nodes the root reaches without entering a stepped node). A
-  // state formula can be in both. Without a forward pass every node is in the sweep.
-  std::vector<bool> in_forward, in_sweep;
-  LoopInputs forward_inputs, sweep_inputs;  // what each loop computes
-  VectorLoops loops;                        // wide vector reductions, as loops (reduction.h)
-  std::vector<NodePlan> nodes;              // by formula node id (only the reachable ones filled)
-  std::vector<NodeId> flagged_atoms;        // atom indices checked into the NaN flag
+  // The time loops in the order they run; back() is the sweep. More than one only in the
+  // linear class with past-time operators (a state formula is computed in every loop that
+  // reads it; every other node in one).
+  std::vector<TimePass> passes;
+  std::vector<int> pass_of;           // by node id: the loop that computes it; -1: a state formula
+  std::vector<NodeId> stored;         // every loop's stored nodes, in the order they run
+  VectorLoops loops;                  // wide vector reductions, as loops (reduction.h)
+  std::vector<NodePlan> nodes;        // by formula node id (only the reachable ones filled)
+  std::vector<NodeId> flagged_atoms;  // atom indices checked into the NaN flag
   // Those of flagged_atoms checked only while i + 1 < n (every step but the last).
   std::vector<NodeId> flagged_but_last;
   bool rho_inf = true;  // rho_max is infinite
   bool linear = true;
   bool stack_buffers = true;        // linear, buffers small enough for the stack
   std::int64_t buffer_doubles = 0;  // all sweep buffers, per trajectory (unclamped)
-  bool needs_rem = false;           // the sweep needs the steps after the current one
-  bool forward_needs_rem = false;   // the forward pass does (in mirrored time)
   SqrtSplit split;                  // the batch kernel's square-root split
   // The single sweep (NAME, NAME_signal) computes its atoms this many steps at a time into
   // block buffers, then sweeps over the block; 0: one step at a time (lower.cc, PlanBlocks).
@@ -164,12 +176,21 @@ struct FormulaPlan {
   std::uint64_t max_n = 0;
   SoftBound bound;
   MonitorPlan monitor;  // the online monitor (monitor.h)
+  // The kernels evaluate the formula's time mirror over the reversed rows (docs/codegen.md,
+  // "Past-time operators"): an S left operand reads before its window's start, which the
+  // mirror's column evaluation handles as a U left operand that reads past its window's end.
+  // Then `mirror` is the spec with the mirrored formula graph, and the plan is the mirror's
+  // (its kernel, graph, class and costs), except for the horizon and the monitor.
+  bool reversed = false;
+  std::shared_ptr<const Model> mirror;
   // The formula's horizon (horizon.h): every kernel but the signal evaluates it on
   // min(n, horizon + 1) rows, and the monitor holds its value after row `horizon`.
   std::int64_t horizon = kInfiniteHorizon;
 
   const NodePlan& node(NodeId id) const { return nodes[id]; }
-  bool has_forward() const { return !stored.empty(); }
+  const TimePass& sweep() const { return passes.back(); }
+  // Loops run before the sweep (past-time operators); then the root's value may be stored.
+  bool has_forward() const { return passes.size() > 1; }
   bool needs_work() const { return !stack_buffers; }
   bool finite_horizon() const { return horizon != kInfiniteHorizon; }
 };
@@ -190,8 +211,21 @@ inline constexpr std::int64_t kMaxBlockDoubles = 2048;
 /// it a header would take the C++ compiler minutes, and `tltlc` reports an error instead.
 inline constexpr std::size_t kMaxKernelStatements = 20000;
 
+/// Empty when the kernels evaluate formula `root` (directly, or as its time mirror), else why
+/// not (`tltlc check` and `emit` report it).
+std::string UnsupportedPast(const Model& model, NodeId root);
+
+/// The model whose formula graph the printers of `plan` read: `model`, or the time mirror.
+inline const Model& PlannedModel(const Model& model, const FormulaPlan& plan) {
+  return plan.reversed ? *plan.mirror : model;
+}
+
 /// Plans the kernels of formula `def`.
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
+
+/// The kernel class line's addition for the loops before the sweep: "" (none), ", after a
+/// forward pass (past-time operators)", or ", after 3 passes over the steps (...)".
+std::string DescribePasses(const FormulaPlan& plan);
 
 /// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
 std::string CostLine(const FormulaPlan& plan);

@@ -218,6 +218,40 @@ bool IsLeaf(FormulaOp op) {
   return op == FormulaOp::kTrue || op == FormulaOp::kFalse || op == FormulaOp::kAtom;
 }
 
+FormulaOp TimeMirrorOp(FormulaOp op) {
+  switch (op) {
+    case FormulaOp::kNext:
+      return FormulaOp::kPrevious;
+    case FormulaOp::kPrevious:
+      return FormulaOp::kNext;
+    case FormulaOp::kEventually:
+      return FormulaOp::kOnce;
+    case FormulaOp::kOnce:
+      return FormulaOp::kEventually;
+    case FormulaOp::kAlways:
+      return FormulaOp::kHistorically;
+    case FormulaOp::kHistorically:
+      return FormulaOp::kAlways;
+    case FormulaOp::kUntil:
+      return FormulaOp::kSince;
+    case FormulaOp::kSince:
+      return FormulaOp::kUntil;
+    default:
+      return op;
+  }
+}
+
+FormulaGraph FormulaGraph::TimeMirror() const {
+  // The mirror is one to one on operators, so no two mirrored nodes merge and each Add
+  // returns the node's own id.
+  FormulaGraph out;
+  for (FormulaNode n : nodes_) {
+    n.op = TimeMirrorOp(n.op);
+    out.Add(n);
+  }
+  return out;
+}
+
 NodeId FormulaGraph::Add(FormulaNode node) {
   bool binary = IsBinary(node.op);
   bool unary = !binary && !IsLeaf(node.op);

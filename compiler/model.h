@@ -106,6 +106,9 @@ bool IsTemporal(FormulaOp op);
 bool IsPast(FormulaOp op);
 /// True for the future-time operators X, F, G, U and T.
 bool IsFuture(FormulaOp op);
+/// The time mirror of an operator: X and Y, F and O, G and H, U and S swapped (T has none:
+/// itself), the others themselves.
+FormulaOp TimeMirrorOp(FormulaOp op);
 /// True for the operators with two operands: &&, ||, ->, U, T and S.
 bool IsBinary(FormulaOp op);
 /// True for true, false and atoms (no operands).
@@ -131,6 +134,9 @@ class FormulaGraph {
   NodeId Add(FormulaNode node);
   const FormulaNode& node(NodeId id) const { return nodes_[id]; }
   const std::vector<FormulaNode>& nodes() const { return nodes_; }
+  /// The same graph with every operator replaced by its time mirror (TimeMirrorOp), node ids
+  /// kept: rho(phi, t, a, e; s) = rho(mirror, N-1-t, N-1-e, N-1-a; reversed s) without T.
+  FormulaGraph TimeMirror() const;
 
  private:
   struct Key {

@@ -24,9 +24,10 @@ constexpr const char* kNegInf = "-detail::inf";
 
 std::string RecurrenceEmitter::Val(NodeId id) const {
   const FormulaNode& n = Node(id);
-  // The sweep reads the forward pass's values from their arrays.
-  if (loop_ == TimeLoop::kSweep && plan_.has_forward() && plan_.kernel.stepped[id]) {
-    return al_.Get(L(Role::kStepValues, id), "i");
+  // A loop reads the values of another loop's nodes from their arrays.
+  const int pass = plan_.pass_of[id];
+  if (pass >= 0 && static_cast<std::size_t>(pass) != pass_) {
+    return al_.Get(L(Role::kStepValues, id), loop_.forward ? "n - 1 - i" : "i");
   }
   switch (n.op) {
     case FormulaOp::kTrue:
@@ -133,28 +134,21 @@ void RecurrenceEmitter::SweepState() const {
         break;
     }
   }
-  // The forward pass's values the sweep reads: n each, after the buffers (never on the
-  // stack: a formula with a forward pass keeps its buffers in work memory).
+  // The values later loops read: n each, after the buffers (never on the stack: a formula
+  // with several loops keeps its buffers in work memory).
   for (NodeId id : plan_.stored) buffer(Role::kStepValues, id, Extent{0, "n"}, "0.0");
 }
 
 void RecurrenceEmitter::Store() const {
-  for (NodeId id : plan_.stored) {
-    code_.Line(al_.Set(L(Role::kStepValues, id), "n - 1 - i", Val(id)));
+  for (NodeId id : loop_.stored) {
+    code_.Line(al_.Set(L(Role::kStepValues, id), loop_.forward ? "n - 1 - i" : "i", Val(id)));
   }
 }
 
 void RecurrenceEmitter::NanFlagUpdate() const {
-  // The forward pass checks the flagged atoms it computes (except those checked only before
-  // the sweep's last step, a condition of the sweep's time); the sweep checks the others.
+  // Each loop checks its share of the flagged atoms (lower.cc, PlanLoopInputs).
   const auto& last = plan_.flagged_but_last;
-  const auto& ahead = plan_.forward_inputs.atoms;
-  std::vector<NodeId> flagged;
-  for (NodeId j : plan_.flagged_atoms) {
-    const bool forward = std::find(ahead.begin(), ahead.end(), j) != ahead.end() &&
-                         std::find(last.begin(), last.end(), j) == last.end();
-    if (forward == (loop_ == TimeLoop::kForward)) flagged.push_back(j);
-  }
+  const std::vector<NodeId>& flagged = loop_.flagged;
   if (flagged.empty()) return;
   // `|`, not `||`: no branches. std::isunordered tests two values with one compare
   // instruction (vcmpunordpd), where `p != p` needs one per value. The first term is an int
@@ -437,13 +431,24 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
   for (std::size_t k = 0; k < matrices.size(); ++k) {
     al_.BindMatrix(code_, L(Role::kMatrix, matrices[k]), k, arrays.size());
   }
-  // Window-independent nodes: one value per time step.
+  // Window-independent nodes: one value per time step, in a forward loop (their past-time
+  // operators read only earlier steps; an unbounded S keeps its running value).
+  for (NodeId id : plan_.kernel.nodes) {
+    const FormulaNode& n = model_.formulas.node(id);
+    if (independent[id] && n.op == FormulaOp::kSince && !n.bounded) {
+      al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
+    }
+  }
   code_.Open("for (std::size_t i = 0; i < n; ++i) {");
   atoms();
   for (NodeId id : plan_.kernel.nodes) {
     if (!independent[id]) continue;
-    const FormulaNode& n = Node(id);
+    const FormulaNode& n = model_.formulas.node(id);
     if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
+    if (IsPast(n.op)) {
+      PastStep(id, L(Role::kStepValues, id), "i", L(Role::kUntil, id));
+      continue;
+    }
     const std::string t = L(Role::kStepValues, id);
     const std::string a = n.op == FormulaOp::kAtom ? "" : CVal(n.a, "i");
     const std::string b = IsBinary(n.op) ? CVal(n.b, "i") : "";
@@ -476,13 +481,105 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
   const NodeId root = plan_.kernel.root;
   if (output == ColumnOutput::kPrefix) code_.Linef("out[e] = {};", al_.Result(CVal(root, "0")));
   code_.Close();
-  if (output == ColumnOutput::kValue) code_.Linef("return {};", al_.Result(CVal(root, "0")));
+  // (A time mirror's value is the mirror's at the last position, lower.h, FormulaPlan::reversed.)
+  if (output == ColumnOutput::kValue) {
+    code_.Linef("return {};", al_.Result(CVal(root, plan_.reversed ? "n - 1" : "0")));
+  }
   if (output == ColumnOutput::kSignal) {
     code_.Linef("for (std::size_t a = 0; a < n; ++a) out[a] = {};", al_.Result(CVal(root, "a")));
   }
 }
 
+void RecurrenceEmitter::PastStep(NodeId id, const std::string& out, const std::string& i,
+                                 const std::string& w) const {
+  const FormulaNode& n = model_.formulas.node(id);
+  const std::string T = al_.Type();
+  auto va = [&](const std::string& k) { return CVal(n.a, k); };
+  auto vb = [&](const std::string& k) { return CVal(n.b, k); };
+  auto set = [&](const std::string& v) { code_.Line(al_.Set(out, i, v)); };
+  // A bounded window's guard (none when l = 0: `i >= 0` would draw -Wtype-limits) and its
+  // first step max(i - h, 0).
+  auto open_window = [&] {
+    code_.Open(n.lo == 0 ? std::string("{") : fmt::format("if ({} >= {}) {{", i, n.lo));
+    code_.Line(n.hi == 0
+                   ? fmt::format("const std::size_t lo = {};", i)
+                   : fmt::format("const std::size_t lo = {0} >= {1} ? {0} - {1} : 0;", i, n.hi));
+  };
+  switch (n.op) {
+    case FormulaOp::kPrevious:
+      set(fmt::format("{} == 0 ? {} : {}", i, al_.Const(kNegRho), va(i + " - 1")));
+      return;
+    case FormulaOp::kOnce:
+    case FormulaOp::kHistorically: {
+      const bool once = n.op == FormulaOp::kOnce;
+      if (!n.bounded) {
+        set(fmt::format("{} == 0 ? {} : {}", i, va(i),
+                        Op(once, al_.Get(out, i + " - 1"), va(i), false)));
+        return;
+      }
+      // O[l,h], H[l,h] at i: the steps [max(i - h, 0), i - l], or the empty window's constant.
+      code_.Open("{");
+      code_.Linef("{} r = {};", T, al_.Const(once ? kNegRho : kRho));
+      open_window();
+      code_.Linef("r = {};", va("lo"));
+      code_.Linef("for (std::size_t t = lo + 1; t <= {} - {}; ++t) r = {};", i, n.lo,
+                  Op(once, "r", va("t"), false));
+      code_.Close();
+      set("r");
+      code_.Close();
+      return;
+    }
+    case FormulaOp::kSince: {
+      // The mirror of U with a left operand read at single steps (UntilColumn): the left
+      // operand is past-safe, so its value at a step is the same on every window start.
+      if (!n.bounded) {
+        // w = max over t' <= i of min(q(t'), min of p over (t', i]); v: the terms t' < i.
+        const std::string sw = al_.State(w);
+        code_.Open("{");
+        code_.Linef("const {} v = {} == 0 ? {} : {};", T, i, al_.Const(kNegInf),
+                    al_.Min(va(i), sw, false));
+        code_.Linef("{} = {};", sw, al_.Max(vb(i), "v", false));
+        set(plan_.rho_inf ? sw : al_.Max(al_.Min(vb(i), al_.Const(kRho), false), "v", false));
+        code_.Close();
+        return;
+      }
+      // S[l,h] at i: t' from i - l down to max(i - h, 0), with run = min of p over (t', i].
+      code_.Open("{");
+      code_.Linef("{} r = {};", T, al_.Const(kNegRho));
+      open_window();
+      code_.Linef("const std::size_t hi = {} - {};", i, n.lo);
+      code_.Linef("{} run = {};", T, al_.Const(kRho));
+      code_.Linef("for (std::size_t t = {0}; t > hi; --t) run = t == {0} ? {1} : {2};", i, va("t"),
+                  al_.Min("run", va("t"), false));
+      code_.Linef("r = {};", al_.Const(kNegInf));
+      code_.Open("for (std::size_t t = hi + 1; t-- > lo;) {");
+      code_.Linef("r = {};", al_.Max("r", al_.Min(vb("t"), "run", false), false));
+      code_.Linef("run = t == {} ? {} : {};", i, va("t"), al_.Min("run", va("t"), false));
+      code_.Close();
+      code_.Close();
+      set("r");
+      code_.Close();
+      return;
+    }
+    default:
+      return;
+  }
+}
+
 void RecurrenceEmitter::Column(NodeId id) const {
+  if (IsPast(model_.formulas.node(id).op)) {
+    // A past operator over a future one: on the window [0, e] its value at a reads its
+    // operand's column at a and before, in one forward loop per column.
+    code_.Open("{");
+    if (model_.formulas.node(id).op == FormulaOp::kSince && !model_.formulas.node(id).bounded) {
+      al_.DeclareState(code_, "w", al_.Const(kNegInf));
+    }
+    code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
+    PastStep(id, L(Role::kColumn, id), "a", "w");
+    code_.Close();
+    code_.Close();
+    return;
+  }
   const FormulaNode& n = Node(id);
   auto va = [&](const std::string& a) { return CVal(n.a, a); };
   auto vb = [&](const std::string& a) { return CVal(n.b, a); };

@@ -145,23 +145,27 @@ class GenericAlgebra : public Algebra {
 /// for every e (the prefix robustness).
 enum class ColumnOutput { kValue, kSignal, kPrefix };
 
-/// Which time loop a RecurrenceEmitter prints: the backward sweep, or the forward pass of the
-/// past-time operators (lower.h, FormulaPlan::stored), which runs their future mirrors in
-/// mirrored time: its step `i` is row `n - 1 - i`.
-enum class TimeLoop { kSweep, kForward };
-
 /// Prints a formula's recurrences with one algebra. Holds no state that changes while it
 /// prints: every decision is the plan's.
 class RecurrenceEmitter {
  public:
+  /// Prints time loop `pass` of the plan (lower.h, FormulaPlan::passes); by default the sweep.
+  /// A forward loop runs the past operators' mirrors in mirrored time: its step `i` is row
+  /// `n - 1 - i`.
   RecurrenceEmitter(const Model& model, const FormulaPlan& plan, const Algebra& algebra,
-                    CodeWriter& code, TimeLoop loop = TimeLoop::kSweep)
-      : model_(model), plan_(plan), al_(algebra), code_(code), loop_(loop) {}
+                    CodeWriter& code, std::size_t pass = kSweep)
+      : model_(model),
+        plan_(plan),
+        al_(algebra),
+        code_(code),
+        pass_(pass == kSweep ? plan.passes.size() - 1 : pass),
+        loop_(plan.passes[pass_]) {}
+  static constexpr std::size_t kSweep = ~std::size_t{0};
 
-  /// The persistent state of both loops (declarations and initial values), and the forward
-  /// pass's arrays of stored values after the buffers.
+  /// The persistent state of every loop (declarations and initial values), and the arrays of
+  /// stored values after the buffers.
   void SweepState() const;
-  /// The forward pass's stores of the current row's values (`tK[n - 1 - i] = ...`).
+  /// The loop's stores of the current row's values (`tK[n - 1 - i] = ...`).
   void Store() const;
   /// The NaN flag's update from the current step's atoms (when the plan flags atoms).
   void NanFlagUpdate() const;
@@ -183,9 +187,7 @@ class RecurrenceEmitter {
   // The back end's view: past operators as their mirrors (lower.h, FormulaPlan::graph).
   const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
   // Node `id` is computed in this emitter's loop.
-  bool InLoop(NodeId id) const {
-    return loop_ == TimeLoop::kSweep ? plan_.in_sweep[id] : plan_.in_forward[id];
-  }
+  bool InLoop(NodeId id) const { return loop_.in[id]; }
   std::string Val(NodeId id) const;
   std::string Op(bool max, const std::string& a, const std::string& b, bool fast) const {
     return max ? al_.Max(a, b, fast) : al_.Min(a, b, fast);
@@ -199,6 +201,11 @@ class RecurrenceEmitter {
   std::string Hi(NodeId id) const;
   std::string Width(NodeId id) const;
   std::string CVal(NodeId id, const std::string& a) const;
+  // A past-time node's value at step `i` (a loop variable counting up) into `out[i]`, from
+  // its operands' values at `i` and before: the column evaluation's window-independent
+  // values, and its columns. `w`: an unbounded S's running value (declared by the caller).
+  void PastStep(NodeId id, const std::string& out, const std::string& i,
+                const std::string& w) const;
   void Column(NodeId id) const;
   void UntilColumn(NodeId id) const;
 
@@ -206,7 +213,8 @@ class RecurrenceEmitter {
   const FormulaPlan& plan_;
   const Algebra& al_;
   CodeWriter& code_;
-  TimeLoop loop_;
+  std::size_t pass_;
+  const TimePass& loop_;
 };
 
 }  // namespace tltl

@@ -390,9 +390,9 @@ TEST(Differential, BlockBoundariesOfTheLinearSweep) {
     }
   }
   EXPECT_EQ(failures, 0u);
-  // The atoms of edges.tltl and functions.tltl (50 formulas) and of some random specs; the
-  // sanitizer build has only the first random spec.
-  EXPECT_GE(blocked, 50u);
+  // The atoms of edges.tltl and functions.tltl (27 formulas) and of some random specs; the
+  // sanitizer build has only the first random spec (11 more), the default build 6 (45 in all).
+  EXPECT_GE(blocked, 35u);
   EXPECT_GT(linear, blocked);
 }
 

@@ -103,12 +103,14 @@ class FormulaGen {
     }
   }
 
-  // A past-time formula (no future operator in it): Y, Z, O, H (bounded or not), rise, fall
-  // and S, whose left operand is past-safe (a state formula, or Y or O/H[l,1] of one), so
-  // that the kernels' forward pass evaluates it (docs/codegen.md, "Past-time operators").
-  std::string Past(int depth) {
-    if (depth <= 0) return Leaf();
-    auto sub = [&] { return Past(depth - 1 - Uniform(0, 1)); };
+  // A past-time formula: Y, Z, O, H (bounded or not), rise, fall and S, whose left operand is
+  // past-safe (a state formula, Y or O/H[l,1] of one, or a future operator over those), so
+  // that the kernels' time loops evaluate it (docs/codegen.md, "Past-time operators"); at
+  // its leaves, with `future`, sometimes a future operator (past over future: a backward pass
+  // before the forward one; not in a U/T left operand, which would leave the linear class).
+  std::string Past(int depth, bool future = true) {
+    if (depth <= 0) return future && Uniform(0, 3) == 0 ? FutureLeaf() : Leaf();
+    auto sub = [&] { return Past(depth - 1 - Uniform(0, 1), future); };
     switch (Uniform(0, 12)) {
       case 0:
         return "(Y " + sub() + ")";
@@ -128,9 +130,9 @@ class FormulaGen {
         return "(fall " + sub() + ")";
       case 8:
       case 9:
-        return "(" + PastSafe() + " S " + sub() + ")";
+        return "(" + PastSafe(future) + " S " + sub() + ")";
       case 10:
-        return "(" + PastSafe() + " S" + Bounds() + " " + sub() + ")";
+        return "(" + PastSafe(future) + " S" + Bounds() + " " + sub() + ")";
       case 11:
         return "(" + sub() + (Uniform(0, 1) ? " && " : " || ") + sub() + ")";
       default:
@@ -158,11 +160,11 @@ class FormulaGen {
       case 6:
         return "(G" + Bounds() + " " + sub() + ")";
       case 7:
-        return "(" + Past(depth - 1) + " U " + sub() + ")";
+        return "(" + Past(depth - 1, false) + " U " + sub() + ")";
       case 8:
-        return "(" + Past(depth - 1) + " T " + sub() + ")";
+        return "(" + Past(depth - 1, false) + " T " + sub() + ")";
       case 9:
-        return "(" + Past(depth - 1) + " U" + Bounds() + " " + sub() + ")";
+        return "(" + Past(depth - 1, false) + " U" + Bounds() + " " + sub() + ")";
       case 10:
         return "(" + sub() + " && " + sub() + ")";
       default:
@@ -170,12 +172,39 @@ class FormulaGen {
     }
   }
 
-  // A formula with a temporal operator in the left operand of U or T.
+  // An S whose left operand reads before its window's start (a past operator over a past
+  // formula in it), which the kernels evaluate as its time mirror; no T in it or around it
+  // (T has no mirror).
+  std::string SinceLeft(int depth) {
+    const std::string left = Uniform(0, 1) ? "(O " + Past(depth - 1, false) + ")"
+                                           : "(H" + Bounds() + " " + Past(depth - 1, false) + ")";
+    const std::string since = Uniform(0, 2) == 0 ? " S" + Bounds() + " " : " S ";
+    return "(" + (Uniform(0, 2) == 0 ? "(" + left + " && " + Leaf() + ")" : left) + since +
+           Past(depth - 1, false) + ")";
+  }
+
+  // `inner` under a future operator, as a condition's consequence or as a U's right operand.
+  std::string UnderFuture(const std::string& inner) {
+    switch (Uniform(0, 3)) {
+      case 0:
+        return "(G (" + Leaf() + " -> " + inner + "))";
+      case 1:
+        return "(F " + inner + ")";
+      case 2:
+        return "(" + Past(1, false) + " U" + (Uniform(0, 1) ? Bounds() : "") + " " + inner + ")";
+      default:
+        return inner;
+    }
+  }
+
+  // A formula with a temporal operator in the left operand of U or T (the column
+  // evaluation); its operands are sometimes past formulas (over future ones too).
   std::string TemporalLeft(int depth) {
     const char* ops[] = {"F", "G", "X", "F[0,2]", "G[1,2]", "WX"};
-    std::string left = std::string("(") + ops[Uniform(0, 5)] + " " + Formula(depth - 1) + ")";
+    auto operand = [&] { return Uniform(0, 3) == 0 ? Past(depth - 1) : Formula(depth - 1); };
+    std::string left = std::string("(") + ops[Uniform(0, 5)] + " " + operand() + ")";
     std::string op = Uniform(0, 2) == 0 ? " T " : Uniform(0, 1) ? " U " : " U" + Bounds() + " ";
-    return "(" + left + op + Formula(depth - 1) + ")";
+    return "(" + left + op + operand() + ")";
   }
 
   int Uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
@@ -188,17 +217,46 @@ class FormulaGen {
     return "(" + flavor_.atoms[static_cast<std::size_t>(k)] + ")";
   }
 
-  // A left operand of S that the forward pass evaluates.
-  std::string PastSafe() {
-    switch (Uniform(0, 3)) {
+  // A future operator over atoms (or over a past operator over atoms).
+  std::string FutureLeaf() {
+    switch (Uniform(0, 9)) {
+      case 0:
+        return "(F " + Leaf() + ")";
+      case 1:
+        return "(G " + Leaf() + ")";
+      case 2:
+        return "(F" + Bounds() + " " + Leaf() + ")";
+      case 3:
+        return "(G" + Bounds() + " " + Leaf() + ")";
+      case 4:
+        return "(X " + Leaf() + ")";
+      case 5:
+        return "(WX " + Leaf() + ")";
+      case 6:
+        return "(" + Leaf() + " U " + Leaf() + ")";
+      case 7:
+        return "(" + Leaf() + " T " + Leaf() + ")";
+      case 8:
+        return "(" + Leaf() + " U" + Bounds() + " " + Leaf() + ")";
+      default:
+        return "(F (O " + Leaf() + "))";
+    }
+  }
+
+  // A left operand of S that the forward pass evaluates (with `future`, sometimes a future
+  // operator over one).
+  std::string PastSafe(bool future) {
+    switch (Uniform(0, future ? 4 : 3)) {
       case 0:
         return "(Y " + Leaf() + ")";
       case 1:
         return "(O[" + std::to_string(Uniform(0, 1)) + ",1] " + Leaf() + ")";
       case 2:
         return "(" + Leaf() + " && " + Leaf() + ")";
-      default:
+      case 3:
         return Leaf();
+      default:
+        return "(F" + Bounds() + " (Y " + Leaf() + "))";
     }
   }
 
@@ -271,11 +329,14 @@ std::vector<std::string> Exhaustive() {
   }
   std::vector<std::string> out = d2;
   // Depth 3 for the operators whose interplay the kernels special-case: U and T with every
-  // depth-2 left operand over a single right operand, and X, F, G over every depth-2 formula.
+  // depth-2 left operand over a single right operand, X and O over every depth-2 formula, and
+  // S with every depth-2 left operand.
   for (const auto& p : d2) {
     out.push_back("(" + p + " U b)");
     out.push_back("(" + p + " T b)");
     out.push_back("(X " + p + ")");
+    out.push_back("(O " + p + ")");    // past over future: a backward pass before a forward one
+    out.push_back("(" + p + " S b)");  // a past-reading left operand: the time mirror
   }
   return out;
 }
@@ -303,6 +364,7 @@ int main(int argc, char** argv) {
       std::string name = "f" + std::to_string(f);
       int depth = gen.Uniform(1, 5);
       std::string text = f % 4 == 0   ? gen.TemporalLeft(depth + 1)
+                         : f % 8 == 6 ? gen.UnderFuture(gen.SinceLeft(depth))
                          : f % 4 == 2 ? gen.Mixed(depth)
                                       : gen.Formula(depth);
       spec << "formula " << name << " = " << text << "\n";

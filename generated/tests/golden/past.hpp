@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_
-#define TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_
+#ifndef TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_
+#define TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -78,7 +78,7 @@ inline double max_fast(double a, double b) noexcept;
 //   g2       O p0
 //   f3       p1 -> g2
 //   g4       G f3
-//   t3       f3 at every row (from the forward pass)
+//   t3       f3 at every row (from a forward pass)
 /// Work memory (in doubles) `granted(states, n, work)` needs for n steps.
 /// SIZE_MAX past n = 60680079189834051 (the kernel then returns NaN).
 inline constexpr std::size_t granted_work_size(std::size_t n) noexcept {
@@ -96,7 +96,7 @@ inline double granted(const double* states, std::size_t n, double* work) noexcep
   for (std::size_t k = 0; k < n; ++k) t3[k] = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a18 = (s[0] > 0.5 ? 1.0 : (s[0] <= 0.5 ? -1.0 : s[0]));
     const double a19 = (s[1] > 0.5 ? 1.0 : (s[1] <= 0.5 ? -1.0 : s[1]));
@@ -168,7 +168,7 @@ struct granted_monitor {
 
 /// The robustness signal: out[t] = rho(granted, t, n-1) for t = 0..n-1, the value
 /// of every suffix (`granted(states + t * state_dim, n - t)`, bit for bit), in one
-/// evaluation per suffix (N^2: the past before a suffix is not its own).
+/// evaluation per suffix (the past before a suffix is not its own).
 /// `work`: granted_work_size(n) doubles; NaN everywhere past n = 60680079189834051.
 inline void granted_signal(const double* states, std::size_t n, double* out,
     double* work) noexcept {
@@ -242,7 +242,7 @@ inline void granted_prefix_batch(const double* states, std::size_t n, std::size_
 //   f10      H[1, 6] p3
 //   f11      f8 && f10
 //   g12      F f11
-//   t11      f11 at every row (from the forward pass)
+//   t11      f11 at every row (from a forward pass)
 /// Work memory (in doubles) `edge(states, n, work)` needs for n steps.
 /// SIZE_MAX past n = 33909456017848439 (the kernel then returns NaN).
 inline constexpr std::size_t edge_work_size(std::size_t n) noexcept { return n > 33909456017848439u
@@ -268,7 +268,7 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
   for (std::size_t k = 0; k < n; ++k) t11[k] = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a6 = s[2] - 0.5;
@@ -381,7 +381,7 @@ struct edge_monitor {
 
 /// The robustness signal: out[t] = rho(edge, t, n-1) for t = 0..n-1, the value
 /// of every suffix (`edge(states + t * state_dim, n - t)`, bit for bit), in one
-/// evaluation per suffix (N^2: the past before a suffix is not its own).
+/// evaluation per suffix (the past before a suffix is not its own).
 /// `work`: edge_work_size(n) doubles; NaN everywhere past n = 33909456017848439.
 inline void edge_signal(const double* states, std::size_t n, double* out, double* work) noexcept {
   if (n > 33909456017848439u) {
@@ -453,7 +453,7 @@ inline void edge_prefix_batch(const double* states, std::size_t n, std::size_t c
 //   f17      Y p6
 //   f18      f15 -> f17
 //   g19      G f18
-//   t18      f18 at every row (from the forward pass)
+//   t18      f18 at every row (from a forward pass)
 /// Work memory (in doubles) `held(states, n, work)` needs for n steps.
 /// SIZE_MAX past n = 32940614417338484 (the kernel then returns NaN).
 inline constexpr std::size_t held_work_size(std::size_t n) noexcept { return n > 32940614417338484u
@@ -472,7 +472,7 @@ inline double held(const double* states, std::size_t n, double* work) noexcept {
   for (std::size_t k = 0; k < n; ++k) t18[k] = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a9 = s[2];
     const double a11 = (-0.5) - s[2];
@@ -557,7 +557,7 @@ struct held_monitor {
 
 /// The robustness signal: out[t] = rho(held, t, n-1) for t = 0..n-1, the value
 /// of every suffix (`held(states + t * state_dim, n - t)`, bit for bit), in one
-/// evaluation per suffix (N^2: the past before a suffix is not its own).
+/// evaluation per suffix (the past before a suffix is not its own).
 /// `work`: held_work_size(n) doubles; NaN everywhere past n = 32940614417338484.
 inline void held_signal(const double* states, std::size_t n, double* out, double* work) noexcept {
   if (n > 32940614417338484u) {
@@ -631,7 +631,7 @@ inline void held_prefix_batch(const double* states, std::size_t n, std::size_t c
 //   f26      f23 && f25
 //   f27      f21 && f26
 //   f28      F[2, 9] f27
-//   t27      f27 at every row (from the forward pass)
+//   t27      f27 at every row (from a forward pass)
 /// Work memory (in doubles) `window(states, n, work)` needs for n steps.
 /// SIZE_MAX past n = 26202761468337430 (the kernel then returns NaN).
 inline constexpr std::size_t window_work_size(std::size_t n) noexcept {
@@ -662,7 +662,7 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
   double* const t27 = work + wd21 + wd28 + lo28 + 3;
   for (std::size_t k = 0; k < n; ++k) t27[k] = 0.0;
   double result = 0.0;
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a15 = s[2] - 0.25;
     const double a17 = s[2] - 0.9;
@@ -779,7 +779,7 @@ struct window_monitor {
 
 /// The robustness signal: out[t] = rho(window, t, n-1) for t = 0..n-1, the value
 /// of every suffix (`window(states + t * state_dim, n - t)`, bit for bit), in one
-/// evaluation per suffix (N^2: the past before a suffix is not its own).
+/// evaluation per suffix (the past before a suffix is not its own).
 /// `work`: window_work_size(n) doubles; NaN everywhere past n = 26202761468337430.
 inline void window_signal(const double* states, std::size_t n, double* out, double* work) noexcept {
   if (n > 26202761468337430u) {
@@ -1021,7 +1021,7 @@ inline gv granted_eval(const double* states, std::size_t n, C& cx, double* work)
   for (std::size_t k = 0; k < n; ++k) t3.set(k, cx.cst(0.0));
   gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a18 = (s[0] > 0.5 ? 1.0 : (s[0] <= 0.5 ? -1.0 : s[0]));
     const double a19 = (s[1] > 0.5 ? 1.0 : (s[1] <= 0.5 ? -1.0 : s[1]));
@@ -1207,7 +1207,7 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
   for (std::size_t k = 0; k < n; ++k) t11.set(k, cx.cst(0.0));
   gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const std::size_t rem = n - 1 - i;  // steps after this one
     const double a6 = s[2] - 0.5;
@@ -1405,7 +1405,7 @@ inline gv held_eval(const double* states, std::size_t n, C& cx, double* work) no
   for (std::size_t k = 0; k < n; ++k) t18.set(k, cx.cst(0.0));
   gv result = cx.cst(0.0);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a9 = s[2];
     const double a11 = (-0.5) - s[2];
@@ -1609,7 +1609,7 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
   const gbuf t27{work + 2 * (wd21 + wd28 + lo28 + 3), work + 2 * (wd21 + wd28 + lo28 + 3) + n};
   for (std::size_t k = 0; k < n; ++k) t27.set(k, cx.cst(0.0));
   gv result = cx.cst(0.0);
-  for (std::size_t i = n; i-- > 0;) {  // the forward pass: row n - 1 - i
+  for (std::size_t i = n; i-- > 0;) {  // a forward pass: row n - 1 - i
     const double* const s = states + (n - 1 - i) * state_dim;
     const double a15 = s[2] - 0.25;
     const double a17 = s[2] - 0.9;
@@ -1808,4 +1808,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_0008A3DE2BFC9F1C_HPP_
+#endif  // TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_

@@ -1,6 +1,6 @@
-// Past-time operators (issue 13): the value kernel of three past formulas against the future
-// formula of the same shape, at N = 500, 5000 and 50000 (one trajectory per call, work memory
-// allocated once), and the online monitor's push per row.
+// Past-time operators (issue 13): the value kernel of five past formulas against the future
+// formula of the same shape, at N = 500, 5000 and 50000 (the quadratic pair at 500 and 5000;
+// one trajectory per call, work memory allocated once), and the online monitor's push per row.
 //   build/bench/tests/bench/codegen/tltl_past_bench --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
@@ -60,6 +60,15 @@ TLTL_PAST_BENCH(p_since);
 TLTL_PAST_BENCH(f_until);
 TLTL_PAST_BENCH(p_hist);
 TLTL_PAST_BENCH(f_glob);
+TLTL_PAST_BENCH(p_over);
+TLTL_PAST_BENCH(f_over);
+// O(N^2): the column evaluation of the mirror, and of the mirror's formula itself.
+BENCHMARK_CAPTURE(BM_Value, p_mirror, &past::p_mirror, &past::p_mirror_work_size)
+    ->Arg(500)
+    ->Arg(5000);
+BENCHMARK_CAPTURE(BM_Value, f_mirror, &past::f_mirror, &past::f_mirror_work_size)
+    ->Arg(500)
+    ->Arg(5000);
 BENCHMARK_TEMPLATE(BM_Monitor, past::p_once_monitor);
 BENCHMARK_TEMPLATE(BM_Monitor, past::f_eventually_monitor);
 BENCHMARK_TEMPLATE(BM_Monitor, past::p_since_monitor);
