@@ -42,13 +42,14 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     const FormulaNode& n = fnodes[id];
     const bool operands_wi = IsLeaf(n.op) || (wi[n.a] && (!IsBinary(n.op) || wi[n.b]));
     // The past-safe S left operands: read at t'' in (t', t] on windows that start at t', so
-    // Y p and O/H[l,h] p with h <= 1 over a state formula read nothing before t'' - 1 >= t'
-    // (the mirror of the U left operands below), nor do future operators over such operands.
+    // Y p and O/H[l,h] p with h <= 1 over a formula without past operators read nothing before
+    // t'' - 1 >= t' (the mirror of the U left operands below), nor do Boolean and future
+    // operators over such operands.
     const bool state = !n.temporal;
     const bool back_shifted = (n.op == FormulaOp::kPrevious ||
                                ((n.op == FormulaOp::kOnce || n.op == FormulaOp::kHistorically) &&
                                 n.bounded && n.hi <= 1)) &&
-                              !fnodes[n.a].temporal;
+                              !fnodes[n.a].past;
     plan.past_safe[id] = state || back_shifted ||
                          ((IsBoolean(n.op) || IsFuture(n.op)) && plan.past_safe[n.a] &&
                           (!IsBinary(n.op) || plan.past_safe[n.b]));
@@ -92,7 +93,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     if (n.op == FormulaOp::kSince && !plan.past_safe[n.a]) {
       plan.past_unsupported =
           "the left operand of `S` reads before the window's start (a past operator other "
-          "than `Y p`, `O[l,1] p` or `H[l,1] p` over a state formula in it)";
+          "than `Y p`, `O[l,1] p` or `H[l,1] p` over a formula without past operators in it)";
     }
   }
   // Scalar nodes the atoms need.

@@ -104,10 +104,11 @@ class FormulaGen {
   }
 
   // A past-time formula: Y, Z, O, H (bounded or not), rise, fall and S, whose left operand is
-  // past-safe (a state formula, Y or O/H[l,1] of one, or a future operator over those), so
-  // that the kernels' time loops evaluate it (docs/codegen.md, "Past-time operators"); at
-  // its leaves, with `future`, sometimes a future operator (past over future: a backward pass
-  // before the forward one; not in a U/T left operand, which would leave the linear class).
+  // past-safe (a state formula, Y or O/H[l,1] of a formula without past operators, or a
+  // future operator over those), so that the kernels' time loops evaluate it
+  // (docs/codegen.md, "Past-time operators"); at its leaves, with `future`, sometimes a future
+  // operator (past over future: a backward pass before the forward one; not in a U/T left operand,
+  // which would leave the linear class).
   std::string Past(int depth, bool future = true) {
     if (depth <= 0) return future && Uniform(0, 3) == 0 ? FutureLeaf() : Leaf();
     auto sub = [&] { return Past(depth - 1 - Uniform(0, 1), future); };
@@ -244,9 +245,9 @@ class FormulaGen {
   }
 
   // A left operand of S that the forward pass evaluates (with `future`, sometimes a future
-  // operator over one).
+  // operator over one, or one of a future operator).
   std::string PastSafe(bool future) {
-    switch (Uniform(0, future ? 4 : 3)) {
+    switch (Uniform(0, future ? 5 : 3)) {
       case 0:
         return "(Y " + Leaf() + ")";
       case 1:
@@ -255,8 +256,11 @@ class FormulaGen {
         return "(" + Leaf() + " && " + Leaf() + ")";
       case 3:
         return Leaf();
-      default:
+      case 4:
         return "(F" + Bounds() + " (Y " + Leaf() + "))";
+      default:
+        return Uniform(0, 1) ? "(Y (F " + Leaf() + "))"
+                             : "(H[1,1] (G" + Bounds() + " " + Leaf() + "))";
     }
   }
 
