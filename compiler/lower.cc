@@ -177,8 +177,9 @@ class Lowering {
   // node's depth counts the loops after its own: the root's operators are at depth 0 (the
   // sweep), a past operator at the first odd depth at or below its parents', a future one at
   // the first even one; a connective takes the depth of its least deep operand (the one whose
-  // loop runs last), so that it runs as early as it can. State formulas run in every loop that reads
-  // them. The loops run deepest first; a node read by a loop other than its own is stored.
+  // loop runs last), so that it runs as early as it can. State formulas run in every loop
+  // that reads them. The loops run deepest first; a node read by a loop other than its own is
+  // stored.
   void PlanPasses() {
     const std::size_t size = plan_.graph.size();
     const NodeId root = plan_.kernel.root;
