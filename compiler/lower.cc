@@ -92,20 +92,7 @@ std::string SoftBound::Text() const {
   return out.empty() ? "0" : out;
 }
 
-FormulaOp MirrorOp(FormulaOp op) {
-  switch (op) {
-    case FormulaOp::kPrevious:
-      return FormulaOp::kNext;
-    case FormulaOp::kOnce:
-      return FormulaOp::kEventually;
-    case FormulaOp::kHistorically:
-      return FormulaOp::kAlways;
-    case FormulaOp::kSince:
-      return FormulaOp::kUntil;
-    default:
-      return op;
-  }
-}
+FormulaOp MirrorOp(FormulaOp op) { return IsPast(op) ? TimeMirrorOp(op) : op; }
 
 namespace {
 
