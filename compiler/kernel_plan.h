@@ -41,8 +41,9 @@ struct KernelPlan {
   std::vector<bool> window_independent;
   std::vector<bool> left_safe;  // by formula node id: a U/T left operand the sweep handles
   std::vector<bool> past_safe;  // by formula node id: an S left operand the forward pass handles
-  // By formula node id: window-independent with a past operator below: computed by the
-  // forward pass (docs/codegen.md, "Past-time operators") before the sweep reads it.
+  // By formula node id: window-independent with a past operator below (state formulas and past
+  // operators over them): its value at a row is known once that row has arrived, so the
+  // monitor treats it as a state formula (docs/codegen.md, "Past-time operators").
   std::vector<bool> stepped;
   bool has_past = false;  // a past operator is reachable
   // Empty, or why the kernels cannot evaluate the formula's past operators (an S whose left

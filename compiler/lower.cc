@@ -713,7 +713,7 @@ class Lowering {
   // over steps instead of lanes), and the sweep reads them from the block buffers. Not past
   // kMaxBlockDoubles of buffers.
   void PlanBlocks() {
-    // (With a forward pass the sweep computes only its own atoms, one step at a time.)
+    // (With several loops the sweep computes only its own atoms, one step at a time.)
     if (!plan_.linear || !plan_.split.used || plan_.has_forward()) return;
     const std::int64_t arrays = static_cast<std::int64_t>(
         plan_.kernel.atoms.size() + plan_.split.roots.size() + plan_.split.carried.size());

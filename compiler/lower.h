@@ -107,7 +107,7 @@ struct SoftBound {
 };
 
 /// The mirror image of a past-time operator: Y is X, O is F, H is G, S is U (and the others
-/// are themselves). The forward pass runs a past operator's mirror in mirrored time.
+/// are themselves). A forward pass runs a past operator's mirror in mirrored time.
 FormulaOp MirrorOp(FormulaOp op);
 
 /// The atoms and the scalar arithmetic one time loop computes, children first;
@@ -139,7 +139,7 @@ struct FormulaPlan {
   const FormulaDef* def = nullptr;
   KernelPlan kernel;  // reachability, class, atoms, scalars (straight-line)
   // The back end's view of the formula nodes, by id: each past-time operator as its future
-  // mirror (MirrorOp), which the forward pass runs in mirrored time (docs/codegen.md,
+  // mirror (MirrorOp), which a forward pass runs in mirrored time (docs/codegen.md,
   // "Past-time operators"). Every recurrence, buffer, cost and bound is planned on it.
   std::vector<FormulaNode> graph;
   // The time loops in the order they run; back() is the sweep. More than one only in the
@@ -224,7 +224,8 @@ inline const Model& PlannedModel(const Model& model, const FormulaPlan& plan) {
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
 
 /// The kernel class line's addition for the loops before the sweep: "" (none), ", after a
-/// forward pass (past-time operators)", or ", after 3 passes over the steps (...)".
+/// forward pass (past-time operators)", ", after 2 passes over the steps (...)", or the time
+/// mirror's line.
 std::string DescribePasses(const FormulaPlan& plan);
 
 /// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
