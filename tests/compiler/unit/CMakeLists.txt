@@ -1,7 +1,8 @@
 # Unit tests of the tltlc front end (GoogleTest): lexer, parser, sema, normalization, interval
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
 # trajectory CSV and .npy readers, `tltlc plot`'s regions and script, the generated header's
-# per-step cost line and its layout, names and escaping, and the loops of wide vector sums.
+# per-step cost line and its layout, names and escaping, the loops of wide vector sums, and the
+# time loops of past-time formulas.
 add_executable(tltl_frontend_tests
   cost_line_test.cc
   header_layout_test.cc
@@ -17,6 +18,7 @@ add_executable(tltl_frontend_tests
   plot_test.cc
   sema_test.cc
   test_util.h
+  time_loops_test.cc
   trajectory_csv_test.cc
   vector_loops_test.cc
 )

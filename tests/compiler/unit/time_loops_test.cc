@@ -1,0 +1,152 @@
+// The time loops of past-time formulas (lower.cc, PlanPasses; docs/codegen.md, "Past-time
+// operators"): how many loops a formula runs, in which direction, which loop computes each
+// operator and which values are stored for a later loop; which formulas run as their time
+// mirror (FormulaPlan::reversed), and which `tltlc emit` refuses (UnsupportedPast). The
+// values themselves are the differential test's (tests/codegen).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "lower.h"
+#include "test_util.h"
+
+namespace tltl {
+namespace {
+
+using testing::Compile;
+
+constexpr const char* kHeader = "state x, y\n";
+
+// The plan of the spec's only formula `f`.
+struct Planned {
+  testing::Compiled spec;
+  FormulaPlan plan;
+};
+
+Planned Plan(const std::string& formula) {
+  Planned p{Compile(std::string(kHeader) + "formula f = " + formula + "\n"), {}};
+  EXPECT_TRUE(p.spec.ok) << p.spec.Render();
+  if (p.spec.ok) p.plan = LowerFormula(p.spec.model, p.spec.model.outputs[0]);
+  return p;
+}
+
+// The loop of the first node (children first) with operator `op`, or -1.
+int LoopOf(const Planned& p, FormulaOp op) {
+  for (NodeId id : p.plan.kernel.nodes) {
+    if (p.spec.model.formulas.node(id).op == op) return p.plan.pass_of[id];
+  }
+  return -1;
+}
+
+std::vector<bool> Directions(const FormulaPlan& plan) {
+  std::vector<bool> forward;
+  for (const TimePass& pass : plan.passes) forward.push_back(pass.forward);
+  return forward;
+}
+
+TEST(TimeLoops, FutureFormulasRunOneSweep) {
+  const Planned p = Plan("G (x > 0 -> F (y > 0))");
+  ASSERT_EQ(p.plan.passes.size(), 1u);
+  EXPECT_FALSE(p.plan.has_forward());
+  EXPECT_TRUE(p.plan.stored.empty());
+  EXPECT_EQ(DescribePasses(p.plan), "");
+}
+
+TEST(TimeLoops, PastUnderFutureRunsAForwardPassBeforeTheSweep) {
+  const Planned p = Plan("G (x > 0 -> O (y > 0))");
+  ASSERT_EQ(p.plan.passes.size(), 2u);
+  EXPECT_EQ(Directions(p.plan), (std::vector<bool>{true, false}));
+  EXPECT_EQ(LoopOf(p, FormulaOp::kOnce), 0);
+  EXPECT_EQ(LoopOf(p, FormulaOp::kImplies), 0);  // a connective runs as early as it can
+  EXPECT_EQ(LoopOf(p, FormulaOp::kAlways), 1);
+  ASSERT_EQ(p.plan.stored.size(), 1u);  // the implication, which G reads
+  EXPECT_EQ(p.spec.model.formulas.node(p.plan.stored[0]).op, FormulaOp::kImplies);
+  EXPECT_EQ(DescribePasses(p.plan), ", after a forward pass (past-time operators)");
+}
+
+TEST(TimeLoops, PastOverFutureRunsABackwardPassFirst) {
+  const Planned p = Plan("G (x > 0 -> O (F[0,5] (y > 0)))");
+  ASSERT_EQ(p.plan.passes.size(), 3u);
+  EXPECT_EQ(Directions(p.plan), (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(LoopOf(p, FormulaOp::kEventually), 0);
+  EXPECT_EQ(LoopOf(p, FormulaOp::kOnce), 1);
+  EXPECT_EQ(LoopOf(p, FormulaOp::kImplies), 1);
+  EXPECT_EQ(LoopOf(p, FormulaOp::kAlways), 2);
+  ASSERT_EQ(p.plan.passes[0].stored.size(), 1u);  // F[0,5], which O reads
+  ASSERT_EQ(p.plan.passes[1].stored.size(), 1u);  // the implication, which G reads
+  EXPECT_TRUE(p.plan.passes[2].stored.empty());
+  EXPECT_TRUE(p.plan.needs_work());
+  EXPECT_NE(DescribePasses(p.plan).find("after 2 passes over the steps"), std::string::npos);
+}
+
+TEST(TimeLoops, APastRootIsStoredForTheSweep) {
+  const Planned p = Plan("H (x > 0)");
+  ASSERT_EQ(p.plan.passes.size(), 2u);
+  ASSERT_EQ(p.plan.stored.size(), 1u);
+  EXPECT_EQ(p.plan.stored[0], p.plan.kernel.root);
+}
+
+TEST(TimeLoops, StateFormulasRunInEveryLoopThatReadsThem) {
+  // The sweep's F and the forward pass's O both read x > 0.
+  const Planned p = Plan("F (x > 0) && G (O (x > 0))");
+  ASSERT_EQ(p.plan.passes.size(), 2u);
+  EXPECT_EQ(p.plan.passes[0].inputs.atoms.size(), 1u);
+  EXPECT_EQ(p.plan.passes[1].inputs.atoms.size(), 1u);
+}
+
+TEST(TimeLoops, PastOperatorsInTheColumnEvaluationAreOneLoop) {
+  const Planned p = Plan("(F (x > 0)) U (O (F (y > 0)))");
+  EXPECT_FALSE(p.plan.linear);
+  EXPECT_FALSE(p.plan.reversed);
+  EXPECT_EQ(p.plan.passes.size(), 1u);
+  EXPECT_TRUE(p.plan.kernel.past_unsupported.empty());
+}
+
+TEST(TimeLoops, AnSLeftOperandThatReadsBackRunsAsTheTimeMirror) {
+  for (const char* formula : {"(O (x > 0)) S (y > 0)", "G ((x > 0 S y > 0) S (y > 0.5))",
+                              "F ((H[0,2] (x > 0)) S[1,4] (y > 0))"}) {
+    const Planned p = Plan(formula);
+    EXPECT_TRUE(p.plan.reversed) << formula;
+    EXPECT_FALSE(p.plan.linear) << formula;  // the mirror's column evaluation
+    ASSERT_NE(p.plan.mirror, nullptr);
+    EXPECT_EQ(&PlannedModel(p.spec.model, p.plan), p.plan.mirror.get());
+    EXPECT_EQ(UnsupportedPast(p.spec.model, p.spec.model.outputs[0].root), "") << formula;
+    EXPECT_NE(DescribePasses(p.plan).find("time mirror"), std::string::npos);
+    EXPECT_FALSE(p.plan.monitor.constant) << formula;
+  }
+}
+
+TEST(TimeLoops, MirroredHorizonIsTheFormulasOwn) {
+  // F[0,3] reads rows 0..3 and the S below it reads only earlier rows: horizon 3 (the mirror,
+  // O[0,3] over S's mirror U, would read to the end).
+  const Planned p = Plan("F[0,3] ((O (x > 0)) S (y > 0))");
+  EXPECT_TRUE(p.plan.reversed);
+  EXPECT_EQ(p.plan.horizon, 3);
+}
+
+TEST(TimeLoops, PastSafeLeftOperandsNeedNoMirror) {
+  for (const char* formula : {"(Y (F (x > 0))) S (y > 0)", "(F[0,2] (Y (x > 0))) S (y > 0)",
+                              "(H[1,1] (G (x > 0))) S (y > 0)"}) {
+    const Planned p = Plan(formula);
+    EXPECT_FALSE(p.plan.reversed) << formula;
+    EXPECT_TRUE(p.plan.linear) << formula;
+    EXPECT_TRUE(p.plan.has_forward()) << formula;
+  }
+}
+
+TEST(TimeLoops, RefusedWhenTheMirrorCannotBeEvaluatedEither) {
+  const auto refused = [](const std::string& formula) {
+    const testing::Compiled spec = Compile(std::string(kHeader) + "formula f = " + formula + "\n");
+    EXPECT_TRUE(spec.ok) << spec.Render();
+    return UnsupportedPast(spec.model, spec.model.outputs[0].root);
+  };
+  EXPECT_NE(refused("((O (x > 0)) S (y > 0)) T (x > 0)").find("`T`"), std::string::npos);
+  EXPECT_NE(refused("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)").find("past its window"),
+            std::string::npos);
+  EXPECT_EQ(refused("(O (x > 0)) S (y > 0)"), "");
+  EXPECT_EQ(refused("G (x > 0 -> O (F (y > 0)))"), "");
+}
+
+}  // namespace
+}  // namespace tltl
