@@ -729,6 +729,8 @@ class Builder {
         } else {
           AddReads(n.b, k + lo, k + n.hi, 0, 0);
         }
+        // A U[l,0] reads p nowhere (t'' < t' = t), also from every position of a ray.
+        if (n.op == FormulaOp::kUntil && n.bounded && n.hi == 0) return;
         AddReads(n.a, k, open ? kEndless : k + n.hi - 1, 1, k + lo);
         return;
       }

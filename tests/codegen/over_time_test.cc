@@ -154,11 +154,13 @@ TEST(OverTime, ExplainNamesTheDecidingAtom) {
         if (!(x.step < n) || !Agree(x.negated ? -atom : atom, value)) {
           problem = "the named atom value is not the result";
         }
-        // (A Boolean field's atom is +-rho_max at every step: it ties even on smooth states.)
+        // (A Boolean field's atom is +-rho_max at every step: it ties even on smooth states. So
+        // do two atoms that are each other's negation there, as x > 0.5 and abs(x) < 0.5 for
+        // x > 0: either may be named, with its sign.)
         const bool boolean =
             spec.model.atoms[x.atom].boolean || (w.found && spec.model.atoms[w.atom].boolean);
         if (trial > 0 && w.found && !boolean &&
-            (w.step != x.step || interp.AtomValue(w.atom, w.step) != atom)) {
+            (w.step != x.step || std::fabs(interp.AtomValue(w.atom, w.step)) != std::fabs(atom))) {
           problem = "a different witness than the interpreter's on a tie-free trajectory";
         }
       } else if (!std::isnan(value) && std::fabs(value) != spec.model.rho_max) {
