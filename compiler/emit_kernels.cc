@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <regex>
 
 #include <fmt/format.h>
 
@@ -424,6 +425,16 @@ class Printer {
       code_.Line(m.uses_step ? "const std::size_t e = count++;  // this row's step" : "++count;");
       Arithmetic(false);
       AtomScaling();
+      // An atom the monitor never reads (the left operand of a U[l,0]: not read anywhere).
+      std::string text = m.value + " " + m.nan;
+      for (const std::string& line : m.body) text += " " + line;
+      for (const std::string& line : m.post) text += " " + line;
+      for (NodeId j : plan_.kernel.atoms) {
+        const std::string p = L(Role::kAtom, j);
+        if (!std::regex_search(text, std::regex("\\b" + p + "\\b"))) {
+          code_.Linef("static_cast<void>({});  // not read", p);
+        }
+      }
       for (const std::string& line : m.body) code_.Line(line);
       if (m.nan == "false") {
         code_.Linef("const double value = {};", m.value);
@@ -1142,6 +1153,8 @@ class Printer {
         return "H" + bounds + " " + a;
       case FormulaOp::kSince:
         return a + " S" + bounds + " " + b;
+      case FormulaOp::kSinceThen:
+        return a + " (T's mirror) " + b;
       default:
         return KeyName(id);
     }

@@ -133,6 +133,8 @@ std::string FormulaText(const Model& model, NodeId id) {
       return "H" + Bounds(n) + " " + operand(n.a);
     case FormulaOp::kSince:
       return operand(n.a) + " S" + Bounds(n) + " " + operand(n.b);
+    case FormulaOp::kSinceThen:  // only a time mirror has it (model.h); the language has no word
+      return operand(n.a) + " (T's mirror) " + operand(n.b);
   }
   return "";
 }

@@ -162,8 +162,8 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
   for (std::size_t id = nodes.size(); id-- > 0;) {
     const FormulaNode& n = nodes[id];
     if (IsLeaf(n.op)) continue;
-    const bool left =
-        n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen || n.op == FormulaOp::kSince;
+    const bool left = n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen ||
+                      n.op == FormulaOp::kSince || n.op == FormulaOp::kSinceThen;
     if (truncated[id] || left) truncated[n.a] = true;
     if (truncated[id] && IsBinary(n.op)) truncated[n.b] = true;
   }
@@ -194,7 +194,9 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
     out.bits.assign(static_cast<std::size_t>(k) + 1, 0);
     const bool until = n.op == FormulaOp::kUntil || n.op == FormulaOp::kSince;
     Before before{};
-    if (until || n.op == FormulaOp::kThen) before = BeforeOf(at[0], until, k);
+    if (until || n.op == FormulaOp::kThen || n.op == FormulaOp::kSinceThen) {
+      before = BeforeOf(at[0], until, k);
+    }
     for (std::int64_t len = 1; len <= k; ++len) {
       Bits b = 0;
       switch (n.op) {
@@ -237,7 +239,8 @@ void WarnInfiniteFormulas(const Model& model, Diagnostics& diags) {
         }
         case FormulaOp::kUntil:
         case FormulaOp::kSince:  // t' = t - d, p at distances [2, d + 1] from t'
-        case FormulaOp::kThen: {
+        case FormulaOp::kThen:
+        case FormulaOp::kSinceThen: {  // (only a time mirror has it, model.h)
           std::int64_t lo = until && n.bounded ? n.lo : 0;
           std::int64_t hi = until && n.bounded ? n.hi : len - 1;
           b = UntilOrThen(at[1], before, until, lo, hi, len);

@@ -173,14 +173,17 @@ void Interpreter::Follow(NodeId id, std::int64_t t, std::int64_t a, std::int64_t
       }
       return;
     }
-    case FormulaOp::kSince: {
+    case FormulaOp::kSince:
+    case FormulaOp::kSinceThen: {
       // The terms in Compute's order: t' from the latest to the earliest.
+      const bool since = n.op == FormulaOp::kSince;
+      if (!since) r = {a, t};
       for (std::int64_t t1 = r.to; t1 >= r.from; --t1) {
-        double before = rho_max_;
+        double before = since ? rho_max_ : -rho_max_;
         std::int64_t chosen = -1;
         for (std::int64_t t2 = t; t2 > t1; --t2) {
           const double p = Rho(n.a, t2, t1, e);
-          if (t2 == t || p < before) before = p, chosen = t2;
+          if (t2 == t || (since ? p < before : p > before)) before = p, chosen = t2;
         }
         const double q = Rho(n.b, t1, a, e);
         if (Min(q, before) != value) continue;
@@ -283,17 +286,21 @@ double Interpreter::Compute(NodeId id, std::int64_t t, std::int64_t a, std::int6
       }
       return v;
     }
-    case FormulaOp::kSince: {
+    case FormulaOp::kSince:
+    case FormulaOp::kSinceThen: {
       // S: max over t' of min(rho(q, t', a, e), min over t'' in (t', t] of rho(p, t'', t', e)):
       // U's time mirror; the left operand is read on the window that starts at t'. The terms
-      // go from the latest t' to the earliest (the mirror of U's order).
+      // go from the latest t' to the earliest (the mirror of U's order). T's mirror, which only
+      // a formula's time mirror has (model.h), is the same with max over t''.
+      const bool since = n.op == FormulaOp::kSince;
+      if (!since) r = {a, t};  // no bounds
       if (r.from > r.to) return -rho_max_;
       double v = 0;
       for (std::int64_t t1 = r.to; t1 >= r.from; --t1) {
-        double before = rho_max_;  // the empty case, t' = t
+        double before = since ? rho_max_ : -rho_max_;  // the empty case, t' = t
         for (std::int64_t t2 = t; t2 > t1; --t2) {
           double p = Rho(n.a, t2, t1, e);
-          before = t2 == t ? p : Min(before, p);
+          before = t2 == t ? p : since ? Min(before, p) : Max(before, p);
         }
         double term = Min(Rho(n.b, t1, a, e), before);
         v = t1 == r.to ? term : Max(v, term);

@@ -54,7 +54,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
                          ((IsBoolean(n.op) || IsFuture(n.op)) && plan.past_safe[n.a] &&
                           (!IsBinary(n.op) || plan.past_safe[n.b]));
     wi[id] = IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
-             (IsPast(n.op) && operands_wi && (n.op != FormulaOp::kSince || plan.past_safe[n.a]));
+             (IsPast(n.op) && operands_wi && (!IsBinary(n.op) || plan.past_safe[n.a]));
     plan.stepped[id] = wi[id] && n.past;
     // A left operand read on windows [t'', t'] with t'' < t': X p and F/G[l,h] p with h <= 1
     // read nothing past t''+1 <= t', so they behave like state predicates there.
@@ -90,7 +90,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     if (!IsPast(n.op)) continue;
     plan.has_past = true;
     if (!plan.past_unsupported.empty()) continue;
-    if (n.op == FormulaOp::kSince && !plan.past_safe[n.a]) {
+    if (IsBinary(n.op) && !plan.past_safe[n.a]) {  // S (or T's mirror)
       plan.past_unsupported =
           "the left operand of `S` reads before the window's start (a past operator other "
           "than `Y p`, `O[l,1] p` or `H[l,1] p` over a formula without past operators in it)";

@@ -397,6 +397,10 @@ class Lowering {
           case FormulaOp::kAlways:
             pass(n.a, false, all && (unbounded || n.lo == 0), false, true);
             break;
+          case FormulaOp::kThen:  // T's mirror: both operands at some rows
+            pass(n.b, false, false, false, true);
+            pass(n.a, false, false, false, true);
+            break;
           case FormulaOp::kUntil:  // S: the right operand as O's; the left one not at row 0
             pass(n.b, false, all && (unbounded || n.lo == 0), false, true);
             pass(n.a, false, false, false, true);
@@ -785,7 +789,8 @@ class Lowering {
       const bool binary_bool =
           n.op == FormulaOp::kAnd || n.op == FormulaOp::kOr || n.op == FormulaOp::kImplies;
       // A past operator's value at a step (RecurrenceEmitter::PastStep; S is its mirror U
-      // here, O F, H G), once per step (window-independent) or per column and step.
+      // here, O F, H G, T's mirror T), once per step (window-independent) or per column and
+      // step.
       auto past_ops = [&](int power) {
         const bool huge = n.bounded && n.hi > kMaxStackBuffer;  // loops clamped to the step
         if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
@@ -796,6 +801,8 @@ class Lowering {
           } else {
             ops.Add(power, n.hi - n.lo);
           }
+        } else if (n.op == FormulaOp::kThen) {
+          ops.Add(power, 5);
         } else if (n.op == FormulaOp::kUntil && !n.bounded) {
           ops.Add(power, plan_.rho_inf ? 2 : 4);
         } else if (n.op == FormulaOp::kUntil && huge) {
@@ -924,6 +931,7 @@ class Lowering {
       case FormulaOp::kUntil:
       case FormulaOp::kThen:
       case FormulaOp::kSince:
+      case FormulaOp::kSinceThen:
         b = max(Bound(n.a), Bound(n.b));
         b.nln2 += 2;
         b.ln2 += 1;
@@ -943,18 +951,11 @@ class Lowering {
 namespace {
 
 // The spec with formula `root`'s time mirror, when its kernels evaluate that instead: an S
-// left operand reads before its window's start, no T is reachable (it has no mirror), and the
-// kernels evaluate the mirror. Else null, and `why` says why not.
+// left operand reads before its window's start, and the kernels evaluate the mirror. Else
+// null, and `why` says why not.
 std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root, std::string* why) {
   const std::string direct = PlanKernel(model, root).past_unsupported;
   if (direct.empty()) return nullptr;
-  const std::vector<bool> reach = model.Reachable(root);
-  for (NodeId id = 0; id < reach.size(); ++id) {
-    if (reach[id] && model.formulas.node(id).op == FormulaOp::kThen) {
-      *why = direct + ", and the formula has `T`, which has no time mirror";
-      return nullptr;
-    }
-  }
   auto mirror = std::make_shared<Model>(model);
   mirror->formulas = model.formulas.TimeMirror();
   // The mirror's value at the last position: the column evaluation's (the linear sweep gives
@@ -962,8 +963,8 @@ std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root, std::str
   const KernelPlan plan = PlanKernel(*mirror, root);
   if (!plan.past_unsupported.empty() || plan.kind == KernelClass::kLinear) {
     *why = direct +
-           ", and a `U` left operand reads past its window's end (so the formula's time mirror "
-           "has the same problem)";
+           ", and a `U`/`T` left operand reads past its window's end (so the formula's time "
+           "mirror has the same problem)";
     return nullptr;
   }
   return mirror;

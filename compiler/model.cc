@@ -203,6 +203,7 @@ bool IsPast(FormulaOp op) {
     case FormulaOp::kOnce:
     case FormulaOp::kHistorically:
     case FormulaOp::kSince:
+    case FormulaOp::kSinceThen:
       return true;
     default:
       return false;
@@ -211,7 +212,8 @@ bool IsPast(FormulaOp op) {
 
 bool IsBinary(FormulaOp op) {
   return op == FormulaOp::kAnd || op == FormulaOp::kOr || op == FormulaOp::kImplies ||
-         op == FormulaOp::kUntil || op == FormulaOp::kThen || op == FormulaOp::kSince;
+         op == FormulaOp::kUntil || op == FormulaOp::kThen || op == FormulaOp::kSince ||
+         op == FormulaOp::kSinceThen;
 }
 
 bool IsLeaf(FormulaOp op) {
@@ -236,6 +238,10 @@ FormulaOp TimeMirrorOp(FormulaOp op) {
       return FormulaOp::kSince;
     case FormulaOp::kSince:
       return FormulaOp::kUntil;
+    case FormulaOp::kThen:
+      return FormulaOp::kSinceThen;
+    case FormulaOp::kSinceThen:
+      return FormulaOp::kThen;
     default:
       return op;
   }

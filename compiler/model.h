@@ -98,16 +98,19 @@ enum class FormulaOp : std::uint8_t {
   kOnce,          // O: of F
   kHistorically,  // H: of G
   kSince,         // S: of U
+  // The past mirror of T, which the language does not spell: only a formula's time mirror
+  // (FormulaGraph::TimeMirror, for the kernels) has it.
+  kSinceThen,
 };
 
 /// True for X, F, G, U, T, Y, O, H and S.
 bool IsTemporal(FormulaOp op);
-/// True for the past-time operators Y, O, H and S.
+/// True for the past-time operators Y, O, H and S (and T's mirror).
 bool IsPast(FormulaOp op);
 /// True for the future-time operators X, F, G, U and T.
 bool IsFuture(FormulaOp op);
-/// The time mirror of an operator: X and Y, F and O, G and H, U and S swapped (T has none:
-/// itself), the others themselves.
+/// The time mirror of an operator: X and Y, F and O, G and H, U and S, T and its past mirror
+/// swapped, the others themselves.
 FormulaOp TimeMirrorOp(FormulaOp op);
 /// True for the operators with two operands: &&, ||, ->, U, T and S.
 bool IsBinary(FormulaOp op);
@@ -135,7 +138,7 @@ class FormulaGraph {
   const FormulaNode& node(NodeId id) const { return nodes_[id]; }
   const std::vector<FormulaNode>& nodes() const { return nodes_; }
   /// The same graph with every operator replaced by its time mirror (TimeMirrorOp), node ids
-  /// kept: rho(phi, t, a, e; s) = rho(mirror, N-1-t, N-1-e, N-1-a; reversed s) without T.
+  /// kept: rho(phi, t, a, e; s) = rho(mirror, N-1-t, N-1-e, N-1-a; reversed s).
   FormulaGraph TimeMirror() const;
 
  private:

@@ -438,6 +438,10 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
     if (independent[id] && n.op == FormulaOp::kSince && !n.bounded) {
       al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
     }
+    if (independent[id] && n.op == FormulaOp::kSinceThen) {
+      al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
+      al_.DeclareState(code_, L(Role::kUntil, id) + "_max", al_.Const(kNegInf));
+    }
   }
   code_.Open("for (std::size_t i = 0; i < n; ++i) {");
   atoms();
@@ -561,6 +565,17 @@ void RecurrenceEmitter::PastStep(NodeId id, const std::string& out, const std::s
       code_.Close();
       return;
     }
+    case FormulaOp::kSinceThen: {
+      // T's mirror: max over t' <= i of min(q(t'), max of p over (t', i]), the mirror of
+      // UntilColumn's T: v = max over t' < t'' <= i of min(q(t'), p(t'')), m = max of q over
+      // the steps before i (`w` and `w_max`).
+      const std::string v = al_.State(w), m = al_.State(w + "_max");
+      code_.Linef("{} = {} == 0 ? {} : {};", v, i, al_.Const(kNegInf),
+                  al_.Max(al_.Min(va(i), m, false), v, false));
+      code_.Linef("{} = {};", m, al_.Max(vb(i), m, false));
+      set(al_.Max(al_.Min(vb(i), al_.Const(kNegRho), false), v, false));
+      return;
+    }
     default:
       return;
   }
@@ -571,9 +586,11 @@ void RecurrenceEmitter::Column(NodeId id) const {
     // A past operator over a future one: on the window [0, e] its value at a reads its
     // operand's column at a and before, in one forward loop per column.
     code_.Open("{");
-    if (model_.formulas.node(id).op == FormulaOp::kSince && !model_.formulas.node(id).bounded) {
+    const FormulaNode& n = model_.formulas.node(id);
+    if ((n.op == FormulaOp::kSince && !n.bounded) || n.op == FormulaOp::kSinceThen) {
       al_.DeclareState(code_, "w", al_.Const(kNegInf));
     }
+    if (n.op == FormulaOp::kSinceThen) al_.DeclareState(code_, "w_max", al_.Const(kNegInf));
     code_.Open("for (std::size_t a = 0; a <= e; ++a) {");
     PastStep(id, L(Role::kColumn, id), "a", "w");
     code_.Close();

@@ -203,7 +203,8 @@ class RecurrenceEmitter {
   std::string CVal(NodeId id, const std::string& a) const;
   // A past-time node's value at step `i` (a loop variable counting up) into `out[i]`, from
   // its operands' values at `i` and before: the column evaluation's window-independent
-  // values, and its columns. `w`: an unbounded S's running value (declared by the caller).
+  // values, and its columns. `w`: an unbounded S's running value (T's mirror: `w` and
+  // `w_max`), declared by the caller.
   void PastStep(NodeId id, const std::string& out, const std::string& i,
                 const std::string& w) const;
   void Column(NodeId id) const;

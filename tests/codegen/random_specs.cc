@@ -174,8 +174,8 @@ class FormulaGen {
   }
 
   // An S whose left operand reads before its window's start (a past operator over a past
-  // formula in it), which the kernels evaluate as its time mirror; no T in it or around it
-  // (T has no mirror).
+  // formula in it), which the kernels evaluate as its time mirror (no U/T left operand that
+  // reads ahead in it or around it).
   std::string SinceLeft(int depth) {
     const std::string left = Uniform(0, 1) ? "(O " + Past(depth - 1, false) + ")"
                                            : "(H" + Bounds() + " " + Past(depth - 1, false) + ")";
@@ -184,15 +184,18 @@ class FormulaGen {
            Past(depth - 1, false) + ")";
   }
 
-  // `inner` under a future operator, as a condition's consequence or as a U's right operand.
+  // `inner` under a future operator, as a condition's consequence or as a U's or T's right
+  // operand.
   std::string UnderFuture(const std::string& inner) {
-    switch (Uniform(0, 3)) {
+    switch (Uniform(0, 4)) {
       case 0:
         return "(G (" + Leaf() + " -> " + inner + "))";
       case 1:
         return "(F " + inner + ")";
       case 2:
         return "(" + Past(1, false) + " U" + (Uniform(0, 1) ? Bounds() : "") + " " + inner + ")";
+      case 3:
+        return "(" + Leaf() + " T " + inner + ")";
       default:
         return inner;
     }

@@ -1163,6 +1163,57 @@ TEST(InterpreterOracleTest, PastFormulasAreTheTimeMirrorsOfFutureOnes) {
   }
 }
 
+// The kernels' time mirror (FormulaGraph::TimeMirror, lower.cc) swaps the operators in the graph,
+// T with its past mirror (which the language cannot spell) included: the same identity holds
+// for random formulas with T, evaluated on the mirrored graph.
+TEST(InterpreterOracleTest, TheGraphsTimeMirrorHasTheMirroredValuesWithT) {
+  std::map<std::string, int> coverage;
+  int failures = 0, with_then = 0;
+  for (int seed = 0; seed < 300 && failures < 5; ++seed) {
+    Generator gen(static_cast<std::uint32_t>(seed) * 7919u + 3u, coverage);
+    gen.AllowThen(true);
+    const Mode mode = static_cast<Mode>(seed % 3);
+    const double rho_max =
+        std::array<double, 3>{kInf, 3, 0.25}[static_cast<std::size_t>(seed / 3 % 3)];
+    std::unique_ptr<Node> root = gen.Formula(gen.Int(1, 4), seed % 2 == 0);
+    const std::string spec = gen.Spec(*root, mode, rho_max);
+    const int n = 1 + seed % 6;
+    std::vector<std::vector<double>> rows(static_cast<std::size_t>(n));
+    for (auto& r : rows) r = {gen.GridValue(), gen.GridValue()};
+    Compiled c = Compile(spec);
+    ASSERT_TRUE(c.ok) << spec << c.Render();
+    Model mirrored = c.model;
+    mirrored.formulas = c.model.formulas.TimeMirror();
+    for (const FormulaNode& node : c.model.formulas.nodes()) {
+      with_then += node.op == FormulaOp::kThen ? 1 : 0;
+    }
+    std::vector<double> flat, reversed;
+    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+      reversed.insert(reversed.end(), it->begin(), it->end());
+    }
+    Interpreter forward(c.model, flat.data(), rows.size());
+    Interpreter backward(mirrored, reversed.data(), rows.size());
+    const NodeId phi = c.model.FindFormula("phi")->root;
+    const auto last = static_cast<std::size_t>(n - 1);
+    for (std::size_t a = 0; a <= last; ++a) {
+      for (std::size_t e = a; e <= last; ++e) {
+        for (std::size_t t = a; t <= e; ++t) {
+          const double x = forward.RobustnessAt(phi, t, a, e);
+          const double y = backward.RobustnessAt(phi, last - t, last - e, last - a);
+          if (x == y || (std::isnan(x) && std::isnan(y))) continue;
+          ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
+                        << "]: " << x << ", on the mirrored graph " << y << "\nspec:\n"
+                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
+          ++failures;
+          t = e = a = last + 1;  // one report per case
+        }
+      }
+    }
+  }
+  EXPECT_GT(with_then, 50);
+}
+
 // The infinite-robustness warning (infinity_check.h, issue 17: 21) is sound: a random formula
 // without it is finite on long trajectories with rho_max = inf. (Bounds here are at most 6,
 // depth at most 4, so 80 steps are beyond every window the analysis distinguishes.) It is

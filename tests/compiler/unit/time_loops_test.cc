@@ -141,7 +141,8 @@ TEST(TimeLoops, RefusedWhenTheMirrorCannotBeEvaluatedEither) {
     EXPECT_TRUE(spec.ok) << spec.Render();
     return UnsupportedPast(spec.model, spec.model.outputs[0].root);
   };
-  EXPECT_NE(refused("((O (x > 0)) S (y > 0)) T (x > 0)").find("`T`"), std::string::npos);
+  EXPECT_EQ(refused("((O (x > 0)) S (y > 0)) T (x > 0)"), "");  // T's mirror
+  EXPECT_EQ(refused("(x > 0) T ((O (x > 0)) S (y > 0))"), "");
   EXPECT_NE(refused("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)").find("past its window"),
             std::string::npos);
   EXPECT_EQ(refused("(O (x > 0)) S (y > 0)"), "");
