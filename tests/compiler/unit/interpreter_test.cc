@@ -1110,6 +1110,36 @@ std::unique_ptr<Node> Mirror(const Node& n) {
   return m;
 }
 
+// Compares rho(phi, t, a, e) on `rows` with rho(psi, N-1-t, N-1-e, N-1-a) on the reversed
+// rows (on `mirror_model`'s graph) at every position of every window; reports the first
+// difference with `seed` and `spec`. Returns whether they all agree.
+bool AgreesWithItsMirror(const Model& model, NodeId phi, const Model& mirror_model, NodeId psi,
+                         const std::vector<std::vector<double>>& rows, int seed,
+                         const std::string& spec) {
+  std::vector<double> flat, reversed;
+  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+    reversed.insert(reversed.end(), it->begin(), it->end());
+  }
+  Interpreter forward(model, flat.data(), rows.size());
+  Interpreter backward(mirror_model, reversed.data(), rows.size());
+  const std::size_t last = rows.size() - 1;
+  for (std::size_t a = 0; a <= last; ++a) {
+    for (std::size_t e = a; e <= last; ++e) {
+      for (std::size_t t = a; t <= e; ++t) {
+        const double x = forward.RobustnessAt(phi, t, a, e);
+        const double y = backward.RobustnessAt(psi, last - t, last - e, last - a);
+        if (x == y || (std::isnan(x) && std::isnan(y))) continue;
+        ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
+                      << "]: " << x << ", mirrored " << y << "\nspec:\n"
+                      << spec << "trajectory (x, y): " << TrajectoryText(rows);
+        return false;  // one report per case
+      }
+    }
+  }
+  return true;
+}
+
 TEST(InterpreterOracleTest, PastFormulasAreTheTimeMirrorsOfFutureOnes) {
   // rho(phi, t, a, e; s) = rho(mirror(phi), N-1-t, N-1-e, N-1-a; s') with s'_x = s_{N-1-x},
   // for every position and window, temporal operands (and truncated windows) included.
@@ -1130,30 +1160,9 @@ TEST(InterpreterOracleTest, PastFormulasAreTheTimeMirrorsOfFutureOnes) {
     for (auto& r : rows) r = {gen.GridValue(), gen.GridValue()};
     Compiled c = Compile(spec);
     ASSERT_TRUE(c.ok) << spec << c.Render();
-    std::vector<double> flat, reversed;
-    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
-    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
-      reversed.insert(reversed.end(), it->begin(), it->end());
-    }
-    Interpreter forward(c.model, flat.data(), rows.size());
-    Interpreter backward(c.model, reversed.data(), rows.size());
     const NodeId phi = c.model.FindFormula("phi")->root, psi = c.model.FindFormula("psi")->root;
     past_at_end += IsPastOp(root->op);
-    const auto last = static_cast<std::size_t>(n - 1);
-    for (std::size_t a = 0; a <= last; ++a) {
-      for (std::size_t e = a; e <= last; ++e) {
-        for (std::size_t t = a; t <= e; ++t) {
-          const double x = forward.RobustnessAt(phi, t, a, e);
-          const double y = backward.RobustnessAt(psi, last - t, last - e, last - a);
-          if (x == y || (std::isnan(x) && std::isnan(y))) continue;
-          ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
-                        << "]: " << x << ", mirrored " << y << "\nspec:\n"
-                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
-          ++failures;
-          t = e = a = last + 1;  // one report per case
-        }
-      }
-    }
+    if (!AgreesWithItsMirror(c.model, phi, c.model, psi, rows, seed, spec)) ++failures;
   }
   EXPECT_GT(past_at_end, 20);
   for (const char* what :
@@ -1187,29 +1196,8 @@ TEST(InterpreterOracleTest, TheGraphsTimeMirrorHasTheMirroredValuesWithT) {
     for (const FormulaNode& node : c.model.formulas.nodes()) {
       with_then += node.op == FormulaOp::kThen ? 1 : 0;
     }
-    std::vector<double> flat, reversed;
-    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
-    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
-      reversed.insert(reversed.end(), it->begin(), it->end());
-    }
-    Interpreter forward(c.model, flat.data(), rows.size());
-    Interpreter backward(mirrored, reversed.data(), rows.size());
     const NodeId phi = c.model.FindFormula("phi")->root;
-    const auto last = static_cast<std::size_t>(n - 1);
-    for (std::size_t a = 0; a <= last; ++a) {
-      for (std::size_t e = a; e <= last; ++e) {
-        for (std::size_t t = a; t <= e; ++t) {
-          const double x = forward.RobustnessAt(phi, t, a, e);
-          const double y = backward.RobustnessAt(phi, last - t, last - e, last - a);
-          if (x == y || (std::isnan(x) && std::isnan(y))) continue;
-          ADD_FAILURE() << "seed " << seed << ", position " << t << " of [" << a << ", " << e
-                        << "]: " << x << ", on the mirrored graph " << y << "\nspec:\n"
-                        << spec << "trajectory (x, y): " << TrajectoryText(rows);
-          ++failures;
-          t = e = a = last + 1;  // one report per case
-        }
-      }
-    }
+    if (!AgreesWithItsMirror(c.model, phi, mirrored, phi, rows, seed, spec)) ++failures;
   }
   EXPECT_GT(with_then, 50);
 }
