@@ -112,12 +112,6 @@ class Lowering {
     plan_.linear = plan_.kernel.kind == KernelClass::kLinear;
   }
 
-  // The formula's horizon alone.
-  std::int64_t Horizon() {
-    PlanHorizon();
-    return plan_.horizon;
-  }
-
   FormulaPlan Run() {
     PlanHorizon();
     PlanPasses();
@@ -987,7 +981,7 @@ FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
     FormulaPlan plan = Lowering(*mirror, def).Run();
     plan.reversed = true;
     plan.mirror = mirror;
-    plan.horizon = Lowering(model, def).Horizon();
+    plan.horizon = FormulaHorizons(model.formulas)[def.root];
     plan.monitor = PlanMonitor(model, def.root);
     return plan;
   }
