@@ -92,10 +92,12 @@ class Printer {
 
   // The generic evaluation's leaves: value and code (1 + step * atoms + slot), for the
   // atoms of `in` at row `row`.
+  // A pre-pass (lower.h, PrePass) numbers them as the main evaluation does (`codes_`).
   void Leaves(const LoopInputs& in, const std::string& row) const {
-    const std::size_t k = plan_.kernel.atoms.size();
+    const std::vector<NodeId>& numbering = (codes_ != nullptr ? *codes_ : plan_.kernel).atoms;
+    const std::size_t k = numbering.size();
     for (std::size_t slot = 0; slot < k; ++slot) {
-      const NodeId j = plan_.kernel.atoms[slot];
+      const NodeId j = numbering[slot];
       if (std::find(in.atoms.begin(), in.atoms.end(), j) == in.atoms.end()) continue;
       code_.Linef("const gv {} = cx.leaf({}, static_cast<double>({} * {} + {}));",
                   L(Role::kLeaf, j), L(Role::kAtom, j), row, k, slot + 1);
@@ -154,6 +156,7 @@ class Printer {
                  plan_.linear && plan_.sweep().needs_rem);
     };
     if (!plan_.linear) {
+      PrePasses(algebra, leaves);
       rec.Columns(atoms, output);
       return;
     }
@@ -222,6 +225,37 @@ class Printer {
       code_.Linef("return {};", algebra.Result("result"));
     } else {
       code_.Linef("return nan_seen != 0 ? {} : {};", algebra.Const(kNaN), algebra.Result("result"));
+    }
+  }
+
+  // The pre-passes (lower.h, PrePass), each in a block before the column evaluation binds its
+  // work memory: the sub-formula's own column evaluation (its time mirror's, over the reversed
+  // rows) in the work memory after the main evaluation's, with the main evaluation's derivative
+  // codes, writing its values at every row into the array the main evaluation reads.
+  void PrePasses(const Algebra& algebra, bool leaves) const {
+    const bool generic = algebra.Type() == "gv";
+    for (const PrePass& pre : plan_.pre) {
+      const FormulaKernels sub{PlannedModel(model_, *pre.plan), *pre.plan, names_, kn_};
+      Printer printer(sub, code_);
+      printer.codes_ = &plan_.kernel;
+      code_.Open(fmt::format("{{  // the pre-pass of formula node {}", pre.node));
+      code_.Linef("double* const pre_work = work + {};",
+                  (generic ? plan_.pre_eval : plan_.pre_work).Cpp());
+      algebra.BindArray(code_, "work", "pre_out", pre.array);
+      RecurrenceEmitter rec(sub.model, sub.plan, algebra, code_, RecurrenceEmitter::kSweep,
+                            "pre_work");
+      const LoopInputs& in = sub.plan.sweep().inputs;
+      // (Its time mirror's rows are reversed from the main evaluation's, which may be reversed.)
+      const std::string row = sub.plan.reversed != plan_.reversed ? "(n - 1 - i)" : "i";
+      rec.Columns(
+          [&] {
+            printer.RowPointer(in.reads_state, row);
+            printer.Arithmetic(in);
+            printer.AtomScaling(&in.atoms);
+            if (leaves) printer.Leaves(in, row);
+          },
+          ColumnOutput::kRows);
+      code_.Close();
     }
   }
 
@@ -565,13 +599,14 @@ class Printer {
         fmt::format("/// the trajectory ended at step t (`{}(states, t + 1)`, bit for bit).",
                     kn_.value)};
     // (The per-prefix evaluation passes `states` on, whether the formula reads them or not.)
-    const bool reads = plan_.linear || plan_.reversed || plan_.kernel.reads_state;
+    const bool reads =
+        plan_.linear || plan_.reversed || plan_.pre_reads_end || plan_.kernel.reads_state;
     const bool uses_work = !plan_.linear || !plan_.monitor.constant;
     OverTimeFrame(kn_.prefix, doc, reads, uses_work, [&] {
       // Past the horizon H, rho(phi, 0, t) = rho(phi, 0, H): the prefixes up to H, then copies.
       if (plan_.finite_horizon()) code_.Line("const std::size_t rows = n;");
       ClampToHorizon();
-      if (!plan_.linear && !plan_.reversed) {
+      if (!plan_.linear && !plan_.reversed && !plan_.pre_reads_end) {
         const ExactAlgebra algebra;
         Body(algebra, /*leaves=*/false, ColumnOutput::kPrefix);
       } else if (plan_.monitor.constant) {
@@ -1169,6 +1204,9 @@ class Printer {
 
   const Model& model_;
   const FormulaPlan& plan_;
+  // The main evaluation's kernel plan when this printer prints one of its pre-passes (its
+  // atoms' derivative codes), else null.
+  const KernelPlan* codes_ = nullptr;
   const Names& names_;
   const KernelNames& kn_;
   CodeWriter& code_;

@@ -28,11 +28,22 @@ std::string DescribeClass(KernelClass kind) {
   return "";
 }
 
-KernelPlan PlanKernel(const Model& model, NodeId root) {
+KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated) {
   KernelPlan plan;
   plan.root = root;
   const auto& fnodes = model.formulas.nodes();
   std::vector<bool> reach = model.Reachable(root);
+  plan.pre_evaluated = pre_evaluated;
+  plan.pre_evaluated.resize(fnodes.size(), false);
+  const auto& pre = plan.pre_evaluated;
+  // The nodes the kernel computes itself: reached without passing through a pre-evaluated one.
+  std::vector<bool> own(fnodes.size(), false);
+  own[root] = true;
+  for (std::size_t id = fnodes.size(); id-- > 0;) {
+    if (!own[id] || pre[id] || IsLeaf(fnodes[id].op)) continue;
+    own[fnodes[id].a] = true;
+    if (IsBinary(fnodes[id].op)) own[fnodes[id].b] = true;
+  }
   plan.window_independent.assign(fnodes.size(), false);
   plan.left_safe.assign(fnodes.size(), false);
   plan.past_safe.assign(fnodes.size(), false);
@@ -53,7 +64,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     plan.past_safe[id] = state || back_shifted ||
                          ((IsBoolean(n.op) || IsFuture(n.op)) && plan.past_safe[n.a] &&
                           (!IsBinary(n.op) || plan.past_safe[n.b]));
-    wi[id] = IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
+    wi[id] = pre[id] || IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
              (IsPast(n.op) && operands_wi && (!IsBinary(n.op) || plan.past_safe[n.a]));
     plan.stepped[id] = wi[id] && n.past;
     // A left operand read on windows [t'', t'] with t'' < t': X p and F/G[l,h] p with h <= 1
@@ -65,7 +76,9 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     plan.left_safe[id] =
         wi[id] || shifted ||
         (IsBoolean(n.op) && plan.left_safe[n.a] && (!IsBinary(n.op) || plan.left_safe[n.b]));
-    if (!reach[id]) continue;
+    // (Below a pre-evaluated node only the atoms: every atom of the formula keeps its slot
+    // in the derivative codes, and the pre-passes' atoms are the main evaluation's.)
+    if (!reach[id] || (!own[id] && n.op != FormulaOp::kAtom)) continue;
     plan.nodes.push_back(id);
   }
   plan.atoms = model.AtomsOf(root);
@@ -89,7 +102,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root) {
     const FormulaNode& n = fnodes[id];
     if (!IsPast(n.op)) continue;
     plan.has_past = true;
-    if (!plan.past_unsupported.empty()) continue;
+    if (!plan.past_unsupported.empty() || pre[id]) continue;
     if (IsBinary(n.op) && !plan.past_safe[n.a]) {  // S (or T's mirror)
       plan.past_unsupported =
           "the left operand of `S` reads before the window's start (a past operator other "

@@ -45,6 +45,11 @@ struct KernelPlan {
   // operators over them): its value at a row is known once that row has arrived, so the
   // monitor treats it as a state formula (docs/codegen.md, "Past-time operators").
   std::vector<bool> stepped;
+  // By formula node id: an S (or T's mirror) whose values at every row a pre-pass computes
+  // through its own time mirror, read by this kernel as a window-independent leaf
+  // (docs/codegen.md, "Pre-evaluated sub-formulas"); the nodes only it reaches are not
+  // planned, except the window-independent ones.
+  std::vector<bool> pre_evaluated;
   bool has_past = false;  // a past operator is reachable
   // Empty, or why the kernels cannot evaluate the formula's past operators (an S whose left
   // operand reads before the window's start); `tltlc check` and `emit` report it.
@@ -54,8 +59,9 @@ struct KernelPlan {
   bool reads_state = false;
 };
 
-/// Plans the kernel of the formula rooted at `root`.
-KernelPlan PlanKernel(const Model& model, NodeId root);
+/// Plans the kernel of the formula rooted at `root`; `pre_evaluated` (by node id, or empty):
+/// the nodes a pre-pass computes (KernelPlan::pre_evaluated).
+KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated = {});
 
 /// "linear", "quadratic" or "cubic", with the time and memory it costs, for headers and docs.
 std::string DescribeClass(KernelClass kind);

@@ -17,6 +17,12 @@ void Poly::AddScaled(const Poly& other, std::int64_t factor) {
   for (const auto& [key, c] : other.clamped) AddClamped(key.first, key.second, factor * c);
 }
 
+void Poly::AtLeast(const Poly& other) {
+  for (const auto& [power, c] : other.coef) coef[power] = std::max(coef[power], c);
+  tri = std::max(tri, other.tri);
+  for (const auto& [key, c] : other.clamped) clamped[key] = std::max(clamped[key], c);
+}
+
 namespace {
 
 // The terms of a Poly: the powers of n, highest first, then the triangular and the clamped
@@ -98,9 +104,13 @@ namespace {
 
 class Lowering {
  public:
-  Lowering(const Model& model, const FormulaDef& def) : model_(model) {
+  Lowering(const Model& model, const FormulaDef& def, std::vector<PrePass> pre = {})
+      : model_(model) {
     plan_.def = &def;
-    plan_.kernel = PlanKernel(model, def.root);
+    std::vector<bool> pre_evaluated(model.formulas.nodes().size(), false);
+    for (const PrePass& p : pre) pre_evaluated[p.node] = true;
+    plan_.kernel = PlanKernel(model, def.root, pre_evaluated);
+    plan_.pre = std::move(pre);
     plan_.graph = model.formulas.nodes();
     for (FormulaNode& n : plan_.graph) n.op = MirrorOp(n.op);
     std::vector<NodeId> margins;
@@ -130,6 +140,7 @@ class Lowering {
     PlanBlocks();
     PlanStep();
     PlanMemory();
+    PlanPrePasses();
     PlanGradMemory();
     plan_.bound = Bound(plan_.kernel.root);
     return std::move(plan_);
@@ -861,6 +872,28 @@ class Lowering {
     plan_.eval_doubles.tri = 2 * matrices;
   }
 
+  // The pre-passes (lower.h, PrePass): the array each fills; their work memory after the main
+  // evaluation's (one region, the largest any of them needs: they run one after the other);
+  // their tape operations after the main evaluation's.
+  void PlanPrePasses() {
+    if (plan_.pre.empty()) return;
+    plan_.pre_work = plan_.work_doubles;
+    plan_.pre_eval = plan_.eval_doubles;
+    Poly work, eval;
+    for (PrePass& p : plan_.pre) {
+      const auto& arrays = plan_.column_arrays;
+      p.array = static_cast<std::size_t>(std::find(arrays.begin(), arrays.end(), p.node) -
+                                         arrays.begin());
+      work.AtLeast(p.plan->work_doubles);
+      eval.AtLeast(p.plan->eval_doubles);
+      plan_.tape_ops.AddScaled(p.plan->tape_ops, 1);
+      plan_.pre_reads_end = plan_.pre_reads_end || model_.formulas.node(p.node).future;
+      plan_.kernel.kind = std::max(plan_.kernel.kind, p.plan->kernel.kind);  // (the banner's)
+    }
+    plan_.work_doubles.AddScaled(work, 1);
+    plan_.eval_doubles.AddScaled(eval, 1);
+  }
+
   // The gradient kernels' work: the evaluation's, 5 doubles per tape operation (4 on the
   // tape, 1 adjoint), 1 + n * atoms adjoints of the atom values.
   void PlanGradMemory() {
@@ -944,57 +977,147 @@ class Lowering {
 
 namespace {
 
-// The spec with formula `root`'s time mirror, when its kernels evaluate that instead: an S
-// left operand reads before its window's start, and the kernels evaluate the mirror. Else
-// null, and `why` says why not.
-std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root, std::string* why) {
-  const std::string direct = PlanKernel(model, root).past_unsupported;
-  if (direct.empty()) return nullptr;
+// How the kernels evaluate formula `root` (docs/codegen.md, "Past-time operators"): directly,
+// as its time mirror (`mirror`: an S left operand reads before its window's start, and the
+// mirror's column evaluation handles it as a U left operand), or with the pre-passes of the
+// S nodes `pre` (the mirror has the same problem: a U/T left operand also reads past its
+// window's end). Else `why` says why not.
+struct Approach {
+  std::shared_ptr<const Model> mirror;
+  std::vector<NodeId> pre;
+  std::string why;
+};
+
+// The S nodes to pre-evaluate in formula `root`, top-down: each S whose left operand reads
+// before its window's start and that the main evaluation reaches, when its own kernels
+// evaluate it (as its time mirror) and it reads no future value while the main evaluation
+// reads it on a window that ends before the trajectory does (under a U/T left operand). Empty,
+// with `why`, when the formula still has an S that no kernel evaluates.
+std::vector<NodeId> PreEvaluated(const Model& model, NodeId root, std::string* why);
+
+// The spec with the formula graph's time mirror, when the kernels can evaluate `root` as its
+// mirror; else null. The mirror's value at the last position is the column evaluation's (the
+// linear sweep gives position 0 only).
+std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root) {
   auto mirror = std::make_shared<Model>(model);
   mirror->formulas = model.formulas.TimeMirror();
-  // The mirror's value at the last position: the column evaluation's (the linear sweep gives
-  // position 0 only).
   const KernelPlan plan = PlanKernel(*mirror, root);
-  if (!plan.past_unsupported.empty() || plan.kind == KernelClass::kLinear) {
-    *why = direct +
-           ", and a `U`/`T` left operand reads past its window's end (so the formula's time "
-           "mirror has the same problem)";
-    return nullptr;
-  }
+  if (!plan.past_unsupported.empty() || plan.kind == KernelClass::kLinear) return nullptr;
   return mirror;
+}
+
+Approach ApproachFor(const Model& model, NodeId root) {
+  Approach out;
+  const std::string direct = PlanKernel(model, root).past_unsupported;
+  if (direct.empty()) return out;
+  out.mirror = MirrorFor(model, root);
+  if (out.mirror != nullptr) return out;
+  std::string why;
+  out.pre = PreEvaluated(model, root, &why);
+  if (out.pre.empty()) {
+    // The same in mirrored time: the mirror's column evaluation with pre-passes of the
+    // mirror's S nodes (the formula's U/T nodes whose left operand reads ahead).
+    auto mirror = std::make_shared<Model>(model);
+    mirror->formulas = model.formulas.TimeMirror();
+    std::string mirror_why;
+    out.pre = PreEvaluated(*mirror, root, &mirror_why);
+    if (!out.pre.empty()) out.mirror = mirror;
+  }
+  if (out.pre.empty()) {
+    out.why = direct +
+              ", and a `U`/`T` left operand reads past its window's end (so the formula's time "
+              "mirror has the same problem)" +
+              why;
+  }
+  return out;
+}
+
+std::vector<NodeId> PreEvaluated(const Model& model, NodeId root, std::string* why) {
+  const auto& nodes = model.formulas.nodes();
+  const KernelPlan all = PlanKernel(model, root);
+  // own: reached by the main evaluation (not only through a pre-evaluated node); ends: read
+  // on a window that ends before the trajectory's last row (under a U/T left operand).
+  std::vector<bool> own(nodes.size(), false), ends(nodes.size(), false), pre(nodes.size(), false);
+  own[root] = true;
+  std::vector<NodeId> out;
+  for (std::size_t k = nodes.size(); k-- > 0;) {
+    const auto id = static_cast<NodeId>(k);
+    const FormulaNode& n = nodes[id];
+    if (!own[id] || IsLeaf(n.op)) continue;
+    if (IsPast(n.op) && IsBinary(n.op) && !all.past_safe[n.a] && !(n.future && ends[id]) &&
+        MirrorFor(model, id) != nullptr) {
+      pre[id] = true;
+      out.push_back(id);
+      continue;
+    }
+    own[n.a] = true;
+    ends[n.a] = ends[n.a] || ends[id] || n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen;
+    if (IsBinary(n.op)) {
+      own[n.b] = true;
+      ends[n.b] = ends[n.b] || ends[id];
+    }
+  }
+  if (out.empty() || !PlanKernel(model, root, pre).past_unsupported.empty()) {
+    *why =
+        "; nor can its `S` sub-formulas be evaluated beforehand (one reads a future value under "
+        "a `U`/`T` left operand, or has such a left operand itself, or is in another `S` left "
+        "operand that reads back)";
+    return {};
+  }
+  return out;
 }
 
 }  // namespace
 
 std::string UnsupportedPast(const Model& model, NodeId root) {
-  std::string why;
-  MirrorFor(model, root, &why);
-  return why;
+  return ApproachFor(model, root).why;
 }
 
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
-  std::string why;
-  if (std::shared_ptr<const Model> mirror = MirrorFor(model, def.root, &why)) {
+  const Approach approach = ApproachFor(model, def.root);
+  // The model the kernels evaluate: the spec's, or the one with the time mirror.
+  const Model& planned = approach.mirror != nullptr ? *approach.mirror : model;
+  std::vector<PrePass> pre;
+  for (NodeId id : approach.pre) {
+    PrePass p;
+    p.node = id;
+    auto sub = std::make_shared<FormulaDef>(def);
+    sub->root = id;
+    p.plan = std::make_shared<const FormulaPlan>(LowerFormula(planned, *sub));
+    p.def = std::move(sub);
+    pre.push_back(std::move(p));
+  }
+  FormulaPlan plan = Lowering(planned, def, std::move(pre)).Run();
+  if (approach.mirror != nullptr) {
     // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
     // rows read from the last; the horizon is the formula's own, and so is the monitor (which
     // re-evaluates the prefix: the formula is outside its fragment).
-    FormulaPlan plan = Lowering(*mirror, def).Run();
     plan.reversed = true;
-    plan.mirror = mirror;
-    plan.horizon = FormulaHorizons(model.formulas)[def.root];
-    plan.monitor = PlanMonitor(model, def.root);
-    return plan;
+    plan.mirror = approach.mirror;
   }
-  FormulaPlan plan = Lowering(model, def).Run();
+  if (approach.mirror != nullptr || !plan.pre.empty()) {
+    plan.horizon = FormulaHorizons(model.formulas)[def.root];
+  }
   plan.monitor = PlanMonitor(model, def.root);
   return plan;
 }
 
 std::string DescribePasses(const FormulaPlan& plan) {
+  const std::string pre =
+      plan.pre.empty()
+          ? ""
+          : fmt::format(
+                ", after {} pre-pass{} ({} sub-formula whose left operand reads {} its "
+                "window's {}, through its time mirror)",
+                plan.pre.size(), plan.pre.size() == 1 ? "" : "es",
+                plan.reversed ? "a `U` or `T`" : "an `S`", plan.reversed ? "past" : "before",
+                plan.reversed ? "end" : "start");
   if (plan.reversed) {
     return ", of the formula's time mirror over the reversed rows (an `S` left operand reads "
-           "before its window's start)";
+           "before its window's start)" +
+           pre;
   }
+  if (!plan.pre.empty()) return pre;
   if (!plan.has_forward()) return "";
   if (plan.passes.size() == 2) return ", after a forward pass (past-time operators)";
   return fmt::format(
@@ -1004,12 +1127,16 @@ std::string DescribePasses(const FormulaPlan& plan) {
 }
 
 std::string OverTimeCostLine(const FormulaPlan& plan) {
+  // (A suffix's past is not its own; a time mirror's or a pre-pass's values are the whole
+  // window's: emit_kernels.cc, Signal and Prefix.)
+  const bool per_suffix = plan.kernel.has_past || plan.reversed;
+  const bool per_prefix = plan.reversed || plan.pre_reads_end;
   const std::string signal =
-      plan.kernel.has_past
-          ? (plan.linear ? "signal one evaluation per suffix (N^2)"
-                         : "signal one column evaluation per suffix, prefix in one")
-      : plan.linear ? "signal in one sweep"
-                    : "signal and prefix in one column evaluation";
+      !per_suffix
+          ? (plan.linear ? "signal in one sweep" : "signal and prefix in one column evaluation")
+      : plan.linear ? "signal one evaluation per suffix (N^2)"
+      : per_prefix  ? "signal and prefix one column evaluation per suffix or prefix"
+                    : "signal one column evaluation per suffix, prefix in one";
   if (plan.monitor.constant) {
     return fmt::format("over time: {}; monitor{} O(1) per row, {} doubles of state", signal,
                        plan.linear ? " and prefix" : "", plan.monitor.members.size());

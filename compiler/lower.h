@@ -51,6 +51,9 @@ struct Poly {
   static constexpr std::int64_t kSmallClamp = 16;
   /// Adds `factor` times `other`.
   void AddScaled(const Poly& other, std::int64_t factor);
+  /// Each coefficient the larger of its own and `other`'s: for polynomials with non-negative
+  /// coefficients, an upper bound of both at every n >= 0.
+  void AtLeast(const Poly& other);
   /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name. A clamped term is
   /// `(n < K ? n : K)` (no <algorithm> needed).
   std::string Cpp(const std::string& n = "n") const;
@@ -134,6 +137,21 @@ struct TimePass {
   const char* Row() const { return forward ? "(n - 1 - i)" : "i"; }
 };
 
+struct FormulaPlan;
+
+/// A sub-formula whose values at every row the column evaluation computes before its own
+/// loops (docs/codegen.md, "Pre-evaluated sub-formulas"): an `S` whose left operand reads
+/// before its window's start, in a formula that also has a `U`/`T` left operand reading past
+/// its window's end. The pre-pass is the sub-formula's own kernels' column evaluation (its time
+/// mirror's, over the reversed rows); it writes the values into the array the main evaluation
+/// reads the node from (KernelPlan::pre_evaluated), with the main evaluation's derivative codes.
+struct PrePass {
+  NodeId node = 0;
+  std::shared_ptr<const FormulaDef> def;    // the sub-formula as a formula of its own
+  std::shared_ptr<const FormulaPlan> plan;  // its kernels' plan (reversed)
+  std::size_t array = 0;                    // the main evaluation's column array it fills
+};
+
 /// The plan of one formula's kernels.
 struct FormulaPlan {
   const FormulaDef* def = nullptr;
@@ -183,6 +201,13 @@ struct FormulaPlan {
   // (its kernel, graph, class and costs), except for the horizon and the monitor.
   bool reversed = false;
   std::shared_ptr<const Model> mirror;
+  // The pre-passes of the column evaluation, in the order they run (lower.h, PrePass); their
+  // work memory starts after the main evaluation's own, `pre_work` (exact) and `pre_eval`
+  // (generic) doubles in. `pre_reads_end`: a pre-evaluated node has a future operator, so its
+  // values are those of the whole window and the prefix kernel evaluates each prefix.
+  std::vector<PrePass> pre;
+  Poly pre_work, pre_eval;
+  bool pre_reads_end = false;
   // The formula's horizon (horizon.h): every kernel but the signal evaluates it on
   // min(n, horizon + 1) rows, and the monitor holds its value after row `horizon`.
   std::int64_t horizon = kInfiniteHorizon;

@@ -426,15 +426,17 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
     code_.Line("const std::size_t tri = n * (n + 1) / 2;");
   for (std::size_t k = 0; k < arrays.size(); ++k) {
     const NodeId id = arrays[k];
-    al_.BindArray(code_, L(independent[id] ? Role::kStepValues : Role::kColumn, id), k);
+    al_.BindArray(code_, work_, L(independent[id] ? Role::kStepValues : Role::kColumn, id), k);
   }
   for (std::size_t k = 0; k < matrices.size(); ++k) {
-    al_.BindMatrix(code_, L(Role::kMatrix, matrices[k]), k, arrays.size());
+    al_.BindMatrix(code_, work_, L(Role::kMatrix, matrices[k]), k, arrays.size());
   }
+  const auto& pre = plan_.kernel.pre_evaluated;
   // Window-independent nodes: one value per time step, in a forward loop (their past-time
   // operators read only earlier steps; an unbounded S keeps its running value).
   for (NodeId id : plan_.kernel.nodes) {
     const FormulaNode& n = model_.formulas.node(id);
+    if (pre[id]) continue;  // its values are the pre-pass's (lower.h, PrePass)
     if (independent[id] && n.op == FormulaOp::kSince && !n.bounded) {
       al_.DeclareState(code_, L(Role::kUntil, id), al_.Const(kNegInf));
     }
@@ -446,7 +448,7 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
   code_.Open("for (std::size_t i = 0; i < n; ++i) {");
   atoms();
   for (NodeId id : plan_.kernel.nodes) {
-    if (!independent[id]) continue;
+    if (!independent[id] || pre[id]) continue;
     const FormulaNode& n = model_.formulas.node(id);
     if (n.op == FormulaOp::kTrue || n.op == FormulaOp::kFalse) continue;
     if (IsPast(n.op)) {
@@ -491,6 +493,10 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
   }
   if (output == ColumnOutput::kSignal) {
     code_.Linef("for (std::size_t a = 0; a < n; ++a) out[a] = {};", al_.Result(CVal(root, "a")));
+  }
+  if (output == ColumnOutput::kRows) {  // (a time mirror's position a is row n - 1 - a)
+    code_.Linef("for (std::size_t a = 0; a < n; ++a) {}",
+                al_.Set("pre_out", plan_.reversed ? "n - 1 - a" : "a", CVal(root, "a")));
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "code_writer.h"
 #include "lower.h"
@@ -57,10 +58,11 @@ class Algebra {
   virtual void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                              const Extent& offset, bool stack, const std::string& init) const = 0;
   /// Binds column array `index` (n values) and matrix `index` (n(n+1)/2 values) of the work
-  /// memory, after `arrays` arrays.
-  virtual void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const = 0;
-  virtual void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
-                          std::size_t arrays) const = 0;
+  /// memory `work` (`work`, or a pre-pass's `pre_work`), after `arrays` arrays.
+  virtual void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
+                         std::size_t index) const = 0;
+  virtual void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
+                          std::size_t index, std::size_t arrays) const = 0;
   /// Binds `row` to the part of matrix `matrix` that starts `offset` values in.
   virtual void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                        const std::string& offset) const = 0;
@@ -93,9 +95,10 @@ class ExactAlgebra : public Algebra {
                     const std::string& init) const override;
   void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                      const Extent& offset, bool stack, const std::string& init) const override;
-  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
-  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
-                  std::size_t arrays) const override;
+  void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
+                 std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
+                  std::size_t index, std::size_t arrays) const override;
   void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                const std::string& offset) const override;
 };
@@ -133,17 +136,19 @@ class GenericAlgebra : public Algebra {
                     const std::string& init) const override;
   void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                      const Extent& offset, bool stack, const std::string& init) const override;
-  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
-  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
-                  std::size_t arrays) const override;
+  void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
+                 std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
+                  std::size_t index, std::size_t arrays) const override;
   void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                const std::string& offset) const override;
 };
 
 /// What the column evaluation gives its caller: `return` of the root's value on [0, n-1], or
 /// `out[a]` = its value on [a, n-1] for every a (the signal), or `out[e]` = its value on [0, e]
-/// for every e (the prefix robustness).
-enum class ColumnOutput { kValue, kSignal, kPrefix };
+/// for every e (the prefix robustness), or `pre_out[row]` = its value at every row on [0, n-1]
+/// (a pre-pass, lower.h, PrePass; `pre_out` bound by the caller).
+enum class ColumnOutput { kValue, kSignal, kPrefix, kRows };
 
 /// Prints a formula's recurrences with one algebra. Holds no state that changes while it
 /// prints: every decision is the plan's.
@@ -152,14 +157,16 @@ class RecurrenceEmitter {
   /// Prints time loop `pass` of the plan (lower.h, FormulaPlan::passes); by default the sweep.
   /// A forward loop runs the past operators' mirrors in mirrored time: its step `i` is row
   /// `n - 1 - i`.
+  /// `work`: the work memory's name (a pre-pass's is `pre_work`).
   RecurrenceEmitter(const Model& model, const FormulaPlan& plan, const Algebra& algebra,
-                    CodeWriter& code, std::size_t pass = kSweep)
+                    CodeWriter& code, std::size_t pass = kSweep, std::string work = "work")
       : model_(model),
         plan_(plan),
         al_(algebra),
         code_(code),
         pass_(pass == kSweep ? plan.passes.size() - 1 : pass),
-        loop_(plan.passes[pass_]) {}
+        loop_(plan.passes[pass_]),
+        work_(std::move(work)) {}
   static constexpr std::size_t kSweep = ~std::size_t{0};
 
   /// The persistent state of every loop (declarations and initial values), and the arrays of
@@ -216,6 +223,7 @@ class RecurrenceEmitter {
   CodeWriter& code_;
   std::size_t pass_;
   const TimePass& loop_;
+  std::string work_;
 };
 
 }  // namespace tltl

@@ -201,6 +201,31 @@ class FormulaGen {
     }
   }
 
+  // An S whose left operand reads back (SinceLeft) beside, around or in a U/T left operand that
+  // reads ahead (TemporalLeft): neither the formula nor its time mirror has a column
+  // evaluation, and the S runs in a pre-pass (docs/codegen.md, "Pre-evaluated sub-formulas");
+  // sometimes over a future operator, where the main evaluation reads it on whole windows, and
+  // sometimes the U in the S (the mirror's evaluation with the U in a pre-pass).
+  std::string SinceAndUntil(int depth) {
+    const std::string since = SinceLeft(depth);
+    const char* ahead[] = {"F", "G", "X", "F[0,2]"};
+    switch (Uniform(0, 5)) {
+      case 0:
+        return "(" + since + " && " + TemporalLeft(depth) + ")";
+      case 5:  // a U that reads ahead in an S left operand that reads back: in mirrored time
+        return "(((O " + Leaf() + ") && ((" + ahead[Uniform(0, 3)] + " " + Leaf() + ") U " +
+               Leaf() + ")) S " + Leaf() + ")";
+      case 1:
+        return "(" + UnderFuture(since) + " || " + TemporalLeft(depth) + ")";
+      case 2:
+        return "((F " + since + ") U " + Leaf() + ")";  // in a U left operand
+      case 3:
+        return "(" + TemporalLeft(depth) + " T " + since + ")";
+      default:
+        return "(((O " + FutureLeaf() + ") S " + Leaf() + ") -> " + TemporalLeft(depth) + ")";
+    }
+  }
+
   // A formula with a temporal operator in the left operand of U or T (the column
   // evaluation); its operands are sometimes past formulas (over future ones too).
   std::string TemporalLeft(int depth) {
@@ -370,10 +395,11 @@ int main(int argc, char** argv) {
     for (int f = 0; f < per_file; ++f) {
       std::string name = "f" + std::to_string(f);
       int depth = gen.Uniform(1, 5);
-      std::string text = f % 4 == 0   ? gen.TemporalLeft(depth + 1)
-                         : f % 8 == 6 ? gen.UnderFuture(gen.SinceLeft(depth))
-                         : f % 4 == 2 ? gen.Mixed(depth)
-                                      : gen.Formula(depth);
+      std::string text = f % 4 == 0     ? gen.TemporalLeft(depth + 1)
+                         : f % 8 == 6   ? gen.UnderFuture(gen.SinceLeft(depth))
+                         : f % 16 == 10 ? gen.SinceAndUntil(depth)
+                         : f % 4 == 2   ? gen.Mixed(depth)
+                                        : gen.Formula(depth);
       spec << "formula " << name << " = " << text << "\n";
       names.push_back(name);
     }

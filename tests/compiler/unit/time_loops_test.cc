@@ -1,7 +1,8 @@
 // The time loops of past-time formulas (lower.cc, PlanPasses; docs/codegen.md, "Past-time
 // operators"): how many loops a formula runs, in which direction, which loop computes each
 // operator and which values are stored for a later loop; which formulas run as their time
-// mirror (FormulaPlan::reversed), and which `tltlc emit` refuses (UnsupportedPast). The
+// mirror (FormulaPlan::reversed), which with pre-passes (FormulaPlan::pre), and which `tltlc
+// emit` refuses (UnsupportedPast). The
 // values themselves are the differential test's (tests/codegen).
 #include <gtest/gtest.h>
 
@@ -135,6 +136,67 @@ TEST(TimeLoops, PastSafeLeftOperandsNeedNoMirror) {
   }
 }
 
+TEST(TimeLoops, AnSBesideAUThatReadsAheadIsPreEvaluated) {
+  // The S reads back and the U reads ahead: neither the formula nor its mirror has kernels, so
+  // the S runs first, through its own time mirror, into the array the formula reads it from.
+  const Planned p = Plan("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)");
+  EXPECT_FALSE(p.plan.reversed);
+  ASSERT_EQ(p.plan.pre.size(), 1u);
+  const PrePass& pre = p.plan.pre[0];
+  EXPECT_EQ(p.spec.model.formulas.node(pre.node).op, FormulaOp::kSince);
+  EXPECT_TRUE(pre.plan->reversed);
+  EXPECT_TRUE(p.plan.kernel.pre_evaluated[pre.node]);
+  EXPECT_TRUE(p.plan.kernel.window_independent[pre.node]);
+  ASSERT_LT(pre.array, p.plan.column_arrays.size());
+  EXPECT_EQ(p.plan.column_arrays[pre.array], pre.node);
+  EXPECT_FALSE(p.plan.pre_reads_end);  // a past formula: the prefix in one evaluation
+  // Only the atoms below the S are in the main evaluation (the O is the pre-pass's).
+  for (NodeId id : p.plan.kernel.nodes) {
+    EXPECT_NE(p.spec.model.formulas.node(id).op, FormulaOp::kOnce);
+  }
+  EXPECT_EQ(p.plan.kernel.atoms.size(), 2u);
+  // The pre-pass's work memory follows the main evaluation's, and its tape its tape.
+  EXPECT_EQ(p.plan.pre_work.At(10), static_cast<long double>(10 * p.plan.column_arrays.size()));
+  EXPECT_EQ(p.plan.work_doubles.At(10), p.plan.pre_work.At(10) + pre.plan->work_doubles.At(10));
+  EXPECT_GT(p.plan.tape_ops.At(10), pre.plan->tape_ops.At(10));
+  EXPECT_NE(DescribePasses(p.plan).find("1 pre-pass"), std::string::npos);
+  EXPECT_FALSE(p.plan.monitor.constant);
+}
+
+TEST(TimeLoops, PreEvaluatedFutureValuesAreTheWholeWindows) {
+  // An S over a future operator has values that depend on the window's end: the prefix kernel
+  // evaluates each prefix, and the class is the pre-pass's when it is the larger (cubic: the
+  // mirror's bounded U has a temporal left operand).
+  const Planned future = Plan("((O (F (y > 0))) S (y > 0)) -> (G (x > 0)) U (y > 0)");
+  ASSERT_EQ(future.plan.pre.size(), 1u);
+  EXPECT_TRUE(future.plan.pre_reads_end);
+  EXPECT_NE(OverTimeCostLine(future.plan).find("per suffix or prefix"), std::string::npos);
+  const Planned cubic = Plan("(F ((H (x > 0)) S[0,2] (y > 0))) U (x < 0.5)");
+  ASSERT_EQ(cubic.plan.pre.size(), 1u);
+  EXPECT_EQ(cubic.plan.pre[0].plan->kernel.kind, KernelClass::kCubic);
+  EXPECT_EQ(cubic.plan.kernel.kind, KernelClass::kCubic);
+  // Two S sub-formulas, each with a pre-pass of its own; an S in an S left operand is its
+  // outer S's.
+  EXPECT_EQ(Plan("(((O (x > 0)) S (y > 0)) || F ((O (y > 0)) S (x > 0.25))) && (F (x > 0)) U "
+                 "(y > 0)")
+                .plan.pre.size(),
+            2u);
+  EXPECT_EQ(Plan("(((O (x > 0)) S (y > 0)) S (x > 0.5)) && (F (x > 0)) U (y > 0)").plan.pre.size(),
+            1u);
+}
+
+TEST(TimeLoops, AUInAnSLeftOperandIsPreEvaluatedInMirroredTime) {
+  // The S's own left operand has the U that reads ahead: the formula's mirror runs, with the
+  // U's mirror (an S) in a pre-pass, itself run as its mirror (the U, over the rows forward).
+  const Planned p = Plan("((O (x > 0)) && ((F (x > 0)) U (y > 0))) S (x < 0.5)");
+  EXPECT_TRUE(p.plan.reversed);
+  ASSERT_EQ(p.plan.pre.size(), 1u);
+  EXPECT_EQ(p.spec.model.formulas.node(p.plan.pre[0].node).op, FormulaOp::kUntil);
+  EXPECT_TRUE(p.plan.pre[0].plan->reversed);
+  EXPECT_NE(DescribePasses(p.plan).find("time mirror over the reversed rows"), std::string::npos);
+  EXPECT_NE(DescribePasses(p.plan).find("1 pre-pass (a `U` or `T` sub-formula"), std::string::npos);
+}
+
 TEST(TimeLoops, RefusedWhenTheMirrorCannotBeEvaluatedEither) {
   const auto refused = [](const std::string& formula) {
     const testing::Compiled spec = Compile(std::string(kHeader) + "formula f = " + formula + "\n");
@@ -143,7 +205,11 @@ TEST(TimeLoops, RefusedWhenTheMirrorCannotBeEvaluatedEither) {
   };
   EXPECT_EQ(refused("((O (x > 0)) S (y > 0)) T (x > 0)"), "");  // T's mirror
   EXPECT_EQ(refused("(x > 0) T ((O (x > 0)) S (y > 0))"), "");
-  EXPECT_NE(refused("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)").find("past its window"),
+  EXPECT_EQ(refused("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)"), "");  // pre-pass
+  // An S over a future operator read under a U left operand: its values would depend on the
+  // column, in either direction of time.
+  EXPECT_NE(refused("(((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)")
+                .find("nor can its `S` sub-formulas be evaluated beforehand"),
             std::string::npos);
   EXPECT_EQ(refused("(O (x > 0)) S (y > 0)"), "");
   EXPECT_EQ(refused("G (x > 0 -> O (F (y > 0)))"), "");
