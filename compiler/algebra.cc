@@ -20,10 +20,9 @@ std::string Factor(const std::string& k) {
   return k;
 }
 
-// `work + terms`, leaving out zero terms: `work`, `work + 2 * n`, `work + 6` (`work`: the
-// work memory's name, `work` or a pre-pass's `pre_work`).
-std::string WorkPlus(const std::vector<std::string>& terms, const std::string& work = "work") {
-  std::string out = work;
+// `work + terms`, leaving out zero terms: `work`, `work + 2 * n`, `work + 6`.
+std::string WorkPlus(const std::vector<std::string>& terms) {
+  std::string out = "work";
   for (const std::string& t : terms) {
     if (!t.empty()) out += " + " + t;
   }
@@ -88,15 +87,13 @@ void ExactAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, const
   code.Linef("for (std::size_t k = 0; k < {}; ++k) {}[k] = {};", size.Cpp(), var, init);
 }
 
-void ExactAlgebra::BindArray(CodeWriter& code, const std::string& work, const std::string& var,
-                             std::size_t index) const {
-  code.Linef("double* const {} = {};", var, WorkPlus({Times(index, "n")}, work));
+void ExactAlgebra::BindArray(CodeWriter& code, const std::string& var, std::size_t index) const {
+  code.Linef("double* const {} = {};", var, WorkPlus({Times(index, "n")}));
 }
 
-void ExactAlgebra::BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
-                              std::size_t index, std::size_t arrays) const {
-  code.Linef("double* const {} = {};", var,
-             WorkPlus({Times(arrays, "n"), Times(index, kTri)}, work));
+void ExactAlgebra::BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                              std::size_t arrays) const {
+  code.Linef("double* const {} = {};", var, WorkPlus({Times(arrays, "n"), Times(index, kTri)}));
 }
 
 void ExactAlgebra::BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
@@ -168,17 +165,16 @@ void GenericAlgebra::DeclareBuffer(CodeWriter& code, const std::string& var, con
   code.Linef("for (std::size_t k = 0; k < {}; ++k) {}.set(k, {});", size.Cpp(), var, init);
 }
 
-void GenericAlgebra::BindArray(CodeWriter& code, const std::string& work, const std::string& var,
-                               std::size_t index) const {
-  code.Linef("const gbuf {}{{{}, {}}};", var, WorkPlus({Times(2 * index, "n")}, work),
-             WorkPlus({Times(2 * index + 1, "n")}, work));
+void GenericAlgebra::BindArray(CodeWriter& code, const std::string& var, std::size_t index) const {
+  code.Linef("const gbuf {}{{{}, {}}};", var, WorkPlus({Times(2 * index, "n")}),
+             WorkPlus({Times(2 * index + 1, "n")}));
 }
 
-void GenericAlgebra::BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
-                                std::size_t index, std::size_t arrays) const {
+void GenericAlgebra::BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                                std::size_t arrays) const {
   code.Linef("const gbuf {}{{{}, {}}};", var,
-             WorkPlus({Times(2 * arrays, "n"), Times(2 * index, "tri")}, work),
-             WorkPlus({Times(2 * arrays, "n"), Times(2 * index + 1, "tri")}, work));
+             WorkPlus({Times(2 * arrays, "n"), Times(2 * index, "tri")}),
+             WorkPlus({Times(2 * arrays, "n"), Times(2 * index + 1, "tri")}));
 }
 
 void GenericAlgebra::BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <memory>
 #include <regex>
 
 #include <fmt/format.h>
@@ -96,11 +98,13 @@ class Printer {
   void Leaves(const LoopInputs& in, const std::string& row) const {
     const std::vector<NodeId>& numbering = (codes_ != nullptr ? *codes_ : plan_.kernel).atoms;
     const std::size_t k = numbering.size();
+    // (A pre-pass's rows start at row0 of the trajectory.)
+    const std::string code_row = pre_fn_ ? "(row0 + " + row + ")" : row;
     for (std::size_t slot = 0; slot < k; ++slot) {
       const NodeId j = numbering[slot];
       if (std::find(in.atoms.begin(), in.atoms.end(), j) == in.atoms.end()) continue;
       code_.Linef("const gv {} = cx.leaf({}, static_cast<double>({} * {} + {}));",
-                  L(Role::kLeaf, j), L(Role::kAtom, j), row, k, slot + 1);
+                  L(Role::kLeaf, j), L(Role::kAtom, j), code_row, k, slot + 1);
     }
   }
 
@@ -150,14 +154,16 @@ class Printer {
       AtomScaling(&in.atoms);
       if (leaves) Leaves(in, row);
     };
-    // (A time mirror reads the rows from the last, lower.h, FormulaPlan::reversed.)
+    // (A time mirror reads the rows from the last, lower.h, FormulaPlan::reversed; so does a
+    // pre-pass whose caller's rows are reversed, `flip_`.)
     auto atoms = [&] {
-      loop_atoms(plan_.sweep().inputs, plan_.reversed ? "(n - 1 - i)" : "i",
+      loop_atoms(plan_.sweep().inputs, plan_.reversed != flip_ ? "(n - 1 - i)" : "i",
                  plan_.linear && plan_.sweep().needs_rem);
     };
     if (!plan_.linear) {
-      PrePasses(algebra, leaves);
-      rec.Columns(atoms, output);
+      const bool generic = algebra.Type() == "gv";
+      PrePasses(generic);
+      rec.Columns(atoms, output, [&](NodeId id) { PreColumn(id, generic); });
       return;
     }
     // The linear sweep runs backward, so its value at step i is the suffix's: the signal.
@@ -228,34 +234,115 @@ class Printer {
     }
   }
 
-  // The pre-passes (lower.h, PrePass), each in a block before the column evaluation binds its
-  // work memory: the sub-formula's own column evaluation (its time mirror's, over the reversed
-  // rows) in the work memory after the main evaluation's, with the main evaluation's derivative
-  // codes, writing its values at every row into the array the main evaluation reads.
-  void PrePasses(const Algebra& algebra, bool leaves) const {
-    const bool generic = algebra.Type() == "gv";
+  // ---- pre-passes (docs/codegen.md, "Pre-evaluated sub-formulas") -------------------------
+
+  // A pre-pass's function: `detail::NAME_preK` (exact) or `NAME_preK_gv` (generic), K its
+  // number in the formula's pre-passes, depth-first.
+  std::string PreName(const PrePass& pre, bool generic) const {
+    return fmt::format("{}_pre{}{}", kn_.value, pre_index_->at(&pre), generic ? "_gv" : "");
+  }
+
+  // Numbers this printer's pre-passes and theirs, depth-first (the top printer's map).
+  void NumberPrePasses(const FormulaPlan& plan) const {
+    for (const PrePass& pre : plan.pre) {
+      NumberPrePasses(*pre.plan);
+      const int k = static_cast<int>(pre_index_->size());
+      pre_index_->emplace(&pre, k);
+    }
+  }
+
+  // A printer of pre-pass `pre`'s function. Its rows are the caller's in the caller's planned
+  // time: reversed from the input's when the caller's are and the caller is a time mirror, or
+  // the other way round (`flip_`).
+  Printer Sub(const FormulaKernels& sub) const {
+    Printer printer(sub, code_);
+    printer.codes_ = codes_ != nullptr ? codes_ : &plan_.kernel;
+    printer.flip_ = flip_ != plan_.reversed;
+    printer.pre_fn_ = true;
+    printer.pre_index_ = pre_index_;
+    return printer;
+  }
+
+  // The functions of the pre-passes, nested ones first, in namespace detail (exact or generic).
+  void PreFunctions(bool generic) const {
+    if (pre_index_->empty()) NumberPrePasses(plan_);
     for (const PrePass& pre : plan_.pre) {
       const FormulaKernels sub{PlannedModel(model_, *pre.plan), *pre.plan, names_, kn_};
-      Printer printer(sub, code_);
-      printer.codes_ = &plan_.kernel;
-      code_.Open(fmt::format("{{  // the pre-pass of formula node {}", pre.node));
-      code_.Linef("double* const pre_work = work + {};",
-                  (generic ? plan_.pre_eval : plan_.pre_work).Cpp());
-      algebra.BindArray(code_, "work", "pre_out", pre.array);
-      RecurrenceEmitter rec(sub.model, sub.plan, algebra, code_, RecurrenceEmitter::kSweep,
-                            "pre_work");
-      const LoopInputs& in = sub.plan.sweep().inputs;
-      // (Its time mirror's rows are reversed from the main evaluation's, which may be reversed.)
-      const std::string row = sub.plan.reversed != plan_.reversed ? "(n - 1 - i)" : "i";
-      rec.Columns(
-          [&] {
-            printer.RowPointer(in.reads_state, row);
-            printer.Arithmetic(in);
-            printer.AtomScaling(&in.atoms);
-            if (leaves) printer.Leaves(in, row);
-          },
-          ColumnOutput::kRows);
-      code_.Close();
+      const Printer printer = Sub(sub);
+      printer.PreFunctions(generic);
+      printer.PreFunction(pre, PreName(pre, generic), generic);
+      code_.Line("");
+    }
+  }
+
+  // Pre-pass `pre`'s function, printed by its own printer: its formula node's value at every
+  // row of the n rows `states` into `pre_out`, by its own column evaluation; `row0` is the
+  // input's first row in the trajectory (the derivative codes' rows).
+  void PreFunction(const PrePass& pre, const std::string& name, bool generic) const {
+    code_.Linef(
+        "/// Pre-pass {} of `{}` (docs/codegen.md, \"Pre-evaluated sub-formulas\"): the value of",
+        pre_index_->at(&pre), kn_.value);
+    code_.Linef("/// formula node {} at every row of the n rows `states`{}, into pre_out.",
+                pre.node, flip_ ? " (read from the last)" : "");
+    const bool reads = plan_.kernel.reads_state;
+    if (generic) {
+      code_.Line("template <class C>");
+      code_.OpenCall("inline void " + name,
+                     {Param("const double*", "states", reads), "std::size_t n",
+                      Param("std::size_t", "row0", !plan_.kernel.atoms.empty()), "C& cx",
+                      "double* work", "const gbuf pre_out"},
+                     " noexcept {");
+      Body(GenericAlgebra(), /*leaves=*/true, ColumnOutput::kRows);
+    } else {
+      code_.OpenCall("inline void " + name,
+                     {Param("const double*", "states", reads), "std::size_t n", "double* work",
+                      "double* const pre_out"},
+                     " noexcept {");
+      Body(ExactAlgebra(), /*leaves=*/false, ColumnOutput::kRows);
+    }
+    code_.Close();
+  }
+
+  // The calls of the pre-passes that run once, before the column evaluation binds its work
+  // memory: each writes into the array the main evaluation reads its node from, with its work
+  // memory after the main evaluation's.
+  void PrePasses(bool generic) const {
+    for (const PrePass& pre : plan_.pre) {
+      if (!pre.per_column) PreCall(pre, generic, "states", "n", pre_fn_ ? "row0" : "0", pre.array);
+    }
+  }
+
+  // The call of pre-pass `pre` on `rows` rows from `states`, into column array `array` (or, with
+  // `column`, into that column).
+  void PreCall(const PrePass& pre, bool generic, const std::string& states, const std::string& rows,
+               const std::string& row0, std::size_t array, const std::string& column = "") const {
+    if (pre_index_->empty()) NumberPrePasses(plan_);
+    const std::string in = plan_.kernel.reads_state ? states : "nullptr";
+    const std::string work =
+        fmt::format("work + {}", (generic ? plan_.pre_eval : plan_.pre_work).Cpp());
+    if (generic) {
+      const std::string out = !column.empty() ? column
+                                              : fmt::format("gbuf{{work + {} * n, work + {} * n}}",
+                                                            2 * array, 2 * array + 1);
+      code_.Linef("detail::{}({}, {}, {}, cx, {}, {});", PreName(pre, true), in, rows,
+                  pre.plan->kernel.atoms.empty() ? "0" : row0, work, out);
+    } else {
+      const std::string out = !column.empty() ? column : fmt::format("work + {} * n", array);
+      code_.Linef("detail::{}({}, {}, {}, {});", PreName(pre, false), in, rows, work, out);
+    }
+  }
+
+  // The call of a pre-pass that runs once per window end e, on the rows [0, e] of this
+  // evaluation's time: the input's first e + 1 rows, or its last when they are read from the
+  // last.
+  void PreColumn(NodeId id, bool generic) const {
+    for (const PrePass& pre : plan_.pre) {
+      if (pre.node != id) continue;
+      const bool last = flip_ != plan_.reversed;
+      const std::string states = last ? "states + (n - 1 - e) * state_dim" : "states";
+      std::string row0 = last ? "n - 1 - e" : "0";
+      if (pre_fn_) row0 = last ? "row0 + (n - 1 - e)" : "row0";
+      PreCall(pre, generic, states, "e + 1", row0, 0, LocalName(Role::kColumn, id));
     }
   }
 
@@ -397,6 +484,12 @@ class Printer {
       Batch();
       OverTime();
       return;
+    }
+    if (!plan_.pre.empty()) {
+      code_.Line("namespace detail {");
+      PreFunctions(/*generic=*/false);
+      code_.Line("}  // namespace detail");
+      code_.Line("");
     }
     WorkSize();
     code_.Line("");
@@ -842,6 +935,7 @@ class Printer {
                 plan_.eval_doubles.IsConstant() ? "std::size_t" : "std::size_t n",
                 plan_.eval_doubles.Cpp());
     code_.Line("");
+    PreFunctions(/*generic=*/true);
     Eval();
     if (k > 0) {
       code_.Line("");
@@ -1204,9 +1298,14 @@ class Printer {
 
   const Model& model_;
   const FormulaPlan& plan_;
-  // The main evaluation's kernel plan when this printer prints one of its pre-passes (its
-  // atoms' derivative codes), else null.
+  // When this printer prints a pre-pass's function (pre_fn_): the formula's kernel plan (its
+  // atoms' derivative codes), and whether its rows are read from the last (flip_, see Sub).
   const KernelPlan* codes_ = nullptr;
+  bool flip_ = false;
+  bool pre_fn_ = false;
+  // The formula's pre-pass functions by pass (NumberPrePasses), shared by its printers.
+  std::shared_ptr<std::map<const PrePass*, int>> pre_index_ =
+      std::make_shared<std::map<const PrePass*, int>>();
   const Names& names_;
   const KernelNames& kn_;
   CodeWriter& code_;

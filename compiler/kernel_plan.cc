@@ -28,13 +28,16 @@ std::string DescribeClass(KernelClass kind) {
   return "";
 }
 
-KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated) {
+KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated,
+                      const std::vector<bool>& per_column) {
   KernelPlan plan;
   plan.root = root;
   const auto& fnodes = model.formulas.nodes();
   std::vector<bool> reach = model.Reachable(root);
   plan.pre_evaluated = pre_evaluated;
   plan.pre_evaluated.resize(fnodes.size(), false);
+  plan.pre_per_column = per_column;
+  plan.pre_per_column.resize(fnodes.size(), false);
   const auto& pre = plan.pre_evaluated;
   // The nodes the kernel computes itself: reached without passing through a pre-evaluated one.
   std::vector<bool> own(fnodes.size(), false);
@@ -64,7 +67,8 @@ KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& 
     plan.past_safe[id] = state || back_shifted ||
                          ((IsBoolean(n.op) || IsFuture(n.op)) && plan.past_safe[n.a] &&
                           (!IsBinary(n.op) || plan.past_safe[n.b]));
-    wi[id] = pre[id] || IsLeaf(n.op) || (IsBoolean(n.op) && operands_wi) ||
+    wi[id] = (pre[id] && !plan.pre_per_column[id]) || IsLeaf(n.op) ||
+             (IsBoolean(n.op) && operands_wi) ||
              (IsPast(n.op) && operands_wi && (!IsBinary(n.op) || plan.past_safe[n.a]));
     plan.stepped[id] = wi[id] && n.past;
     // A left operand read on windows [t'', t'] with t'' < t': X p and F/G[l,h] p with h <= 1

@@ -50,6 +50,10 @@ struct KernelPlan {
   // (docs/codegen.md, "Pre-evaluated sub-formulas"); the nodes only it reaches are not
   // planned, except the window-independent ones.
   std::vector<bool> pre_evaluated;
+  // Those of them evaluated once per window end (read on windows that end before the
+  // trajectory does, with a future operator in them): column nodes; the others are
+  // window-independent.
+  std::vector<bool> pre_per_column;
   bool has_past = false;  // a past operator is reachable
   // Empty, or why the kernels cannot evaluate the formula's past operators (an S whose left
   // operand reads before the window's start); `tltlc check` and `emit` report it.
@@ -59,9 +63,11 @@ struct KernelPlan {
   bool reads_state = false;
 };
 
-/// Plans the kernel of the formula rooted at `root`; `pre_evaluated` (by node id, or empty):
-/// the nodes a pre-pass computes (KernelPlan::pre_evaluated).
-KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated = {});
+/// Plans the kernel of the formula rooted at `root`; `pre_evaluated` and `per_column` (by
+/// node id, or empty): the nodes a pre-pass computes (KernelPlan::pre_evaluated) and those it
+/// computes once per window end.
+KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated = {},
+                      const std::vector<bool>& per_column = {});
 
 /// "linear", "quadratic" or "cubic", with the time and memory it costs, for headers and docs.
 std::string DescribeClass(KernelClass kind);

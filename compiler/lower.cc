@@ -17,6 +17,14 @@ void Poly::AddScaled(const Poly& other, std::int64_t factor) {
   for (const auto& [key, c] : other.clamped) AddClamped(key.first, key.second, factor * c);
 }
 
+Poly Poly::TimesN() const {
+  Poly out;
+  for (const auto& [power, c] : coef) out.Add(power + 1, c);
+  out.Add(3, tri);  // n * n (n + 1) / 2 <= n^3
+  for (const auto& [key, c] : clamped) out.AddClamped(key.first + 1, key.second, c);
+  return out;
+}
+
 void Poly::AtLeast(const Poly& other) {
   for (const auto& [power, c] : other.coef) coef[power] = std::max(coef[power], c);
   tri = std::max(tri, other.tri);
@@ -108,8 +116,12 @@ class Lowering {
       : model_(model) {
     plan_.def = &def;
     std::vector<bool> pre_evaluated(model.formulas.nodes().size(), false);
-    for (const PrePass& p : pre) pre_evaluated[p.node] = true;
-    plan_.kernel = PlanKernel(model, def.root, pre_evaluated);
+    std::vector<bool> per_column = pre_evaluated;
+    for (const PrePass& p : pre) {
+      pre_evaluated[p.node] = true;
+      per_column[p.node] = p.per_column;
+    }
+    plan_.kernel = PlanKernel(model, def.root, pre_evaluated, per_column);
     plan_.pre = std::move(pre);
     plan_.graph = model.formulas.nodes();
     for (FormulaNode& n : plan_.graph) n.op = MirrorOp(n.op);
@@ -886,9 +898,13 @@ class Lowering {
                                          arrays.begin());
       work.AtLeast(p.plan->work_doubles);
       eval.AtLeast(p.plan->eval_doubles);
-      plan_.tape_ops.AddScaled(p.plan->tape_ops, 1);
-      plan_.pre_reads_end = plan_.pre_reads_end || model_.formulas.node(p.node).future;
-      plan_.kernel.kind = std::max(plan_.kernel.kind, p.plan->kernel.kind);  // (the banner's)
+      // (Once per window end: n evaluations on at most n rows.)
+      plan_.tape_ops.AddScaled(p.per_column ? p.plan->tape_ops.TimesN() : p.plan->tape_ops, 1);
+      plan_.pre_reads_end =
+          plan_.pre_reads_end || (!p.per_column && model_.formulas.node(p.node).future);
+      // (The banner's class: the pre-passes' too, and cubic for one per window end.)
+      plan_.kernel.kind = std::max({plan_.kernel.kind, p.plan->kernel.kind,
+                                    p.per_column ? KernelClass::kCubic : plan_.kernel.kind});
     }
     plan_.work_doubles.AddScaled(work, 1);
     plan_.eval_doubles.AddScaled(eval, 1);
@@ -977,125 +993,167 @@ class Lowering {
 
 namespace {
 
-// How the kernels evaluate formula `root` (docs/codegen.md, "Past-time operators"): directly,
-// as its time mirror (`mirror`: an S left operand reads before its window's start, and the
-// mirror's column evaluation handles it as a U left operand), or with the pre-passes of the
-// S nodes `pre` (the mirror has the same problem: a U/T left operand also reads past its
-// window's end). Else `why` says why not.
+// How the kernels evaluate a formula (docs/codegen.md, "Past-time operators"): in its own
+// time, or as its time mirror (`flip`: an S left operand reads before its window's start,
+// which the mirror's column evaluation handles as a U left operand), and in either, after the
+// pre-passes of some S nodes (`pre`, lower.h, PrePass). `why`: why not, when no way works.
 struct Approach {
-  std::shared_ptr<const Model> mirror;
-  std::vector<NodeId> pre;
+  struct Pre {
+    NodeId node = 0;
+    bool per_column = false;
+    std::shared_ptr<const Approach> sub;  // how the pre-pass evaluates it (in the same time)
+  };
+  bool flip = false;
+  std::vector<Pre> pre;
   std::string why;
 };
 
-// The S nodes to pre-evaluate in formula `root`, top-down: each S whose left operand reads
-// before its window's start and that the main evaluation reaches, when its own kernels
-// evaluate it (as its time mirror) and it reads no future value while the main evaluation
-// reads it on a window that ends before the trajectory does (under a U/T left operand). Empty,
-// with `why`, when the formula still has an S that no kernel evaluates.
-std::vector<NodeId> PreEvaluated(const Model& model, NodeId root, std::string* why);
-
-// The spec with the formula graph's time mirror, when the kernels can evaluate `root` as its
-// mirror; else null. The mirror's value at the last position is the column evaluation's (the
-// linear sweep gives position 0 only).
-std::shared_ptr<const Model> MirrorFor(const Model& model, NodeId root) {
-  auto mirror = std::make_shared<Model>(model);
-  mirror->formulas = model.formulas.TimeMirror();
-  const KernelPlan plan = PlanKernel(*mirror, root);
-  if (!plan.past_unsupported.empty() || plan.kind == KernelClass::kLinear) return nullptr;
-  return mirror;
-}
-
-Approach ApproachFor(const Model& model, NodeId root) {
-  Approach out;
-  const std::string direct = PlanKernel(model, root).past_unsupported;
-  if (direct.empty()) return out;
-  out.mirror = MirrorFor(model, root);
-  if (out.mirror != nullptr) return out;
-  std::string why;
-  out.pre = PreEvaluated(model, root, &why);
-  if (out.pre.empty()) {
-    // The same in mirrored time: the mirror's column evaluation with pre-passes of the
-    // mirror's S nodes (the formula's U/T nodes whose left operand reads ahead).
+// The spec and its time mirror (frame 1), each with the other as its mirror, and the
+// approaches found so far by (frame, root).
+class Approaches {
+ public:
+  explicit Approaches(const Model& model) : spec_(model) {
     auto mirror = std::make_shared<Model>(model);
     mirror->formulas = model.formulas.TimeMirror();
-    std::string mirror_why;
-    out.pre = PreEvaluated(*mirror, root, &mirror_why);
-    if (!out.pre.empty()) out.mirror = mirror;
+    mirror_ = std::move(mirror);
   }
-  if (out.pre.empty()) {
-    out.why = direct +
-              ", and a `U`/`T` left operand reads past its window's end (so the formula's time "
-              "mirror has the same problem)" +
-              why;
-  }
-  return out;
-}
+  const Model& In(int frame) const { return frame == 0 ? spec_ : *mirror_; }
+  const std::shared_ptr<const Model>& mirror() const { return mirror_; }
 
-std::vector<NodeId> PreEvaluated(const Model& model, NodeId root, std::string* why) {
-  const auto& nodes = model.formulas.nodes();
-  const KernelPlan all = PlanKernel(model, root);
-  // own: reached by the main evaluation (not only through a pre-evaluated node); ends: read
-  // on a window that ends before the trajectory's last row (under a U/T left operand).
-  std::vector<bool> own(nodes.size(), false), ends(nodes.size(), false), pre(nodes.size(), false);
-  own[root] = true;
-  std::vector<NodeId> out;
-  for (std::size_t k = nodes.size(); k-- > 0;) {
-    const auto id = static_cast<NodeId>(k);
-    const FormulaNode& n = nodes[id];
-    if (!own[id] || IsLeaf(n.op)) continue;
-    if (IsPast(n.op) && IsBinary(n.op) && !all.past_safe[n.a] && !(n.future && ends[id]) &&
-        MirrorFor(model, id) != nullptr) {
-      pre[id] = true;
-      out.push_back(id);
-      continue;
-    }
-    own[n.a] = true;
-    ends[n.a] = ends[n.a] || ends[id] || n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen;
-    if (IsBinary(n.op)) {
-      own[n.b] = true;
-      ends[n.b] = ends[n.b] || ends[id];
-    }
+  // The approach for formula `root` of frame `frame`'s graph (`flip` relative to that frame).
+  std::shared_ptr<const Approach> For(int frame, NodeId root) {
+    const auto key = std::make_pair(frame, root);
+    if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    auto out = std::make_shared<Approach>(Find(frame, root));
+    memo_[key] = out;
+    return out;
   }
-  if (out.empty() || !PlanKernel(model, root, pre).past_unsupported.empty()) {
-    *why =
-        "; nor can its `S` sub-formulas be evaluated beforehand (one reads a future value under "
-        "a `U`/`T` left operand, or has such a left operand itself, or is in another `S` left "
-        "operand that reads back)";
-    return {};
+
+ private:
+  Approach Find(int frame, NodeId root) {
+    Approach out;
+    const std::string direct = PlanKernel(In(frame), root).past_unsupported;
+    if (direct.empty()) return out;
+    // The mirror's value at the last position is the column evaluation's (the linear sweep
+    // gives position 0 only).
+    const KernelPlan mirrored = PlanKernel(In(1 - frame), root);
+    if (mirrored.past_unsupported.empty() && mirrored.kind != KernelClass::kLinear) {
+      out.flip = true;
+      return out;
+    }
+    // With pre-passes, in the formula's own time, else in mirrored time (where the mirror's S
+    // nodes are the formula's U/T whose left operand reads ahead).
+    for (int f : {frame, 1 - frame}) {
+      out.pre = PreEvaluated(f, root);
+      if (!out.pre.empty()) {
+        out.flip = f != frame;
+        return out;
+      }
+    }
+    out.why = direct +
+              ", and a `U`/`T` left operand reads past its window's end, and neither the formula "
+              "nor its time mirror can evaluate its `S` sub-formulas beforehand";
+    return out;
   }
-  return out;
+
+  // The S nodes to pre-evaluate in formula `root` of frame `frame`, top-down: the outermost S
+  // nodes other than the root whose left operand reads before its window's start, in the main
+  // evaluation's reach, each with an approach of its own (and a column evaluation); once, or
+  // once per window end where it reads a future value on windows that end before the
+  // trajectory does (under a U/T left operand). Empty when the formula still has an S that no
+  // kernel evaluates.
+  std::vector<Approach::Pre> PreEvaluated(int frame, NodeId root) {
+    const Model& model = In(frame);
+    const auto& nodes = model.formulas.nodes();
+    const KernelPlan all = PlanKernel(model, root);
+    // own: reached by the main evaluation (not only through a pre-evaluated node); ends: read
+    // on a window that ends before the trajectory's last row (under a U/T left operand).
+    std::vector<bool> own(nodes.size(), false), ends(nodes.size(), false);
+    std::vector<bool> pre(nodes.size(), false), per_column(nodes.size(), false);
+    own[root] = true;
+    std::vector<Approach::Pre> out;
+    for (std::size_t k = nodes.size(); k-- > 0;) {
+      const auto id = static_cast<NodeId>(k);
+      const FormulaNode& n = nodes[id];
+      if (!own[id] || IsLeaf(n.op)) continue;
+      if (id != root && IsPast(n.op) && IsBinary(n.op) && !all.past_safe[n.a]) {
+        std::shared_ptr<const Approach> sub = For(frame, id);
+        if (sub->why.empty() && Planned(frame, id, *sub).kind != KernelClass::kLinear) {
+          pre[id] = true;
+          per_column[id] = n.future && ends[id];
+          out.push_back({id, per_column[id], std::move(sub)});
+          continue;
+        }
+      }
+      own[n.a] = true;
+      ends[n.a] = ends[n.a] || ends[id] || n.op == FormulaOp::kUntil || n.op == FormulaOp::kThen;
+      if (IsBinary(n.op)) {
+        own[n.b] = true;
+        ends[n.b] = ends[n.b] || ends[id];
+      }
+    }
+    if (out.empty()) return {};
+    const KernelPlan main = PlanKernel(model, root, pre, per_column);
+    if (!main.past_unsupported.empty() || main.kind == KernelClass::kLinear) return {};
+    return out;
+  }
+
+  // The kernel plan of formula `root` of frame `frame` by `approach` (for its class).
+  KernelPlan Planned(int frame, NodeId root, const Approach& approach) const {
+    const Model& model = In(approach.flip ? 1 - frame : frame);
+    std::vector<bool> pre(model.formulas.nodes().size(), false), per_column = pre;
+    for (const Approach::Pre& p : approach.pre) {
+      pre[p.node] = true;
+      per_column[p.node] = p.per_column;
+    }
+    return PlanKernel(model, root, pre, per_column);
+  }
+
+  const Model& spec_;
+  std::shared_ptr<const Model> mirror_;
+  std::map<std::pair<int, NodeId>, std::shared_ptr<const Approach>> memo_;
+};
+
+// The plan of formula `def` of frame `frame` by `approach`.
+FormulaPlan LowerBy(Approaches& all, int frame, const FormulaDef& def, const Approach& approach) {
+  const int planned = approach.flip ? 1 - frame : frame;
+  const Model& model = all.In(planned);
+  std::vector<PrePass> pre;
+  for (const Approach::Pre& p : approach.pre) {
+    PrePass pass;
+    pass.node = p.node;
+    pass.per_column = p.per_column;
+    auto sub = std::make_shared<FormulaDef>(def);
+    sub->root = p.node;
+    pass.plan = std::make_shared<const FormulaPlan>(LowerBy(all, planned, *sub, *p.sub));
+    pass.def = std::move(sub);
+    pre.push_back(std::move(pass));
+  }
+  FormulaPlan plan = Lowering(model, def, std::move(pre)).Run();
+  if (approach.flip) {
+    // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
+    // rows read from the last.
+    plan.reversed = true;
+    plan.mirror =
+        planned == 1 ? all.mirror() : std::shared_ptr<const Model>(&all.In(0), [](auto*) {});
+  }
+  return plan;
 }
 
 }  // namespace
 
 std::string UnsupportedPast(const Model& model, NodeId root) {
-  return ApproachFor(model, root).why;
+  Approaches all(model);
+  return all.For(0, root)->why;
 }
 
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
-  const Approach approach = ApproachFor(model, def.root);
-  // The model the kernels evaluate: the spec's, or the one with the time mirror.
-  const Model& planned = approach.mirror != nullptr ? *approach.mirror : model;
-  std::vector<PrePass> pre;
-  for (NodeId id : approach.pre) {
-    PrePass p;
-    p.node = id;
-    auto sub = std::make_shared<FormulaDef>(def);
-    sub->root = id;
-    p.plan = std::make_shared<const FormulaPlan>(LowerFormula(planned, *sub));
-    p.def = std::move(sub);
-    pre.push_back(std::move(p));
-  }
-  FormulaPlan plan = Lowering(planned, def, std::move(pre)).Run();
-  if (approach.mirror != nullptr) {
-    // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
-    // rows read from the last; the horizon is the formula's own, and so is the monitor (which
-    // re-evaluates the prefix: the formula is outside its fragment).
-    plan.reversed = true;
-    plan.mirror = approach.mirror;
-  }
-  if (approach.mirror != nullptr || !plan.pre.empty()) {
+  Approaches all(model);
+  const std::shared_ptr<const Approach> approach = all.For(0, def.root);
+  FormulaPlan plan = LowerBy(all, 0, def, *approach);
+  // The horizon is the formula's own, and so is the monitor (which re-evaluates the prefix
+  // when the formula is outside its fragment).
+  if (plan.reversed || !plan.pre.empty()) {
     plan.horizon = FormulaHorizons(model.formulas)[def.root];
   }
   plan.monitor = PlanMonitor(model, def.root);
@@ -1103,15 +1161,22 @@ FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
 }
 
 std::string DescribePasses(const FormulaPlan& plan) {
+  std::size_t per_column = 0;
+  for (const PrePass& p : plan.pre) per_column += p.per_column ? 1 : 0;
+  const std::string each =
+      per_column == 0 ? ""
+      : per_column == plan.pre.size()
+          ? ", once per window end (N times its cost)"
+          : fmt::format(", {} of them once per window end (N times their cost)", per_column);
   const std::string pre =
       plan.pre.empty()
           ? ""
           : fmt::format(
                 ", after {} pre-pass{} ({} sub-formula whose left operand reads {} its "
-                "window's {}, through its time mirror)",
+                "window's {}, through its time mirror{})",
                 plan.pre.size(), plan.pre.size() == 1 ? "" : "es",
                 plan.reversed ? "a `U` or `T`" : "an `S`", plan.reversed ? "past" : "before",
-                plan.reversed ? "end" : "start");
+                plan.reversed ? "end" : "start", each);
   if (plan.reversed) {
     return ", of the formula's time mirror over the reversed rows (an `S` left operand reads "
            "before its window's start)" +

@@ -54,6 +54,8 @@ struct Poly {
   /// Each coefficient the larger of its own and `other`'s: for polynomials with non-negative
   /// coefficients, an upper bound of both at every n >= 0.
   void AtLeast(const Poly& other);
+  /// An upper bound of n times the polynomial (for n >= 1).
+  Poly TimesN() const;
   /// `3 * n + 2 * (n * (n + 1) / 2)`, or `0`; `n` is the variable's name. A clamped term is
   /// `(n < K ? n : K)` (no <algorithm> needed).
   std::string Cpp(const std::string& n = "n") const;
@@ -150,6 +152,8 @@ struct PrePass {
   std::shared_ptr<const FormulaDef> def;    // the sub-formula as a formula of its own
   std::shared_ptr<const FormulaPlan> plan;  // its kernels' plan (reversed)
   std::size_t array = 0;                    // the main evaluation's column array it fills
+  // Once per window end e, on the rows [0, e] (KernelPlan::pre_per_column), else once.
+  bool per_column = false;
 };
 
 /// The plan of one formula's kernels.

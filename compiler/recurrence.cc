@@ -418,7 +418,8 @@ std::string RecurrenceEmitter::CVal(NodeId id, const std::string& a) const {
   return al_.Get(L(Role::kColumn, id), a);
 }
 
-void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput output) const {
+void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput output,
+                                const std::function<void(NodeId)>& pre_column) const {
   const auto& independent = plan_.kernel.window_independent;
   const auto& arrays = plan_.column_arrays;
   const auto& matrices = plan_.column_matrices;
@@ -426,10 +427,10 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
     code_.Line("const std::size_t tri = n * (n + 1) / 2;");
   for (std::size_t k = 0; k < arrays.size(); ++k) {
     const NodeId id = arrays[k];
-    al_.BindArray(code_, work_, L(independent[id] ? Role::kStepValues : Role::kColumn, id), k);
+    al_.BindArray(code_, L(independent[id] ? Role::kStepValues : Role::kColumn, id), k);
   }
   for (std::size_t k = 0; k < matrices.size(); ++k) {
-    al_.BindMatrix(code_, work_, L(Role::kMatrix, matrices[k]), k, arrays.size());
+    al_.BindMatrix(code_, L(Role::kMatrix, matrices[k]), k, arrays.size());
   }
   const auto& pre = plan_.kernel.pre_evaluated;
   // Window-independent nodes: one value per time step, in a forward loop (their past-time
@@ -482,7 +483,7 @@ void RecurrenceEmitter::Columns(const std::function<void()>& atoms, ColumnOutput
   // Every other node, one window end e at a time: column c[a] = rho(node, a, e), a <= e.
   code_.Open("for (std::size_t e = 0; e < n; ++e) {");
   for (NodeId id : plan_.kernel.nodes) {
-    if (!independent[id]) Column(id);
+    if (!independent[id]) Column(id, pre_column);
   }
   const NodeId root = plan_.kernel.root;
   if (output == ColumnOutput::kPrefix) code_.Linef("out[e] = {};", al_.Result(CVal(root, "0")));
@@ -587,7 +588,11 @@ void RecurrenceEmitter::PastStep(NodeId id, const std::string& out, const std::s
   }
 }
 
-void RecurrenceEmitter::Column(NodeId id) const {
+void RecurrenceEmitter::Column(NodeId id, const std::function<void(NodeId)>& pre_column) const {
+  if (plan_.kernel.pre_evaluated[id]) {  // its pre-pass on the rows [0, e]
+    pre_column(id);
+    return;
+  }
   if (IsPast(model_.formulas.node(id).op)) {
     // A past operator over a future one: on the window [0, e] its value at a reads its
     // operand's column at a and before, in one forward loop per column.

@@ -9,7 +9,6 @@
 
 #include <functional>
 #include <string>
-#include <utility>
 
 #include "code_writer.h"
 #include "lower.h"
@@ -58,11 +57,10 @@ class Algebra {
   virtual void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                              const Extent& offset, bool stack, const std::string& init) const = 0;
   /// Binds column array `index` (n values) and matrix `index` (n(n+1)/2 values) of the work
-  /// memory `work` (`work`, or a pre-pass's `pre_work`), after `arrays` arrays.
-  virtual void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
-                         std::size_t index) const = 0;
-  virtual void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
-                          std::size_t index, std::size_t arrays) const = 0;
+  /// memory, after `arrays` arrays.
+  virtual void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const = 0;
+  virtual void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                          std::size_t arrays) const = 0;
   /// Binds `row` to the part of matrix `matrix` that starts `offset` values in.
   virtual void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                        const std::string& offset) const = 0;
@@ -95,10 +93,9 @@ class ExactAlgebra : public Algebra {
                     const std::string& init) const override;
   void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                      const Extent& offset, bool stack, const std::string& init) const override;
-  void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
-                 std::size_t index) const override;
-  void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
-                  std::size_t index, std::size_t arrays) const override;
+  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                  std::size_t arrays) const override;
   void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                const std::string& offset) const override;
 };
@@ -136,10 +133,9 @@ class GenericAlgebra : public Algebra {
                     const std::string& init) const override;
   void DeclareBuffer(CodeWriter& code, const std::string& var, const Extent& size,
                      const Extent& offset, bool stack, const std::string& init) const override;
-  void BindArray(CodeWriter& code, const std::string& work, const std::string& var,
-                 std::size_t index) const override;
-  void BindMatrix(CodeWriter& code, const std::string& work, const std::string& var,
-                  std::size_t index, std::size_t arrays) const override;
+  void BindArray(CodeWriter& code, const std::string& var, std::size_t index) const override;
+  void BindMatrix(CodeWriter& code, const std::string& var, std::size_t index,
+                  std::size_t arrays) const override;
   void BindRow(CodeWriter& code, const std::string& row, const std::string& matrix,
                const std::string& offset) const override;
 };
@@ -157,16 +153,14 @@ class RecurrenceEmitter {
   /// Prints time loop `pass` of the plan (lower.h, FormulaPlan::passes); by default the sweep.
   /// A forward loop runs the past operators' mirrors in mirrored time: its step `i` is row
   /// `n - 1 - i`.
-  /// `work`: the work memory's name (a pre-pass's is `pre_work`).
   RecurrenceEmitter(const Model& model, const FormulaPlan& plan, const Algebra& algebra,
-                    CodeWriter& code, std::size_t pass = kSweep, std::string work = "work")
+                    CodeWriter& code, std::size_t pass = kSweep)
       : model_(model),
         plan_(plan),
         al_(algebra),
         code_(code),
         pass_(pass == kSweep ? plan.passes.size() - 1 : pass),
-        loop_(plan.passes[pass_]),
-        work_(std::move(work)) {}
+        loop_(plan.passes[pass_]) {}
   static constexpr std::size_t kSweep = ~std::size_t{0};
 
   /// The persistent state of every loop (declarations and initial values), and the arrays of
@@ -187,8 +181,10 @@ class RecurrenceEmitter {
   /// The column evaluation: the work bindings, the window-independent values per step (the
   /// atoms at row `s` from `atoms()`), every column, and `return` of the root's value.
   /// `head` runs inside the per-step loop before the atoms (the state row pointer).
-  void Columns(const std::function<void()>& atoms,
-               ColumnOutput output = ColumnOutput::kValue) const;
+  /// `pre_column(id)` prints the call of a pre-pass that evaluates node `id` once per window
+  /// end into its column (lower.h, PrePass::per_column).
+  void Columns(const std::function<void()>& atoms, ColumnOutput output = ColumnOutput::kValue,
+               const std::function<void(NodeId)>& pre_column = {}) const;
 
  private:
   // The back end's view: past operators as their mirrors (lower.h, FormulaPlan::graph).
@@ -214,7 +210,7 @@ class RecurrenceEmitter {
   // `w_max`), declared by the caller.
   void PastStep(NodeId id, const std::string& out, const std::string& i,
                 const std::string& w) const;
-  void Column(NodeId id) const;
+  void Column(NodeId id, const std::function<void(NodeId)>& pre_column) const;
   void UntilColumn(NodeId id) const;
 
   const Model& model_;
@@ -223,7 +219,6 @@ class RecurrenceEmitter {
   CodeWriter& code_;
   std::size_t pass_;
   const TimePass& loop_;
-  std::string work_;
 };
 
 }  // namespace tltl

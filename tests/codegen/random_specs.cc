@@ -209,9 +209,14 @@ class FormulaGen {
   std::string SinceAndUntil(int depth) {
     const std::string since = SinceLeft(depth);
     const char* ahead[] = {"F", "G", "X", "F[0,2]"};
-    switch (Uniform(0, 5)) {
+    switch (Uniform(0, 7)) {
       case 0:
         return "(" + since + " && " + TemporalLeft(depth) + ")";
+      case 6:  // a future value in the S, in a U left operand: once per window end
+        return "((((O " + FutureLeaf() + ") S " + Leaf() + ") && (F " + Leaf() + ")) U " + Leaf() +
+               ")";
+      case 7:  // pre-passes in a pre-pass
+        return "((" + SinceAndUntil(depth - 1) + " && (O " + Leaf() + ")) S " + Leaf() + ")";
       case 5:  // a U that reads ahead in an S left operand that reads back: in mirrored time
         return "(((O " + Leaf() + ") && ((" + ahead[Uniform(0, 3)] + " " + Leaf() + ") U " +
                Leaf() + ")) S " + Leaf() + ")";

@@ -197,22 +197,46 @@ TEST(TimeLoops, AUInAnSLeftOperandIsPreEvaluatedInMirroredTime) {
   EXPECT_NE(DescribePasses(p.plan).find("1 pre-pass (a `U` or `T` sub-formula"), std::string::npos);
 }
 
-TEST(TimeLoops, RefusedWhenTheMirrorCannotBeEvaluatedEither) {
-  const auto refused = [](const std::string& formula) {
+TEST(TimeLoops, AFutureValueInAULeftOperandIsPreEvaluatedPerWindowEnd) {
+  // The S reads a future value and the U's left operand reads it on windows that end at every
+  // step: its pre-pass runs once per window end, on the rows up to it, into its column.
+  const Planned p = Plan("(((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)");
+  ASSERT_EQ(p.plan.pre.size(), 1u);
+  const PrePass& pre = p.plan.pre[0];
+  EXPECT_TRUE(pre.per_column);
+  EXPECT_TRUE(p.plan.kernel.pre_per_column[pre.node]);
+  EXPECT_FALSE(p.plan.kernel.window_independent[pre.node]);  // a column node
+  EXPECT_FALSE(p.plan.pre_reads_end);                        // its columns are the prefixes' own
+  EXPECT_EQ(p.plan.kernel.kind, KernelClass::kCubic);
+  // n runs of the pre-pass: its tape n times over.
+  EXPECT_GE(p.plan.tape_ops.At(20), 20 * pre.plan->tape_ops.At(20));
+  EXPECT_NE(DescribePasses(p.plan).find("once per window end"), std::string::npos);
+}
+
+TEST(TimeLoops, EveryFormulaHasKernels) {
+  const auto why = [](const std::string& formula) {
     const testing::Compiled spec = Compile(std::string(kHeader) + "formula f = " + formula + "\n");
     EXPECT_TRUE(spec.ok) << spec.Render();
     return UnsupportedPast(spec.model, spec.model.outputs[0].root);
   };
-  EXPECT_EQ(refused("((O (x > 0)) S (y > 0)) T (x > 0)"), "");  // T's mirror
-  EXPECT_EQ(refused("(x > 0) T ((O (x > 0)) S (y > 0))"), "");
-  EXPECT_EQ(refused("((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)"), "");  // pre-pass
-  // An S over a future operator read under a U left operand: its values would depend on the
-  // column, in either direction of time.
-  EXPECT_NE(refused("(((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)")
-                .find("nor can its `S` sub-formulas be evaluated beforehand"),
-            std::string::npos);
-  EXPECT_EQ(refused("(O (x > 0)) S (y > 0)"), "");
-  EXPECT_EQ(refused("G (x > 0 -> O (F (y > 0)))"), "");
+  // Directly, as the time mirror (T's mirror too), with pre-passes in either time, and pre-passes
+  // with pre-passes of their own.
+  for (const char* formula :
+       {"G (x > 0 -> O (F (y > 0)))", "(O (x > 0)) S (y > 0)", "((O (x > 0)) S (y > 0)) T (x > 0)",
+        "(x > 0) T ((O (x > 0)) S (y > 0))", "((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)",
+        "((O (x > 0)) && ((F (x > 0)) U (y > 0))) S (x < 0.5)",
+        "(((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)",
+        "((((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)) S ((F (x > 0.25)) U (y < 0.5))",
+        "(((O ((((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0))) S (x < 0.5)) && X (y > 0)) U "
+        "(x > 0.5)"}) {
+    EXPECT_EQ(why(formula), "") << formula;
+  }
+  const Planned nested =
+      Plan("((((O (F (x > 0))) S (y > 0)) && F (x > 0)) U (y > 0)) S ((F (x > 0.25)) U (y < 0.5))");
+  EXPECT_TRUE(nested.plan.reversed);
+  std::size_t inner = 0;
+  for (const PrePass& pre : nested.plan.pre) inner += pre.plan->pre.size();
+  EXPECT_GE(inner, 1u);  // a pre-pass with a pre-pass
 }
 
 }  // namespace
