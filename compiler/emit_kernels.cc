@@ -31,7 +31,9 @@ std::string Param(const std::string& type, const std::string& name, bool used) {
 class Printer {
  public:
   Printer(const FormulaKernels& k, CodeWriter& code)
-      : model_(k.model), plan_(k.plan), names_(k.names), kn_(k.kn), code_(code) {}
+      : model_(k.model), plan_(k.plan), names_(k.names), kn_(k.kn), code_(code) {
+    NumberPrePasses(plan_);
+  }
 
   // ---- atoms ----------------------------------------------------------------------------
 
@@ -93,12 +95,11 @@ class Printer {
   }
 
   // The generic evaluation's leaves: value and code (1 + step * atoms + slot), for the
-  // atoms of `in` at row `row`.
-  // A pre-pass (lower.h, PrePass) numbers them as the main evaluation does (`codes_`).
+  // atoms of `in` at row `row`; a pre-pass's (lower.h, PrePass) as the formula numbers them
+  // (`codes_`), at the trajectory's rows (`row0` on).
   void Leaves(const LoopInputs& in, const std::string& row) const {
     const std::vector<NodeId>& numbering = (codes_ != nullptr ? *codes_ : plan_.kernel).atoms;
     const std::size_t k = numbering.size();
-    // (A pre-pass's rows start at row0 of the trajectory.)
     const std::string code_row = pre_fn_ ? "(row0 + " + row + ")" : row;
     for (std::size_t slot = 0; slot < k; ++slot) {
       const NodeId j = numbering[slot];
@@ -251,9 +252,9 @@ class Printer {
     }
   }
 
-  // A printer of pre-pass `pre`'s function. Its rows are the caller's in the caller's planned
-  // time: reversed from the input's when the caller's are and the caller is a time mirror, or
-  // the other way round (`flip_`).
+  // The printer of a pre-pass's function (`sub`: its plan). Its rows are its caller's in the
+  // caller's planned time: read from the last when the caller's are and the caller is not a
+  // time mirror, or the other way round (`flip_`).
   Printer Sub(const FormulaKernels& sub) const {
     Printer printer(sub, code_);
     printer.codes_ = codes_ != nullptr ? codes_ : &plan_.kernel;
@@ -265,7 +266,6 @@ class Printer {
 
   // The functions of the pre-passes, nested ones first, in namespace detail (exact or generic).
   void PreFunctions(bool generic) const {
-    if (pre_index_->empty()) NumberPrePasses(plan_);
     for (const PrePass& pre : plan_.pre) {
       const FormulaKernels sub{PlannedModel(model_, *pre.plan), *pre.plan, names_, kn_};
       const Printer printer = Sub(sub);
@@ -316,7 +316,6 @@ class Printer {
   // `column`, into that column).
   void PreCall(const PrePass& pre, bool generic, const std::string& states, const std::string& rows,
                const std::string& row0, std::size_t array, const std::string& column = "") const {
-    if (pre_index_->empty()) NumberPrePasses(plan_);
     const std::string in = plan_.kernel.reads_state ? states : "nullptr";
     const std::string work =
         fmt::format("work + {}", (generic ? plan_.pre_eval : plan_.pre_work).Cpp());
@@ -1303,7 +1302,8 @@ class Printer {
   const KernelPlan* codes_ = nullptr;
   bool flip_ = false;
   bool pre_fn_ = false;
-  // The formula's pre-pass functions by pass (NumberPrePasses), shared by its printers.
+  // The formula's pre-pass functions by pass (NumberPrePasses), shared by its printers (a
+  // pre-pass's printer takes its caller's, Sub).
   std::shared_ptr<std::map<const PrePass*, int>> pre_index_ =
       std::make_shared<std::map<const PrePass*, int>>();
   const Names& names_;

@@ -1012,13 +1012,17 @@ struct Approach {
 // approaches found so far by (frame, root).
 class Approaches {
  public:
-  explicit Approaches(const Model& model) : spec_(model) {
-    auto mirror = std::make_shared<Model>(model);
-    mirror->formulas = model.formulas.TimeMirror();
-    mirror_ = std::move(mirror);
+  explicit Approaches(const Model& model) : spec_(model) {}
+  // The spec (frame 0) or its time mirror (frame 1, made when first asked for).
+  const Model& In(int frame) { return frame == 0 ? spec_ : *mirror(); }
+  const std::shared_ptr<const Model>& mirror() {
+    if (mirror_ == nullptr) {
+      auto mirror = std::make_shared<Model>(spec_);
+      mirror->formulas = spec_.formulas.TimeMirror();
+      mirror_ = std::move(mirror);
+    }
+    return mirror_;
   }
-  const Model& In(int frame) const { return frame == 0 ? spec_ : *mirror_; }
-  const std::shared_ptr<const Model>& mirror() const { return mirror_; }
 
   // The approach for formula `root` of frame `frame`'s graph (`flip` relative to that frame).
   std::shared_ptr<const Approach> For(int frame, NodeId root) {
@@ -1099,7 +1103,7 @@ class Approaches {
   }
 
   // The kernel plan of formula `root` of frame `frame` by `approach` (for its class).
-  KernelPlan Planned(int frame, NodeId root, const Approach& approach) const {
+  KernelPlan Planned(int frame, NodeId root, const Approach& approach) {
     const Model& model = In(approach.flip ? 1 - frame : frame);
     std::vector<bool> pre(model.formulas.nodes().size(), false), per_column = pre;
     for (const Approach::Pre& p : approach.pre) {
@@ -1134,8 +1138,10 @@ FormulaPlan LowerBy(Approaches& all, int frame, const FormulaDef& def, const App
     // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
     // rows read from the last.
     plan.reversed = true;
-    plan.mirror =
-        planned == 1 ? all.mirror() : std::shared_ptr<const Model>(&all.In(0), [](auto*) {});
+    // (A pre-pass in mirrored time whose own mirror is the spec: not owned, see lower.h.)
+    plan.mirror = planned == 1
+                      ? all.mirror()
+                      : std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &all.In(0));
   }
   return plan;
 }

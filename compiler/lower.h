@@ -202,7 +202,9 @@ struct FormulaPlan {
   // "Past-time operators"): an S left operand reads before its window's start, which the
   // mirror's column evaluation handles as a U left operand that reads past its window's end.
   // Then `mirror` is the spec with the mirrored formula graph, and the plan is the mirror's
-  // (its kernel, graph, class and costs), except for the horizon and the monitor.
+  // (its kernel, graph, class and costs), except for the horizon and the monitor. (A pre-pass
+  // planned in mirrored time that runs in the spec's own has the spec itself as `mirror`, not
+  // owned: the plan lives no longer than the spec it was made from.)
   bool reversed = false;
   std::shared_ptr<const Model> mirror;
   // The pre-passes of the column evaluation, in the order they run (lower.h, PrePass); their
