@@ -69,6 +69,13 @@ BENCHMARK_CAPTURE(BM_Value, p_mirror, &past::p_mirror, &past::p_mirror_work_size
 BENCHMARK_CAPTURE(BM_Value, f_mirror, &past::f_mirror, &past::f_mirror_work_size)
     ->Arg(500)
     ->Arg(5000);
+// O(N^2): a pre-pass and the column evaluation, and each alone; O(N^3): a pre-pass per column.
+BENCHMARK_CAPTURE(BM_Value, p_pre, &past::p_pre, &past::p_pre_work_size)->Arg(500)->Arg(5000);
+BENCHMARK_CAPTURE(BM_Value, p_pre_s, &past::p_pre_s, &past::p_pre_s_work_size)->Arg(500)->Arg(5000);
+BENCHMARK_CAPTURE(BM_Value, f_pre_u, &past::f_pre_u, &past::f_pre_u_work_size)->Arg(500)->Arg(5000);
+BENCHMARK_CAPTURE(BM_Value, p_pre_column, &past::p_pre_column, &past::p_pre_column_work_size)
+    ->Arg(100)
+    ->Arg(300);
 BENCHMARK_TEMPLATE(BM_Monitor, past::p_once_monitor);
 BENCHMARK_TEMPLATE(BM_Monitor, past::f_eventually_monitor);
 BENCHMARK_TEMPLATE(BM_Monitor, past::p_since_monitor);
