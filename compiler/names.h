@@ -76,6 +76,9 @@ struct KernelNames {
   std::string vjp;        // NAME_vjp: the atoms' vector-Jacobian product
   std::string ops;        // NAME_ops: the tape length
   std::string eval_size;  // NAME_eval_size: the generic evaluation's work memory
+  // (A formula with pre-passes also has detail::NAME_preK and NAME_preK_gv, K = 0, 1, ...:
+  // emit_kernels.cc, PreName. They end in a digit or `_gv`, as no other name in namespace
+  // detail does, so they collide with nothing the table holds.)
 };
 
 /// Every identifier of a spec's header.
