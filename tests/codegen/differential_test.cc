@@ -346,9 +346,12 @@ TEST(Differential, BlockBoundariesOfTheLinearSweep) {
   for (const test::KernelEntry& k : test::Registry()) {
     const LoadedSpec& spec = Load(k.spec);
     const FormulaDef* def = spec.model.FindFormula(k.formula);
-    if (PlanKernel(spec.model, def->root).kind != KernelClass::kLinear) continue;
+    // (Only the linear sweep has blocks: a formula whose kernels are its time mirror's column
+    // evaluation is not one, though its own kernel plan may be linear.)
+    const FormulaPlan plan = LowerFormula(spec.model, *def);
+    if (!plan.linear) continue;
     ++linear;
-    if (LowerFormula(spec.model, *def).block_steps > 0) ++blocked;
+    if (plan.block_steps > 0) ++blocked;
     const std::size_t dim = spec.model.state_dim;
     for (std::size_t n : ns) {
       if (failures >= 10) break;
