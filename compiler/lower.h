@@ -142,11 +142,13 @@ struct TimePass {
 struct FormulaPlan;
 
 /// A sub-formula whose values at every row the column evaluation computes before its own
-/// loops (docs/codegen.md, "Pre-evaluated sub-formulas"): an `S` whose left operand reads
-/// before its window's start, in a formula that also has a `U`/`T` left operand reading past
-/// its window's end. The pre-pass is the sub-formula's own kernels' column evaluation (its time
-/// mirror's, over the reversed rows); it writes the values into the array the main evaluation
-/// reads the node from (KernelPlan::pre_evaluated), with the main evaluation's derivative codes.
+/// loops, or once per window end (docs/codegen.md, "Pre-evaluated sub-formulas"): an `S` whose
+/// left operand reads before its window's start, in a formula that also has a `U`/`T` left
+/// operand reading past its window's end. The pre-pass is the sub-formula's own kernels'
+/// column evaluation (its time mirror's, over the reversed rows, with pre-passes of its own if
+/// it needs them), a function of the header (emit_kernels.cc, PreFunction); it writes the
+/// values into the array or column the main evaluation reads the node from
+/// (KernelPlan::pre_evaluated), with the main evaluation's derivative codes.
 struct PrePass {
   NodeId node = 0;
   std::shared_ptr<const FormulaDef> def;    // the sub-formula as a formula of its own
@@ -209,8 +211,8 @@ struct FormulaPlan {
   std::shared_ptr<const Model> mirror;
   // The pre-passes of the column evaluation, in the order they run (lower.h, PrePass); their
   // work memory starts after the main evaluation's own, `pre_work` (exact) and `pre_eval`
-  // (generic) doubles in. `pre_reads_end`: a pre-evaluated node has a future operator, so its
-  // values are those of the whole window and the prefix kernel evaluates each prefix.
+  // (generic) doubles in. `pre_reads_end`: a node pre-evaluated once has a future operator,
+  // so its values are those of the whole window and the prefix kernel evaluates each prefix.
   std::vector<PrePass> pre;
   Poly pre_work, pre_eval;
   bool pre_reads_end = false;
