@@ -40,13 +40,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& 
   plan.pre_per_column.resize(fnodes.size(), false);
   const auto& pre = plan.pre_evaluated;
   // The nodes the kernel computes itself: reached without passing through a pre-evaluated one.
-  std::vector<bool> own(fnodes.size(), false);
-  own[root] = true;
-  for (std::size_t id = fnodes.size(); id-- > 0;) {
-    if (!own[id] || pre[id] || IsLeaf(fnodes[id].op)) continue;
-    own[fnodes[id].a] = true;
-    if (IsBinary(fnodes[id].op)) own[fnodes[id].b] = true;
-  }
+  const std::vector<bool> own = model.Reachable(root, pre);
   plan.window_independent.assign(fnodes.size(), false);
   plan.left_safe.assign(fnodes.size(), false);
   plan.past_safe.assign(fnodes.size(), false);

@@ -300,12 +300,14 @@ bool Model::IsBoolean(std::uint32_t i) const {
   return false;
 }
 
-std::vector<bool> Model::Reachable(NodeId root) const {
+std::vector<bool> Model::Reachable(NodeId root) const { return Reachable(root, {}); }
+
+std::vector<bool> Model::Reachable(NodeId root, const std::vector<bool>& stop) const {
   const auto& nodes = formulas.nodes();
   std::vector<bool> reach(nodes.size(), false);
   reach[root] = true;
   for (std::size_t id = nodes.size(); id-- > 0;) {
-    if (!reach[id] || IsLeaf(nodes[id].op)) continue;
+    if (!reach[id] || IsLeaf(nodes[id].op) || (id < stop.size() && stop[id])) continue;
     reach[nodes[id].a] = true;
     if (IsBinary(nodes[id].op)) reach[nodes[id].b] = true;
   }

@@ -226,6 +226,9 @@ struct Model {
   bool IsBoolean(std::uint32_t i) const;
   /// By formula node id: whether `root` reaches the node (one pass, children have smaller ids).
   std::vector<bool> Reachable(NodeId root) const;
+  /// The same without passing through the nodes `stop` marks (by node id; they are reached,
+  /// their operands only through other nodes).
+  std::vector<bool> Reachable(NodeId root, const std::vector<bool>& stop) const;
   /// The atoms `root` uses, ascending.
   std::vector<NodeId> AtomsOf(NodeId root) const;
   /// The formula named `name`, or nullptr.
