@@ -49,6 +49,7 @@ add_custom_command(
 
 add_library(tltl_backend STATIC
   algebra.cc
+  argument_sweep.cc
   codegen.cc
   derivative.cc
   emit_kernels.cc

@@ -193,6 +193,12 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
     code.Linef("//   {}: {}{}", model.outputs[k].name, DescribeClass(plans[k].kernel.kind),
                DescribePasses(plans[k]));
     code.Linef("//     {}", CostLine(plans[k]));
+    if (plans[k].args.used) {
+      const int roots = plans[k].args.roots_after;
+      code.Linef("//     value kernel: {} square root{} after the loop, and per step", roots,
+                 roots == 1 ? "" : "s");
+      code.Linef("//     {}", ValueCostLine(plans[k]));
+    }
     code.Linef("//     {}", OverTimeCostLine(plans[k]));
     code.Linef("//     horizon {}", DescribeHorizon(plans[k].horizon));
   }

@@ -125,6 +125,19 @@ class Printer {
         work ? fmt::format(",\n/// with caller work memory of {}(n) doubles;", kn_.work_size)
              : ";");
     code_.Line("/// NaN when n == 0 or when a state the formula reads is NaN.");
+    if (plan_.args.used) {
+      std::string atoms;
+      int count = 0;
+      for (NodeId j : plan_.kernel.atoms) {
+        if (!plan_.args.arg_only[j]) continue;
+        atoms += (atoms.empty() ? "" : ", ") + L(Role::kAtom, j);
+        ++count;
+      }
+      code_.Linef("/// Sweeps {} on {} and takes {} after the loop", atoms,
+                  count == 1 ? "its square root's argument" : "their square roots' arguments",
+                  count == 1 ? "the root" : "the roots");
+      code_.Line("/// (docs/codegen.md, \"Square roots after the sweep\").");
+    }
     if (plan_.finite_horizon()) {
       code_.Linef("/// Reads only the rows 0..min(n-1, {}) (the formula's horizon).",
                   plan_.horizon);
@@ -169,9 +182,18 @@ class Printer {
     }
     // The linear sweep runs backward, so its value at step i is the suffix's: the signal.
     const bool signal = output == ColumnOutput::kSignal;
-    // The exact kernels take their atoms from block buffers (lower.cc, PlanBlocks).
-    const bool blocks = plan_.block_steps > 0 && !leaves;
+    // The exact kernels take their atoms from block buffers (lower.cc, PlanBlocks). The value
+    // kernel may take some square roots after the sweep (argument_sweep.h); when it takes
+    // them all there, it computes its atoms one step at a time (the blocks are for the roots).
+    const bool blockable = plan_.block_steps > 0 && !leaves;
+    const ArgumentSweep* args = blockable && output == ColumnOutput::kValue && algebra.Exact() &&
+                                        !algebra.Lanes() && plan_.args.used && !pre_fn_
+                                    ? &plan_.args
+                                    : nullptr;
+    const bool blocks = blockable && (args == nullptr || !args->roots.empty());
+    rec.SweepArguments(args);
     rec.SweepState();
+    if (args != nullptr) ArgumentState(*args);
     if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
@@ -195,28 +217,40 @@ class Printer {
       // One loop over the steps, as without blocks; when it reaches a step before the current
       // block, the next block's atoms (a condition on the time index only). So the sweep's
       // state stays in registers and the step's code is not unrolled apart from the blocks.
-      BlockBuffers();
+      BlockBuffers(args);
       code_.Line("std::size_t start = n;  // the current block's first step (none yet)");
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
       code_.Open("if (i < start) {  // the next block: the steps [start, end)");
       code_.Line("const std::size_t end = i + 1;");
       code_.Linef("start = end > {0}u ? end - {0}u : 0;", plan_.block_steps);
       BlockPrefetch();
-      BlockAtoms();
+      BlockAtoms(args);
       code_.Close();
       if (plan_.sweep().needs_rem) {
         code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
       }
-      for (NodeId j : plan_.kernel.atoms) {
+      for (NodeId j : args != nullptr ? args->atoms : plan_.kernel.atoms) {
         code_.Linef("const double {} = {}[i - start];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
       }
+      if (args != nullptr) {
+        for (NodeId j : plan_.kernel.atoms) {
+          if (!args->arg_only[j]) continue;
+          code_.Linef("const double {} = {}[i - start];  // the square root's argument",
+                      L(Role::kArgument, j), L(Role::kBlockArith, args->root_of[j]));
+        }
+      }
+    } else if (args != nullptr) {
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      ArgumentAtoms(*args);
     } else {
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
       atoms();
     }
     rec.NanFlagUpdate();
     rec.Step();
-    if (signal && plan_.flagged_atoms.empty()) {
+    if (args != nullptr) {
+      ArgumentStep(*args, rec);  // the root's value comes after the loop
+    } else if (signal && plan_.flagged_atoms.empty()) {
       code_.Linef("out[i] = {};", algebra.Result(rec.RootValue()));
     } else if (signal) {
       code_.Linef("out[i] = {};",
@@ -228,6 +262,7 @@ class Printer {
     rec.BlockEnds();
     code_.Close();
     if (signal) return;
+    if (args != nullptr) ArgumentsAfter(*args);
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
     } else {
@@ -349,19 +384,25 @@ class Printer {
 
   // The block buffers: each atom's values at the steps [start, end) of the block, each root's
   // argument (then its value) and each value carried past the roots. The roots' buffers start
-  // zeroed: sqrt_lanes reads all of them, also past a short block's end.
-  void BlockBuffers() const {
+  // zeroed: sqrt_lanes reads all of them, also past a short block's end. With `args`
+  // (argument_sweep.h) only the atoms and carried values the sweep still needs; the roots of
+  // the arguments-only atoms keep their arguments.
+  void BlockBuffers(const ArgumentSweep* args = nullptr) const {
     const int b = plan_.block_steps;
     code_.Linef("// The atoms are computed {} steps at a time into these block buffers, in loops",
                 b);
     code_.Line("// without a dependence between steps (so they vectorize), then swept over.");
     for (NodeId id : plan_.split.carried) {
-      code_.Linef("double {}[{}];", L(Role::kBlockArith, id), b);
+      if (args == nullptr || args->needed[id]) {
+        code_.Linef("double {}[{}];", L(Role::kBlockArith, id), b);
+      }
     }
     for (NodeId id : plan_.split.roots) {
       code_.Linef("double {}[{}] = {{}};", L(Role::kBlockArith, id), b);
     }
-    for (NodeId j : plan_.kernel.atoms) code_.Linef("double {}[{}];", L(Role::kBlockAtom, j), b);
+    for (NodeId j : args != nullptr ? args->atoms : plan_.kernel.atoms) {
+      code_.Linef("double {}[{}];", L(Role::kBlockAtom, j), b);
+    }
   }
 
   // Each block reads its rows forward (so that its loops vectorize) while the blocks go
@@ -381,50 +422,195 @@ class Printer {
 
   // The block's atoms: the steps start + j for j in [0, end - start), with the batch kernel's
   // square-root split over steps instead of lanes: the arithmetic before the roots, the roots
-  // on whole blocks (detail::sqrt_lanes, 8 steps per call), the rest and the atoms.
-  void BlockAtoms() const {
+  // on whole blocks (detail::sqrt_lanes, 8 steps per call), the rest and the atoms. With
+  // `args` (argument_sweep.h), only what the sweep still needs: no root of an arguments-only
+  // atom, nor the arithmetic after it.
+  void BlockAtoms(const ArgumentSweep* args = nullptr) const {
     const SqrtSplit& split = plan_.split;
+    auto needed = [&](NodeId id) { return args == nullptr || args->needed[id]; };
     const std::string loop = "for (std::size_t j = 0; j < end - start; ++j) {";
     const std::string row = "const double* const s = states + (start + j) * state_dim;";
     code_.Open(loop);
-    if (split.reads_state_before) code_.Line(row);
+    if (args != nullptr ? args->reads_state_before : split.reads_state_before) code_.Line(row);
     for (NodeId id : plan_.kernel.scalars) {
       if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
-      if (plan_.folded[id]) continue;
+      if (plan_.folded[id] || !needed(id)) continue;
       Statement(id, false);
     }
     for (NodeId id : split.carried) {
-      code_.Linef("{}[j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
+      if (needed(id)) code_.Linef("{}[j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
       code_.Linef("{}[j] = {};  // the argument", L(Role::kBlockArith, id),
                   ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
     }
     code_.Close();
-    for (NodeId id : split.roots) {
+    for (NodeId id : args != nullptr ? args->roots : split.roots) {
       for (int k = 0; k < plan_.block_steps; k += kLanes) {
         code_.Linef("detail::sqrt_lanes({}{});", L(Role::kBlockArith, id),
                     k == 0 ? std::string() : fmt::format(" + {}", k));
       }
     }
+    const std::vector<NodeId>& atoms = args != nullptr ? args->atoms : plan_.kernel.atoms;
+    if (args != nullptr && atoms.empty()) return;
     code_.Open(loop);
-    if (split.reads_state_after) code_.Line(row);
+    if (args != nullptr ? args->reads_state_after : split.reads_state_after) code_.Line(row);
     for (NodeId id : split.carried) {
+      if (!needed(id)) continue;
       code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
     }
     for (NodeId id : plan_.kernel.scalars) {
-      if (!split.after[id] || plan_.folded[id]) continue;
+      if (!split.after[id] || plan_.folded[id] || !needed(id)) continue;
       if (model_.arith.node(id).op == ScalarOp::kSqrt) {
         code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
       } else {
         Statement(id, false);
       }
     }
-    AtomScaling();
-    for (NodeId j : plan_.kernel.atoms) {
+    AtomScaling(&atoms);
+    for (NodeId j : atoms) {
       code_.Linef("{}[j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
     }
     code_.Close();
+  }
+
+  // ---- square roots after the sweep (argument_sweep.h) ----------------------------------
+
+  // The running min/max on arguments (from the identity), and the kept top-layer values.
+  void ArgumentState(const ArgumentSweep& args) const {
+    auto identity = [](bool max) { return max ? "-detail::inf" : "detail::inf"; };
+    for (NodeId id : args.arg_nodes) {
+      if (plan_.graph[id].op != FormulaOp::kEventually &&
+          plan_.graph[id].op != FormulaOp::kAlways) {
+        continue;
+      }
+      code_.Linef("double {} = {};  // on arguments", L(Role::kArgAccum, id),
+                  identity(args.arg_max[id]));
+    }
+    for (std::size_t c = 0; c < args.channels.size(); ++c) {
+      const ArgumentSweep::Channel& ch = args.channels[c];
+      code_.Linef("double {} = {};  // formula node {} over atom {}, on arguments",
+                  L(Role::kChannel, static_cast<NodeId>(c)), identity(ch.max), ch.node, ch.atom);
+    }
+    for (NodeId id : args.kept) {
+      code_.Linef("double {} = 0.0;  // at the latest step", L(Role::kKept, id));
+    }
+  }
+
+  // One step's atoms when every root is taken after the sweep: the statements they and the
+  // arguments need, the arguments, and the other atoms.
+  void ArgumentAtoms(const ArgumentSweep& args) const {
+    RowPointer(args.reads_state_before || args.reads_state_after);
+    if (plan_.sweep().needs_rem) {
+      code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
+    }
+    for (NodeId id : plan_.kernel.scalars) {
+      const ScalarNode& n = model_.arith.node(id);
+      if (n.op == ScalarOp::kState || plan_.folded[id] || !args.needed[id]) continue;
+      Statement(id, false);
+    }
+    for (NodeId j : plan_.kernel.atoms) {
+      if (!args.arg_only[j]) continue;
+      code_.Linef("const double {} = {};  // the square root's argument", L(Role::kArgument, j),
+                  ScalarOperandCpp(model_.arith, model_.arith.node(args.root_of[j]).a));
+    }
+    AtomScaling(&args.atoms);
+  }
+
+  // A node's value on arguments at the current step.
+  std::string ArgumentValue(NodeId id) const {
+    const FormulaNode& n = plan_.graph[id];
+    if (n.op == FormulaOp::kAtom) return L(Role::kArgument, n.a);
+    if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
+      return L(Role::kArgAccum, id);
+    }
+    return L(Role::kArgValue, id);
+  }
+
+  // One step on arguments (after the sweep's own): the nodes, the channels, the kept values.
+  void ArgumentStep(const ArgumentSweep& args, const RecurrenceEmitter& rec) const {
+    const ExactAlgebra al;
+    auto op = [&](bool max, const std::string& a, const std::string& b, NodeId id) {
+      const bool fast = plan_.node(id).covered;
+      return max ? al.Max(a, b, fast) : al.Min(a, b, fast);
+    };
+    for (NodeId id : args.arg_nodes) {
+      const FormulaNode& n = plan_.graph[id];
+      if (n.op == FormulaOp::kAtom) continue;
+      const bool max = args.arg_max[id];
+      if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
+        const std::string g = L(Role::kArgAccum, id);
+        code_.Linef("{} = {};", g, op(max, ArgumentValue(n.a), g, id));
+      } else {
+        code_.Linef("const double {} = {};", L(Role::kArgValue, id),
+                    op(max, ArgumentValue(n.a), ArgumentValue(n.b), id));
+      }
+    }
+    for (std::size_t c = 0; c < args.channels.size(); ++c) {
+      const ArgumentSweep::Channel& ch = args.channels[c];
+      std::string acc = L(Role::kChannel, static_cast<NodeId>(c));
+      const std::string var = acc;
+      for (auto it = ch.leaves.rbegin(); it != ch.leaves.rend(); ++it) {
+        acc = op(ch.max, ArgumentValue(*it), acc, ch.node);
+      }
+      code_.Linef("{} = {};", var, acc);
+    }
+    for (NodeId id : args.kept) code_.Linef("{} = {};", L(Role::kKept, id), rec.Value(id));
+  }
+
+  // Atom j's robustness from a value `x` of its square root's argument: its margin's chain
+  // down to the root (argument_sweep.cc, ChainOf), spelled as the atom's statements are, and
+  // its scaling.
+  std::string AtomOfArgument(NodeId j, NodeId root, const std::string& x) const {
+    const ScalarGraph& g = model_.arith;
+    ScalarNaming naming;
+    naming.value = "@";
+    std::function<std::string(NodeId)> chain = [&](NodeId id) -> std::string {
+      if (id == root) return fmt::format("detail::scalar_sqrt({})", x);
+      const ScalarNode& n = g.node(id);
+      const NodeId operand = Arity(n.op) > 1 && g.IsConst(n.a) ? n.b : n.a;
+      std::string text = ScalarExprCpp(g, id, naming);
+      const std::string name = fmt::format("@{}", operand);
+      const std::string inner = chain(operand);
+      text.replace(text.find(name), name.size(), operand == root ? inner : "(" + inner + ")");
+      return text;
+    };
+    const Atom& atom = model_.atoms[j];
+    const std::string margin = chain(atom.margin);
+    if (atom.scale == 1) return margin;
+    return fmt::format("({}) * {}", margin, CppDouble(1 / atom.scale));
+  }
+
+  // After the loop: the hoisted nodes from their channels, the top layer's && and ||, and the
+  // root's value as `result`.
+  void ArgumentsAfter(const ArgumentSweep& args) const {
+    const ExactAlgebra al;
+    auto value = [&](NodeId id) {
+      const bool kept = std::find(args.kept.begin(), args.kept.end(), id) != args.kept.end();
+      return L(kept ? Role::kKept : Role::kFinal, id);
+    };
+    code_.Line("// The square roots of the hoisted nodes' extreme arguments, and the top layer.");
+    for (NodeId v : args.hoisted) {
+      const bool max = plan_.graph[v].op == FormulaOp::kEventually;
+      const bool fast = plan_.node(v).covered;
+      std::string acc;
+      for (std::size_t c = args.channels.size(); c-- > 0;) {
+        const ArgumentSweep::Channel& ch = args.channels[c];
+        if (ch.node != v) continue;
+        const std::string h = AtomOfArgument(ch.atom, args.root_of[ch.atom],
+                                             L(Role::kChannel, static_cast<NodeId>(c)));
+        acc = acc.empty() ? h : (max ? al.Max(h, acc, fast) : al.Min(h, acc, fast));
+      }
+      code_.Linef("const double {} = {};", L(Role::kFinal, v), acc);
+    }
+    for (NodeId id : args.after) {
+      const FormulaNode& n = plan_.graph[id];
+      const bool fast = plan_.node(id).covered;
+      const std::string a = value(n.a), b = value(n.b);
+      code_.Linef("const double {} = {};", L(Role::kFinal, id),
+                  n.op == FormulaOp::kOr ? al.Max(a, b, fast) : al.Min(a, b, fast));
+    }
+    code_.Linef("result = {};", value(plan_.kernel.root));
   }
 
   // A formula of finite horizon H reads only the rows 0..min(n-1, H) (horizon.h), so its

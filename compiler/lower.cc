@@ -108,6 +108,21 @@ std::string SoftBound::Text() const {
 
 FormulaOp MirrorOp(FormulaOp op) { return IsPast(op) ? TimeMirrorOp(op) : op; }
 
+std::vector<NodeId> StatementOperands(const Model& model, const FormulaPlan& plan, NodeId id) {
+  if (auto r = plan.loops.by_root.find(id); r != plan.loops.by_root.end()) {
+    return r->second.deps;  // a loop: what it reads besides the state row
+  }
+  if (auto f = plan.mul_add.find(id); f != plan.mul_add.end()) {
+    return {f->second.x, f->second.y, f->second.c};
+  }
+  const ScalarNode& n = model.arith.node(id);
+  std::vector<NodeId> c;
+  const int arity = Arity(n.op);
+  if (arity > 0) c.push_back(n.a);
+  if (arity > 1) c.push_back(n.b);
+  return c;
+}
+
 namespace {
 
 class Lowering {
@@ -150,6 +165,7 @@ class Lowering {
     PlanLoopInputs();
     PlanSqrtSplit();
     PlanBlocks();
+    plan_.args = PlanArgumentSweep(model_, plan_);
     PlanStep();
     PlanMemory();
     PlanPrePasses();
@@ -659,20 +675,8 @@ class Lowering {
     }
   }
 
-  // The operands a scalar node's statement reads: a loop's dependences, a mul_add's x, y, c.
   std::vector<NodeId> StatementOperands(NodeId id) const {
-    if (auto r = plan_.loops.by_root.find(id); r != plan_.loops.by_root.end()) {
-      return r->second.deps;  // a loop: what it reads besides the state row
-    }
-    if (auto f = plan_.mul_add.find(id); f != plan_.mul_add.end()) {
-      return {f->second.x, f->second.y, f->second.c};
-    }
-    const ScalarNode& n = model_.arith.node(id);
-    std::vector<NodeId> c;
-    const int arity = Arity(n.op);
-    if (arity > 0) c.push_back(n.a);
-    if (arity > 1) c.push_back(n.b);
-    return c;
+    return ::tltl::StatementOperands(model_, plan_, id);
   }
 
   // The batch step in three parts, so that its square roots run on whole vectors of lanes
@@ -1218,8 +1222,9 @@ std::string OverTimeCostLine(const FormulaPlan& plan) {
       signal, plan.linear ? ", prefix one evaluation per row (N^2)" : "", plan.monitor.why_not);
 }
 
-std::string CostLine(const FormulaPlan& plan) {
-  const StepCost& c = plan.step;
+namespace {
+
+std::string StepCostText(const FormulaPlan& plan, const StepCost& c) {
   const std::size_t flagged = plan.flagged_atoms.size();
   std::string nan_checks;
   if (flagged > 0) {
@@ -1230,13 +1235,24 @@ std::string CostLine(const FormulaPlan& plan) {
     minmax = c.minmax == 0 ? plan.clamped_minmax.Text()
                            : fmt::format("{} + {}", c.minmax, plan.clamped_minmax.Text());
   }
+  return fmt::format(
+      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state", c.sqrt,
+      minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles);
+}
+
+}  // namespace
+
+std::string CostLine(const FormulaPlan& plan) {
   std::string work;
   if (plan.linear && plan.needs_work()) {
     work = fmt::format(", and {} in work memory", plan.work_doubles.Text());
   }
-  return fmt::format(
-      "{} sqrt, {} min/max, {} add/sub, {} mul/div, {} other math{}; {} doubles of state{}", c.sqrt,
-      minmax, c.addsub, c.muldiv, c.transcendental, nan_checks, c.state_doubles, work);
+  return StepCostText(plan, plan.step) + work;
+}
+
+std::string ValueCostLine(const FormulaPlan& plan) {
+  if (!plan.args.used) return "";
+  return StepCostText(plan, plan.args.step);
 }
 
 }  // namespace tltl

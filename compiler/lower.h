@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "argument_sweep.h"
 #include "horizon.h"
 #include "kernel_plan.h"
 #include "model.h"
@@ -185,6 +186,8 @@ struct FormulaPlan {
   // The single sweep (NAME, NAME_signal) computes its atoms this many steps at a time into
   // block buffers, then sweeps over the block; 0: one step at a time (lower.cc, PlanBlocks).
   int block_steps = 0;
+  // The single value kernel's square roots after the sweep (argument_sweep.h).
+  ArgumentSweep args;
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
   StepCost step;                     // one step of the sweep as emitted (the banner)
@@ -253,6 +256,10 @@ inline const Model& PlannedModel(const Model& model, const FormulaPlan& plan) {
   return plan.reversed ? *plan.mirror : model;
 }
 
+/// The scalar nodes the statement of scalar node `id` reads: a wide reduction's dependences,
+/// a mul_add's x, y and c, or the node's operands.
+std::vector<NodeId> StatementOperands(const Model& model, const FormulaPlan& plan, NodeId id);
+
 /// Plans the kernels of formula `def`.
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
 
@@ -263,6 +270,9 @@ std::string DescribePasses(const FormulaPlan& plan);
 
 /// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
 std::string CostLine(const FormulaPlan& plan);
+/// The same for the value kernel when it takes square roots after the sweep (argument_sweep.h,
+/// ArgumentSweep::step), else "".
+std::string ValueCostLine(const FormulaPlan& plan);
 /// The banner's line on the kernels over time: the signal's and prefix kernels' cost, and
 /// whether the monitor keeps constant memory (and if not, why not).
 std::string OverTimeCostLine(const FormulaPlan& plan);

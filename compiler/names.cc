@@ -19,7 +19,7 @@ struct RoleInfo {
   std::string_view prefix;
 };
 
-constexpr std::array<RoleInfo, 28> kRoles = {{
+constexpr std::array<RoleInfo, 34> kRoles = {{
     {Role::kArith, "a"},          {Role::kAtom, "p"},       {Role::kLeaf, "l"},
     {Role::kLaneArith, "lane_a"}, {Role::kValue, "f"},      {Role::kAccum, "g"},
     {Role::kNext, "x"},           {Role::kShift, "b"},      {Role::kShiftRight, "c"},
@@ -29,7 +29,9 @@ constexpr std::array<RoleInfo, 28> kRoles = {{
     {Role::kColumn, "c"},         {Role::kStepValues, "t"}, {Role::kMatrix, "m"},
     {Role::kMatrixRow, "row"},    {Role::kLowBound, "lo"},  {Role::kHighBound, "hi"},
     {Role::kWidthBound, "wd"},    {Role::kMonitor, "mon"},  {Role::kBlockAtom, "blk_p"},
-    {Role::kBlockArith, "blk_a"},
+    {Role::kBlockArith, "blk_a"}, {Role::kArgument, "q"},   {Role::kArgValue, "qf"},
+    {Role::kArgAccum, "qg"},      {Role::kChannel, "qh"},   {Role::kKept, "kept"},
+    {Role::kFinal, "fin"},
 }};
 
 // The macros of the C and C++ standard library headers (and the GNU dialect's predefined

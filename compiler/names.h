@@ -47,6 +47,12 @@ enum class Role {
   kMonitor,     // mon7: a quantity of the online monitor (a member)
   kBlockAtom,   // blk_p3: an atom's values over a block of steps (the single sweep)
   kBlockArith,  // blk_a12: a scalar node's values over a block (square roots and carried)
+  kArgument,    // q3: atom 3's square-root argument at the current step (argument_sweep.h)
+  kArgValue,    // qf7: a formula node's value on arguments (&&, ||) at the current step
+  kArgAccum,    // qg7: an unbounded F/G's running min/max of arguments
+  kChannel,     // qh2: channel 2's running min/max of arguments (a hoisted F/G, one atom)
+  kKept,        // kept7: a top-layer operand's value at the latest step (step 0 at the end)
+  kFinal,       // fin7: a top-layer node's value, after the loop
 };
 
 /// `prefix + id` for a local of role `role`.

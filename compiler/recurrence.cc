@@ -91,6 +91,7 @@ void RecurrenceEmitter::SweepState() const {
   for (NodeId id : plan_.kernel.nodes) {
     const FormulaNode& n = Node(id);
     const NodePlan& p = plan_.node(id);
+    if (Skipped(id)) continue;
     switch (n.op) {
       case FormulaOp::kNext:
         al_.DeclareState(code_, L(Role::kNext, id), al_.Const(kNegRho));
@@ -158,7 +159,8 @@ void RecurrenceEmitter::NanFlagUpdate() const {
   // `static_cast<int>(i + 1 < n) & ...` term made g++ 12 branch and not vectorize the lanes).
   std::vector<std::string> terms;
   for (NodeId j : flagged) {
-    const std::string p = L(Role::kAtom, j);
+    const bool argument = args_ != nullptr && args_->arg_only[j];  // NaN exactly when p is
+    const std::string p = L(argument ? Role::kArgument : Role::kAtom, j);
     const bool but_last = std::find(last.begin(), last.end(), j) != last.end();
     terms.push_back(but_last ? fmt::format("(i + 1 < n ? {} : 0.0)", p) : p);
   }

@@ -177,6 +177,11 @@ class RecurrenceEmitter {
   void BlockEnds() const;
   /// The root's value at the current step.
   std::string RootValue() const { return Val(plan_.kernel.root); }
+  /// Node `id`'s value at the current step.
+  std::string Value(NodeId id) const { return Val(id); }
+  /// The value kernel's square roots after the sweep (argument_sweep.h): its skipped nodes
+  /// get no state and no step, and the NaN flag checks its arguments-only atoms' arguments.
+  void SweepArguments(const ArgumentSweep* args) { args_ = args; }
 
   /// The column evaluation: the work bindings, the window-independent values per step (the
   /// atoms at row `s` from `atoms()`), every column, and `return` of the root's value.
@@ -190,7 +195,8 @@ class RecurrenceEmitter {
   // The back end's view: past operators as their mirrors (lower.h, FormulaPlan::graph).
   const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
   // Node `id` is computed in this emitter's loop.
-  bool InLoop(NodeId id) const { return loop_.in[id]; }
+  bool InLoop(NodeId id) const { return loop_.in[id] && !Skipped(id); }
+  bool Skipped(NodeId id) const { return args_ != nullptr && args_->skipped[id]; }
   std::string Val(NodeId id) const;
   std::string Op(bool max, const std::string& a, const std::string& b, bool fast) const {
     return max ? al_.Max(a, b, fast) : al_.Min(a, b, fast);
@@ -219,6 +225,7 @@ class RecurrenceEmitter {
   CodeWriter& code_;
   std::size_t pass_;
   const TimePass& loop_;
+  const ArgumentSweep* args_ = nullptr;
 };
 
 }  // namespace tltl

@@ -10,8 +10,9 @@
 // OUT_DIR/exhaustive.tltl with OUT_DIR/registry_exhaustive.cc, and OUT_DIR/functions.tltl (random
 // formulas over atoms that use every function) with OUT_DIR/registry_functions.cc, and
 // OUT_DIR/edges.tltl with OUT_DIR/registry_edges.cc: the back end's edge cases (formulas that
-// read no state, square-root atoms under wide windows, names next to the generated suffixes,
-// huge time bounds and sums over wide vectors).
+// read no state, square-root atoms under wide windows and under a top layer of && and ||
+// (square roots after the sweep), names next to the generated suffixes, huge time bounds and
+// sums over wide vectors).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -100,6 +101,58 @@ class FormulaGen {
         return "(" + sub() + " xor " + sub() + ")";
       default:
         return Uniform(0, 1) ? "(X (X " + sub() + "))" : "(WX (X " + sub() + "))";
+    }
+  }
+
+  // A top layer of && and || (and ! and ->, which stop it) over unbounded F/G of atoms, of
+  // their && and ||, and of conjunctions under G (disjunctions under F), next to any formula
+  // over the same atoms: where the value kernel sweeps square-root atoms on their arguments
+  // and takes the roots after the loop (argument_sweep.h), and where it must not (an atom or
+  // a node shared with the rest of the formula, a bounded window, a ! above).
+  std::string TopLayer(int depth) {
+    if (depth <= 0) return Hoistable(2);
+    auto sub = [&] { return TopLayer(depth - 1); };
+    switch (Uniform(0, 8)) {
+      case 0:
+      case 1:
+        return "(" + sub() + " && " + sub() + ")";
+      case 2:
+        return "(" + sub() + " || " + sub() + ")";
+      case 3:
+        return "(" + sub() + " && " + Formula(depth) + ")";
+      case 4:
+        return Uniform(0, 1) ? "(!" + sub() + ")" : "(" + sub() + " -> " + sub() + ")";
+      default:
+        return Hoistable(depth);
+    }
+  }
+
+  std::string Hoistable(int depth) {
+    if (depth <= 0) return Leaf();
+    auto sub = [&] { return Hoistable(depth - 1 - Uniform(0, 1)); };
+    switch (Uniform(0, 9)) {
+      case 0:
+      case 1:
+        return "(G " + sub() + ")";
+      case 2:
+        return "(F " + sub() + ")";
+      case 3:
+        return "(G (" + Leaf() + " && " + Leaf() + " && " + sub() + "))";
+      case 4:
+        return "(F (" + sub() + " || " + Leaf() + "))";
+      case 5:
+        return "(F (G " + Leaf() + "))";
+      case 6: {
+        const std::string l = Leaf();
+        return Uniform(0, 1) ? "(G (" + l + " && (F " + l + ")))"
+                             : "(F (" + l + " || (G " + l + ")))";
+      }
+      case 7:
+        return "(" + sub() + (Uniform(0, 1) ? " && " : " || ") + sub() + ")";
+      case 8:
+        return "(G" + Bounds() + " " + sub() + ")";
+      default:
+        return Leaf();
     }
   }
 
@@ -403,6 +456,7 @@ int main(int argc, char** argv) {
       std::string text = f % 4 == 0     ? gen.TemporalLeft(depth + 1)
                          : f % 8 == 6   ? gen.UnderFuture(gen.SinceLeft(depth))
                          : f % 16 == 10 ? gen.SinceAndUntil(depth)
+                         : f % 8 == 3   ? gen.TopLayer(depth)
                          : f % 4 == 2   ? gen.Mixed(depth)
                                         : gen.Formula(depth);
       spec << "formula " << name << " = " << text << "\n";
@@ -464,7 +518,9 @@ int main(int argc, char** argv) {
         text = constant_gen.Formula(constant_gen.Uniform(1, 4));  // reads no state
       } else {
         int depth = gen.Uniform(1, 4);
-        text = f % 4 == 0 ? gen.TemporalLeft(depth + 1) : gen.Formula(depth);
+        text = f % 4 == 0   ? gen.TemporalLeft(depth + 1)
+               : f % 4 == 2 ? gen.TopLayer(depth)
+                            : gen.Formula(depth);
       }
       spec << "formula " << name << " = " << text << "\n";
       names.push_back(name);

@@ -24,10 +24,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi1: linear: one backward sweep, O(N) time, state independent of N
 //     3 sqrt, 5 min/max, 12 add/sub, 9 mul/div, 0 other math, 2 NaN checks; 4 doubles of state
+//     value kernel: 3 square roots after the loop, and per step
+//     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_
-#define TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_
+#ifndef TLTL_GENERATED_TASK1_A686308239419747_HPP_
+#define TLTL_GENERATED_TASK1_A686308239419747_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -75,83 +77,45 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   f7       g5 && g6
 /// rho(phi1, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Sweeps p0, p1, p2 on their square roots' arguments and takes the roots after the loop
+/// (docs/codegen.md, "Square roots after the sweep").
 inline double phi1(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g4 = detail::inf;
-  double g5 = (-detail::inf);
-  double g6 = detail::inf;
+  double qg4 = -detail::inf;  // on arguments
+  double qh0 = detail::inf;  // formula node 5 over atom 0, on arguments
+  double qh1 = detail::inf;  // formula node 6 over atom 1, on arguments
+  double qh2 = detail::inf;  // formula node 6 over atom 2, on arguments
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a23[16] = {};
-  double blk_a30[16] = {};
-  double blk_a37[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
-  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
-#if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a18 = s[6] - 0.6;
-        const double a19 = s[7] - 0.6;
-        const double a20 = a18 * a18;
-        const double a22 = detail::mul_add(a19, a19, a20);
-        const double a25 = s[6] - 0.3;
-        const double a26 = s[7] - 0.95;
-        const double a27 = a25 * a25;
-        const double a29 = detail::mul_add(a26, a26, a27);
-        const double a32 = s[6] - 0.95;
-        const double a33 = s[7] - 0.2;
-        const double a34 = a32 * a32;
-        const double a36 = detail::mul_add(a33, a33, a34);
-        blk_a23[j] = a22;  // the argument
-        blk_a30[j] = a29;  // the argument
-        blk_a37[j] = a36;  // the argument
-      }
-      detail::sqrt_lanes(blk_a23);
-      detail::sqrt_lanes(blk_a23 + 8);
-      detail::sqrt_lanes(blk_a30);
-      detail::sqrt_lanes(blk_a30 + 8);
-      detail::sqrt_lanes(blk_a37);
-      detail::sqrt_lanes(blk_a37 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a23 = blk_a23[j];
-        const double a24 = 0.2 - a23;
-        const double a30 = blk_a30[j];
-        const double a31 = a30 - 0.2;
-        const double a37 = blk_a37[j];
-        const double a38 = a37 - 0.2;
-        const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-        const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-        const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
-      }
-    }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
-    const double f3 = detail::min_fast(p1, p2);
-    g4 = detail::min_fast(p0, g4);
-    g5 = detail::max_fast(g4, g5);
-    g6 = detail::min_fast(f3, g6);
-    const double f7 = detail::min_fast(g5, g6);
-    result = f7;
+    const double* const s = states + i * state_dim;
+    const double a18 = s[6] - 0.6;
+    const double a19 = s[7] - 0.6;
+    const double a20 = a18 * a18;
+    const double a22 = detail::mul_add(a19, a19, a20);
+    const double a25 = s[6] - 0.3;
+    const double a26 = s[7] - 0.95;
+    const double a27 = a25 * a25;
+    const double a29 = detail::mul_add(a26, a26, a27);
+    const double a32 = s[6] - 0.95;
+    const double a33 = s[7] - 0.2;
+    const double a34 = a32 * a32;
+    const double a36 = detail::mul_add(a33, a33, a34);
+    const double q0 = a22;  // the square root's argument
+    const double q1 = a29;  // the square root's argument
+    const double q2 = a36;  // the square root's argument
+    nan_seen = (static_cast<int>(std::isunordered(q0, q1)) | (q2 != q2)) ? 1.0 : nan_seen;
+    qg4 = detail::max_fast(q0, qg4);
+    qh0 = detail::min_fast(qg4, qh0);
+    qh1 = detail::min_fast(q1, qh1);
+    qh2 = detail::min_fast(q2, qh2);
   }
+  // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+  const double fin5 = (0.2 - detail::scalar_sqrt(qh0)) * 0.3367175148507369;
+  const double fin6 = detail::min_fast((detail::scalar_sqrt(qh1) - 0.2) * 0.3289313522003843,
+      (detail::scalar_sqrt(qh2) - 0.2) * 0.335342087180173);
+  const double fin7 = detail::min_fast(fin5, fin6);
+  result = fin7;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -917,4 +881,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_4799CDF243F0217F_HPP_
+#endif  // TLTL_GENERATED_TASK1_A686308239419747_HPP_

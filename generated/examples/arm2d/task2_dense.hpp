@@ -43,10 +43,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 40 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
+//     value kernel: 3 square roots after the loop, and per step
+//     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_19CFB94D60750E2A_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_19CFB94D60750E2A_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -128,6 +130,8 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   f41      f39 && g40
 /// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Sweeps p3, p4, p5 on their square roots' arguments and takes the roots after the loop
+/// (docs/codegen.md, "Square roots after the sweep").
 inline double phi2(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double tm8 = (-detail::inf);
@@ -148,7 +152,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double g35 = detail::inf;
   double x36 = (-detail::rho_max);
   double g38 = detail::inf;
-  double g40 = detail::inf;
+  double qh0 = detail::inf;  // formula node 40 over atom 3, on arguments
+  double qh1 = detail::inf;  // formula node 40 over atom 4, on arguments
+  double qh2 = detail::inf;  // formula node 40 over atom 5, on arguments
+  double kept9 = 0.0;  // at the latest step
+  double kept12 = 0.0;  // at the latest step
+  double kept15 = 0.0;  // at the latest step
+  double kept23 = 0.0;  // at the latest step
+  double kept31 = 0.0;  // at the latest step
+  double kept38 = 0.0;  // at the latest step
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -162,9 +174,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  double blk_p3[16];
-  double blk_p4[16];
-  double blk_p5[16];
   std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
     if (i < start) {  // the next block: the steps [start, end)
@@ -214,12 +223,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
       detail::sqrt_lanes(blk_a39 + 8);
       detail::sqrt_lanes(blk_a46);
       detail::sqrt_lanes(blk_a46 + 8);
-      detail::sqrt_lanes(blk_a53);
-      detail::sqrt_lanes(blk_a53 + 8);
-      detail::sqrt_lanes(blk_a60);
-      detail::sqrt_lanes(blk_a60 + 8);
-      detail::sqrt_lanes(blk_a65);
-      detail::sqrt_lanes(blk_a65 + 8);
       for (std::size_t j = 0; j < end - start; ++j) {
         const double a32 = blk_a32[j];
         const double a33 = 0.2 - a32;
@@ -227,36 +230,22 @@ inline double phi2(const double* states, std::size_t n) noexcept {
         const double a40 = 0.2 - a39;
         const double a46 = blk_a46[j];
         const double a47 = 0.2 - a46;
-        const double a53 = blk_a53[j];
-        const double a54 = a53 - 0.15;
-        const double a60 = blk_a60[j];
-        const double a61 = a60 - 0.15;
-        const double a65 = blk_a65[j];
-        const double a66 = a65 - 0.15;
         const double p0 = a33 * 0.3333333333333333;  // / 3.0
         const double p1 = a40 * 0.3333333333333333;  // / 3.0
         const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-        const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-        const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-        const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
         blk_p0[j] = p0;
         blk_p1[j] = p1;
         blk_p2[j] = p2;
-        blk_p3[j] = p3;
-        blk_p4[j] = p4;
-        blk_p5[j] = p5;
       }
     }
     const double p0 = blk_p0[i - start];
     const double p1 = blk_p1[i - start];
     const double p2 = blk_p2[i - start];
-    const double p3 = blk_p3[i - start];
-    const double p4 = blk_p4[i - start];
-    const double p5 = blk_p5[i - start];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
-    const double f5 = detail::min_fast(p3, p4);
-    const double f7 = detail::min_fast(f5, p5);
+    const double q3 = blk_a53[i - start];  // the square root's argument
+    const double q4 = blk_a60[i - start];  // the square root's argument
+    const double q5 = blk_a65[i - start];  // the square root's argument
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
+        | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
     const double f8 = detail::max_fast(detail::min_fast(p2, (-detail::rho_max)), tv8);
@@ -268,12 +257,10 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
     const double f12 = detail::max_fast(detail::min_fast(p0, detail::rho_max), v12);
-    const double f13 = detail::min_fast(f9, f12);
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
     const double f15 = detail::max_fast(detail::min_fast(p1, detail::rho_max), v15);
-    const double f16 = detail::min_fast(f13, f15);
     const double f17 = -p0;
     const double f18 = x18;  // the operand one step later
     const double f19 = detail::min_fast(p0, f18);
@@ -281,7 +268,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double f21 = x21;  // the operand one step later
     const double f22 = detail::max_fast(-f19, f21);
     g23 = detail::min_fast(f22, g23);
-    const double f24 = detail::min_fast(f16, g23);
     const double f25 = -p1;
     const double f26 = x26;  // the operand one step later
     const double f27 = detail::min_fast(p1, f26);
@@ -289,24 +275,39 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double f29 = x29;  // the operand one step later
     const double f30 = detail::max_fast(-f27, f29);
     g31 = detail::min_fast(f30, g31);
-    const double f32 = detail::min_fast(f24, g31);
     const double f33 = x33;  // the operand one step later
     const double f34 = detail::min_fast(p2, f33);
     g35 = detail::min_fast(f14, g35);
     const double f36 = x36;  // the operand one step later
     const double f37 = detail::max_fast(-f34, f36);
     g38 = detail::min_fast(f37, g38);
-    const double f39 = detail::min_fast(f32, g38);
-    g40 = detail::min_fast(f7, g40);
-    const double f41 = detail::min_fast(f39, g40);
     x18 = f17;
     x21 = g20;
     x26 = f25;
     x29 = g28;
     x33 = f14;
     x36 = g35;
-    result = f41;
+    qh0 = detail::min_fast(q3, qh0);
+    qh1 = detail::min_fast(q4, qh1);
+    qh2 = detail::min_fast(q5, qh2);
+    kept9 = f9;
+    kept12 = f12;
+    kept15 = f15;
+    kept23 = g23;
+    kept31 = g31;
+    kept38 = g38;
   }
+  // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+  const double fin40 = detail::min_fast((detail::scalar_sqrt(qh0) - 0.15) * 0.3367175148507369,
+      detail::min_fast((detail::scalar_sqrt(qh1) - 0.15) * 0.35691530512412484,
+      (detail::scalar_sqrt(qh2) - 0.15) * 0.33000424883205576));
+  const double fin13 = detail::min_fast(kept9, kept12);
+  const double fin16 = detail::min_fast(fin13, kept15);
+  const double fin24 = detail::min_fast(fin16, kept23);
+  const double fin32 = detail::min_fast(fin24, kept31);
+  const double fin39 = detail::min_fast(fin32, kept38);
+  const double fin41 = detail::min_fast(fin39, fin40);
+  result = fin41;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -1534,4 +1535,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_19CFB94D60750E2A_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_

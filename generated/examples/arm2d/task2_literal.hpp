@@ -33,10 +33,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
+//     value kernel: 3 square roots after the loop, and per step
+//     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -112,6 +114,8 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   f35      f33 && g34
 /// rho(phi2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Sweeps p3, p4, p5 on their square roots' arguments and takes the roots after the loop
+/// (docs/codegen.md, "Square roots after the sweep").
 inline double phi2(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   double tm8 = (-detail::inf);
@@ -129,7 +133,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double g29 = detail::inf;
   double x30 = (-detail::rho_max);
   double g32 = detail::inf;
-  double g34 = detail::inf;
+  double qh0 = detail::inf;  // formula node 34 over atom 3, on arguments
+  double qh1 = detail::inf;  // formula node 34 over atom 4, on arguments
+  double qh2 = detail::inf;  // formula node 34 over atom 5, on arguments
+  double kept9 = 0.0;  // at the latest step
+  double kept12 = 0.0;  // at the latest step
+  double kept15 = 0.0;  // at the latest step
+  double kept21 = 0.0;  // at the latest step
+  double kept27 = 0.0;  // at the latest step
+  double kept32 = 0.0;  // at the latest step
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -143,9 +155,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double blk_p0[16];
   double blk_p1[16];
   double blk_p2[16];
-  double blk_p3[16];
-  double blk_p4[16];
-  double blk_p5[16];
   std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
     if (i < start) {  // the next block: the steps [start, end)
@@ -195,12 +204,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
       detail::sqrt_lanes(blk_a39 + 8);
       detail::sqrt_lanes(blk_a46);
       detail::sqrt_lanes(blk_a46 + 8);
-      detail::sqrt_lanes(blk_a53);
-      detail::sqrt_lanes(blk_a53 + 8);
-      detail::sqrt_lanes(blk_a60);
-      detail::sqrt_lanes(blk_a60 + 8);
-      detail::sqrt_lanes(blk_a65);
-      detail::sqrt_lanes(blk_a65 + 8);
       for (std::size_t j = 0; j < end - start; ++j) {
         const double a32 = blk_a32[j];
         const double a33 = 0.2 - a32;
@@ -208,36 +211,22 @@ inline double phi2(const double* states, std::size_t n) noexcept {
         const double a40 = 0.2 - a39;
         const double a46 = blk_a46[j];
         const double a47 = 0.2 - a46;
-        const double a53 = blk_a53[j];
-        const double a54 = a53 - 0.15;
-        const double a60 = blk_a60[j];
-        const double a61 = a60 - 0.15;
-        const double a65 = blk_a65[j];
-        const double a66 = a65 - 0.15;
         const double p0 = a33 * 0.3333333333333333;  // / 3.0
         const double p1 = a40 * 0.3333333333333333;  // / 3.0
         const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-        const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-        const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-        const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
         blk_p0[j] = p0;
         blk_p1[j] = p1;
         blk_p2[j] = p2;
-        blk_p3[j] = p3;
-        blk_p4[j] = p4;
-        blk_p5[j] = p5;
       }
     }
     const double p0 = blk_p0[i - start];
     const double p1 = blk_p1[i - start];
     const double p2 = blk_p2[i - start];
-    const double p3 = blk_p3[i - start];
-    const double p4 = blk_p4[i - start];
-    const double p5 = blk_p5[i - start];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
-    const double f5 = detail::min_fast(p3, p4);
-    const double f7 = detail::min_fast(f5, p5);
+    const double q3 = blk_a53[i - start];  // the square root's argument
+    const double q4 = blk_a60[i - start];  // the square root's argument
+    const double q5 = blk_a65[i - start];  // the square root's argument
+    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
+        | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
     const double f8 = tv8;
@@ -249,36 +238,48 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
     const double f12 = u12;
-    const double f13 = detail::min_fast(f9, f12);
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
     const double f15 = u15;
-    const double f16 = detail::min_fast(f13, f15);
     const double f17 = -p0;
     g18 = detail::min_fast(f17, g18);
     const double f19 = x19;  // the operand one step later
     const double f20 = detail::max_fast(-p0, f19);
     g21 = detail::min_fast(f20, g21);
-    const double f22 = detail::min_fast(f16, g21);
     const double f23 = -p1;
     g24 = detail::min_fast(f23, g24);
     const double f25 = x25;  // the operand one step later
     const double f26 = detail::max_fast(-p1, f25);
     g27 = detail::min_fast(f26, g27);
-    const double f28 = detail::min_fast(f22, g27);
     g29 = detail::min_fast(f14, g29);
     const double f30 = x30;  // the operand one step later
     const double f31 = detail::max_fast(-p2, f30);
     g32 = detail::min_fast(f31, g32);
-    const double f33 = detail::min_fast(f28, g32);
-    g34 = detail::min_fast(f7, g34);
-    const double f35 = detail::min_fast(f33, g34);
     x19 = g18;
     x25 = g24;
     x30 = g29;
-    result = f35;
+    qh0 = detail::min_fast(q3, qh0);
+    qh1 = detail::min_fast(q4, qh1);
+    qh2 = detail::min_fast(q5, qh2);
+    kept9 = f9;
+    kept12 = f12;
+    kept15 = f15;
+    kept21 = g21;
+    kept27 = g27;
+    kept32 = g32;
   }
+  // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+  const double fin34 = detail::min_fast((detail::scalar_sqrt(qh0) - 0.15) * 0.3367175148507369,
+      detail::min_fast((detail::scalar_sqrt(qh1) - 0.15) * 0.35691530512412484,
+      (detail::scalar_sqrt(qh2) - 0.15) * 0.33000424883205576));
+  const double fin13 = detail::min_fast(kept9, kept12);
+  const double fin16 = detail::min_fast(fin13, kept15);
+  const double fin22 = detail::min_fast(fin16, kept21);
+  const double fin28 = detail::min_fast(fin22, kept27);
+  const double fin33 = detail::min_fast(fin28, kept32);
+  const double fin35 = detail::min_fast(fin33, fin34);
+  result = fin35;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -1461,4 +1462,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_CEF7B12A69C28A02_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_

@@ -20,10 +20,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   f: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 1 min/max, 4 add/sub, 3 mul/div, 0 other math, 1 NaN check; 2 doubles of state
+//     value kernel: 1 square root after the loop, and per step
+//     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,49 +67,26 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   g1       F p0
 /// rho(f, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
+/// Sweeps p0 on its square root's argument and takes the root after the loop
+/// (docs/codegen.md, "Square roots after the sweep").
 inline double f(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double g1 = (-detail::inf);
+  double qh0 = detail::inf;  // formula node 1 over atom 0, on arguments
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
-  // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a39[16] = {};
-  double blk_p0[16];
-  std::size_t start = n;  // the current block's first step (none yet)
   for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
-#if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a34 = s[0] - 0.3333333333333333;
-        const double a35 = s[1] - (-0.30000000000000004);
-        const double a36 = a34 * a34;
-        const double a38 = detail::mul_add(a35, a35, a36);
-        blk_a39[j] = a38;  // the argument
-      }
-      detail::sqrt_lanes(blk_a39);
-      detail::sqrt_lanes(blk_a39 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a39 = blk_a39[j];
-        const double a42 = 2.414213562373095 - a39;
-        const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-        blk_p0[j] = p0;
-      }
-    }
-    const double p0 = blk_p0[i - start];
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
-    g1 = detail::max_fast(p0, g1);
-    result = g1;
+    const double* const s = states + i * state_dim;
+    const double a34 = s[0] - 0.3333333333333333;
+    const double a35 = s[1] - (-0.30000000000000004);
+    const double a36 = a34 * a34;
+    const double a38 = detail::mul_add(a35, a35, a36);
+    const double q0 = a38;  // the square root's argument
+    nan_seen = ((q0 != q0)) ? 1.0 : nan_seen;
+    qh0 = detail::min_fast(q0, qh0);
   }
+  // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+  const double fin1 = (2.414213562373095 - detail::scalar_sqrt(qh0)) * 0.5370001047150306;
+  result = fin1;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -726,4 +705,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_79EA88052B0421C8_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_

@@ -2,8 +2,9 @@
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
 # trajectory CSV and .npy readers, `tltlc plot`'s regions and script, the generated header's
 # per-step cost line and its layout, names and escaping, the loops of wide vector sums, and the
-# time loops of past-time formulas.
+# time loops of past-time formulas, and the square roots after the sweep.
 add_executable(tltl_frontend_tests
+  argument_sweep_test.cc
   cost_line_test.cc
   header_layout_test.cc
   helpers_test.cc

@@ -1,9 +1,10 @@
 // The per-step cost line of the generated header's banner (docs/codegen.md) against the single
-// kernel it describes. For random formulas without bounded operators, over both rho_max
-// settings and with and without NaN-covered nodes, the min/max and square roots in the emitted
-// loop body are counted in the text; the doubles of state are counted in the declarations
-// before the loop. Bounded operators run loops whose trip counts the text does not show, so a
-// few of them are checked against hand-counted figures.
+// kernel it describes (the value kernel's own line when it takes square roots after the sweep). For
+// random formulas without bounded operators, over both rho_max settings and with and without
+// NaN-covered nodes, the min/max and square roots in the emitted loop body are counted in the text;
+// the doubles of state are counted in the declarations before the loop. Bounded operators run loops
+// whose trip counts the text does not show, so a few of them are checked against hand-counted
+// figures.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -22,14 +23,19 @@ struct Cost {
   int sqrt = -1, minmax = -1, state = -1;
 };
 
-// The banner's figures for formula `name` (linear kernels only).
-Cost BannerCost(const std::string& header, const std::string& name) {
-  const std::regex line("//   " + name +
-                        ": linear[^\n]*\n//     (\\d+) sqrt, (\\d+) min/max,[^;]*; (\\d+) doubles "
-                        "of state");
+// The banner's figures for formula `name` (linear kernels only): its sweep's, or with `value`,
+// its value kernel's when that line is there (square roots after the sweep), else the sweep's.
+Cost BannerCost(const std::string& header, const std::string& name, bool value = false) {
+  const std::string head = "//   " + name + ": linear[^\n]*\n//     ";
+  const std::string figures = "(\\d+) sqrt, (\\d+) min/max,[^;]*; (\\d+) doubles of state";
   std::smatch m;
   Cost c;
-  if (!std::regex_search(header, m, line)) return c;
+  const bool found =
+      (value && std::regex_search(
+                    header, m,
+                    std::regex(head + "[^\n]*\n//     value kernel: [^\n]*\n//     " + figures))) ||
+      std::regex_search(header, m, std::regex(head + figures));
+  if (!found) return c;
   c.sqrt = std::stoi(m[1]);
   c.minmax = std::stoi(m[2]);
   c.state = std::stoi(m[3]);
@@ -51,7 +57,10 @@ Cost TextCost(const std::string& header, const std::string& name) {
   const std::size_t a = header.find(start);
   if (a == std::string::npos) return c;
   const std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
-  const std::size_t end = header.find("\n}\n", a);
+  std::size_t end = header.find("\n}\n", a);
+  // The square roots after the sweep and the top layer after the loop are not in its steps.
+  const std::size_t after = header.find("// The square roots of the hoisted", a);
+  if (after < end) end = after;
   if (loop == std::string::npos || end == std::string::npos || loop > end) return c;
   const std::string before = header.substr(a, loop - a);
   const std::string body = header.substr(loop, end - loop);
@@ -95,22 +104,44 @@ std::string Header(const std::string& spec) {
 
 TEST(CostLine, MatchesTheEmittedSingleKernelOnRandomUnboundedFormulas) {
   std::mt19937 rng(11);
-  int checked = 0;
+  int checked = 0, values = 0;
   for (int k = 0; k < 300; ++k) {
     const std::string formula = RandomFormula(rng, 4);
     std::string spec = "spec cost\nstate x, y\noption normalize = off\n";
     if (k % 2 == 1) spec += "option rho_max = 0.75\n";
     spec += "formula f = " + formula + "\n";
     const std::string header = Header(spec);
-    const Cost banner = BannerCost(header, "f");
+    const Cost banner = BannerCost(header, "f", /*value=*/true);
     if (banner.minmax < 0) continue;  // not a linear kernel
     const Cost text = TextCost(header, "f");
+    values += header.find("value kernel: ") != std::string::npos;
     EXPECT_EQ(banner.minmax, text.minmax) << spec;
     EXPECT_EQ(banner.sqrt, text.sqrt) << spec;
     EXPECT_EQ(banner.state, text.state) << spec;
     ++checked;
   }
   EXPECT_GT(checked, 150);  // most random formulas are linear
+  EXPECT_GT(values, 0);     // and some take their square roots after the sweep
+}
+
+TEST(CostLine, TheValueKernelLineMatchesItsText) {
+  const char* const formulas[] = {
+      "F G (dist([x, y], [0.5, 0]) < 1) && G (norm([x, y]) > 0.5 && dist([x, y], [0, 1]) > 0.2)",
+      "G (dist([x, y], [0.5, 0]) < 1) && ((x < 0) U (y > 0))",
+      "F (dist([x, y], [0.5, 0]) < 1 || G (dist([x, y], [0.5, 0]) < 1)) || X (x < 0)",
+      "G (norm([x, y]) > 0.5) && F (dist([x, y], [0, 1]) < 0.5) && G (x < 0) || !(x > y)",
+  };
+  for (const char* formula : formulas) {
+    const std::string spec = std::string("spec cost\nstate x, y\noption normalize = off\n") +
+                             "formula f = " + formula + "\n";
+    const std::string header = Header(spec);
+    ASSERT_NE(header.find("value kernel: "), std::string::npos) << formula;
+    const Cost banner = BannerCost(header, "f", /*value=*/true);
+    const Cost text = TextCost(header, "f");
+    EXPECT_EQ(banner.minmax, text.minmax) << formula;
+    EXPECT_EQ(banner.sqrt, text.sqrt) << formula;
+    EXPECT_EQ(banner.state, text.state) << formula;
+  }
 }
 
 TEST(CostLine, BoundedOperatorsCountTheirLoops) {
