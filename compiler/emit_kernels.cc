@@ -193,7 +193,7 @@ class Printer {
     const bool blocks = blockable && (args == nullptr || !args->roots.empty());
     rec.SweepArguments(args);
     rec.SweepState();
-    if (args != nullptr) ArgumentState(*args);
+    if (args != nullptr) ArgumentState(*args, algebra);
     if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
@@ -249,7 +249,7 @@ class Printer {
     rec.NanFlagUpdate();
     rec.Step();
     if (args != nullptr) {
-      ArgumentStep(*args, rec);  // the root's value comes after the loop
+      ArgumentStep(*args, rec, algebra);  // the root's value comes after the loop
     } else if (signal && plan_.flagged_atoms.empty()) {
       code_.Linef("out[i] = {};", algebra.Result(rec.RootValue()));
     } else if (signal) {
@@ -262,7 +262,7 @@ class Printer {
     rec.BlockEnds();
     code_.Close();
     if (signal) return;
-    if (args != nullptr) ArgumentsAfter(*args);
+    if (args != nullptr) ArgumentsAfter(*args, algebra);
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
     } else {
@@ -477,30 +477,35 @@ class Printer {
   // ---- square roots after the sweep (argument_sweep.h) ----------------------------------
 
   // The running min/max on arguments (from the identity), and the kept top-layer values.
-  void ArgumentState(const ArgumentSweep& args) const {
+  void ArgumentState(const ArgumentSweep& args, const Algebra& al) const {
     auto identity = [](bool max) { return max ? "-detail::inf" : "detail::inf"; };
+    code_.Line("// On square roots' arguments: F/G and channels (argument_sweep.h); kept values.");
     for (NodeId id : args.arg_nodes) {
       if (plan_.graph[id].op != FormulaOp::kEventually &&
           plan_.graph[id].op != FormulaOp::kAlways) {
         continue;
       }
-      code_.Linef("double {} = {};  // on arguments", L(Role::kArgAccum, id),
-                  identity(args.arg_max[id]));
+      al.DeclareState(code_, L(Role::kArgAccum, id), identity(args.arg_max[id]));
     }
     for (std::size_t c = 0; c < args.channels.size(); ++c) {
-      const ArgumentSweep::Channel& ch = args.channels[c];
-      code_.Linef("double {} = {};  // formula node {} over atom {}, on arguments",
-                  L(Role::kChannel, static_cast<NodeId>(c)), identity(ch.max), ch.node, ch.atom);
+      al.DeclareState(code_, L(Role::kChannel, static_cast<NodeId>(c)),
+                      identity(args.channels[c].max));
     }
-    for (NodeId id : args.kept) {
-      code_.Linef("double {} = 0.0;  // at the latest step", L(Role::kKept, id));
-    }
+    for (NodeId id : args.kept) al.DeclareState(code_, L(Role::kKept, id), "0.0");
   }
 
   // One step's atoms when every root is taken after the sweep: the statements they and the
   // arguments need, the arguments, and the other atoms.
   void ArgumentAtoms(const ArgumentSweep& args) const {
-    RowPointer(args.reads_state_before || args.reads_state_after);
+    const bool reads = args.reads_state_before || args.reads_state_after;
+    RowPointer(reads);
+    // Rows of a cache line or more, read backward: the row 32 steps ahead is prefetched (a
+    // hint, never a fault; about 15 % at N = 50000 on task 1, docs/benchmarks.md).
+    if (reads && plan_.kernel.reads_state && model_.state_dim >= 8) {
+      code_.Line("#if defined(__GNUC__)");
+      code_.Line("__builtin_prefetch(states + (i >= 32u ? i - 32u : 0) * state_dim);");
+      code_.Line("#endif");
+    }
     if (plan_.sweep().needs_rem) {
       code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
     }
@@ -518,18 +523,18 @@ class Printer {
   }
 
   // A node's value on arguments at the current step.
-  std::string ArgumentValue(NodeId id) const {
+  std::string ArgumentValue(NodeId id, const Algebra& al) const {
     const FormulaNode& n = plan_.graph[id];
     if (n.op == FormulaOp::kAtom) return L(Role::kArgument, n.a);
     if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
-      return L(Role::kArgAccum, id);
+      return al.State(L(Role::kArgAccum, id));
     }
     return L(Role::kArgValue, id);
   }
 
   // One step on arguments (after the sweep's own): the nodes, the channels, the kept values.
-  void ArgumentStep(const ArgumentSweep& args, const RecurrenceEmitter& rec) const {
-    const ExactAlgebra al;
+  void ArgumentStep(const ArgumentSweep& args, const RecurrenceEmitter& rec,
+                    const Algebra& al) const {
     auto op = [&](bool max, const std::string& a, const std::string& b, NodeId id) {
       const bool fast = plan_.node(id).covered;
       return max ? al.Max(a, b, fast) : al.Min(a, b, fast);
@@ -539,23 +544,25 @@ class Printer {
       if (n.op == FormulaOp::kAtom) continue;
       const bool max = args.arg_max[id];
       if (n.op == FormulaOp::kEventually || n.op == FormulaOp::kAlways) {
-        const std::string g = L(Role::kArgAccum, id);
-        code_.Linef("{} = {};", g, op(max, ArgumentValue(n.a), g, id));
+        const std::string g = al.State(L(Role::kArgAccum, id));
+        code_.Linef("{} = {};", g, op(max, ArgumentValue(n.a, al), g, id));
       } else {
         code_.Linef("const double {} = {};", L(Role::kArgValue, id),
-                    op(max, ArgumentValue(n.a), ArgumentValue(n.b), id));
+                    op(max, ArgumentValue(n.a, al), ArgumentValue(n.b, al), id));
       }
     }
     for (std::size_t c = 0; c < args.channels.size(); ++c) {
       const ArgumentSweep::Channel& ch = args.channels[c];
-      std::string acc = L(Role::kChannel, static_cast<NodeId>(c));
+      std::string acc = al.State(L(Role::kChannel, static_cast<NodeId>(c)));
       const std::string var = acc;
       for (auto it = ch.leaves.rbegin(); it != ch.leaves.rend(); ++it) {
-        acc = op(ch.max, ArgumentValue(*it), acc, ch.node);
+        acc = op(ch.max, ArgumentValue(*it, al), acc, ch.node);
       }
       code_.Linef("{} = {};", var, acc);
     }
-    for (NodeId id : args.kept) code_.Linef("{} = {};", L(Role::kKept, id), rec.Value(id));
+    for (NodeId id : args.kept) {
+      code_.Linef("{} = {};", al.State(L(Role::kKept, id)), rec.Value(id));
+    }
   }
 
   // Atom j's robustness from a value `x` of its square root's argument: its margin's chain
@@ -583,11 +590,12 @@ class Printer {
 
   // After the loop: the hoisted nodes from their channels, the top layer's && and ||, and the
   // root's value as `result`.
-  void ArgumentsAfter(const ArgumentSweep& args) const {
-    const ExactAlgebra al;
+  // (In the batch kernel inside a loop over the lanes, `al` the lanes' algebra; the root's
+  // value then goes to `result[l]`, with the kernels' + 0.0.)
+  void ArgumentsAfter(const ArgumentSweep& args, const Algebra& al) const {
     auto value = [&](NodeId id) {
       const bool kept = std::find(args.kept.begin(), args.kept.end(), id) != args.kept.end();
-      return L(kept ? Role::kKept : Role::kFinal, id);
+      return kept ? al.State(L(Role::kKept, id)) : L(Role::kFinal, id);
     };
     code_.Line("// The square roots of the hoisted nodes' extreme arguments, and the top layer.");
     for (NodeId v : args.hoisted) {
@@ -598,7 +606,7 @@ class Printer {
         const ArgumentSweep::Channel& ch = args.channels[c];
         if (ch.node != v) continue;
         const std::string h = AtomOfArgument(ch.atom, args.root_of[ch.atom],
-                                             L(Role::kChannel, static_cast<NodeId>(c)));
+                                             al.State(L(Role::kChannel, static_cast<NodeId>(c))));
         acc = acc.empty() ? h : (max ? al.Max(h, acc, fast) : al.Min(h, acc, fast));
       }
       code_.Linef("const double {} = {};", L(Role::kFinal, v), acc);
@@ -610,7 +618,11 @@ class Printer {
       code_.Linef("const double {} = {};", L(Role::kFinal, id),
                   n.op == FormulaOp::kOr ? al.Max(a, b, fast) : al.Min(a, b, fast));
     }
-    code_.Linef("result = {};", value(plan_.kernel.root));
+    if (al.Lanes()) {
+      code_.Linef("result[l] = {};", al.Result(value(plan_.kernel.root)));
+    } else {
+      code_.Linef("result = {};", value(plan_.kernel.root));
+    }
   }
 
   // A formula of finite horizon H reads only the rows 0..min(n-1, H) (horizon.h), so its
@@ -921,7 +933,14 @@ class Printer {
   // kernel"). `noipa` (GCC 8 and later) stops both the inlining and the cloning.
   void Lanes() const {
     const SqrtSplit& split = plan_.split;
-    const bool reads_in_lanes = split.used ? split.reads_state_after : plan_.kernel.reads_state;
+    // With square roots after the sweep (argument_sweep.h), the split only for roots left.
+    const ArgumentSweep* args = plan_.args.used ? &plan_.args : nullptr;
+    const bool split_used = split.used && (args == nullptr || !args->roots.empty());
+    bool reads_in_lanes = split_used ? split.reads_state_after : plan_.kernel.reads_state;
+    if (args != nullptr) {
+      reads_in_lanes = split_used ? args->reads_state_after
+                                  : args->reads_state_before || args->reads_state_after;
+    }
     const bool reads = plan_.kernel.reads_state;
     code_.Line("namespace detail {");
     code_.Linef("/// One sweep of `{}`: {} trajectories `stride` doubles apart, one per lane.",
@@ -937,7 +956,9 @@ class Printer {
                    " noexcept {");
     LaneAlgebra algebra;
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    rec.SweepArguments(args);
     rec.SweepState();
+    if (args != nullptr) ArgumentState(*args, algebra);
     code_.Linef("double result[{}] = {{}};", kLanes);
     if (!plan_.flagged_atoms.empty()) {
       code_.Linef("double nan_seen[{}] = {{}};  // 1 after a NaN in an atom consumed at every step",
@@ -947,21 +968,45 @@ class Printer {
     if (plan_.sweep().needs_rem) {
       code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
     }
-    if (split.used) BeforeRoots();
+    if (split_used) BeforeRoots(args);
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
     if (reads_in_lanes) code_.Line("const double* const s = states + l * stride + i * state_dim;");
-    if (split.used) {
-      AfterRoots();
+    if (split_used) {
+      AfterRoots(args);
+    } else if (args != nullptr) {
+      for (NodeId id : plan_.kernel.scalars) {
+        const ScalarNode& n = model_.arith.node(id);
+        if (n.op == ScalarOp::kState || plan_.folded[id] || !args->needed[id]) continue;
+        Statement(id, true);
+      }
     } else {
       Arithmetic(true);
     }
-    AtomScaling();
+    if (args != nullptr) {
+      for (NodeId j : plan_.kernel.atoms) {
+        if (!args->arg_only[j]) continue;
+        const NodeId root = args->root_of[j];
+        code_.Linef("const double {} = {};  // the square root's argument", L(Role::kArgument, j),
+                    split_used ? L(Role::kLaneArith, root) + "[l]"
+                               : ScalarOperandCpp(model_.arith, model_.arith.node(root).a));
+      }
+    }
+    AtomScaling(args != nullptr ? &args->atoms : nullptr);
     rec.NanFlagUpdate();
     rec.Step();
-    code_.Linef("result[l] = {};", algebra.Result(rec.RootValue()));
+    if (args != nullptr) {
+      ArgumentStep(*args, rec, algebra);
+    } else {
+      code_.Linef("result[l] = {};", algebra.Result(rec.RootValue()));
+    }
     code_.Close();
     rec.BlockEnds();
     code_.Close();
+    if (args != nullptr) {
+      code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+      ArgumentsAfter(*args, algebra);
+      code_.Close();
+    }
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[l] = result[l];", kLanes);
     } else {
@@ -972,40 +1017,48 @@ class Printer {
     code_.Line("}  // namespace detail");
   }
 
-  // The first lane loop and the roots (inside the time loop of the batch kernel).
-  void BeforeRoots() const {
+  // The first lane loop and the roots (inside the time loop of the batch kernel); with `args`,
+  // only what the sweep still needs (as BlockAtoms).
+  void BeforeRoots(const ArgumentSweep* args = nullptr) const {
     const SqrtSplit& split = plan_.split;
-    for (NodeId id : split.carried) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
+    auto needed = [&](NodeId id) { return args == nullptr || args->needed[id]; };
+    for (NodeId id : split.carried) {
+      if (needed(id)) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
+    }
     for (NodeId id : split.roots) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
     code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
-    if (split.reads_state_before) {
+    if (args != nullptr ? args->reads_state_before : split.reads_state_before) {
       code_.Line("const double* const s = states + l * stride + i * state_dim;");
     }
     for (NodeId id : plan_.kernel.scalars) {
       if (split.after[id] || model_.arith.node(id).op == ScalarOp::kState) continue;
-      if (plan_.folded[id]) continue;
+      if (plan_.folded[id] || !needed(id)) continue;
       Statement(id, false);
     }
     for (NodeId id : split.carried) {
-      code_.Linef("{}[l] = {};", L(Role::kLaneArith, id), L(Role::kArith, id));
+      if (needed(id)) code_.Linef("{}[l] = {};", L(Role::kLaneArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
       code_.Linef("{}[l] = {};  // the argument", L(Role::kLaneArith, id),
                   ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
     }
     code_.Close();
-    for (NodeId id : split.roots) code_.Linef("detail::sqrt_lanes({});", L(Role::kLaneArith, id));
+    for (NodeId id : args != nullptr ? args->roots : split.roots) {
+      code_.Linef("detail::sqrt_lanes({});", L(Role::kLaneArith, id));
+    }
   }
 
   // The start of the second lane loop: the carried values and roots, the rest of the
-  // arithmetic.
-  void AfterRoots() const {
+  // arithmetic (with `args`, what the sweep still needs).
+  void AfterRoots(const ArgumentSweep* args = nullptr) const {
     const SqrtSplit& split = plan_.split;
+    auto needed = [&](NodeId id) { return args == nullptr || args->needed[id]; };
     for (NodeId id : split.carried) {
+      if (!needed(id)) continue;
       code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
     }
     for (NodeId id : plan_.kernel.scalars) {
-      if (!split.after[id] || plan_.folded[id]) continue;
+      if (!split.after[id] || plan_.folded[id] || !needed(id)) continue;
       if (model_.arith.node(id).op == ScalarOp::kSqrt) {
         code_.Linef("const double {} = {}[l];", L(Role::kArith, id), L(Role::kLaneArith, id));
       } else {

@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_A686308239419747_HPP_
-#define TLTL_GENERATED_TASK1_A686308239419747_HPP_
+#ifndef TLTL_GENERATED_TASK1_096308010DE761D9_HPP_
+#define TLTL_GENERATED_TASK1_096308010DE761D9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -81,14 +81,18 @@ inline double mul_add(double x, double y, double c) noexcept;
 /// (docs/codegen.md, "Square roots after the sweep").
 inline double phi1(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double qg4 = -detail::inf;  // on arguments
-  double qh0 = detail::inf;  // formula node 5 over atom 0, on arguments
-  double qh1 = detail::inf;  // formula node 6 over atom 1, on arguments
-  double qh2 = detail::inf;  // formula node 6 over atom 2, on arguments
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qg4 = -detail::inf;
+  double qh0 = detail::inf;
+  double qh1 = detail::inf;
+  double qh2 = detail::inf;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
+#if defined(__GNUC__)
+    __builtin_prefetch(states + (i >= 32u ? i - 32u : 0) * state_dim);
+#endif
     const double a18 = s[6] - 0.6;
     const double a19 = s[7] - 0.6;
     const double a20 = a18 * a18;
@@ -136,18 +140,18 @@ __attribute__((noinline))
 #endif
 inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride,
     double* out) noexcept {
-  double g4[8];
-  for (std::size_t k = 0; k < 8; ++k) g4[k] = detail::inf;
-  double g5[8];
-  for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
-  double g6[8];
-  for (std::size_t k = 0; k < 8; ++k) g6[k] = detail::inf;
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qg4[8];
+  for (std::size_t k = 0; k < 8; ++k) qg4[k] = -detail::inf;
+  double qh0[8];
+  for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
+  double qh1[8];
+  for (std::size_t k = 0; k < 8; ++k) qh1[k] = detail::inf;
+  double qh2[8];
+  for (std::size_t k = 0; k < 8; ++k) qh2[k] = detail::inf;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-    double lane_a23[8];
-    double lane_a30[8];
-    double lane_a37[8];
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a18 = s[6] - 0.6;
@@ -162,31 +166,23 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a33 = s[7] - 0.2;
       const double a34 = a32 * a32;
       const double a36 = detail::mul_add(a33, a33, a34);
-      lane_a23[l] = a22;  // the argument
-      lane_a30[l] = a29;  // the argument
-      lane_a37[l] = a36;  // the argument
+      const double q0 = a22;  // the square root's argument
+      const double q1 = a29;  // the square root's argument
+      const double q2 = a36;  // the square root's argument
+      nan_seen[l] = (static_cast<int>(std::isunordered(q0, q1)) | (q2 != q2)) ? 1.0 : nan_seen[l];
+      qg4[l] = detail::max_fast(q0, qg4[l]);
+      qh0[l] = detail::min_fast(qg4[l], qh0[l]);
+      qh1[l] = detail::min_fast(q1, qh1[l]);
+      qh2[l] = detail::min_fast(q2, qh2[l]);
     }
-    detail::sqrt_lanes(lane_a23);
-    detail::sqrt_lanes(lane_a30);
-    detail::sqrt_lanes(lane_a37);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a23 = lane_a23[l];
-      const double a24 = 0.2 - a23;
-      const double a30 = lane_a30[l];
-      const double a31 = a30 - 0.2;
-      const double a37 = lane_a37[l];
-      const double a38 = a37 - 0.2;
-      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen[l];
-      const double f3 = detail::min_fast(p1, p2);
-      g4[l] = detail::min_fast(p0, g4[l]);
-      g5[l] = detail::max_fast(g4[l], g5[l]);
-      g6[l] = detail::min_fast(f3, g6[l]);
-      const double f7 = detail::min_fast(g5[l], g6[l]);
-      result[l] = f7 + 0.0;
-    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) {
+    // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+    const double fin5 = (0.2 - detail::scalar_sqrt(qh0[l])) * 0.3367175148507369;
+    const double fin6 = detail::min_fast((detail::scalar_sqrt(qh1[l]) - 0.2) * 0.3289313522003843,
+        (detail::scalar_sqrt(qh2[l]) - 0.2) * 0.335342087180173);
+    const double fin7 = detail::min_fast(fin5, fin6);
+    result[l] = fin7 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
     out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
@@ -881,4 +877,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_A686308239419747_HPP_
+#endif  // TLTL_GENERATED_TASK1_096308010DE761D9_HPP_

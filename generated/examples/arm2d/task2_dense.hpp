@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -152,15 +152,16 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double g35 = detail::inf;
   double x36 = (-detail::rho_max);
   double g38 = detail::inf;
-  double qh0 = detail::inf;  // formula node 40 over atom 3, on arguments
-  double qh1 = detail::inf;  // formula node 40 over atom 4, on arguments
-  double qh2 = detail::inf;  // formula node 40 over atom 5, on arguments
-  double kept9 = 0.0;  // at the latest step
-  double kept12 = 0.0;  // at the latest step
-  double kept15 = 0.0;  // at the latest step
-  double kept23 = 0.0;  // at the latest step
-  double kept31 = 0.0;  // at the latest step
-  double kept38 = 0.0;  // at the latest step
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0 = detail::inf;
+  double qh1 = detail::inf;
+  double qh2 = detail::inf;
+  double kept9 = 0.0;
+  double kept12 = 0.0;
+  double kept15 = 0.0;
+  double kept23 = 0.0;
+  double kept31 = 0.0;
+  double kept38 = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -364,8 +365,25 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
   for (std::size_t k = 0; k < 8; ++k) x36[k] = (-detail::rho_max);
   double g38[8];
   for (std::size_t k = 0; k < 8; ++k) g38[k] = detail::inf;
-  double g40[8];
-  for (std::size_t k = 0; k < 8; ++k) g40[k] = detail::inf;
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0[8];
+  for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
+  double qh1[8];
+  for (std::size_t k = 0; k < 8; ++k) qh1[k] = detail::inf;
+  double qh2[8];
+  for (std::size_t k = 0; k < 8; ++k) qh2[k] = detail::inf;
+  double kept9[8];
+  for (std::size_t k = 0; k < 8; ++k) kept9[k] = 0.0;
+  double kept12[8];
+  for (std::size_t k = 0; k < 8; ++k) kept12[k] = 0.0;
+  double kept15[8];
+  for (std::size_t k = 0; k < 8; ++k) kept15[k] = 0.0;
+  double kept23[8];
+  for (std::size_t k = 0; k < 8; ++k) kept23[k] = 0.0;
+  double kept31[8];
+  for (std::size_t k = 0; k < 8; ++k) kept31[k] = 0.0;
+  double kept38[8];
+  for (std::size_t k = 0; k < 8; ++k) kept38[k] = 0.0;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -409,9 +427,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
     detail::sqrt_lanes(lane_a32);
     detail::sqrt_lanes(lane_a39);
     detail::sqrt_lanes(lane_a46);
-    detail::sqrt_lanes(lane_a53);
-    detail::sqrt_lanes(lane_a60);
-    detail::sqrt_lanes(lane_a65);
     for (std::size_t l = 0; l < 8; ++l) {
       const double a32 = lane_a32[l];
       const double a33 = 0.2 - a32;
@@ -419,22 +434,14 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a40 = 0.2 - a39;
       const double a46 = lane_a46[l];
       const double a47 = 0.2 - a46;
-      const double a53 = lane_a53[l];
-      const double a54 = a53 - 0.15;
-      const double a60 = lane_a60[l];
-      const double a61 = a60 - 0.15;
-      const double a65 = lane_a65[l];
-      const double a66 = a65 - 0.15;
+      const double q3 = lane_a53[l];  // the square root's argument
+      const double q4 = lane_a60[l];  // the square root's argument
+      const double q5 = lane_a65[l];  // the square root's argument
       const double p0 = a33 * 0.3333333333333333;  // / 3.0
       const double p1 = a40 * 0.3333333333333333;  // / 3.0
       const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
-      const double f5 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f5, p5);
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
+          | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
       const double f8 = detail::max_fast(detail::min_fast(p2, (-detail::rho_max)), tv8[l]);
@@ -446,12 +453,10 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double v12 = detail::min_fast(f11, u12[l]);
       u12[l] = detail::max_fast(p0, v12);
       const double f12 = detail::max_fast(detail::min_fast(p0, detail::rho_max), v12);
-      const double f13 = detail::min_fast(f9, f12);
       const double f14 = -p2;
       const double v15 = detail::min_fast(f14, u15[l]);
       u15[l] = detail::max_fast(p1, v15);
       const double f15 = detail::max_fast(detail::min_fast(p1, detail::rho_max), v15);
-      const double f16 = detail::min_fast(f13, f15);
       const double f17 = -p0;
       const double f18 = x18[l];  // the operand one step later
       const double f19 = detail::min_fast(p0, f18);
@@ -459,7 +464,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double f21 = x21[l];  // the operand one step later
       const double f22 = detail::max_fast(-f19, f21);
       g23[l] = detail::min_fast(f22, g23[l]);
-      const double f24 = detail::min_fast(f16, g23[l]);
       const double f25 = -p1;
       const double f26 = x26[l];  // the operand one step later
       const double f27 = detail::min_fast(p1, f26);
@@ -467,24 +471,42 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double f29 = x29[l];  // the operand one step later
       const double f30 = detail::max_fast(-f27, f29);
       g31[l] = detail::min_fast(f30, g31[l]);
-      const double f32 = detail::min_fast(f24, g31[l]);
       const double f33 = x33[l];  // the operand one step later
       const double f34 = detail::min_fast(p2, f33);
       g35[l] = detail::min_fast(f14, g35[l]);
       const double f36 = x36[l];  // the operand one step later
       const double f37 = detail::max_fast(-f34, f36);
       g38[l] = detail::min_fast(f37, g38[l]);
-      const double f39 = detail::min_fast(f32, g38[l]);
-      g40[l] = detail::min_fast(f7, g40[l]);
-      const double f41 = detail::min_fast(f39, g40[l]);
       x18[l] = f17;
       x21[l] = g20[l];
       x26[l] = f25;
       x29[l] = g28[l];
       x33[l] = f14;
       x36[l] = g35[l];
-      result[l] = f41 + 0.0;
+      qh0[l] = detail::min_fast(q3, qh0[l]);
+      qh1[l] = detail::min_fast(q4, qh1[l]);
+      qh2[l] = detail::min_fast(q5, qh2[l]);
+      kept9[l] = f9;
+      kept12[l] = f12;
+      kept15[l] = f15;
+      kept23[l] = g23[l];
+      kept31[l] = g31[l];
+      kept38[l] = g38[l];
     }
+  }
+  for (std::size_t l = 0; l < 8; ++l) {
+    // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+    const double fin40 =
+        detail::min_fast((detail::scalar_sqrt(qh0[l]) - 0.15) * 0.3367175148507369,
+        detail::min_fast((detail::scalar_sqrt(qh1[l]) - 0.15) * 0.35691530512412484,
+        (detail::scalar_sqrt(qh2[l]) - 0.15) * 0.33000424883205576));
+    const double fin13 = detail::min_fast(kept9[l], kept12[l]);
+    const double fin16 = detail::min_fast(fin13, kept15[l]);
+    const double fin24 = detail::min_fast(fin16, kept23[l]);
+    const double fin32 = detail::min_fast(fin24, kept31[l]);
+    const double fin39 = detail::min_fast(fin32, kept38[l]);
+    const double fin41 = detail::min_fast(fin39, fin40);
+    result[l] = fin41 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
     out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
@@ -1535,4 +1557,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_98011B7EB1E63E1E_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_

@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_569957ED235C8694_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_569957ED235C8694_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -133,15 +133,16 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double g29 = detail::inf;
   double x30 = (-detail::rho_max);
   double g32 = detail::inf;
-  double qh0 = detail::inf;  // formula node 34 over atom 3, on arguments
-  double qh1 = detail::inf;  // formula node 34 over atom 4, on arguments
-  double qh2 = detail::inf;  // formula node 34 over atom 5, on arguments
-  double kept9 = 0.0;  // at the latest step
-  double kept12 = 0.0;  // at the latest step
-  double kept15 = 0.0;  // at the latest step
-  double kept21 = 0.0;  // at the latest step
-  double kept27 = 0.0;  // at the latest step
-  double kept32 = 0.0;  // at the latest step
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0 = detail::inf;
+  double qh1 = detail::inf;
+  double qh2 = detail::inf;
+  double kept9 = 0.0;
+  double kept12 = 0.0;
+  double kept15 = 0.0;
+  double kept21 = 0.0;
+  double kept27 = 0.0;
+  double kept32 = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -330,8 +331,25 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
   for (std::size_t k = 0; k < 8; ++k) x30[k] = (-detail::rho_max);
   double g32[8];
   for (std::size_t k = 0; k < 8; ++k) g32[k] = detail::inf;
-  double g34[8];
-  for (std::size_t k = 0; k < 8; ++k) g34[k] = detail::inf;
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0[8];
+  for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
+  double qh1[8];
+  for (std::size_t k = 0; k < 8; ++k) qh1[k] = detail::inf;
+  double qh2[8];
+  for (std::size_t k = 0; k < 8; ++k) qh2[k] = detail::inf;
+  double kept9[8];
+  for (std::size_t k = 0; k < 8; ++k) kept9[k] = 0.0;
+  double kept12[8];
+  for (std::size_t k = 0; k < 8; ++k) kept12[k] = 0.0;
+  double kept15[8];
+  for (std::size_t k = 0; k < 8; ++k) kept15[k] = 0.0;
+  double kept21[8];
+  for (std::size_t k = 0; k < 8; ++k) kept21[k] = 0.0;
+  double kept27[8];
+  for (std::size_t k = 0; k < 8; ++k) kept27[k] = 0.0;
+  double kept32[8];
+  for (std::size_t k = 0; k < 8; ++k) kept32[k] = 0.0;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -375,9 +393,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
     detail::sqrt_lanes(lane_a32);
     detail::sqrt_lanes(lane_a39);
     detail::sqrt_lanes(lane_a46);
-    detail::sqrt_lanes(lane_a53);
-    detail::sqrt_lanes(lane_a60);
-    detail::sqrt_lanes(lane_a65);
     for (std::size_t l = 0; l < 8; ++l) {
       const double a32 = lane_a32[l];
       const double a33 = 0.2 - a32;
@@ -385,22 +400,14 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double a40 = 0.2 - a39;
       const double a46 = lane_a46[l];
       const double a47 = 0.2 - a46;
-      const double a53 = lane_a53[l];
-      const double a54 = a53 - 0.15;
-      const double a60 = lane_a60[l];
-      const double a61 = a60 - 0.15;
-      const double a65 = lane_a65[l];
-      const double a66 = a65 - 0.15;
+      const double q3 = lane_a53[l];  // the square root's argument
+      const double q4 = lane_a60[l];  // the square root's argument
+      const double q5 = lane_a65[l];  // the square root's argument
       const double p0 = a33 * 0.3333333333333333;  // / 3.0
       const double p1 = a40 * 0.3333333333333333;  // / 3.0
       const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | std::isunordered(p4, p5)) ? 1.0 : nan_seen[l];
-      const double f5 = detail::min_fast(p3, p4);
-      const double f7 = detail::min_fast(f5, p5);
+      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
+          | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
       const double f8 = tv8[l];
@@ -412,36 +419,51 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
       const double v12 = detail::min_fast(f11, u12[l]);
       u12[l] = detail::max_fast(p0, v12);
       const double f12 = u12[l];
-      const double f13 = detail::min_fast(f9, f12);
       const double f14 = -p2;
       const double v15 = detail::min_fast(f14, u15[l]);
       u15[l] = detail::max_fast(p1, v15);
       const double f15 = u15[l];
-      const double f16 = detail::min_fast(f13, f15);
       const double f17 = -p0;
       g18[l] = detail::min_fast(f17, g18[l]);
       const double f19 = x19[l];  // the operand one step later
       const double f20 = detail::max_fast(-p0, f19);
       g21[l] = detail::min_fast(f20, g21[l]);
-      const double f22 = detail::min_fast(f16, g21[l]);
       const double f23 = -p1;
       g24[l] = detail::min_fast(f23, g24[l]);
       const double f25 = x25[l];  // the operand one step later
       const double f26 = detail::max_fast(-p1, f25);
       g27[l] = detail::min_fast(f26, g27[l]);
-      const double f28 = detail::min_fast(f22, g27[l]);
       g29[l] = detail::min_fast(f14, g29[l]);
       const double f30 = x30[l];  // the operand one step later
       const double f31 = detail::max_fast(-p2, f30);
       g32[l] = detail::min_fast(f31, g32[l]);
-      const double f33 = detail::min_fast(f28, g32[l]);
-      g34[l] = detail::min_fast(f7, g34[l]);
-      const double f35 = detail::min_fast(f33, g34[l]);
       x19[l] = g18[l];
       x25[l] = g24[l];
       x30[l] = g29[l];
-      result[l] = f35 + 0.0;
+      qh0[l] = detail::min_fast(q3, qh0[l]);
+      qh1[l] = detail::min_fast(q4, qh1[l]);
+      qh2[l] = detail::min_fast(q5, qh2[l]);
+      kept9[l] = f9;
+      kept12[l] = f12;
+      kept15[l] = f15;
+      kept21[l] = g21[l];
+      kept27[l] = g27[l];
+      kept32[l] = g32[l];
     }
+  }
+  for (std::size_t l = 0; l < 8; ++l) {
+    // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+    const double fin34 =
+        detail::min_fast((detail::scalar_sqrt(qh0[l]) - 0.15) * 0.3367175148507369,
+        detail::min_fast((detail::scalar_sqrt(qh1[l]) - 0.15) * 0.35691530512412484,
+        (detail::scalar_sqrt(qh2[l]) - 0.15) * 0.33000424883205576));
+    const double fin13 = detail::min_fast(kept9[l], kept12[l]);
+    const double fin16 = detail::min_fast(fin13, kept15[l]);
+    const double fin22 = detail::min_fast(fin16, kept21[l]);
+    const double fin28 = detail::min_fast(fin22, kept27[l]);
+    const double fin33 = detail::min_fast(fin28, kept32[l]);
+    const double fin35 = detail::min_fast(fin33, fin34);
+    result[l] = fin35 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
     out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
@@ -1462,4 +1484,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_D041909E4CB895D2_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_569957ED235C8694_HPP_

@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -71,7 +71,8 @@ inline double mul_add(double x, double y, double c) noexcept;
 /// (docs/codegen.md, "Square roots after the sweep").
 inline double f(const double* states, std::size_t n) noexcept {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double qh0 = detail::inf;  // formula node 1 over atom 0, on arguments
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0 = detail::inf;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -106,29 +107,27 @@ __attribute__((noipa))
 __attribute__((noinline))
 #endif
 inline void f_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
-  double g1[8];
-  for (std::size_t k = 0; k < 8; ++k) g1[k] = (-detail::inf);
+  // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
+  double qh0[8];
+  for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-    double lane_a39[8];
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a34 = s[0] - 0.3333333333333333;
       const double a35 = s[1] - (-0.30000000000000004);
       const double a36 = a34 * a34;
       const double a38 = detail::mul_add(a35, a35, a36);
-      lane_a39[l] = a38;  // the argument
+      const double q0 = a38;  // the square root's argument
+      nan_seen[l] = ((q0 != q0)) ? 1.0 : nan_seen[l];
+      qh0[l] = detail::min_fast(q0, qh0[l]);
     }
-    detail::sqrt_lanes(lane_a39);
-    for (std::size_t l = 0; l < 8; ++l) {
-      const double a39 = lane_a39[l];
-      const double a42 = 2.414213562373095 - a39;
-      const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-      nan_seen[l] = ((p0 != p0)) ? 1.0 : nan_seen[l];
-      g1[l] = detail::max_fast(p0, g1[l]);
-      result[l] = g1[l] + 0.0;
-    }
+  }
+  for (std::size_t l = 0; l < 8; ++l) {
+    // The square roots of the hoisted nodes' extreme arguments, and the top layer.
+    const double fin1 = (2.414213562373095 - detail::scalar_sqrt(qh0[l])) * 0.5370001047150306;
+    result[l] = fin1 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
     out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
@@ -705,4 +704,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_771682874F00F35C_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
