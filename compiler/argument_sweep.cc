@@ -41,6 +41,7 @@ class Planner {
       return out;
     }
     Parents();
+    SumsOfSquares();
     Chains();
     SingleAtoms();
     TopLayer();
@@ -88,38 +89,38 @@ class Planner {
     }
   }
 
-  // A sum of squares: non-negative, or NaN (so its root is NaN exactly when it is). Memoised:
-  // the scalar DAG shares its nodes.
-  bool SumOfSquares(NodeId id) {
-    if (squares_.empty()) squares_.assign(g_.nodes().size(), -1);
-    if (squares_[id] >= 0) return squares_[id] == 1;
-    const ScalarNode& n = g_.node(id);
-    bool is = false;
-    switch (n.op) {
-      case ScalarOp::kSquare:
-        is = true;
-        break;
-      case ScalarOp::kMul:
-        is = n.a == n.b;
-        break;
-      case ScalarOp::kAdd:
-        is = SumOfSquares(n.a) && SumOfSquares(n.b);
-        break;
-      case ScalarOp::kConst:
-        is = n.value >= 0;
-        break;
-      default:
-        break;
+  // squares_[id]: scalar node `id` is a sum of squares: non-negative, or NaN (so its root is
+  // NaN exactly when it is). One pass, children first (no recursion: a sum over a wide vector
+  // is a chain of thousands of additions).
+  void SumsOfSquares() {
+    const auto& nodes = g_.nodes();
+    squares_.assign(nodes.size(), false);
+    for (std::size_t id = 0; id < nodes.size(); ++id) {
+      const ScalarNode& n = nodes[id];
+      switch (n.op) {
+        case ScalarOp::kSquare:
+          squares_[id] = true;
+          break;
+        case ScalarOp::kMul:
+          squares_[id] = n.a == n.b;
+          break;
+        case ScalarOp::kAdd:
+          squares_[id] = squares_[n.a] && squares_[n.b];
+          break;
+        case ScalarOp::kConst:
+          squares_[id] = n.value >= 0;
+          break;
+        default:
+          break;
+      }
     }
-    squares_[id] = is ? 1 : 0;
-    return is;
   }
 
   // Atom j's margin down to its root: * and / by constants next to the root, then + and - of
   // constants and negations above them (none a mul_add, and no product below a sum, so that
   // no compiler can contract them into an FMA in the loop and not after it, or the other way
   // round), over the root of a sum of squares that the blocks take.
-  Chain ChainOf(NodeId j) {
+  Chain ChainOf(NodeId j) const {
     Chain c;
     const Atom& atom = model_.atoms[j];
     if (atom.boolean || !(atom.scale > 0) || !std::isfinite(1 / atom.scale)) return c;
@@ -134,7 +135,7 @@ class Planner {
       switch (n.op) {
         case ScalarOp::kSqrt: {
           const auto& roots = plan_.split.roots;
-          if (!SumOfSquares(n.a) || std::find(roots.begin(), roots.end(), id) == roots.end()) {
+          if (!squares_[n.a] || std::find(roots.begin(), roots.end(), id) == roots.end()) {
             return c;
           }
           c.ok = true;
@@ -485,9 +486,8 @@ class Planner {
   const std::size_t size_;
   std::vector<std::vector<NodeId>> parents_;
   std::vector<Chain> chains_;
-  std::vector<bool> top_, in_, arg_only_, needed_, roots_needed_;
+  std::vector<bool> top_, in_, arg_only_, needed_, roots_needed_, squares_;
   std::vector<long> single_;
-  std::vector<signed char> squares_;
 };
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <map>
 #include <memory>
 #include <regex>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -570,22 +572,27 @@ class Printer {
   // its scaling.
   std::string AtomOfArgument(NodeId j, NodeId root, const std::string& x) const {
     const ScalarGraph& g = model_.arith;
-    ScalarNaming naming;
-    naming.value = "@";
-    std::function<std::string(NodeId)> chain = [&](NodeId id) -> std::string {
-      if (id == root) return fmt::format("detail::scalar_sqrt({})", x);
+    // The chain's nodes and their non-constant operands, from the margin down (no recursion: a
+    // chain may be long).
+    std::vector<std::pair<NodeId, NodeId>> chain;
+    const Atom& atom = model_.atoms[j];
+    for (NodeId id = atom.margin; id != root;) {
       const ScalarNode& n = g.node(id);
       const NodeId operand = Arity(n.op) > 1 && g.IsConst(n.a) ? n.b : n.a;
-      std::string text = ScalarExprCpp(g, id, naming);
-      const std::string name = fmt::format("@{}", operand);
-      const std::string inner = chain(operand);
-      text.replace(text.find(name), name.size(), operand == root ? inner : "(" + inner + ")");
-      return text;
-    };
-    const Atom& atom = model_.atoms[j];
-    const std::string margin = chain(atom.margin);
-    if (atom.scale == 1) return margin;
-    return fmt::format("({}) * {}", margin, CppDouble(1 / atom.scale));
+      chain.emplace_back(id, operand);
+      id = operand;
+    }
+    ScalarNaming naming;
+    naming.value = "@";
+    std::string text = fmt::format("detail::scalar_sqrt({})", x);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      std::string outer = ScalarExprCpp(g, it->first, naming);
+      const std::string name = fmt::format("@{}", it->second);
+      outer.replace(outer.find(name), name.size(), it->second == root ? text : "(" + text + ")");
+      text = std::move(outer);
+    }
+    if (atom.scale == 1) return text;
+    return fmt::format("({}) * {}", text, CppDouble(1 / atom.scale));
   }
 
   // After the loop: the hoisted nodes from their channels, the top layer's && and ||, and the
