@@ -502,7 +502,7 @@ class Printer {
     const bool reads = args.reads_state_before || args.reads_state_after;
     RowPointer(reads);
     // Rows of a cache line or more, read backward: the row 32 steps ahead is prefetched (a
-    // hint, never a fault; about 15 % at N = 50000 on task 1, docs/benchmarks.md).
+    // hint, never a fault; task 1 at N = 50000 4.8 -> 3.3 ns per step, docs/benchmarks.md).
     if (reads && plan_.kernel.reads_state && model_.state_dim >= 8) {
       code_.Line("#if defined(__GNUC__)");
       code_.Line("__builtin_prefetch(states + (i >= 32u ? i - 32u : 0) * state_dim);");
