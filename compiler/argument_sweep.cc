@@ -428,32 +428,7 @@ class Planner {
   void Cost(ArgumentSweep& out) const {
     StepCost& c = out.step;
     for (NodeId id : plan_.kernel.scalars) {
-      if (!needed_[id]) continue;
-      switch (g_.node(id).op) {
-        case ScalarOp::kSqrt:
-          ++c.sqrt;
-          break;
-        case ScalarOp::kMin:
-        case ScalarOp::kMax:
-          ++c.minmax;
-          break;
-        case ScalarOp::kAdd:
-        case ScalarOp::kSub:
-        case ScalarOp::kNeg:
-          ++c.addsub;
-          break;
-        case ScalarOp::kMul:
-        case ScalarOp::kDiv:
-        case ScalarOp::kSquare:
-          ++c.muldiv;
-          break;
-        case ScalarOp::kConst:
-        case ScalarOp::kState:
-          break;
-        default:
-          ++c.transcendental;
-          break;
-      }
+      if (needed_[id]) CountScalarOp(g_.node(id).op, c);
     }
     for (NodeId j : out.atoms) c.muldiv += model_.atoms[j].scale != 1;
     for (NodeId id : plan_.kernel.nodes) {

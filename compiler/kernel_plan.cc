@@ -28,6 +28,34 @@ std::string DescribeClass(KernelClass kind) {
   return "";
 }
 
+void CountScalarOp(ScalarOp op, StepCost& cost) {
+  switch (op) {
+    case ScalarOp::kSqrt:
+      ++cost.sqrt;
+      break;
+    case ScalarOp::kMin:
+    case ScalarOp::kMax:
+      ++cost.minmax;
+      break;
+    case ScalarOp::kAdd:
+    case ScalarOp::kSub:
+    case ScalarOp::kNeg:
+      ++cost.addsub;
+      break;
+    case ScalarOp::kMul:
+    case ScalarOp::kDiv:
+    case ScalarOp::kSquare:
+      ++cost.muldiv;
+      break;
+    case ScalarOp::kConst:
+    case ScalarOp::kState:
+      break;
+    default:
+      ++cost.transcendental;
+      break;
+  }
+}
+
 KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& pre_evaluated,
                       const std::vector<bool>& per_column) {
   KernelPlan plan;
@@ -125,33 +153,7 @@ KernelPlan PlanKernel(const Model& model, NodeId root, const std::vector<bool>& 
 
   // Step costs of the atoms' arithmetic (the emitter adds its formula recurrences).
   StepCost& c = plan.cost;
-  for (NodeId id : plan.scalars) {
-    switch (snodes[id].op) {
-      case ScalarOp::kSqrt:
-        ++c.sqrt;
-        break;
-      case ScalarOp::kMin:
-      case ScalarOp::kMax:
-        ++c.minmax;
-        break;
-      case ScalarOp::kAdd:
-      case ScalarOp::kSub:
-      case ScalarOp::kNeg:
-        ++c.addsub;
-        break;
-      case ScalarOp::kMul:
-      case ScalarOp::kDiv:
-      case ScalarOp::kSquare:
-        ++c.muldiv;
-        break;
-      case ScalarOp::kConst:
-      case ScalarOp::kState:
-        break;
-      default:
-        ++c.transcendental;
-        break;
-    }
-  }
+  for (NodeId id : plan.scalars) CountScalarOp(snodes[id].op, c);
   for (NodeId a : plan.atoms) c.muldiv += model.atoms[a].scale != 1;
   return plan;
 }

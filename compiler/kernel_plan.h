@@ -63,6 +63,10 @@ struct KernelPlan {
   bool reads_state = false;
 };
 
+/// Adds one statement of scalar op `op` to a step's counts (constants and state reads count
+/// nothing).
+void CountScalarOp(ScalarOp op, StepCost& cost);
+
 /// Plans the kernel of the formula rooted at `root`; `pre_evaluated` and `per_column` (by
 /// node id, or empty): the nodes a pre-pass computes (KernelPlan::pre_evaluated) and those it
 /// computes once per window end.

@@ -13,25 +13,16 @@
 namespace tltl {
 namespace {
 
-using testing::Compile;
-
 constexpr const char* kHeader =
     "state x, y\n"
     "pred d = dist([x, y], [0.5, 0]) < 1\n"
     "pred e = dist([x, y], [0, 0.5]) > 0.25\n"
     "pred c = dist([x, y], [1, 1]) < 0.5\n";
 
-struct Planned {
-  testing::Compiled spec;
-  FormulaPlan plan;
-};
+using testing::Planned;
 
-Planned Plan(const std::string& formula) {
-  Planned p{Compile(std::string(kHeader) + "formula f = " + formula + "\n"), {}};
-  EXPECT_TRUE(p.spec.ok) << p.spec.Render();
-  if (p.spec.ok) p.plan = LowerFormula(p.spec.model, p.spec.model.outputs[0]);
-  return p;
-}
+// The plan of the spec's only formula `f`.
+Planned Plan(const std::string& formula) { return testing::Plan(kHeader, formula); }
 
 std::size_t ArgumentsOnly(const FormulaPlan& plan) {
   std::size_t count = 0;

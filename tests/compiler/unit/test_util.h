@@ -1,5 +1,6 @@
 // Helpers shared by the front-end unit tests: compile a spec from a string, look for a
-// diagnostic by severity, phrase and line:column, and evaluate a formula on a trajectory.
+// diagnostic by severity, phrase and line:column, evaluate a formula on a trajectory, and plan
+// the kernels of a spec's only formula.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "diagnostics.h"
 #include "frontend.h"
 #include "interpreter.h"
+#include "lower.h"
 #include "model.h"
 
 namespace tltl::testing {
@@ -80,6 +82,20 @@ inline double Rho(const std::string& source, const std::vector<std::vector<doubl
   }
   Interpreter interp(c.model, states.data(), rows.size());
   return interp.Robustness(def->root);
+}
+
+/// A spec whose only formula is `f`, and the plan of its kernels (lower.h).
+struct Planned {
+  Compiled spec;
+  FormulaPlan plan;
+};
+
+/// Compiles `header` + "formula f = " + `formula`, which must compile, and plans its kernels.
+inline Planned Plan(const std::string& header, const std::string& formula) {
+  Planned p{Compile(header + "formula f = " + formula + "\n"), {}};
+  EXPECT_TRUE(p.spec.ok) << p.spec.Render();
+  if (p.spec.ok) p.plan = LowerFormula(p.spec.model, p.spec.model.outputs[0]);
+  return p;
 }
 
 }  // namespace tltl::testing

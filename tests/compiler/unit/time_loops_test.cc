@@ -15,22 +15,13 @@
 namespace tltl {
 namespace {
 
-using testing::Compile;
-
 constexpr const char* kHeader = "state x, y\n";
 
-// The plan of the spec's only formula `f`.
-struct Planned {
-  testing::Compiled spec;
-  FormulaPlan plan;
-};
+using testing::Compile;
+using testing::Planned;
 
-Planned Plan(const std::string& formula) {
-  Planned p{Compile(std::string(kHeader) + "formula f = " + formula + "\n"), {}};
-  EXPECT_TRUE(p.spec.ok) << p.spec.Render();
-  if (p.spec.ok) p.plan = LowerFormula(p.spec.model, p.spec.model.outputs[0]);
-  return p;
-}
+// The plan of the spec's only formula `f`.
+Planned Plan(const std::string& formula) { return testing::Plan(kHeader, formula); }
 
 // The loop of the first node (children first) with operator `op`, or -1.
 int LoopOf(const Planned& p, FormulaOp op) {
