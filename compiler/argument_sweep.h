@@ -1,6 +1,6 @@
 // The square roots after the sweep (docs/codegen.md, "Square roots after the sweep"): where
-// the single value kernel may sweep a distance atom's squared distance instead of its
-// robustness and take the square root once, after the loop. An atom `dist(x, c) < r` is
+// the value kernels (NAME, NAME_batch) may sweep a distance atom's squared distance instead of
+// its robustness and take the square root once, after the loop. An atom `dist(x, c) < r` is
 // h(E) for E = |x - c|^2 and h(E) = (r - sqrt(E)) / scale, a monotone function (decreasing
 // here); min and max commute with a monotone function exactly, in floating point too
 // (correctly rounded sqrt, -, * are monotone), so G p = min_t h(E_t) = h(max_t E_t), bit for

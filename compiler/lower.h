@@ -186,7 +186,7 @@ struct FormulaPlan {
   // The single sweep (NAME, NAME_signal) computes its atoms this many steps at a time into
   // block buffers, then sweeps over the block; 0: one step at a time (lower.cc, PlanBlocks).
   int block_steps = 0;
-  // The single value kernel's square roots after the sweep (argument_sweep.h).
+  // The value kernels' (NAME, NAME_batch) square roots after the sweep (argument_sweep.h).
   ArgumentSweep args;
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)

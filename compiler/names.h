@@ -51,8 +51,8 @@ enum class Role {
   kArgValue,    // qf7: a formula node's value on arguments (&&, ||) at the current step
   kArgAccum,    // qg7: an unbounded F/G's running min/max of arguments
   kChannel,     // qh2: channel 2's running min/max of arguments (a hoisted F/G, one atom)
-  kKept,        // kept7: a top-layer operand's value at the latest step (step 0 at the end)
-  kFinal,       // fin7: a top-layer node's value, after the loop
+  kKept,   // kept7: an operand's value at the latest step (step 0 at the end) for the top layer
+  kFinal,  // fin7: a top-layer node's value, after the loop
 };
 
 /// `prefix + id` for a local of role `role`.
