@@ -212,21 +212,18 @@ class Planner {
 
   // The nodes below v, v excluded.
   std::vector<NodeId> Below(NodeId v) const {
-    if (IsLeaf(Node(v).op)) return {};
-    std::vector<bool> seen(size_, false);
-    std::vector<NodeId> stack{Node(v).a}, out;
-    while (!stack.empty()) {
-      const NodeId u = stack.back();
-      stack.pop_back();
-      if (seen[u]) continue;
-      seen[u] = true;
-      out.push_back(u);
-      const FormulaNode& n = Node(u);
-      if (IsLeaf(n.op)) continue;
-      stack.push_back(n.a);
-      if (IsBinary(n.op)) stack.push_back(n.b);
+    const FormulaNode& n = Node(v);
+    if (IsLeaf(n.op)) return {};
+    // (The back end's graph has the model's operands: only past operators are mirrored.)
+    std::vector<bool> reach = model_.Reachable(n.a);
+    if (IsBinary(n.op)) {
+      const std::vector<bool> right = model_.Reachable(n.b);
+      for (std::size_t id = 0; id < reach.size(); ++id) reach[id] = reach[id] || right[id];
     }
-    std::sort(out.begin(), out.end());  // children first
+    std::vector<NodeId> out;
+    for (std::size_t id = 0; id < reach.size(); ++id) {
+      if (reach[id]) out.push_back(static_cast<NodeId>(id));  // children first
+    }
     return out;
   }
 

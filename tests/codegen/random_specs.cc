@@ -144,8 +144,16 @@ class FormulaGen {
         return "(F (G " + Leaf() + "))";
       case 6: {
         const std::string l = Leaf();
-        return Uniform(0, 1) ? "(G (" + l + " && (F " + l + ")))"
-                             : "(F (" + l + " || (G " + l + ")))";
+        switch (Uniform(0, 3)) {  // one atom's && or ||: flattened (0, 1), or a leaf (2, 3)
+          case 0:
+            return "(G (" + l + " && (F " + l + ")))";
+          case 1:
+            return "(F (" + l + " || (G " + l + ")))";
+          case 2:
+            return "(F (" + l + " && (F " + l + ")))";
+          default:
+            return "(G (" + l + " || (G " + l + ")))";
+        }
       }
       case 7:
         return "(" + sub() + (Uniform(0, 1) ? " && " : " || ") + sub() + ")";
@@ -545,6 +553,10 @@ int main(int argc, char** argv) {
         {"vec_dist", "F (dist(v, c) > 2) && G[0, 3] (norm(v - x) < 4)"},
         {"vec_dot", "(dot(v, c) > 0.5) U (dot(v, v) < 6)"},
         {"vec_sqrt", "F[0, 8] (norm(sqrt(abs(v))) < 3)"},
+        // Square roots after the sweep: one atom's && (||) as a leaf of F (G), whose operands
+        // both run on arguments.
+        {"args_leaf_f", "F ((dist([x, y], [0.5, 0]) < 1) && F (dist([x, y], [0.5, 0]) < 1))"},
+        {"args_leaf_g", "G ((norm([x, y]) > 0.5 scale 2) || G (norm([x, y]) > 0.5 scale 2))"},
     };
     for (const auto& f : huge) {
       spec << "formula " << f[0] << " = " << f[1] << "\n";

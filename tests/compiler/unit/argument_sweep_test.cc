@@ -62,6 +62,16 @@ TEST(ArgumentSweep, TheDirectionFollowsTheAtom) {
   EXPECT_TRUE(fg.plan.args.arg_max[fg.plan.args.arg_nodes[1]]);
 }
 
+TEST(ArgumentSweep, BothOperandsOfALeafRunOnArguments) {
+  // && is not F's lattice operator: d && F d is one leaf, and d, F d and the && all run on
+  // arguments (F d on its own running value).
+  const Planned p = Plan("F (d && F d)");
+  ASSERT_TRUE(p.plan.args.used);
+  EXPECT_EQ(p.plan.args.arg_nodes.size(), 3u);
+  ASSERT_EQ(p.plan.args.channels.size(), 1u);
+  EXPECT_EQ(p.plan.args.channels[0].leaves.size(), 1u);
+}
+
 TEST(ArgumentSweep, OtherOperandsOfTheTopLayerAreKept) {
   const Planned p = Plan("G d && ((x > 0) U (y > 0)) || F (y < 0.5)");
   ASSERT_TRUE(p.plan.args.used);
