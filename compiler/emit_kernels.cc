@@ -39,24 +39,20 @@ class Printer {
 
   // ---- atoms ----------------------------------------------------------------------------
 
-  // The scalar arithmetic the atoms need, at state row `s`; square roots from lane_sqrt in the
-  // batch kernel without a split, scalar_sqrt elsewhere (both the same bits as std::sqrt).
-  void Arithmetic(bool lane_sqrt) const {
+  // The scalar arithmetic the atoms need, at state row `s` (with `only`, by scalar id, just the
+  // statements it marks); square roots from lane_sqrt in the batch kernel without a split,
+  // scalar_sqrt elsewhere (both the same bits as std::sqrt).
+  void Arithmetic(bool lane_sqrt, const std::vector<bool>* only = nullptr) const {
     for (NodeId id : plan_.kernel.scalars) {
       const ScalarNode& n = model_.arith.node(id);
       if (n.op == ScalarOp::kState || plan_.folded[id]) continue;
+      if (only != nullptr && !(*only)[id]) continue;
       Statement(id, lane_sqrt);
     }
   }
 
   // The same for one time loop: only the statements its atoms need.
-  void Arithmetic(const LoopInputs& in) const {
-    for (NodeId id : plan_.kernel.scalars) {
-      const ScalarNode& n = model_.arith.node(id);
-      if (n.op == ScalarOp::kState || plan_.folded[id] || !in.scalar[id]) continue;
-      Statement(id, false);
-    }
-  }
+  void Arithmetic(const LoopInputs& in) const { Arithmetic(false, &in.scalar); }
 
   // `const double aK = ...;`, or a wide reduction's loops (reduction.h).
   void Statement(NodeId id, bool lane_sqrt) const {
@@ -235,11 +231,8 @@ class Printer {
         code_.Linef("const double {} = {}[i - start];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
       }
       if (args != nullptr) {
-        for (NodeId j : plan_.kernel.atoms) {
-          if (!args->arg_only[j]) continue;
-          code_.Linef("const double {} = {}[i - start];  // the square root's argument",
-                      L(Role::kArgument, j), L(Role::kBlockArith, args->root_of[j]));
-        }
+        ArgumentReads(*args,
+                      [&](NodeId root) { return L(Role::kBlockArith, root) + "[i - start]"; });
       }
     } else if (args != nullptr) {
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
@@ -443,8 +436,7 @@ class Printer {
       if (needed(id)) code_.Linef("{}[j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
-      code_.Linef("{}[j] = {};  // the argument", L(Role::kBlockArith, id),
-                  ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
+      code_.Linef("{}[j] = {};  // the argument", L(Role::kBlockArith, id), RootArgument(id));
     }
     code_.Close();
     for (NodeId id : args != nullptr ? args->roots : split.roots) {
@@ -511,17 +503,24 @@ class Printer {
     if (plan_.sweep().needs_rem) {
       code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
     }
-    for (NodeId id : plan_.kernel.scalars) {
-      const ScalarNode& n = model_.arith.node(id);
-      if (n.op == ScalarOp::kState || plan_.folded[id] || !args.needed[id]) continue;
-      Statement(id, false);
-    }
+    Arithmetic(false, &args.needed);
+    ArgumentReads(args, [&](NodeId root) { return RootArgument(root); });
+    AtomScaling(&args.atoms);
+  }
+
+  // `const double qJ = ...;` for each arguments-only atom J: its root's argument, `source(root)`.
+  void ArgumentReads(const ArgumentSweep& args,
+                     const std::function<std::string(NodeId)>& source) const {
     for (NodeId j : plan_.kernel.atoms) {
       if (!args.arg_only[j]) continue;
       code_.Linef("const double {} = {};  // the square root's argument", L(Role::kArgument, j),
-                  ScalarOperandCpp(model_.arith, model_.arith.node(args.root_of[j]).a));
+                  source(args.root_of[j]));
     }
-    AtomScaling(&args.atoms);
+  }
+
+  // The operand of square root `root` (its argument, as the statements spell it).
+  std::string RootArgument(NodeId root) const {
+    return ScalarOperandCpp(model_.arith, model_.arith.node(root).a);
   }
 
   // A node's value on arguments at the current step.
@@ -980,23 +979,13 @@ class Printer {
     if (reads_in_lanes) code_.Line("const double* const s = states + l * stride + i * state_dim;");
     if (split_used) {
       AfterRoots(args);
-    } else if (args != nullptr) {
-      for (NodeId id : plan_.kernel.scalars) {
-        const ScalarNode& n = model_.arith.node(id);
-        if (n.op == ScalarOp::kState || plan_.folded[id] || !args->needed[id]) continue;
-        Statement(id, true);
-      }
     } else {
-      Arithmetic(true);
+      Arithmetic(true, args != nullptr ? &args->needed : nullptr);
     }
     if (args != nullptr) {
-      for (NodeId j : plan_.kernel.atoms) {
-        if (!args->arg_only[j]) continue;
-        const NodeId root = args->root_of[j];
-        code_.Linef("const double {} = {};  // the square root's argument", L(Role::kArgument, j),
-                    split_used ? L(Role::kLaneArith, root) + "[l]"
-                               : ScalarOperandCpp(model_.arith, model_.arith.node(root).a));
-      }
+      ArgumentReads(*args, [&](NodeId root) {
+        return split_used ? L(Role::kLaneArith, root) + "[l]" : RootArgument(root);
+      });
     }
     AtomScaling(args != nullptr ? &args->atoms : nullptr);
     rec.NanFlagUpdate();
@@ -1046,8 +1035,7 @@ class Printer {
       if (needed(id)) code_.Linef("{}[l] = {};", L(Role::kLaneArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
-      code_.Linef("{}[l] = {};  // the argument", L(Role::kLaneArith, id),
-                  ScalarOperandCpp(model_.arith, model_.arith.node(id).a));
+      code_.Linef("{}[l] = {};  // the argument", L(Role::kLaneArith, id), RootArgument(id));
     }
     code_.Close();
     for (NodeId id : args != nullptr ? args->roots : split.roots) {
