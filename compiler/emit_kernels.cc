@@ -949,7 +949,7 @@ class Printer {
     }
     const bool reads = plan_.kernel.reads_state;
     code_.Line("namespace detail {");
-    code_.Linef("/// One sweep of `{}`: {} trajectories `stride` doubles apart, one per lane.",
+    code_.Linef("/// One sweep of `{}`: {} trajectories of `rows` rows each, one per lane.",
                 kn_.batch, kLanes);
     code_.Line("#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8");
     code_.Line("__attribute__((noipa))");
@@ -958,8 +958,13 @@ class Printer {
     code_.Line("#endif");
     code_.OpenCall("inline void " + kn_.lanes,
                    {Param("const double*", "states", reads), "std::size_t n",
-                    Param("std::size_t", "stride", reads), "double* out"},
+                    Param("std::size_t", "rows", reads), "double* out"},
                    " noexcept {");
+    // The stride is computed here, not passed: clang 14 versions a lane loop whose stride is a
+    // bare value (a parameter, or `rows` itself when state_dim is 1) on `stride == 1`, and so
+    // runs its scalar copy (docs/codegen.md, "The batch kernel"). The max is no change: the
+    // loop runs only for n >= 1, and rows >= n.
+    if (reads) code_.Line("const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;");
     LaneAlgebra algebra;
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
     rec.SweepArguments(args);
@@ -975,7 +980,7 @@ class Printer {
       code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
     }
     if (split_used) BeforeRoots(args);
-    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    OpenLaneLoop();
     if (reads_in_lanes) code_.Line("const double* const s = states + l * stride + i * state_dim;");
     if (split_used) {
       AfterRoots(args);
@@ -1013,6 +1018,17 @@ class Printer {
     code_.Line("}  // namespace detail");
   }
 
+  // A lane loop of the batch kernel's time loop. clang 14 unrolls a short one fully and
+  // SLP-vectorizes the copies into a mix of 4-, 2- and 1-wide operations with branches on the
+  // NaN flag; kept a loop, its loop vectorizer takes it 4 lanes at a time (docs/codegen.md,
+  // "The batch kernel"). Only clang sees the pragma.
+  void OpenLaneLoop() const {
+    code_.Line("#if defined(__clang__)");
+    code_.Line("#pragma clang loop unroll(disable)");
+    code_.Line("#endif");
+    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+  }
+
   // The first lane loop and the roots (inside the time loop of the batch kernel); with `args`,
   // only what the sweep still needs (as BlockAtoms).
   void BeforeRoots(const ArgumentSweep* args = nullptr) const {
@@ -1022,7 +1038,7 @@ class Printer {
       if (needed(id)) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
     }
     for (NodeId id : split.roots) code_.Linef("double {}[{}];", L(Role::kLaneArith, id), kLanes);
-    code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
+    OpenLaneLoop();
     if (args != nullptr ? args->reads_state_before : split.reads_state_before) {
       code_.Line("const double* const s = states + l * stride + i * state_dim;");
     }
@@ -1071,12 +1087,15 @@ class Printer {
                    {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
                    " noexcept {");
     code_.Line("const std::size_t stride = n * state_dim;");
+    const bool clamped = plan_.finite_horizon();
+    if (clamped) code_.Line("const std::size_t rows = n;  // per trajectory");
     ClampToHorizon();
     // (A remainder loop that starts where the full groups end keeps GCC's
     // -Waggressive-loop-optimizations quiet when n and count are constants.)
     code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
     code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
-    code_.Linef("detail::{}(states + j * stride, n, stride, out + j);", kn_.lanes);
+    code_.Linef("detail::{}(states + j * stride, n, {}, out + j);", kn_.lanes,
+                clamped ? "rows" : "n");
     code_.Close();
     code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
                 names_.Qualified(kn_.value));

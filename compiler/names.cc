@@ -216,6 +216,7 @@ void Names::AddHeaderNames() {
                              "double_to_bits",
                              "sqrt_lanes",
                              "sqrt_lanes_portable",
+                             "sqrt_lanes_in_place",
                              "scalar_sqrt",
                              "gv",
                              "gbuf",

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -321,14 +321,15 @@ inline double phi2(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi2_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `phi2_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void phi2_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double tm8[8];
   for (std::size_t k = 0; k < 8; ++k) tm8[k] = (-detail::inf);
   double tv8[8];
@@ -393,6 +394,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
     double lane_a53[8];
     double lane_a60[8];
     double lane_a65[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a27 = s[6] - 0.9;
@@ -427,6 +431,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t stride,
     detail::sqrt_lanes(lane_a32);
     detail::sqrt_lanes(lane_a39);
     detail::sqrt_lanes(lane_a46);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a32 = lane_a32[l];
       const double a33 = 0.2 - a32;
@@ -520,7 +527,7 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi2_lanes(states + j * stride, n, stride, out + j);
+    detail::phi2_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task2_dense::phi2(states + j * stride, n);
 }
@@ -985,7 +992,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -997,7 +1004,7 @@ inline void sqrt_lanes(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -1007,7 +1014,7 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -1017,11 +1024,22 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
+// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
+// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
+// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
+// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
+inline void sqrt_lanes(double* v) noexcept {
+  sqrt_lanes_in_place(v);
+#if defined(__clang__)
+  __asm__("" : : "r"(v) : "memory");
+#endif
+}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -1557,4 +1575,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_DCFCBA5516E4763A_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_

@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_
-#define TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_
+#ifndef TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_
+#define TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -215,14 +215,14 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `phi_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
-    double* out) noexcept {
+inline void phi_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g31[8];
   for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
   double g32[8];
@@ -238,6 +238,9 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a45 = (-0.35) - s[16];
@@ -322,7 +325,7 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi_lanes(states + j * stride, n, stride, out + j);
+    detail::phi_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
 }
@@ -1031,4 +1034,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_E7F57E3B65876289_HPP_
+#endif  // TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_

@@ -27,8 +27,8 @@
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_
-#define TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_8592872E78B62182_HPP_
+#define TLTL_GENERATED_ARITHMETIC_8592872E78B62182_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -186,14 +186,15 @@ inline double task(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `task_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `task_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void task_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g11[8];
   for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
   double g13[8];
@@ -206,6 +207,9 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
     double lane_a34[8];
     double lane_a40[8];
     double lane_a17[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a12 = s[0] - 1.0;
@@ -235,6 +239,9 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t stride,
       lane_a17[l] = a16;  // the argument
     }
     detail::sqrt_lanes(lane_a17);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a24 = lane_a24[l];
       const double a29 = lane_a29[l];
@@ -270,7 +277,7 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::task_lanes(states + j * stride, n, stride, out + j);
+    detail::task_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
 }
@@ -557,14 +564,15 @@ inline double gentle(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `gentle_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `gentle_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void gentle_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g16[8];
   for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
   double g17[8];
@@ -576,6 +584,9 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride
     double lane_a45[8];
     double lane_a50[8];
     double lane_a17[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a12 = s[0] - 1.0;
@@ -595,6 +606,9 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t stride
       lane_a17[l] = a16;  // the argument
     }
     detail::sqrt_lanes(lane_a17);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a41 = lane_a41[l];
       const double a45 = lane_a45[l];
@@ -627,7 +641,7 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::gentle_lanes(states + j * stride, n, stride, out + j);
+    detail::gentle_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
 }
@@ -883,7 +897,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -895,7 +909,7 @@ inline void sqrt_lanes(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -905,7 +919,7 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -915,11 +929,22 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
+// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
+// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
+// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
+// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
+inline void sqrt_lanes(double* v) noexcept {
+  sqrt_lanes_in_place(v);
+#if defined(__clang__)
+  __asm__("" : : "r"(v) : "memory");
+#endif
+}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -1561,4 +1586,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_6AAA3C358A3F0CEA_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_8592872E78B62182_HPP_

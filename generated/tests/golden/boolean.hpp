@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_
-#define TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_C1353EAED3E46A10_HPP_
+#define TLTL_GENERATED_BOOLEAN_C1353EAED3E46A10_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -157,14 +157,15 @@ inline double grasp(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `grasp_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `grasp_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void grasp_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void grasp_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g3[8];
   for (std::size_t k = 0; k < 8; ++k) g3[k] = (-detail::inf);
   double g6[8];
@@ -175,6 +176,9 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t stride,
     double lane_a17[8];
     double lane_a18[8];
     double lane_a14[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a9 = s[0] - 0.5;
@@ -188,6 +192,9 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t stride,
       lane_a14[l] = a13;  // the argument
     }
     detail::sqrt_lanes(lane_a14);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a17 = lane_a17[l];
       const double a18 = lane_a18[l];
@@ -217,7 +224,7 @@ inline void grasp_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::grasp_lanes(states + j * stride, n, stride, out + j);
+    detail::grasp_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::grasp(states + j * stride, n);
 }
@@ -437,14 +444,15 @@ inline double release(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `release_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `release_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void release_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void release_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double x9[8];
   for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
   double u12[8];
@@ -454,6 +462,9 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t strid
   for (std::size_t i = n; i-- > 0;) {
     double lane_a18[8];
     double lane_a14[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a9 = s[0] - 0.5;
@@ -465,6 +476,9 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t strid
       lane_a14[l] = a13;  // the argument
     }
     detail::sqrt_lanes(lane_a14);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a18 = lane_a18[l];
       const double a14 = lane_a14[l];
@@ -495,7 +509,7 @@ inline void release_batch(const double* states, std::size_t n, std::size_t count
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::release_lanes(states + j * stride, n, stride, out + j);
+    detail::release_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::release(states + j * stride, n);
 }
@@ -690,14 +704,15 @@ inline double toggles(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `toggles_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `toggles_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void toggles_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void toggles_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double x13[8];
   for (std::size_t k = 0; k < 8; ++k) x13[k] = (-detail::rho_max);
   double b18[48];
@@ -706,6 +721,9 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
   for (std::size_t k = 0; k < 8; ++k) run18[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
@@ -739,10 +757,11 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t strid
 inline void toggles_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::toggles_lanes(states + j * stride, n, stride, out + j);
+    detail::toggles_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::toggles(states + j * stride, n);
 }
@@ -925,19 +944,23 @@ inline double same(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `same_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `same_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void same_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void same_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g21[8];
   for (std::size_t k = 0; k < 8; ++k) g21[k] = (-detail::inf);
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a17 = s[3] - 0.5;
@@ -964,7 +987,7 @@ inline void same_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::same_lanes(states + j * stride, n, stride, out + j);
+    detail::same_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::same(states + j * stride, n);
 }
@@ -1140,7 +1163,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -1152,7 +1175,7 @@ inline void sqrt_lanes(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -1162,7 +1185,7 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -1172,11 +1195,22 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
+// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
+// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
+// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
+// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
+inline void sqrt_lanes(double* v) noexcept {
+  sqrt_lanes_in_place(v);
+#if defined(__clang__)
+  __asm__("" : : "r"(v) : "memory");
+#endif
+}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -2070,4 +2104,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_A5704588E109D7FE_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_C1353EAED3E46A10_HPP_

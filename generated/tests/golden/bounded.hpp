@@ -33,8 +33,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
-#ifndef TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_
-#define TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_
+#define TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -100,19 +100,23 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `soon_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `soon_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void soon_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void soon_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b2[48];
   for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = 0.0 - s[0];
@@ -134,10 +138,11 @@ inline void soon_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void soon_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::soon_lanes(states + j * stride, n, stride, out + j);
+    detail::soon_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
 }
@@ -259,18 +264,22 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `hold_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `hold_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void hold_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void hold_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b3[32];
   for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a7 = s[1] - 0.5;
@@ -292,10 +301,11 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::hold_lanes(states + j * stride, n, stride, out + j);
+    detail::hold_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
 }
@@ -430,14 +440,15 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
 }
 
 namespace detail {
-/// One sweep of `until_bounded_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `until_bounded_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b4[40];
   for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
   double c4[40];
@@ -445,6 +456,9 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = 0.0 - s[0];
@@ -477,10 +491,11 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
 inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
+    detail::until_bounded_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride,
       n);
@@ -642,14 +657,15 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `nested_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `nested_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void nested_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void nested_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b6[32];
   for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
   double b7[24];
@@ -657,6 +673,9 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t stride
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = 0.0 - s[0];
@@ -686,10 +705,11 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t stride
 inline void nested_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::nested_lanes(states + j * stride, n, stride, out + j);
+    detail::nested_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
 }
@@ -837,14 +857,15 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `chain_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `chain_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void chain_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double x8[8];
   for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
   double x9[8];
@@ -853,6 +874,9 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
   for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = 0.0 - s[0];
@@ -875,10 +899,11 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void chain_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::chain_lanes(states + j * stride, n, stride, out + j);
+    detail::chain_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
 }
@@ -2035,4 +2060,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_F99971AB5B912719_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_

@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_692B40D77A76FDEA_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_692B40D77A76FDEA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -100,19 +100,23 @@ inline double f(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `f_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `f_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+inline void f_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
   double qh0[8];
   for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a34 = s[0] - 0.3333333333333333;
@@ -140,7 +144,7 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_lanes(states + j * stride, n, stride, out + j);
+    detail::f_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::constant_values::f(states + j * stride, n);
 }
@@ -345,7 +349,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -357,7 +361,7 @@ inline void sqrt_lanes(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -367,7 +371,7 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -377,11 +381,22 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
+// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
+// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
+// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
+// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
+inline void sqrt_lanes(double* v) noexcept {
+  sqrt_lanes_in_place(v);
+#if defined(__clang__)
+  __asm__("" : : "r"(v) : "memory");
+#endif
+}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -704,4 +719,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_02C971EE9321302A_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_692B40D77A76FDEA_HPP_

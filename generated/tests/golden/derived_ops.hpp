@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -106,14 +106,15 @@ inline double settle(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `settle_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `settle_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void settle_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void settle_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double x2[8];
   for (std::size_t k = 0; k < 8; ++k) x2[k] = (-detail::rho_max);
   double g5[8];
@@ -121,6 +122,9 @@ inline void settle_lanes(const double* states, std::size_t n, std::size_t stride
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = s[0] * s[0];
@@ -149,7 +153,7 @@ inline void settle_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::settle_lanes(states + j * stride, n, stride, out + j);
+    detail::settle_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::settle(states + j * stride, n);
 }
@@ -288,20 +292,24 @@ inline double agree(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `agree_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `agree_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void agree_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void agree_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b11[96];
   for (std::size_t k = 0; k < 96; ++k) b11[k] = detail::inf;
   double run11[8];
   for (std::size_t k = 0; k < 8; ++k) run11[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a11 = s[0];
@@ -334,10 +342,11 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void agree_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::agree_lanes(states + j * stride, n, stride, out + j);
+    detail::agree_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::agree(states + j * stride, n);
 }
@@ -493,14 +502,15 @@ inline double differ(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `differ_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `differ_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void differ_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void differ_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b18[160];
   for (std::size_t k = 0; k < 160; ++k) b18[k] = (-detail::inf);
   double run18[8];
@@ -510,6 +520,9 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t stride
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a14 = s[0] - 0.5;
@@ -544,10 +557,11 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t stride
 inline void differ_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::differ_lanes(states + j * stride, n, stride, out + j);
+    detail::differ_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::differ(states + j * stride, n);
 }
@@ -723,14 +737,15 @@ inline double mixed(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `mixed_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `mixed_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void mixed_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void mixed_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double x21[8];
   for (std::size_t k = 0; k < 8; ++k) x21[k] = (-detail::rho_max);
   double b26[48];
@@ -740,6 +755,9 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t stride,
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a5 = s[0] * s[0];
@@ -783,10 +801,11 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void mixed_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::mixed_lanes(states + j * stride, n, stride, out + j);
+    detail::mixed_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::mixed(states + j * stride, n);
 }
@@ -1851,4 +1870,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_57B9C3E45861A0C8_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_

@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -81,18 +81,22 @@ inline double f(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `f_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `f_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_lanes(const double* states, std::size_t n, std::size_t stride, double* out) noexcept {
+inline void f_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g1[8];
   for (std::size_t k = 0; k < 8; ++k) g1[k] = (-detail::inf);
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a4 = s[0] - 0.5;
@@ -113,7 +117,7 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_lanes(states + j * stride, n, stride, out + j);
+    detail::f_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f(states + j * stride, n);
 }
@@ -215,19 +219,23 @@ inline double f_gradient(const double* states, std::size_t n, double*) noexcept 
 }
 
 namespace detail {
-/// One sweep of `f_gradient_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `f_gradient_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double g3[8];
   for (std::size_t k = 0; k < 8; ++k) g3[k] = detail::inf;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a6 = 0.9 - s[0];
@@ -249,7 +257,7 @@ inline void f_gradient_batch(const double* states, std::size_t n, std::size_t co
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_gradient_lanes(states + j * stride, n, stride, out + j);
+    detail::f_gradient_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f_gradient(states + j * stride,
       n);
@@ -357,19 +365,23 @@ inline double g_batch2(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `g_batch2_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `g_batch2_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t stride,
+inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t rows,
     double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double u6[8];
   for (std::size_t k = 0; k < 8; ++k) u6[k] = (-detail::inf);
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       const double a8 = 0.2 - s[0];
@@ -396,7 +408,7 @@ inline void g_batch2_batch(const double* states, std::size_t n, std::size_t coun
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::g_batch2_lanes(states + j * stride, n, stride, out + j);
+    detail::g_batch2_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::g_batch2(states + j * stride,
       n);
@@ -1143,4 +1155,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_F1A90AAE94534A2B_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_

@@ -16,8 +16,8 @@
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_
-#define TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_
+#define TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -71,7 +71,7 @@ inline double c(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `c_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `c_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
@@ -80,6 +80,9 @@ __attribute__((noinline))
 inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noexcept {
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double f1 = -(-detail::rho_max);
       result[l] = f1 + 0.0;
@@ -93,10 +96,11 @@ inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noex
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void c_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::c_lanes(states + j * stride, n, stride, out + j);
+    detail::c_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::c(states + j * stride, n);
 }
@@ -196,7 +200,7 @@ inline double t(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `t_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `t_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
@@ -209,6 +213,9 @@ inline void t_lanes(const double*, std::size_t n, std::size_t, double* out) noex
   for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double f3 = x3[l];  // the operand one step later
       const double f4 = detail::min_fast(detail::rho_max, f3);
@@ -227,7 +234,7 @@ inline void t_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::t_lanes(states + j * stride, n, stride, out + j);
+    detail::t_lanes(states + j * stride, n, n, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::t(states + j * stride, n);
 }
@@ -724,4 +731,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_C2DDE410E83D2D81_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_B01747EAB3ED34E2_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_B01747EAB3ED34E2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -114,14 +114,14 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi_batch`: 8 trajectories `stride` doubles apart, one per lane.
+/// One sweep of `phi_batch`: 8 trajectories of `rows` rows each, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
-    double* out) noexcept {
+inline void phi_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+  const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
   double b1[88];
   for (std::size_t k = 0; k < 88; ++k) b1[k] = detail::inf;
   double run1[8];
@@ -129,11 +129,17 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     double lane_a1[8];
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double* const s = states + l * stride + i * state_dim;
       lane_a1[l] = s[0];  // the argument
     }
     detail::sqrt_lanes(lane_a1);
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
     for (std::size_t l = 0; l < 8; ++l) {
       const double a1 = lane_a1[l];
       const double a3 = 1.0 - a1;
@@ -161,10 +167,11 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t stride,
 inline void phi_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
+  const std::size_t rows = n;  // per trajectory
   n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi_lanes(states + j * stride, n, stride, out + j);
+    detail::phi_lanes(states + j * stride, n, rows, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::sqrt_window::phi(states + j * stride, n);
 }
@@ -371,7 +378,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -383,7 +390,7 @@ inline void sqrt_lanes(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -393,7 +400,7 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes(double* v) noexcept {
+inline void sqrt_lanes_in_place(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -403,11 +410,22 @@ inline void sqrt_lanes(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
+// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
+// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
+// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
+// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
+// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
+inline void sqrt_lanes(double* v) noexcept {
+  sqrt_lanes_in_place(v);
+#if defined(__clang__)
+  __asm__("" : : "r"(v) : "memory");
+#endif
+}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -714,4 +732,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_547A444452FD7D35_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_B01747EAB3ED34E2_HPP_
