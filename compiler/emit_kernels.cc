@@ -1020,8 +1020,10 @@ class Printer {
 
   // A lane loop of the batch kernel's time loop. clang 14 unrolls a short one fully and
   // SLP-vectorizes the copies into a mix of 4-, 2- and 1-wide operations with branches on the
-  // NaN flag; kept a loop, its loop vectorizer takes it 4 lanes at a time (docs/codegen.md,
-  // "The batch kernel"). Only clang sees the pragma.
+  // NaN flag; and once the loop before the roots is unrolled, load PRE forwards lane 0 of the
+  // roots into the loop after them, whose loads become loop-carried values, and clang does not
+  // vectorize that loop at all. Kept loops, its loop vectorizer takes both 4 lanes at a time
+  // (docs/codegen.md, "The batch kernel"). Only clang sees the pragma.
   void OpenLaneLoop() const {
     code_.Line("#if defined(__clang__)");
     code_.Line("#pragma clang loop unroll(disable)");

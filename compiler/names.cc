@@ -216,7 +216,6 @@ void Names::AddHeaderNames() {
                              "double_to_bits",
                              "sqrt_lanes",
                              "sqrt_lanes_portable",
-                             "sqrt_lanes_in_place",
                              "scalar_sqrt",
                              "gv",
                              "gbuf",

@@ -205,6 +205,30 @@ add_test(NAME codegen.wide_vector
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/wide_vector
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/wide_vector.cmake)
 set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
+# clang++ vectorizes every lane loop of the benchmark specs' batch kernels (issue 16, item 3),
+# for AVX2 and for AVX-512 (x86-64-v4): compiled only, so the host's CPU does not matter.
+if(TLTL_CLANGXX AND NOT TLTL_SANITIZE)
+  set(lane_loop_specs ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl
+      ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl ${CMAKE_CURRENT_SOURCE_DIR}/goal_sequence.tltl
+      ${PROJECT_SOURCE_DIR}/tests/bench/codegen/cliffs.tltl
+      ${PROJECT_SOURCE_DIR}/tests/bench/codegen/horizon.tltl
+      ${PROJECT_SOURCE_DIR}/tests/bench/codegen/margins_task1.tltl
+      ${PROJECT_SOURCE_DIR}/tests/bench/codegen/margins_task2.tltl
+      ${PROJECT_SOURCE_DIR}/tests/bench/codegen/margins_goals.tltl
+      ${PROJECT_SOURCE_DIR}/tests/golden/boolean.tltl ${PROJECT_SOURCE_DIR}/tests/golden/bounded.tltl)
+  foreach(target avx2 v4)
+    set(flags "-O3;-mavx2;-mfma")
+    if(target STREQUAL "v4")
+      set(flags "-O3;-march=x86-64-v4")
+    endif()
+    add_test(NAME codegen.clang_lane_loops_vectorize.${target}
+             COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${TLTL_CLANGXX}
+                     "-DFLAGS=${flags}" "-DSPECS=${lane_loop_specs}"
+                     -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/lane_loops/${target}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/lane_loops_vectorize.cmake)
+    set_tests_properties(codegen.clang_lane_loops_vectorize.${target} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
 # Batch and single kernels bit for bit under each compiler's default floating-point flags
 # (issue 16: g++ contracts products into sums with -ffp-contract=fast): the arm tasks, the
 # three-goal sequence and the random formulas over every function, at -O2, -O3 and

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -992,7 +992,7 @@ inline void sqrt_lanes_portable(double* v) noexcept {
 }
 #if defined(__has_builtin) && (defined(__x86_64__) || defined(__i386__))
 #if defined(__AVX512F__) && __has_builtin(__builtin_ia32_sqrtpd512)
-inline void sqrt_lanes_in_place(double* v) noexcept {
+inline void sqrt_lanes(double* v) noexcept {
   typedef double v8 __attribute__((vector_size(64)));
   v8 x;
   std::memcpy(&x, v, sizeof x);
@@ -1004,7 +1004,7 @@ inline void sqrt_lanes_in_place(double* v) noexcept {
   std::memcpy(v, &x, sizeof x);
 }
 #elif defined(__AVX__) && __has_builtin(__builtin_ia32_sqrtpd256)
-inline void sqrt_lanes_in_place(double* v) noexcept {
+inline void sqrt_lanes(double* v) noexcept {
   typedef double v4 __attribute__((vector_size(32)));
   for (std::size_t k = 0; k < 8; k += 4) {
     v4 x;
@@ -1014,7 +1014,7 @@ inline void sqrt_lanes_in_place(double* v) noexcept {
   }
 }
 #elif defined(__SSE2__) && __has_builtin(__builtin_ia32_sqrtpd)
-inline void sqrt_lanes_in_place(double* v) noexcept {
+inline void sqrt_lanes(double* v) noexcept {
   typedef double v2 __attribute__((vector_size(16)));
   for (std::size_t k = 0; k < 8; k += 2) {
     v2 x;
@@ -1024,22 +1024,11 @@ inline void sqrt_lanes_in_place(double* v) noexcept {
   }
 }
 #else
-inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
 #else
-inline void sqrt_lanes_in_place(double* v) noexcept { sqrt_lanes_portable(v); }
+inline void sqrt_lanes(double* v) noexcept { sqrt_lanes_portable(v); }
 #endif
-// sqrt_lanes_in_place, then (clang only) an empty asm statement that may read and write the 8
-// lanes. Without it clang 14 forwards lane 0 from the vector store into the loop that reads the
-// lanes back (load PRE), which turns that loop's loads into loop-carried values, and then its
-// loop vectorizer refuses the loop ("value that could not be identified as reduction is used
-// outside the loop"): task 2's batch kernel ran 2.2x slower than g++'s (docs/benchmarks.md).
-inline void sqrt_lanes(double* v) noexcept {
-  sqrt_lanes_in_place(v);
-#if defined(__clang__)
-  __asm__("" : : "r"(v) : "memory");
-#endif
-}
 // The square root of the single kernels: the scalar sqrt instruction through the
 // compiler's builtin where it has one (the same correctly rounded result as std::sqrt,
 // without std::sqrt's errno branch), else std::sqrt.
@@ -1575,4 +1564,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_C6FDB6AFD7D54205_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
