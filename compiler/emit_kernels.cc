@@ -949,7 +949,7 @@ class Printer {
     }
     const bool reads = plan_.kernel.reads_state;
     code_.Line("namespace detail {");
-    code_.Linef("/// One sweep of `{}`: {} trajectories of `rows` rows each, one per lane.",
+    code_.Linef("/// One sweep of `{}`: {} trajectories `row_stride` doubles apart, one per lane.",
                 kn_.batch, kLanes);
     code_.Line("#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8");
     code_.Line("__attribute__((noipa))");
@@ -958,13 +958,21 @@ class Printer {
     code_.Line("#endif");
     code_.OpenCall("inline void " + kn_.lanes,
                    {Param("const double*", "states", reads), "std::size_t n",
-                    Param("std::size_t", "rows", reads), "double* out"},
+                    Param("std::size_t", "row_stride", reads), "double* out"},
                    " noexcept {");
-    // The stride is computed here, not passed: clang 14 versions a lane loop whose stride is a
-    // bare value (a parameter, or `rows` itself when state_dim is 1) on `stride == 1`, and so
-    // runs its scalar copy (docs/codegen.md, "The batch kernel"). The max is no change: the
-    // loop runs only for n >= 1, and rows >= n.
-    if (reads) code_.Line("const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;");
+    // clang 14 versions a lane loop whose stride is a bare value (a parameter, or the rows
+    // themselves when state_dim is 1) on `stride == 1`, and so runs its scalar copy; a product
+    // and a max leave it nothing to version on (docs/codegen.md, "The batch kernel"). Both are
+    // no change: row_stride is the rows times state_dim, and the loop runs only for n >= 1.
+    // g++ keeps the parameter: computed, its van Herk lane loops ran 8 % slower.
+    if (reads) {
+      code_.Line("#if defined(__clang__)");
+      code_.Line("const std::size_t rows = row_stride / state_dim;");
+      code_.Line("const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;");
+      code_.Line("#else");
+      code_.Line("const std::size_t stride = row_stride;");
+      code_.Line("#endif");
+    }
     LaneAlgebra algebra;
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
     rec.SweepArguments(args);
@@ -1089,15 +1097,12 @@ class Printer {
                    {"const double* states", "std::size_t n", "std::size_t count", "double* out"},
                    " noexcept {");
     code_.Line("const std::size_t stride = n * state_dim;");
-    const bool clamped = plan_.finite_horizon();
-    if (clamped) code_.Line("const std::size_t rows = n;  // per trajectory");
     ClampToHorizon();
     // (A remainder loop that starts where the full groups end keeps GCC's
     // -Waggressive-loop-optimizations quiet when n and count are constants.)
     code_.Linef("const std::size_t full = n > 0 ? count - count % {} : 0;", kLanes);
     code_.Open(fmt::format("for (std::size_t j = 0; j < full; j += {}) {{", kLanes));
-    code_.Linef("detail::{}(states + j * stride, n, {}, out + j);", kn_.lanes,
-                clamped ? "rows" : "n");
+    code_.Linef("detail::{}(states + j * stride, n, stride, out + j);", kn_.lanes);
     code_.Close();
     code_.Linef("for (std::size_t j = full; j < count; ++j) out[j] = {}(states + j * stride, n);",
                 names_.Qualified(kn_.value));

@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_2581898EC4EA21F5_HPP_
-#define TLTL_GENERATED_TASK1_2581898EC4EA21F5_HPP_
+#ifndef TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_
+#define TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -132,15 +132,20 @@ inline double phi1(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi1_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `phi1_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi1_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void phi1_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
   double qg4[8];
   for (std::size_t k = 0; k < 8; ++k) qg4[k] = -detail::inf;
@@ -200,7 +205,7 @@ inline void phi1_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi1_lanes(states + j * stride, n, n, out + j);
+    detail::phi1_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task1::phi1(states + j * stride, n);
 }
@@ -881,4 +886,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_2581898EC4EA21F5_HPP_
+#endif  // TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_80BCCCCEBDB93180_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_80BCCCCEBDB93180_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -321,15 +321,20 @@ inline double phi2(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi2_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `phi2_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi2_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double tm8[8];
   for (std::size_t k = 0; k < 8; ++k) tm8[k] = (-detail::inf);
   double tv8[8];
@@ -527,7 +532,7 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi2_lanes(states + j * stride, n, n, out + j);
+    detail::phi2_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::task2_dense::phi2(states + j * stride, n);
 }
@@ -1564,4 +1569,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_AB2A40FB580469BD_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_80BCCCCEBDB93180_HPP_

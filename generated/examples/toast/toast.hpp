@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_
-#define TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_
+#ifndef TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_
+#define TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -215,14 +215,20 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `phi_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+inline void phi_lanes(const double* states, std::size_t n, std::size_t row_stride,
+    double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g31[8];
   for (std::size_t k = 0; k < 8; ++k) g31[k] = detail::inf;
   double g32[8];
@@ -325,7 +331,7 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi_lanes(states + j * stride, n, n, out + j);
+    detail::phi_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::toast::phi(states + j * stride, n);
 }
@@ -1034,4 +1040,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_A931CD55F25024D5_HPP_
+#endif  // TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_

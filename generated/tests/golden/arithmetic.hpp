@@ -27,8 +27,8 @@
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_6487AEB9A00BAE5A_HPP_
-#define TLTL_GENERATED_ARITHMETIC_6487AEB9A00BAE5A_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_
+#define TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -186,15 +186,20 @@ inline double task(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `task_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `task_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void task_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void task_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g11[8];
   for (std::size_t k = 0; k < 8; ++k) g11[k] = (-detail::inf);
   double g13[8];
@@ -277,7 +282,7 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::task_lanes(states + j * stride, n, n, out + j);
+    detail::task_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::task(states + j * stride, n);
 }
@@ -564,15 +569,20 @@ inline double gentle(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `gentle_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `gentle_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void gentle_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void gentle_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g16[8];
   for (std::size_t k = 0; k < 8; ++k) g16[k] = detail::inf;
   double g17[8];
@@ -641,7 +651,7 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::gentle_lanes(states + j * stride, n, n, out + j);
+    detail::gentle_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::arithmetic::gentle(states + j * stride, n);
 }
@@ -1575,4 +1585,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_6487AEB9A00BAE5A_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_

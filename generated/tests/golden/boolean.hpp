@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_7EFD0F4F7C945C68_HPP_
-#define TLTL_GENERATED_BOOLEAN_7EFD0F4F7C945C68_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_
+#define TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -157,15 +157,20 @@ inline double grasp(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `grasp_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `grasp_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void grasp_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void grasp_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g3[8];
   for (std::size_t k = 0; k < 8; ++k) g3[k] = (-detail::inf);
   double g6[8];
@@ -224,7 +229,7 @@ inline void grasp_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::grasp_lanes(states + j * stride, n, n, out + j);
+    detail::grasp_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::grasp(states + j * stride, n);
 }
@@ -444,15 +449,20 @@ inline double release(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `release_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `release_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void release_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void release_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x9[8];
   for (std::size_t k = 0; k < 8; ++k) x9[k] = (-detail::rho_max);
   double u12[8];
@@ -509,7 +519,7 @@ inline void release_batch(const double* states, std::size_t n, std::size_t count
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::release_lanes(states + j * stride, n, n, out + j);
+    detail::release_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::release(states + j * stride, n);
 }
@@ -704,15 +714,20 @@ inline double toggles(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `toggles_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `toggles_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void toggles_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void toggles_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x13[8];
   for (std::size_t k = 0; k < 8; ++k) x13[k] = (-detail::rho_max);
   double b18[48];
@@ -757,11 +772,10 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void toggles_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::toggles_lanes(states + j * stride, n, rows, out + j);
+    detail::toggles_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::toggles(states + j * stride, n);
 }
@@ -944,15 +958,20 @@ inline double same(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `same_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `same_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void same_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void same_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g21[8];
   for (std::size_t k = 0; k < 8; ++k) g21[k] = (-detail::inf);
   double result[8] = {};
@@ -987,7 +1006,7 @@ inline void same_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::same_lanes(states + j * stride, n, n, out + j);
+    detail::same_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::boolean::same(states + j * stride, n);
 }
@@ -2093,4 +2112,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_7EFD0F4F7C945C68_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_

@@ -33,8 +33,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
-#ifndef TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_
-#define TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_
+#define TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -100,15 +100,20 @@ inline double soon(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `soon_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `soon_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void soon_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void soon_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b2[48];
   for (std::size_t k = 0; k < 48; ++k) b2[k] = (-detail::inf);
   double result[8] = {};
@@ -138,11 +143,10 @@ inline void soon_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void soon_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::soon_lanes(states + j * stride, n, rows, out + j);
+    detail::soon_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::soon(states + j * stride, n);
 }
@@ -264,15 +268,20 @@ inline double hold(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `hold_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `hold_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void hold_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void hold_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b3[32];
   for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
   double result[8] = {};
@@ -301,11 +310,10 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::hold_lanes(states + j * stride, n, rows, out + j);
+    detail::hold_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::hold(states + j * stride, n);
 }
@@ -440,15 +448,20 @@ inline double until_bounded(const double* states, std::size_t n, double*) noexce
 }
 
 namespace detail {
-/// One sweep of `until_bounded_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `until_bounded_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b4[40];
   for (std::size_t k = 0; k < 40; ++k) b4[k] = detail::inf;
   double c4[40];
@@ -491,11 +504,10 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
 inline void until_bounded_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 5u ? n : 5u;  // horizon 4: rows past 4 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::until_bounded_lanes(states + j * stride, n, rows, out + j);
+    detail::until_bounded_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::until_bounded(states + j * stride,
       n);
@@ -657,15 +669,20 @@ inline double nested(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `nested_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `nested_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void nested_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void nested_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b6[32];
   for (std::size_t k = 0; k < 32; ++k) b6[k] = (-detail::inf);
   double b7[24];
@@ -705,11 +722,10 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void nested_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::nested_lanes(states + j * stride, n, rows, out + j);
+    detail::nested_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::nested(states + j * stride, n);
 }
@@ -857,15 +873,20 @@ inline double chain(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `chain_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `chain_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void chain_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void chain_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x8[8];
   for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
   double x9[8];
@@ -899,11 +920,10 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void chain_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 4u ? n : 4u;  // horizon 3: rows past 3 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::chain_lanes(states + j * stride, n, rows, out + j);
+    detail::chain_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::bounded::chain(states + j * stride, n);
 }
@@ -2060,4 +2080,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_8621B620A7211901_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_

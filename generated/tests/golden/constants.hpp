@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_887526A7D5078D5A_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_887526A7D5078D5A_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -100,14 +100,20 @@ inline double f(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `f_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `f_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
+    double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   // On square roots' arguments: F/G and channels (argument_sweep.h); kept values.
   double qh0[8];
   for (std::size_t k = 0; k < 8; ++k) qh0[k] = detail::inf;
@@ -144,7 +150,7 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_lanes(states + j * stride, n, n, out + j);
+    detail::f_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::constant_values::f(states + j * stride, n);
 }
@@ -708,4 +714,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_887526A7D5078D5A_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_

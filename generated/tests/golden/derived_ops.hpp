@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -106,15 +106,20 @@ inline double settle(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `settle_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `settle_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void settle_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void settle_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x2[8];
   for (std::size_t k = 0; k < 8; ++k) x2[k] = (-detail::rho_max);
   double g5[8];
@@ -153,7 +158,7 @@ inline void settle_batch(const double* states, std::size_t n, std::size_t count,
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::settle_lanes(states + j * stride, n, n, out + j);
+    detail::settle_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::settle(states + j * stride, n);
 }
@@ -292,15 +297,20 @@ inline double agree(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `agree_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `agree_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void agree_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void agree_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b11[96];
   for (std::size_t k = 0; k < 96; ++k) b11[k] = detail::inf;
   double run11[8];
@@ -342,11 +352,10 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void agree_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 11u ? n : 11u;  // horizon 10: rows past 10 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::agree_lanes(states + j * stride, n, rows, out + j);
+    detail::agree_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::agree(states + j * stride, n);
 }
@@ -502,15 +511,20 @@ inline double differ(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `differ_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `differ_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void differ_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void differ_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b18[160];
   for (std::size_t k = 0; k < 160; ++k) b18[k] = (-detail::inf);
   double run18[8];
@@ -557,11 +571,10 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void differ_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 21u ? n : 21u;  // horizon 20: rows past 20 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::differ_lanes(states + j * stride, n, rows, out + j);
+    detail::differ_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::differ(states + j * stride, n);
 }
@@ -737,15 +750,20 @@ inline double mixed(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `mixed_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `mixed_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void mixed_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void mixed_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x21[8];
   for (std::size_t k = 0; k < 8; ++k) x21[k] = (-detail::rho_max);
   double b26[48];
@@ -801,11 +819,10 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t rows,
 inline void mixed_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 6u ? n : 6u;  // horizon 5: rows past 5 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::mixed_lanes(states + j * stride, n, rows, out + j);
+    detail::mixed_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::derived_ops::mixed(states + j * stride, n);
 }
@@ -1870,4 +1887,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_3586DB561FF22772_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_

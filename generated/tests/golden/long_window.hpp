@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_888555045C6EBFF1_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_888555045C6EBFF1_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -268,15 +268,20 @@ inline double short_hold(const double* states, std::size_t n, double*) noexcept 
 }
 
 namespace detail {
-/// One sweep of `short_hold_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `short_hold_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void short_hold_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void short_hold_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b2[88];
   for (std::size_t k = 0; k < 88; ++k) b2[k] = detail::inf;
   double run2[8];
@@ -313,11 +318,10 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t ro
 inline void short_hold_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::short_hold_lanes(states + j * stride, n, rows, out + j);
+    detail::short_hold_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] =
       ::long_window::short_hold(states + j * stride, n);
@@ -931,4 +935,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_888555045C6EBFF1_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_

@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -81,14 +81,20 @@ inline double f(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `f_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `f_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
+    double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g1[8];
   for (std::size_t k = 0; k < 8; ++k) g1[k] = (-detail::inf);
   double result[8] = {};
@@ -117,7 +123,7 @@ inline void f_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_lanes(states + j * stride, n, n, out + j);
+    detail::f_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f(states + j * stride, n);
 }
@@ -219,15 +225,20 @@ inline double f_gradient(const double* states, std::size_t n, double*) noexcept 
 }
 
 namespace detail {
-/// One sweep of `f_gradient_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `f_gradient_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double g3[8];
   for (std::size_t k = 0; k < 8; ++k) g3[k] = detail::inf;
   double result[8] = {};
@@ -257,7 +268,7 @@ inline void f_gradient_batch(const double* states, std::size_t n, std::size_t co
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::f_gradient_lanes(states + j * stride, n, n, out + j);
+    detail::f_gradient_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::f_gradient(states + j * stride,
       n);
@@ -365,15 +376,20 @@ inline double g_batch2(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `g_batch2_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `g_batch2_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double u6[8];
   for (std::size_t k = 0; k < 8; ++k) u6[k] = (-detail::inf);
   double result[8] = {};
@@ -408,7 +424,7 @@ inline void g_batch2_batch(const double* states, std::size_t n, std::size_t coun
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::g_batch2_lanes(states + j * stride, n, n, out + j);
+    detail::g_batch2_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::near_names::g_batch2(states + j * stride,
       n);
@@ -1155,4 +1171,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_08DBD1D3D2CC5FA7_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_

@@ -16,8 +16,8 @@
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_
-#define TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_
+#define TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -71,7 +71,7 @@ inline double c(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `c_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `c_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
@@ -96,11 +96,10 @@ inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noex
 /// Runs 8 trajectories per sweep, one per lane, so the compiler can vectorize.
 inline void c_batch(const double* states, std::size_t n, std::size_t count, double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 1u ? n : 1u;  // horizon 0: rows past 0 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::c_lanes(states + j * stride, n, rows, out + j);
+    detail::c_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::c(states + j * stride, n);
 }
@@ -200,7 +199,7 @@ inline double t(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `t_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `t_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
@@ -234,7 +233,7 @@ inline void t_batch(const double* states, std::size_t n, std::size_t count, doub
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::t_lanes(states + j * stride, n, n, out + j);
+    detail::t_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::no_state::t(states + j * stride, n);
 }
@@ -731,4 +730,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_3D7132D0B1450AED_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_

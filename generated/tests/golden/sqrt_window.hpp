@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_590D4381232C23DA_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_590D4381232C23DA_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -114,14 +114,20 @@ inline double phi(const double* states, std::size_t n, double*) noexcept {
 }
 
 namespace detail {
-/// One sweep of `phi_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `phi_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void phi_lanes(const double* states, std::size_t n, std::size_t rows, double* out) noexcept {
+inline void phi_lanes(const double* states, std::size_t n, std::size_t row_stride,
+    double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b1[88];
   for (std::size_t k = 0; k < 88; ++k) b1[k] = detail::inf;
   double run1[8];
@@ -167,11 +173,10 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t rows, dou
 inline void phi_batch(const double* states, std::size_t n, std::size_t count,
     double* out) noexcept {
   const std::size_t stride = n * state_dim;
-  const std::size_t rows = n;  // per trajectory
   n = n < 10u ? n : 10u;  // horizon 9: rows past 9 are not read
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::phi_lanes(states + j * stride, n, rows, out + j);
+    detail::phi_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] = ::sqrt_window::phi(states + j * stride, n);
 }
@@ -721,4 +726,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_590D4381232C23DA_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_

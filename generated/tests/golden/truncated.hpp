@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_41787531D65542A9_HPP_
-#define TLTL_GENERATED_TRUNCATED_41787531D65542A9_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
+#define TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1064,15 +1064,20 @@ inline double shifted_left(const double* states, std::size_t n, double*) noexcep
 }
 
 namespace detail {
-/// One sweep of `shifted_left_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `shifted_left_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double x8[8];
   for (std::size_t k = 0; k < 8; ++k) x8[k] = (-detail::rho_max);
   double u11[8];
@@ -1110,7 +1115,7 @@ inline void shifted_left_batch(const double* states, std::size_t n, std::size_t 
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::shifted_left_lanes(states + j * stride, n, n, out + j);
+    detail::shifted_left_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] =
       ::truncated::shifted_left(states + j * stride, n);
@@ -1236,15 +1241,20 @@ inline double short_window_left(const double* states, std::size_t n, double*) no
 }
 
 namespace detail {
-/// One sweep of `short_window_left_batch`: 8 trajectories of `rows` rows each, one per lane.
+/// One sweep of `short_window_left_batch`: 8 trajectories `row_stride` doubles apart, one per lane.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 __attribute__((noipa))
 #elif defined(__GNUC__)
 __attribute__((noinline))
 #endif
-inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t rows,
+inline void short_window_left_lanes(const double* states, std::size_t n, std::size_t row_stride,
     double* out) noexcept {
+#if defined(__clang__)
+  const std::size_t rows = row_stride / state_dim;
   const std::size_t stride = (rows > 1 ? rows : 1) * state_dim;
+#else
+  const std::size_t stride = row_stride;
+#endif
   double b12[16];
   for (std::size_t k = 0; k < 16; ++k) b12[k] = (-detail::inf);
   double tm13[8];
@@ -1287,7 +1297,7 @@ inline void short_window_left_batch(const double* states, std::size_t n, std::si
   const std::size_t stride = n * state_dim;
   const std::size_t full = n > 0 ? count - count % 8 : 0;
   for (std::size_t j = 0; j < full; j += 8) {
-    detail::short_window_left_lanes(states + j * stride, n, n, out + j);
+    detail::short_window_left_lanes(states + j * stride, n, stride, out + j);
   }
   for (std::size_t j = full; j < count; ++j) out[j] =
       ::truncated::short_window_left(states + j * stride, n);
@@ -2701,4 +2711,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_41787531D65542A9_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
