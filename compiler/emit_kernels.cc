@@ -961,10 +961,11 @@ class Printer {
                     Param("std::size_t", "row_stride", reads), "double* out"},
                    " noexcept {");
     // clang 14 versions a lane loop whose stride is a bare value (a parameter, or the rows
-    // themselves when state_dim is 1) on `stride == 1`, and so runs its scalar copy; a product
-    // and a max leave it nothing to version on (docs/codegen.md, "The batch kernel"). Both are
-    // no change: row_stride is the rows times state_dim, and the loop runs only for n >= 1.
-    // g++ keeps the parameter: computed, its van Herk lane loops ran 8 % slower.
+    // themselves when state_dim is 1) on `stride == 1`, and so runs its scalar copy; the
+    // division, max and product leave it nothing to version on (docs/codegen.md, "The batch
+    // kernel"), and none changes the value: row_stride is the rows times state_dim, and the
+    // loop runs only for n >= 1. g++ keeps the parameter: computed, its van Herk lane loops ran
+    // 8 % slower.
     if (reads) {
       code_.Line("#if defined(__clang__)");
       code_.Line("const std::size_t rows = row_stride / state_dim;");
