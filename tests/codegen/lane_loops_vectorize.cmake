@@ -1,15 +1,34 @@
 # clang++ vectorizes every lane loop of the batch kernels (issue 16, item 3): emits the
-# headers of SPECS (specs whose atoms need no library call, which no loop vectorizer takes),
-# compiles a translation unit that calls each formula's NAME_batch with CXX, FLAGS and
-# -Rpass=loop-vectorize, and fails unless clang reports "vectorized loop" at every lane loop of
-# the time loops (the loops after `#pragma clang loop unroll(disable)`). clang 14 had left
-# task 2's lanes scalar (the roots' lanes forwarded by load PRE), versioned the margins
-# twin's on `stride == 1`, and SLP-vectorized short ones in pieces (docs/codegen.md).
+# headers of SPECS (specs whose atoms need no library call, which no vectorizer takes),
+# compiles a translation unit that calls each formula's NAME_batch with CXX and FLAGS, and
+# checks clang's remarks at every lane loop of the time loops (the loops after the pragmas):
 #
-#   cmake -DTLTLC=<tltlc> -DCXX=<clang++> -DFLAGS=<flags> -DSPECS=<a.tltl;b.tltl>
-#         -DSCRATCH=<dir> -P lane_loops_vectorize.cmake
+# - EXPECT=vectorized (AVX2): the loop keeps `#pragma clang loop unroll(disable)`, and
+#   -Rpass=loop-vectorize reports "vectorized loop" there. clang 14 had left task 2's lanes
+#   scalar (the roots' lanes forwarded by load PRE), versioned the margins twin's on
+#   `stride == 1`, and SLP-vectorized short ones in pieces;
+# - EXPECT=unrolled (AVX-512): the loop takes `#pragma clang loop unroll(full)`, and
+#   -Rpass=loop-unroll reports it "completely unrolled loop with 8 iterations". Kept, the loop
+#   was one 8-wide iteration with every lane array in memory, and its state loads gathers.
+#
+# The lanes functions' assembly must have no gather instruction, except in the specs of
+# GATHERS, and for AVX2 no scalar arithmetic on doubles either. (For AVX-512 the SLP
+# vectorizer leaves some operations of some lanes 1- or 2-wide; docs/codegen.md, "The batch
+# kernel".)
+#
+#   cmake -DTLTLC=<tltlc> -DCXX=<clang++> -DFLAGS=<flags> -DEXPECT=<vectorized|unrolled>
+#         -DSPECS=<a.tltl;b.tltl> [-DGATHERS=<a;b>] -DSCRATCH=<dir> -P lane_loops_vectorize.cmake
 cmake_minimum_required(VERSION 3.25)
 
+if(EXPECT STREQUAL "vectorized")
+  set(passes -Rpass=loop-vectorize)
+  set(loop_remark "vectorized loop")
+elseif(EXPECT STREQUAL "unrolled")
+  set(passes -Rpass=loop-unroll)
+  set(loop_remark "completely unrolled loop with 8 iterations")
+else()
+  message(FATAL_ERROR "EXPECT must be vectorized or unrolled, not '${EXPECT}'")
+endif()
 file(REMOVE_RECURSE "${SCRATCH}")
 file(MAKE_DIRECTORY "${SCRATCH}")
 set(failures "")
@@ -46,8 +65,8 @@ foreach(spec IN LISTS SPECS)
     message(FATAL_ERROR "${header} has no lane loop: the spec list is out of date")
   endif()
 
-  execute_process(COMMAND "${CXX}" -std=c++17 ${FLAGS} -Rpass=loop-vectorize -c
-                          -o ${SCRATCH}/${stem}.o ${SCRATCH}/${stem}.cc
+  execute_process(COMMAND "${CXX}" -std=c++17 ${FLAGS} ${passes} -S
+                          -o ${SCRATCH}/${stem}.s ${SCRATCH}/${stem}.cc
                   WORKING_DIRECTORY ${SCRATCH} TIMEOUT 300
                   RESULT_VARIABLE rc ERROR_VARIABLE remarks)
   if(NOT rc EQUAL 0)
@@ -55,14 +74,42 @@ foreach(spec IN LISTS SPECS)
   endif()
   foreach(loop_line IN LISTS expected)
     math(EXPR checked "${checked} + 1")
-    string(REGEX MATCH "${stem}\\.hpp:${loop_line}:[0-9]+: remark: vectorized loop" hit
+    string(REGEX MATCH "${stem}\\.hpp:${loop_line}:[0-9]+: remark: ${loop_remark}" hit
            "${remarks}")
     if(NOT hit)
-      list(APPEND failures "${stem}.hpp:${loop_line}")
+      list(APPEND failures "${stem}.hpp:${loop_line} (no \"${loop_remark}\")")
+    endif()
+  endforeach()
+  # The lanes functions' assembly: no gather (clang's AVX-512 loads of the lanes' state)
+  # outside GATHERS' specs, and after the loop vectorizer no scalar arithmetic on doubles.
+  set(forbidden "")
+  if(NOT stem IN_LIST GATHERS)
+    list(APPEND forbidden "vgather[a-z]+")
+  endif()
+  if(EXPECT STREQUAL "vectorized")
+    list(APPEND forbidden "v(add|sub|mul|div|min|max|sqrt)sd" "vfn?m(add|sub)[0-9]+sd")
+  endif()
+  list(JOIN forbidden "|" forbidden)
+  set(assembly "")
+  if(NOT forbidden STREQUAL "")
+    file(READ ${SCRATCH}/${stem}.s assembly)
+  endif()
+  string(REGEX REPLACE "[][;]" "_" assembly "${assembly}")
+  string(REPLACE "\n" ";" assembly "${assembly}")
+  set(in_lanes FALSE)
+  foreach(instruction IN LISTS assembly)
+    if(instruction MATCHES "^(_Z[A-Za-z0-9_]*_lanes[A-Za-z0-9_]*):")
+      set(in_lanes TRUE)
+      set(function ${CMAKE_MATCH_1})
+    elseif(instruction MATCHES "\\.cfi_endproc")
+      set(in_lanes FALSE)
+    elseif(in_lanes AND instruction MATCHES "^\t(${forbidden})\t")
+      list(APPEND failures "${stem}.s: ${function}: ${CMAKE_MATCH_1}")
+      set(in_lanes FALSE)  # one failure per function
     endif()
   endforeach()
 endforeach()
 if(failures)
-  message(FATAL_ERROR "lane loops ${CXX} did not vectorize: ${failures}")
+  message(FATAL_ERROR "lane loops ${CXX} did not vectorize as expected: ${failures}")
 endif()
-message(STATUS "${checked} lane loops vectorized")
+message(STATUS "${checked} lane loops ${EXPECT}")

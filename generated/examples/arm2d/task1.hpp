@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_
-#define TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_
+#ifndef TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_
+#define TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -158,7 +158,9 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t row_stri
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -886,4 +888,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_72139731AC6FB4DA_HPP_
+#endif  // TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_

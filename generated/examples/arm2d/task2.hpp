@@ -42,8 +42,8 @@
 //     3 sqrt, 26 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_35FC1A4F2CBF5A48_HPP_
-#define TLTL_GENERATED_TASK2_35FC1A4F2CBF5A48_HPP_
+#ifndef TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_
+#define TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -394,7 +394,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
     double lane_a53[8];
     double lane_a60[8];
     double lane_a65[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -431,7 +433,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
     detail::sqrt_lanes(lane_a32);
     detail::sqrt_lanes(lane_a39);
     detail::sqrt_lanes(lane_a46);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1561,4 +1565,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_35FC1A4F2CBF5A48_HPP_
+#endif  // TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_

@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_342A022FA1644CF6_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_342A022FA1644CF6_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -365,7 +365,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
     double lane_a53[8];
     double lane_a60[8];
     double lane_a65[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -402,7 +404,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
     detail::sqrt_lanes(lane_a32);
     detail::sqrt_lanes(lane_a39);
     detail::sqrt_lanes(lane_a46);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1496,4 +1500,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_342A022FA1644CF6_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_

@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_
-#define TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_
+#ifndef TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_
+#define TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -244,7 +244,9 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1040,4 +1042,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_C3CEC735D48A1D7A_HPP_
+#endif  // TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_

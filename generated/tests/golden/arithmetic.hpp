@@ -27,8 +27,8 @@
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_
-#define TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_
+#define TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -212,7 +212,9 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t row_stri
     double lane_a34[8];
     double lane_a40[8];
     double lane_a17[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -244,7 +246,9 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t row_stri
       lane_a17[l] = a16;  // the argument
     }
     detail::sqrt_lanes(lane_a17);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -594,7 +598,9 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t row_st
     double lane_a45[8];
     double lane_a50[8];
     double lane_a17[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -616,7 +622,9 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t row_st
       lane_a17[l] = a16;  // the argument
     }
     detail::sqrt_lanes(lane_a17);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1585,4 +1593,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_D7D5AF157B154354_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_

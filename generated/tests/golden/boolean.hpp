@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_
-#define TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_
+#define TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -181,7 +181,9 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t row_str
     double lane_a17[8];
     double lane_a18[8];
     double lane_a14[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -197,7 +199,9 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t row_str
       lane_a14[l] = a13;  // the argument
     }
     detail::sqrt_lanes(lane_a14);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -472,7 +476,9 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t row_s
   for (std::size_t i = n; i-- > 0;) {
     double lane_a18[8];
     double lane_a14[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -486,7 +492,9 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t row_s
       lane_a14[l] = a13;  // the argument
     }
     detail::sqrt_lanes(lane_a14);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -736,7 +744,9 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t row_s
   for (std::size_t k = 0; k < 8; ++k) run18[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -977,7 +987,9 @@ inline void same_lanes(const double* states, std::size_t n, std::size_t row_stri
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -2112,4 +2124,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_C19EFA4B31E6D6BA_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_

@@ -33,8 +33,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
-#ifndef TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_
-#define TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_A4F06742AEBC9233_HPP_
+#define TLTL_GENERATED_BOUNDED_A4F06742AEBC9233_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -119,7 +119,9 @@ inline void soon_lanes(const double* states, std::size_t n, std::size_t row_stri
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -286,7 +288,9 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t row_stri
   for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -469,7 +473,9 @@ inline void until_bounded_lanes(const double* states, std::size_t n, std::size_t
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -690,7 +696,9 @@ inline void nested_lanes(const double* states, std::size_t n, std::size_t row_st
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -895,7 +903,9 @@ inline void chain_lanes(const double* states, std::size_t n, std::size_t row_str
   for (std::size_t k = 0; k < 8; ++k) x10[k] = (-detail::rho_max);
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -2080,4 +2090,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_DD466751AEF4A936_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_A4F06742AEBC9233_HPP_

@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -120,7 +120,9 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -714,4 +716,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_B748CB96A26C7061_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -127,7 +127,9 @@ inline void settle_lanes(const double* states, std::size_t n, std::size_t row_st
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -317,7 +319,9 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t row_str
   for (std::size_t k = 0; k < 8; ++k) run11[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -534,7 +538,9 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t row_st
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -773,7 +779,9 @@ inline void mixed_lanes(const double* states, std::size_t n, std::size_t row_str
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1887,4 +1895,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_8DD272E7F85D71D0_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_

@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -288,7 +288,9 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t ro
   for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -935,4 +937,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_8548FD2D05775332_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_

@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -100,7 +100,9 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -244,7 +246,9 @@ inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t ro
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -395,7 +399,9 @@ inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t row_
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1171,4 +1177,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_36A6C9B60A7938B2_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_

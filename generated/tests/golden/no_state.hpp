@@ -16,8 +16,8 @@
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_
-#define TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_
+#define TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -80,7 +80,9 @@ __attribute__((noinline))
 inline void c_lanes(const double*, std::size_t n, std::size_t, double* out) noexcept {
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -212,7 +214,9 @@ inline void t_lanes(const double*, std::size_t n, std::size_t, double* out) noex
   for (std::size_t k = 0; k < 8; ++k) g5[k] = (-detail::inf);
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -730,4 +734,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_B9AE18A563F4EE6D_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_

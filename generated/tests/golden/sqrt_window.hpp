@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -135,7 +135,9 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
   double result[8] = {};
   for (std::size_t i = n; i-- > 0;) {
     double lane_a1[8];
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -143,7 +145,9 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
       lane_a1[l] = s[0];  // the argument
     }
     detail::sqrt_lanes(lane_a1);
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -726,4 +730,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_B05C13386B47275B_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_

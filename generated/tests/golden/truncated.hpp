@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
-#define TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
+#define TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1085,7 +1085,9 @@ inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t 
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -1264,7 +1266,9 @@ inline void short_window_left_lanes(const double* states, std::size_t n, std::si
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
-#if defined(__clang__)
+#if defined(__clang__) && defined(__AVX512F__)
+#pragma clang loop unroll(full)
+#elif defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (std::size_t l = 0; l < 8; ++l) {
@@ -2711,4 +2715,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_3C718A1547657AC9_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
