@@ -1032,12 +1032,12 @@ class Printer {
   // operations with branches on the NaN flag; and once the loop before the roots is unrolled,
   // load PRE forwards lane 0 of the roots into the loop after them, whose loads become
   // loop-carried values, and clang does not vectorize that loop at all. Kept loops, its loop
-  // vectorizer takes both 4 lanes at a time. With AVX-512 a kept loop is 3 to 11x slower than
-  // g++: the vectorizer takes all 8 lanes in one iteration of a loop that stays (the pragma
-  // also stops the unrolling after vectorization), so every lane array goes through memory at
-  // every step, and it reads the state with gathers. Fully unrolled, the lane arrays become
-  // registers and the SLP vectorizer reads the state with plain loads (docs/codegen.md, "The
-  // batch kernel"). Only clang sees the pragmas.
+  // vectorizer takes both 4 lanes at a time. With AVX-512 a kept loop was 1.5 to 11x slower
+  // than g++: the vectorizer takes all 8 lanes in one iteration of a loop that stays (the
+  // pragma also stops the unrolling after vectorization), so every lane array goes through
+  // memory at every step, and it reads the state with gathers. Fully unrolled, the lane arrays
+  // become registers and the SLP vectorizer mostly reads the state with plain loads
+  // (docs/codegen.md, "The batch kernel"). Only clang sees the pragmas.
   void OpenLaneLoop() const {
     code_.Line("#if defined(__clang__) && defined(__AVX512F__)");
     code_.Line("#pragma clang loop unroll(full)");

@@ -207,7 +207,7 @@ add_test(NAME codegen.wide_vector
 set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
 # clang++ vectorizes every lane loop of the benchmark specs' batch kernels (issue 16, item 3):
 # for AVX2 its loop vectorizer, for AVX-512 (x86-64-v4) its SLP vectorizer after the full
-# unrolling, without gathers either way. Compiled only, so the host's CPU does not matter.
+# unrolling; no gathers, but in the specs listed. Compiled only: the host's CPU does not matter.
 if(TLTL_CLANGXX AND NOT TLTL_SANITIZE)
   set(lane_loop_specs ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl
       ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl ${CMAKE_CURRENT_SOURCE_DIR}/goal_sequence.tltl
