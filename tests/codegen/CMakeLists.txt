@@ -207,7 +207,7 @@ add_test(NAME codegen.wide_vector
 set_tests_properties(codegen.wide_vector PROPERTIES TIMEOUT 300)
 # clang++ vectorizes every lane loop of the benchmark specs' batch kernels (issue 16, item 3):
 # for AVX2 its loop vectorizer, for AVX-512 (x86-64-v4) its SLP vectorizer after the full
-# unrolling; no gathers, but in the specs listed. Compiled only: the host's CPU does not matter.
+# unrolling; no gathers either way. Compiled only, so the host's CPU does not matter.
 if(TLTL_CLANGXX AND NOT TLTL_SANITIZE)
   set(lane_loop_specs ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl
       ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl ${CMAKE_CURRENT_SOURCE_DIR}/goal_sequence.tltl
@@ -220,17 +220,13 @@ if(TLTL_CLANGXX AND NOT TLTL_SANITIZE)
   foreach(target avx2 v4)
     set(flags "-O3;-mavx2;-mfma")
     set(expect vectorized)
-    set(gathers "")
     if(target STREQUAL "v4")
       set(flags "-O3;-march=x86-64-v4")
       set(expect unrolled)
-      # The SLP vectorizer still gathers the state of these specs' lanes (docs/codegen.md).
-      set(gathers "task2;boolean")
     endif()
     add_test(NAME codegen.clang_lane_loops_vectorize.${target}
              COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${TLTL_CLANGXX}
-                     "-DFLAGS=${flags}" -DEXPECT=${expect} "-DGATHERS=${gathers}"
-                     "-DSPECS=${lane_loop_specs}"
+                     "-DFLAGS=${flags}" -DEXPECT=${expect} "-DSPECS=${lane_loop_specs}"
                      -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/lane_loops/${target}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/lane_loops_vectorize.cmake)
     set_tests_properties(codegen.clang_lane_loops_vectorize.${target} PROPERTIES TIMEOUT 300)

@@ -11,13 +11,12 @@
 #   -Rpass=loop-unroll reports it "completely unrolled loop with 8 iterations". Kept, the loop
 #   was one 8-wide iteration with every lane array in memory, and its state loads gathers.
 #
-# The lanes functions' assembly must have no gather instruction, except in the specs of
-# GATHERS, and for AVX2 no scalar arithmetic on doubles either. (For AVX-512 the SLP
-# vectorizer leaves some operations of some lanes 1- or 2-wide; docs/codegen.md, "The batch
-# kernel".)
+# The lanes functions' assembly must have no gather instruction, and for AVX2 no scalar
+# arithmetic on doubles either. (For AVX-512 the SLP vectorizer leaves some operations of some
+# lanes 1- or 2-wide; docs/codegen.md, "The batch kernel".)
 #
 #   cmake -DTLTLC=<tltlc> -DCXX=<clang++> -DFLAGS=<flags> -DEXPECT=<vectorized|unrolled>
-#         -DSPECS=<a.tltl;b.tltl> [-DGATHERS=<a;b>] -DSCRATCH=<dir> -P lane_loops_vectorize.cmake
+#         -DSPECS=<a.tltl;b.tltl> -DSCRATCH=<dir> -P lane_loops_vectorize.cmake
 cmake_minimum_required(VERSION 3.25)
 
 if(EXPECT STREQUAL "vectorized")
@@ -29,6 +28,15 @@ elseif(EXPECT STREQUAL "unrolled")
 else()
   message(FATAL_ERROR "EXPECT must be vectorized or unrolled, not '${EXPECT}'")
 endif()
+# Reads FILE into the list OUT, an item per line. (Read whole and split on newlines: the
+# text's ';', '[' and ']' would split or join CMake list items, so they become '_'.)
+function(read_lines file out)
+  file(READ ${file} text)
+  string(REGEX REPLACE "[][;]" "_" text "${text}")
+  string(REPLACE "\n" ";" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
 file(REMOVE_RECURSE "${SCRATCH}")
 file(MAKE_DIRECTORY "${SCRATCH}")
 set(failures "")
@@ -46,11 +54,7 @@ foreach(spec IN LISTS SPECS)
        "void use(const double* s, std::size_t n, double* out) {\n${calls}}\n")
 
   # The lines of the lane loops: two lines below each pragma (the pragma, #endif, the loop).
-  # (Read whole and split on newlines: the C++ text's ';', '[' and ']' would split or join
-  # CMake list items.)
-  file(READ ${header} text)
-  string(REGEX REPLACE "[][;]" "_" text "${text}")
-  string(REPLACE "\n" ";" lines "${text}")
+  read_lines(${header} lines)
   set(expected "")
   set(number 0)
   foreach(line_text IN LISTS lines)
@@ -80,22 +84,14 @@ foreach(spec IN LISTS SPECS)
       list(APPEND failures "${stem}.hpp:${loop_line} (no \"${loop_remark}\")")
     endif()
   endforeach()
-  # The lanes functions' assembly: no gather (clang's AVX-512 loads of the lanes' state)
-  # outside GATHERS' specs, and after the loop vectorizer no scalar arithmetic on doubles.
-  set(forbidden "")
-  if(NOT stem IN_LIST GATHERS)
-    list(APPEND forbidden "vgather[a-z]+")
-  endif()
+  # The lanes functions' assembly: no gather (clang's AVX-512 loads of the lanes' state in a
+  # kept loop), and after the loop vectorizer no scalar arithmetic on doubles.
+  set(forbidden "vgather[a-z]+")
   if(EXPECT STREQUAL "vectorized")
     list(APPEND forbidden "v(add|sub|mul|div|min|max|sqrt)sd" "vfn?m(add|sub)[0-9]+sd")
   endif()
   list(JOIN forbidden "|" forbidden)
-  set(assembly "")
-  if(NOT forbidden STREQUAL "")
-    file(READ ${SCRATCH}/${stem}.s assembly)
-  endif()
-  string(REGEX REPLACE "[][;]" "_" assembly "${assembly}")
-  string(REPLACE "\n" ";" assembly "${assembly}")
+  read_lines(${SCRATCH}/${stem}.s assembly)
   set(in_lanes FALSE)
   foreach(instruction IN LISTS assembly)
     if(instruction MATCHES "^(_Z[A-Za-z0-9_]*_lanes[A-Za-z0-9_]*):")
