@@ -165,10 +165,16 @@ class Builder {
       case FormulaOp::kNot:
         return Local(Neg(value(n.a)));
       case FormulaOp::kAnd:
-      case FormulaOp::kOr:
-        return Local(op(n.op == FormulaOp::kOr, value(n.a), value(n.b)));
-      case FormulaOp::kImplies:
-        return Local(op(true, Neg(value(n.a)), value(n.b)));
+      case FormulaOp::kOr: {
+        // Each operand may add locals: the left one first, in its own statement (the order
+        // of evaluation of a call's arguments is the compiler's choice).
+        const std::string a = value(n.a);
+        return Local(op(n.op == FormulaOp::kOr, a, value(n.b)));
+      }
+      case FormulaOp::kImplies: {
+        const std::string a = value(n.a);
+        return Local(op(true, Neg(a), value(n.b)));
+      }
       default:
         return "";
     }
@@ -312,10 +318,14 @@ class Builder {
       case FormulaOp::kNot:
         return Local(Neg(At(n.a, k)));
       case FormulaOp::kAnd:
-      case FormulaOp::kOr:
-        return Local(Op(n.op == FormulaOp::kOr, At(n.a, k), At(n.b, k)));
-      case FormulaOp::kImplies:
-        return Local(Op(true, Neg(At(n.a, k)), At(n.b, k)));
+      case FormulaOp::kOr: {
+        const std::string a = At(n.a, k);  // before the right operand's locals (see Connective)
+        return Local(Op(n.op == FormulaOp::kOr, a, At(n.b, k)));
+      }
+      case FormulaOp::kImplies: {
+        const std::string a = At(n.a, k);
+        return Local(Op(true, Neg(a), At(n.b, k)));
+      }
       case FormulaOp::kNext:
         return Sel(Ge(k + 1), At(n.a, k + 1), kNegRho);
       case FormulaOp::kEventually:
@@ -399,14 +409,16 @@ class Builder {
       case FormulaOp::kNot:
         return Local(Neg(Agg(n.a, k, !sup)));
       case FormulaOp::kOr:
-        if (sup) return Local(Op(true, Agg(n.a, k, true), Agg(n.b, k, true)));
-        return Conj(id, k, sup);
       case FormulaOp::kAnd:
-        if (!sup) return Local(Op(false, Agg(n.a, k, false), Agg(n.b, k, false)));
-        return Conj(id, k, sup);
-      case FormulaOp::kImplies:
-        if (sup) return Local(Op(true, Neg(Agg(n.a, k, false)), Agg(n.b, k, true)));
-        return Conj(id, k, sup);
+      case FormulaOp::kImplies: {
+        // The max of `||` and `->` and the min of `&&` split over the operands; the other
+        // reductions are Conj's.
+        const bool implies = n.op == FormulaOp::kImplies;
+        if (sup != (n.op != FormulaOp::kAnd)) return Conj(id, k, sup);
+        const std::string a = Agg(n.a, k, implies ? !sup : sup);  // first (see Connective)
+        const std::string b = Agg(n.b, k, sup);
+        return Local(Op(sup, implies ? Neg(a) : a, b));
+      }
       case FormulaOp::kNext:
         return guarded(Local(Op(sup, Agg(n.a, k + 1, sup), kNegRho)));
       case FormulaOp::kEventually:

@@ -42,8 +42,8 @@
 //     3 sqrt, 26 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_
-#define TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_
+#ifndef TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_
+#define TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -542,27 +542,27 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
 struct phi2_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon2 = detail::inf;
+  double mon0 = -detail::inf;
+  double mon1 = 0.0;
   double mon4 = 0.0;
-  double mon9 = detail::inf;
-  double mon11 = detail::inf;
-  double mon14 = 0.0;
-  double mon19 = detail::inf;
-  double mon21 = detail::inf;
-  double mon24 = 0.0;
-  double mon29 = detail::inf;
-  double mon31 = detail::inf;
-  double mon33 = detail::inf;
-  double mon35 = -detail::inf;
-  double mon37 = detail::inf;
-  double mon39 = -detail::inf;
-  double mon43 = -detail::inf;
-  double mon44 = 0.0;
-  double mon47 = 0.0;
-  double mon49 = -detail::inf;
-  double mon50 = -detail::inf;
-  double mon51 = 0.0;
-  double mon55 = -detail::inf;
+  double mon6 = -detail::inf;
+  double mon7 = -detail::inf;
+  double mon8 = 0.0;
+  double mon12 = -detail::inf;
+  double mon13 = detail::inf;
+  double mon15 = -detail::inf;
+  double mon20 = detail::inf;
+  double mon22 = -detail::inf;
+  double mon27 = 0.0;
+  double mon32 = detail::inf;
+  double mon34 = detail::inf;
+  double mon38 = 0.0;
+  double mon43 = detail::inf;
+  double mon45 = detail::inf;
+  double mon49 = 0.0;
+  double mon53 = detail::inf;
+  double mon55 = detail::inf;
+  double mon60 = detail::inf;
   double mon62 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
@@ -610,71 +610,71 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min_fast(p3, p4);
-    const double mon1 = detail::min_fast(mon0, p5);
-    mon2 = detail::min_fast(mon2, mon1);
-    const double mon3 = -p2;
+    mon0 = detail::max_fast(mon0, p0);
+    const double mon2 = mon1;
+    const double mon3 = e == 0u ? -detail::rho_max : mon2;
     const double mon5 = mon4;
-    const double mon6 = -p2;
-    const double mon7 = -mon6;
-    const double mon8 = detail::max_fast(mon5, mon7);
-    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
-    const double mon10 = detail::max_fast(mon9, mon6);
-    mon11 = e >= 1u ? detail::min_fast(mon11, mon10) : mon11;
-    const double mon12 = mon11;
-    const double mon13 = -p1;
-    const double mon15 = mon14;
-    const double mon16 = -p1;
-    const double mon17 = -mon16;
-    const double mon18 = detail::max_fast(mon15, mon17);
-    mon19 = e >= 1u ? detail::min_fast(mon19, mon18) : mon19;
-    const double mon20 = detail::max_fast(mon19, mon16);
-    mon21 = e >= 1u ? detail::min_fast(mon21, mon20) : mon21;
-    const double mon22 = mon21;
-    const double mon23 = -p0;
-    const double mon25 = mon24;
+    mon7 = detail::max_fast(mon7, mon3);
+    const double mon9 = mon8;
+    mon6 = e >= 1u ? detail::max_fast(mon6, detail::min_fast(mon9, mon5)) : mon6;
+    const double mon10 = mon6;
+    const double mon11 = detail::min_fast(mon10, p2);
+    mon12 = detail::max_fast(mon12, mon11);
+    const double mon14 = e == 0u ? detail::rho_max : mon13;
+    const double mon16 = detail::min_fast(p0, mon14);
+    mon15 = detail::max_fast(mon15, mon16);
+    const double mon17 = detail::max_fast(p1, p2);
+    const double mon18 = -mon17;
+    mon13 = detail::min_fast(mon13, mon18);
+    const double mon19 = detail::min_fast(mon12, mon15);
+    const double mon21 = e == 0u ? detail::rho_max : mon20;
+    const double mon23 = detail::min_fast(p1, mon21);
+    mon22 = detail::max_fast(mon22, mon23);
+    const double mon24 = -p2;
+    mon20 = detail::min_fast(mon20, mon24);
+    const double mon25 = detail::min_fast(mon19, mon22);
     const double mon26 = -p0;
-    const double mon27 = -mon26;
-    const double mon28 = detail::max_fast(mon25, mon27);
-    mon29 = e >= 1u ? detail::min_fast(mon29, mon28) : mon29;
-    const double mon30 = detail::max_fast(mon29, mon26);
-    mon31 = e >= 1u ? detail::min_fast(mon31, mon30) : mon31;
-    const double mon32 = mon31;
-    const double mon34 = e == 0u ? detail::rho_max : mon33;
-    const double mon36 = detail::min_fast(p1, mon34);
-    mon35 = detail::max_fast(mon35, mon36);
-    mon33 = detail::min_fast(mon33, mon6);
-    const double mon38 = e == 0u ? detail::rho_max : mon37;
-    const double mon40 = detail::min_fast(p0, mon38);
-    mon39 = detail::max_fast(mon39, mon40);
-    const double mon41 = detail::max_fast(p1, p2);
-    const double mon42 = -mon41;
-    mon37 = detail::min_fast(mon37, mon42);
-    mon43 = detail::max_fast(mon43, p0);
-    const double mon45 = mon44;
-    const double mon46 = e == 0u ? -detail::rho_max : mon45;
-    const double mon48 = mon47;
-    mon50 = detail::max_fast(mon50, mon46);
-    const double mon52 = mon51;
-    mon49 = e >= 1u ? detail::max_fast(mon49, detail::min_fast(mon52, mon48)) : mon49;
-    const double mon53 = mon49;
-    const double mon54 = detail::min_fast(mon53, p2);
-    mon55 = detail::max_fast(mon55, mon54);
-    const double mon56 = detail::min_fast(mon55, mon39);
-    const double mon57 = detail::min_fast(mon56, mon35);
-    const double mon58 = detail::min_fast(mon57, mon32);
-    const double mon59 = detail::min_fast(mon58, mon22);
-    const double mon60 = detail::min_fast(mon59, mon12);
-    const double mon61 = detail::min_fast(mon60, mon2);
+    const double mon28 = mon27;
+    const double mon29 = -p0;
+    const double mon30 = -mon29;
+    const double mon31 = detail::max_fast(mon28, mon30);
+    mon32 = e >= 1u ? detail::min_fast(mon32, mon31) : mon32;
+    const double mon33 = detail::max_fast(mon32, mon29);
+    mon34 = e >= 1u ? detail::min_fast(mon34, mon33) : mon34;
+    const double mon35 = mon34;
+    const double mon36 = detail::min_fast(mon25, mon35);
+    const double mon37 = -p1;
+    const double mon39 = mon38;
+    const double mon40 = -p1;
+    const double mon41 = -mon40;
+    const double mon42 = detail::max_fast(mon39, mon41);
+    mon43 = e >= 1u ? detail::min_fast(mon43, mon42) : mon43;
+    const double mon44 = detail::max_fast(mon43, mon40);
+    mon45 = e >= 1u ? detail::min_fast(mon45, mon44) : mon45;
+    const double mon46 = mon45;
+    const double mon47 = detail::min_fast(mon36, mon46);
+    const double mon48 = -p2;
+    const double mon50 = mon49;
+    const double mon51 = -mon24;
+    const double mon52 = detail::max_fast(mon50, mon51);
+    mon53 = e >= 1u ? detail::min_fast(mon53, mon52) : mon53;
+    const double mon54 = detail::max_fast(mon53, mon24);
+    mon55 = e >= 1u ? detail::min_fast(mon55, mon54) : mon55;
+    const double mon56 = mon55;
+    const double mon57 = detail::min_fast(mon47, mon56);
+    const double mon58 = detail::min_fast(p3, p4);
+    const double mon59 = detail::min_fast(mon58, p5);
+    mon60 = detail::min_fast(mon60, mon59);
+    const double mon61 = detail::min_fast(mon57, mon60);
     mon62 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
         : mon62;
     const double value = mon62 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon61;
-    mon4 = mon3;
-    mon14 = mon13;
-    mon24 = mon23;
-    mon44 = mon43;
-    mon47 = p1;
-    mon51 = mon50;
+    mon1 = mon0;
+    mon4 = p1;
+    mon8 = mon7;
+    mon27 = mon26;
+    mon38 = mon37;
+    mon49 = mon48;
     return value + 0.0;
   }
 };
@@ -1565,4 +1565,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_FD94B6E11355DA0C_HPP_
+#endif  // TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_432D48B22357304C_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_432D48B22357304C_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -547,27 +547,27 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
 struct phi2_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon2 = detail::inf;
+  double mon0 = -detail::inf;
+  double mon1 = 0.0;
   double mon4 = 0.0;
-  double mon9 = detail::inf;
-  double mon11 = detail::inf;
-  double mon15 = 0.0;
+  double mon6 = -detail::inf;
+  double mon7 = -detail::inf;
+  double mon8 = 0.0;
+  double mon12 = -detail::inf;
+  double mon13 = detail::inf;
+  double mon15 = -detail::inf;
   double mon20 = detail::inf;
-  double mon22 = detail::inf;
-  double mon26 = 0.0;
-  double mon31 = detail::inf;
-  double mon33 = detail::inf;
-  double mon36 = detail::inf;
-  double mon38 = -detail::inf;
-  double mon40 = detail::inf;
-  double mon42 = -detail::inf;
-  double mon46 = -detail::inf;
-  double mon47 = 0.0;
-  double mon50 = 0.0;
-  double mon52 = -detail::inf;
-  double mon53 = -detail::inf;
-  double mon54 = 0.0;
-  double mon58 = -detail::inf;
+  double mon22 = -detail::inf;
+  double mon27 = 0.0;
+  double mon32 = detail::inf;
+  double mon34 = detail::inf;
+  double mon39 = 0.0;
+  double mon44 = detail::inf;
+  double mon46 = detail::inf;
+  double mon51 = 0.0;
+  double mon55 = detail::inf;
+  double mon57 = detail::inf;
+  double mon63 = detail::inf;
   double mon65 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
@@ -615,74 +615,74 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min_fast(p3, p4);
-    const double mon1 = detail::min_fast(mon0, p5);
-    mon2 = detail::min_fast(mon2, mon1);
-    const double mon3 = -p2;
+    mon0 = detail::max_fast(mon0, p0);
+    const double mon2 = mon1;
+    const double mon3 = e == 0u ? -detail::rho_max : mon2;
     const double mon5 = mon4;
-    const double mon6 = -p2;
-    const double mon7 = -mon6;
-    const double mon8 = detail::max_fast(mon5, mon7);
-    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
-    const double mon10 = detail::max_fast(mon9, mon6);
-    mon11 = e >= 1u ? detail::min_fast(mon11, mon10) : mon11;
-    const double mon12 = detail::max_fast(mon3, detail::rho_max);
-    const double mon13 = detail::min_fast(mon11, mon12);
-    const double mon14 = -p1;
-    const double mon16 = mon15;
-    const double mon17 = -p1;
+    mon7 = detail::max_fast(mon7, mon3);
+    const double mon9 = mon8;
+    mon6 = e >= 1u ? detail::max_fast(mon6, detail::min_fast(mon9, mon5)) : mon6;
+    const double mon10 = detail::max_fast(mon6, detail::min_fast(mon3, -detail::rho_max));
+    const double mon11 = detail::min_fast(mon10, p2);
+    mon12 = detail::max_fast(mon12, mon11);
+    const double mon14 = e == 0u ? detail::rho_max : mon13;
+    const double mon16 = detail::min_fast(p0, mon14);
+    mon15 = detail::max_fast(mon15, mon16);
+    const double mon17 = detail::max_fast(p1, p2);
     const double mon18 = -mon17;
-    const double mon19 = detail::max_fast(mon16, mon18);
-    mon20 = e >= 1u ? detail::min_fast(mon20, mon19) : mon20;
-    const double mon21 = detail::max_fast(mon20, mon17);
-    mon22 = e >= 1u ? detail::min_fast(mon22, mon21) : mon22;
-    const double mon23 = detail::max_fast(mon14, detail::rho_max);
-    const double mon24 = detail::min_fast(mon22, mon23);
-    const double mon25 = -p0;
-    const double mon27 = mon26;
-    const double mon28 = -p0;
-    const double mon29 = -mon28;
-    const double mon30 = detail::max_fast(mon27, mon29);
-    mon31 = e >= 1u ? detail::min_fast(mon31, mon30) : mon31;
-    const double mon32 = detail::max_fast(mon31, mon28);
-    mon33 = e >= 1u ? detail::min_fast(mon33, mon32) : mon33;
-    const double mon34 = detail::max_fast(mon25, detail::rho_max);
-    const double mon35 = detail::min_fast(mon33, mon34);
-    const double mon37 = e == 0u ? detail::rho_max : mon36;
-    const double mon39 = detail::min_fast(p1, mon37);
-    mon38 = detail::max_fast(mon38, mon39);
-    mon36 = detail::min_fast(mon36, mon6);
-    const double mon41 = e == 0u ? detail::rho_max : mon40;
-    const double mon43 = detail::min_fast(p0, mon41);
-    mon42 = detail::max_fast(mon42, mon43);
-    const double mon44 = detail::max_fast(p1, p2);
-    const double mon45 = -mon44;
-    mon40 = detail::min_fast(mon40, mon45);
-    mon46 = detail::max_fast(mon46, p0);
-    const double mon48 = mon47;
-    const double mon49 = e == 0u ? -detail::rho_max : mon48;
-    const double mon51 = mon50;
-    mon53 = detail::max_fast(mon53, mon49);
-    const double mon55 = mon54;
-    mon52 = e >= 1u ? detail::max_fast(mon52, detail::min_fast(mon55, mon51)) : mon52;
-    const double mon56 = detail::max_fast(mon52, detail::min_fast(mon49, -detail::rho_max));
-    const double mon57 = detail::min_fast(mon56, p2);
-    mon58 = detail::max_fast(mon58, mon57);
-    const double mon59 = detail::min_fast(mon58, mon42);
-    const double mon60 = detail::min_fast(mon59, mon38);
-    const double mon61 = detail::min_fast(mon60, mon35);
-    const double mon62 = detail::min_fast(mon61, mon24);
-    const double mon63 = detail::min_fast(mon62, mon13);
-    const double mon64 = detail::min_fast(mon63, mon2);
+    mon13 = detail::min_fast(mon13, mon18);
+    const double mon19 = detail::min_fast(mon12, mon15);
+    const double mon21 = e == 0u ? detail::rho_max : mon20;
+    const double mon23 = detail::min_fast(p1, mon21);
+    mon22 = detail::max_fast(mon22, mon23);
+    const double mon24 = -p2;
+    mon20 = detail::min_fast(mon20, mon24);
+    const double mon25 = detail::min_fast(mon19, mon22);
+    const double mon26 = -p0;
+    const double mon28 = mon27;
+    const double mon29 = -p0;
+    const double mon30 = -mon29;
+    const double mon31 = detail::max_fast(mon28, mon30);
+    mon32 = e >= 1u ? detail::min_fast(mon32, mon31) : mon32;
+    const double mon33 = detail::max_fast(mon32, mon29);
+    mon34 = e >= 1u ? detail::min_fast(mon34, mon33) : mon34;
+    const double mon35 = detail::max_fast(mon26, detail::rho_max);
+    const double mon36 = detail::min_fast(mon34, mon35);
+    const double mon37 = detail::min_fast(mon25, mon36);
+    const double mon38 = -p1;
+    const double mon40 = mon39;
+    const double mon41 = -p1;
+    const double mon42 = -mon41;
+    const double mon43 = detail::max_fast(mon40, mon42);
+    mon44 = e >= 1u ? detail::min_fast(mon44, mon43) : mon44;
+    const double mon45 = detail::max_fast(mon44, mon41);
+    mon46 = e >= 1u ? detail::min_fast(mon46, mon45) : mon46;
+    const double mon47 = detail::max_fast(mon38, detail::rho_max);
+    const double mon48 = detail::min_fast(mon46, mon47);
+    const double mon49 = detail::min_fast(mon37, mon48);
+    const double mon50 = -p2;
+    const double mon52 = mon51;
+    const double mon53 = -mon24;
+    const double mon54 = detail::max_fast(mon52, mon53);
+    mon55 = e >= 1u ? detail::min_fast(mon55, mon54) : mon55;
+    const double mon56 = detail::max_fast(mon55, mon24);
+    mon57 = e >= 1u ? detail::min_fast(mon57, mon56) : mon57;
+    const double mon58 = detail::max_fast(mon50, detail::rho_max);
+    const double mon59 = detail::min_fast(mon57, mon58);
+    const double mon60 = detail::min_fast(mon49, mon59);
+    const double mon61 = detail::min_fast(p3, p4);
+    const double mon62 = detail::min_fast(mon61, p5);
+    mon63 = detail::min_fast(mon63, mon62);
+    const double mon64 = detail::min_fast(mon60, mon63);
     mon65 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
         : mon65;
     const double value = mon65 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon64;
-    mon4 = mon3;
-    mon15 = mon14;
-    mon26 = mon25;
-    mon47 = mon46;
-    mon50 = p1;
-    mon54 = mon53;
+    mon1 = mon0;
+    mon4 = p1;
+    mon8 = mon7;
+    mon27 = mon26;
+    mon39 = mon38;
+    mon51 = mon50;
     return value + 0.0;
   }
 };
@@ -1573,4 +1573,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_432D48B22357304C_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_

@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -504,27 +504,27 @@ inline void phi2_batch(const double* states, std::size_t n, std::size_t count,
 struct phi2_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon2 = detail::inf;
+  double mon0 = -detail::inf;
+  double mon1 = 0.0;
   double mon4 = 0.0;
-  double mon6 = detail::inf;
-  double mon9 = detail::inf;
-  double mon13 = 0.0;
-  double mon15 = detail::inf;
-  double mon18 = detail::inf;
-  double mon22 = 0.0;
-  double mon24 = detail::inf;
-  double mon27 = detail::inf;
-  double mon30 = detail::inf;
-  double mon32 = -detail::inf;
-  double mon34 = detail::inf;
-  double mon36 = -detail::inf;
-  double mon40 = -detail::inf;
-  double mon41 = 0.0;
-  double mon44 = 0.0;
-  double mon46 = -detail::inf;
-  double mon47 = -detail::inf;
-  double mon48 = 0.0;
-  double mon52 = -detail::inf;
+  double mon6 = -detail::inf;
+  double mon7 = -detail::inf;
+  double mon8 = 0.0;
+  double mon12 = -detail::inf;
+  double mon13 = detail::inf;
+  double mon15 = -detail::inf;
+  double mon20 = detail::inf;
+  double mon22 = -detail::inf;
+  double mon27 = 0.0;
+  double mon29 = detail::inf;
+  double mon32 = detail::inf;
+  double mon37 = 0.0;
+  double mon39 = detail::inf;
+  double mon42 = detail::inf;
+  double mon47 = 0.0;
+  double mon49 = detail::inf;
+  double mon51 = detail::inf;
+  double mon57 = detail::inf;
   double mon59 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = phi2_monitor(); }
@@ -572,68 +572,68 @@ struct phi2_monitor {
     const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
     const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
     const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-    const double mon0 = detail::min_fast(p3, p4);
-    const double mon1 = detail::min_fast(mon0, p5);
-    mon2 = detail::min_fast(mon2, mon1);
-    const double mon3 = -p2;
+    mon0 = detail::max_fast(mon0, p0);
+    const double mon2 = mon1;
+    const double mon3 = e == 0u ? -detail::rho_max : mon2;
     const double mon5 = mon4;
-    mon6 = e >= 1u ? detail::min_fast(mon6, mon5) : mon6;
-    const double mon7 = -p2;
-    const double mon8 = detail::max_fast(mon6, mon7);
-    mon9 = e >= 1u ? detail::min_fast(mon9, mon8) : mon9;
-    const double mon10 = mon3;
-    const double mon11 = detail::min_fast(mon9, mon10);
-    const double mon12 = -p1;
-    const double mon14 = mon13;
-    mon15 = e >= 1u ? detail::min_fast(mon15, mon14) : mon15;
-    const double mon16 = -p1;
-    const double mon17 = detail::max_fast(mon15, mon16);
-    mon18 = e >= 1u ? detail::min_fast(mon18, mon17) : mon18;
-    const double mon19 = mon12;
-    const double mon20 = detail::min_fast(mon18, mon19);
-    const double mon21 = -p0;
-    const double mon23 = mon22;
-    mon24 = e >= 1u ? detail::min_fast(mon24, mon23) : mon24;
-    const double mon25 = -p0;
-    const double mon26 = detail::max_fast(mon24, mon25);
-    mon27 = e >= 1u ? detail::min_fast(mon27, mon26) : mon27;
-    const double mon28 = mon21;
-    const double mon29 = detail::min_fast(mon27, mon28);
-    const double mon31 = e == 0u ? detail::rho_max : mon30;
-    const double mon33 = detail::min_fast(p1, mon31);
-    mon32 = detail::max_fast(mon32, mon33);
-    mon30 = detail::min_fast(mon30, mon7);
-    const double mon35 = e == 0u ? detail::rho_max : mon34;
-    const double mon37 = detail::min_fast(p0, mon35);
-    mon36 = detail::max_fast(mon36, mon37);
-    const double mon38 = detail::max_fast(p1, p2);
-    const double mon39 = -mon38;
-    mon34 = detail::min_fast(mon34, mon39);
-    mon40 = detail::max_fast(mon40, p0);
-    const double mon42 = mon41;
-    const double mon43 = e == 0u ? -detail::rho_max : mon42;
-    const double mon45 = mon44;
-    mon47 = detail::max_fast(mon47, mon43);
-    const double mon49 = mon48;
-    mon46 = e >= 1u ? detail::max_fast(mon46, detail::min_fast(mon49, mon45)) : mon46;
-    const double mon50 = mon46;
-    const double mon51 = detail::min_fast(mon50, p2);
-    mon52 = detail::max_fast(mon52, mon51);
-    const double mon53 = detail::min_fast(mon52, mon36);
-    const double mon54 = detail::min_fast(mon53, mon32);
-    const double mon55 = detail::min_fast(mon54, mon29);
-    const double mon56 = detail::min_fast(mon55, mon20);
-    const double mon57 = detail::min_fast(mon56, mon11);
-    const double mon58 = detail::min_fast(mon57, mon2);
+    mon7 = detail::max_fast(mon7, mon3);
+    const double mon9 = mon8;
+    mon6 = e >= 1u ? detail::max_fast(mon6, detail::min_fast(mon9, mon5)) : mon6;
+    const double mon10 = mon6;
+    const double mon11 = detail::min_fast(mon10, p2);
+    mon12 = detail::max_fast(mon12, mon11);
+    const double mon14 = e == 0u ? detail::rho_max : mon13;
+    const double mon16 = detail::min_fast(p0, mon14);
+    mon15 = detail::max_fast(mon15, mon16);
+    const double mon17 = detail::max_fast(p1, p2);
+    const double mon18 = -mon17;
+    mon13 = detail::min_fast(mon13, mon18);
+    const double mon19 = detail::min_fast(mon12, mon15);
+    const double mon21 = e == 0u ? detail::rho_max : mon20;
+    const double mon23 = detail::min_fast(p1, mon21);
+    mon22 = detail::max_fast(mon22, mon23);
+    const double mon24 = -p2;
+    mon20 = detail::min_fast(mon20, mon24);
+    const double mon25 = detail::min_fast(mon19, mon22);
+    const double mon26 = -p0;
+    const double mon28 = mon27;
+    mon29 = e >= 1u ? detail::min_fast(mon29, mon28) : mon29;
+    const double mon30 = -p0;
+    const double mon31 = detail::max_fast(mon29, mon30);
+    mon32 = e >= 1u ? detail::min_fast(mon32, mon31) : mon32;
+    const double mon33 = mon26;
+    const double mon34 = detail::min_fast(mon32, mon33);
+    const double mon35 = detail::min_fast(mon25, mon34);
+    const double mon36 = -p1;
+    const double mon38 = mon37;
+    mon39 = e >= 1u ? detail::min_fast(mon39, mon38) : mon39;
+    const double mon40 = -p1;
+    const double mon41 = detail::max_fast(mon39, mon40);
+    mon42 = e >= 1u ? detail::min_fast(mon42, mon41) : mon42;
+    const double mon43 = mon36;
+    const double mon44 = detail::min_fast(mon42, mon43);
+    const double mon45 = detail::min_fast(mon35, mon44);
+    const double mon46 = -p2;
+    const double mon48 = mon47;
+    mon49 = e >= 1u ? detail::min_fast(mon49, mon48) : mon49;
+    const double mon50 = detail::max_fast(mon49, mon24);
+    mon51 = e >= 1u ? detail::min_fast(mon51, mon50) : mon51;
+    const double mon52 = mon46;
+    const double mon53 = detail::min_fast(mon51, mon52);
+    const double mon54 = detail::min_fast(mon45, mon53);
+    const double mon55 = detail::min_fast(p3, p4);
+    const double mon56 = detail::min_fast(mon55, p5);
+    mon57 = detail::min_fast(mon57, mon56);
+    const double mon58 = detail::min_fast(mon54, mon57);
     mon59 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5) ? 1.0
         : mon59;
     const double value = mon59 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon58;
-    mon4 = mon3;
-    mon13 = mon12;
-    mon22 = mon21;
-    mon41 = mon40;
-    mon44 = p1;
-    mon48 = mon47;
+    mon1 = mon0;
+    mon4 = p1;
+    mon8 = mon7;
+    mon27 = mon26;
+    mon37 = mon36;
+    mon47 = mon46;
     return value + 0.0;
   }
 };
@@ -1500,4 +1500,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_C2DCA6F4F1854072_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_

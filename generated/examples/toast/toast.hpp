@@ -42,8 +42,8 @@
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_
-#define TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_
+#ifndef TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_
+#define TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -344,12 +344,12 @@ inline void phi_batch(const double* states, std::size_t n, std::size_t count,
 struct phi_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon15 = 0.0;
+  double mon7 = detail::inf;
+  double mon15 = -detail::inf;
   double mon17 = detail::inf;
-  double mon19 = detail::inf;
-  double mon22 = detail::inf;
-  double mon24 = -detail::inf;
-  double mon33 = -detail::inf;
+  double mon19 = -detail::inf;
+  double mon37 = 0.0;
+  double mon39 = detail::inf;
   double mon41 = detail::inf;
   double mon45 = 0.0;
   double mon46 = 0.0;
@@ -395,56 +395,56 @@ struct phi_monitor {
     const double p14 = a63 * 0.31830914183855363;  // / 3.1416
     const double p15 = a65 * 0.01;  // / 100.0
     const double p16 = a67 * 0.01;  // / 100.0
-    const double mon0 = -p7;
-    const double mon1 = -p8;
-    const double mon2 = detail::max_fast(mon0, mon1);
-    const double mon3 = -p9;
-    const double mon4 = detail::max_fast(mon2, mon3);
-    const double mon5 = -p10;
-    const double mon6 = detail::max_fast(mon4, mon5);
-    const double mon7 = -p11;
-    const double mon8 = detail::max_fast(mon6, mon7);
-    const double mon9 = -p12;
-    const double mon10 = detail::max_fast(mon8, mon9);
-    const double mon11 = -p13;
-    const double mon12 = detail::max_fast(mon10, mon11);
-    const double mon13 = -p14;
-    const double mon14 = detail::max_fast(mon12, mon13);
-    const double mon16 = mon15;
-    mon17 = e >= 1u ? detail::min_fast(mon17, mon16) : mon17;
-    const double mon18 = detail::max_fast(mon17, p16);
-    mon19 = e >= 1u ? detail::min_fast(mon19, mon18) : mon19;
-    const double mon20 = mon14;
-    const double mon21 = detail::min_fast(mon19, mon20);
-    const double mon23 = e == 0u ? detail::rho_max : mon22;
-    const double mon25 = detail::min_fast(p11, p12);
-    const double mon26 = detail::min_fast(p9, p10);
-    const double mon27 = detail::min_fast(p7, p8);
-    const double mon28 = detail::min_fast(mon27, mon26);
-    const double mon29 = detail::min_fast(mon28, mon25);
-    const double mon30 = detail::min_fast(mon29, p13);
-    const double mon31 = detail::min_fast(mon30, p14);
-    const double mon32 = detail::min_fast(mon31, mon23);
-    mon24 = detail::max_fast(mon24, mon32);
-    mon22 = detail::min_fast(mon22, p15);
-    mon33 = detail::max_fast(mon33, mon31);
-    const double mon34 = detail::min_fast(p5, p6);
-    const double mon35 = detail::min_fast(p3, p4);
-    const double mon36 = detail::min_fast(p1, p2);
-    const double mon37 = detail::min_fast(mon36, mon35);
-    const double mon38 = detail::min_fast(mon37, mon34);
-    const double mon39 = detail::max_fast(p0, mon38);
-    const double mon40 = -mon39;
-    mon41 = detail::min_fast(mon41, mon40);
-    const double mon42 = detail::min_fast(mon41, mon33);
-    const double mon43 = detail::min_fast(mon42, mon24);
-    const double mon44 = detail::min_fast(mon43, mon21);
+    const double mon0 = detail::min_fast(p1, p2);
+    const double mon1 = detail::min_fast(p3, p4);
+    const double mon2 = detail::min_fast(mon0, mon1);
+    const double mon3 = detail::min_fast(p5, p6);
+    const double mon4 = detail::min_fast(mon2, mon3);
+    const double mon5 = detail::max_fast(p0, mon4);
+    const double mon6 = -mon5;
+    mon7 = detail::min_fast(mon7, mon6);
+    const double mon8 = detail::min_fast(p7, p8);
+    const double mon9 = detail::min_fast(p9, p10);
+    const double mon10 = detail::min_fast(mon8, mon9);
+    const double mon11 = detail::min_fast(p11, p12);
+    const double mon12 = detail::min_fast(mon10, mon11);
+    const double mon13 = detail::min_fast(mon12, p13);
+    const double mon14 = detail::min_fast(mon13, p14);
+    mon15 = detail::max_fast(mon15, mon14);
+    const double mon16 = detail::min_fast(mon7, mon15);
+    const double mon18 = e == 0u ? detail::rho_max : mon17;
+    const double mon20 = detail::min_fast(mon14, mon18);
+    mon19 = detail::max_fast(mon19, mon20);
+    mon17 = detail::min_fast(mon17, p15);
+    const double mon21 = detail::min_fast(mon16, mon19);
+    const double mon22 = -p7;
+    const double mon23 = -p8;
+    const double mon24 = detail::max_fast(mon22, mon23);
+    const double mon25 = -p9;
+    const double mon26 = detail::max_fast(mon24, mon25);
+    const double mon27 = -p10;
+    const double mon28 = detail::max_fast(mon26, mon27);
+    const double mon29 = -p11;
+    const double mon30 = detail::max_fast(mon28, mon29);
+    const double mon31 = -p12;
+    const double mon32 = detail::max_fast(mon30, mon31);
+    const double mon33 = -p13;
+    const double mon34 = detail::max_fast(mon32, mon33);
+    const double mon35 = -p14;
+    const double mon36 = detail::max_fast(mon34, mon35);
+    const double mon38 = mon37;
+    mon39 = e >= 1u ? detail::min_fast(mon39, mon38) : mon39;
+    const double mon40 = detail::max_fast(mon39, p16);
+    mon41 = e >= 1u ? detail::min_fast(mon41, mon40) : mon41;
+    const double mon42 = mon36;
+    const double mon43 = detail::min_fast(mon41, mon42);
+    const double mon44 = detail::min_fast(mon21, mon43);
     mon46 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) || (p5 != p5)
         || (p6 != p6) || (p7 != p7) || (p8 != p8) || (p9 != p9) || (p10 != p10) || (p11 != p11)
         || (p12 != p12) || (p13 != p13) || (p14 != p14) || (mon45 != mon45 && e >= 1u)
         || (p16 != p16 && e >= 1u) ? 1.0 : mon46;
     const double value = mon46 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon44;
-    mon15 = mon14;
+    mon37 = mon36;
     mon45 = p15;
     return value + 0.0;
   }
@@ -1042,4 +1042,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_181B4893DEA207A9_HPP_
+#endif  // TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_

@@ -27,8 +27,8 @@
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_
-#define TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_
+#define TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -297,8 +297,8 @@ inline void task_batch(const double* states, std::size_t n, std::size_t count,
 struct task_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon2 = detail::inf;
-  double mon4 = -detail::inf;
+  double mon1 = -detail::inf;
+  double mon4 = detail::inf;
   double mon6 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = task_monitor(); }
@@ -333,12 +333,12 @@ struct task_monitor {
     const double p2 = a29 * 0.5;  // / 2.0
     const double p3 = a34 * 0.1;  // / 10.0
     const double p4 = a40 * 0.16666666666666666;  // / 6.0
-    const double mon0 = detail::min_fast(p2, p3);
-    const double mon1 = detail::min_fast(mon0, p4);
-    mon2 = detail::min_fast(mon2, mon1);
-    const double mon3 = detail::min_fast(p0, p1);
-    mon4 = detail::max_fast(mon4, mon3);
-    const double mon5 = detail::min_fast(mon4, mon2);
+    const double mon0 = detail::min_fast(p0, p1);
+    mon1 = detail::max_fast(mon1, mon0);
+    const double mon2 = detail::min_fast(p2, p3);
+    const double mon3 = detail::min_fast(mon2, p4);
+    mon4 = detail::min_fast(mon4, mon3);
+    const double mon5 = detail::min_fast(mon1, mon4);
     mon6 = (p0 != p0) || (p1 != p1) || (p2 != p2) || (p3 != p3) || (p4 != p4) ? 1.0 : mon6;
     const double value = mon6 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon5;
     return value + 0.0;
@@ -670,8 +670,8 @@ inline void gentle_batch(const double* states, std::size_t n, std::size_t count,
 struct gentle_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon1 = -detail::inf;
-  double mon3 = detail::inf;
+  double mon1 = detail::inf;
+  double mon3 = -detail::inf;
   double mon5 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = gentle_monitor(); }
@@ -696,11 +696,11 @@ struct gentle_monitor {
     const double p5 = a41 * 0.5;  // / 2.0
     const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
     const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-    const double mon0 = detail::min_fast(p6, p7);
-    mon1 = detail::max_fast(mon1, mon0);
-    const double mon2 = detail::max_fast(-p0, p5);
-    mon3 = detail::min_fast(mon3, mon2);
-    const double mon4 = detail::min_fast(mon3, mon1);
+    const double mon0 = detail::max_fast(-p0, p5);
+    mon1 = detail::min_fast(mon1, mon0);
+    const double mon2 = detail::min_fast(p6, p7);
+    mon3 = detail::max_fast(mon3, mon2);
+    const double mon4 = detail::min_fast(mon1, mon3);
     mon5 = (p0 != p0) || (p5 != p5) || (p6 != p6) || (p7 != p7) ? 1.0 : mon5;
     const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     return value + 0.0;
@@ -1593,4 +1593,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_0E0D1243D783AEF2_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_

@@ -30,8 +30,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_
-#define TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_
+#define TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -244,8 +244,8 @@ inline void grasp_batch(const double* states, std::size_t n, std::size_t count,
 struct grasp_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon1 = detail::inf;
-  double mon3 = -detail::inf;
+  double mon1 = -detail::inf;
+  double mon3 = detail::inf;
   double mon5 = 0.0;
   /// Forgets every row.
   void reset() noexcept { *this = grasp_monitor(); }
@@ -264,11 +264,11 @@ struct grasp_monitor {
     const double p0 = a18;
     const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
     const double p2 = a17;
-    const double mon0 = detail::max_fast(-p2, p0);
-    mon1 = detail::min_fast(mon1, mon0);
-    const double mon2 = detail::min_fast(p1, p0);
-    mon3 = detail::max_fast(mon3, mon2);
-    const double mon4 = detail::min_fast(mon3, mon1);
+    const double mon0 = detail::min_fast(p1, p0);
+    mon1 = detail::max_fast(mon1, mon0);
+    const double mon2 = detail::max_fast(-p2, p0);
+    mon3 = detail::min_fast(mon3, mon2);
+    const double mon4 = detail::min_fast(mon1, mon3);
     mon5 = (p0 != p0) || (p1 != p1) || (p2 != p2) ? 1.0 : mon5;
     const double value = mon5 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon4;
     return value + 0.0;
@@ -820,40 +820,40 @@ struct toggles_monitor {
     mon0 = e == 0u ? p0 : mon0;
     mon1 = e == 1u ? p0 : mon1;
     const double mon2 = e >= 1u ? mon1 : -detail::rho_max;
-    const double mon3 = detail::max_fast(-mon2, mon0);
-    const double mon4 = detail::max_fast(-mon0, mon2);
-    const double mon5 = detail::min_fast(mon4, mon3);
+    const double mon3 = detail::max_fast(-mon0, mon2);
+    const double mon4 = detail::max_fast(-mon2, mon0);
+    const double mon5 = detail::min_fast(mon3, mon4);
     const double mon6 = -mon5;
     const double mon7 = mon6;
     mon8 = e == 2u ? p0 : mon8;
     const double mon9 = e >= 2u ? mon8 : -detail::rho_max;
-    const double mon10 = detail::max_fast(-mon9, mon1);
-    const double mon11 = detail::max_fast(-mon1, mon9);
-    const double mon12 = detail::min_fast(mon11, mon10);
+    const double mon10 = detail::max_fast(-mon1, mon9);
+    const double mon11 = detail::max_fast(-mon9, mon1);
+    const double mon12 = detail::min_fast(mon10, mon11);
     const double mon13 = -mon12;
     const double mon14 = e >= 1u ? mon13 : detail::inf;
     const double mon15 = detail::min_fast(mon7, mon14);
     mon16 = e == 3u ? p0 : mon16;
     const double mon17 = e >= 3u ? mon16 : -detail::rho_max;
-    const double mon18 = detail::max_fast(-mon17, mon8);
-    const double mon19 = detail::max_fast(-mon8, mon17);
-    const double mon20 = detail::min_fast(mon19, mon18);
+    const double mon18 = detail::max_fast(-mon8, mon17);
+    const double mon19 = detail::max_fast(-mon17, mon8);
+    const double mon20 = detail::min_fast(mon18, mon19);
     const double mon21 = -mon20;
     const double mon22 = e >= 2u ? mon21 : detail::inf;
     const double mon23 = detail::min_fast(mon15, mon22);
     mon24 = e == 4u ? p0 : mon24;
     const double mon25 = e >= 4u ? mon24 : -detail::rho_max;
-    const double mon26 = detail::max_fast(-mon25, mon16);
-    const double mon27 = detail::max_fast(-mon16, mon25);
-    const double mon28 = detail::min_fast(mon27, mon26);
+    const double mon26 = detail::max_fast(-mon16, mon25);
+    const double mon27 = detail::max_fast(-mon25, mon16);
+    const double mon28 = detail::min_fast(mon26, mon27);
     const double mon29 = -mon28;
     const double mon30 = e >= 3u ? mon29 : detail::inf;
     const double mon31 = detail::min_fast(mon23, mon30);
     mon32 = e == 5u ? p0 : mon32;
     const double mon33 = e >= 5u ? mon32 : -detail::rho_max;
-    const double mon34 = detail::max_fast(-mon33, mon24);
-    const double mon35 = detail::max_fast(-mon24, mon33);
-    const double mon36 = detail::min_fast(mon35, mon34);
+    const double mon34 = detail::max_fast(-mon24, mon33);
+    const double mon35 = detail::max_fast(-mon33, mon24);
+    const double mon36 = detail::min_fast(mon34, mon35);
     const double mon37 = -mon36;
     const double mon38 = e >= 4u ? mon37 : detail::inf;
     const double mon39 = detail::min_fast(mon31, mon38);
@@ -1041,9 +1041,9 @@ struct same_monitor {
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
     const double p0 = a18;
     const double p2 = a17;
-    const double mon0 = detail::max_fast(-p2, p0);
-    const double mon1 = detail::max_fast(-p0, p2);
-    const double mon2 = detail::min_fast(mon1, mon0);
+    const double mon0 = detail::max_fast(-p0, p2);
+    const double mon1 = detail::max_fast(-p2, p0);
+    const double mon2 = detail::min_fast(mon0, mon1);
     mon3 = detail::max_fast(mon3, mon2);
     mon4 = (p0 != p0) || (p2 != p2) ? 1.0 : mon4;
     const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon3;
@@ -2124,4 +2124,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_FBFB0B53DE564978_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -388,9 +388,9 @@ struct agree_monitor {
     const double a12 = s[1];
     const double p1 = a11 * 0.5;  // / 2.0
     const double p2 = a12 * 0.5;  // / 2.0
-    const double mon1 = detail::max_fast(-p2, p1);
-    const double mon2 = detail::max_fast(-p1, p2);
-    const double mon3 = detail::min_fast(mon2, mon1);
+    const double mon1 = detail::max_fast(-p1, p2);
+    const double mon2 = detail::max_fast(-p2, p1);
+    const double mon3 = detail::min_fast(mon1, mon2);
     mon0 = e <= 10u ? detail::min_fast(mon0, mon3) : mon0;
     mon4 = (p1 != p1 && e <= 10u) || (p2 != p2 && e <= 10u) ? 1.0 : mon4;
     const double value = mon4 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon0;
@@ -609,9 +609,9 @@ struct differ_monitor {
     const double a15 = s[1] - 0.5;
     const double p3 = a14 * 0.5;  // / 2.0
     const double p4 = a15 * 0.5;  // / 2.0
-    const double mon1 = detail::max_fast(-p4, p3);
-    const double mon2 = detail::max_fast(-p3, p4);
-    const double mon3 = detail::min_fast(mon2, mon1);
+    const double mon1 = detail::max_fast(-p3, p4);
+    const double mon2 = detail::max_fast(-p4, p3);
+    const double mon3 = detail::min_fast(mon1, mon2);
     const double mon4 = -mon3;
     mon0 = e >= 2u && e <= 20u ? detail::max_fast(mon0, mon4) : mon0;
     const double mon5 = e >= 2u ? mon0 : -detail::rho_max;
@@ -1895,4 +1895,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_AECEF26472A17B90_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_

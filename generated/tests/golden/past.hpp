@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_
-#define TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_
+#ifndef TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
+#define TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -329,13 +329,13 @@ inline void edge_batch(const double* states, std::size_t n, std::size_t count,
 struct edge_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon0 = 0.0;
-  double mon3 = 0.0;
-  double mon6 = 0.0;
-  double mon9 = 0.0;
-  double mon12 = 0.0;
-  double mon15 = 0.0;
-  double mon19 = -detail::rho_max;
+  double mon0 = -detail::rho_max;
+  double mon4 = 0.0;
+  double mon7 = 0.0;
+  double mon10 = 0.0;
+  double mon13 = 0.0;
+  double mon16 = 0.0;
+  double mon19 = 0.0;
   double mon24 = -detail::inf;
   double mon25 = 0.0;
   /// Forgets every row.
@@ -348,33 +348,33 @@ struct edge_monitor {
     const double a7 = 0.5 - s[2];
     const double p2 = a6 * 0.5;  // / 2.0
     const double p3 = a7 * 0.5;  // / 2.0
-    const double mon1 = e >= 1u ? mon0 : detail::inf;
-    const double mon2 = mon1;
-    const double mon4 = e >= 2u ? mon3 : detail::inf;
-    const double mon5 = detail::min(mon2, mon4);
-    const double mon7 = e >= 3u ? mon6 : detail::inf;
-    const double mon8 = detail::min(mon5, mon7);
-    const double mon10 = e >= 4u ? mon9 : detail::inf;
-    const double mon11 = detail::min(mon8, mon10);
-    const double mon13 = e >= 5u ? mon12 : detail::inf;
-    const double mon14 = detail::min(mon11, mon13);
-    const double mon16 = e >= 6u ? mon15 : detail::inf;
-    const double mon17 = detail::min(mon14, mon16);
-    const double mon18 = e >= 1u ? mon17 : detail::rho_max;
-    const double mon20 = mon19;
-    const double mon21 = -mon20;
-    const double mon22 = detail::min(p2, mon21);
-    const double mon23 = detail::min(mon22, mon18);
+    const double mon1 = mon0;
+    const double mon2 = -mon1;
+    const double mon3 = detail::min(p2, mon2);
+    const double mon5 = e >= 1u ? mon4 : detail::inf;
+    const double mon6 = mon5;
+    const double mon8 = e >= 2u ? mon7 : detail::inf;
+    const double mon9 = detail::min(mon6, mon8);
+    const double mon11 = e >= 3u ? mon10 : detail::inf;
+    const double mon12 = detail::min(mon9, mon11);
+    const double mon14 = e >= 4u ? mon13 : detail::inf;
+    const double mon15 = detail::min(mon12, mon14);
+    const double mon17 = e >= 5u ? mon16 : detail::inf;
+    const double mon18 = detail::min(mon15, mon17);
+    const double mon20 = e >= 6u ? mon19 : detail::inf;
+    const double mon21 = detail::min(mon18, mon20);
+    const double mon22 = e >= 1u ? mon21 : detail::rho_max;
+    const double mon23 = detail::min(mon3, mon22);
     mon24 = detail::max_fast(mon24, mon23);
     mon25 = mon23 != mon23 ? 1.0 : mon25;
     const double value = mon25 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon24;
-    mon15 = mon12;
-    mon12 = mon9;
-    mon9 = mon6;
-    mon6 = mon3;
-    mon3 = mon0;
-    mon0 = p3;
-    mon19 = p2;
+    mon19 = mon16;
+    mon16 = mon13;
+    mon13 = mon10;
+    mon10 = mon7;
+    mon7 = mon4;
+    mon4 = p3;
+    mon0 = p2;
     return value + 0.0;
   }
 };
@@ -526,8 +526,8 @@ inline void held_batch(const double* states, std::size_t n, std::size_t count,
 struct held_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
-  double mon0 = -detail::rho_max;
-  double mon2 = -detail::inf;
+  double mon0 = -detail::inf;
+  double mon3 = -detail::rho_max;
   double mon6 = detail::inf;
   double mon7 = 0.0;
   /// Forgets every row.
@@ -542,15 +542,15 @@ struct held_monitor {
     const double p4 = a9 * 0.5;  // / 2.0
     const double p5 = a11 * 0.5;  // / 2.0
     const double p6 = a13 * 0.5;  // / 2.0
-    const double mon1 = mon0;
-    const double mon3 = e == 0u ? -detail::inf : detail::min(p4, mon2);
-    mon2 = detail::max(p5, mon3);
-    const double mon4 = detail::max(detail::min(p5, detail::rho_max), mon3);
-    const double mon5 = detail::max(-mon4, mon1);
+    const double mon1 = e == 0u ? -detail::inf : detail::min(p4, mon0);
+    mon0 = detail::max(p5, mon1);
+    const double mon2 = detail::max(detail::min(p5, detail::rho_max), mon1);
+    const double mon4 = mon3;
+    const double mon5 = detail::max(-mon2, mon4);
     mon6 = detail::min_fast(mon6, mon5);
     mon7 = mon5 != mon5 ? 1.0 : mon7;
     const double value = mon7 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon6;
-    mon0 = p6;
+    mon3 = p6;
     return value + 0.0;
   }
 };
@@ -732,10 +732,10 @@ struct window_monitor {
   static constexpr bool constant_memory = true;
   std::size_t count = 0;  // rows pushed
   double mon0 = -detail::inf;
-  double mon1 = -detail::rho_max;
-  double mon7 = 0.0;
-  double mon10 = 0.0;
-  double mon13 = 0.0;
+  double mon2 = 0.0;
+  double mon5 = 0.0;
+  double mon8 = 0.0;
+  double mon12 = -detail::rho_max;
   double mon18 = 0.0;
   double held = 0.0;  // the value after the horizon
   /// Forgets every row.
@@ -752,26 +752,26 @@ struct window_monitor {
     const double a17 = s[2] - 0.9;
     const double p7 = a15 * 0.5;  // / 2.0
     const double p8 = a17 * 0.5;  // / 2.0
-    const double mon2 = mon1;
-    const double mon3 = -p8;
-    const double mon4 = -mon2;
-    const double mon5 = detail::min(mon3, mon4);
-    const double mon6 = p7;
-    const double mon8 = e >= 1u ? mon7 : -detail::inf;
-    const double mon9 = detail::max(mon6, mon8);
-    const double mon11 = e >= 2u ? mon10 : -detail::inf;
-    const double mon12 = detail::max(mon9, mon11);
-    const double mon14 = e >= 3u ? mon13 : -detail::inf;
-    const double mon15 = detail::max(mon12, mon14);
-    const double mon16 = detail::min(mon15, mon5);
+    const double mon1 = p7;
+    const double mon3 = e >= 1u ? mon2 : -detail::inf;
+    const double mon4 = detail::max(mon1, mon3);
+    const double mon6 = e >= 2u ? mon5 : -detail::inf;
+    const double mon7 = detail::max(mon4, mon6);
+    const double mon9 = e >= 3u ? mon8 : -detail::inf;
+    const double mon10 = detail::max(mon7, mon9);
+    const double mon11 = -p8;
+    const double mon13 = mon12;
+    const double mon14 = -mon13;
+    const double mon15 = detail::min(mon11, mon14);
+    const double mon16 = detail::min(mon10, mon15);
     mon0 = e >= 2u && e <= 9u ? detail::max_fast(mon0, mon16) : mon0;
     const double mon17 = e >= 2u ? mon0 : -detail::rho_max;
     mon18 = mon16 != mon16 && e >= 2u && e <= 9u ? 1.0 : mon18;
     const double value = mon18 != 0 ? std::numeric_limits<double>::quiet_NaN() : mon17;
-    mon13 = mon10;
-    mon10 = mon7;
-    mon7 = p7;
-    mon1 = mon3;
+    mon8 = mon5;
+    mon5 = mon2;
+    mon2 = p7;
+    mon12 = mon11;
     held = value + 0.0;
     return held;
   }
@@ -1808,4 +1808,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_A1978F8308AC4D70_HPP_
+#endif  // TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
