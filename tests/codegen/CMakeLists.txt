@@ -237,7 +237,8 @@ endif()
 # three-goal sequence and the random formulas over every function, at -O2, -O3 and
 # -O3 -march=native, with g++ and clang++.
 # Without -march=native (baseline x86-64, no FMA instructions) nothing can be contracted, so
-# those runs check only the small specs; the random ones take minutes to compile.
+# those runs check only the small specs. The random formulas are checked up to 200 steps: a `U`
+# or `T` with temporal operands on both sides is cubic in n, and 500 steps took 70 s to run.
 set(batch_bits_specs ${PROJECT_SOURCE_DIR}/examples/arm2d/task1.tltl
     ${PROJECT_SOURCE_DIR}/examples/arm2d/task2.tltl ${CMAKE_CURRENT_SOURCE_DIR}/goal_sequence.tltl)
 if(NOT TLTL_SANITIZE)
@@ -253,13 +254,14 @@ if(NOT TLTL_SANITIZE)
       string(REPLACE ";" "_" flag_name "${flags}")
       string(REGEX REPLACE "[-=]" "" flag_name "${flag_name}")
       set(name codegen.batch_bits.${cxx}.${flag_name})
-      set(specs ${batch_bits_specs})
+      set(short_specs "")
       if(flag_name MATCHES "native")
-        list(APPEND specs ${gen_dir}/functions.tltl)
+        set(short_specs ${gen_dir}/functions.tltl)
       endif()
       add_test(NAME ${name}
                COMMAND ${CMAKE_COMMAND} -DTLTLC=$<TARGET_FILE:tltlc> -DCXX=${compiler}
-                       "-DFLAGS=${flags}" "-DSPECS=${specs}"
+                       "-DFLAGS=${flags}" "-DSPECS=${batch_bits_specs}"
+                       "-DSHORT_SPECS=${short_specs}"
                        -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                        -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/batch_bits/${cxx}_${flag_name}
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_bits.cmake)
