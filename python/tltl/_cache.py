@@ -1,9 +1,16 @@
-"""The kernel-library cache of tltl.compile: where it lives, the key of a spec's library, and
-writing files so that concurrent compiles (threads or processes) never see a partial file."""
+"""The kernel-library cache of tltl.compile: where it lives, the key of a spec's library, the
+lock that lets one of several concurrent compiles of a spec run the compiler while the others
+wait for its library, and writing files so that none ever sees a partial file."""
 
+import contextlib
 import hashlib
 import os
 import tempfile
+
+try:
+    import fcntl
+except ImportError:  # not a POSIX system: no locks, every compile runs the compiler
+    fcntl = None
 
 
 def default_cache_dir():
@@ -58,3 +65,26 @@ def temp_path(directory, suffix):
     fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=suffix)
     os.close(fd)
     return tmp
+
+
+@contextlib.contextmanager
+def entry_lock(directory):
+    """Holds an exclusive lock on the cache entry ``directory`` (``flock`` on its ``.lock``
+    file) while the body runs: of several threads or processes compiling one spec at once, one
+    runs the compiler and the others wait, then load its library. The kernel releases the lock
+    if its holder dies. Where the file system has no locks, nothing is held, and each compile
+    runs the compiler (the atomic renames keep that safe)."""
+    fd = None
+    if fcntl is not None:
+        try:
+            fd = os.open(os.path.join(directory, ".lock"), os.O_RDWR | os.O_CREAT, 0o644)
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        except OSError:  # read-only entry, or no locks on this file system (ENOLCK, ...)
+            if fd is not None:
+                os.close(fd)
+            fd = None
+    try:
+        yield
+    finally:
+        if fd is not None:
+            os.close(fd)  # releases the lock

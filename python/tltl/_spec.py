@@ -112,6 +112,17 @@ def _load(checked, path):
     return [_tltl.Formula(checked, i, lib) for i in range(len(checked.formulas))]
 
 
+def _load_entry(checked, library):
+    """The cached library ``library`` loaded as a Spec (a hit), or None when there is none or
+    it is damaged (then it is built again)."""
+    if not os.path.exists(library):
+        return None
+    try:
+        return Spec(checked, _load(checked, library), library, cache_hit=True)
+    except RuntimeError:
+        return None
+
+
 def compile(path_or_text, *, name=None, cache_dir=None):
     """Checks a spec (a path, or the spec's text), builds its kernel library with the C++
     compiler (or takes it from the cache) and loads it. ``name`` names the spec when it has
@@ -127,15 +138,17 @@ def compile(path_or_text, *, name=None, cache_dir=None):
     directory = os.path.join(os.fspath(cache_dir or _cache.default_cache_dir()), key)
     os.makedirs(directory, exist_ok=True)
     library = os.path.join(directory, f"{checked.name}.so")
-    if os.path.exists(library):
-        try:
-            return Spec(checked, _load(checked, library), library, cache_hit=True)
-        except RuntimeError:
-            pass  # a damaged cache entry: build it again
-    _cache.write_atomic(os.path.join(directory, header_name), header)
-    source = os.path.join(directory, f"{checked.name}_wrapper.cc")
-    _cache.write_atomic(source, wrapper)
-    _compile.build_library(source, library, cxx, flags)
+    hit = _load_entry(checked, library)  # without the lock: a hit need not wait
+    if hit is not None:
+        return hit
+    with _cache.entry_lock(directory):
+        hit = _load_entry(checked, library)  # built while this one waited for the lock
+        if hit is not None:
+            return hit
+        _cache.write_atomic(os.path.join(directory, header_name), header)
+        source = os.path.join(directory, f"{checked.name}_wrapper.cc")
+        _cache.write_atomic(source, wrapper)
+        _compile.build_library(source, library, cxx, flags)
     return Spec(checked, _load(checked, library), library, cache_hit=False)
 
 

@@ -1,5 +1,6 @@
 """The kernel-library cache: a second compile is a hit without a compiler run, an edited spec
-is a miss, and several processes compiling one spec at once all succeed."""
+is a miss, and of several processes compiling one spec at once, one runs the compiler and all
+succeed."""
 
 import os
 import subprocess
@@ -68,13 +69,14 @@ def test_damaged_entry_is_rebuilt(tmp_path):
 
 def test_processes_compile_at_once(tmp_path):
     """Four processes compile the same new spec into one cache at the same moment (each waits
-    for the end of its stdin, which the test closes once all are started; no sleeps): all
-    succeed with the same values, one library remains and no temporary file is left."""
+    for the end of its stdin, which the test closes once all are started; no sleeps): one runs
+    the compiler while the others wait for its library (the entry's lock), all succeed with the
+    same values, one library remains and no temporary file is left."""
     script = textwrap.dedent(f"""
         import sys, numpy as np, tltl
         sys.stdin.read()
         spec = tltl.compile({SPEC!r}, cache_dir={str(tmp_path / 'cache')!r})
-        print(repr(spec.reach(np.array([[0.0, 0.0], [0.45, 0.5]]))))
+        print(spec.cache_hit, repr(spec.reach(np.array([[0.0, 0.0], [0.45, 0.5]]))))
     """)
     procs = [subprocess.Popen([sys.executable, "-c", script], stdin=subprocess.PIPE,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -83,7 +85,9 @@ def test_processes_compile_at_once(tmp_path):
         p.stdin.close()  # releases them together
     outs = [(p.stdout.read(), p.stderr.read(), p.wait())[:2] for p in procs]
     assert [p.returncode for p in procs] == [0] * 4, [err for _, err in outs]
-    values = {out.strip() for out, _ in outs}
+    hits = sorted(out.split()[0] for out, _ in outs)
+    assert hits == ["False", "True", "True", "True"], outs  # one compiler run
+    values = {out.split()[1] for out, _ in outs}
     assert len(values) == 1
     assert float(values.pop()) == tltl.interpret(SPEC).reach(np.array([[0.0, 0.0], [0.45, 0.5]]))
     cache = tmp_path / "cache"
