@@ -59,6 +59,7 @@ add_library(tltl_backend STATIC
   names.cc
   recurrence.cc
   reduction.cc
+  top_layer.cc
   ${embedded}
 )
 target_include_directories(tltl_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

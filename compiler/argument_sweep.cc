@@ -8,11 +8,10 @@
 #include <functional>
 
 #include "lower.h"
+#include "top_layer.h"
 
 namespace tltl {
 namespace {
-
-bool IsLattice(FormulaOp op) { return op == FormulaOp::kAnd || op == FormulaOp::kOr; }
 
 // The min/max of a node on robustness values is a max: F and ||.
 bool IsMax(FormulaOp op) { return op == FormulaOp::kEventually || op == FormulaOp::kOr; }
@@ -44,7 +43,7 @@ class Planner {
     SumsOfSquares();
     Chains();
     SingleAtoms();
-    TopLayer();
+    top_ = TopLayerNodes(plan_);
     // Candidates: the top layer's unbounded F/G whose operands qualify; then drop those whose
     // atoms or roots the rest of the sweep also needs, until none does.
     std::vector<NodeId> candidates;
@@ -182,18 +181,6 @@ class Planner {
 
   // The top layer: the root, and the nodes whose every parent is a top-layer && or ||; their
   // values are needed at step 0 only.
-  void TopLayer() {
-    top_.assign(size_, false);
-    top_[plan_.kernel.root] = true;
-    const auto& nodes = plan_.kernel.nodes;
-    for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
-      if (*it == plan_.kernel.root || parents_[*it].empty()) continue;
-      bool all = true;
-      for (NodeId p : parents_[*it]) all = all && top_[p] && IsLattice(Node(p).op);
-      top_[*it] = all;
-    }
-  }
-
   // single_[id]: the atom index node `id` is a function of on arguments (unbounded F/G, &&
   // and || of one atom's values), or -1.
   void SingleAtoms() {

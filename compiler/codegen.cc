@@ -198,6 +198,11 @@ void Banner(const Model& model, const EmitOptions& options, const std::vector<Fo
       code.Linef("//     value kernel: {} square root{} after the loop, and per step", roots,
                  roots == 1 ? "" : "s");
       code.Linef("//     {}", ValueCostLine(plans[k]));
+    } else if (plans[k].top.used()) {
+      const std::size_t after = plans[k].top.after.size();
+      code.Linef("//     value kernel: the top layer's {} min/max after the loop, and per step",
+                 after);
+      code.Linef("//     {}", ValueCostLine(plans[k]));
     }
     code.Linef("//     {}", OverTimeCostLine(plans[k]));
     code.Linef("//     horizon {}", DescribeHorizon(plans[k].horizon));

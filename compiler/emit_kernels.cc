@@ -189,9 +189,16 @@ class Printer {
                                     ? &plan_.args
                                     : nullptr;
     const bool blocks = blockable && (args == nullptr || !args->roots.empty());
+    // Without them, the value kernel's top layer comes after the loop (top_layer.h).
+    const TopLayer* top = args == nullptr && output == ColumnOutput::kValue && algebra.Exact() &&
+                                  !algebra.Lanes() && plan_.top.used() && !pre_fn_
+                              ? &plan_.top
+                              : nullptr;
     rec.SweepArguments(args);
+    if (top != nullptr) rec.SkipTopLayer(*top);
     rec.SweepState();
     if (args != nullptr) ArgumentState(*args, algebra);
+    if (top != nullptr) KeptState(top->kept, algebra);
     if (!signal) code_.Linef("{} result = {};", algebra.Type(), algebra.Const("0.0"));
     if (!plan_.flagged_atoms.empty()) {
       code_.Line("double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step");
@@ -245,6 +252,8 @@ class Printer {
     rec.Step();
     if (args != nullptr) {
       ArgumentStep(*args, rec, algebra);  // the root's value comes after the loop
+    } else if (top != nullptr) {
+      KeptStores(top->kept, rec, algebra);  // so does the root's value
     } else if (signal && plan_.flagged_atoms.empty()) {
       code_.Linef("out[i] = {};", algebra.Result(rec.RootValue()));
     } else if (signal) {
@@ -258,6 +267,7 @@ class Printer {
     code_.Close();
     if (signal) return;
     if (args != nullptr) ArgumentsAfter(*args, algebra);
+    if (top != nullptr) TopLayerAfter(*top, rec, algebra);
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
     } else {
@@ -485,7 +495,18 @@ class Printer {
       al.DeclareState(code_, L(Role::kChannel, static_cast<NodeId>(c)),
                       identity(args.channels[c].max));
     }
-    for (NodeId id : args.kept) al.DeclareState(code_, L(Role::kKept, id), "0.0");
+    KeptState(args.kept, al);
+  }
+
+  // The kept top-layer operands' states (their values at the latest step).
+  void KeptState(const std::vector<NodeId>& kept, const Algebra& al) const {
+    for (NodeId id : kept) al.DeclareState(code_, L(Role::kKept, id), "0.0");
+  }
+
+  // Their updates at the end of a step.
+  void KeptStores(const std::vector<NodeId>& kept, const RecurrenceEmitter& rec,
+                  const Algebra& al) const {
+    for (NodeId id : kept) code_.Linef("{} = {};", al.State(L(Role::kKept, id)), rec.Value(id));
   }
 
   // One step's atoms when every root is taken after the sweep: the statements they and the
@@ -561,9 +582,7 @@ class Printer {
       }
       code_.Linef("{} = {};", var, acc);
     }
-    for (NodeId id : args.kept) {
-      code_.Linef("{} = {};", al.State(L(Role::kKept, id)), rec.Value(id));
-    }
+    KeptStores(args.kept, rec, al);
   }
 
   // Atom j's robustness from a value `x` of its square root's argument: its margin's chain
@@ -617,7 +636,27 @@ class Printer {
       }
       code_.Linef("const double {} = {};", L(Role::kFinal, v), acc);
     }
-    for (NodeId id : args.after) {
+    AfterNodes(args.after, value, al);
+  }
+
+  // The single value kernel's top layer after the loop (top_layer.h): its && and || from the
+  // kept operands and the states that hold the others' values at step 0, and the root's value
+  // as `result`.
+  void TopLayerAfter(const TopLayer& top, const RecurrenceEmitter& rec, const Algebra& al) const {
+    auto value = [&](NodeId id) {
+      if (top.skipped[id]) return L(Role::kFinal, id);
+      const bool kept = std::find(top.kept.begin(), top.kept.end(), id) != top.kept.end();
+      return kept ? al.State(L(Role::kKept, id)) : rec.Value(id);  // a state (ValueIsState)
+    };
+    code_.Line("// The top layer, from the values at step 0 (top_layer.h).");
+    AfterNodes(top.after, value, al);
+  }
+
+  // The top layer's `after` nodes, children first, from their operands' `value`s, and the
+  // root's value as `result` (or `result[l]` in lanes).
+  void AfterNodes(const std::vector<NodeId>& after, const std::function<std::string(NodeId)>& value,
+                  const Algebra& al) const {
+    for (NodeId id : after) {
       const FormulaNode& n = plan_.graph[id];
       const bool fast = plan_.node(id).covered;
       const std::string a = value(n.a), b = value(n.b);
@@ -976,6 +1015,7 @@ class Printer {
     }
     LaneAlgebra algebra;
     RecurrenceEmitter rec(model_, plan_, algebra, code_);
+    // (The top layer stays in the loop here, top_layer.h: after it, clang 14's lanes spill.)
     rec.SweepArguments(args);
     rec.SweepState();
     if (args != nullptr) ArgumentState(*args, algebra);
@@ -1498,7 +1538,8 @@ class Printer {
   }
 
   // A node's variable in the key: its value's name (g for an unbounded F/G's running value,
-  // also for an unbounded O/H, which the forward pass runs as their mirrors F/G).
+  // also for an unbounded O/H, which the forward pass runs as their mirrors F/G; u and tv for
+  // the states that are an unbounded U's and a T's values, top_layer.h, ValueIsState).
   std::string KeyName(NodeId id) const {
     const FormulaNode& n = plan_.graph[id];
     switch (n.op) {
@@ -1511,6 +1552,10 @@ class Printer {
       case FormulaOp::kEventually:
       case FormulaOp::kAlways:
         return L(n.bounded ? Role::kValue : Role::kAccum, id);
+      case FormulaOp::kUntil:
+      case FormulaOp::kThen:  // the sweep's state, when that is the value (RecurrenceEmitter::Val)
+        if (!plan_.linear || !ValueIsState(plan_, id)) return L(Role::kValue, id);
+        return L(n.op == FormulaOp::kUntil ? Role::kUntil : Role::kThenValue, id);
       default:
         return L(Role::kValue, id);
     }

@@ -167,6 +167,7 @@ class Lowering {
     PlanBlocks();
     plan_.args = PlanArgumentSweep(model_, plan_);
     PlanStep();
+    plan_.top = PlanTopLayer(plan_);
     PlanMemory();
     PlanPrePasses();
     PlanGradMemory();
@@ -1251,8 +1252,9 @@ std::string CostLine(const FormulaPlan& plan) {
 }
 
 std::string ValueCostLine(const FormulaPlan& plan) {
-  if (!plan.args.used) return "";
-  return StepCostText(plan, plan.args.step);
+  if (plan.args.used) return StepCostText(plan, plan.args.step);
+  if (plan.top.used()) return StepCostText(plan, plan.top.step);
+  return "";
 }
 
 }  // namespace tltl

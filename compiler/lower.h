@@ -20,6 +20,7 @@
 #include "model.h"
 #include "monitor.h"
 #include "reduction.h"
+#include "top_layer.h"
 
 namespace tltl {
 
@@ -188,6 +189,8 @@ struct FormulaPlan {
   int block_steps = 0;
   // The value kernels' (NAME, NAME_batch) square roots after the sweep (argument_sweep.h).
   ArgumentSweep args;
+  // Without them, the value kernels' top layer after the loop (top_layer.h).
+  TopLayer top;
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
   StepCost step;                     // one step of the sweep as emitted (the banner)
@@ -271,7 +274,7 @@ std::string DescribePasses(const FormulaPlan& plan);
 /// The banner's per-step cost line of a plan ("3 sqrt, 5 min/max, ...").
 std::string CostLine(const FormulaPlan& plan);
 /// The same for the value kernel when it takes square roots after the sweep (argument_sweep.h,
-/// ArgumentSweep::step), else "".
+/// ArgumentSweep::step) or its top layer after the loop (top_layer.h, TopLayer::step), else "".
 std::string ValueCostLine(const FormulaPlan& plan);
 /// The banner's line on the kernels over time: the signal's and prefix kernels' cost, and
 /// whether the monitor keeps constant memory (and if not, why not).

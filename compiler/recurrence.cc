@@ -40,6 +40,11 @@ std::string RecurrenceEmitter::Val(NodeId id) const {
     case FormulaOp::kAlways:
       if (!n.bounded) return al_.State(L(Role::kAccum, id));
       return L(Role::kValue, id);
+    case FormulaOp::kUntil:
+    case FormulaOp::kThen:
+      // Its state's value after the step, when that is its value (top_layer.h, ValueIsState).
+      if (!ValueIsState(plan_, id)) return L(Role::kValue, id);
+      return al_.State(L(n.op == FormulaOp::kUntil ? Role::kUntil : Role::kThenValue, id));
     default:
       return L(Role::kValue, id);
   }
@@ -265,9 +270,7 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
                       al_.Min(a, u, fast));
         }
         code_.Linef("{} = {};", u, al_.Max(b, v, fast));
-        if (plan_.rho_inf) {
-          code_.Linef("const {} {} = {};", T, f, u);
-        } else {
+        if (!ValueIsState(plan_, id)) {  // rho_max finite; else the value is u (Val)
           code_.Linef("const {} {} = {};", T, f,
                       al_.Max(al_.Min(b, al_.Const(kRho), fast), v, fast));
         }
@@ -314,9 +317,7 @@ void RecurrenceEmitter::StepNode(NodeId id) const {
       code_.Linef("{} = {};", m, al_.Max(b, m, fast));
       // The term t' = i is min(q_i, -rho_max): -rho_max, or NaN when q_i is NaN. With
       // rho_max infinite and q_i's NaN in the flag, it never changes the max.
-      if (fast && plan_.rho_inf) {
-        code_.Linef("const {} {} = {};", T, f, v);
-      } else {
+      if (!ValueIsState(plan_, id)) {  // else (fast, rho_max infinite) the value is v (Val)
         code_.Linef("const {} {} = {};", T, f,
                     al_.Max(al_.Min(b, al_.Const(kNegRho), fast), v, fast));
       }

@@ -181,7 +181,12 @@ class RecurrenceEmitter {
   std::string Value(NodeId id) const { return Val(id); }
   /// The value kernel's square roots after the sweep (argument_sweep.h): its skipped nodes
   /// get no state and no step, and the NaN flag checks its arguments-only atoms' arguments.
-  void SweepArguments(const ArgumentSweep* args) { args_ = args; }
+  void SweepArguments(const ArgumentSweep* args) {
+    args_ = args;
+    skipped_ = args != nullptr ? &args->skipped : nullptr;
+  }
+  /// The value kernel's top layer after the loop (top_layer.h): its nodes get no step.
+  void SkipTopLayer(const TopLayer& top) { skipped_ = &top.skipped; }
 
   /// The column evaluation: the work bindings, the window-independent values per step (the
   /// atoms at row `s` from `atoms()`), every column, and `return` of the root's value.
@@ -196,7 +201,7 @@ class RecurrenceEmitter {
   const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
   // Node `id` is computed in this emitter's loop.
   bool InLoop(NodeId id) const { return loop_.in[id] && !Skipped(id); }
-  bool Skipped(NodeId id) const { return args_ != nullptr && args_->skipped[id]; }
+  bool Skipped(NodeId id) const { return skipped_ != nullptr && (*skipped_)[id]; }
   std::string Val(NodeId id) const;
   std::string Op(bool max, const std::string& a, const std::string& b, bool fast) const {
     return max ? al_.Max(a, b, fast) : al_.Min(a, b, fast);
@@ -226,6 +231,7 @@ class RecurrenceEmitter {
   std::size_t pass_;
   const TimePass& loop_;
   const ArgumentSweep* args_ = nullptr;
+  const std::vector<bool>* skipped_ = nullptr;  // by node id: not stepped (args_ or top layer)
 };
 
 }  // namespace tltl

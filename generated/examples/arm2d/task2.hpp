@@ -42,8 +42,8 @@
 //     3 sqrt, 26 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_
-#define TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_
+#ifndef TLTL_GENERATED_TASK2_B115389CE3C7AFCA_HPP_
+#define TLTL_GENERATED_TASK2_B115389CE3C7AFCA_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -89,15 +89,15 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   p5       dist(ee, o3) > obstacle_radius
 //   f5       p3 && p4
 //   f7       f5 && p5
-//   f8       p1 T p2
-//   f9       p0 T f8
+//   tv8      p1 T p2
+//   tv9      p0 T tv8
 //   f10      p1 || p2
 //   f11      !f10
-//   f12      f11 U p0
-//   f13      f9 && f12
+//   u12      f11 U p0
+//   f13      tv9 && u12
 //   f14      !p2
-//   f15      f14 U p1
-//   f16      f13 && f15
+//   u15      f14 U p1
+//   f16      f13 && u15
 //   f17      !p0
 //   f18      X f17
 //   f19      p0 && f18
@@ -244,19 +244,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
         | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
-    const double f8 = tv8;
     tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-    tm9 = detail::max_fast(f8, tm9);
-    const double f9 = tv9;
+    tm9 = detail::max_fast(tv8, tm9);
     const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
-    const double f12 = u12;
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
-    const double f15 = u15;
     const double f17 = -p0;
     const double f18 = x18;  // the operand one step later
     const double f19 = detail::min_fast(p0, f18);
@@ -286,9 +282,9 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     qh0 = detail::min_fast(q3, qh0);
     qh1 = detail::min_fast(q4, qh1);
     qh2 = detail::min_fast(q5, qh2);
-    kept9 = f9;
-    kept12 = f12;
-    kept15 = f15;
+    kept9 = tv9;
+    kept12 = u12;
+    kept15 = u15;
     kept23 = g23;
     kept31 = g31;
     kept38 = g38;
@@ -455,19 +451,15 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
           | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
-      const double f8 = tv8[l];
       tv9[l] = detail::max_fast(detail::min_fast(p0, tm9[l]), tv9[l]);
-      tm9[l] = detail::max_fast(f8, tm9[l]);
-      const double f9 = tv9[l];
+      tm9[l] = detail::max_fast(tv8[l], tm9[l]);
       const double f10 = detail::max_fast(p1, p2);
       const double f11 = -f10;
       const double v12 = detail::min_fast(f11, u12[l]);
       u12[l] = detail::max_fast(p0, v12);
-      const double f12 = u12[l];
       const double f14 = -p2;
       const double v15 = detail::min_fast(f14, u15[l]);
       u15[l] = detail::max_fast(p1, v15);
-      const double f15 = u15[l];
       const double f17 = -p0;
       const double f18 = x18[l];  // the operand one step later
       const double f19 = detail::min_fast(p0, f18);
@@ -497,9 +489,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       qh0[l] = detail::min_fast(q3, qh0[l]);
       qh1[l] = detail::min_fast(q4, qh1[l]);
       qh2[l] = detail::min_fast(q5, qh2[l]);
-      kept9[l] = f9;
-      kept12[l] = f12;
-      kept15[l] = f15;
+      kept9[l] = tv9[l];
+      kept12[l] = u12[l];
+      kept15[l] = u15[l];
       kept23[l] = g23[l];
       kept31[l] = g31[l];
       kept38[l] = g38[l];
@@ -811,21 +803,17 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
     const double f7 = detail::min_fast(f5, p5);
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
-    const double f8 = tv8;
     tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-    tm9 = detail::max_fast(f8, tm9);
-    const double f9 = tv9;
+    tm9 = detail::max_fast(tv8, tm9);
     const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
-    const double f12 = u12;
-    const double f13 = detail::min_fast(f9, f12);
+    const double f13 = detail::min_fast(tv9, u12);
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
-    const double f15 = u15;
-    const double f16 = detail::min_fast(f13, f15);
+    const double f16 = detail::min_fast(f13, u15);
     const double f17 = -p0;
     const double f18 = x18;  // the operand one step later
     const double f19 = detail::min_fast(p0, f18);
@@ -1246,21 +1234,17 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv f7 = cx.min_fast(f5, l5);
     tv8 = cx.max_fast(cx.min_fast(l1, tm8), tv8);
     tm8 = cx.max_fast(l2, tm8);
-    const gv f8 = tv8;
     tv9 = cx.max_fast(cx.min_fast(l0, tm9), tv9);
-    tm9 = cx.max_fast(f8, tm9);
-    const gv f9 = tv9;
+    tm9 = cx.max_fast(tv8, tm9);
     const gv f10 = cx.max_fast(l1, l2);
     const gv f11 = cx.neg(f10);
     const gv v12 = cx.min_fast(f11, u12);
     u12 = cx.max_fast(l0, v12);
-    const gv f12 = u12;
-    const gv f13 = cx.min_fast(f9, f12);
+    const gv f13 = cx.min_fast(tv9, u12);
     const gv f14 = cx.neg(l2);
     const gv v15 = cx.min_fast(f14, u15);
     u15 = cx.max_fast(l1, v15);
-    const gv f15 = u15;
-    const gv f16 = cx.min_fast(f13, f15);
+    const gv f16 = cx.min_fast(f13, u15);
     const gv f17 = cx.neg(l0);
     const gv f18 = x18;  // the operand one step later
     const gv f19 = cx.min_fast(l0, f18);
@@ -1565,4 +1549,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_B181EFDEDB1B361C_HPP_
+#endif  // TLTL_GENERATED_TASK2_B115389CE3C7AFCA_HPP_

@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_A1E2ED40B7F45543_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_A1E2ED40B7F45543_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -84,15 +84,15 @@ inline double mul_add(double x, double y, double c) noexcept;
 //   p5       dist(ee, o3) > obstacle_radius
 //   f5       p3 && p4
 //   f7       f5 && p5
-//   f8       p1 T p2
-//   f9       p0 T f8
+//   tv8      p1 T p2
+//   tv9      p0 T tv8
 //   f10      p1 || p2
 //   f11      !f10
-//   f12      f11 U p0
-//   f13      f9 && f12
+//   u12      f11 U p0
+//   f13      tv9 && u12
 //   f14      !p2
-//   f15      f14 U p1
-//   f16      f13 && f15
+//   u15      f14 U p1
+//   f16      f13 && u15
 //   f17      !p0
 //   g18      G f17
 //   f19      X g18
@@ -230,19 +230,15 @@ inline double phi2(const double* states, std::size_t n) noexcept {
         | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
-    const double f8 = tv8;
     tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-    tm9 = detail::max_fast(f8, tm9);
-    const double f9 = tv9;
+    tm9 = detail::max_fast(tv8, tm9);
     const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
-    const double f12 = u12;
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
-    const double f15 = u15;
     const double f17 = -p0;
     g18 = detail::min_fast(f17, g18);
     const double f19 = x19;  // the operand one step later
@@ -263,9 +259,9 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     qh0 = detail::min_fast(q3, qh0);
     qh1 = detail::min_fast(q4, qh1);
     qh2 = detail::min_fast(q5, qh2);
-    kept9 = f9;
-    kept12 = f12;
-    kept15 = f15;
+    kept9 = tv9;
+    kept12 = u12;
+    kept15 = u15;
     kept21 = g21;
     kept27 = g27;
     kept32 = g32;
@@ -426,19 +422,15 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
           | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
-      const double f8 = tv8[l];
       tv9[l] = detail::max_fast(detail::min_fast(p0, tm9[l]), tv9[l]);
-      tm9[l] = detail::max_fast(f8, tm9[l]);
-      const double f9 = tv9[l];
+      tm9[l] = detail::max_fast(tv8[l], tm9[l]);
       const double f10 = detail::max_fast(p1, p2);
       const double f11 = -f10;
       const double v12 = detail::min_fast(f11, u12[l]);
       u12[l] = detail::max_fast(p0, v12);
-      const double f12 = u12[l];
       const double f14 = -p2;
       const double v15 = detail::min_fast(f14, u15[l]);
       u15[l] = detail::max_fast(p1, v15);
-      const double f15 = u15[l];
       const double f17 = -p0;
       g18[l] = detail::min_fast(f17, g18[l]);
       const double f19 = x19[l];  // the operand one step later
@@ -459,9 +451,9 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       qh0[l] = detail::min_fast(q3, qh0[l]);
       qh1[l] = detail::min_fast(q4, qh1[l]);
       qh2[l] = detail::min_fast(q5, qh2[l]);
-      kept9[l] = f9;
-      kept12[l] = f12;
-      kept15[l] = f15;
+      kept9[l] = tv9[l];
+      kept12[l] = u12[l];
+      kept15[l] = u15[l];
       kept21[l] = g21[l];
       kept27[l] = g27[l];
       kept32[l] = g32[l];
@@ -767,21 +759,17 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
     const double f7 = detail::min_fast(f5, p5);
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
-    const double f8 = tv8;
     tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
-    tm9 = detail::max_fast(f8, tm9);
-    const double f9 = tv9;
+    tm9 = detail::max_fast(tv8, tm9);
     const double f10 = detail::max_fast(p1, p2);
     const double f11 = -f10;
     const double v12 = detail::min_fast(f11, u12);
     u12 = detail::max_fast(p0, v12);
-    const double f12 = u12;
-    const double f13 = detail::min_fast(f9, f12);
+    const double f13 = detail::min_fast(tv9, u12);
     const double f14 = -p2;
     const double v15 = detail::min_fast(f14, u15);
     u15 = detail::max_fast(p1, v15);
-    const double f15 = u15;
-    const double f16 = detail::min_fast(f13, f15);
+    const double f16 = detail::min_fast(f13, u15);
     const double f17 = -p0;
     g18 = detail::min_fast(f17, g18);
     const double f19 = x19;  // the operand one step later
@@ -1190,21 +1178,17 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv f7 = cx.min_fast(f5, l5);
     tv8 = cx.max_fast(cx.min_fast(l1, tm8), tv8);
     tm8 = cx.max_fast(l2, tm8);
-    const gv f8 = tv8;
     tv9 = cx.max_fast(cx.min_fast(l0, tm9), tv9);
-    tm9 = cx.max_fast(f8, tm9);
-    const gv f9 = tv9;
+    tm9 = cx.max_fast(tv8, tm9);
     const gv f10 = cx.max_fast(l1, l2);
     const gv f11 = cx.neg(f10);
     const gv v12 = cx.min_fast(f11, u12);
     u12 = cx.max_fast(l0, v12);
-    const gv f12 = u12;
-    const gv f13 = cx.min_fast(f9, f12);
+    const gv f13 = cx.min_fast(tv9, u12);
     const gv f14 = cx.neg(l2);
     const gv v15 = cx.min_fast(f14, u15);
     u15 = cx.max_fast(l1, v15);
-    const gv f15 = u15;
-    const gv f16 = cx.min_fast(f13, f15);
+    const gv f16 = cx.min_fast(f13, u15);
     const gv f17 = cx.neg(l0);
     g18 = cx.min_fast(f17, g18);
     const gv f19 = x19;  // the operand one step later
@@ -1500,4 +1484,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_01004A3E847AF193_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_A1E2ED40B7F45543_HPP_

@@ -40,10 +40,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 23 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
+//     value kernel: the top layer's 3 min/max after the loop, and per step
+//     0 sqrt, 20 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_
-#define TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_
+#ifndef TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_
+#define TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -113,8 +115,8 @@ inline double max_fast(double a, double b) noexcept;
 //   g31      G f30
 //   g32      F f26
 //   f33      g31 && g32
-//   f34      p15 U f26
-//   f35      f33 && f34
+//   u34      p15 U f26
+//   f35      f33 && u34
 //   g36      G p16
 //   f37      X g36
 //   f38      f26 -> f37
@@ -190,19 +192,19 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double f30 = -f29;
     g31 = detail::min_fast(f30, g31);
     g32 = detail::max_fast(f26, g32);
-    const double f33 = detail::min_fast(g31, g32);
     const double v34 = detail::min_fast(u34, p15);
     u34 = detail::max_fast(f26, v34);
-    const double f34 = u34;
-    const double f35 = detail::min_fast(f33, f34);
     g36 = detail::min(p16, g36);
     const double f37 = x37;  // the operand one step later
     const double f38 = detail::max(-f26, f37);
     g39 = detail::min(f38, g39);
-    const double f40 = detail::min(f35, g39);
     x37 = g36;
-    result = f40;
   }
+  // The top layer, from the values at step 0 (top_layer.h).
+  const double fin33 = detail::min_fast(g31, g32);
+  const double fin35 = detail::min_fast(fin33, u34);
+  const double fin40 = detail::min(fin35, g39);
+  result = fin40;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -310,8 +312,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
       const double f33 = detail::min_fast(g31[l], g32[l]);
       const double v34 = detail::min_fast(u34[l], p15);
       u34[l] = detail::max_fast(f26, v34);
-      const double f34 = u34[l];
-      const double f35 = detail::min_fast(f33, f34);
+      const double f35 = detail::min_fast(f33, u34[l]);
       g36[l] = detail::min(p16, g36[l]);
       const double f37 = x37[l];  // the operand one step later
       const double f38 = detail::max(-f26, f37);
@@ -522,8 +523,7 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     const double f33 = detail::min_fast(g31, g32);
     const double v34 = detail::min_fast(u34, p15);
     u34 = detail::max_fast(f26, v34);
-    const double f34 = u34;
-    const double f35 = detail::min_fast(f33, f34);
+    const double f35 = detail::min_fast(f33, u34);
     g36 = detail::min(p16, g36);
     const double f37 = x37;  // the operand one step later
     const double f38 = detail::max(-f26, f37);
@@ -833,8 +833,7 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const gv f33 = cx.min_fast(g31, g32);
     const gv v34 = i + 1 == n ? cx.cst(-detail::inf) : cx.min_fast(l15, u34);
     u34 = cx.max_fast(f26, v34);
-    const gv f34 = u34;
-    const gv f35 = cx.min_fast(f33, f34);
+    const gv f35 = cx.min_fast(f33, u34);
     g36 = cx.min(l16, g36);
     const gv f37 = x37;  // the operand one step later
     const gv f38 = cx.max(cx.neg(f26), f37);
@@ -1042,4 +1041,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_864F4DCC22E7C8E5_HPP_
+#endif  // TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_

@@ -21,14 +21,18 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   task: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 7 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
+//     value kernel: the top layer's 1 min/max after the loop, and per step
+//     1 sqrt, 6 min/max, 11 add/sub, 10 mul/div, 7 other math, 3 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
 //   gentle: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
+//     value kernel: the top layer's 1 min/max after the loop, and per step
+//     1 sqrt, 4 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_
-#define TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_
+#define TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -171,9 +175,10 @@ inline double task(const double* states, std::size_t n) noexcept {
     g11 = detail::max_fast(f10, g11);
     const double f12 = detail::min_fast(f4, p4);
     g13 = detail::min_fast(f12, g13);
-    const double f14 = detail::min_fast(g11, g13);
-    result = f14;
   }
+  // The top layer, from the values at step 0 (top_layer.h).
+  const double fin14 = detail::min_fast(g11, g13);
+  result = fin14;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -558,9 +563,10 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double f15 = detail::max_fast(-p0, p5);
     g16 = detail::min_fast(f15, g16);
     g17 = detail::max_fast(f9, g17);
-    const double f18 = detail::min_fast(g16, g17);
-    result = f18;
   }
+  // The top layer, from the values at step 0 (top_layer.h).
+  const double fin18 = detail::min_fast(g16, g17);
+  result = fin18;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -1593,4 +1599,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_AADA2CF8C0C7F96E_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_

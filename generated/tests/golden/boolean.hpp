@@ -16,6 +16,8 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   grasp: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 5 min/max, 6 add/sub, 3 mul/div, 1 other math, 2 NaN checks; 3 doubles of state
+//     value kernel: the top layer's 1 min/max after the loop, and per step
+//     1 sqrt, 4 min/max, 6 add/sub, 3 mul/div, 1 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
 //   release: linear: one backward sweep, O(N) time, state independent of N
@@ -30,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_
-#define TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_
+#define TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -142,9 +144,10 @@ inline double grasp(const double* states, std::size_t n) noexcept {
     g3 = detail::max_fast(f2, g3);
     const double f5 = detail::max_fast(-p2, p0);
     g6 = detail::min_fast(f5, g6);
-    const double f7 = detail::min_fast(g3, g6);
-    result = f7;
   }
+  // The top layer, from the values at step 0 (top_layer.h).
+  const double fin7 = detail::min_fast(g3, g6);
+  result = fin7;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
@@ -2124,4 +2127,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_AAB0843CB50B9C40_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_

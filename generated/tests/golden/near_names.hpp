@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -348,7 +348,7 @@ inline void f_gradient_prefix_batch(const double* states, std::size_t n, std::si
 //   s[0]     x
 //   p2       x < 0.2
 //   p3       x > 0.7
-//   f6       p2 U p3
+//   u6       p2 U p3
 /// rho(g_batch2, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double g_batch2(const double* states, std::size_t n) noexcept {
@@ -365,8 +365,7 @@ inline double g_batch2(const double* states, std::size_t n) noexcept {
     nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
     const double v6 = detail::min_fast(u6, p2);
     u6 = detail::max_fast(p3, v6);
-    const double f6 = u6;
-    result = f6;
+    result = u6;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -414,8 +413,7 @@ inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t row_
           : nan_seen[l];
       const double v6 = detail::min_fast(u6[l], p2);
       u6[l] = detail::max_fast(p3, v6);
-      const double f6 = u6[l];
-      result[l] = f6 + 0.0;
+      result[l] = u6[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -482,8 +480,7 @@ inline void g_batch2_signal(const double* states, std::size_t n, double* out) no
     nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
     const double v6 = detail::min_fast(u6, p2);
     u6 = detail::max_fast(p3, v6);
-    const double f6 = u6;
-    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f6) + 0.0;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : u6) + 0.0;
   }
 }
 
@@ -1023,8 +1020,7 @@ inline gv g_batch2_eval(const double* states, std::size_t n, C& cx, double*) noe
     nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
     const gv v6 = i + 1 == n ? cx.cst(-detail::inf) : cx.min_fast(l2, u6);
     u6 = cx.max_fast(l3, v6);
-    const gv f6 = u6;
-    result = f6;
+    result = u6;
   }
   return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
@@ -1177,4 +1173,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_493ED3990735A9F5_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_

@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
-#define TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_
+#define TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1029,7 +1029,7 @@ inline void then_temporal_prefix_batch(const double* states, std::size_t n, std:
 //   p0       x > 0
 //   p1       y < 0.5
 //   f8       X p0
-//   f11      f8 U p1
+//   u11      f8 U p1
 /// rho(shifted_left, 0, n-1) of the trajectory `states` (n rows of state_dim, row-major);
 /// NaN when n == 0 or when a state the formula reads is NaN.
 inline double shifted_left(const double* states, std::size_t n) noexcept {
@@ -1048,9 +1048,8 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
     const double f8 = x8;  // the operand one step later
     const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
     u11 = detail::max(p1, v11);
-    const double f11 = u11;
     x8 = p0;
-    result = f11;
+    result = u11;
   }
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
@@ -1100,9 +1099,8 @@ inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t 
       const double f8 = x8[l];  // the operand one step later
       const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11[l]);
       u11[l] = detail::max(p1, v11);
-      const double f11 = u11[l];
       x8[l] = p0;
-      result[l] = f11 + 0.0;
+      result[l] = u11[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
@@ -1165,9 +1163,8 @@ inline void shifted_left_signal(const double* states, std::size_t n, double* out
     const double f8 = x8;  // the operand one step later
     const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
     u11 = detail::max(p1, v11);
-    const double f11 = u11;
     x8 = p0;
-    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : f11) + 0.0;
+    out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : u11) + 0.0;
   }
 }
 
@@ -2371,9 +2368,8 @@ inline gv shifted_left_eval(const double* states, std::size_t n, C& cx, double*)
     const gv f8 = x8;  // the operand one step later
     const gv v11 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(f8, u11);
     u11 = cx.max(l1, v11);
-    const gv f11 = u11;
     x8 = l0;
-    result = f11;
+    result = u11;
   }
   return nan_seen != 0 ? cx.cst(std::numeric_limits<double>::quiet_NaN()) : result;
 }
@@ -2715,4 +2711,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_C1EF7F8285D44F29_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_

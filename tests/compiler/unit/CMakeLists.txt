@@ -2,7 +2,8 @@
 # arithmetic, the reference interpreter (against an independent brute-force oracle), the
 # trajectory CSV and .npy readers, `tltlc plot`'s regions and script, the generated header's
 # per-step cost line and its layout, names and escaping, the loops of wide vector sums, and the
-# time loops of past-time formulas, and the square roots after the sweep.
+# time loops of past-time formulas, the square roots after the sweep and the top layer after the
+# loop.
 add_executable(tltl_frontend_tests
   argument_sweep_test.cc
   cost_line_test.cc
@@ -20,6 +21,7 @@ add_executable(tltl_frontend_tests
   sema_test.cc
   test_util.h
   time_loops_test.cc
+  top_layer_test.cc
   trajectory_csv_test.cc
   vector_loops_test.cc
 )

@@ -1,12 +1,13 @@
 // The per-step cost line of the generated header's banner (docs/codegen.md) against the single
-// kernel it describes (the value kernel's own line when it takes square roots after the sweep). For
-// random formulas without bounded operators, over both rho_max settings and with and without
-// NaN-covered nodes, the min/max and square roots in the emitted loop body are counted in the text;
-// the doubles of state are counted in the declarations before the loop. Bounded operators run loops
-// whose trip counts the text does not show, so a few of them are checked against hand-counted
-// figures.
+// kernel it describes (the value kernel's own line when it takes square roots after the sweep or
+// its top layer after the loop). For random formulas without bounded operators, over both
+// rho_max settings and with and without NaN-covered nodes, the min/max and square roots in the
+// emitted loop body are counted in the text; the doubles of state are counted in the
+// declarations before the loop. Bounded operators run loops whose trip counts the text does not
+// show, so a few of them are checked against hand-counted figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <regex>
 #include <string>
@@ -24,7 +25,8 @@ struct Cost {
 };
 
 // The banner's figures for formula `name` (linear kernels only): its sweep's, or with `value`,
-// its value kernel's when that line is there (square roots after the sweep), else the sweep's.
+// its value kernel's when that line is there (square roots after the sweep, or the top layer
+// after the loop), else the sweep's.
 Cost BannerCost(const std::string& header, const std::string& name, bool value = false) {
   const std::string head = "//   " + name + ": linear[^\n]*\n//     ";
   const std::string figures = "(\\d+) sqrt, (\\d+) min/max,[^;]*; (\\d+) doubles of state";
@@ -59,8 +61,9 @@ Cost TextCost(const std::string& header, const std::string& name) {
   const std::size_t loop = header.find("for (std::size_t i = n; i-- > 0;)", a);
   std::size_t end = header.find("\n}\n", a);
   // The square roots after the sweep and the top layer after the loop are not in its steps.
-  const std::size_t after = header.find("// The square roots of the hoisted", a);
-  if (after < end) end = after;
+  for (const char* after : {"// The square roots of the hoisted", "// The top layer, from"}) {
+    end = std::min(end, header.find(after, a));
+  }
   if (loop == std::string::npos || end == std::string::npos || loop > end) return c;
   const std::string before = header.substr(a, loop - a);
   const std::string body = header.substr(loop, end - loop);
