@@ -220,26 +220,46 @@ class Printer {
     }
     if (blocks) {
       // One loop over the steps, as without blocks; when it reaches a step before the current
-      // block, the next block's atoms (a condition on the time index only). So the sweep's
-      // state stays in registers and the step's code is not unrolled apart from the blocks.
+      // block, the block computed ahead becomes the current one and the next block's atoms are
+      // computed ahead, into the other half of the buffers (a condition on the time index
+      // only). So the sweep's state stays in registers, the step's code is not unrolled apart
+      // from the blocks, and the next block's square roots overlap the sweep over this one.
+      // The first block is computed before the loop (its code twice: a `while` that did both
+      // in the loop made g++'s task 2 13 % slower).
+      const int b = plan_.block_steps;
       BlockBuffers(args);
       code_.Line("std::size_t start = n;  // the current block's first step (none yet)");
-      code_.Open("for (std::size_t i = n; i-- > 0;) {");
-      code_.Open("if (i < start) {  // the next block: the steps [start, end)");
-      code_.Line("const std::size_t end = i + 1;");
-      code_.Linef("start = end > {0}u ? end - {0}u : 0;", plan_.block_steps);
+      code_.Linef(
+          "std::size_t ahead = n > {0}u ? n - {0}u : 0;  // the block ahead: [ahead, start)", b);
+      code_.Linef("std::size_t half = 0;   // the buffers' half it goes to: 0 or {}", b);
+      code_.Line("std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)");
+      code_.Open("{  // the first block: the last steps");
+      code_.Line("const std::size_t first = ahead, end = n;");
       BlockPrefetch();
       BlockAtoms(args);
+      code_.Close();
+      code_.Linef("half = {}u;", b);
+      code_.Open("for (std::size_t i = n; i-- > 0;) {");
+      code_.Open(
+          "if (i < start) {  // the block ahead becomes the current one; the next goes ahead");
+      code_.Linef("off = ({}u - half) - ahead;  // the half written last", b);
+      code_.Line("start = ahead;");
+      code_.Linef("ahead = start > {0}u ? start - {0}u : 0;", b);
+      code_.Open("if (ahead < start) {  // the steps [first, end)");
+      code_.Line("const std::size_t first = ahead, end = start;");
+      BlockPrefetch();
+      BlockAtoms(args);
+      code_.Close();
+      code_.Linef("half = {}u - half;", b);
       code_.Close();
       if (plan_.sweep().needs_rem) {
         code_.Line("const std::size_t rem = n - 1 - i;  // steps after this one");
       }
       for (NodeId j : args != nullptr ? args->atoms : plan_.kernel.atoms) {
-        code_.Linef("const double {} = {}[i - start];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
+        code_.Linef("const double {} = {}[i + off];", L(Role::kAtom, j), L(Role::kBlockAtom, j));
       }
       if (args != nullptr) {
-        ArgumentReads(*args,
-                      [&](NodeId root) { return L(Role::kBlockArith, root) + "[i - start]"; });
+        ArgumentReads(*args, [&](NodeId root) { return L(Role::kBlockArith, root) + "[i + off]"; });
       }
     } else if (args != nullptr) {
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
@@ -393,10 +413,11 @@ class Printer {
   // (argument_sweep.h) only the atoms and carried values the sweep still needs; the roots of
   // the arguments-only atoms keep their arguments.
   void BlockBuffers(const ArgumentSweep* args = nullptr) const {
-    const int b = plan_.block_steps;
+    const int b = 2 * plan_.block_steps;  // two blocks: the current one and the one ahead
     code_.Linef("// The atoms are computed {} steps at a time into these block buffers, in loops",
-                b);
-    code_.Line("// without a dependence between steps (so they vectorize), then swept over.");
+                plan_.block_steps);
+    code_.Line("// without a dependence between steps (so they vectorize), then swept over; each");
+    code_.Line("// buffer holds the current block and the one computed ahead.");
     for (NodeId id : plan_.split.carried) {
       if (args == nullptr || args->needed[id]) {
         code_.Linef("double {}[{}];", L(Role::kBlockArith, id), b);
@@ -417,24 +438,24 @@ class Printer {
     if (!plan_.kernel.reads_state) return;
     const int b = plan_.block_steps;
     code_.Line("#if defined(__GNUC__)");
-    code_.Open(fmt::format("if (start >= {}u) {{  // the rows two blocks ahead", 2 * b));
+    code_.Open(fmt::format("if (first >= {}u) {{  // the rows two blocks ahead", 2 * b));
     code_.Open(fmt::format("for (std::size_t j = 0; j < {} * state_dim; j += 8) {{", b));
-    code_.Linef("__builtin_prefetch(states + (start - {}u) * state_dim + j);", 2 * b);
+    code_.Linef("__builtin_prefetch(states + (first - {}u) * state_dim + j);", 2 * b);
     code_.Close();
     code_.Close();
     code_.Line("#endif");
   }
 
-  // The block's atoms: the steps start + j for j in [0, end - start), with the batch kernel's
-  // square-root split over steps instead of lanes: the arithmetic before the roots, the roots
-  // on whole blocks (detail::sqrt_lanes, 8 steps per call), the rest and the atoms. With
-  // `args` (argument_sweep.h), only what the sweep still needs: no root of an arguments-only
-  // atom, nor the arithmetic after it.
+  // The block's atoms: the steps first + j for j in [0, end - first), at half + j of the
+  // buffers, with the batch kernel's square-root split over steps instead of lanes: the
+  // arithmetic before the roots, the roots on whole blocks (detail::sqrt_lanes, 8 steps per
+  // call), the rest and the atoms. With `args` (argument_sweep.h), only what the sweep still
+  // needs: no root of an arguments-only atom, nor the arithmetic after it.
   void BlockAtoms(const ArgumentSweep* args = nullptr) const {
     const SqrtSplit& split = plan_.split;
     auto needed = [&](NodeId id) { return args == nullptr || args->needed[id]; };
-    const std::string loop = "for (std::size_t j = 0; j < end - start; ++j) {";
-    const std::string row = "const double* const s = states + (start + j) * state_dim;";
+    const std::string loop = "for (std::size_t j = 0; j < end - first; ++j) {";
+    const std::string row = "const double* const s = states + (first + j) * state_dim;";
     code_.Open(loop);
     if (args != nullptr ? args->reads_state_before : split.reads_state_before) code_.Line(row);
     for (NodeId id : plan_.kernel.scalars) {
@@ -443,15 +464,17 @@ class Printer {
       Statement(id, false);
     }
     for (NodeId id : split.carried) {
-      if (needed(id)) code_.Linef("{}[j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
+      if (needed(id))
+        code_.Linef("{}[half + j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
-      code_.Linef("{}[j] = {};  // the argument", L(Role::kBlockArith, id), RootArgument(id));
+      code_.Linef("{}[half + j] = {};  // the argument", L(Role::kBlockArith, id),
+                  RootArgument(id));
     }
     code_.Close();
     for (NodeId id : args != nullptr ? args->roots : split.roots) {
       for (int k = 0; k < plan_.block_steps; k += kLanes) {
-        code_.Linef("detail::sqrt_lanes({}{});", L(Role::kBlockArith, id),
+        code_.Linef("detail::sqrt_lanes({} + half{});", L(Role::kBlockArith, id),
                     k == 0 ? std::string() : fmt::format(" + {}", k));
       }
     }
@@ -461,19 +484,20 @@ class Printer {
     if (args != nullptr ? args->reads_state_after : split.reads_state_after) code_.Line(row);
     for (NodeId id : split.carried) {
       if (!needed(id)) continue;
-      code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
+      code_.Linef("const double {} = {}[half + j];", L(Role::kArith, id), L(Role::kBlockArith, id));
     }
     for (NodeId id : plan_.kernel.scalars) {
       if (!split.after[id] || plan_.folded[id] || !needed(id)) continue;
       if (model_.arith.node(id).op == ScalarOp::kSqrt) {
-        code_.Linef("const double {} = {}[j];", L(Role::kArith, id), L(Role::kBlockArith, id));
+        code_.Linef("const double {} = {}[half + j];", L(Role::kArith, id),
+                    L(Role::kBlockArith, id));
       } else {
         Statement(id, false);
       }
     }
     AtomScaling(&atoms);
     for (NodeId j : atoms) {
-      code_.Linef("{}[j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
+      code_.Linef("{}[half + j] = {};", L(Role::kBlockAtom, j), L(Role::kAtom, j));
     }
     code_.Close();
   }

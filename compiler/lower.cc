@@ -736,14 +736,15 @@ class Lowering {
   // blocks"). The atoms do not depend on the sweep's state, so for a linear formula whose
   // atoms take square roots (none of another root: the batch kernel's split) a block of them
   // is computed first, in loops without a loop-carried dependence that vectorize (the split
-  // over steps instead of lanes), and the sweep reads them from the block buffers. Not past
-  // kMaxBlockDoubles of buffers.
+  // over steps instead of lanes), and the sweep reads them from the block buffers, which hold
+  // two blocks (the current one and the one computed ahead). Not past kMaxBlockDoubles of
+  // buffers.
   void PlanBlocks() {
     // (With several loops the sweep computes only its own atoms, one step at a time.)
     if (!plan_.linear || !plan_.split.used || plan_.has_forward()) return;
     const std::int64_t arrays = static_cast<std::int64_t>(
         plan_.kernel.atoms.size() + plan_.split.roots.size() + plan_.split.carried.size());
-    if (arrays * kBlockSteps > kMaxBlockDoubles) return;
+    if (2 * arrays * kBlockSteps > kMaxBlockDoubles) return;
     plan_.block_steps = kBlockSteps;
   }
 

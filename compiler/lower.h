@@ -242,9 +242,9 @@ inline constexpr std::int64_t kVanHerkMinWidth = 5;
 /// Steps per block of the single sweep's atoms (docs/codegen.md, "Atoms in blocks"): a
 /// multiple of the 8 lanes of detail::sqrt_lanes.
 inline constexpr int kBlockSteps = 16;
-/// The most doubles of block buffers a single sweep keeps on the stack; past it, one step at a
-/// time.
-inline constexpr std::int64_t kMaxBlockDoubles = 2048;
+/// The most doubles of block buffers (two blocks each) a single sweep keeps on the stack; past
+/// it, one step at a time.
+inline constexpr std::int64_t kMaxBlockDoubles = 4096;
 
 /// Most arithmetic statements one step of a kernel may have (docs/codegen.md, "Limits"): past
 /// it a header would take the C++ compiler minutes, and `tltlc` reports an error instead.

@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_
-#define TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_
+#ifndef TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_
+#define TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -265,67 +265,125 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
   double g6 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a23[16] = {};
-  double blk_a30[16] = {};
-  double blk_a37[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a23[32] = {};
+  double blk_a30[32] = {};
+  double blk_a37[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a18 = s[6] - 0.6;
-        const double a19 = s[7] - 0.6;
-        const double a20 = a18 * a18;
-        const double a22 = detail::mul_add(a19, a19, a20);
-        const double a25 = s[6] - 0.3;
-        const double a26 = s[7] - 0.95;
-        const double a27 = a25 * a25;
-        const double a29 = detail::mul_add(a26, a26, a27);
-        const double a32 = s[6] - 0.95;
-        const double a33 = s[7] - 0.2;
-        const double a34 = a32 * a32;
-        const double a36 = detail::mul_add(a33, a33, a34);
-        blk_a23[j] = a22;  // the argument
-        blk_a30[j] = a29;  // the argument
-        blk_a37[j] = a36;  // the argument
-      }
-      detail::sqrt_lanes(blk_a23);
-      detail::sqrt_lanes(blk_a23 + 8);
-      detail::sqrt_lanes(blk_a30);
-      detail::sqrt_lanes(blk_a30 + 8);
-      detail::sqrt_lanes(blk_a37);
-      detail::sqrt_lanes(blk_a37 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a23 = blk_a23[j];
-        const double a24 = 0.2 - a23;
-        const double a30 = blk_a30[j];
-        const double a31 = a30 - 0.2;
-        const double a37 = blk_a37[j];
-        const double a38 = a37 - 0.2;
-        const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
-        const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
-        const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a18 = s[6] - 0.6;
+      const double a19 = s[7] - 0.6;
+      const double a20 = a18 * a18;
+      const double a22 = detail::mul_add(a19, a19, a20);
+      const double a25 = s[6] - 0.3;
+      const double a26 = s[7] - 0.95;
+      const double a27 = a25 * a25;
+      const double a29 = detail::mul_add(a26, a26, a27);
+      const double a32 = s[6] - 0.95;
+      const double a33 = s[7] - 0.2;
+      const double a34 = a32 * a32;
+      const double a36 = detail::mul_add(a33, a33, a34);
+      blk_a23[half + j] = a22;  // the argument
+      blk_a30[half + j] = a29;  // the argument
+      blk_a37[half + j] = a36;  // the argument
+    }
+    detail::sqrt_lanes(blk_a23 + half);
+    detail::sqrt_lanes(blk_a23 + half + 8);
+    detail::sqrt_lanes(blk_a30 + half);
+    detail::sqrt_lanes(blk_a30 + half + 8);
+    detail::sqrt_lanes(blk_a37 + half);
+    detail::sqrt_lanes(blk_a37 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a23 = blk_a23[half + j];
+      const double a24 = 0.2 - a23;
+      const double a30 = blk_a30[half + j];
+      const double a31 = a30 - 0.2;
+      const double a37 = blk_a37[half + j];
+      const double a38 = a37 - 0.2;
+      const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+      const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a18 = s[6] - 0.6;
+          const double a19 = s[7] - 0.6;
+          const double a20 = a18 * a18;
+          const double a22 = detail::mul_add(a19, a19, a20);
+          const double a25 = s[6] - 0.3;
+          const double a26 = s[7] - 0.95;
+          const double a27 = a25 * a25;
+          const double a29 = detail::mul_add(a26, a26, a27);
+          const double a32 = s[6] - 0.95;
+          const double a33 = s[7] - 0.2;
+          const double a34 = a32 * a32;
+          const double a36 = detail::mul_add(a33, a33, a34);
+          blk_a23[half + j] = a22;  // the argument
+          blk_a30[half + j] = a29;  // the argument
+          blk_a37[half + j] = a36;  // the argument
+        }
+        detail::sqrt_lanes(blk_a23 + half);
+        detail::sqrt_lanes(blk_a23 + half + 8);
+        detail::sqrt_lanes(blk_a30 + half);
+        detail::sqrt_lanes(blk_a30 + half + 8);
+        detail::sqrt_lanes(blk_a37 + half);
+        detail::sqrt_lanes(blk_a37 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a23 = blk_a23[half + j];
+          const double a24 = 0.2 - a23;
+          const double a30 = blk_a30[half + j];
+          const double a31 = a30 - 0.2;
+          const double a37 = blk_a37[half + j];
+          const double a38 = a37 - 0.2;
+          const double p0 = a24 * 0.3367175148507369;  // / 2.9698484809834995
+          const double p1 = a31 * 0.3289313522003843;  // / 3.0401480227120525
+          const double p2 = a38 * 0.335342087180173;  // / 2.9820295102496894
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f3 = detail::min_fast(p1, p2);
     g4 = detail::min_fast(p0, g4);
@@ -888,4 +946,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_5426F225CBE97F93_HPP_
+#endif  // TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_6E3E1869B450707E_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_6E3E1869B450707E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -165,86 +165,157 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a32[16] = {};
-  double blk_a39[16] = {};
-  double blk_a46[16] = {};
-  double blk_a53[16] = {};
-  double blk_a60[16] = {};
-  double blk_a65[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a32[32] = {};
+  double blk_a39[32] = {};
+  double blk_a46[32] = {};
+  double blk_a53[32] = {};
+  double blk_a60[32] = {};
+  double blk_a65[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a27 = s[6] - 0.9;
-        const double a28 = s[7] - 0.3;
-        const double a29 = a27 * a27;
-        const double a31 = detail::mul_add(a28, a28, a29);
-        const double a34 = s[6] - 0.3;
-        const double a35 = s[7] - 0.9;
-        const double a36 = a34 * a34;
-        const double a38 = detail::mul_add(a35, a35, a36);
-        const double a41 = s[6] - (-0.5);
-        const double a42 = s[7] - 0.7;
-        const double a43 = a41 * a41;
-        const double a45 = detail::mul_add(a42, a42, a43);
-        const double a48 = s[6] - 0.6;
-        const double a49 = s[7] - 0.6;
-        const double a50 = a48 * a48;
-        const double a52 = detail::mul_add(a49, a49, a50);
-        const double a55 = s[6] - (-0.1);
-        const double a56 = s[7] - 0.8;
-        const double a57 = a55 * a55;
-        const double a59 = detail::mul_add(a56, a56, a57);
-        const double a62 = s[7] - (-0.35);
-        const double a64 = detail::mul_add(a62, a62, a29);
-        blk_a32[j] = a31;  // the argument
-        blk_a39[j] = a38;  // the argument
-        blk_a46[j] = a45;  // the argument
-        blk_a53[j] = a52;  // the argument
-        blk_a60[j] = a59;  // the argument
-        blk_a65[j] = a64;  // the argument
-      }
-      detail::sqrt_lanes(blk_a32);
-      detail::sqrt_lanes(blk_a32 + 8);
-      detail::sqrt_lanes(blk_a39);
-      detail::sqrt_lanes(blk_a39 + 8);
-      detail::sqrt_lanes(blk_a46);
-      detail::sqrt_lanes(blk_a46 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a32 = blk_a32[j];
-        const double a33 = 0.2 - a32;
-        const double a39 = blk_a39[j];
-        const double a40 = 0.2 - a39;
-        const double a46 = blk_a46[j];
-        const double a47 = 0.2 - a46;
-        const double p0 = a33 * 0.3333333333333333;  // / 3.0
-        const double p1 = a40 * 0.3333333333333333;  // / 3.0
-        const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
-    const double q3 = blk_a53[i - start];  // the square root's argument
-    const double q4 = blk_a60[i - start];  // the square root's argument
-    const double q5 = blk_a65[i - start];  // the square root's argument
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a27 = s[6] - 0.9;
+      const double a28 = s[7] - 0.3;
+      const double a29 = a27 * a27;
+      const double a31 = detail::mul_add(a28, a28, a29);
+      const double a34 = s[6] - 0.3;
+      const double a35 = s[7] - 0.9;
+      const double a36 = a34 * a34;
+      const double a38 = detail::mul_add(a35, a35, a36);
+      const double a41 = s[6] - (-0.5);
+      const double a42 = s[7] - 0.7;
+      const double a43 = a41 * a41;
+      const double a45 = detail::mul_add(a42, a42, a43);
+      const double a48 = s[6] - 0.6;
+      const double a49 = s[7] - 0.6;
+      const double a50 = a48 * a48;
+      const double a52 = detail::mul_add(a49, a49, a50);
+      const double a55 = s[6] - (-0.1);
+      const double a56 = s[7] - 0.8;
+      const double a57 = a55 * a55;
+      const double a59 = detail::mul_add(a56, a56, a57);
+      const double a62 = s[7] - (-0.35);
+      const double a64 = detail::mul_add(a62, a62, a29);
+      blk_a32[half + j] = a31;  // the argument
+      blk_a39[half + j] = a38;  // the argument
+      blk_a46[half + j] = a45;  // the argument
+      blk_a53[half + j] = a52;  // the argument
+      blk_a60[half + j] = a59;  // the argument
+      blk_a65[half + j] = a64;  // the argument
+    }
+    detail::sqrt_lanes(blk_a32 + half);
+    detail::sqrt_lanes(blk_a32 + half + 8);
+    detail::sqrt_lanes(blk_a39 + half);
+    detail::sqrt_lanes(blk_a39 + half + 8);
+    detail::sqrt_lanes(blk_a46 + half);
+    detail::sqrt_lanes(blk_a46 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a32 = blk_a32[half + j];
+      const double a33 = 0.2 - a32;
+      const double a39 = blk_a39[half + j];
+      const double a40 = 0.2 - a39;
+      const double a46 = blk_a46[half + j];
+      const double a47 = 0.2 - a46;
+      const double p0 = a33 * 0.3333333333333333;  // / 3.0
+      const double p1 = a40 * 0.3333333333333333;  // / 3.0
+      const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a27 = s[6] - 0.9;
+          const double a28 = s[7] - 0.3;
+          const double a29 = a27 * a27;
+          const double a31 = detail::mul_add(a28, a28, a29);
+          const double a34 = s[6] - 0.3;
+          const double a35 = s[7] - 0.9;
+          const double a36 = a34 * a34;
+          const double a38 = detail::mul_add(a35, a35, a36);
+          const double a41 = s[6] - (-0.5);
+          const double a42 = s[7] - 0.7;
+          const double a43 = a41 * a41;
+          const double a45 = detail::mul_add(a42, a42, a43);
+          const double a48 = s[6] - 0.6;
+          const double a49 = s[7] - 0.6;
+          const double a50 = a48 * a48;
+          const double a52 = detail::mul_add(a49, a49, a50);
+          const double a55 = s[6] - (-0.1);
+          const double a56 = s[7] - 0.8;
+          const double a57 = a55 * a55;
+          const double a59 = detail::mul_add(a56, a56, a57);
+          const double a62 = s[7] - (-0.35);
+          const double a64 = detail::mul_add(a62, a62, a29);
+          blk_a32[half + j] = a31;  // the argument
+          blk_a39[half + j] = a38;  // the argument
+          blk_a46[half + j] = a45;  // the argument
+          blk_a53[half + j] = a52;  // the argument
+          blk_a60[half + j] = a59;  // the argument
+          blk_a65[half + j] = a64;  // the argument
+        }
+        detail::sqrt_lanes(blk_a32 + half);
+        detail::sqrt_lanes(blk_a32 + half + 8);
+        detail::sqrt_lanes(blk_a39 + half);
+        detail::sqrt_lanes(blk_a39 + half + 8);
+        detail::sqrt_lanes(blk_a46 + half);
+        detail::sqrt_lanes(blk_a46 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a32 = blk_a32[half + j];
+          const double a33 = 0.2 - a32;
+          const double a39 = blk_a39[half + j];
+          const double a40 = 0.2 - a39;
+          const double a46 = blk_a46[half + j];
+          const double a47 = 0.2 - a46;
+          const double p0 = a33 * 0.3333333333333333;  // / 3.0
+          const double p1 = a40 * 0.3333333333333333;  // / 3.0
+          const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
+    const double q3 = blk_a53[i + off];  // the square root's argument
+    const double q4 = blk_a60[i + off];  // the square root's argument
+    const double q5 = blk_a65[i + off];  // the square root's argument
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
         | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
@@ -712,107 +783,196 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
   double g40 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a32[16] = {};
-  double blk_a39[16] = {};
-  double blk_a46[16] = {};
-  double blk_a53[16] = {};
-  double blk_a60[16] = {};
-  double blk_a65[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
-  double blk_p3[16];
-  double blk_p4[16];
-  double blk_p5[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a32[32] = {};
+  double blk_a39[32] = {};
+  double blk_a46[32] = {};
+  double blk_a53[32] = {};
+  double blk_a60[32] = {};
+  double blk_a65[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
+  double blk_p3[32];
+  double blk_p4[32];
+  double blk_p5[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a27 = s[6] - 0.9;
-        const double a28 = s[7] - 0.3;
-        const double a29 = a27 * a27;
-        const double a31 = detail::mul_add(a28, a28, a29);
-        const double a34 = s[6] - 0.3;
-        const double a35 = s[7] - 0.9;
-        const double a36 = a34 * a34;
-        const double a38 = detail::mul_add(a35, a35, a36);
-        const double a41 = s[6] - (-0.5);
-        const double a42 = s[7] - 0.7;
-        const double a43 = a41 * a41;
-        const double a45 = detail::mul_add(a42, a42, a43);
-        const double a48 = s[6] - 0.6;
-        const double a49 = s[7] - 0.6;
-        const double a50 = a48 * a48;
-        const double a52 = detail::mul_add(a49, a49, a50);
-        const double a55 = s[6] - (-0.1);
-        const double a56 = s[7] - 0.8;
-        const double a57 = a55 * a55;
-        const double a59 = detail::mul_add(a56, a56, a57);
-        const double a62 = s[7] - (-0.35);
-        const double a64 = detail::mul_add(a62, a62, a29);
-        blk_a32[j] = a31;  // the argument
-        blk_a39[j] = a38;  // the argument
-        blk_a46[j] = a45;  // the argument
-        blk_a53[j] = a52;  // the argument
-        blk_a60[j] = a59;  // the argument
-        blk_a65[j] = a64;  // the argument
-      }
-      detail::sqrt_lanes(blk_a32);
-      detail::sqrt_lanes(blk_a32 + 8);
-      detail::sqrt_lanes(blk_a39);
-      detail::sqrt_lanes(blk_a39 + 8);
-      detail::sqrt_lanes(blk_a46);
-      detail::sqrt_lanes(blk_a46 + 8);
-      detail::sqrt_lanes(blk_a53);
-      detail::sqrt_lanes(blk_a53 + 8);
-      detail::sqrt_lanes(blk_a60);
-      detail::sqrt_lanes(blk_a60 + 8);
-      detail::sqrt_lanes(blk_a65);
-      detail::sqrt_lanes(blk_a65 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a32 = blk_a32[j];
-        const double a33 = 0.2 - a32;
-        const double a39 = blk_a39[j];
-        const double a40 = 0.2 - a39;
-        const double a46 = blk_a46[j];
-        const double a47 = 0.2 - a46;
-        const double a53 = blk_a53[j];
-        const double a54 = a53 - 0.15;
-        const double a60 = blk_a60[j];
-        const double a61 = a60 - 0.15;
-        const double a65 = blk_a65[j];
-        const double a66 = a65 - 0.15;
-        const double p0 = a33 * 0.3333333333333333;  // / 3.0
-        const double p1 = a40 * 0.3333333333333333;  // / 3.0
-        const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-        const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
-        const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
-        const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
-        blk_p3[j] = p3;
-        blk_p4[j] = p4;
-        blk_p5[j] = p5;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
-    const double p3 = blk_p3[i - start];
-    const double p4 = blk_p4[i - start];
-    const double p5 = blk_p5[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a27 = s[6] - 0.9;
+      const double a28 = s[7] - 0.3;
+      const double a29 = a27 * a27;
+      const double a31 = detail::mul_add(a28, a28, a29);
+      const double a34 = s[6] - 0.3;
+      const double a35 = s[7] - 0.9;
+      const double a36 = a34 * a34;
+      const double a38 = detail::mul_add(a35, a35, a36);
+      const double a41 = s[6] - (-0.5);
+      const double a42 = s[7] - 0.7;
+      const double a43 = a41 * a41;
+      const double a45 = detail::mul_add(a42, a42, a43);
+      const double a48 = s[6] - 0.6;
+      const double a49 = s[7] - 0.6;
+      const double a50 = a48 * a48;
+      const double a52 = detail::mul_add(a49, a49, a50);
+      const double a55 = s[6] - (-0.1);
+      const double a56 = s[7] - 0.8;
+      const double a57 = a55 * a55;
+      const double a59 = detail::mul_add(a56, a56, a57);
+      const double a62 = s[7] - (-0.35);
+      const double a64 = detail::mul_add(a62, a62, a29);
+      blk_a32[half + j] = a31;  // the argument
+      blk_a39[half + j] = a38;  // the argument
+      blk_a46[half + j] = a45;  // the argument
+      blk_a53[half + j] = a52;  // the argument
+      blk_a60[half + j] = a59;  // the argument
+      blk_a65[half + j] = a64;  // the argument
+    }
+    detail::sqrt_lanes(blk_a32 + half);
+    detail::sqrt_lanes(blk_a32 + half + 8);
+    detail::sqrt_lanes(blk_a39 + half);
+    detail::sqrt_lanes(blk_a39 + half + 8);
+    detail::sqrt_lanes(blk_a46 + half);
+    detail::sqrt_lanes(blk_a46 + half + 8);
+    detail::sqrt_lanes(blk_a53 + half);
+    detail::sqrt_lanes(blk_a53 + half + 8);
+    detail::sqrt_lanes(blk_a60 + half);
+    detail::sqrt_lanes(blk_a60 + half + 8);
+    detail::sqrt_lanes(blk_a65 + half);
+    detail::sqrt_lanes(blk_a65 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a32 = blk_a32[half + j];
+      const double a33 = 0.2 - a32;
+      const double a39 = blk_a39[half + j];
+      const double a40 = 0.2 - a39;
+      const double a46 = blk_a46[half + j];
+      const double a47 = 0.2 - a46;
+      const double a53 = blk_a53[half + j];
+      const double a54 = a53 - 0.15;
+      const double a60 = blk_a60[half + j];
+      const double a61 = a60 - 0.15;
+      const double a65 = blk_a65[half + j];
+      const double a66 = a65 - 0.15;
+      const double p0 = a33 * 0.3333333333333333;  // / 3.0
+      const double p1 = a40 * 0.3333333333333333;  // / 3.0
+      const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+      const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+      const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
+      const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+      blk_p3[half + j] = p3;
+      blk_p4[half + j] = p4;
+      blk_p5[half + j] = p5;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a27 = s[6] - 0.9;
+          const double a28 = s[7] - 0.3;
+          const double a29 = a27 * a27;
+          const double a31 = detail::mul_add(a28, a28, a29);
+          const double a34 = s[6] - 0.3;
+          const double a35 = s[7] - 0.9;
+          const double a36 = a34 * a34;
+          const double a38 = detail::mul_add(a35, a35, a36);
+          const double a41 = s[6] - (-0.5);
+          const double a42 = s[7] - 0.7;
+          const double a43 = a41 * a41;
+          const double a45 = detail::mul_add(a42, a42, a43);
+          const double a48 = s[6] - 0.6;
+          const double a49 = s[7] - 0.6;
+          const double a50 = a48 * a48;
+          const double a52 = detail::mul_add(a49, a49, a50);
+          const double a55 = s[6] - (-0.1);
+          const double a56 = s[7] - 0.8;
+          const double a57 = a55 * a55;
+          const double a59 = detail::mul_add(a56, a56, a57);
+          const double a62 = s[7] - (-0.35);
+          const double a64 = detail::mul_add(a62, a62, a29);
+          blk_a32[half + j] = a31;  // the argument
+          blk_a39[half + j] = a38;  // the argument
+          blk_a46[half + j] = a45;  // the argument
+          blk_a53[half + j] = a52;  // the argument
+          blk_a60[half + j] = a59;  // the argument
+          blk_a65[half + j] = a64;  // the argument
+        }
+        detail::sqrt_lanes(blk_a32 + half);
+        detail::sqrt_lanes(blk_a32 + half + 8);
+        detail::sqrt_lanes(blk_a39 + half);
+        detail::sqrt_lanes(blk_a39 + half + 8);
+        detail::sqrt_lanes(blk_a46 + half);
+        detail::sqrt_lanes(blk_a46 + half + 8);
+        detail::sqrt_lanes(blk_a53 + half);
+        detail::sqrt_lanes(blk_a53 + half + 8);
+        detail::sqrt_lanes(blk_a60 + half);
+        detail::sqrt_lanes(blk_a60 + half + 8);
+        detail::sqrt_lanes(blk_a65 + half);
+        detail::sqrt_lanes(blk_a65 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a32 = blk_a32[half + j];
+          const double a33 = 0.2 - a32;
+          const double a39 = blk_a39[half + j];
+          const double a40 = 0.2 - a39;
+          const double a46 = blk_a46[half + j];
+          const double a47 = 0.2 - a46;
+          const double a53 = blk_a53[half + j];
+          const double a54 = a53 - 0.15;
+          const double a60 = blk_a60[half + j];
+          const double a61 = a60 - 0.15;
+          const double a65 = blk_a65[half + j];
+          const double a66 = a65 - 0.15;
+          const double p0 = a33 * 0.3333333333333333;  // / 3.0
+          const double p1 = a40 * 0.3333333333333333;  // / 3.0
+          const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
+          const double p3 = a54 * 0.3367175148507369;  // / 2.9698484809834995
+          const double p4 = a61 * 0.35691530512412484;  // / 2.80178514522438
+          const double p5 = a66 * 0.33000424883205576;  // / 3.030264014900352
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+          blk_p3[half + j] = p3;
+          blk_p4[half + j] = p4;
+          blk_p5[half + j] = p5;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
+    const double p3 = blk_p3[i + off];
+    const double p4 = blk_p4[i + off];
+    const double p5 = blk_p5[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
         | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
     const double f5 = detail::min_fast(p3, p4);
@@ -1573,4 +1733,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_5FBC5DE822ECC5DE_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_6E3E1869B450707E_HPP_

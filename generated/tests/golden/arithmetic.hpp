@@ -31,8 +31,8 @@
 //     1 sqrt, 4 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_
-#define TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_
+#define TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -91,83 +91,151 @@ inline double task(const double* states, std::size_t n) noexcept {
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a24[16];
-  double blk_a29[16];
-  double blk_a34[16];
-  double blk_a40[16];
-  double blk_a17[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
-  double blk_p3[16];
-  double blk_p4[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a24[32];
+  double blk_a29[32];
+  double blk_a34[32];
+  double blk_a40[32];
+  double blk_a17[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
+  double blk_p3[32];
+  double blk_p4[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a16 = detail::mul_add(a13, a13, a14);
-        const double a20 = std::atan2(a13, a12);
-        const double a21 = a20 - s[2];
-        const double a22 = std::fabs(a21);
-        const double a24 = 0.2 - a22;
-        const double a25 = std::fabs(s[0]);
-        const double a26 = std::fabs(s[1]);
-        const double a27 = detail::max(a25, a26);
-        const double a29 = 1.5 - a27;
-        const double a30 = 0.5 * s[0];
-        const double a32 = detail::mul_add(2.0, s[1], a30);
-        const double a34 = a32 - (-1.0);
-        const double a35 = std::pow(s[0], 2.0);
-        const double a36 = std::sin(s[2]);
-        const double a37 = std::cos(s[2]);
-        const double a39 = detail::mul_add(a36, a37, a35);
-        const double a40 = 2.0 - a39;
-        blk_a24[j] = a24;
-        blk_a29[j] = a29;
-        blk_a34[j] = a34;
-        blk_a40[j] = a40;
-        blk_a17[j] = a16;  // the argument
-      }
-      detail::sqrt_lanes(blk_a17);
-      detail::sqrt_lanes(blk_a17 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a24 = blk_a24[j];
-        const double a29 = blk_a29[j];
-        const double a34 = blk_a34[j];
-        const double a40 = blk_a40[j];
-        const double a17 = blk_a17[j];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-        const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
-        const double p2 = a29 * 0.5;  // / 2.0
-        const double p3 = a34 * 0.1;  // / 10.0
-        const double p4 = a40 * 0.16666666666666666;  // / 6.0
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
-        blk_p3[j] = p3;
-        blk_p4[j] = p4;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
-    const double p3 = blk_p3[i - start];
-    const double p4 = blk_p4[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a16 = detail::mul_add(a13, a13, a14);
+      const double a20 = std::atan2(a13, a12);
+      const double a21 = a20 - s[2];
+      const double a22 = std::fabs(a21);
+      const double a24 = 0.2 - a22;
+      const double a25 = std::fabs(s[0]);
+      const double a26 = std::fabs(s[1]);
+      const double a27 = detail::max(a25, a26);
+      const double a29 = 1.5 - a27;
+      const double a30 = 0.5 * s[0];
+      const double a32 = detail::mul_add(2.0, s[1], a30);
+      const double a34 = a32 - (-1.0);
+      const double a35 = std::pow(s[0], 2.0);
+      const double a36 = std::sin(s[2]);
+      const double a37 = std::cos(s[2]);
+      const double a39 = detail::mul_add(a36, a37, a35);
+      const double a40 = 2.0 - a39;
+      blk_a24[half + j] = a24;
+      blk_a29[half + j] = a29;
+      blk_a34[half + j] = a34;
+      blk_a40[half + j] = a40;
+      blk_a17[half + j] = a16;  // the argument
+    }
+    detail::sqrt_lanes(blk_a17 + half);
+    detail::sqrt_lanes(blk_a17 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a24 = blk_a24[half + j];
+      const double a29 = blk_a29[half + j];
+      const double a34 = blk_a34[half + j];
+      const double a40 = blk_a40[half + j];
+      const double a17 = blk_a17[half + j];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+      const double p2 = a29 * 0.5;  // / 2.0
+      const double p3 = a34 * 0.1;  // / 10.0
+      const double p4 = a40 * 0.16666666666666666;  // / 6.0
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+      blk_p3[half + j] = p3;
+      blk_p4[half + j] = p4;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a12 = s[0] - 1.0;
+          const double a13 = s[1] - 0.5;
+          const double a14 = a12 * a12;
+          const double a16 = detail::mul_add(a13, a13, a14);
+          const double a20 = std::atan2(a13, a12);
+          const double a21 = a20 - s[2];
+          const double a22 = std::fabs(a21);
+          const double a24 = 0.2 - a22;
+          const double a25 = std::fabs(s[0]);
+          const double a26 = std::fabs(s[1]);
+          const double a27 = detail::max(a25, a26);
+          const double a29 = 1.5 - a27;
+          const double a30 = 0.5 * s[0];
+          const double a32 = detail::mul_add(2.0, s[1], a30);
+          const double a34 = a32 - (-1.0);
+          const double a35 = std::pow(s[0], 2.0);
+          const double a36 = std::sin(s[2]);
+          const double a37 = std::cos(s[2]);
+          const double a39 = detail::mul_add(a36, a37, a35);
+          const double a40 = 2.0 - a39;
+          blk_a24[half + j] = a24;
+          blk_a29[half + j] = a29;
+          blk_a34[half + j] = a34;
+          blk_a40[half + j] = a40;
+          blk_a17[half + j] = a16;  // the argument
+        }
+        detail::sqrt_lanes(blk_a17 + half);
+        detail::sqrt_lanes(blk_a17 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a24 = blk_a24[half + j];
+          const double a29 = blk_a29[half + j];
+          const double a34 = blk_a34[half + j];
+          const double a40 = blk_a40[half + j];
+          const double a17 = blk_a17[half + j];
+          const double a19 = 0.3 - a17;
+          const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+          const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+          const double p2 = a29 * 0.5;  // / 2.0
+          const double p3 = a34 * 0.1;  // / 10.0
+          const double p4 = a40 * 0.16666666666666666;  // / 6.0
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+          blk_p3[half + j] = p3;
+          blk_p4[half + j] = p4;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
+    const double p3 = blk_p3[i + off];
+    const double p4 = blk_p4[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
         ? 1.0 : nan_seen;
     const double f4 = detail::min_fast(p2, p3);
@@ -358,83 +426,151 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
   double g13 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a24[16];
-  double blk_a29[16];
-  double blk_a34[16];
-  double blk_a40[16];
-  double blk_a17[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
-  double blk_p3[16];
-  double blk_p4[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a24[32];
+  double blk_a29[32];
+  double blk_a34[32];
+  double blk_a40[32];
+  double blk_a17[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
+  double blk_p3[32];
+  double blk_p4[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a16 = detail::mul_add(a13, a13, a14);
-        const double a20 = std::atan2(a13, a12);
-        const double a21 = a20 - s[2];
-        const double a22 = std::fabs(a21);
-        const double a24 = 0.2 - a22;
-        const double a25 = std::fabs(s[0]);
-        const double a26 = std::fabs(s[1]);
-        const double a27 = detail::max(a25, a26);
-        const double a29 = 1.5 - a27;
-        const double a30 = 0.5 * s[0];
-        const double a32 = detail::mul_add(2.0, s[1], a30);
-        const double a34 = a32 - (-1.0);
-        const double a35 = std::pow(s[0], 2.0);
-        const double a36 = std::sin(s[2]);
-        const double a37 = std::cos(s[2]);
-        const double a39 = detail::mul_add(a36, a37, a35);
-        const double a40 = 2.0 - a39;
-        blk_a24[j] = a24;
-        blk_a29[j] = a29;
-        blk_a34[j] = a34;
-        blk_a40[j] = a40;
-        blk_a17[j] = a16;  // the argument
-      }
-      detail::sqrt_lanes(blk_a17);
-      detail::sqrt_lanes(blk_a17 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a24 = blk_a24[j];
-        const double a29 = blk_a29[j];
-        const double a34 = blk_a34[j];
-        const double a40 = blk_a40[j];
-        const double a17 = blk_a17[j];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-        const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
-        const double p2 = a29 * 0.5;  // / 2.0
-        const double p3 = a34 * 0.1;  // / 10.0
-        const double p4 = a40 * 0.16666666666666666;  // / 6.0
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
-        blk_p3[j] = p3;
-        blk_p4[j] = p4;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
-    const double p3 = blk_p3[i - start];
-    const double p4 = blk_p4[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a16 = detail::mul_add(a13, a13, a14);
+      const double a20 = std::atan2(a13, a12);
+      const double a21 = a20 - s[2];
+      const double a22 = std::fabs(a21);
+      const double a24 = 0.2 - a22;
+      const double a25 = std::fabs(s[0]);
+      const double a26 = std::fabs(s[1]);
+      const double a27 = detail::max(a25, a26);
+      const double a29 = 1.5 - a27;
+      const double a30 = 0.5 * s[0];
+      const double a32 = detail::mul_add(2.0, s[1], a30);
+      const double a34 = a32 - (-1.0);
+      const double a35 = std::pow(s[0], 2.0);
+      const double a36 = std::sin(s[2]);
+      const double a37 = std::cos(s[2]);
+      const double a39 = detail::mul_add(a36, a37, a35);
+      const double a40 = 2.0 - a39;
+      blk_a24[half + j] = a24;
+      blk_a29[half + j] = a29;
+      blk_a34[half + j] = a34;
+      blk_a40[half + j] = a40;
+      blk_a17[half + j] = a16;  // the argument
+    }
+    detail::sqrt_lanes(blk_a17 + half);
+    detail::sqrt_lanes(blk_a17 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a24 = blk_a24[half + j];
+      const double a29 = blk_a29[half + j];
+      const double a34 = blk_a34[half + j];
+      const double a40 = blk_a40[half + j];
+      const double a17 = blk_a17[half + j];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+      const double p2 = a29 * 0.5;  // / 2.0
+      const double p3 = a34 * 0.1;  // / 10.0
+      const double p4 = a40 * 0.16666666666666666;  // / 6.0
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+      blk_p3[half + j] = p3;
+      blk_p4[half + j] = p4;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a12 = s[0] - 1.0;
+          const double a13 = s[1] - 0.5;
+          const double a14 = a12 * a12;
+          const double a16 = detail::mul_add(a13, a13, a14);
+          const double a20 = std::atan2(a13, a12);
+          const double a21 = a20 - s[2];
+          const double a22 = std::fabs(a21);
+          const double a24 = 0.2 - a22;
+          const double a25 = std::fabs(s[0]);
+          const double a26 = std::fabs(s[1]);
+          const double a27 = detail::max(a25, a26);
+          const double a29 = 1.5 - a27;
+          const double a30 = 0.5 * s[0];
+          const double a32 = detail::mul_add(2.0, s[1], a30);
+          const double a34 = a32 - (-1.0);
+          const double a35 = std::pow(s[0], 2.0);
+          const double a36 = std::sin(s[2]);
+          const double a37 = std::cos(s[2]);
+          const double a39 = detail::mul_add(a36, a37, a35);
+          const double a40 = 2.0 - a39;
+          blk_a24[half + j] = a24;
+          blk_a29[half + j] = a29;
+          blk_a34[half + j] = a34;
+          blk_a40[half + j] = a40;
+          blk_a17[half + j] = a16;  // the argument
+        }
+        detail::sqrt_lanes(blk_a17 + half);
+        detail::sqrt_lanes(blk_a17 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a24 = blk_a24[half + j];
+          const double a29 = blk_a29[half + j];
+          const double a34 = blk_a34[half + j];
+          const double a40 = blk_a40[half + j];
+          const double a17 = blk_a17[half + j];
+          const double a19 = 0.3 - a17;
+          const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+          const double p1 = a24 * 0.1591547570053685;  // / 6.2831926535897935
+          const double p2 = a29 * 0.5;  // / 2.0
+          const double p3 = a34 * 0.1;  // / 10.0
+          const double p4 = a40 * 0.16666666666666666;  // / 6.0
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+          blk_p3[half + j] = p3;
+          blk_p4[half + j] = p4;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
+    const double p3 = blk_p3[i + off];
+    const double p4 = blk_p4[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
         ? 1.0 : nan_seen;
     const double f4 = detail::min_fast(p2, p3);
@@ -496,67 +632,122 @@ inline double gentle(const double* states, std::size_t n) noexcept {
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a41[16];
-  double blk_a45[16];
-  double blk_a50[16];
-  double blk_a17[16] = {};
-  double blk_p0[16];
-  double blk_p5[16];
-  double blk_p6[16];
-  double blk_p7[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a41[32];
+  double blk_a45[32];
+  double blk_a50[32];
+  double blk_a17[32] = {};
+  double blk_p0[32];
+  double blk_p5[32];
+  double blk_p6[32];
+  double blk_p7[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a16 = detail::mul_add(a13, a13, a14);
-        const double a41 = 0.5 - s[3];
-        const double a42 = -s[3];
-        const double a43 = std::exp(a42);
-        const double a45 = 0.9 - a43;
-        const double a47 = detail::mul_add(s[3], s[3], 1.0);
-        const double a48 = std::log(a47);
-        const double a50 = a48 - 0.01;
-        blk_a41[j] = a41;
-        blk_a45[j] = a45;
-        blk_a50[j] = a50;
-        blk_a17[j] = a16;  // the argument
-      }
-      detail::sqrt_lanes(blk_a17);
-      detail::sqrt_lanes(blk_a17 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a41 = blk_a41[j];
-        const double a45 = blk_a45[j];
-        const double a50 = blk_a50[j];
-        const double a17 = blk_a17[j];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-        const double p5 = a41 * 0.5;  // / 2.0
-        const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
-        const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-        blk_p0[j] = p0;
-        blk_p5[j] = p5;
-        blk_p6[j] = p6;
-        blk_p7[j] = p7;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p5 = blk_p5[i - start];
-    const double p6 = blk_p6[i - start];
-    const double p7 = blk_p7[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a16 = detail::mul_add(a13, a13, a14);
+      const double a41 = 0.5 - s[3];
+      const double a42 = -s[3];
+      const double a43 = std::exp(a42);
+      const double a45 = 0.9 - a43;
+      const double a47 = detail::mul_add(s[3], s[3], 1.0);
+      const double a48 = std::log(a47);
+      const double a50 = a48 - 0.01;
+      blk_a41[half + j] = a41;
+      blk_a45[half + j] = a45;
+      blk_a50[half + j] = a50;
+      blk_a17[half + j] = a16;  // the argument
+    }
+    detail::sqrt_lanes(blk_a17 + half);
+    detail::sqrt_lanes(blk_a17 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a41 = blk_a41[half + j];
+      const double a45 = blk_a45[half + j];
+      const double a50 = blk_a50[half + j];
+      const double a17 = blk_a17[half + j];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p5 = a41 * 0.5;  // / 2.0
+      const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+      const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+      blk_p0[half + j] = p0;
+      blk_p5[half + j] = p5;
+      blk_p6[half + j] = p6;
+      blk_p7[half + j] = p7;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a12 = s[0] - 1.0;
+          const double a13 = s[1] - 0.5;
+          const double a14 = a12 * a12;
+          const double a16 = detail::mul_add(a13, a13, a14);
+          const double a41 = 0.5 - s[3];
+          const double a42 = -s[3];
+          const double a43 = std::exp(a42);
+          const double a45 = 0.9 - a43;
+          const double a47 = detail::mul_add(s[3], s[3], 1.0);
+          const double a48 = std::log(a47);
+          const double a50 = a48 - 0.01;
+          blk_a41[half + j] = a41;
+          blk_a45[half + j] = a45;
+          blk_a50[half + j] = a50;
+          blk_a17[half + j] = a16;  // the argument
+        }
+        detail::sqrt_lanes(blk_a17 + half);
+        detail::sqrt_lanes(blk_a17 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a41 = blk_a41[half + j];
+          const double a45 = blk_a45[half + j];
+          const double a50 = blk_a50[half + j];
+          const double a17 = blk_a17[half + j];
+          const double a19 = 0.3 - a17;
+          const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+          const double p5 = a41 * 0.5;  // / 2.0
+          const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+          const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+          blk_p0[half + j] = p0;
+          blk_p5[half + j] = p5;
+          blk_p6[half + j] = p6;
+          blk_p7[half + j] = p7;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p5 = blk_p5[i + off];
+    const double p6 = blk_p6[i + off];
+    const double p7 = blk_p7[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
         : nan_seen;
     const double f9 = detail::min_fast(p6, p7);
@@ -721,67 +912,122 @@ inline void gentle_signal(const double* states, std::size_t n, double* out) noex
   double g17 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a41[16];
-  double blk_a45[16];
-  double blk_a50[16];
-  double blk_a17[16] = {};
-  double blk_p0[16];
-  double blk_p5[16];
-  double blk_p6[16];
-  double blk_p7[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a41[32];
+  double blk_a45[32];
+  double blk_a50[32];
+  double blk_a17[32] = {};
+  double blk_p0[32];
+  double blk_p5[32];
+  double blk_p6[32];
+  double blk_p7[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a12 = s[0] - 1.0;
-        const double a13 = s[1] - 0.5;
-        const double a14 = a12 * a12;
-        const double a16 = detail::mul_add(a13, a13, a14);
-        const double a41 = 0.5 - s[3];
-        const double a42 = -s[3];
-        const double a43 = std::exp(a42);
-        const double a45 = 0.9 - a43;
-        const double a47 = detail::mul_add(s[3], s[3], 1.0);
-        const double a48 = std::log(a47);
-        const double a50 = a48 - 0.01;
-        blk_a41[j] = a41;
-        blk_a45[j] = a45;
-        blk_a50[j] = a50;
-        blk_a17[j] = a16;  // the argument
-      }
-      detail::sqrt_lanes(blk_a17);
-      detail::sqrt_lanes(blk_a17 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a41 = blk_a41[j];
-        const double a45 = blk_a45[j];
-        const double a50 = blk_a50[j];
-        const double a17 = blk_a17[j];
-        const double a19 = 0.3 - a17;
-        const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
-        const double p5 = a41 * 0.5;  // / 2.0
-        const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
-        const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-        blk_p0[j] = p0;
-        blk_p5[j] = p5;
-        blk_p6[j] = p6;
-        blk_p7[j] = p7;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p5 = blk_p5[i - start];
-    const double p6 = blk_p6[i - start];
-    const double p7 = blk_p7[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a12 = s[0] - 1.0;
+      const double a13 = s[1] - 0.5;
+      const double a14 = a12 * a12;
+      const double a16 = detail::mul_add(a13, a13, a14);
+      const double a41 = 0.5 - s[3];
+      const double a42 = -s[3];
+      const double a43 = std::exp(a42);
+      const double a45 = 0.9 - a43;
+      const double a47 = detail::mul_add(s[3], s[3], 1.0);
+      const double a48 = std::log(a47);
+      const double a50 = a48 - 0.01;
+      blk_a41[half + j] = a41;
+      blk_a45[half + j] = a45;
+      blk_a50[half + j] = a50;
+      blk_a17[half + j] = a16;  // the argument
+    }
+    detail::sqrt_lanes(blk_a17 + half);
+    detail::sqrt_lanes(blk_a17 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a41 = blk_a41[half + j];
+      const double a45 = blk_a45[half + j];
+      const double a50 = blk_a50[half + j];
+      const double a17 = blk_a17[half + j];
+      const double a19 = 0.3 - a17;
+      const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+      const double p5 = a41 * 0.5;  // / 2.0
+      const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+      const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+      blk_p0[half + j] = p0;
+      blk_p5[half + j] = p5;
+      blk_p6[half + j] = p6;
+      blk_p7[half + j] = p7;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a12 = s[0] - 1.0;
+          const double a13 = s[1] - 0.5;
+          const double a14 = a12 * a12;
+          const double a16 = detail::mul_add(a13, a13, a14);
+          const double a41 = 0.5 - s[3];
+          const double a42 = -s[3];
+          const double a43 = std::exp(a42);
+          const double a45 = 0.9 - a43;
+          const double a47 = detail::mul_add(s[3], s[3], 1.0);
+          const double a48 = std::log(a47);
+          const double a50 = a48 - 0.01;
+          blk_a41[half + j] = a41;
+          blk_a45[half + j] = a45;
+          blk_a50[half + j] = a50;
+          blk_a17[half + j] = a16;  // the argument
+        }
+        detail::sqrt_lanes(blk_a17 + half);
+        detail::sqrt_lanes(blk_a17 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a41 = blk_a41[half + j];
+          const double a45 = blk_a45[half + j];
+          const double a50 = blk_a50[half + j];
+          const double a17 = blk_a17[half + j];
+          const double a19 = 0.3 - a17;
+          const double p0 = a19 * 0.25607375986579195;  // / 3.905124837953327
+          const double p5 = a41 * 0.5;  // / 2.0
+          const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
+          const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
+          blk_p0[half + j] = p0;
+          blk_p5[half + j] = p5;
+          blk_p6[half + j] = p6;
+          blk_p7[half + j] = p7;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p5 = blk_p5[i + off];
+    const double p6 = blk_p6[i + off];
+    const double p7 = blk_p7[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
         : nan_seen;
     const double f9 = detail::min_fast(p6, p7);
@@ -1599,4 +1845,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_67926E45629190A4_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_

@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_
-#define TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_
+#define TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -90,55 +90,101 @@ inline double grasp(const double* states, std::size_t n) noexcept {
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a17[16];
-  double blk_a18[16];
-  double blk_a14[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a17[32];
+  double blk_a18[32];
+  double blk_a14[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a9 = s[0] - 0.5;
-        const double a10 = s[1] - 0.25;
-        const double a11 = a9 * a9;
-        const double a13 = detail::mul_add(a10, a10, a11);
-        const double a17 = s[3] - 0.5;
-        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-        blk_a17[j] = a17;
-        blk_a18[j] = a18;
-        blk_a14[j] = a13;  // the argument
-      }
-      detail::sqrt_lanes(blk_a14);
-      detail::sqrt_lanes(blk_a14 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a17 = blk_a17[j];
-        const double a18 = blk_a18[j];
-        const double a14 = blk_a14[j];
-        const double a16 = 0.1 - a14;
-        const double p0 = a18;
-        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-        const double p2 = a17;
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a9 = s[0] - 0.5;
+      const double a10 = s[1] - 0.25;
+      const double a11 = a9 * a9;
+      const double a13 = detail::mul_add(a10, a10, a11);
+      const double a17 = s[3] - 0.5;
+      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+      blk_a17[half + j] = a17;
+      blk_a18[half + j] = a18;
+      blk_a14[half + j] = a13;  // the argument
+    }
+    detail::sqrt_lanes(blk_a14 + half);
+    detail::sqrt_lanes(blk_a14 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a17 = blk_a17[half + j];
+      const double a18 = blk_a18[half + j];
+      const double a14 = blk_a14[half + j];
+      const double a16 = 0.1 - a14;
+      const double p0 = a18;
+      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+      const double p2 = a17;
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a9 = s[0] - 0.5;
+          const double a10 = s[1] - 0.25;
+          const double a11 = a9 * a9;
+          const double a13 = detail::mul_add(a10, a10, a11);
+          const double a17 = s[3] - 0.5;
+          const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+          blk_a17[half + j] = a17;
+          blk_a18[half + j] = a18;
+          blk_a14[half + j] = a13;  // the argument
+        }
+        detail::sqrt_lanes(blk_a14 + half);
+        detail::sqrt_lanes(blk_a14 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a17 = blk_a17[half + j];
+          const double a18 = blk_a18[half + j];
+          const double a14 = blk_a14[half + j];
+          const double a16 = 0.1 - a14;
+          const double p0 = a18;
+          const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+          const double p2 = a17;
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
@@ -286,55 +332,101 @@ inline void grasp_signal(const double* states, std::size_t n, double* out) noexc
   double g6 = detail::inf;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a17[16];
-  double blk_a18[16];
-  double blk_a14[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
-  double blk_p2[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a17[32];
+  double blk_a18[32];
+  double blk_a14[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
+  double blk_p2[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a9 = s[0] - 0.5;
-        const double a10 = s[1] - 0.25;
-        const double a11 = a9 * a9;
-        const double a13 = detail::mul_add(a10, a10, a11);
-        const double a17 = s[3] - 0.5;
-        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-        blk_a17[j] = a17;
-        blk_a18[j] = a18;
-        blk_a14[j] = a13;  // the argument
-      }
-      detail::sqrt_lanes(blk_a14);
-      detail::sqrt_lanes(blk_a14 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a17 = blk_a17[j];
-        const double a18 = blk_a18[j];
-        const double a14 = blk_a14[j];
-        const double a16 = 0.1 - a14;
-        const double p0 = a18;
-        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-        const double p2 = a17;
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
-        blk_p2[j] = p2;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
-    const double p2 = blk_p2[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a9 = s[0] - 0.5;
+      const double a10 = s[1] - 0.25;
+      const double a11 = a9 * a9;
+      const double a13 = detail::mul_add(a10, a10, a11);
+      const double a17 = s[3] - 0.5;
+      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+      blk_a17[half + j] = a17;
+      blk_a18[half + j] = a18;
+      blk_a14[half + j] = a13;  // the argument
+    }
+    detail::sqrt_lanes(blk_a14 + half);
+    detail::sqrt_lanes(blk_a14 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a17 = blk_a17[half + j];
+      const double a18 = blk_a18[half + j];
+      const double a14 = blk_a14[half + j];
+      const double a16 = 0.1 - a14;
+      const double p0 = a18;
+      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+      const double p2 = a17;
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+      blk_p2[half + j] = p2;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a9 = s[0] - 0.5;
+          const double a10 = s[1] - 0.25;
+          const double a11 = a9 * a9;
+          const double a13 = detail::mul_add(a10, a10, a11);
+          const double a17 = s[3] - 0.5;
+          const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+          blk_a17[half + j] = a17;
+          blk_a18[half + j] = a18;
+          blk_a14[half + j] = a13;  // the argument
+        }
+        detail::sqrt_lanes(blk_a14 + half);
+        detail::sqrt_lanes(blk_a14 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a17 = blk_a17[half + j];
+          const double a18 = blk_a18[half + j];
+          const double a14 = blk_a14[half + j];
+          const double a16 = 0.1 - a14;
+          const double p0 = a18;
+          const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+          const double p2 = a17;
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+          blk_p2[half + j] = p2;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
+    const double p2 = blk_p2[i + off];
     nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
@@ -392,47 +484,88 @@ inline double release(const double* states, std::size_t n) noexcept {
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a18[16];
-  double blk_a14[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a18[32];
+  double blk_a14[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a9 = s[0] - 0.5;
-        const double a10 = s[1] - 0.25;
-        const double a11 = a9 * a9;
-        const double a13 = detail::mul_add(a10, a10, a11);
-        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-        blk_a18[j] = a18;
-        blk_a14[j] = a13;  // the argument
-      }
-      detail::sqrt_lanes(blk_a14);
-      detail::sqrt_lanes(blk_a14 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a18 = blk_a18[j];
-        const double a14 = blk_a14[j];
-        const double a16 = 0.1 - a14;
-        const double p0 = a18;
-        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a9 = s[0] - 0.5;
+      const double a10 = s[1] - 0.25;
+      const double a11 = a9 * a9;
+      const double a13 = detail::mul_add(a10, a10, a11);
+      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+      blk_a18[half + j] = a18;
+      blk_a14[half + j] = a13;  // the argument
+    }
+    detail::sqrt_lanes(blk_a14 + half);
+    detail::sqrt_lanes(blk_a14 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a18 = blk_a18[half + j];
+      const double a14 = blk_a14[half + j];
+      const double a16 = 0.1 - a14;
+      const double p0 = a18;
+      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a9 = s[0] - 0.5;
+          const double a10 = s[1] - 0.25;
+          const double a11 = a9 * a9;
+          const double a13 = detail::mul_add(a10, a10, a11);
+          const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+          blk_a18[half + j] = a18;
+          blk_a14[half + j] = a13;  // the argument
+        }
+        detail::sqrt_lanes(blk_a14 + half);
+        detail::sqrt_lanes(blk_a14 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a18 = blk_a18[half + j];
+          const double a14 = blk_a14[half + j];
+          const double a16 = 0.1 - a14;
+          const double p0 = a18;
+          const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
     nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
@@ -591,47 +724,88 @@ inline void release_signal(const double* states, std::size_t n, double* out) noe
   double u12 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a18[16];
-  double blk_a14[16] = {};
-  double blk_p0[16];
-  double blk_p1[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a18[32];
+  double blk_a14[32] = {};
+  double blk_p0[32];
+  double blk_p1[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a9 = s[0] - 0.5;
-        const double a10 = s[1] - 0.25;
-        const double a11 = a9 * a9;
-        const double a13 = detail::mul_add(a10, a10, a11);
-        const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
-        blk_a18[j] = a18;
-        blk_a14[j] = a13;  // the argument
-      }
-      detail::sqrt_lanes(blk_a14);
-      detail::sqrt_lanes(blk_a14 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a18 = blk_a18[j];
-        const double a14 = blk_a14[j];
-        const double a16 = 0.1 - a14;
-        const double p0 = a18;
-        const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-        blk_p0[j] = p0;
-        blk_p1[j] = p1;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
-    const double p1 = blk_p1[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a9 = s[0] - 0.5;
+      const double a10 = s[1] - 0.25;
+      const double a11 = a9 * a9;
+      const double a13 = detail::mul_add(a10, a10, a11);
+      const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+      blk_a18[half + j] = a18;
+      blk_a14[half + j] = a13;  // the argument
+    }
+    detail::sqrt_lanes(blk_a14 + half);
+    detail::sqrt_lanes(blk_a14 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a18 = blk_a18[half + j];
+      const double a14 = blk_a14[half + j];
+      const double a16 = 0.1 - a14;
+      const double p0 = a18;
+      const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+      blk_p0[half + j] = p0;
+      blk_p1[half + j] = p1;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a9 = s[0] - 0.5;
+          const double a10 = s[1] - 0.25;
+          const double a11 = a9 * a9;
+          const double a13 = detail::mul_add(a10, a10, a11);
+          const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
+          blk_a18[half + j] = a18;
+          blk_a14[half + j] = a13;  // the argument
+        }
+        detail::sqrt_lanes(blk_a14 + half);
+        detail::sqrt_lanes(blk_a14 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a18 = blk_a18[half + j];
+          const double a14 = blk_a14[half + j];
+          const double a16 = 0.1 - a14;
+          const double p0 = a18;
+          const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
+          blk_p0[half + j] = p0;
+          blk_p1[half + j] = p1;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
+    const double p1 = blk_p1[i + off];
     nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
@@ -2127,4 +2301,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_AB73AE5633189E3F_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_

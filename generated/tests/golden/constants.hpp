@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -192,39 +192,75 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
   double g1 = (-detail::inf);
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a39[16] = {};
-  double blk_p0[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a39[32] = {};
+  double blk_p0[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        const double a34 = s[0] - 0.3333333333333333;
-        const double a35 = s[1] - (-0.30000000000000004);
-        const double a36 = a34 * a34;
-        const double a38 = detail::mul_add(a35, a35, a36);
-        blk_a39[j] = a38;  // the argument
-      }
-      detail::sqrt_lanes(blk_a39);
-      detail::sqrt_lanes(blk_a39 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a39 = blk_a39[j];
-        const double a42 = 2.414213562373095 - a39;
-        const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
-        blk_p0[j] = p0;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      const double a34 = s[0] - 0.3333333333333333;
+      const double a35 = s[1] - (-0.30000000000000004);
+      const double a36 = a34 * a34;
+      const double a38 = detail::mul_add(a35, a35, a36);
+      blk_a39[half + j] = a38;  // the argument
+    }
+    detail::sqrt_lanes(blk_a39 + half);
+    detail::sqrt_lanes(blk_a39 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a39 = blk_a39[half + j];
+      const double a42 = 2.414213562373095 - a39;
+      const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
+      blk_p0[half + j] = p0;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          const double a34 = s[0] - 0.3333333333333333;
+          const double a35 = s[1] - (-0.30000000000000004);
+          const double a36 = a34 * a34;
+          const double a38 = detail::mul_add(a35, a35, a36);
+          blk_a39[half + j] = a38;  // the argument
+        }
+        detail::sqrt_lanes(blk_a39 + half);
+        detail::sqrt_lanes(blk_a39 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a39 = blk_a39[half + j];
+          const double a42 = 2.414213562373095 - a39;
+          const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
+          blk_p0[half + j] = p0;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
     nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
     g1 = detail::max_fast(p0, g1);
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
@@ -716,4 +752,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_1BB008889C163950_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_

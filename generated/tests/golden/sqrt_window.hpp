@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_D64FE8F8579F6889_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_D64FE8F8579F6889_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -63,35 +63,67 @@ inline double phi(const double* states, std::size_t n) noexcept {
   std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a1[16] = {};
-  double blk_p0[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a1[32] = {};
+  double blk_p0[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        blk_a1[j] = s[0];  // the argument
-      }
-      detail::sqrt_lanes(blk_a1);
-      detail::sqrt_lanes(blk_a1 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a1 = blk_a1[j];
-        const double a3 = 1.0 - a1;
-        const double p0 = a3;
-        blk_p0[j] = p0;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      blk_a1[half + j] = s[0];  // the argument
+    }
+    detail::sqrt_lanes(blk_a1 + half);
+    detail::sqrt_lanes(blk_a1 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a1 = blk_a1[half + j];
+      const double a3 = 1.0 - a1;
+      const double p0 = a3;
+      blk_p0[half + j] = p0;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          blk_a1[half + j] = s[0];  // the argument
+        }
+        detail::sqrt_lanes(blk_a1 + half);
+        detail::sqrt_lanes(blk_a1 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a1 = blk_a1[half + j];
+          const double a3 = 1.0 - a1;
+          const double p0 = a3;
+          blk_p0[half + j] = p0;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
@@ -225,35 +257,67 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
   double run1 = detail::inf;
   std::size_t pos1 = 0;  // position in the block
   // The atoms are computed 16 steps at a time into these block buffers, in loops
-  // without a dependence between steps (so they vectorize), then swept over.
-  double blk_a1[16] = {};
-  double blk_p0[16];
+  // without a dependence between steps (so they vectorize), then swept over; each
+  // buffer holds the current block and the one computed ahead.
+  double blk_a1[32] = {};
+  double blk_p0[32];
   std::size_t start = n;  // the current block's first step (none yet)
-  for (std::size_t i = n; i-- > 0;) {
-    if (i < start) {  // the next block: the steps [start, end)
-      const std::size_t end = i + 1;
-      start = end > 16u ? end - 16u : 0;
+  std::size_t ahead = n > 16u ? n - 16u : 0;  // the block ahead: [ahead, start)
+  std::size_t half = 0;   // the buffers' half it goes to: 0 or 16
+  std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)
+  {  // the first block: the last steps
+    const std::size_t first = ahead, end = n;
 #if defined(__GNUC__)
-      if (start >= 32u) {  // the rows two blocks ahead
-        for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
-          __builtin_prefetch(states + (start - 32u) * state_dim + j);
-        }
-      }
-#endif
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double* const s = states + (start + j) * state_dim;
-        blk_a1[j] = s[0];  // the argument
-      }
-      detail::sqrt_lanes(blk_a1);
-      detail::sqrt_lanes(blk_a1 + 8);
-      for (std::size_t j = 0; j < end - start; ++j) {
-        const double a1 = blk_a1[j];
-        const double a3 = 1.0 - a1;
-        const double p0 = a3;
-        blk_p0[j] = p0;
+    if (first >= 32u) {  // the rows two blocks ahead
+      for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+        __builtin_prefetch(states + (first - 32u) * state_dim + j);
       }
     }
-    const double p0 = blk_p0[i - start];
+#endif
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double* const s = states + (first + j) * state_dim;
+      blk_a1[half + j] = s[0];  // the argument
+    }
+    detail::sqrt_lanes(blk_a1 + half);
+    detail::sqrt_lanes(blk_a1 + half + 8);
+    for (std::size_t j = 0; j < end - first; ++j) {
+      const double a1 = blk_a1[half + j];
+      const double a3 = 1.0 - a1;
+      const double p0 = a3;
+      blk_p0[half + j] = p0;
+    }
+  }
+  half = 16u;
+  for (std::size_t i = n; i-- > 0;) {
+    if (i < start) {  // the block ahead becomes the current one; the next goes ahead
+      off = (16u - half) - ahead;  // the half written last
+      start = ahead;
+      ahead = start > 16u ? start - 16u : 0;
+      if (ahead < start) {  // the steps [first, end)
+        const std::size_t first = ahead, end = start;
+#if defined(__GNUC__)
+        if (first >= 32u) {  // the rows two blocks ahead
+          for (std::size_t j = 0; j < 16 * state_dim; j += 8) {
+            __builtin_prefetch(states + (first - 32u) * state_dim + j);
+          }
+        }
+#endif
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double* const s = states + (first + j) * state_dim;
+          blk_a1[half + j] = s[0];  // the argument
+        }
+        detail::sqrt_lanes(blk_a1 + half);
+        detail::sqrt_lanes(blk_a1 + half + 8);
+        for (std::size_t j = 0; j < end - first; ++j) {
+          const double a1 = blk_a1[half + j];
+          const double a3 = 1.0 - a1;
+          const double p0 = a3;
+          blk_p0[half + j] = p0;
+        }
+      }
+      half = 16u - half;
+    }
+    const double p0 = blk_p0[i + off];
     b1[pos1] = p0;
     run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
@@ -730,4 +794,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_37EDAAAB71FD2CA5_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_D64FE8F8579F6889_HPP_

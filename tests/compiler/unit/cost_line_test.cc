@@ -68,8 +68,8 @@ Cost TextCost(const std::string& header, const std::string& name) {
   const std::string before = header.substr(a, loop - a);
   const std::string body = header.substr(loop, end - loop);
   c.minmax = Count(body, std::regex(R"(detail::(min|max)(_fast)?\()"));
-  // A block's roots: one sqrt_lanes per 8 steps, the first without an offset.
-  c.sqrt = Count(body, std::regex(R"(sqrt\(|sqrt_lanes\(\w+\))"));
+  // A block's roots: one sqrt_lanes per 8 steps, the first without an offset past the half.
+  c.sqrt = Count(body, std::regex(R"(sqrt\(|sqrt_lanes\(\w+ \+ half\))"));
   c.state = 0;
   const std::regex scalar(R"(\n  double (\w+) = )"), array(R"(\n  double (?!blk_)\w+\[(\d+)\])");
   for (auto it = std::sregex_iterator(before.begin(), before.end(), scalar);
