@@ -464,8 +464,8 @@ class Printer {
       Statement(id, false);
     }
     for (NodeId id : split.carried) {
-      if (needed(id))
-        code_.Linef("{}[half + j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
+      if (!needed(id)) continue;
+      code_.Linef("{}[half + j] = {};", L(Role::kBlockArith, id), L(Role::kArith, id));
     }
     for (NodeId id : split.roots) {
       code_.Linef("{}[half + j] = {};  // the argument", L(Role::kBlockArith, id),

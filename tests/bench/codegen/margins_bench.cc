@@ -8,8 +8,9 @@
 // trajectories per call) against single calls. Every benchmark reports per_traj (time per
 // trajectory). Before timing, main() checks that the kernel and its margins twin agree
 // (1e-12 relative) on every trajectory, single and batch.
-//   build/bench/tests/bench/codegen/tltl_margins_bench --benchmark_repetitions=3 \
+//   build/bench/tests/bench/codegen/tltl_margins_bench --benchmark_repetitions=3
 //       --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+// (one command line: a backslash at the end of a // comment would continue the comment).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
