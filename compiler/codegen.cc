@@ -337,6 +337,7 @@ std::string EmitHeader(const Model& model, const EmitOptions& options) {
   code.Line("inline double max(double a, double b) noexcept;");
   code.Line("inline double min_fast(double a, double b) noexcept;");
   code.Line("inline double max_fast(double a, double b) noexcept;");
+  code.Line("inline double nan_flag(double flag, bool nan) noexcept;");
   if (sqrt) {
     code.Line("inline double scalar_sqrt(double x) noexcept;");
     code.Line("inline double lane_sqrt(double x) noexcept;");

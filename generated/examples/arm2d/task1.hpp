@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_
-#define TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_
+#ifndef TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_
+#define TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -56,6 +56,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
@@ -108,7 +109,7 @@ inline double phi1(const double* states, std::size_t n) noexcept {
     const double q0 = a22;  // the square root's argument
     const double q1 = a29;  // the square root's argument
     const double q2 = a36;  // the square root's argument
-    nan_seen = (static_cast<int>(std::isunordered(q0, q1)) | (q2 != q2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(q0, q1)) | (q2 != q2));
     qg4 = detail::max_fast(q0, qg4);
     qh0 = detail::min_fast(qg4, qh0);
     qh1 = detail::min_fast(q1, qh1);
@@ -384,7 +385,7 @@ inline void phi1_signal(const double* states, std::size_t n, double* out) noexce
     const double p0 = blk_p0[i + off];
     const double p1 = blk_p1[i + off];
     const double p2 = blk_p2[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2));
     const double f3 = detail::min_fast(p1, p2);
     g4 = detail::min_fast(p0, g4);
     g5 = detail::max_fast(g4, g5);
@@ -477,6 +478,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
@@ -730,7 +742,7 @@ inline gv phi1_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 3 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 3 + 2));
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 3 + 3));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2));
     const gv f3 = cx.min_fast(l1, l2);
     g4 = cx.min_fast(l0, g4);
     g5 = cx.max_fast(g4, g5);
@@ -946,4 +958,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_4976DA166CE16D26_HPP_
+#endif  // TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_

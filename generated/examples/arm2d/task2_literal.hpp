@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_C1D994F8B0647DC5_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_C1D994F8B0647DC5_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,6 +65,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
@@ -297,8 +298,8 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     const double q3 = blk_a53[i + off];  // the square root's argument
     const double q4 = blk_a60[i + off];  // the square root's argument
     const double q5 = blk_a65[i + off];  // the square root's argument
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
-        | std::isunordered(q4, q5)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, q3) | std::isunordered(q4, q5));
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
     tm8 = detail::max_fast(p2, tm8);
     tv9 = detail::max_fast(detail::min_fast(p0, tm9), tv9);
@@ -913,8 +914,8 @@ inline void phi2_signal(const double* states, std::size_t n, double* out) noexce
     const double p3 = blk_p3[i + off];
     const double p4 = blk_p4[i + off];
     const double p5 = blk_p5[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | std::isunordered(p4, p5));
     const double f5 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f5, p5);
     tv8 = detail::max_fast(detail::min_fast(p1, tm8), tv8);
@@ -1044,6 +1045,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
@@ -1332,8 +1344,8 @@ inline gv phi2_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 6 + 4));
     const gv l4 = cx.leaf(p4, static_cast<double>(i * 6 + 5));
     const gv l5 = cx.leaf(p5, static_cast<double>(i * 6 + 6));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | std::isunordered(p4, p5));
     const gv f5 = cx.min_fast(l3, l4);
     const gv f7 = cx.min_fast(f5, l5);
     tv8 = cx.max_fast(cx.min_fast(l1, tm8), tv8);
@@ -1644,4 +1656,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_C1D994F8B0647DC5_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_

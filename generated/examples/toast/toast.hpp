@@ -44,8 +44,8 @@
 //     0 sqrt, 20 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_
-#define TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_
+#ifndef TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_
+#define TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -70,6 +70,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // phi = G !(table || toaster) && F slot && (closed U slot) && G (slot -> X G open)
@@ -172,10 +173,10 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double p14 = a63 * 0.31830914183855363;  // / 3.1416
     const double p15 = a65 * 0.01;  // / 100.0
     const double p16 = a67 * 0.01;  // / 100.0
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
-        ? p15 : 0.0))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7)
+        | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13)
+        | std::isunordered(p14, (i + 1 < n ? p15 : 0.0)));
     const double f3 = detail::min_fast(p1, p2);
     const double f6 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f3, f6);
@@ -500,10 +501,10 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     const double p14 = a63 * 0.31830914183855363;  // / 3.1416
     const double p15 = a65 * 0.01;  // / 100.0
     const double p16 = a67 * 0.01;  // / 100.0
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
-        ? p15 : 0.0))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7)
+        | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13)
+        | std::isunordered(p14, (i + 1 < n ? p15 : 0.0)));
     const double f3 = detail::min_fast(p1, p2);
     const double f6 = detail::min_fast(p3, p4);
     const double f7 = detail::min_fast(f3, f6);
@@ -633,6 +634,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -810,10 +822,10 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const gv l14 = cx.leaf(p14, static_cast<double>(i * 17 + 15));
     const gv l15 = cx.leaf(p15, static_cast<double>(i * 17 + 16));
     const gv l16 = cx.leaf(p16, static_cast<double>(i * 17 + 17));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-        | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-        | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14, (i + 1 < n
-        ? p15 : 0.0))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7)
+        | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13)
+        | std::isunordered(p14, (i + 1 < n ? p15 : 0.0)));
     const gv f3 = cx.min_fast(l1, l2);
     const gv f6 = cx.min_fast(l3, l4);
     const gv f7 = cx.min_fast(f3, f6);
@@ -1041,4 +1053,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_B59506AF7E18DB1A_HPP_
+#endif  // TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_

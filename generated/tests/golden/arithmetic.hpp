@@ -31,8 +31,8 @@
 //     1 sqrt, 4 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_
-#define TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_
+#define TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -59,6 +59,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
@@ -236,8 +237,8 @@ inline double task(const double* states, std::size_t n) noexcept {
     const double p2 = blk_p2[i + off];
     const double p3 = blk_p3[i + off];
     const double p4 = blk_p4[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
-        ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | (p4 != p4));
     const double f4 = detail::min_fast(p2, p3);
     const double f10 = detail::min_fast(p0, p1);
     g11 = detail::max_fast(f10, g11);
@@ -571,8 +572,8 @@ inline void task_signal(const double* states, std::size_t n, double* out) noexce
     const double p2 = blk_p2[i + off];
     const double p3 = blk_p3[i + off];
     const double p4 = blk_p4[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
-        ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | (p4 != p4));
     const double f4 = detail::min_fast(p2, p3);
     const double f10 = detail::min_fast(p0, p1);
     g11 = detail::max_fast(f10, g11);
@@ -748,8 +749,8 @@ inline double gentle(const double* states, std::size_t n) noexcept {
     const double p5 = blk_p5[i + off];
     const double p6 = blk_p6[i + off];
     const double p7 = blk_p7[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-        : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p5))
+        | std::isunordered(p6, p7));
     const double f9 = detail::min_fast(p6, p7);
     const double f15 = detail::max_fast(-p0, p5);
     g16 = detail::min_fast(f15, g16);
@@ -1028,8 +1029,8 @@ inline void gentle_signal(const double* states, std::size_t n, double* out) noex
     const double p5 = blk_p5[i + off];
     const double p6 = blk_p6[i + off];
     const double p7 = blk_p7[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-        : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p5))
+        | std::isunordered(p6, p7));
     const double f9 = detail::min_fast(p6, p7);
     const double f15 = detail::max_fast(-p0, p5);
     g16 = detail::min_fast(f15, g16);
@@ -1123,6 +1124,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
@@ -1383,8 +1395,8 @@ inline gv task_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 5 + 3));
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 5 + 4));
     const gv l4 = cx.leaf(p4, static_cast<double>(i * 5 + 5));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3) | (p4 != p4))
-        ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1))
+        | std::isunordered(p2, p3) | (p4 != p4));
     const gv f4 = cx.min_fast(l2, l3);
     const gv f10 = cx.min_fast(l0, l1);
     g11 = cx.max_fast(f10, g11);
@@ -1647,8 +1659,8 @@ inline gv gentle_eval(const double* states, std::size_t n, C& cx, double*) noexc
     const gv l5 = cx.leaf(p5, static_cast<double>(i * 4 + 2));
     const gv l6 = cx.leaf(p6, static_cast<double>(i * 4 + 3));
     const gv l7 = cx.leaf(p7, static_cast<double>(i * 4 + 4));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-        : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p5))
+        | std::isunordered(p6, p7));
     const gv f9 = cx.min_fast(l6, l7);
     const gv f15 = cx.max_fast(cx.neg(l0), l5);
     g16 = cx.min_fast(f15, g16);
@@ -1845,4 +1857,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_800EA39ECFCA5D4E_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_

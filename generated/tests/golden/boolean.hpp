@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_
-#define TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_
+#define TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -60,6 +60,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
@@ -185,7 +186,7 @@ inline double grasp(const double* states, std::size_t n) noexcept {
     const double p0 = blk_p0[i + off];
     const double p1 = blk_p1[i + off];
     const double p2 = blk_p2[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2));
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
     const double f5 = detail::max_fast(-p2, p0);
@@ -427,7 +428,7 @@ inline void grasp_signal(const double* states, std::size_t n, double* out) noexc
     const double p0 = blk_p0[i + off];
     const double p1 = blk_p1[i + off];
     const double p2 = blk_p2[i + off];
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2));
     const double f2 = detail::min_fast(p1, p0);
     g3 = detail::max_fast(f2, g3);
     const double f5 = detail::max_fast(-p2, p0);
@@ -566,7 +567,7 @@ inline double release(const double* states, std::size_t n) noexcept {
     }
     const double p0 = blk_p0[i + off];
     const double p1 = blk_p1[i + off];
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
     const double f10 = -f9;
@@ -806,7 +807,7 @@ inline void release_signal(const double* states, std::size_t n, double* out) noe
     }
     const double p0 = blk_p0[i + off];
     const double p1 = blk_p1[i + off];
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const double f8 = -p0;
     const double f9 = x9;  // the operand one step later
     const double f10 = -f9;
@@ -1126,7 +1127,7 @@ inline double same(const double* states, std::size_t n) noexcept {
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
     const double p0 = a18;
     const double p2 = a17;
-    nan_seen = (static_cast<int>(std::isunordered(p0, p2))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p2)));
     const double f5 = detail::max_fast(-p2, p0);
     const double f19 = detail::max_fast(-p0, p2);
     const double f20 = detail::min_fast(f19, f5);
@@ -1240,7 +1241,7 @@ inline void same_signal(const double* states, std::size_t n, double* out) noexce
     const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
     const double p0 = a18;
     const double p2 = a17;
-    nan_seen = (static_cast<int>(std::isunordered(p0, p2))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p2)));
     const double f5 = detail::max_fast(-p2, p0);
     const double f19 = detail::max_fast(-p0, p2);
     const double f20 = detail::min_fast(f19, f5);
@@ -1327,6 +1328,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
@@ -1569,7 +1581,7 @@ inline gv grasp_eval(const double* states, std::size_t n, C& cx, double*) noexce
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 3 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 3 + 2));
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 3 + 3));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2));
     const gv f2 = cx.min_fast(l1, l0);
     g3 = cx.max_fast(f2, g3);
     const gv f5 = cx.max_fast(cx.neg(l2), l0);
@@ -1769,7 +1781,7 @@ inline gv release_eval(const double* states, std::size_t n, C& cx, double*) noex
     const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const gv f8 = cx.neg(l0);
     const gv f9 = x9;  // the operand one step later
     const gv f10 = cx.neg(f9);
@@ -2149,7 +2161,7 @@ inline gv same_eval(const double* states, std::size_t n, C& cx, double*) noexcep
     const double p2 = a17;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 2 + 2));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p2))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p2)));
     const gv f5 = cx.max_fast(cx.neg(l2), l0);
     const gv f19 = cx.max_fast(cx.neg(l0), l2);
     const gv f20 = cx.min_fast(f19, f5);
@@ -2301,4 +2313,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_566A6ABBD864E671_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_

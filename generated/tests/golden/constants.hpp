@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -52,6 +52,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double scalar_sqrt(double x) noexcept;
 inline double lane_sqrt(double x) noexcept;
 inline void sqrt_lanes(double* v) noexcept;
@@ -82,7 +83,7 @@ inline double f(const double* states, std::size_t n) noexcept {
     const double a36 = a34 * a34;
     const double a38 = detail::mul_add(a35, a35, a36);
     const double q0 = a38;  // the square root's argument
-    nan_seen = ((q0 != q0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (q0 != q0));
     qh0 = detail::min_fast(q0, qh0);
   }
   // The square roots of the hoisted nodes' extreme arguments, and the top layer.
@@ -261,7 +262,7 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
       half = 16u - half;
     }
     const double p0 = blk_p0[i + off];
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     g1 = detail::max_fast(p0, g1);
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
   }
@@ -349,6 +350,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // The square root of the batch kernels: bit-identical to std::sqrt, and vectorizable
 // whatever the math flags (std::sqrt may set errno, which stops vectorization). Without
@@ -584,7 +596,7 @@ inline gv f_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
     const double a42 = 2.414213562373095 - a39;
     const double p0 = a42 * 0.5370001047150306;  // / 1.862197029795123
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     g1 = cx.max_fast(l0, g1);
     result = g1;
   }
@@ -752,4 +764,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_0542A3D4E387232A_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -57,6 +57,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 inline double mul_add(double x, double y, double c) noexcept;
 }  // namespace detail
 
@@ -85,7 +86,7 @@ inline double settle(const double* states, std::size_t n) noexcept {
     const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     const double f1 = -p0;
     const double f2 = x2;  // the operand one step later
     const double f3 = -f2;
@@ -210,7 +211,7 @@ inline void settle_signal(const double* states, std::size_t n, double* out) noex
     const double a7 = detail::mul_add(s[1], s[1], a5);
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     const double f1 = -p0;
     const double f2 = x2;  // the operand one step later
     const double f3 = -f2;
@@ -993,6 +994,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 // x * y + c: rounded once (std::fma, one instruction) where the target has FMA
 // instructions; elsewhere rounded twice, in two statements that nothing can contract.
@@ -1129,7 +1141,7 @@ inline gv settle_eval(const double* states, std::size_t n, C& cx, double*) noexc
     const double a9 = 0.25 - a7;
     const double p0 = a9 * 0.25;  // / 4.0
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     const gv f1 = cx.neg(l0);
     const gv f2 = x2;  // the operand one step later
     const gv f3 = cx.neg(f2);
@@ -1895,4 +1907,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_54480411A2A57508_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_

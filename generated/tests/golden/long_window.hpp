@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -43,6 +43,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // long_hold = G[0, 999] (x < 1)
@@ -460,6 +461,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -937,4 +949,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_0A8B8ABE945FD039_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_

@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -46,6 +46,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // f = F (x > 0.5)
@@ -65,7 +66,7 @@ inline double f(const double* states, std::size_t n) noexcept {
     const double* const s = states + i * state_dim;
     const double a4 = s[0] - 0.5;
     const double p0 = a4;
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     g1 = detail::max_fast(p0, g1);
     result = g1;
   }
@@ -163,7 +164,7 @@ inline void f_signal(const double* states, std::size_t n, double* out) noexcept 
     const double* const s = states + i * state_dim;
     const double a4 = s[0] - 0.5;
     const double p0 = a4;
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     g1 = detail::max_fast(p0, g1);
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g1) + 0.0;
   }
@@ -211,7 +212,7 @@ inline double f_gradient(const double* states, std::size_t n) noexcept {
     const double* const s = states + i * state_dim;
     const double a6 = 0.9 - s[0];
     const double p1 = a6;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     g3 = detail::min_fast(p1, g3);
     result = g3;
   }
@@ -311,7 +312,7 @@ inline void f_gradient_signal(const double* states, std::size_t n, double* out) 
     const double* const s = states + i * state_dim;
     const double a6 = 0.9 - s[0];
     const double p1 = a6;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     g3 = detail::min_fast(p1, g3);
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : g3) + 0.0;
   }
@@ -362,7 +363,8 @@ inline double g_batch2(const double* states, std::size_t n) noexcept {
     const double a10 = s[0] - 0.7;
     const double p2 = a8;
     const double p3 = a10;
-    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0),
+        p3)));
     const double v6 = detail::min_fast(u6, p2);
     u6 = detail::max_fast(p3, v6);
     result = u6;
@@ -477,7 +479,8 @@ inline void g_batch2_signal(const double* states, std::size_t n, double* out) no
     const double a10 = s[0] - 0.7;
     const double p2 = a8;
     const double p3 = a10;
-    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0),
+        p3)));
     const double v6 = detail::min_fast(u6, p2);
     u6 = detail::max_fast(p3, v6);
     out[i] = (nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : u6) + 0.0;
@@ -561,6 +564,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -683,7 +697,7 @@ inline gv f_eval(const double* states, std::size_t n, C& cx, double*) noexcept {
     const double a4 = s[0] - 0.5;
     const double p0 = a4;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 1 + 1));
-    nan_seen = ((p0 != p0)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     g1 = cx.max_fast(l0, g1);
     result = g1;
   }
@@ -847,7 +861,7 @@ inline gv f_gradient_eval(const double* states, std::size_t n, C& cx, double*) n
     const double a6 = 0.9 - s[0];
     const double p1 = a6;
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 1 + 1));
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     g3 = cx.min_fast(l1, g3);
     result = g3;
   }
@@ -1017,7 +1031,8 @@ inline gv g_batch2_eval(const double* states, std::size_t n, C& cx, double*) noe
     const double p3 = a10;
     const gv l2 = cx.leaf(p2, static_cast<double>(i * 2 + 1));
     const gv l3 = cx.leaf(p3, static_cast<double>(i * 2 + 2));
-    nan_seen = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0),
+        p3)));
     const gv v6 = i + 1 == n ? cx.cst(-detail::inf) : cx.min_fast(l2, u6);
     u6 = cx.max_fast(l3, v6);
     result = u6;
@@ -1173,4 +1188,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_69CEBBEC19C3CA4A_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_

@@ -16,8 +16,8 @@
 //     0 sqrt, 2 min/max, 0 add/sub, 0 mul/div, 0 other math; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_
-#define TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_
+#ifndef TLTL_GENERATED_NO_STATE_79F8559EDEF4BCE9_HPP_
+#define TLTL_GENERATED_NO_STATE_79F8559EDEF4BCE9_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -42,6 +42,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // c = !false
@@ -354,6 +355,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -734,4 +746,4 @@ struct t_spec {
 
 }  // namespace no_state
 
-#endif  // TLTL_GENERATED_NO_STATE_2EEB6353A412FD7F_HPP_
+#endif  // TLTL_GENERATED_NO_STATE_79F8559EDEF4BCE9_HPP_

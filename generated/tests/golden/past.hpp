@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
-#define TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
+#ifndef TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_
+#define TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,6 +65,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // granted = G (grant -> O request)
@@ -102,7 +103,7 @@ inline double granted(const double* states, std::size_t n, double* work) noexcep
     const double a19 = (s[1] > 0.5 ? 1.0 : (s[1] <= 0.5 ? -1.0 : s[1]));
     const double p0 = a18;
     const double p1 = a19;
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)));
     g2 = detail::max_fast(p0, g2);
     const double f3 = detail::max_fast(-p1, g2);
     t3[n - 1 - i] = f3;
@@ -275,7 +276,7 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     const double a7 = 0.5 - s[2];
     const double p2 = a6 * 0.5;  // / 2.0
     const double p3 = a7 * 0.5;  // / 2.0
-    nan_seen = ((p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p2 != p2));
     const double f6 = x6;  // the operand one step later
     const double f7 = -f6;
     const double f8 = detail::min_fast(p2, f7);
@@ -480,7 +481,7 @@ inline double held(const double* states, std::size_t n, double* work) noexcept {
     const double p4 = a9 * 0.5;  // / 2.0
     const double p5 = a11 * 0.5;  // / 2.0
     const double p6 = a13 * 0.5;  // / 2.0
-    nan_seen = ((p5 != p5)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p5 != p5));
     const double v15 = i + 1 == n ? (-detail::inf) : detail::min(p4, u15);
     u15 = detail::max(p5, v15);
     const double f15 = detail::max(detail::min(p5, detail::rho_max), v15);
@@ -901,6 +902,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -1029,7 +1041,7 @@ inline gv granted_eval(const double* states, std::size_t n, C& cx, double* work)
     const double p1 = a19;
     const gv l0 = cx.leaf(p0, static_cast<double>((n - 1 - i) * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>((n - 1 - i) * 2 + 2));
-    nan_seen = (static_cast<int>(std::isunordered(p0, p1))) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p0, p1)));
     g2 = cx.max_fast(l0, g2);
     const gv f3 = cx.max_fast(cx.neg(l1), g2);
     t3.set(n - 1 - i, f3);
@@ -1216,7 +1228,7 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     const double p3 = a7 * 0.5;  // / 2.0
     const gv l2 = cx.leaf(p2, static_cast<double>((n - 1 - i) * 2 + 1));
     const gv l3 = cx.leaf(p3, static_cast<double>((n - 1 - i) * 2 + 2));
-    nan_seen = ((p2 != p2)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p2 != p2));
     const gv f6 = x6;  // the operand one step later
     const gv f7 = cx.neg(f6);
     const gv f8 = cx.min_fast(l2, f7);
@@ -1416,7 +1428,7 @@ inline gv held_eval(const double* states, std::size_t n, C& cx, double* work) no
     const gv l4 = cx.leaf(p4, static_cast<double>((n - 1 - i) * 3 + 1));
     const gv l5 = cx.leaf(p5, static_cast<double>((n - 1 - i) * 3 + 2));
     const gv l6 = cx.leaf(p6, static_cast<double>((n - 1 - i) * 3 + 3));
-    nan_seen = ((p5 != p5)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p5 != p5));
     const gv v15 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(l4, u15);
     u15 = cx.max(l5, v15);
     const gv f15 = cx.max(cx.min(l5, cx.cst(detail::rho_max)), v15);
@@ -1808,4 +1820,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_AD6705619C2D74B2_HPP_
+#endif  // TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_

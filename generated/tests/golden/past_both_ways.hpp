@@ -39,8 +39,8 @@
 //   operand of `S` reads before the window's start (a past operator other than `Y p`, `O[l,1] p` or
 //   `H[l,1] p` over a formula without past operators in it))
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_PAST_BOTH_WAYS_558851D003DD6918_HPP_
-#define TLTL_GENERATED_PAST_BOTH_WAYS_558851D003DD6918_HPP_
+#ifndef TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_
+#define TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -65,6 +65,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // since_until = ((O (x > 0)) S (y > 0)) && (F (x > 0)) U (y > 0)
@@ -820,6 +821,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -1640,4 +1652,4 @@ struct until_in_since_spec {
 
 }  // namespace past_both_ways
 
-#endif  // TLTL_GENERATED_PAST_BOTH_WAYS_558851D003DD6918_HPP_
+#endif  // TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_

@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_
-#define TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_
+#define TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -81,6 +81,7 @@ inline double min(double a, double b) noexcept;
 inline double max(double a, double b) noexcept;
 inline double min_fast(double a, double b) noexcept;
 inline double max_fast(double a, double b) noexcept;
+inline double nan_flag(double flag, bool nan) noexcept;
 }  // namespace detail
 
 // eventually_until = (F a) U b
@@ -1044,7 +1045,7 @@ inline double shifted_left(const double* states, std::size_t n) noexcept {
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const double f8 = x8;  // the operand one step later
     const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
     u11 = detail::max(p1, v11);
@@ -1159,7 +1160,7 @@ inline void shifted_left_signal(const double* states, std::size_t n, double* out
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const double f8 = x8;  // the operand one step later
     const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11);
     u11 = detail::max(p1, v11);
@@ -1217,7 +1218,7 @@ inline double short_window_left(const double* states, std::size_t n) noexcept {
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
     b12[0] = p0;
     double r12 = b12[0];
@@ -1344,7 +1345,7 @@ inline void short_window_left_signal(const double* states, std::size_t n, double
     const double a5 = 0.5 - s[1];
     const double p0 = a3;
     const double p1 = a5;
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     for (std::size_t k = 1; k > 0; --k) b12[k] = b12[k - 1];
     b12[0] = p0;
     double r12 = b12[0];
@@ -1432,6 +1433,17 @@ inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : 
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
 inline double max_fast(double a, double b) noexcept { return b > a ? b : a; }
+// The NaN flag after a step whose atoms' test is `nan`: 1 once a test was true, else 0.
+// clang 14 spells the select `nan ? 1.0 : flag` as one masked move per test, in a chain
+// through the flag at every step; the max of the flag and 0 or 1 is one instruction. g++ 12
+// branches on the select (predicted: NaN is rare), and the max made it 5 to 13 % slower.
+inline double nan_flag(double flag, bool nan) noexcept {
+#if defined(__clang__)
+  return max_fast(flag, nan ? 1.0 : 0.0);
+#else
+  return nan ? 1.0 : flag;
+#endif
+}
 
 /// A value of the generic evaluation and its derivative code c: 0 for a constant,
 /// +-(1 + step * atoms + j) for (minus) the value of atom j at a step, and for tape_ctx
@@ -2364,7 +2376,7 @@ inline gv shifted_left_eval(const double* states, std::size_t n, C& cx, double*)
     const double p1 = a5;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     const gv f8 = x8;  // the operand one step later
     const gv v11 = i + 1 == n ? cx.cst(-detail::inf) : cx.min(f8, u11);
     u11 = cx.max(l1, v11);
@@ -2545,7 +2557,7 @@ inline gv short_window_left_eval(const double* states, std::size_t n, C& cx, dou
     const double p1 = a5;
     const gv l0 = cx.leaf(p0, static_cast<double>(i * 2 + 1));
     const gv l1 = cx.leaf(p1, static_cast<double>(i * 2 + 2));
-    nan_seen = ((p1 != p1)) ? 1.0 : nan_seen;
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     for (std::size_t k = 1; k > 0; --k) b12.set(k, b12.get(k - 1));
     b12.set(0, l0);
     gv r12 = b12.get(0);
@@ -2711,4 +2723,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_85482B9A30AA9DE2_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_

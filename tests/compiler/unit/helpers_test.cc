@@ -25,6 +25,17 @@ TEST(Helpers, MinAndMaxPropagateNaNAndTheFastOnesDoNot) {
   EXPECT_EQ(h::max_fast(3.0, -1.0), 3.0);
 }
 
+TEST(Helpers, TheNanFlagIsSetByATrueTestAndStaysSet) {
+  double flag = 0.0;
+  flag = h::nan_flag(flag, false);
+  EXPECT_EQ(flag, 0.0);
+  flag = h::nan_flag(flag, true);
+  EXPECT_EQ(flag, 1.0);
+  flag = h::nan_flag(flag, false);
+  EXPECT_EQ(flag, 1.0);
+  EXPECT_EQ(h::nan_flag(1.0, true), 1.0);
+}
+
 TEST(Helpers, SquareRootsAreStdSqrtBitForBit) {
   for (double x : {0.0, -0.0, 1e-310, 0.5, 2.0, 1e300, h::inf}) {
     EXPECT_EQ(h::scalar_sqrt(x), std::sqrt(x)) << x;
