@@ -353,10 +353,16 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
                 Width(id));
   }
   code_.Line(al_.Set(buf, pos, a));
-  if (al_.Exact()) {
-    // The block's first value restarts the run: op(a, identity) is a. Selecting the operand
-    // (an integer condition) keeps the min/max one instruction; `pos == 0 ? a : op(a, run)`
-    // became a branch on the data under g++ 12 (docs/benchmarks.md, "No cliffs").
+  if (al_.Exact() && !al_.Lanes()) {
+    // The block's first value restarts the run: op(a, identity) is a, and BlockEnds resets the
+    // run to the identity when a block is complete. A select on the position here made
+    // clang 14's run a chain of a masked move and the min at every step (F G[0,10] 1.5x
+    // slower than g++, docs/benchmarks.md).
+    code_.Linef("{} = {};", run, Op(ev, a, run, fast));
+  } else if (al_.Exact()) {
+    // In the lanes, selecting the operand (an integer condition) keeps the min/max one
+    // instruction; `pos == 0 ? a : op(a, run)` became a branch on the data under g++ 12
+    // (docs/benchmarks.md, "No cliffs").
     const std::string identity = al_.Const(ev ? kNegInf : kInf);
     code_.Linef("{} = {};", run,
                 Op(ev, a, fmt::format("{} == 0 ? {} : {}", pos, identity, run), fast));
@@ -398,6 +404,9 @@ void RecurrenceEmitter::BlockEnds() const {
       code_.Close();
     } else {
       code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", last, update);
+    }
+    if (al_.Exact() && !al_.Lanes()) {  // the next block's run starts from the identity
+      code_.Linef("{} = {};", al_.State(L(Role::kRun, id)), al_.Const(ev ? kNegInf : kInf));
     }
     code_.Close();
     if (!al_.Lanes()) code_.Linef("{0} = {0} == {1} ? 0 : {0} + 1;", pos, last);

@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_
-#define TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_
+#define TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -878,13 +878,14 @@ inline double toggles(const double* states, std::size_t n) noexcept {
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
     b18[pos18] = f17;
-    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
+    run18 = detail::min(f17, run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     result = f18;
     if (pos18 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      run18 = detail::inf;
     }
     pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
@@ -1063,13 +1064,14 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
     b18[pos18] = f17;
-    run18 = detail::min(f17, pos18 == 0 ? detail::inf : run18);
+    run18 = detail::min(f17, run18);
     const double w18 = detail::min(run18, b18[pos18 + 1]);
     const double f18 = w18;
     x13 = p0;
     out[i] = f18 + 0.0;
     if (pos18 == 4) {  // the block is complete
       for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      run18 = detail::inf;
     }
     pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
@@ -2313,4 +2315,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_3C1F6544715F7914_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_FF6557E3AC357DD3_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_FF6557E3AC357DD3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -279,12 +279,13 @@ inline double agree(const double* states, std::size_t n) noexcept {
     const double f9 = detail::max(-p2, p1);
     const double f10 = detail::min(f8, f9);
     b11[pos11] = f10;
-    run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
+    run11 = detail::min(f10, run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     result = f11;
     if (pos11 == 10) {  // the block is complete
       for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      run11 = detail::inf;
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
@@ -418,12 +419,13 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
     const double f9 = detail::max(-p2, p1);
     const double f10 = detail::min(f8, f9);
     b11[pos11] = f10;
-    run11 = detail::min(f10, pos11 == 0 ? detail::inf : run11);
+    run11 = detail::min(f10, run11);
     const double w11 = detail::min(run11, b11[pos11 + 1]);
     const double f11 = w11;
     out[i] = f11 + 0.0;
     if (pos11 == 10) {  // the block is complete
       for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      run11 = detail::inf;
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
@@ -494,13 +496,14 @@ inline double differ(const double* states, std::size_t n) noexcept {
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
     b18[pos18] = f17;
-    run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
+    run18 = detail::max(f17, run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     result = f18;
     if (pos18 == 18) {  // the block is complete
       for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      run18 = (-detail::inf);
     }
     pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
@@ -645,13 +648,14 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
     const double f16 = detail::min(f14, f15);
     const double f17 = -f16;
     b18[pos18] = f17;
-    run18 = detail::max(f17, pos18 == 0 ? (-detail::inf) : run18);
+    run18 = detail::max(f17, run18);
     const double w18 = detail::max(run18, b18[pos18 + 1]);
     d18[(n - 1 - i) % 3] = w18;
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     out[i] = f18 + 0.0;
     if (pos18 == 18) {  // the block is complete
       for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      run18 = (-detail::inf);
     }
     pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
@@ -1907,4 +1911,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_FADC55169B96ACE5_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_FF6557E3AC357DD3_HPP_

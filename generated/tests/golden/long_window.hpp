@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_F324018CA711B171_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_F324018CA711B171_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -76,12 +76,13 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     b1[pos1] = p0;
-    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
+    run1 = detail::min(p0, run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
     if (pos1 == wd1 - 1) {  // the block is complete
       for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      run1 = detail::inf;
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
@@ -162,12 +163,13 @@ inline void long_hold_signal(const double* states, std::size_t n, double* out,
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     b1[pos1] = p0;
-    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
+    run1 = detail::min(p0, run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
     if (pos1 == wd1 - 1) {  // the block is complete
       for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      run1 = detail::inf;
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
@@ -248,12 +250,13 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     b2[pos2] = p0;
-    run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
+    run2 = detail::min(p0, run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     result = f2;
     if (pos2 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      run2 = detail::inf;
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
@@ -373,12 +376,13 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
     b2[pos2] = p0;
-    run2 = detail::min(p0, pos2 == 0 ? detail::inf : run2);
+    run2 = detail::min(p0, run2);
     const double w2 = detail::min(run2, b2[pos2 + 1]);
     const double f2 = w2;
     out[i] = f2 + 0.0;
     if (pos2 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      run2 = detail::inf;
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
@@ -949,4 +953,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_300217AA4742A3CD_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_F324018CA711B171_HPP_

@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_
-#define TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_
+#ifndef TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_
+#define TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -281,7 +281,7 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     const double f7 = -f6;
     const double f8 = detail::min_fast(p2, f7);
     b10[pos10] = p3;
-    run10 = detail::min(p3, pos10 == 0 ? detail::inf : run10);
+    run10 = detail::min(p3, run10);
     const double w10 = detail::min(run10, b10[pos10 + 1]);
     d10[(n - 1 - i) % (lo10 + 1)] = w10;
     const double f10 = rem < 1 ? detail::rho_max : d10[(n - i) % (lo10 + 1)];  // empty window
@@ -290,6 +290,7 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     t11[n - 1 - i] = f11;
     if (pos10 == wd10 - 1) {  // the block is complete
       for (std::size_t k = wd10 - 1; k-- > 0;) b10[k] = detail::min(b10[k + 1], b10[k]);
+      run10 = detail::inf;
     }
     pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
@@ -670,7 +671,7 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     const double p7 = a15 * 0.5;  // / 2.0
     const double p8 = a17 * 0.5;  // / 2.0
     b21[pos21] = p7;
-    run21 = detail::max(p7, pos21 == 0 ? (-detail::inf) : run21);
+    run21 = detail::max(p7, run21);
     const double w21 = detail::max(run21, b21[pos21 + 1]);
     const double f21 = w21;
     const double f23 = -p8;
@@ -682,19 +683,21 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     t27[n - 1 - i] = f27;
     if (pos21 == wd21 - 1) {  // the block is complete
       for (std::size_t k = wd21 - 1; k-- > 0;) b21[k] = detail::max(b21[k + 1], b21[k]);
+      run21 = (-detail::inf);
     }
     pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
   for (std::size_t i = n; i-- > 0;) {
     const std::size_t rem = n - 1 - i;  // steps after this one
     b28[pos28] = t27[i];
-    run28 = detail::max(t27[i], pos28 == 0 ? (-detail::inf) : run28);
+    run28 = detail::max(t27[i], run28);
     const double w28 = detail::max(run28, b28[pos28 + 1]);
     d28[(n - 1 - i) % (lo28 + 1)] = w28;
     const double f28 = rem < 2 ? (-detail::rho_max) : d28[(n - i) % (lo28 + 1)];  // empty window
     result = f28;
     if (pos28 == wd28 - 1) {  // the block is complete
       for (std::size_t k = wd28 - 1; k-- > 0;) b28[k] = detail::max(b28[k + 1], b28[k]);
+      run28 = (-detail::inf);
     }
     pos28 = pos28 == wd28 - 1 ? 0 : pos28 + 1;
   }
@@ -1820,4 +1823,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_606C717BFDE7FEF6_HPP_
+#endif  // TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_

@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_CA9585125AE71F9D_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_CA9585125AE71F9D_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_E8C4ED8F68809535_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_E8C4ED8F68809535_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -126,12 +126,13 @@ inline double phi(const double* states, std::size_t n) noexcept {
     }
     const double p0 = blk_p0[i + off];
     b1[pos1] = p0;
-    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
+    run1 = detail::min(p0, run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
     if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      run1 = detail::inf;
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
@@ -320,12 +321,13 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     }
     const double p0 = blk_p0[i + off];
     b1[pos1] = p0;
-    run1 = detail::min(p0, pos1 == 0 ? detail::inf : run1);
+    run1 = detail::min(p0, run1);
     const double w1 = detail::min(run1, b1[pos1 + 1]);
     const double f1 = w1;
     out[i] = f1 + 0.0;
     if (pos1 == 9) {  // the block is complete
       for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      run1 = detail::inf;
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
@@ -806,4 +808,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_CA9585125AE71F9D_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_E8C4ED8F68809535_HPP_
