@@ -43,7 +43,7 @@ class Planner {
     SumsOfSquares();
     Chains();
     SingleAtoms();
-    top_ = TopLayerNodes(plan_);
+    top_ = TopLayerNodes(plan_);  // the root, and what only top-layer && and || read
     // Candidates: the top layer's unbounded F/G whose operands qualify; then drop those whose
     // atoms or roots the rest of the sweep also needs, until none does.
     std::vector<NodeId> candidates;
@@ -179,8 +179,6 @@ class Planner {
     for (NodeId j : plan_.kernel.atoms) chains_[j] = ChainOf(j);
   }
 
-  // The top layer: the root, and the nodes whose every parent is a top-layer && or ||; their
-  // values are needed at step 0 only.
   // single_[id]: the atom index node `id` is a function of on arguments (unbounded F/G, &&
   // and || of one atom's values), or -1.
   void SingleAtoms() {

@@ -189,7 +189,7 @@ struct FormulaPlan {
   int block_steps = 0;
   // The value kernels' (NAME, NAME_batch) square roots after the sweep (argument_sweep.h).
   ArgumentSweep args;
-  // Without them, the value kernels' top layer after the loop (top_layer.h).
+  // Without them, the single value kernel's top layer after the loop (top_layer.h).
   TopLayer top;
   std::map<NodeId, MulAdd> mul_add;  // by the sum's scalar id
   std::vector<bool> folded;          // by scalar id: a product only mul_adds use (not emitted)
