@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_
-#define TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_
+#ifndef TLTL_GENERATED_TASK1_94D04344D501C913_HPP_
+#define TLTL_GENERATED_TASK1_94D04344D501C913_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -471,9 +471,11 @@ inline constexpr double r2 = 0.2;
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -958,4 +960,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_5EDD280696E08AD5_HPP_
+#endif  // TLTL_GENERATED_TASK1_94D04344D501C913_HPP_

@@ -47,8 +47,8 @@
 //     3 sqrt, 34 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_DENSE_313FB7CC23B37359_HPP_
-#define TLTL_GENERATED_TASK2_DENSE_313FB7CC23B37359_HPP_
+#ifndef TLTL_GENERATED_TASK2_DENSE_F0D75501E28B068B_HPP_
+#define TLTL_GENERATED_TASK2_DENSE_F0D75501E28B068B_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1111,9 +1111,11 @@ inline constexpr double obstacle_radius = 0.15;
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1745,4 +1747,4 @@ struct phi2_spec {
 
 }  // namespace task2_dense
 
-#endif  // TLTL_GENERATED_TASK2_DENSE_313FB7CC23B37359_HPP_
+#endif  // TLTL_GENERATED_TASK2_DENSE_F0D75501E28B068B_HPP_

@@ -37,8 +37,8 @@
 //     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1038,9 +1038,11 @@ inline constexpr double obstacle_radius = 0.15;
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1656,4 +1658,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_750A94E5A3477920_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_

@@ -44,8 +44,8 @@
 //     0 sqrt, 20 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_
-#define TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_
+#ifndef TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_
+#define TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -627,9 +627,11 @@ inline constexpr double tilt = 0.3;
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1053,4 +1055,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_8458647A195D94A5_HPP_
+#endif  // TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_

@@ -31,8 +31,8 @@
 //     1 sqrt, 4 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_
-#define TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_
+#define TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1117,9 +1117,11 @@ inline constexpr double w[2] = {0.5, 2.0};
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1857,4 +1859,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_5B763ED77DF1C4FE_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_

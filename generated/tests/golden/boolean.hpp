@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_
-#define TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_
+#define TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1323,9 +1323,11 @@ inline constexpr double cup[2] = {0.5, 0.25};
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -2315,4 +2317,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_9C07BB2A5BD1064E_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_

@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -343,9 +343,11 @@ inline constexpr double centre[2] = {0.3333333333333333, -0.30000000000000004};
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -764,4 +766,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_0FDB6DB19F3E7C27_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_

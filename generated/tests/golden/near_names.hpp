@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -557,9 +557,11 @@ namespace constants {
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1188,4 +1190,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_FB5DCE02E49D2065_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_

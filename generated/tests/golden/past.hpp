@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_
-#define TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_
+#ifndef TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_
+#define TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -898,9 +898,11 @@ namespace constants {
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1823,4 +1825,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_A2D54233489EC68E_HPP_
+#endif  // TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_

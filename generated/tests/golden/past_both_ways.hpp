@@ -39,8 +39,8 @@
 //   operand of `S` reads before the window's start (a past operator other than `Y p`, `O[l,1] p` or
 //   `H[l,1] p` over a formula without past operators in it))
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_
-#define TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_
+#ifndef TLTL_GENERATED_PAST_BOTH_WAYS_5BF99BEF1AF3970E_HPP_
+#define TLTL_GENERATED_PAST_BOTH_WAYS_5BF99BEF1AF3970E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -814,9 +814,11 @@ namespace constants {
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -1652,4 +1654,4 @@ struct until_in_since_spec {
 
 }  // namespace past_both_ways
 
-#endif  // TLTL_GENERATED_PAST_BOTH_WAYS_A494B5984015A040_HPP_
+#endif  // TLTL_GENERATED_PAST_BOTH_WAYS_5BF99BEF1AF3970E_HPP_

@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_
-#define TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
+#define TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1426,9 +1426,11 @@ namespace constants {
 // ---- helpers (from tltl's compiler/helpers/, emitted when a kernel uses them) ----
 namespace detail {
 
-// min and max that propagate NaN (std::fmin and std::fmax drop it).
-inline double min(double a, double b) noexcept { return (b < a || b != b) ? b : a; }
-inline double max(double a, double b) noexcept { return (b > a || b != b) ? b : a; }
+// min and max that propagate NaN (std::fmin and std::fmax drop it): b when b is NaN or
+// below (above) a, else a. Spelled as two selects, not `(b < a || b != b) ? b : a`, whose `||`
+// g++ 12 compiled into branches on the data (the windows of G[0,100] 2.4x slower).
+inline double min(double a, double b) noexcept { return b != b ? b : (b < a ? b : a); }
+inline double max(double a, double b) noexcept { return b != b ? b : (b > a ? b : a); }
 // Plain min and max (one instruction each), for operands that cannot be NaN unless
 // the kernel's NaN flag is set, in which case the kernel returns NaN anyway.
 inline double min_fast(double a, double b) noexcept { return b < a ? b : a; }
@@ -2723,4 +2725,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_5F1147BEADECC25A_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
