@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "helpers/fma.h"
@@ -23,6 +25,28 @@ TEST(Helpers, MinAndMaxPropagateNaNAndTheFastOnesDoNot) {
   EXPECT_TRUE(std::isnan(h::max(kNaN, 1.0)));
   EXPECT_EQ(h::min_fast(3.0, -1.0), -1.0);
   EXPECT_EQ(h::max_fast(3.0, -1.0), 3.0);
+}
+
+// The semantics' min/max select b when b is NaN or below (above) a, else a: the same operand,
+// bit for bit (signed zeros, infinities and NaN payloads included), as the one-expression form
+// `(b < a || b != b) ? b : a` the helpers were spelled as before.
+TEST(Helpers, MinAndMaxSelectTheSemanticsOperand) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double payload = std::nan("7");
+  const double values[] = {-inf, -2.5, -0.0, 0.0, 1.0, 3.0, inf, kNaN, -kNaN, payload};
+  auto bits = [](double x) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  for (double a : values) {
+    for (double b : values) {
+      const double min = (b < a || b != b) ? b : a;
+      const double max = (b > a || b != b) ? b : a;
+      EXPECT_EQ(bits(h::min(a, b)), bits(min)) << a << " " << b;
+      EXPECT_EQ(bits(h::max(a, b)), bits(max)) << a << " " << b;
+    }
+  }
 }
 
 TEST(Helpers, TheNanFlagIsSetByATrueTestAndStaysSet) {
