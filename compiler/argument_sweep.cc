@@ -39,11 +39,11 @@ class Planner {
         plan_.has_forward()) {
       return out;
     }
-    Parents();
+    parents_ = FormulaParents(plan_);
     SumsOfSquares();
     Chains();
     SingleAtoms();
-    top_ = TopLayerNodes(plan_);  // the root, and what only top-layer && and || read
+    top_ = TopLayerNodes(plan_, parents_);  // the root, and what only top-layer && and || read
     // Candidates: the top layer's unbounded F/G whose operands qualify; then drop those whose
     // atoms or roots the rest of the sweep also needs, until none does.
     std::vector<NodeId> candidates;
@@ -77,16 +77,6 @@ class Planner {
 
  private:
   const FormulaNode& Node(NodeId id) const { return plan_.graph[id]; }
-
-  void Parents() {
-    parents_.assign(size_, {});
-    for (NodeId id : plan_.kernel.nodes) {
-      const FormulaNode& n = Node(id);
-      if (IsLeaf(n.op)) continue;
-      parents_[n.a].push_back(id);
-      if (IsBinary(n.op) && n.b != n.a) parents_[n.b].push_back(id);
-    }
-  }
 
   // squares_[id]: scalar node `id` is a sum of squares: non-negative, or NaN (so its root is
   // NaN exactly when it is). One pass, children first (no recursion: a sum over a wide vector

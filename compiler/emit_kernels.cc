@@ -227,17 +227,21 @@ class Printer {
       // The first block is computed before the loop (its code twice: a `while` that did both
       // in the loop made g++'s task 2 13 % slower).
       const int b = plan_.block_steps;
+      // The block of the steps [first, end): its prefetch and atoms, in a scope of its own.
+      auto block = [&](const std::string& opening, const std::string& end) {
+        code_.Open(opening);
+        code_.Linef("const std::size_t first = ahead, end = {};", end);
+        BlockPrefetch();
+        BlockAtoms(args);
+        code_.Close();
+      };
       BlockBuffers(args);
       code_.Line("std::size_t start = n;  // the current block's first step (none yet)");
       code_.Linef(
           "std::size_t ahead = n > {0}u ? n - {0}u : 0;  // the block ahead: [ahead, start)", b);
       code_.Linef("std::size_t half = 0;   // the buffers' half it goes to: 0 or {}", b);
       code_.Line("std::size_t off = 0;    // step i of the current block is at i + off (mod 2^64)");
-      code_.Open("{  // the first block: the last steps");
-      code_.Line("const std::size_t first = ahead, end = n;");
-      BlockPrefetch();
-      BlockAtoms(args);
-      code_.Close();
+      block("{  // the first block: the last steps", "n");
       code_.Linef("half = {}u;", b);
       code_.Open("for (std::size_t i = n; i-- > 0;) {");
       code_.Open(
@@ -245,11 +249,7 @@ class Printer {
       code_.Linef("off = ({}u - half) - ahead;  // the half written last", b);
       code_.Line("start = ahead;");
       code_.Linef("ahead = start > {0}u ? start - {0}u : 0;", b);
-      code_.Open("if (ahead < start) {  // the steps [first, end)");
-      code_.Line("const std::size_t first = ahead, end = start;");
-      BlockPrefetch();
-      BlockAtoms(args);
-      code_.Close();
+      block("if (ahead < start) {  // the steps [first, end)", "start");
       code_.Linef("half = {}u - half;", b);
       code_.Close();
       if (plan_.sweep().needs_rem) {

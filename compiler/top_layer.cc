@@ -6,16 +6,20 @@
 
 namespace tltl {
 
-std::vector<bool> TopLayerNodes(const FormulaPlan& plan) {
-  const std::size_t size = plan.graph.size();
-  std::vector<std::vector<NodeId>> parents(size);
+std::vector<std::vector<NodeId>> FormulaParents(const FormulaPlan& plan) {
+  std::vector<std::vector<NodeId>> parents(plan.graph.size());
   for (NodeId id : plan.kernel.nodes) {
     const FormulaNode& n = plan.graph[id];
     if (IsLeaf(n.op)) continue;
     parents[n.a].push_back(id);
     if (IsBinary(n.op) && n.b != n.a) parents[n.b].push_back(id);
   }
-  std::vector<bool> top(size, false);
+  return parents;
+}
+
+std::vector<bool> TopLayerNodes(const FormulaPlan& plan,
+                                const std::vector<std::vector<NodeId>>& parents) {
+  std::vector<bool> top(plan.graph.size(), false);
   top[plan.kernel.root] = true;
   const auto& nodes = plan.kernel.nodes;
   for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {  // parents first
@@ -48,7 +52,7 @@ bool ValueIsState(const FormulaPlan& plan, NodeId id) {
 TopLayer PlanTopLayer(const FormulaPlan& plan) {
   TopLayer out;
   if (!plan.linear || plan.has_forward() || plan.args.used) return out;
-  const std::vector<bool> top = TopLayerNodes(plan);
+  const std::vector<bool> top = TopLayerNodes(plan, FormulaParents(plan));
   out.skipped.assign(plan.graph.size(), false);
   for (NodeId id : plan.kernel.nodes) {  // children first
     if (!top[id] || !IsLattice(plan.graph[id].op)) continue;

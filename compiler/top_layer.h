@@ -18,8 +18,13 @@ struct FormulaPlan;
 
 inline bool IsLattice(FormulaOp op) { return op == FormulaOp::kAnd || op == FormulaOp::kOr; }
 
-/// By node id: the root, and the nodes that only top-layer && and || read.
-std::vector<bool> TopLayerNodes(const FormulaPlan& plan);
+/// By node id: the nodes of the plan's kernel that read it as an operand (each once).
+std::vector<std::vector<NodeId>> FormulaParents(const FormulaPlan& plan);
+
+/// By node id: the root, and the nodes that only top-layer && and || read (`parents`:
+/// FormulaParents(plan)).
+std::vector<bool> TopLayerNodes(const FormulaPlan& plan,
+                                const std::vector<std::vector<NodeId>>& parents);
 
 /// The top layer the single value kernel computes after the loop. Node lists are children
 /// first.
