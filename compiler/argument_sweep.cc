@@ -331,10 +331,13 @@ class Planner {
       }
     }
     // The top layer's operands that the sweep computes (in the top layer or not: a node of the
-    // rest of the formula may also be one), children first.
+    // rest of the formula may also be one) and no sweep state holds (ValueIsState), children
+    // first.
     std::vector<bool> kept(size_, false);
     for (NodeId id : out.after) {
-      for (NodeId c : {Node(id).a, Node(id).b}) kept[c] = !out.skipped[c];
+      for (NodeId c : {Node(id).a, Node(id).b}) {
+        kept[c] = !out.skipped[c] && !ValueIsState(plan_, c);
+      }
     }
     for (NodeId id : plan_.kernel.nodes) {
       if (kept[id]) out.kept.push_back(id);

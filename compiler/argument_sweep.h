@@ -40,7 +40,9 @@ struct ArgumentSweep {
   std::vector<Channel> channels;
   std::vector<NodeId> hoisted;  // F/G computed after the loop from their channels
   std::vector<NodeId> after;    // the top layer's && and ||, after the loop
-  std::vector<NodeId> kept;     // the operands of `after` the sweep computes: values at step 0
+  // The operands of `after` the sweep computes whose step-0 value no sweep state holds
+  // (top_layer.h, ValueIsState): their value at the latest step, in a state of their own.
+  std::vector<NodeId> kept;
   // By atom index: swept on its square root's argument only (no root in the sweep), and that
   // root's scalar node.
   std::vector<bool> arg_only;

@@ -286,7 +286,7 @@ class Printer {
     rec.BlockEnds();
     code_.Close();
     if (signal) return;
-    if (args != nullptr) ArgumentsAfter(*args, algebra);
+    if (args != nullptr) ArgumentsAfter(*args, rec, algebra);
     if (top != nullptr) TopLayerAfter(*top, rec, algebra);
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("return {};", algebra.Result("result"));
@@ -641,10 +641,12 @@ class Printer {
   // root's value as `result`.
   // (In the batch kernel inside a loop over the lanes, `al` the lanes' algebra; the root's
   // value then goes to `result[l]`, with the kernels' + 0.0.)
-  void ArgumentsAfter(const ArgumentSweep& args, const Algebra& al) const {
+  void ArgumentsAfter(const ArgumentSweep& args, const RecurrenceEmitter& rec,
+                      const Algebra& al) const {
     auto value = [&](NodeId id) {
+      if (args.skipped[id]) return L(Role::kFinal, id);
       const bool kept = std::find(args.kept.begin(), args.kept.end(), id) != args.kept.end();
-      return kept ? al.State(L(Role::kKept, id)) : L(Role::kFinal, id);
+      return kept ? al.State(L(Role::kKept, id)) : rec.Value(id);  // a state (ValueIsState)
     };
     code_.Line("// The square roots of the hoisted nodes' extreme arguments, and the top layer.");
     for (NodeId v : args.hoisted) {
@@ -1078,14 +1080,18 @@ class Printer {
     code_.Close();
     if (args != nullptr) {
       code_.Open(fmt::format("for (std::size_t l = 0; l < {}; ++l) {{", kLanes));
-      ArgumentsAfter(*args, algebra);
+      ArgumentsAfter(*args, rec, algebra);
       code_.Close();
     }
+    // The result plus 0 or NaN (the result is never -0: `+ 0.0`). clang 14 SLP-vectorizes the
+    // lanes from these stores; with the select `nan_seen[l] != 0 ? NaN : result[l]` there, it
+    // took 4, 2 and 1 lanes at a time through the whole sweep and spilled (task 2's margins
+    // 2.5x slower, the goal sequence 2.4x; docs/codegen.md, "The NaN flag").
     if (plan_.flagged_atoms.empty()) {
       code_.Linef("for (std::size_t l = 0; l < {}; ++l) out[l] = result[l];", kLanes);
     } else {
       code_.Linef("for (std::size_t l = 0; l < {}; ++l)", kLanes);
-      code_.Linef("  out[l] = nan_seen[l] != 0 ? {} : result[l];", kNaN);
+      code_.Linef("  out[l] = result[l] + (nan_seen[l] != 0 ? {} : 0.0);", kNaN);
     }
     code_.Close();
     code_.Line("}  // namespace detail");

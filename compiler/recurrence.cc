@@ -180,11 +180,7 @@ void RecurrenceEmitter::NanFlagUpdate() const {
     }
   }
   const std::string flag = al_.State("nan_seen");
-  if (al_.Lanes()) {
-    code_.Linef("{0} = ({1}) ? 1.0 : {0};", flag, any);
-  } else {  // (the lanes keep the select: both compilers vectorize it into one masked move)
-    code_.Linef("{0} = detail::nan_flag({0}, {1});", flag, any);
-  }
+  code_.Linef("{0} = detail::nan_flag({0}, {1});", flag, any);
 }
 
 void RecurrenceEmitter::Step() const {

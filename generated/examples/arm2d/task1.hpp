@@ -28,8 +28,8 @@
 //     0 sqrt, 4 min/max, 9 add/sub, 3 mul/div, 0 other math, 2 NaN checks; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK1_94D04344D501C913_HPP_
-#define TLTL_GENERATED_TASK1_94D04344D501C913_HPP_
+#ifndef TLTL_GENERATED_TASK1_7E981870E2A4D790_HPP_
+#define TLTL_GENERATED_TASK1_7E981870E2A4D790_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -181,7 +181,8 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double q0 = a22;  // the square root's argument
       const double q1 = a29;  // the square root's argument
       const double q2 = a36;  // the square root's argument
-      nan_seen[l] = (static_cast<int>(std::isunordered(q0, q1)) | (q2 != q2)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(q0, q1))
+          | (q2 != q2));
       qg4[l] = detail::max_fast(q0, qg4[l]);
       qh0[l] = detail::min_fast(qg4[l], qh0[l]);
       qh1[l] = detail::min_fast(q1, qh1[l]);
@@ -197,7 +198,7 @@ inline void phi1_lanes(const double* states, std::size_t n, std::size_t row_stri
     result[l] = fin7 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -960,4 +961,4 @@ struct phi1_spec {
 
 }  // namespace task1
 
-#endif  // TLTL_GENERATED_TASK1_94D04344D501C913_HPP_
+#endif  // TLTL_GENERATED_TASK1_7E981870E2A4D790_HPP_

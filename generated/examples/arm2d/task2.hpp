@@ -39,11 +39,11 @@
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 32 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 20 doubles of state
 //     value kernel: 3 square roots after the loop, and per step
-//     3 sqrt, 26 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 28 doubles of state
+//     3 sqrt, 26 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 22 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_359C69E0219E514B_HPP_
-#define TLTL_GENERATED_TASK2_359C69E0219E514B_HPP_
+#ifndef TLTL_GENERATED_TASK2_1D33C6FA255E7FE6_HPP_
+#define TLTL_GENERATED_TASK2_1D33C6FA255E7FE6_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -152,12 +152,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double qh0 = detail::inf;
   double qh1 = detail::inf;
   double qh2 = detail::inf;
-  double kept9 = 0.0;
-  double kept12 = 0.0;
-  double kept15 = 0.0;
-  double kept23 = 0.0;
-  double kept31 = 0.0;
-  double kept38 = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -354,22 +348,16 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     qh0 = detail::min_fast(q3, qh0);
     qh1 = detail::min_fast(q4, qh1);
     qh2 = detail::min_fast(q5, qh2);
-    kept9 = tv9;
-    kept12 = u12;
-    kept15 = u15;
-    kept23 = g23;
-    kept31 = g31;
-    kept38 = g38;
   }
   // The square roots of the hoisted nodes' extreme arguments, and the top layer.
   const double fin40 = detail::min_fast((detail::scalar_sqrt(qh0) - 0.15) * 0.3367175148507369,
       detail::min_fast((detail::scalar_sqrt(qh1) - 0.15) * 0.35691530512412484,
       (detail::scalar_sqrt(qh2) - 0.15) * 0.33000424883205576));
-  const double fin13 = detail::min_fast(kept9, kept12);
-  const double fin16 = detail::min_fast(fin13, kept15);
-  const double fin24 = detail::min_fast(fin16, kept23);
-  const double fin32 = detail::min_fast(fin24, kept31);
-  const double fin39 = detail::min_fast(fin32, kept38);
+  const double fin13 = detail::min_fast(tv9, u12);
+  const double fin16 = detail::min_fast(fin13, u15);
+  const double fin24 = detail::min_fast(fin16, g23);
+  const double fin32 = detail::min_fast(fin24, g31);
+  const double fin39 = detail::min_fast(fin32, g38);
   const double fin41 = detail::min_fast(fin39, fin40);
   result = fin41;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
@@ -441,18 +429,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
   for (std::size_t k = 0; k < 8; ++k) qh1[k] = detail::inf;
   double qh2[8];
   for (std::size_t k = 0; k < 8; ++k) qh2[k] = detail::inf;
-  double kept9[8];
-  for (std::size_t k = 0; k < 8; ++k) kept9[k] = 0.0;
-  double kept12[8];
-  for (std::size_t k = 0; k < 8; ++k) kept12[k] = 0.0;
-  double kept15[8];
-  for (std::size_t k = 0; k < 8; ++k) kept15[k] = 0.0;
-  double kept23[8];
-  for (std::size_t k = 0; k < 8; ++k) kept23[k] = 0.0;
-  double kept31[8];
-  for (std::size_t k = 0; k < 8; ++k) kept31[k] = 0.0;
-  double kept38[8];
-  for (std::size_t k = 0; k < 8; ++k) kept38[k] = 0.0;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -519,8 +495,8 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double p0 = a33 * 0.3333333333333333;  // / 3.0
       const double p1 = a40 * 0.3333333333333333;  // / 3.0
       const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
-          | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p1))
+          | std::isunordered(p2, q3) | std::isunordered(q4, q5));
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
       tv9[l] = detail::max_fast(detail::min_fast(p0, tm9[l]), tv9[l]);
@@ -561,12 +537,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       qh0[l] = detail::min_fast(q3, qh0[l]);
       qh1[l] = detail::min_fast(q4, qh1[l]);
       qh2[l] = detail::min_fast(q5, qh2[l]);
-      kept9[l] = tv9[l];
-      kept12[l] = u12[l];
-      kept15[l] = u15[l];
-      kept23[l] = g23[l];
-      kept31[l] = g31[l];
-      kept38[l] = g38[l];
     }
   }
   for (std::size_t l = 0; l < 8; ++l) {
@@ -575,16 +545,16 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
         detail::min_fast((detail::scalar_sqrt(qh0[l]) - 0.15) * 0.3367175148507369,
         detail::min_fast((detail::scalar_sqrt(qh1[l]) - 0.15) * 0.35691530512412484,
         (detail::scalar_sqrt(qh2[l]) - 0.15) * 0.33000424883205576));
-    const double fin13 = detail::min_fast(kept9[l], kept12[l]);
-    const double fin16 = detail::min_fast(fin13, kept15[l]);
-    const double fin24 = detail::min_fast(fin16, kept23[l]);
-    const double fin32 = detail::min_fast(fin24, kept31[l]);
-    const double fin39 = detail::min_fast(fin32, kept38[l]);
+    const double fin13 = detail::min_fast(tv9[l], u12[l]);
+    const double fin16 = detail::min_fast(fin13, u15[l]);
+    const double fin24 = detail::min_fast(fin16, g23[l]);
+    const double fin32 = detail::min_fast(fin24, g31[l]);
+    const double fin39 = detail::min_fast(fin32, g38[l]);
     const double fin41 = detail::min_fast(fin39, fin40);
     result[l] = fin41 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1723,4 +1693,4 @@ struct phi2_spec {
 
 }  // namespace task2
 
-#endif  // TLTL_GENERATED_TASK2_359C69E0219E514B_HPP_
+#endif  // TLTL_GENERATED_TASK2_1D33C6FA255E7FE6_HPP_

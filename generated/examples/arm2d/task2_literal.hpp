@@ -34,11 +34,11 @@
 //   phi2: linear: one backward sweep, O(N) time, state independent of N
 //     6 sqrt, 29 min/max, 30 add/sub, 17 mul/div, 0 other math, 3 NaN checks; 17 doubles of state
 //     value kernel: 3 square roots after the loop, and per step
-//     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 25 doubles of state
+//     3 sqrt, 23 min/max, 27 add/sub, 8 mul/div, 0 other math, 3 NaN checks; 19 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 22 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_
-#define TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_
+#ifndef TLTL_GENERATED_TASK2_LITERAL_19BCF55B3E83D54C_HPP_
+#define TLTL_GENERATED_TASK2_LITERAL_19BCF55B3E83D54C_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -138,12 +138,6 @@ inline double phi2(const double* states, std::size_t n) noexcept {
   double qh0 = detail::inf;
   double qh1 = detail::inf;
   double qh2 = detail::inf;
-  double kept9 = 0.0;
-  double kept12 = 0.0;
-  double kept15 = 0.0;
-  double kept21 = 0.0;
-  double kept27 = 0.0;
-  double kept32 = 0.0;
   double result = 0.0;
   double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
@@ -331,22 +325,16 @@ inline double phi2(const double* states, std::size_t n) noexcept {
     qh0 = detail::min_fast(q3, qh0);
     qh1 = detail::min_fast(q4, qh1);
     qh2 = detail::min_fast(q5, qh2);
-    kept9 = tv9;
-    kept12 = u12;
-    kept15 = u15;
-    kept21 = g21;
-    kept27 = g27;
-    kept32 = g32;
   }
   // The square roots of the hoisted nodes' extreme arguments, and the top layer.
   const double fin34 = detail::min_fast((detail::scalar_sqrt(qh0) - 0.15) * 0.3367175148507369,
       detail::min_fast((detail::scalar_sqrt(qh1) - 0.15) * 0.35691530512412484,
       (detail::scalar_sqrt(qh2) - 0.15) * 0.33000424883205576));
-  const double fin13 = detail::min_fast(kept9, kept12);
-  const double fin16 = detail::min_fast(fin13, kept15);
-  const double fin22 = detail::min_fast(fin16, kept21);
-  const double fin28 = detail::min_fast(fin22, kept27);
-  const double fin33 = detail::min_fast(fin28, kept32);
+  const double fin13 = detail::min_fast(tv9, u12);
+  const double fin16 = detail::min_fast(fin13, u15);
+  const double fin22 = detail::min_fast(fin16, g21);
+  const double fin28 = detail::min_fast(fin22, g27);
+  const double fin33 = detail::min_fast(fin28, g32);
   const double fin35 = detail::min_fast(fin33, fin34);
   result = fin35;
   return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
@@ -412,18 +400,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
   for (std::size_t k = 0; k < 8; ++k) qh1[k] = detail::inf;
   double qh2[8];
   for (std::size_t k = 0; k < 8; ++k) qh2[k] = detail::inf;
-  double kept9[8];
-  for (std::size_t k = 0; k < 8; ++k) kept9[k] = 0.0;
-  double kept12[8];
-  for (std::size_t k = 0; k < 8; ++k) kept12[k] = 0.0;
-  double kept15[8];
-  for (std::size_t k = 0; k < 8; ++k) kept15[k] = 0.0;
-  double kept21[8];
-  for (std::size_t k = 0; k < 8; ++k) kept21[k] = 0.0;
-  double kept27[8];
-  for (std::size_t k = 0; k < 8; ++k) kept27[k] = 0.0;
-  double kept32[8];
-  for (std::size_t k = 0; k < 8; ++k) kept32[k] = 0.0;
   double result[8] = {};
   double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
@@ -490,8 +466,8 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double p0 = a33 * 0.3333333333333333;  // / 3.0
       const double p1 = a40 * 0.3333333333333333;  // / 3.0
       const double p2 = a47 * 0.3363363969981562;  // / 2.973213749463701
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, q3)
-          | std::isunordered(q4, q5)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p1))
+          | std::isunordered(p2, q3) | std::isunordered(q4, q5));
       tv8[l] = detail::max_fast(detail::min_fast(p1, tm8[l]), tv8[l]);
       tm8[l] = detail::max_fast(p2, tm8[l]);
       tv9[l] = detail::max_fast(detail::min_fast(p0, tm9[l]), tv9[l]);
@@ -523,12 +499,6 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
       qh0[l] = detail::min_fast(q3, qh0[l]);
       qh1[l] = detail::min_fast(q4, qh1[l]);
       qh2[l] = detail::min_fast(q5, qh2[l]);
-      kept9[l] = tv9[l];
-      kept12[l] = u12[l];
-      kept15[l] = u15[l];
-      kept21[l] = g21[l];
-      kept27[l] = g27[l];
-      kept32[l] = g32[l];
     }
   }
   for (std::size_t l = 0; l < 8; ++l) {
@@ -537,16 +507,16 @@ inline void phi2_lanes(const double* states, std::size_t n, std::size_t row_stri
         detail::min_fast((detail::scalar_sqrt(qh0[l]) - 0.15) * 0.3367175148507369,
         detail::min_fast((detail::scalar_sqrt(qh1[l]) - 0.15) * 0.35691530512412484,
         (detail::scalar_sqrt(qh2[l]) - 0.15) * 0.33000424883205576));
-    const double fin13 = detail::min_fast(kept9[l], kept12[l]);
-    const double fin16 = detail::min_fast(fin13, kept15[l]);
-    const double fin22 = detail::min_fast(fin16, kept21[l]);
-    const double fin28 = detail::min_fast(fin22, kept27[l]);
-    const double fin33 = detail::min_fast(fin28, kept32[l]);
+    const double fin13 = detail::min_fast(tv9[l], u12[l]);
+    const double fin16 = detail::min_fast(fin13, u15[l]);
+    const double fin22 = detail::min_fast(fin16, g21[l]);
+    const double fin28 = detail::min_fast(fin22, g27[l]);
+    const double fin33 = detail::min_fast(fin28, g32[l]);
     const double fin35 = detail::min_fast(fin33, fin34);
     result[l] = fin35 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1658,4 +1628,4 @@ struct phi2_spec {
 
 }  // namespace task2_literal
 
-#endif  // TLTL_GENERATED_TASK2_LITERAL_1F59C4A0AAC73708_HPP_
+#endif  // TLTL_GENERATED_TASK2_LITERAL_19BCF55B3E83D54C_HPP_

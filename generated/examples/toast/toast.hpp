@@ -44,8 +44,8 @@
 //     0 sqrt, 20 min/max, 19 add/sub, 17 mul/div, 2 other math, 8 NaN checks; 7 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 9 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_
-#define TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_
+#ifndef TLTL_GENERATED_TOAST_76D8FB9EA6DCD930_HPP_
+#define TLTL_GENERATED_TOAST_76D8FB9EA6DCD930_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -290,10 +290,10 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
       const double p14 = a63 * 0.31830914183855363;  // / 3.1416
       const double p15 = a65 * 0.01;  // / 100.0
       const double p16 = a67 * 0.01;  // / 100.0
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | std::isunordered(p4, p5) | std::isunordered(p6, p7) | std::isunordered(p8, p9)
-          | std::isunordered(p10, p11) | std::isunordered(p12, p13) | std::isunordered(p14,
-          (i + 1 < n ? p15 : 0.0))) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p1))
+          | std::isunordered(p2, p3) | std::isunordered(p4, p5) | std::isunordered(p6, p7)
+          | std::isunordered(p8, p9) | std::isunordered(p10, p11) | std::isunordered(p12, p13)
+          | std::isunordered(p14, (i + 1 < n ? p15 : 0.0)));
       const double f3 = detail::min_fast(p1, p2);
       const double f6 = detail::min_fast(p3, p4);
       const double f7 = detail::min_fast(f3, f6);
@@ -324,7 +324,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1055,4 +1055,4 @@ struct phi_spec {
 
 }  // namespace toast
 
-#endif  // TLTL_GENERATED_TOAST_AD4A441218769DAD_HPP_
+#endif  // TLTL_GENERATED_TOAST_76D8FB9EA6DCD930_HPP_

@@ -31,8 +31,8 @@
 //     1 sqrt, 4 min/max, 10 add/sub, 7 mul/div, 2 other math, 2 NaN checks; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 3 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_
-#define TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_
+#ifndef TLTL_GENERATED_ARITHMETIC_6AE9ABB16ABCBFF8_HPP_
+#define TLTL_GENERATED_ARITHMETIC_6AE9ABB16ABCBFF8_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -337,8 +337,8 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double p2 = a29 * 0.5;  // / 2.0
       const double p3 = a34 * 0.1;  // / 10.0
       const double p4 = a40 * 0.16666666666666666;  // / 6.0
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | std::isunordered(p2, p3)
-          | (p4 != p4)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p1))
+          | std::isunordered(p2, p3) | (p4 != p4));
       const double f4 = detail::min_fast(p2, p3);
       const double f10 = detail::min_fast(p0, p1);
       g11[l] = detail::max_fast(f10, g11[l]);
@@ -349,7 +349,7 @@ inline void task_lanes(const double* states, std::size_t n, std::size_t row_stri
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -835,8 +835,8 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t row_st
       const double p5 = a41 * 0.5;  // / 2.0
       const double p6 = a45 * 1.052395696491256;  // / 0.950212931632136
       const double p7 = a50 * 0.43429448190325176;  // / 2.302585092994046
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p5)) | std::isunordered(p6, p7)) ? 1.0
-          : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p5))
+          | std::isunordered(p6, p7));
       const double f9 = detail::min_fast(p6, p7);
       const double f15 = detail::max_fast(-p0, p5);
       g16[l] = detail::min_fast(f15, g16[l]);
@@ -846,7 +846,7 @@ inline void gentle_lanes(const double* states, std::size_t n, std::size_t row_st
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1859,4 +1859,4 @@ struct gentle_spec {
 
 }  // namespace arithmetic
 
-#endif  // TLTL_GENERATED_ARITHMETIC_18D40FAEFC63BE02_HPP_
+#endif  // TLTL_GENERATED_ARITHMETIC_6AE9ABB16ABCBFF8_HPP_

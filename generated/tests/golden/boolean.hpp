@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_
-#define TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_
+#define TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -262,7 +262,8 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t row_str
       const double p0 = a18;
       const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
       const double p2 = a17;
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p1)) | (p2 != p2)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p1))
+          | (p2 != p2));
       const double f2 = detail::min_fast(p1, p0);
       g3[l] = detail::max_fast(f2, g3[l]);
       const double f5 = detail::max_fast(-p2, p0);
@@ -272,7 +273,7 @@ inline void grasp_lanes(const double* states, std::size_t n, std::size_t row_str
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -640,7 +641,7 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t row_s
       const double a16 = 0.1 - a14;
       const double p0 = a18;
       const double p1 = a16 * 0.5121475197315839;  // / 1.9525624189766635
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p1 != p1));
       const double f8 = -p0;
       const double f9 = x9[l];  // the operand one step later
       const double f10 = -f9;
@@ -653,7 +654,7 @@ inline void release_lanes(const double* states, std::size_t n, std::size_t row_s
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1178,7 +1179,7 @@ inline void same_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double a18 = (s[2] > 0.5 ? 1.0 : (s[2] <= 0.5 ? -1.0 : s[2]));
       const double p0 = a18;
       const double p2 = a17;
-      nan_seen[l] = (static_cast<int>(std::isunordered(p0, p2))) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p0, p2)));
       const double f5 = detail::max_fast(-p2, p0);
       const double f19 = detail::max_fast(-p0, p2);
       const double f20 = detail::min_fast(f19, f5);
@@ -1187,7 +1188,7 @@ inline void same_lanes(const double* states, std::size_t n, std::size_t row_stri
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -2317,4 +2318,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_E62870042CEEBCA8_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_

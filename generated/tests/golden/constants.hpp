@@ -24,8 +24,8 @@
 //     0 sqrt, 1 min/max, 3 add/sub, 1 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_
-#define TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_
+#ifndef TLTL_GENERATED_CONSTANT_VALUES_86FDC74D52E10E08_HPP_
+#define TLTL_GENERATED_CONSTANT_VALUES_86FDC74D52E10E08_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -133,7 +133,7 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
       const double a36 = a34 * a34;
       const double a38 = detail::mul_add(a35, a35, a36);
       const double q0 = a38;  // the square root's argument
-      nan_seen[l] = ((q0 != q0)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (q0 != q0));
       qh0[l] = detail::min_fast(q0, qh0[l]);
     }
   }
@@ -143,7 +143,7 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
     result[l] = fin1 + 0.0;
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -766,4 +766,4 @@ struct f_spec {
 
 }  // namespace constant_values
 
-#endif  // TLTL_GENERATED_CONSTANT_VALUES_AE0FBE57EFB37639_HPP_
+#endif  // TLTL_GENERATED_CONSTANT_VALUES_86FDC74D52E10E08_HPP_

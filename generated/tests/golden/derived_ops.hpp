@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_E95D897362CF0EA9_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_E95D897362CF0EA9_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -139,7 +139,7 @@ inline void settle_lanes(const double* states, std::size_t n, std::size_t row_st
       const double a7 = detail::mul_add(s[1], s[1], a5);
       const double a9 = 0.25 - a7;
       const double p0 = a9 * 0.25;  // / 4.0
-      nan_seen[l] = ((p0 != p0)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p0 != p0));
       const double f1 = -p0;
       const double f2 = x2[l];  // the operand one step later
       const double f3 = -f2;
@@ -150,7 +150,7 @@ inline void settle_lanes(const double* states, std::size_t n, std::size_t row_st
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1913,4 +1913,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_E95D897362CF0EA9_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_

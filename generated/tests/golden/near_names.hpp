@@ -20,8 +20,8 @@
 //     0 sqrt, 2 min/max, 2 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 4 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_
-#define TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_
+#ifndef TLTL_GENERATED_NEAR_NAMES_E9853C6159D0C814_HPP_
+#define TLTL_GENERATED_NEAR_NAMES_E9853C6159D0C814_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -110,13 +110,13 @@ inline void f_lanes(const double* states, std::size_t n, std::size_t row_stride,
       const double* const s = states + l * stride + i * state_dim;
       const double a4 = s[0] - 0.5;
       const double p0 = a4;
-      nan_seen[l] = ((p0 != p0)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p0 != p0));
       g1[l] = detail::max_fast(p0, g1[l]);
       result[l] = g1[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -256,13 +256,13 @@ inline void f_gradient_lanes(const double* states, std::size_t n, std::size_t ro
       const double* const s = states + l * stride + i * state_dim;
       const double a6 = 0.9 - s[0];
       const double p1 = a6;
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p1 != p1));
       g3[l] = detail::min_fast(p1, g3[l]);
       result[l] = g3[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -411,15 +411,15 @@ inline void g_batch2_lanes(const double* states, std::size_t n, std::size_t row_
       const double a10 = s[0] - 0.7;
       const double p2 = a8;
       const double p3 = a10;
-      nan_seen[l] = (static_cast<int>(std::isunordered((i + 1 < n ? p2 : 0.0), p3))) ? 1.0
-          : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered((i + 1 < n ? p2
+          : 0.0), p3)));
       const double v6 = detail::min_fast(u6[l], p2);
       u6[l] = detail::max_fast(p3, v6);
       result[l] = u6[l] + 0.0;
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1190,4 +1190,4 @@ struct g_batch2_spec {
 
 }  // namespace near_names
 
-#endif  // TLTL_GENERATED_NEAR_NAMES_F7193838C8CB467F_HPP_
+#endif  // TLTL_GENERATED_NEAR_NAMES_E9853C6159D0C814_HPP_

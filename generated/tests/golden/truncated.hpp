@@ -55,8 +55,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
-#define TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
+#ifndef TLTL_GENERATED_TRUNCATED_6EF1159C87F0B1CE_HPP_
+#define TLTL_GENERATED_TRUNCATED_6EF1159C87F0B1CE_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -1096,7 +1096,7 @@ inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t 
       const double a5 = 0.5 - s[1];
       const double p0 = a3;
       const double p1 = a5;
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p1 != p1));
       const double f8 = x8[l];  // the operand one step later
       const double v11 = i + 1 == n ? (-detail::inf) : detail::min(f8, u11[l]);
       u11[l] = detail::max(p1, v11);
@@ -1105,7 +1105,7 @@ inline void shifted_left_lanes(const double* states, std::size_t n, std::size_t 
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1275,7 +1275,7 @@ inline void short_window_left_lanes(const double* states, std::size_t n, std::si
       const double a5 = 0.5 - s[1];
       const double p0 = a3;
       const double p1 = a5;
-      nan_seen[l] = ((p1 != p1)) ? 1.0 : nan_seen[l];
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p1 != p1));
       for (std::size_t k = 1; k > 0; --k) b12[k * 8 + l] = b12[(k - 1) * 8 + l];
       b12[0 * 8 + l] = p0;
       double r12 = b12[0 * 8 + l];
@@ -1288,7 +1288,7 @@ inline void short_window_left_lanes(const double* states, std::size_t n, std::si
     }
   }
   for (std::size_t l = 0; l < 8; ++l)
-    out[l] = nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : result[l];
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -2725,4 +2725,4 @@ struct short_window_left_spec {
 
 }  // namespace truncated
 
-#endif  // TLTL_GENERATED_TRUNCATED_2B69132CAB54455E_HPP_
+#endif  // TLTL_GENERATED_TRUNCATED_6EF1159C87F0B1CE_HPP_

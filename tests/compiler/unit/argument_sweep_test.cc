@@ -72,12 +72,17 @@ TEST(ArgumentSweep, BothOperandsOfALeafRunOnArguments) {
   EXPECT_EQ(p.plan.args.channels[0].leaves.size(), 1u);
 }
 
-TEST(ArgumentSweep, OtherOperandsOfTheTopLayerAreKept) {
+TEST(ArgumentSweep, OtherOperandsOfTheTopLayerAreKeptUnlessAStateHoldsTheirValue) {
+  // The unbounded U and F (rho_max infinite) hold their values at step 0 in their states.
   const Planned p = Plan("G d && ((x > 0) U (y > 0)) || F (y < 0.5)");
   ASSERT_TRUE(p.plan.args.used);
   EXPECT_EQ(ArgumentsOnly(p.plan), 1u);
-  EXPECT_EQ(p.plan.args.kept.size(), 2u);
+  EXPECT_TRUE(p.plan.args.kept.empty());
   EXPECT_EQ(p.plan.args.atoms.size(), 3u);  // x > 0, y > 0, y < 0.5
+  // An atom and an X are values of the latest step only.
+  const Planned q = Plan("G d && (x > 0) && X (y > 0)");
+  ASSERT_TRUE(q.plan.args.used);
+  EXPECT_EQ(q.plan.args.kept.size(), 2u);
 }
 
 TEST(ArgumentSweep, AnAtomTheRestOfTheFormulaReadsIsNotSweptOnItsArgument) {
