@@ -394,6 +394,12 @@ void RecurrenceEmitter::BlockEnds() const {
     code_.Open(fmt::format("if ({} == {}) {{  // the block is complete", at, last));
     const std::string update =
         al_.Set(buf, "k", Op(ev, al_.Get(buf, "k + 1"), al_.Get(buf, "k"), p.covered));
+    // Its suffix min/max, unless this is the last step (i == 0: every time loop counts down),
+    // where no step is left to read them: G[0,100] on its 101 rows (the horizon's clamp)
+    // skipped a scan of 100 that was a third to a half of its time (docs/codegen.md, "The
+    // linear sweep"). Not `&&` in the block's test: clang 14 then turned the run's restart
+    // below into a masked move at every step (F[0,1000] G[0,1000] 25 % slower).
+    code_.Open("if (i != 0) {  // a step follows");
     if (al_.Lanes()) {
       code_.Open(fmt::format("for (std::size_t k = {}; k-- > 0;) {{", last));
       code_.Linef("for (std::size_t l = 0; l < {}; ++l) {}", LaneAlgebra::kLanes, update);
@@ -401,6 +407,7 @@ void RecurrenceEmitter::BlockEnds() const {
     } else {
       code_.Linef("for (std::size_t k = {}; k-- > 0;) {}", last, update);
     }
+    code_.Close();
     if (al_.Exact() && !al_.Lanes()) {  // the next block's run starts from the identity
       code_.Linef("{} = {};", al_.State(L(Role::kRun, id)), al_.Const(ev ? kNegInf : kInf));
     }

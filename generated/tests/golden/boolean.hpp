@@ -32,8 +32,8 @@
 //     0 sqrt, 4 min/max, 3 add/sub, 0 mul/div, 1 other math, 1 NaN check; 2 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon infinite: reads every row
-#ifndef TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_
-#define TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_
+#ifndef TLTL_GENERATED_BOOLEAN_C69D5402BEFC2459_HPP_
+#define TLTL_GENERATED_BOOLEAN_C69D5402BEFC2459_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -885,7 +885,9 @@ inline double toggles(const double* states, std::size_t n) noexcept {
     x13 = p0;
     result = f18;
     if (pos18 == 4) {  // the block is complete
-      for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      }
       run18 = detail::inf;
     }
     pos18 = pos18 == 4 ? 0 : pos18 + 1;
@@ -947,9 +949,11 @@ inline void toggles_lanes(const double* states, std::size_t n, std::size_t row_s
       result[l] = f18 + 0.0;
     }
     if ((n - 1 - i) % 5 == 4) {  // the block is complete
-      for (std::size_t k = 4; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b18[k * 8 + l] = detail::min(b18[(k + 1) * 8 + l],
-            b18[k * 8 + l]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 4; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b18[k * 8 + l] = detail::min(b18[(k + 1) * 8 + l],
+              b18[k * 8 + l]);
+        }
       }
     }
   }
@@ -1071,7 +1075,9 @@ inline void toggles_signal(const double* states, std::size_t n, double* out) noe
     x13 = p0;
     out[i] = f18 + 0.0;
     if (pos18 == 4) {  // the block is complete
-      for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 4; k-- > 0;) b18[k] = detail::min(b18[k + 1], b18[k]);
+      }
       run18 = detail::inf;
     }
     pos18 = pos18 == 4 ? 0 : pos18 + 1;
@@ -1994,7 +2000,9 @@ inline gv toggles_eval(const double* states, std::size_t n, C& cx, double*) noex
     x13 = l0;
     result = f18;
     if (pos18 == 4) {  // the block is complete
-      for (std::size_t k = 4; k-- > 0;) b18.set(k, cx.min(b18.get(k + 1), b18.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 4; k-- > 0;) b18.set(k, cx.min(b18.get(k + 1), b18.get(k)));
+      }
     }
     pos18 = pos18 == 4 ? 0 : pos18 + 1;
   }
@@ -2318,4 +2326,4 @@ struct same_spec {
 
 }  // namespace boolean
 
-#endif  // TLTL_GENERATED_BOOLEAN_E83A699362F36A43_HPP_
+#endif  // TLTL_GENERATED_BOOLEAN_C69D5402BEFC2459_HPP_

@@ -31,8 +31,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -284,7 +284,9 @@ inline double agree(const double* states, std::size_t n) noexcept {
     const double f11 = w11;
     result = f11;
     if (pos11 == 10) {  // the block is complete
-      for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      }
       run11 = detail::inf;
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
@@ -343,9 +345,11 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t row_str
       result[l] = f11 + 0.0;
     }
     if ((n - 1 - i) % 11 == 10) {  // the block is complete
-      for (std::size_t k = 10; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b11[k * 8 + l] = detail::min(b11[(k + 1) * 8 + l],
-            b11[k * 8 + l]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 10; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b11[k * 8 + l] = detail::min(b11[(k + 1) * 8 + l],
+              b11[k * 8 + l]);
+        }
       }
     }
   }
@@ -424,7 +428,9 @@ inline void agree_signal(const double* states, std::size_t n, double* out) noexc
     const double f11 = w11;
     out[i] = f11 + 0.0;
     if (pos11 == 10) {  // the block is complete
-      for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+      }
       run11 = detail::inf;
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
@@ -502,7 +508,9 @@ inline double differ(const double* states, std::size_t n) noexcept {
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     result = f18;
     if (pos18 == 18) {  // the block is complete
-      for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      }
       run18 = (-detail::inf);
     }
     pos18 = pos18 == 18 ? 0 : pos18 + 1;
@@ -566,9 +574,11 @@ inline void differ_lanes(const double* states, std::size_t n, std::size_t row_st
       result[l] = f18 + 0.0;
     }
     if ((n - 1 - i) % 19 == 18) {  // the block is complete
-      for (std::size_t k = 18; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b18[k * 8 + l] = detail::max(b18[(k + 1) * 8 + l],
-            b18[k * 8 + l]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 18; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b18[k * 8 + l] = detail::max(b18[(k + 1) * 8 + l],
+              b18[k * 8 + l]);
+        }
       }
     }
   }
@@ -654,7 +664,9 @@ inline void differ_signal(const double* states, std::size_t n, double* out) noex
     const double f18 = rem < 2 ? (-detail::rho_max) : d18[(n - i) % 3];  // empty window
     out[i] = f18 + 0.0;
     if (pos18 == 18) {  // the block is complete
-      for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 18; k-- > 0;) b18[k] = detail::max(b18[k + 1], b18[k]);
+      }
       run18 = (-detail::inf);
     }
     pos18 = pos18 == 18 ? 0 : pos18 + 1;
@@ -1342,7 +1354,9 @@ inline gv agree_eval(const double* states, std::size_t n, C& cx, double*) noexce
     const gv f11 = w11;
     result = f11;
     if (pos11 == 10) {  // the block is complete
-      for (std::size_t k = 10; k-- > 0;) b11.set(k, cx.min(b11.get(k + 1), b11.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 10; k-- > 0;) b11.set(k, cx.min(b11.get(k + 1), b11.get(k)));
+      }
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
@@ -1536,7 +1550,9 @@ inline gv differ_eval(const double* states, std::size_t n, C& cx, double*) noexc
     const gv f18 = rem < 2 ? cx.cst(-detail::rho_max) : d18.get((n - i) % 3);  // empty window
     result = f18;
     if (pos18 == 18) {  // the block is complete
-      for (std::size_t k = 18; k-- > 0;) b18.set(k, cx.max(b18.get(k + 1), b18.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 18; k-- > 0;) b18.set(k, cx.max(b18.get(k + 1), b18.get(k)));
+      }
     }
     pos18 = pos18 == 18 ? 0 : pos18 + 1;
   }
@@ -1913,4 +1929,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_8F1A9C49A4743B2E_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_

@@ -17,8 +17,8 @@
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_79FB406E87CCF707_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_79FB406E87CCF707_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -81,7 +81,9 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
     const double f1 = w1;
     result = f1;
     if (pos1 == wd1 - 1) {  // the block is complete
-      for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
       run1 = detail::inf;
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
@@ -168,7 +170,9 @@ inline void long_hold_signal(const double* states, std::size_t n, double* out,
     const double f1 = w1;
     out[i] = f1 + 0.0;
     if (pos1 == wd1 - 1) {  // the block is complete
-      for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
       run1 = detail::inf;
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
@@ -255,7 +259,9 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
     const double f2 = w2;
     result = f2;
     if (pos2 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      }
       run2 = detail::inf;
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
@@ -309,9 +315,11 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t ro
       result[l] = f2 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l],
-            b2[k * 8 + l]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l],
+              b2[k * 8 + l]);
+        }
       }
     }
   }
@@ -381,7 +389,9 @@ inline void short_hold_signal(const double* states, std::size_t n, double* out) 
     const double f2 = w2;
     out[i] = f2 + 0.0;
     if (pos2 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+      }
       run2 = detail::inf;
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
@@ -610,7 +620,9 @@ inline gv long_hold_eval(const double* states, std::size_t n, C& cx, double* wor
     const gv f1 = w1;
     result = f1;
     if (pos1 == wd1 - 1) {  // the block is complete
-      for (std::size_t k = wd1 - 1; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd1 - 1; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+      }
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
@@ -797,7 +809,9 @@ inline gv short_hold_eval(const double* states, std::size_t n, C& cx, double*) n
     const gv f2 = w2;
     result = f2;
     if (pos2 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b2.set(k, cx.min(b2.get(k + 1), b2.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b2.set(k, cx.min(b2.get(k + 1), b2.get(k)));
+      }
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
@@ -955,4 +969,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_79FB406E87CCF707_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_

@@ -39,8 +39,8 @@
 //     over time: signal one evaluation per suffix (N^2); monitor and prefix O(1) per row, 6 doubles
 //   of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_
-#define TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_
+#ifndef TLTL_GENERATED_PAST_1EF2A64B01FE6EB0_HPP_
+#define TLTL_GENERATED_PAST_1EF2A64B01FE6EB0_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -289,7 +289,9 @@ inline double edge(const double* states, std::size_t n, double* work) noexcept {
     x6 = p2;
     t11[n - 1 - i] = f11;
     if (pos10 == wd10 - 1) {  // the block is complete
-      for (std::size_t k = wd10 - 1; k-- > 0;) b10[k] = detail::min(b10[k + 1], b10[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd10 - 1; k-- > 0;) b10[k] = detail::min(b10[k + 1], b10[k]);
+      }
       run10 = detail::inf;
     }
     pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
@@ -682,7 +684,9 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     x24 = f23;
     t27[n - 1 - i] = f27;
     if (pos21 == wd21 - 1) {  // the block is complete
-      for (std::size_t k = wd21 - 1; k-- > 0;) b21[k] = detail::max(b21[k + 1], b21[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd21 - 1; k-- > 0;) b21[k] = detail::max(b21[k + 1], b21[k]);
+      }
       run21 = (-detail::inf);
     }
     pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
@@ -696,7 +700,9 @@ inline double window(const double* states, std::size_t n, double* work) noexcept
     const double f28 = rem < 2 ? (-detail::rho_max) : d28[(n - i) % (lo28 + 1)];  // empty window
     result = f28;
     if (pos28 == wd28 - 1) {  // the block is complete
-      for (std::size_t k = wd28 - 1; k-- > 0;) b28[k] = detail::max(b28[k + 1], b28[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd28 - 1; k-- > 0;) b28[k] = detail::max(b28[k + 1], b28[k]);
+      }
       run28 = (-detail::inf);
     }
     pos28 = pos28 == wd28 - 1 ? 0 : pos28 + 1;
@@ -1247,7 +1253,9 @@ inline gv edge_eval(const double* states, std::size_t n, C& cx, double* work) no
     x6 = l2;
     t11.set(n - 1 - i, f11);
     if (pos10 == wd10 - 1) {  // the block is complete
-      for (std::size_t k = wd10 - 1; k-- > 0;) b10.set(k, cx.min(b10.get(k + 1), b10.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd10 - 1; k-- > 0;) b10.set(k, cx.min(b10.get(k + 1), b10.get(k)));
+      }
     }
     pos10 = pos10 == wd10 - 1 ? 0 : pos10 + 1;
   }
@@ -1646,7 +1654,9 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     x24 = f23;
     t27.set(n - 1 - i, f27);
     if (pos21 == wd21 - 1) {  // the block is complete
-      for (std::size_t k = wd21 - 1; k-- > 0;) b21.set(k, cx.max(b21.get(k + 1), b21.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd21 - 1; k-- > 0;) b21.set(k, cx.max(b21.get(k + 1), b21.get(k)));
+      }
     }
     pos21 = pos21 == wd21 - 1 ? 0 : pos21 + 1;
   }
@@ -1660,7 +1670,9 @@ inline gv window_eval(const double* states, std::size_t n, C& cx, double* work) 
     const gv f28 = rem < 2 ? cx.cst(-detail::rho_max) : d28.get((n - i) % (lo28 + 1));
     result = f28;
     if (pos28 == wd28 - 1) {  // the block is complete
-      for (std::size_t k = wd28 - 1; k-- > 0;) b28.set(k, cx.max(b28.get(k + 1), b28.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = wd28 - 1; k-- > 0;) b28.set(k, cx.max(b28.get(k + 1), b28.get(k)));
+      }
     }
     pos28 = pos28 == wd28 - 1 ? 0 : pos28 + 1;
   }
@@ -1825,4 +1837,4 @@ struct window_spec {
 
 }  // namespace past
 
-#endif  // TLTL_GENERATED_PAST_01A76A3A2D27CF34_HPP_
+#endif  // TLTL_GENERATED_PAST_1EF2A64B01FE6EB0_HPP_

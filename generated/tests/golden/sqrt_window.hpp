@@ -12,8 +12,8 @@
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_50588F837908E867_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_50588F837908E867_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -131,7 +131,9 @@ inline double phi(const double* states, std::size_t n) noexcept {
     const double f1 = w1;
     result = f1;
     if (pos1 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
       run1 = detail::inf;
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
@@ -196,9 +198,11 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
       result[l] = f1 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) {
-        for (std::size_t l = 0; l < 8; ++l) b1[k * 8 + l] = detail::min(b1[(k + 1) * 8 + l],
-            b1[k * 8 + l]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) {
+          for (std::size_t l = 0; l < 8; ++l) b1[k * 8 + l] = detail::min(b1[(k + 1) * 8 + l],
+              b1[k * 8 + l]);
+        }
       }
     }
   }
@@ -326,7 +330,9 @@ inline void phi_signal(const double* states, std::size_t n, double* out) noexcep
     const double f1 = w1;
     out[i] = f1 + 0.0;
     if (pos1 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+      }
       run1 = detail::inf;
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
@@ -652,7 +658,9 @@ inline gv phi_eval(const double* states, std::size_t n, C& cx, double*) noexcept
     const gv f1 = w1;
     result = f1;
     if (pos1 == 9) {  // the block is complete
-      for (std::size_t k = 9; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+      if (i != 0) {  // a step follows
+        for (std::size_t k = 9; k-- > 0;) b1.set(k, cx.min(b1.get(k + 1), b1.get(k)));
+      }
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
@@ -810,4 +818,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_50588F837908E867_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
