@@ -750,7 +750,6 @@ class Printer {
       Lanes();
       code_.Line("");
       Batch();
-      OverTime();
       return;
     }
     if (!plan_.pre.empty()) {
@@ -764,7 +763,6 @@ class Printer {
     Exact();
     code_.Line("");
     AllocatingWrappers();
-    OverTime();
   }
 
   // ---- the kernels over time --------------------------------------------------------------
@@ -1657,8 +1655,9 @@ class Printer {
 }  // namespace
 
 void PrintKey(const FormulaKernels& k, CodeWriter& code) { Printer(k, code).Key(); }
-void PrintExactKernels(const FormulaKernels& k, CodeWriter& code) {
-  Printer(k, code).ExactKernels();
+void PrintExactKernels(const FormulaKernels& k, const FormulaKernels& value, CodeWriter& code) {
+  Printer(value, code).ExactKernels();
+  Printer(k, code).OverTime();
 }
 void PrintGenericKernels(const FormulaKernels& k, CodeWriter& code, KernelSet set) {
   Printer(k, code).GenericKernels(set);

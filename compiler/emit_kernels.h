@@ -29,8 +29,9 @@ struct FormulaKernels {
 
 /// The key above a formula's kernels: its variables and the source text they stand for.
 void PrintKey(const FormulaKernels& k, CodeWriter& code);
-/// NAME (and NAME_work_size, the work-memory form) and NAME_batch.
-void PrintExactKernels(const FormulaKernels& k, CodeWriter& code);
+/// NAME (and NAME_work_size, the work-memory form) and NAME_batch from `value`'s plan (the
+/// value kernels' own: LowerFormula), then the kernels over time from `k`'s.
+void PrintExactKernels(const FormulaKernels& k, const FormulaKernels& value, CodeWriter& code);
 /// detail::NAME_eval, NAME_grad_work_size and NAME_grad, and for KernelSet::kAll NAME_smooth
 /// and NAME_smooth_grad.
 void PrintGenericKernels(const FormulaKernels& k, CodeWriter& code, KernelSet set);

@@ -127,8 +127,9 @@ namespace {
 
 class Lowering {
  public:
-  Lowering(const Model& model, const FormulaDef& def, std::vector<PrePass> pre = {})
-      : model_(model) {
+  Lowering(const Model& model, const FormulaDef& def, std::vector<PrePass> pre = {},
+           bool value_kernels = false)
+      : model_(model), value_kernels_(value_kernels) {
     plan_.def = &def;
     std::vector<bool> pre_evaluated(model.formulas.nodes().size(), false);
     std::vector<bool> per_column = pre_evaluated;
@@ -393,6 +394,15 @@ class Lowering {
   // for such a left operand even when the U/T is covered, NodePlan::nan_at_last).
   void PlanNanFlag() {
     const std::size_t size = model_.formulas.nodes().size();
+    // For the value kernels of a formula of finite horizon H (which read the rows 0..min(n-1,
+    // H) only, so n - 1 <= H): consumed at every step 0 .. upto[id] (-1: not known to be).
+    // The root is consumed at step 0, a connective passes its own on, and F[0,h] / G[0,h]
+    // consumed at 0 .. u consume their operand at 0 .. u + h. An atom with upto >= H is
+    // consumed at every row the kernel reads: NaN-checked, as one consumed at every step.
+    const bool ranges = value_kernels_ && plan_.horizon != kInfiniteHorizon &&
+                        !plan_.has_forward() && plan_.pre.empty();
+    std::vector<std::int64_t> upto(size, -1);
+    if (ranges) upto[plan_.kernel.root] = 0;
     std::vector<bool> at_zero(size, false);    // consumed at step 0 of the window [0, n-1]
     std::vector<bool> always(size, false);     // consumed at every step 0 .. n-1
     std::vector<bool> but_last(size, false);   // consumed at every step 0 .. n-2
@@ -445,6 +455,7 @@ class Lowering {
         }
         continue;
       }
+      const std::int64_t u = upto[*it];
       switch (n.op) {
         case FormulaOp::kNot:
         case FormulaOp::kAnd:
@@ -452,6 +463,8 @@ class Lowering {
         case FormulaOp::kImplies:
           pass(n.a, zero, all, most, last);
           if (IsBinary(n.op)) pass(n.b, zero, all, most, last);
+          upto[n.a] = std::max(upto[n.a], u);
+          if (IsBinary(n.op)) upto[n.b] = std::max(upto[n.b], u);
           break;
         case FormulaOp::kEventually:
         case FormulaOp::kAlways:
@@ -460,6 +473,12 @@ class Lowering {
             pass(n.a, zero || all, zero || all, false, true);
           } else {
             pass(n.a, n.lo == 0 && zero, n.lo == 0 && all, false, true);
+            const std::int64_t hi = static_cast<std::int64_t>(
+                std::min<std::uint64_t>(n.hi, static_cast<std::uint64_t>(kInfiniteHorizon - 1)));
+            if (u >= 0 && n.lo == 0) {
+              upto[n.a] =
+                  std::max(upto[n.a], u > kInfiniteHorizon - 1 - hi ? kInfiniteHorizon : u + hi);
+            }
           }
           break;
         case FormulaOp::kUntil:
@@ -491,7 +510,7 @@ class Lowering {
           p.covered = true;
           break;
         case FormulaOp::kAtom:
-          if (always[id]) {
+          if (always[id] || (ranges && upto[id] >= plan_.horizon)) {
             p.covered = true;
             plan_.flagged_atoms.push_back(n.a);
           } else if (but_last[id] && !last_read[id]) {
@@ -991,6 +1010,7 @@ class Lowering {
   }
 
   const Model& model_;
+  const bool value_kernels_;  // the plan of NAME and NAME_batch only (LowerFormula)
   FormulaPlan plan_;
   std::map<NodeId, SoftBound> bounds_;
 };
@@ -1125,7 +1145,8 @@ class Approaches {
 };
 
 // The plan of formula `def` of frame `frame` by `approach`.
-FormulaPlan LowerBy(Approaches& all, int frame, const FormulaDef& def, const Approach& approach) {
+FormulaPlan LowerBy(Approaches& all, int frame, const FormulaDef& def, const Approach& approach,
+                    bool value_kernels = false) {
   const int planned = approach.flip ? 1 - frame : frame;
   const Model& model = all.In(planned);
   std::vector<PrePass> pre;
@@ -1139,7 +1160,8 @@ FormulaPlan LowerBy(Approaches& all, int frame, const FormulaDef& def, const App
     pass.def = std::move(sub);
     pre.push_back(std::move(pass));
   }
-  FormulaPlan plan = Lowering(model, def, std::move(pre)).Run();
+  // (A mirrored plan's horizon is not the formula's: the value kernels' ranges only unflipped.)
+  FormulaPlan plan = Lowering(model, def, std::move(pre), value_kernels && !approach.flip).Run();
   if (approach.flip) {
     // rho(phi, 0, 0, n-1; s) = rho(mirror, n-1, 0, n-1; reversed s): the mirror's plan, its
     // rows read from the last.
@@ -1159,10 +1181,10 @@ std::string UnsupportedPast(const Model& model, NodeId root) {
   return all.For(0, root)->why;
 }
 
-FormulaPlan LowerFormula(const Model& model, const FormulaDef& def) {
+FormulaPlan LowerFormula(const Model& model, const FormulaDef& def, bool value_kernels) {
   Approaches all(model);
   const std::shared_ptr<const Approach> approach = all.For(0, def.root);
-  FormulaPlan plan = LowerBy(all, 0, def, *approach);
+  FormulaPlan plan = LowerBy(all, 0, def, *approach, value_kernels);
   // The horizon is the formula's own, and so is the monitor (which re-evaluates the prefix
   // when the formula is outside its fragment).
   if (plan.reversed || !plan.pre.empty()) {

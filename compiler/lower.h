@@ -263,8 +263,11 @@ inline const Model& PlannedModel(const Model& model, const FormulaPlan& plan) {
 /// a mul_add's x, y and c, or the node's operands.
 std::vector<NodeId> StatementOperands(const Model& model, const FormulaPlan& plan, NodeId id);
 
-/// Plans the kernels of formula `def`.
-FormulaPlan LowerFormula(const Model& model, const FormulaDef& def);
+/// Plans the kernels of formula `def`. With `value_kernels`, the plan of the value kernels
+/// (NAME and NAME_batch) only: they read the rows 0..min(n-1, H) of a formula of finite horizon
+/// H and return the root's value at step 0, so an atom that value consumes at every one of
+/// those rows is NaN-checked too (lower.cc, PlanNanFlag; docs/codegen.md, "The NaN flag").
+FormulaPlan LowerFormula(const Model& model, const FormulaDef& def, bool value_kernels = false);
 
 /// The kernel class line's addition for the loops before the sweep: "" (none), ", after a
 /// forward pass (past-time operators)", ", after 2 passes over the steps (...)", or the time

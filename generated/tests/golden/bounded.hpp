@@ -19,6 +19,8 @@
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
 //   hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math; 4 doubles of state
+//     value kernel: its atom NaN-checked on the rows to the horizon, and per step
+//     0 sqrt, 3 min/max, 1 add/sub, 1 mul/div, 0 other math, 1 NaN check; 5 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
 //   until_bounded: linear: one backward sweep, O(N) time, state independent of N
@@ -33,8 +35,8 @@
 //     0 sqrt, 0 min/max, 1 add/sub, 1 mul/div, 0 other math; 3 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 3 steps: reads rows 0..min(n-1, 3)
-#ifndef TLTL_GENERATED_BOUNDED_7C8786F7170EC6B1_HPP_
-#define TLTL_GENERATED_BOUNDED_7C8786F7170EC6B1_HPP_
+#ifndef TLTL_GENERATED_BOUNDED_E5ED48E499BA4FD3_HPP_
+#define TLTL_GENERATED_BOUNDED_E5ED48E499BA4FD3_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -248,18 +250,20 @@ inline double hold(const double* states, std::size_t n) noexcept {
   double b3[4];
   for (std::size_t k = 0; k < 4; ++k) b3[k] = detail::inf;
   double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a7 = s[1] - 0.5;
     const double p1 = a7 * 0.5;  // / 2.0
+    nan_seen = detail::nan_flag(nan_seen, (p1 != p1));
     for (std::size_t k = 3; k > 0; --k) b3[k] = b3[k - 1];
     b3[0] = p1;
     double r3 = b3[0];
-    for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k]);
+    for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min_fast(r3, b3[k]);
     const double f3 = r3;
     result = f3;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `hold(states, n, work)` needs for n steps: none.
@@ -288,6 +292,7 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t row_stri
   double b3[32];
   for (std::size_t k = 0; k < 32; ++k) b3[k] = detail::inf;
   double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
 #if defined(__clang__) && defined(__AVX512F__)
 #pragma clang loop unroll(full)
@@ -298,15 +303,17 @@ inline void hold_lanes(const double* states, std::size_t n, std::size_t row_stri
       const double* const s = states + l * stride + i * state_dim;
       const double a7 = s[1] - 0.5;
       const double p1 = a7 * 0.5;  // / 2.0
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p1 != p1));
       for (std::size_t k = 3; k > 0; --k) b3[k * 8 + l] = b3[(k - 1) * 8 + l];
       b3[0 * 8 + l] = p1;
       double r3 = b3[0 * 8 + l];
-      for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min(r3, b3[k * 8 + l]);
+      for (std::size_t k = 1; k <= 3; ++k) r3 = detail::min_fast(r3, b3[k * 8 + l]);
       const double f3 = r3;
       result[l] = f3 + 0.0;
     }
   }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -2104,4 +2111,4 @@ struct chain_spec {
 
 }  // namespace bounded
 
-#endif  // TLTL_GENERATED_BOUNDED_7C8786F7170EC6B1_HPP_
+#endif  // TLTL_GENERATED_BOUNDED_E5ED48E499BA4FD3_HPP_

@@ -19,6 +19,8 @@
 //     horizon infinite: reads every row
 //   agree: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 6 min/max, 4 add/sub, 2 mul/div, 0 other math; 13 doubles of state
+//     value kernel: atoms NaN-checked on the rows to the horizon, and per step
+//     0 sqrt, 6 min/max, 4 add/sub, 2 mul/div, 0 other math, 1 NaN check; 14 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 10 steps: reads rows 0..min(n-1, 10)
 //   differ: linear: one backward sweep, O(N) time, state independent of N
@@ -31,8 +33,8 @@
 //   and re-evaluates the prefix at each push (outside the constant-memory fragment: `U` or `T` with
 //   a temporal left operand)
 //     horizon 5 steps: reads rows 0..min(n-1, 5)
-#ifndef TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_
-#define TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_
+#ifndef TLTL_GENERATED_DERIVED_OPS_E63FB35456E6C460_HPP_
+#define TLTL_GENERATED_DERIVED_OPS_E63FB35456E6C460_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -269,29 +271,31 @@ inline double agree(const double* states, std::size_t n) noexcept {
   double run11 = detail::inf;
   std::size_t pos11 = 0;  // position in the block
   double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a11 = s[0];
     const double a12 = s[1];
     const double p1 = a11 * 0.5;  // / 2.0
     const double p2 = a12 * 0.5;  // / 2.0
-    const double f8 = detail::max(-p1, p2);
-    const double f9 = detail::max(-p2, p1);
-    const double f10 = detail::min(f8, f9);
+    nan_seen = detail::nan_flag(nan_seen, static_cast<int>(std::isunordered(p1, p2)));
+    const double f8 = detail::max_fast(-p1, p2);
+    const double f9 = detail::max_fast(-p2, p1);
+    const double f10 = detail::min_fast(f8, f9);
     b11[pos11] = f10;
-    run11 = detail::min(f10, run11);
-    const double w11 = detail::min(run11, b11[pos11 + 1]);
+    run11 = detail::min_fast(run11, f10);
+    const double w11 = detail::min_fast(run11, b11[pos11 + 1]);
     const double f11 = w11;
     result = f11;
     if (pos11 == 10) {  // the block is complete
       if (i != 0) {  // a step follows
-        for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min(b11[k + 1], b11[k]);
+        for (std::size_t k = 10; k-- > 0;) b11[k] = detail::min_fast(b11[k + 1], b11[k]);
       }
       run11 = detail::inf;
     }
     pos11 = pos11 == 10 ? 0 : pos11 + 1;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `agree(states, n, work)` needs for n steps: none.
@@ -322,6 +326,7 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t row_str
   double run11[8];
   for (std::size_t k = 0; k < 8; ++k) run11[k] = detail::inf;
   double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
 #if defined(__clang__) && defined(__AVX512F__)
 #pragma clang loop unroll(full)
@@ -334,26 +339,28 @@ inline void agree_lanes(const double* states, std::size_t n, std::size_t row_str
       const double a12 = s[1];
       const double p1 = a11 * 0.5;  // / 2.0
       const double p2 = a12 * 0.5;  // / 2.0
-      const double f8 = detail::max(-p1, p2);
-      const double f9 = detail::max(-p2, p1);
-      const double f10 = detail::min(f8, f9);
+      nan_seen[l] = detail::nan_flag(nan_seen[l], static_cast<int>(std::isunordered(p1, p2)));
+      const double f8 = detail::max_fast(-p1, p2);
+      const double f9 = detail::max_fast(-p2, p1);
+      const double f10 = detail::min_fast(f8, f9);
       const std::size_t pos11 = (n - 1 - i) % 11;  // position in the block
       b11[pos11 * 8 + l] = f10;
-      run11[l] = detail::min(f10, pos11 == 0 ? detail::inf : run11[l]);
-      const double w11 = detail::min(run11[l], b11[(pos11 + 1) * 8 + l]);
+      run11[l] = detail::min_fast(f10, pos11 == 0 ? detail::inf : run11[l]);
+      const double w11 = detail::min_fast(run11[l], b11[(pos11 + 1) * 8 + l]);
       const double f11 = w11;
       result[l] = f11 + 0.0;
     }
     if ((n - 1 - i) % 11 == 10) {  // the block is complete
       if (i != 0) {  // a step follows
         for (std::size_t k = 10; k-- > 0;) {
-          for (std::size_t l = 0; l < 8; ++l) b11[k * 8 + l] = detail::min(b11[(k + 1) * 8 + l],
-              b11[k * 8 + l]);
+          for (std::size_t l = 0; l < 8; ++l) b11[k * 8 + l] =
+              detail::min_fast(b11[(k + 1) * 8 + l], b11[k * 8 + l]);
         }
       }
     }
   }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -1929,4 +1936,4 @@ struct mixed_spec {
 
 }  // namespace derived_ops
 
-#endif  // TLTL_GENERATED_DERIVED_OPS_1C54CDECA3F3F586_HPP_
+#endif  // TLTL_GENERATED_DERIVED_OPS_E63FB35456E6C460_HPP_

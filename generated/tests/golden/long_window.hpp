@@ -11,14 +11,19 @@
 //   long_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 1 doubles of state, and 1 + min(n,
 //   1000) in work memory
+//     value kernel: its atom NaN-checked on the rows to the horizon, and per step
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 2 doubles of state, and 1
+//   + min(n, 1000) in work memory
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 999 steps: reads rows 0..min(n-1, 999)
 //   short_hold: linear: one backward sweep, O(N) time, state independent of N
 //     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
+//     value kernel: its atom NaN-checked on the rows to the horizon, and per step
+//     0 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 13 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_
-#define TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_
+#ifndef TLTL_GENERATED_LONG_WINDOW_81AE8B1BE87433C0_HPP_
+#define TLTL_GENERATED_LONG_WINDOW_81AE8B1BE87433C0_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -71,24 +76,26 @@ inline double long_hold(const double* states, std::size_t n, double* work) noexc
   double run1 = detail::inf;
   std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     b1[pos1] = p0;
-    run1 = detail::min(p0, run1);
-    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    run1 = detail::min_fast(run1, p0);
+    const double w1 = detail::min_fast(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
     if (pos1 == wd1 - 1) {  // the block is complete
       if (i != 0) {  // a step follows
-        for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+        for (std::size_t k = wd1 - 1; k-- > 0;) b1[k] = detail::min_fast(b1[k + 1], b1[k]);
       }
       run1 = detail::inf;
     }
     pos1 = pos1 == wd1 - 1 ? 0 : pos1 + 1;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// rho(long_hold, 0, n-1), allocating the work memory (NaN if that fails).
@@ -249,24 +256,26 @@ inline double short_hold(const double* states, std::size_t n) noexcept {
   double run2 = detail::inf;
   std::size_t pos2 = 0;  // position in the block
   double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     const double* const s = states + i * state_dim;
     const double a2 = 1.0 - s[0];
     const double p0 = a2;
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     b2[pos2] = p0;
-    run2 = detail::min(p0, run2);
-    const double w2 = detail::min(run2, b2[pos2 + 1]);
+    run2 = detail::min_fast(run2, p0);
+    const double w2 = detail::min_fast(run2, b2[pos2 + 1]);
     const double f2 = w2;
     result = f2;
     if (pos2 == 9) {  // the block is complete
       if (i != 0) {  // a step follows
-        for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min(b2[k + 1], b2[k]);
+        for (std::size_t k = 9; k-- > 0;) b2[k] = detail::min_fast(b2[k + 1], b2[k]);
       }
       run2 = detail::inf;
     }
     pos2 = pos2 == 9 ? 0 : pos2 + 1;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `short_hold(states, n, work)` needs for n steps: none.
@@ -297,6 +306,7 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t ro
   double run2[8];
   for (std::size_t k = 0; k < 8; ++k) run2[k] = detail::inf;
   double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
 #if defined(__clang__) && defined(__AVX512F__)
 #pragma clang loop unroll(full)
@@ -307,23 +317,25 @@ inline void short_hold_lanes(const double* states, std::size_t n, std::size_t ro
       const double* const s = states + l * stride + i * state_dim;
       const double a2 = 1.0 - s[0];
       const double p0 = a2;
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p0 != p0));
       const std::size_t pos2 = (n - 1 - i) % 10;  // position in the block
       b2[pos2 * 8 + l] = p0;
-      run2[l] = detail::min(p0, pos2 == 0 ? detail::inf : run2[l]);
-      const double w2 = detail::min(run2[l], b2[(pos2 + 1) * 8 + l]);
+      run2[l] = detail::min_fast(p0, pos2 == 0 ? detail::inf : run2[l]);
+      const double w2 = detail::min_fast(run2[l], b2[(pos2 + 1) * 8 + l]);
       const double f2 = w2;
       result[l] = f2 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
       if (i != 0) {  // a step follows
         for (std::size_t k = 9; k-- > 0;) {
-          for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min(b2[(k + 1) * 8 + l],
+          for (std::size_t l = 0; l < 8; ++l) b2[k * 8 + l] = detail::min_fast(b2[(k + 1) * 8 + l],
               b2[k * 8 + l]);
         }
       }
     }
   }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -969,4 +981,4 @@ struct short_hold_spec {
 
 }  // namespace long_window
 
-#endif  // TLTL_GENERATED_LONG_WINDOW_FD00D77282FC9D73_HPP_
+#endif  // TLTL_GENERATED_LONG_WINDOW_81AE8B1BE87433C0_HPP_

@@ -10,10 +10,12 @@
 // Kernels: for each formula, per time step of the linear sweep:
 //   phi: linear: one backward sweep, O(N) time, state independent of N
 //     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math; 12 doubles of state
+//     value kernel: its atom NaN-checked on the rows to the horizon, and per step
+//     1 sqrt, 3 min/max, 1 add/sub, 0 mul/div, 0 other math, 1 NaN check; 13 doubles of state
 //     over time: signal in one sweep; monitor and prefix O(1) per row, 2 doubles of state
 //     horizon 9 steps: reads rows 0..min(n-1, 9)
-#ifndef TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
-#define TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
+#ifndef TLTL_GENERATED_SQRT_WINDOW_AF677B182C0511D5_HPP_
+#define TLTL_GENERATED_SQRT_WINDOW_AF677B182C0511D5_HPP_
 
 #include <cmath>
 #include <cstddef>
@@ -63,6 +65,7 @@ inline double phi(const double* states, std::size_t n) noexcept {
   double run1 = detail::inf;
   std::size_t pos1 = 0;  // position in the block
   double result = 0.0;
+  double nan_seen = 0;  // 1 after a NaN in an atom consumed at every step
   // The atoms are computed 16 steps at a time into these block buffers, in loops
   // without a dependence between steps (so they vectorize), then swept over; each
   // buffer holds the current block and the one computed ahead.
@@ -125,20 +128,21 @@ inline double phi(const double* states, std::size_t n) noexcept {
       half = 16u - half;
     }
     const double p0 = blk_p0[i + off];
+    nan_seen = detail::nan_flag(nan_seen, (p0 != p0));
     b1[pos1] = p0;
-    run1 = detail::min(p0, run1);
-    const double w1 = detail::min(run1, b1[pos1 + 1]);
+    run1 = detail::min_fast(run1, p0);
+    const double w1 = detail::min_fast(run1, b1[pos1 + 1]);
     const double f1 = w1;
     result = f1;
     if (pos1 == 9) {  // the block is complete
       if (i != 0) {  // a step follows
-        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min(b1[k + 1], b1[k]);
+        for (std::size_t k = 9; k-- > 0;) b1[k] = detail::min_fast(b1[k + 1], b1[k]);
       }
       run1 = detail::inf;
     }
     pos1 = pos1 == 9 ? 0 : pos1 + 1;
   }
-  return result + 0.0;
+  return nan_seen != 0 ? std::numeric_limits<double>::quiet_NaN() : result + 0.0;
 }
 
 /// Work memory (in doubles) `phi(states, n, work)` needs for n steps: none.
@@ -169,6 +173,7 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
   double run1[8];
   for (std::size_t k = 0; k < 8; ++k) run1[k] = detail::inf;
   double result[8] = {};
+  double nan_seen[8] = {};  // 1 after a NaN in an atom consumed at every step
   for (std::size_t i = n; i-- > 0;) {
     double lane_a1[8];
 #if defined(__clang__) && defined(__AVX512F__)
@@ -190,23 +195,25 @@ inline void phi_lanes(const double* states, std::size_t n, std::size_t row_strid
       const double a1 = lane_a1[l];
       const double a3 = 1.0 - a1;
       const double p0 = a3;
+      nan_seen[l] = detail::nan_flag(nan_seen[l], (p0 != p0));
       const std::size_t pos1 = (n - 1 - i) % 10;  // position in the block
       b1[pos1 * 8 + l] = p0;
-      run1[l] = detail::min(p0, pos1 == 0 ? detail::inf : run1[l]);
-      const double w1 = detail::min(run1[l], b1[(pos1 + 1) * 8 + l]);
+      run1[l] = detail::min_fast(p0, pos1 == 0 ? detail::inf : run1[l]);
+      const double w1 = detail::min_fast(run1[l], b1[(pos1 + 1) * 8 + l]);
       const double f1 = w1;
       result[l] = f1 + 0.0;
     }
     if ((n - 1 - i) % 10 == 9) {  // the block is complete
       if (i != 0) {  // a step follows
         for (std::size_t k = 9; k-- > 0;) {
-          for (std::size_t l = 0; l < 8; ++l) b1[k * 8 + l] = detail::min(b1[(k + 1) * 8 + l],
+          for (std::size_t l = 0; l < 8; ++l) b1[k * 8 + l] = detail::min_fast(b1[(k + 1) * 8 + l],
               b1[k * 8 + l]);
         }
       }
     }
   }
-  for (std::size_t l = 0; l < 8; ++l) out[l] = result[l];
+  for (std::size_t l = 0; l < 8; ++l)
+    out[l] = result[l] + (nan_seen[l] != 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
 }
 }  // namespace detail
 
@@ -818,4 +825,4 @@ struct phi_spec {
 
 }  // namespace sqrt_window
 
-#endif  // TLTL_GENERATED_SQRT_WINDOW_9DA2AD51EC7139E3_HPP_
+#endif  // TLTL_GENERATED_SQRT_WINDOW_AF677B182C0511D5_HPP_

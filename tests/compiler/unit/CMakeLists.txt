@@ -23,6 +23,7 @@ add_executable(tltl_frontend_tests
   time_loops_test.cc
   top_layer_test.cc
   trajectory_csv_test.cc
+  value_coverage_test.cc
   vector_loops_test.cc
 )
 target_link_libraries(tltl_frontend_tests PRIVATE tltl_compiler GTest::gtest_main tltl_warnings)
