@@ -353,11 +353,11 @@ void RecurrenceEmitter::VanHerkStep(NodeId id) const {
     // The block's first value restarts the run: op(a, identity) is a, and BlockEnds resets the
     // run to the identity when a block is complete. A select on the position here made
     // clang 14's run a chain of a masked move and the min at every step (F G[0,10] 1.5x
-    // slower than g++, docs/benchmarks.md). NaN-covered, the run is the first operand:
-    // `op(a, run)` picks the run on a tie, and g++ 12 then put the new run in the register of
-    // a and moved it back at every step (a vmovsd merge on the run's chain: G[0,100] 1.4x
-    // slower than `op(run, a)`). The two differ only on a tie of +0 and -0, which no kernel's
-    // result tells apart (`+ 0.0`).
+    // slower than g++, docs/benchmarks.md). NaN-covered, the run is the first operand: with
+    // `op(a, run)` (a on a tie) g++ 12 put the new run in the register of a and moved it back
+    // at every step (a vmovsd merge on the run's chain: G[0,100] 1.4x slower than `op(run,
+    // a)`, the run on a tie). The two differ only on a tie of +0 and -0, which no exact
+    // kernel's result tells apart (`+ 0.0`).
     code_.Linef("{} = {};", run, fast ? Op(ev, run, a, fast) : Op(ev, a, run, fast));
   } else if (al_.Exact()) {
     // In the lanes, selecting the operand (an integer condition) keeps the min/max one

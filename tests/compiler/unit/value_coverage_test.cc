@@ -52,8 +52,8 @@ TEST(ValueCoverage, OnlyTheAtomsReadToTheHorizon) {
   ASSERT_EQ(p.value.flagged_atoms.size(), 1u);
   const FormulaNode& root = p.value.graph[p.value.kernel.root];
   EXPECT_EQ(p.value.flagged_atoms[0], p.value.graph[p.value.graph[root.b].a].a);  // y > 0
-  EXPECT_FALSE(p.value.node(p.value.graph[p.value.kernel.root].a).covered);
-  EXPECT_TRUE(p.value.node(p.value.graph[p.value.kernel.root].b).covered);
+  EXPECT_FALSE(p.value.node(root.a).covered);
+  EXPECT_TRUE(p.value.node(root.b).covered);
 }
 
 TEST(ValueCoverage, NotWhereTheRowsFromZeroAreNotAllConsumed) {
