@@ -331,17 +331,8 @@ class Planner {
       }
     }
     // The top layer's operands that the sweep computes (in the top layer or not: a node of the
-    // rest of the formula may also be one) and no sweep state holds (ValueIsState), children
-    // first.
-    std::vector<bool> kept(size_, false);
-    for (NodeId id : out.after) {
-      for (NodeId c : {Node(id).a, Node(id).b}) {
-        kept[c] = !out.skipped[c] && !ValueIsState(plan_, c);
-      }
-    }
-    for (NodeId id : plan_.kernel.nodes) {
-      if (kept[id]) out.kept.push_back(id);
-    }
+    // rest of the formula may also be one) and no sweep state holds.
+    out.kept = KeptOperands(plan_, out.after, out.skipped);
     for (NodeId v : hoisted) {
       const bool max = IsMax(Node(v).op);
       const std::size_t first = out.channels.size();

@@ -643,11 +643,7 @@ class Printer {
   // value then goes to `result[l]`, with the kernels' + 0.0.)
   void ArgumentsAfter(const ArgumentSweep& args, const RecurrenceEmitter& rec,
                       const Algebra& al) const {
-    auto value = [&](NodeId id) {
-      if (args.skipped[id]) return L(Role::kFinal, id);
-      const bool kept = std::find(args.kept.begin(), args.kept.end(), id) != args.kept.end();
-      return kept ? al.State(L(Role::kKept, id)) : rec.Value(id);  // a state (ValueIsState)
-    };
+    const auto value = AfterValue(args.skipped, args.kept, rec, al);
     code_.Line("// The square roots of the hoisted nodes' extreme arguments, and the top layer.");
     for (NodeId v : args.hoisted) {
       const bool max = plan_.graph[v].op == FormulaOp::kEventually;
@@ -669,13 +665,21 @@ class Printer {
   // kept operands and the states that hold the others' values at step 0, and the root's value
   // as `result`.
   void TopLayerAfter(const TopLayer& top, const RecurrenceEmitter& rec, const Algebra& al) const {
-    auto value = [&](NodeId id) {
-      if (top.skipped[id]) return L(Role::kFinal, id);
-      const bool kept = std::find(top.kept.begin(), top.kept.end(), id) != top.kept.end();
-      return kept ? al.State(L(Role::kKept, id)) : rec.Value(id);  // a state (ValueIsState)
-    };
     code_.Line("// The top layer, from the values at step 0 (top_layer.h).");
-    AfterNodes(top.after, value, al);
+    AfterNodes(top.after, AfterValue(top.skipped, top.kept, rec, al), al);
+  }
+
+  // A top-layer operand's value after the loop: a `skipped` node's (one after the loop), its
+  // `kept` state, or the sweep state that holds its value at step 0 (ValueIsState).
+  std::function<std::string(NodeId)> AfterValue(const std::vector<bool>& skipped,
+                                                const std::vector<NodeId>& kept,
+                                                const RecurrenceEmitter& rec,
+                                                const Algebra& al) const {
+    return [this, &skipped, &kept, &rec, &al](NodeId id) {
+      if (skipped[id]) return L(Role::kFinal, id);
+      const bool own = std::find(kept.begin(), kept.end(), id) != kept.end();
+      return own ? al.State(L(Role::kKept, id)) : rec.Value(id);
+    };
   }
 
   // The top layer's `after` nodes, children first, from their operands' `value`s, and the

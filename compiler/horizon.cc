@@ -7,15 +7,10 @@
 
 namespace tltl {
 
-namespace {
-
-// a + b, infinite when either is or when the sum passes kMaxFiniteHorizon.
-std::int64_t Add(std::int64_t a, std::int64_t b) {
+std::int64_t HorizonSum(std::int64_t a, std::int64_t b) {
   if (a == kInfiniteHorizon || b == kInfiniteHorizon) return kInfiniteHorizon;
   return a + b > kMaxFiniteHorizon ? kInfiniteHorizon : a + b;
 }
-
-}  // namespace
 
 std::int64_t NodeHorizon(const FormulaNode& n, const std::vector<std::int64_t>& h) {
   switch (n.op) {
@@ -30,14 +25,14 @@ std::int64_t NodeHorizon(const FormulaNode& n, const std::vector<std::int64_t>& 
     case FormulaOp::kImplies:
       return std::max(h[n.a], h[n.b]);
     case FormulaOp::kNext:  // rho(p, a+1, e) if a < e: the same for every e >= a + 1 + H(p)
-      return Add(h[n.a], 1);
+      return HorizonSum(h[n.a], 1);
     case FormulaOp::kEventually:
     case FormulaOp::kAlways:  // t in [a+l, min(a+h, e)], each read on [t, e]
-      return n.bounded ? Add(h[n.a], n.hi) : kInfiniteHorizon;
+      return n.bounded ? HorizonSum(h[n.a], n.hi) : kInfiniteHorizon;
     case FormulaOp::kUntil:
       // t' in [a+l, min(a+h, e)]: q read on [t', e]; p on [t'', t'], which ends at t'
       // whatever e is, so it reads no row past a + h.
-      return n.bounded ? Add(h[n.b], n.hi) : kInfiniteHorizon;
+      return n.bounded ? HorizonSum(h[n.b], n.hi) : kInfiniteHorizon;
     // Past operators read their operands at or before their position: Y p at t - 1,
     // O[l,h] p and H[l,h] p at t' <= t - l, each with the operand's own horizon.
     case FormulaOp::kPrevious:

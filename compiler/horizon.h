@@ -20,6 +20,10 @@ inline constexpr std::int64_t kInfiniteHorizon = INT64_MAX;
 /// bounds are at most 1e9 steps and formulas at most 1000 levels deep).
 inline constexpr std::int64_t kMaxFiniteHorizon = std::int64_t{1} << 60;
 
+/// a + b for horizons and bounds: infinite when either is or when the sum passes
+/// kMaxFiniteHorizon.
+std::int64_t HorizonSum(std::int64_t a, std::int64_t b);
+
 /// The horizon of node `n`, given its operands' in `horizons` (by node id): 0 for atoms and
 /// constants; `X p`: 1 + H(p); `F[l,h] p`, `G[l,h] p`: h + H(p);
 /// `p U[l,h] q`: h + H(q) (the left operand is read on windows that end at t' <= a + h);

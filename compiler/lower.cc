@@ -399,8 +399,7 @@ class Lowering {
     // The root is consumed at step 0, a connective passes its own on, and F[0,h] / G[0,h]
     // consumed at 0 .. u consume their operand at 0 .. u + h. An atom with upto >= H is
     // consumed at every row the kernel reads: NaN-checked, as one consumed at every step.
-    const bool ranges = value_kernels_ && plan_.horizon != kInfiniteHorizon &&
-                        !plan_.has_forward() && plan_.pre.empty();
+    const bool ranges = value_kernels_ && HasOwnValuePlan(plan_);
     std::vector<std::int64_t> upto(size, -1);
     if (ranges) upto[plan_.kernel.root] = 0;
     std::vector<bool> at_zero(size, false);    // consumed at step 0 of the window [0, n-1]
@@ -473,12 +472,7 @@ class Lowering {
             pass(n.a, zero || all, zero || all, false, true);
           } else {
             pass(n.a, n.lo == 0 && zero, n.lo == 0 && all, false, true);
-            const std::int64_t hi = static_cast<std::int64_t>(
-                std::min<std::uint64_t>(n.hi, static_cast<std::uint64_t>(kInfiniteHorizon - 1)));
-            if (u >= 0 && n.lo == 0) {
-              upto[n.a] =
-                  std::max(upto[n.a], u > kInfiniteHorizon - 1 - hi ? kInfiniteHorizon : u + hi);
-            }
+            if (u >= 0 && n.lo == 0) upto[n.a] = std::max(upto[n.a], HorizonSum(u, n.hi));
           }
           break;
         case FormulaOp::kUntil:
@@ -1192,6 +1186,11 @@ FormulaPlan LowerFormula(const Model& model, const FormulaDef& def, bool value_k
   }
   plan.monitor = PlanMonitor(model, def.root);
   return plan;
+}
+
+bool HasOwnValuePlan(const FormulaPlan& plan) {
+  return plan.horizon != kInfiniteHorizon && !plan.has_forward() && plan.pre.empty() &&
+         !plan.reversed;
 }
 
 std::string DescribePasses(const FormulaPlan& plan) {

@@ -268,6 +268,10 @@ std::vector<NodeId> StatementOperands(const Model& model, const FormulaPlan& pla
 /// H and return the root's value at step 0, so an atom that value consumes at every one of
 /// those rows is NaN-checked too (lower.cc, PlanNanFlag; docs/codegen.md, "The NaN flag").
 FormulaPlan LowerFormula(const Model& model, const FormulaDef& def, bool value_kernels = false);
+/// Whether the value kernels' plan of `plan`'s formula can differ from `plan`: a finite
+/// horizon, no time loop before the sweep, no pre-pass, not a time mirror. Otherwise
+/// LowerFormula with `value_kernels` gives the same plan.
+bool HasOwnValuePlan(const FormulaPlan& plan);
 
 /// The kernel class line's addition for the loops before the sweep: "" (none), ", after a
 /// forward pass (past-time operators)", ", after 2 passes over the steps (...)", or the time

@@ -49,6 +49,21 @@ bool ValueIsState(const FormulaPlan& plan, NodeId id) {
   }
 }
 
+std::vector<NodeId> KeptOperands(const FormulaPlan& plan, const std::vector<NodeId>& after,
+                                 const std::vector<bool>& skipped) {
+  std::vector<bool> kept(plan.graph.size(), false);
+  for (NodeId id : after) {
+    for (NodeId c : {plan.graph[id].a, plan.graph[id].b}) {
+      kept[c] = !skipped[c] && !ValueIsState(plan, c);
+    }
+  }
+  std::vector<NodeId> out;
+  for (NodeId id : plan.kernel.nodes) {  // children first
+    if (kept[id]) out.push_back(id);
+  }
+  return out;
+}
+
 TopLayer PlanTopLayer(const FormulaPlan& plan) {
   TopLayer out;
   if (!plan.linear || plan.has_forward() || plan.args.used) return out;
@@ -59,15 +74,9 @@ TopLayer PlanTopLayer(const FormulaPlan& plan) {
     out.skipped[id] = true;
     out.after.push_back(id);
   }
-  std::vector<bool> kept(plan.graph.size(), false);
-  for (NodeId id : out.after) {
-    for (NodeId c : {plan.graph[id].a, plan.graph[id].b}) {
-      kept[c] = !out.skipped[c] && !ValueIsState(plan, c);
-    }
-  }
+  out.kept = KeptOperands(plan, out.after, out.skipped);
   out.step = plan.step;
   for (NodeId id : plan.kernel.nodes) {
-    if (kept[id]) out.kept.push_back(id);
     if (out.skipped[id]) out.step.minmax -= plan.node(id).cost.minmax;
   }
   out.step.state_doubles += static_cast<int>(out.kept.size());

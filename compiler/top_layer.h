@@ -44,6 +44,12 @@ struct TopLayer {
 /// those values from the states (RecurrenceEmitter::Val), at every step and after the loop.
 bool ValueIsState(const FormulaPlan& plan, NodeId id);
 
+/// The operands of the `after` nodes (a top layer's && and ||) that the sweep computes (not
+/// `skipped`) and whose step-0 value no sweep state holds after the loop (ValueIsState),
+/// children first: the values a top layer after the loop keeps in states of their own.
+std::vector<NodeId> KeptOperands(const FormulaPlan& plan, const std::vector<NodeId>& after,
+                                 const std::vector<bool>& skipped);
+
 /// The top layer of a linear formula with one time loop whose value kernels do not take square
 /// roots after the sweep (those plan their own top layer, for NAME_batch too: argument_sweep.h);
 /// none otherwise.
